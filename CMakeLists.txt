@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_tubes VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Closed, manifold, intersection-free surface meshes of branching tubes from centerlines")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# -O2 rather than -O3: CGAL templates compile markedly faster and run about as fast.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
+
+set(CGAL_tubes_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(CGAL_tubes_top_level ON)
+endif()
+option(CGAL_TUBES_BUILD_TOOLS "Build the cgal_tubes command-line program" ${CGAL_tubes_top_level})
+option(CGAL_TUBES_BUILD_EXAMPLES "Build the examples" ${CGAL_tubes_top_level})
+option(CGAL_TUBES_BUILD_TESTS "Build the tests" ${CGAL_tubes_top_level})
+option(CGAL_TUBES_BUILD_BENCHMARKS "Build the benchmarks" ${CGAL_tubes_top_level})
+
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.70 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(TBB QUIET)
+
+add_library(CGAL_tubes INTERFACE)
+add_library(CGAL_tubes::CGAL_tubes ALIAS CGAL_tubes)
+target_compile_features(CGAL_tubes INTERFACE cxx_std_17)
+target_include_directories(CGAL_tubes INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(CGAL_tubes INTERFACE CGAL::CGAL Eigen3::Eigen Boost::boost pugixml::pugixml ZLIB::ZLIB)
+if(TBB_FOUND)
+  target_link_libraries(CGAL_tubes INTERFACE TBB::tbb)
+  target_compile_definitions(CGAL_tubes INTERFACE CGAL_TUBES_HAS_TBB)
+endif()
+
+# Warnings for our own targets only; they never leak to consumers through the INTERFACE target.
+set(CGAL_TUBES_WARNINGS -Wall -Wextra)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL_tubes DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_tubes EXPORT CGAL_tubesTargets)
+install(EXPORT CGAL_tubesTargets NAMESPACE CGAL_tubes::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_tubes)
+configure_package_config_file(cmake/CGAL_tubesConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_tubesConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_tubes)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_tubesConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_tubesConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_tubesConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_tubes)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+if(CGAL_TUBES_BUILD_TOOLS)
+  add_executable(cgal_tubes tools/cgal_tubes.cpp)
+  target_link_libraries(cgal_tubes PRIVATE CGAL_tubes::CGAL_tubes)
+  target_compile_options(cgal_tubes PRIVATE ${CGAL_TUBES_WARNINGS})
+endif()
+if(CGAL_TUBES_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CGAL_TUBES_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CGAL_TUBES_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

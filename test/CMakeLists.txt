@@ -1,0 +1,39 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# The public data set lives beside the repository (never copied into it); tests skip when absent.
+set(CGAL_TUBES_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared test data")
+
+# One Catch2 main compiled once; each module's tests are one translation unit, because CGAL
+# templates compile slowly and every extra unit costs minutes on two cores.
+add_library(cgal_tubes_catch_main STATIC test_main.cpp)
+target_link_libraries(cgal_tubes_catch_main PUBLIC Catch2::Catch2)
+
+function(cgal_tubes_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
+  target_compile_options(${name} PRIVATE ${CGAL_TUBES_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    CGAL_TUBES_SHARED_DATA="${CGAL_TUBES_SHARED_DATA}"
+    CGAL_TUBES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CGAL_TUBES_CLI="$<TARGET_FILE:cgal_tubes>")
+  add_dependencies(${name} cgal_tubes)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
+
+foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_thinning test_initial_mesh
+                 test_validation test_refinement test_writers test_cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+    cgal_tubes_add_test(${t})
+  endif()
+endforeach()
+
+# find_package(CGAL_tubes) from a fresh install prefix, in a consumer project of its own.
+add_test(NAME install_and_consume
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DCMAKE_COMMAND_PATH=${CMAKE_COMMAND}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
