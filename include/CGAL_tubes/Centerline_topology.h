@@ -312,9 +312,11 @@ make_centerline_topology(const Graph& g, PointMap points, RadiusMap radii, Norma
   {
     const std::size_t i = get(vindex, v);
     vertex_of[i] = v;
-    for(auto w : boost::make_iterator_range(adjacent_vertices(v, g)))
+    // out_edges + target, not adjacent_vertices: CGAL's generic FaceGraph adjacent_vertices is
+    // found by argument-dependent lookup when the kernel is a template argument of the graph.
+    for(auto e : boost::make_iterator_range(out_edges(v, g)))
     {
-      const std::size_t j = get(vindex, w);
+      const std::size_t j = get(vindex, target(e, g));
       if(j != i) adj[i].push_back(j);
     }
   }

@@ -1,0 +1,365 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_IO_READ_SWC_H
+#define CGAL_TUBES_IO_READ_SWC_H
+
+#include <CGAL_tubes/Centerline_graph.h>
+#include <CGAL_tubes/IO/Read_error.h>
+#include <CGAL_tubes/IO/Read_options.h>
+#include <CGAL_tubes/IO/internal/centerline_repairs.h>
+#include <CGAL_tubes/IO/internal/text_tokens.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <istream>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace IO {
+namespace internal {
+
+struct SWC_record
+{
+  long long id, type, parent;
+  double x, y, z, r;
+  long line;
+};
+
+inline std::size_t swc_find(std::vector<std::size_t>& rep, std::size_t v)
+{
+  while(rep[v] != v) { rep[v] = rep[rep[v]]; v = rep[v]; }
+  return v;
+}
+
+/// Throws when the parent relation has a cycle (SWC files describe forests). Iterative walk with
+/// per-start stamps: O(n) and no recursion, so 100k-sample chains are fine.
+inline void swc_check_acyclic(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
+                              const std::string& file)
+{
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> stamp(s.size(), none);
+  std::vector<char> done(s.size(), 0);
+  std::vector<std::size_t> path;
+  for(std::size_t start = 0; start < s.size(); ++start)
+  {
+    if(done[start]) continue;
+    path.clear();
+    std::size_t v = start;
+    while(v != none && !done[v] && stamp[v] != start)
+    {
+      stamp[v] = start;
+      path.push_back(v);
+      v = parent[v];
+    }
+    if(v != none && !done[v] && stamp[v] == start)
+    {
+      // v is on the cycle: list it from v around.
+      std::vector<std::size_t> cycle{v};
+      for(std::size_t w = parent[v]; w != v; w = parent[w]) cycle.push_back(w);
+      long first_line = s[cycle.front()].line;
+      for(std::size_t w : cycle) first_line = std::min(first_line, s[w].line);
+      std::ostringstream os;
+      os << "the parent relation has a cycle (SWC describes trees): samples ";
+      const std::size_t shown = std::min<std::size_t>(cycle.size(), 12);
+      for(std::size_t k = 0; k < shown; ++k) os << s[cycle[k]].id << " -> ";
+      if(shown < cycle.size()) os << "... (" << cycle.size() << " samples) -> ";
+      os << s[cycle.front()].id;
+      throw Read_error(file, first_line, os.str());
+    }
+    for(std::size_t w : path) done[w] = 1;
+  }
+}
+
+/// Collapses one soma (connected type-1 samples, `members` in file order, `top` the one whose
+/// parent is outside the group) into a sphere: see read_SWC() for the rule.
+template <typename K>
+Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std::vector<std::size_t>& members,
+                                     std::size_t top, const std::vector<std::size_t>& parent)
+{
+  Centerline_sample<K> out;
+  out.type = 1;
+  out.id = s[top].id;
+  const SWC_record& c = s[top];
+  if(members.size() == 1)
+  {
+    out.point = typename K::Point_3(c.x, c.y, c.z);
+    out.radius = c.r;
+    return out;
+  }
+  // NeuroMorpho's three-point soma: a centre with two children at +-r (along y in the
+  // standard, any direction accepted), 5% tolerance for the rounding of the writers.
+  if(members.size() == 3 && c.r > 0)
+  {
+    std::vector<std::size_t> kids;
+    for(std::size_t m : members)
+      if(m != top && parent[m] == top) kids.push_back(m);
+    if(kids.size() == 2)
+    {
+      const SWC_record& a = s[kids[0]];
+      const SWC_record& b = s[kids[1]];
+      auto dist = [&](const SWC_record& p) {
+        return std::sqrt((p.x - c.x) * (p.x - c.x) + (p.y - c.y) * (p.y - c.y) + (p.z - c.z) * (p.z - c.z));
+      };
+      const double mx = 0.5 * (a.x + b.x) - c.x, my = 0.5 * (a.y + b.y) - c.y, mz = 0.5 * (a.z + b.z) - c.z;
+      const double tol = 0.05 * c.r;
+      if(std::abs(dist(a) - c.r) <= tol && std::abs(dist(b) - c.r) <= tol &&
+         std::sqrt(mx * mx + my * my + mz * mz) <= tol)
+      {
+        out.point = typename K::Point_3(c.x, c.y, c.z);
+        out.radius = c.r;
+        return out;
+      }
+    }
+  }
+  double cx = 0, cy = 0, cz = 0, max_r = 0;
+  for(std::size_t m : members) { cx += s[m].x; cy += s[m].y; cz += s[m].z; max_r = std::max(max_r, s[m].r); }
+  const double n = double(members.size());
+  cx /= n; cy /= n; cz /= n;
+  double mean_d = 0;
+  for(std::size_t m : members)
+    mean_d += std::sqrt((s[m].x - cx) * (s[m].x - cx) + (s[m].y - cy) * (s[m].y - cy) + (s[m].z - cz) * (s[m].z - cz));
+  mean_d /= n;
+  out.point = typename K::Point_3(cx, cy, cz);
+  out.radius = std::max(max_r, mean_d);
+  return out;
+}
+
+} // namespace internal
+
+/*!
+  \brief Reads an SWC morphology (neurons, and vessel trees exported as SWC) from a stream.
+
+  Format: one sample per line, `id type x y z radius parent`, separated by any blanks; `#` starts
+  a comment (whole line or trailing); blank lines and CRLF endings are accepted. Ids may come in
+  any order, start at 0 or 1 and have gaps; a parent may come after its child. A negative parent
+  (usually -1) marks a root; there may be several. Columns after the seventh (for example the
+  extra columns of Vaa3D's eSWC) are ignored, with one warning giving the count and first line.
+
+  Soma (type 1): every set of type-1 samples connected by parent links becomes ONE node:
+  - a single sample keeps its position and radius;
+  - NeuroMorpho's three-point soma (a centre with two type-1 children at distance r on opposite
+    sides, 5% tolerance) becomes the centre with radius r;
+  - any other group (contours, stacks of cylinders or frustums, branching somata) becomes a
+    node at the centroid of its samples with radius max(largest sample radius, mean distance of
+    the samples to the centroid). The first term is the largest cross-section of a cylinder stack,
+    the second the radius of a contour whose samples carry small radii; each dominates in its case.
+  Every child of a soma sample hangs from that node, and the node is the root of its tree (in
+  `roots`; a component keeps one root, a soma node before a parent -1 sample).
+
+  Type filter (`options.swc_types` non-empty): only samples of those types are kept. A soma is
+  kept when type 1 is listed or when a kept sample hangs directly from one of its samples. A kept
+  sample whose parent is dropped becomes a root.
+
+  Each vertex carries the file's `id` and `type` (a soma node: those of its top sample). After
+  parsing, the shared repairs run: zero-length segments are merged (refused with `strict`) and
+  zero radii replaced, each with a warning.
+
+  \throws Read_error (file, line, reason) on: missing fields, a non-numeric field (named), NaN or
+  infinite values, a negative radius (unless `options.repair_negative_radii`: |r| with a
+  warning), a negative or duplicate id (naming the line of the first occurrence), a parent that
+  does not exist, a sample that is its own parent, a cycle in the parent relation (naming the
+  sample ids on it), and a file with no sample (or none of the requested types).
+*/
+template <typename K>
+Centerline_input<K> read_SWC(std::istream& in, const std::string& file_name, const Read_options& options = {})
+{
+  using internal::SWC_record;
+  const std::size_t none = std::numeric_limits<std::size_t>::max();
+  Centerline_input<K> result;
+  result.source = file_name;
+  result.format = "swc";
+
+  std::vector<SWC_record> s;
+  std::unordered_map<long long, std::size_t> index_of;
+  std::string line;
+  long line_number = 0;
+  std::vector<std::string_view> f;
+  std::size_t extra_columns = 0, negative_radii = 0;
+  long first_extra = 0, first_negative = 0;
+  static const char* const names[] = {"id", "type", "x", "y", "z", "radius", "parent"};
+  while(internal::next_line(in, line, line_number))
+  {
+    std::string_view text(line);
+    const std::size_t hash = text.find('#');
+    if(hash != std::string_view::npos) text = text.substr(0, hash);
+    internal::split_blanks(text, f);
+    if(f.empty()) continue;
+    if(f.size() < 7)
+    {
+      std::ostringstream os;
+      os << "missing fields: expected 7 (id type x y z radius parent), found " << f.size()
+         << "; the first missing is '" << names[f.size()] << "'";
+      throw Read_error(file_name, line_number, os.str());
+    }
+    if(f.size() > 7 && extra_columns++ == 0) first_extra = line_number;
+    SWC_record r;
+    r.line = line_number;
+    r.id = internal::read_integer(f[0], "field 'id'", file_name, line_number);
+    r.type = internal::read_integer(f[1], "field 'type'", file_name, line_number);
+    r.x = internal::read_double(f[2], "field 'x'", file_name, line_number);
+    r.y = internal::read_double(f[3], "field 'y'", file_name, line_number);
+    r.z = internal::read_double(f[4], "field 'z'", file_name, line_number);
+    r.r = internal::read_double(f[5], "field 'radius'", file_name, line_number);
+    r.parent = internal::read_integer(f[6], "field 'parent'", file_name, line_number);
+    if(r.id < 0)
+      throw Read_error(file_name, line_number, "negative sample id " + std::to_string(r.id));
+    if(r.r < 0)
+    {
+      if(!options.repair_negative_radii)
+        throw Read_error(file_name, line_number,
+                         "negative radius " + std::string(f[5]) + " of sample " + std::to_string(r.id));
+      if(negative_radii++ == 0) first_negative = line_number;
+      r.r = -r.r;
+    }
+    const auto ins = index_of.emplace(r.id, s.size());
+    if(!ins.second)
+      throw Read_error(file_name, line_number,
+                       "duplicate sample id " + std::to_string(r.id) + " (first defined on line " +
+                         std::to_string(s[ins.first->second].line) + ")");
+    s.push_back(r);
+  }
+  if(s.empty()) throw Read_error(file_name, 0, "no SWC sample in the file");
+  if(extra_columns > 0)
+    result.warnings.push_back(std::to_string(extra_columns) + " sample line" + (extra_columns > 1 ? "s" : "") +
+                              " with more than 7 columns (first: line " + std::to_string(first_extra) +
+                              "); the extra columns were ignored");
+  if(negative_radii > 0)
+    result.warnings.push_back(std::to_string(negative_radii) + " negative radi" + (negative_radii > 1 ? "i" : "us") +
+                              " (first: line " + std::to_string(first_negative) +
+                              ") replaced by " + (negative_radii > 1 ? "their" : "its") + " absolute value");
+
+  // Parent indices.
+  const std::size_t n = s.size();
+  std::vector<std::size_t> parent(n, none);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(s[i].parent < 0) continue;
+    if(s[i].parent == s[i].id)
+      throw Read_error(file_name, s[i].line, "sample " + std::to_string(s[i].id) + " is its own parent");
+    const auto it = index_of.find(s[i].parent);
+    if(it == index_of.end())
+      throw Read_error(file_name, s[i].line,
+                       "parent " + std::to_string(s[i].parent) + " of sample " + std::to_string(s[i].id) +
+                         " does not exist");
+    parent[i] = it->second;
+  }
+  internal::swc_check_acyclic(s, parent, file_name);
+
+  // Soma groups: type-1 samples joined by parent links.
+  std::vector<std::size_t> rep(n);
+  std::iota(rep.begin(), rep.end(), std::size_t(0));
+  for(std::size_t i = 0; i < n; ++i)
+    if(s[i].type == 1 && parent[i] != none && s[parent[i]].type == 1)
+      rep[internal::swc_find(rep, i)] = internal::swc_find(rep, parent[i]);
+  auto group = [&](std::size_t i) { return s[i].type == 1 ? internal::swc_find(rep, i) : none; };
+
+  // Type filter.
+  const bool filtered = !options.swc_types.empty();
+  auto listed = [&](long long t) {
+    return std::find(options.swc_types.begin(), options.swc_types.end(), int(t)) != options.swc_types.end();
+  };
+  std::vector<char> keep(n, 1);
+  if(filtered)
+  {
+    std::vector<char> soma_needed(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+      if(s[i].type != 1 && listed(s[i].type) && parent[i] != none && s[parent[i]].type == 1)
+        soma_needed[group(parent[i])] = 1;
+    for(std::size_t i = 0; i < n; ++i)
+      keep[i] = s[i].type == 1 ? char(listed(1) || soma_needed[group(i)]) : char(listed(s[i].type));
+    if(std::find(keep.begin(), keep.end(), char(1)) == keep.end())
+    {
+      std::ostringstream os;
+      os << "no sample of the requested types {";
+      for(std::size_t k = 0; k < options.swc_types.size(); ++k) os << (k ? "," : "") << options.swc_types[k];
+      os << "}";
+      throw Read_error(file_name, 0, os.str());
+    }
+  }
+
+  // Vertices in file order; a soma group gets its vertex at its first sample.
+  auto& g = result.graph;
+  std::vector<std::size_t> vertex(n, none);
+  std::vector<std::vector<std::size_t>> members(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(keep[i] && s[i].type == 1) members[group(i)].push_back(i);
+  std::vector<char> is_soma_vertex;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!keep[i] || vertex[i] != none) continue;
+    if(s[i].type == 1)
+    {
+      const auto& m = members[group(i)];
+      std::size_t top = m.front();
+      for(std::size_t k : m)
+        if(parent[k] == none || s[parent[k]].type != 1) { top = k; break; }
+      const std::size_t v = add_vertex(internal::swc_soma_sample<K>(s, m, top, parent), g);
+      for(std::size_t k : m) vertex[k] = v;
+      is_soma_vertex.push_back(1);
+    }
+    else
+    {
+      Centerline_sample<K> smp;
+      smp.point = typename K::Point_3(s[i].x, s[i].y, s[i].z);
+      smp.radius = s[i].r;
+      smp.type = int(s[i].type);
+      smp.id = s[i].id;
+      vertex[i] = add_vertex(smp, g);
+      is_soma_vertex.push_back(0);
+    }
+  }
+
+  // Edges child -> parent; root candidates.
+  std::vector<char> root_candidate(num_vertices(g), 0);
+  std::vector<std::size_t> comp(num_vertices(g));
+  std::iota(comp.begin(), comp.end(), std::size_t(0));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!keep[i]) continue;
+    const std::size_t v = vertex[i];
+    if(parent[i] == none || !keep[parent[i]]) { root_candidate[v] = 1; continue; }
+    const std::size_t w = vertex[parent[i]];
+    if(v == w) continue;  // inside one soma
+    add_edge(v, w, g);
+    comp[internal::swc_find(comp, v)] = internal::swc_find(comp, w);
+  }
+  // One root per component: the first soma node, else the first root candidate.
+  std::vector<std::size_t> chosen(num_vertices(g), none);
+  for(int pass = 0; pass < 2; ++pass)
+    for(std::size_t v = 0; v < num_vertices(g); ++v)
+    {
+      const bool wanted = pass == 0 ? bool(is_soma_vertex[v]) : bool(root_candidate[v]);
+      const std::size_t c = internal::swc_find(comp, v);
+      if(wanted && chosen[c] == none) chosen[c] = v;
+    }
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    if(chosen[v] != none) result.roots.push_back(chosen[v]);
+  std::sort(result.roots.begin(), result.roots.end());
+
+  internal::finish_centerline_input(result, options);
+  return result;
+}
+
+/*!
+  \brief Reads an SWC file; see the stream overload for the format and the rules.
+  \throws Read_error `(path, 0, "cannot open ...")` when the file cannot be read.
+*/
+template <typename K>
+Centerline_input<K> read_SWC(const std::string& path, const Read_options& options = {})
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Read_error(path, 0, "cannot open the file for reading");
+  return read_SWC<K>(in, path, options);
+}
+
+} // namespace IO
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_IO_READ_SWC_H

@@ -1,0 +1,351 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_IDEAL_TUBE_SURFACE_H
+#define CGAL_TUBES_IDEAL_TUBE_SURFACE_H
+
+// The reference surface for centerline input (DESIGN section 7): the boundary of the union of the
+// round cones between consecutive samples of every link. Stage 2's external force pulls towards it
+// (DESIGN section 5) and the accuracy metrics measure against it.
+
+// Centerline_topology.h uses boost::vertex_index without including it (reported to the lead).
+#include <boost/graph/properties.hpp>
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/internal/round_cone.h>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numeric>
+#include <random>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+
+namespace internal {
+
+/*
+  A bounding-volume hierarchy over the cones' boxes, with the maximal radius per node. It supports
+  the one query CGAL's AABB_tree does not: the minimum of a *signed* distance. A box gives a lower
+  bound of the signed distance of every cone in it: the distance to the box when the point is
+  outside it (the cones lie in the box), else minus the largest radius in it (no point is deeper
+  in a cone than its largest ball). Nodes whose bound is not below the best value found are pruned,
+  so a far-away point still gets the exact minimum.
+*/
+class Cone_hierarchy
+{
+public:
+  void build(const std::vector<Round_cone>& cones)
+  {
+    nodes_.clear();
+    order_.resize(cones.size());
+    std::iota(order_.begin(), order_.end(), std::size_t(0));
+    boxes_.resize(cones.size());
+    centres_.resize(cones.size());
+    for(std::size_t i = 0; i < cones.size(); ++i)
+    {
+      boxes_[i] = cones[i].bbox();
+      for(int k = 0; k < 3; ++k) centres_[i][k] = 0.5 * (boxes_[i][k] + boxes_[i][k + 3]);
+    }
+    if(!cones.empty()) build_node(cones, 0, cones.size());
+  }
+
+  /// Index of the cone of minimal signed distance at p (none if empty) and that distance.
+  std::pair<std::size_t, double> nearest(const std::vector<Round_cone>& cones, const Vec3d& p) const
+  {
+    std::size_t best_i = std::numeric_limits<std::size_t>::max();
+    double best = std::numeric_limits<double>::infinity();
+    if(nodes_.empty()) return {best_i, best};
+    std::vector<std::pair<std::size_t, double>> stack;
+    stack.reserve(64);
+    stack.emplace_back(0, lower_bound(nodes_[0], p));
+    while(!stack.empty())
+    {
+      const auto [n, lb] = stack.back();
+      stack.pop_back();
+      if(lb >= best) continue;
+      const Node& node = nodes_[n];
+      if(node.leaf)
+      {
+        for(std::size_t k = node.first; k < node.last; ++k)
+        {
+          const std::size_t i = order_[k];
+          const double sd = cones[i].signed_distance(p);
+          if(sd < best || (sd == best && i < best_i)) { best = sd; best_i = i; }
+        }
+        continue;
+      }
+      const double l0 = lower_bound(nodes_[node.first], p), l1 = lower_bound(nodes_[node.last], p);
+      // Push the farther child first so the nearer one is explored first (tightens `best` early).
+      if(l0 <= l1) { stack.emplace_back(node.last, l1); stack.emplace_back(node.first, l0); }
+      else { stack.emplace_back(node.first, l0); stack.emplace_back(node.last, l1); }
+    }
+    return {best_i, best};
+  }
+
+  /// True if some cone j with lower bound <= bound satisfies pred(j); stops at the first.
+  template <typename Pred>
+  bool any_near(const Vec3d& p, double bound, const Pred& pred) const
+  {
+    if(nodes_.empty()) return false;
+    std::vector<std::size_t> stack{0};
+    while(!stack.empty())
+    {
+      const Node& node = nodes_[stack.back()];
+      stack.pop_back();
+      if(lower_bound(node, p) > bound) continue;
+      if(node.leaf)
+      {
+        for(std::size_t k = node.first; k < node.last; ++k)
+          if(pred(order_[k])) return true;
+        continue;
+      }
+      stack.push_back(node.first);
+      stack.push_back(node.last);
+    }
+    return false;
+  }
+
+private:
+  struct Node
+  {
+    std::array<double, 6> box;
+    double r_max = 0;
+    bool leaf = false;
+    std::size_t first = 0, last = 0; // leaf: range in order_; inner: children indices
+  };
+  std::vector<Node> nodes_;
+  std::vector<std::size_t> order_;
+  std::vector<std::array<double, 6>> boxes_;
+  std::vector<Vec3d> centres_;
+
+  static double lower_bound(const Node& n, const Vec3d& p)
+  {
+    double d2 = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      const double lo = n.box[k] - p[k], hi = p[k] - n.box[k + 3];
+      const double e = std::max(0., std::max(lo, hi));
+      d2 += e * e;
+    }
+    return d2 > 0 ? std::sqrt(d2) : -n.r_max;
+  }
+
+  std::size_t build_node(const std::vector<Round_cone>& cones, std::size_t first, std::size_t last)
+  {
+    const std::size_t id = nodes_.size();
+    nodes_.emplace_back();
+    Node node;
+    node.box = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    std::array<double, 6> cbox = node.box;
+    for(std::size_t k = first; k < last; ++k)
+    {
+      const std::size_t i = order_[k];
+      for(int j = 0; j < 3; ++j)
+      {
+        node.box[j] = std::min(node.box[j], boxes_[i][j]);
+        node.box[j + 3] = std::max(node.box[j + 3], boxes_[i][j + 3]);
+        cbox[j] = std::min(cbox[j], centres_[i][j]);
+        cbox[j + 3] = std::max(cbox[j + 3], centres_[i][j]);
+      }
+      node.r_max = std::max(node.r_max, cones[i].r_max);
+    }
+    if(last - first <= 4)
+    {
+      node.leaf = true;
+      node.first = first;
+      node.last = last;
+      nodes_[id] = node;
+      return id;
+    }
+    // Median split along the longest extent of the centres.
+    int axis = 0;
+    for(int j = 1; j < 3; ++j)
+      if(cbox[j + 3] - cbox[j] > cbox[axis + 3] - cbox[axis]) axis = j;
+    const std::size_t mid = first + (last - first) / 2;
+    std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + last,
+                     [&](std::size_t x, std::size_t y) {
+                       return centres_[x][axis] < centres_[y][axis] ||
+                              (centres_[x][axis] == centres_[y][axis] && x < y);
+                     });
+    node.leaf = false;
+    node.first = build_node(cones, first, mid);
+    node.last = build_node(cones, mid, last);
+    nodes_[id] = node;
+    return id;
+  }
+};
+
+} // namespace internal
+
+/*!
+  \brief Computes distances to the ideal surface of a centerline: the boundary of the union of the
+  round cones (convex hull of the two spheres at consecutive samples) of every link chain, plus one
+  sphere per node without links (DESIGN section 7).
+
+  The signed distance of the union is the minimum of the exact per-cone signed distances (negative
+  inside). It is exact outside the union; inside, it is the depth in the deepest cone, which can
+  exceed no cone's true depth (a standard union bound; it is the boundary distance wherever one cone
+  dominates). Queries use a bounding-volume hierarchy with a signed lower bound per box, so each
+  query examines only nearby cones and remains exact for far-away points.
+
+  \tparam Kernel a CGAL kernel with a floating-point `FT`; computations are done in `double`.
+*/
+template <typename Kernel>
+class Ideal_tube_surface
+{
+public:
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  static_assert(std::is_floating_point<FT>::value,
+                "Ideal_tube_surface requires a kernel with a floating-point FT (e.g. Epick)");
+
+  /// Value of `Query::link` for the sphere of a node without links (then `segment` is the node).
+  static constexpr std::size_t no_link = std::numeric_limits<std::size_t>::max();
+
+  /*!
+    \brief Builds the cones of every link of `topo` (in link order, each chain from source to target)
+    and a sphere for each node without links. Negative radii are treated as 0.
+  */
+  explicit Ideal_tube_surface(const Centerline_topology<Kernel>& topo)
+  {
+    for(std::size_t l = 0; l < topo.links.size(); ++l)
+    {
+      const auto chain = topo.chain(l);
+      for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+      {
+        internal::Round_cone c;
+        c.set(to_vec(chain[i].point), CGAL::to_double(chain[i].radius), to_vec(chain[i + 1].point),
+              CGAL::to_double(chain[i + 1].radius));
+        c.link = l;
+        c.segment = i;
+        cones_.push_back(c);
+      }
+    }
+    for(std::size_t n = 0; n < topo.nodes.size(); ++n)
+    {
+      if(!topo.nodes[n].links.empty()) continue;
+      internal::Round_cone c;
+      const auto& s = topo.nodes[n].sample;
+      c.set(to_vec(s.point), CGAL::to_double(s.radius), to_vec(s.point), CGAL::to_double(s.radius));
+      c.link = no_link;
+      c.segment = n;
+      cones_.push_back(c);
+    }
+    tree_.build(cones_);
+  }
+
+  /*!
+    \brief Result of a query.
+    `signed_distance`: the union's signed distance (minimum over cones, negative inside; +infinity
+    when there is no cone). `closest`: the closest point on the surface of the cone attaining it.
+    `local_radius`: that cone's radius interpolated at the projection of the point on its axis
+    (clamped to the axis segment). `link`, `segment`: that cone's link and index in `topo.chain(link)`
+    (segment i joins chain samples i and i + 1); `link == no_link` for a node sphere, `segment` is then
+    the node index.
+  */
+  struct Query
+  {
+    FT signed_distance;
+    Point_3 closest;
+    FT local_radius;
+    std::size_t link;
+    std::size_t segment;
+  };
+
+  /// Returns the signed distance, the closest point and the local radius at `p` (see `Query`).
+  Query query(const Point_3& p) const
+  {
+    const internal::Vec3d q = to_vec(p);
+    const auto [i, sd] = tree_.nearest(cones_, q);
+    if(i >= cones_.size())
+      return Query{FT(std::numeric_limits<double>::infinity()), p, FT(0), no_link, no_link};
+    const internal::Round_cone_eval e = cones_[i].evaluate(q);
+    (void)sd;
+    return Query{FT(e.signed_distance), to_point(e.closest), FT(e.local_radius), cones_[i].link,
+                 cones_[i].segment};
+  }
+
+  /// Returns the signed distance of `p` to the union (negative inside).
+  FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, to_vec(p)).second); }
+
+  /// Returns the number of cones (link segments plus isolated-node spheres).
+  std::size_t number_of_cones() const { return cones_.size(); }
+
+  /// Returns the bounding box of the union (an empty box when there is no cone).
+  CGAL::Bbox_3 bbox() const
+  {
+    CGAL::Bbox_3 b;
+    for(const auto& c : cones_)
+    {
+      const auto x = c.bbox();
+      b += CGAL::Bbox_3(x[0], x[1], x[2], x[3], x[4], x[5]);
+    }
+    return b;
+  }
+
+  /*!
+    \brief Returns `n` points sampled uniformly by area on the boundary of the union, each with its
+    local radius (of the cone it was drawn on, at its axis projection). Deterministic for a seed.
+
+    A cone is drawn with probability proportional to its boundary area, then a point uniformly on
+    it; the point is rejected when it lies inside another cone by more than a tolerance (1e-8 times
+    the cone's radius), or lies on the surface of a cone of lower index (shared sphere caps at the
+    joints would otherwise be sampled twice). At most 1000 + 200 n draws are made, so fewer than
+    `n` points are returned only when almost no cone surface is exposed.
+  */
+  std::vector<std::pair<Point_3, FT>> sample_boundary(std::size_t n, unsigned seed) const
+  {
+    std::vector<std::pair<Point_3, FT>> out;
+    if(cones_.empty() || n == 0) return out;
+    std::vector<double> cumulative(cones_.size());
+    double total = 0;
+    for(std::size_t i = 0; i < cones_.size(); ++i) cumulative[i] = (total += cones_[i].area());
+    if(!(total > 0)) return out;
+    out.reserve(n);
+    std::mt19937 rng(seed);
+    // mt19937 output is specified by the standard, std::uniform_real_distribution is not: map by hand.
+    auto uniform = [&rng]() { return (double(rng()) + 0.5) * (1.0 / 4294967296.0); };
+    const std::size_t max_draws = 1000 + 200 * n;
+    for(std::size_t draw = 0; draw < max_draws && out.size() < n; ++draw)
+    {
+      const double pick = uniform() * total;
+      std::size_t i = std::size_t(std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
+      if(i >= cones_.size()) i = cones_.size() - 1;
+      const internal::Round_cone& c = cones_[i];
+      const double u0 = uniform(), u1 = uniform(), u2 = uniform();
+      const internal::Vec3d p = c.sample(u0, u1, u2);
+      const double tol = 1e-8 * std::max(c.r_max, std::numeric_limits<double>::min());
+      const bool hidden = tree_.any_near(p, tol, [&](std::size_t j) {
+        if(j == i) return false;
+        const double sd = cones_[j].signed_distance(p);
+        return sd < -tol || (sd <= tol && j < i);
+      });
+      if(hidden) continue;
+      out.emplace_back(to_point(p), FT(c.local_radius(p)));
+    }
+    return out;
+  }
+
+private:
+  std::vector<internal::Round_cone> cones_;
+  internal::Cone_hierarchy tree_;
+
+  static internal::Vec3d to_vec(const Point_3& p)
+  {
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  static Point_3 to_point(const internal::Vec3d& v) { return Point_3(FT(v[0]), FT(v[1]), FT(v[2])); }
+};
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_IDEAL_TUBE_SURFACE_H

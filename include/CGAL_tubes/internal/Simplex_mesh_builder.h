@@ -1,0 +1,582 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_SIMPLEX_MESH_BUILDER_H
+#define CGAL_TUBES_INTERNAL_SIMPLEX_MESH_BUILDER_H
+
+// The worker behind make_initial_tube_mesh() (paper 3.2). It builds the triangulation whose dual
+// is the simplex mesh: rings along every link (cross_sections.h), strips between consecutive rings
+// (ring_stitching.h), a junction polyhedron at every node that is not an end (junctions.h) and a
+// rounded cap at every end. Every simplex vertex is the dual of one triangle and is placed at the
+// barycentre of that triangle (paper 3.2: "placing additional vertices at the barycenter of the
+// triangles formed by the base edge of the polygon to connect to and the connecting cross-section
+// vertex"), moved onto the round cone of its segment, or along the ray from the node centre onto
+// the junction's cones: both projections are radial graphs over convex pieces, so the placed
+// surface follows the ideal one without folding.
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/internal/cross_sections.h>
+#include <CGAL_tubes/internal/junctions.h>
+#include <CGAL_tubes/internal/ring_stitching.h>
+#include <CGAL_tubes/internal/round_cone.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+template <typename Kernel>
+class Simplex_mesh_builder
+{
+  using Topo = Centerline_topology<Kernel>;
+  using Sample = typename Topo::Sample;
+  static constexpr std::size_t none = Topo::none;
+
+  enum class Placement_kind { CONE, JUNCTION };
+  struct Placement
+  {
+    Placement_kind kind = Placement_kind::CONE;
+    std::size_t index = 0; // cone index, or junction index
+    Vec3d dir{0, 0, 0};    // junction: ray direction from the node centre
+  };
+  struct Junction_shape
+  {
+    Vec3d centre{0, 0, 0};
+    double radius = 0;
+    std::vector<Round_cone> cones; // node sphere to each terminal ring
+    double reach = 0;
+  };
+  // A link end at a junction node: which link, which end, current terminal chain index.
+  struct End
+  {
+    std::size_t link;
+    bool at_source;
+    std::size_t index;
+    double shrink = 1;
+  };
+
+public:
+  Simplex_mesh_builder(const Topo& topology, const Initial_mesh_parameters& parameters)
+    : t_(topology), p_(parameters)
+  {}
+
+  Initial_mesh_report build()
+  {
+    Initial_mesh_report report;
+    try
+    {
+      prepare();
+      choose_terminal_stations(report);
+      for(std::size_t l = 0; l < t_.links.size(); ++l) build_link(l, report);
+      for(std::size_t n = 0; n < t_.nodes.size(); ++n)
+      {
+        if(is_end(n)) build_cap(n, report);
+        else build_junction_at(n, report);
+      }
+      make_dual();
+    }
+    catch(const std::exception& e)
+    {
+      report.error = e.what();
+    }
+    return report;
+  }
+
+  template <typename PolygonMesh, typename VPM, typename FaceLabelMap, typename VertexOriginMap>
+  void emit(PolygonMesh& mesh, VPM vpm, FaceLabelMap face_labels, VertexOriginMap vertex_origins,
+            Initial_mesh_report& report) const
+  {
+    using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+    using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+    using Point = typename boost::property_traits<VPM>::value_type;
+    std::vector<vertex_descriptor> vd(dual_pos_.size());
+    for(std::size_t i = 0; i < dual_pos_.size(); ++i)
+    {
+      vd[i] = add_vertex(mesh);
+      put(vpm, vd[i], Point(dual_pos_[i][0], dual_pos_[i][1], dual_pos_[i][2]));
+      put(vertex_origins, vd[i], origin_[i]);
+    }
+    std::vector<vertex_descriptor> face;
+    for(std::size_t f = 0; f < dual_faces_.size(); ++f)
+    {
+      face.clear();
+      for(std::size_t v : dual_faces_[f]) face.push_back(vd[v]);
+      const face_descriptor fd = CGAL::Euler::add_face(face, mesh);
+      if(fd == boost::graph_traits<PolygonMesh>::null_face())
+      {
+        report.error = "internal error: the dual face of primal vertex " + std::to_string(f) +
+                       " could not be added";
+        clear(mesh);
+        return;
+      }
+      put(face_labels, fd, vlabel_[f]);
+    }
+  }
+
+private:
+  // ---------------------------------------------------------------- topology helpers
+  bool is_end(std::size_t n) const
+  {
+    const auto& N = t_.nodes[n];
+    return N.links.size() == 1 && t_.links[N.links[0]].source != t_.links[N.links[0]].target;
+  }
+  static Vec3d v3(const typename Kernel::Point_3& p)
+  {
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  static Vec3d v3(const typename Kernel::Vector_3& p)
+  {
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  Station station(std::size_t l, std::size_t i) const
+  {
+    const Sample& s = chains_[l][i];
+    Station st;
+    st.c = v3(s.point);
+    st.r = CGAL::to_double(s.radius);
+    st.n = normalized(v3(s.normal), {0, 0, 1});
+    st.chain_index = i;
+    return st;
+  }
+  std::size_t ring_size_for(double r) const
+  {
+    return ring_size(r, p_.relative_chord_tolerance, abs_tol_, p_.min_ring_size, p_.max_ring_size);
+  }
+
+  void prepare()
+  {
+    double r_max = 0;
+    for(const auto& n : t_.nodes) r_max = std::max(r_max, CGAL::to_double(n.sample.radius));
+    for(const auto& l : t_.links)
+      for(const auto& s : l.samples) r_max = std::max(r_max, CGAL::to_double(s.radius));
+    abs_tol_ = p_.absolute_chord_tolerance >= 0 ? p_.absolute_chord_tolerance
+                                                : 0.5 * p_.relative_chord_tolerance * r_max;
+    // A link between two junctions needs at least one sample of its own for the ring both
+    // junctions share: give one, at the midpoint, to those that have none.
+    for(std::size_t l = 0; l < t_.links.size(); ++l)
+    {
+      auto& L = t_.links[l];
+      if(!L.samples.empty() || is_end(L.source) || is_end(L.target)) continue;
+      const Sample& a = t_.nodes[L.source].sample;
+      const Sample& b = t_.nodes[L.target].sample;
+      Sample m;
+      m.point = CGAL::midpoint(a.point, b.point);
+      m.radius = (a.radius + b.radius) / 2;
+      m.normal = link_direction(t_, l);
+      m.vertex = none;
+      L.samples.push_back(m);
+    }
+    chains_.resize(t_.links.size());
+    for(std::size_t l = 0; l < t_.links.size(); ++l) chains_[l] = t_.chain(l);
+    first_.assign(t_.links.size(), 0);
+    last_.assign(t_.links.size(), 0);
+    shrink_first_.assign(t_.links.size(), 1.);
+    shrink_last_.assign(t_.links.size(), 1.);
+    for(std::size_t l = 0; l < t_.links.size(); ++l) last_[l] = chains_[l].size() - 1;
+  }
+
+  // ---------------------------------------------------------------- junction clearance
+  // The cap a ring at `st` (radius scaled by `shrink`) makes on the sphere of directions of a node.
+  struct Cap_geometry { Vec3d axis; double angle; double nearest; };
+  Cap_geometry cap_of(const Vec3d& centre, const Station& st, double shrink) const
+  {
+    Cap_geometry g;
+    g.axis = normalized(sub3(st.c, centre), st.n);
+    g.angle = 0;
+    g.nearest = std::numeric_limits<double>::infinity();
+    Station s = st;
+    s.r *= shrink;
+    for(const Vec3d& q : ring_points(s, any_orthogonal(s.n), 24))
+    {
+      const Vec3d d = sub3(q, centre);
+      const double len = norm3(d);
+      g.nearest = std::min(g.nearest, len);
+      g.angle = std::max(g.angle, std::acos(std::min(1., std::max(-1., dot3(d, g.axis) / len))));
+    }
+    return g;
+  }
+
+  // Candidate chain indices for the terminal ring of a link end at a junction.
+  std::pair<std::size_t, std::size_t> candidate_range(const End& e) const
+  {
+    const std::size_t N = chains_[e.link].size();
+    const auto& L = t_.links[e.link];
+    if(e.at_source) return {1, is_end(L.target) ? N - 1 : N - 2};
+    return {is_end(L.source) ? 0 : 1, N - 2};
+  }
+
+  /*
+    Walks every link end at each junction outwards until its ring lies outside the node sphere
+    and its cap is clear of the other caps (thinning already removed the cross-sections inside the
+    influence sphere; this adds what a junction polyhedron needs: separate patches per link).
+    When a ring cannot move further, both caps of a conflicting pair are narrowed.
+  */
+  void choose_terminal_stations(Initial_mesh_report& report)
+  {
+    for(std::size_t n = 0; n < t_.nodes.size(); ++n)
+    {
+      if(is_end(n)) continue;
+      const Vec3d centre = v3(t_.nodes[n].sample.point);
+      const double R = CGAL::to_double(t_.nodes[n].sample.radius);
+      std::vector<End> ends;
+      for(std::size_t l : t_.nodes[n].links)
+      {
+        if(t_.links[l].source == n) ends.push_back({l, true, 1});
+        if(t_.links[l].target == n) ends.push_back({l, false, chains_[l].size() - 2});
+      }
+      for(End& e : ends) e.index = e.at_source ? candidate_range(e).first : candidate_range(e).second;
+      auto can_advance = [&](const End& e) {
+        const auto range = candidate_range(e);
+        return e.at_source ? e.index < range.second : e.index > range.first;
+      };
+      auto advance = [&](End& e) { e.index = e.at_source ? e.index + 1 : e.index - 1; };
+      for(int iteration = 0; iteration < 10000; ++iteration)
+      {
+        std::vector<Cap_geometry> caps;
+        for(const End& e : ends) caps.push_back(cap_of(centre, station(e.link, e.index), e.shrink));
+        bool changed = false;
+        for(std::size_t i = 0; i < ends.size() && !changed; ++i)
+          if(caps[i].nearest < 1.02 * R && can_advance(ends[i])) { advance(ends[i]); changed = true; }
+        for(std::size_t i = 0; i < ends.size() && !changed; ++i)
+          for(std::size_t j = i + 1; j < ends.size() && !changed; ++j)
+          {
+            const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
+            if(sep >= (caps[i].angle + caps[j].angle) * (1 + p_.junction_clearance)) continue;
+            const std::size_t big = caps[i].angle >= caps[j].angle ? i : j, small = big == i ? j : i;
+            if(can_advance(ends[big])) advance(ends[big]);
+            else if(can_advance(ends[small])) advance(ends[small]);
+            else
+            {
+              ends[i].shrink *= 0.9;
+              ends[j].shrink *= 0.9;
+              ++report.shrunk_caps;
+            }
+            changed = true;
+          }
+        if(!changed) break;
+      }
+      for(const End& e : ends)
+      {
+        if(e.at_source) { first_[e.link] = e.index; shrink_first_[e.link] = e.shrink; }
+        else { last_[e.link] = e.index; shrink_last_[e.link] = e.shrink; }
+      }
+      std::size_t children = 0;
+      for(std::size_t l : t_.nodes[n].links) if(t_.links[l].source == n) ++children;
+      report.max_furcation_order = std::max(report.max_furcation_order, children);
+    }
+    // Ends walked past each other on a short link: one ring, shared by both sides.
+    for(std::size_t l = 0; l < t_.links.size(); ++l)
+      if(first_[l] > last_[l])
+      {
+        last_[l] = first_[l];
+        shrink_last_[l] = shrink_first_[l] = std::min(shrink_first_[l], shrink_last_[l]);
+      }
+  }
+
+  // ---------------------------------------------------------------- primal construction
+  std::size_t add_primal(const Vec3d& p, const Tube_face_label& label)
+  {
+    pos_.push_back(p);
+    vlabel_.push_back(label);
+    return pos_.size() - 1;
+  }
+  void add_strip(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b,
+                 const Round_cone& cone, const Tube_vertex_origin& origin)
+  {
+    const std::size_t first = tris_.size();
+    stitch_loops(a, b, pos_, tris_);
+    cones_.push_back(cone);
+    for(std::size_t i = first; i < tris_.size(); ++i)
+    {
+      place_.push_back({Placement_kind::CONE, cones_.size() - 1, {0, 0, 0}});
+      origin_.push_back(origin);
+    }
+  }
+
+  void build_link(std::size_t l, Initial_mesh_report& report)
+  {
+    std::vector<Station> st;
+    for(std::size_t i = first_[l]; i <= last_[l]; ++i) st.push_back(station(l, i));
+    // Narrowed junction caps narrow their ring too, so ring and cap stay one circle.
+    st.front().r *= shrink_first_[l];
+    if(st.size() > 1) st.back().r *= shrink_last_[l];
+    Vec3d e1 = any_orthogonal(st.front().n);
+    rings_.resize(t_.links.size());
+    rings_[l].clear();
+    for(std::size_t k = 0; k < st.size(); ++k)
+    {
+      if(k > 0) e1 = transport(e1, st[k - 1].n, st[k].n);
+      const std::size_t m = ring_size_for(station(l, st[k].chain_index).r);
+      std::vector<std::size_t> ring;
+      for(const Vec3d& q : ring_points(st[k], e1, m))
+        ring.push_back(add_primal(q, Tube_face_label{int(l), -1, Tube_face_kind::BRANCH}));
+      rings_[l].push_back(ring);
+      ++report.rings;
+      if(k > 0)
+      {
+        Round_cone cone;
+        cone.set(st[k - 1].c, st[k - 1].r, st[k].c, st[k].r);
+        Tube_vertex_origin o;
+        o.link = l;
+        o.sample = st[k].chain_index;
+        add_strip(rings_[l][k - 1], rings_[l][k], cone, o);
+      }
+    }
+    stations_.resize(t_.links.size());
+    stations_[l] = st;
+  }
+
+  void build_cap(std::size_t n, Initial_mesh_report& report)
+  {
+    const std::size_t l = t_.nodes[n].links[0];
+    const bool at_source = t_.links[l].source == n;
+    const Station s = at_source ? stations_[l].front() : stations_[l].back();
+    const std::vector<std::size_t>& ring = at_source ? rings_[l].front() : rings_[l].back();
+    const Vec3d d = at_source ? mul3(s.n, -1.) : s.n;
+    const bool root = t_.nodes[n].parent_link == none;
+    const Tube_face_label label{int(l), int(n), root ? Tube_face_kind::ROOT_CAP : Tube_face_kind::LEAF_CAP};
+    Round_cone sphere;
+    sphere.set(s.c, s.r, s.c, s.r);
+    Tube_vertex_origin o;
+    o.link = l;
+    o.node = n;
+    o.sample = s.chain_index;
+    // Rounded cap (DESIGN 4.6): shrinking rings on the end sphere, then the pole.
+    std::vector<std::size_t> previous = ring;
+    const Vec3d e1 = sub3(pos_[ring[0]], s.c);
+    for(std::size_t k = 1; k <= p_.cap_rings; ++k)
+    {
+      const double theta = 0.5 * pi_d * double(k) / double(p_.cap_rings + 1);
+      Station c;
+      c.c = add3(s.c, mul3(d, s.r * std::sin(theta)));
+      c.r = s.r * std::cos(theta);
+      c.n = s.n;
+      std::vector<std::size_t> next;
+      for(const Vec3d& q : ring_points(c, normalized(e1, any_orthogonal(s.n)), ring.size(), 0.5 * double(k)))
+        next.push_back(add_primal(q, label));
+      add_strip(previous, next, sphere, o);
+      previous.swap(next);
+    }
+    const std::size_t pole = add_primal(add3(s.c, mul3(d, s.r)), label);
+    cones_.push_back(sphere);
+    for(std::size_t j = 0; j < previous.size(); ++j)
+    {
+      tris_.push_back({previous[j], previous[(j + 1) % previous.size()], pole});
+      place_.push_back({Placement_kind::CONE, cones_.size() - 1, {0, 0, 0}});
+      origin_.push_back(o);
+    }
+    ++report.caps;
+  }
+
+  void build_junction_at(std::size_t n, Initial_mesh_report& report)
+  {
+    Junction_shape shape;
+    shape.centre = v3(t_.nodes[n].sample.point);
+    shape.radius = CGAL::to_double(t_.nodes[n].sample.radius);
+    shape.reach = shape.radius;
+    std::vector<Junction_cap> caps;
+    for(std::size_t l : t_.nodes[n].links)
+    {
+      for(int side = 0; side < 2; ++side)
+      {
+        const bool at_source = side == 0;
+        if((at_source ? t_.links[l].source : t_.links[l].target) != n) continue;
+        const Station& s = at_source ? stations_[l].front() : stations_[l].back();
+        Junction_cap cap;
+        cap.loop = at_source ? rings_[l].front() : rings_[l].back();
+        for(std::size_t v : cap.loop) cap.ring.push_back(pos_[v]);
+        const Cap_geometry g = cap_of(shape.centre, s, 1.0);
+        cap.axis = g.axis;
+        cap.angle = g.angle;
+        caps.push_back(cap);
+        Round_cone cone;
+        cone.set(shape.centre, shape.radius, s.c, s.r);
+        shape.cones.push_back(cone);
+        shape.reach = std::max(shape.reach, norm3(sub3(s.c, shape.centre)) + s.r);
+      }
+    }
+    Round_cone sphere;
+    sphere.set(shape.centre, shape.radius, shape.centre, shape.radius);
+    shape.cones.push_back(sphere);
+    const double spacing = 2 * pi_d / double(ring_size_for(shape.radius));
+    std::vector<std::size_t> padding;
+    std::vector<std::array<std::size_t, 3>> tris;
+    std::vector<Vec3d> dirs;
+    build_junction(shape.centre, shape.radius, spacing, caps, pos_, padding, tris, dirs);
+    vlabel_.resize(pos_.size(), Tube_face_label{-1, int(n), Tube_face_kind::JUNCTION});
+    junctions_.push_back(shape);
+    Tube_vertex_origin o;
+    o.node = n;
+    for(std::size_t i = 0; i < tris.size(); ++i)
+    {
+      tris_.push_back(tris[i]);
+      place_.push_back({Placement_kind::JUNCTION, junctions_.size() - 1, dirs[i]});
+      origin_.push_back(o);
+    }
+    ++report.junctions;
+  }
+
+  // ---------------------------------------------------------------- the dual
+  Vec3d place(std::size_t f) const
+  {
+    const auto& t = tris_[f];
+    const Placement& pl = place_[f];
+    if(pl.kind == Placement_kind::CONE)
+    {
+      const Vec3d bary = mul3(add3(add3(pos_[t[0]], pos_[t[1]]), pos_[t[2]]), 1. / 3);
+      const Round_cone& cone = cones_[pl.index];
+      const Round_cone_eval e = cone.evaluate(bary);
+      const Vec3d out = normalized(sub3(e.closest, bary), normalized(sub3(bary, cone.a), {0, 0, 1}));
+      // The closest point lies along the cone's outward normal from inside points.
+      const Vec3d normal = e.signed_distance < 0 ? out : mul3(out, -1.);
+      return add3(e.closest, mul3(normal, p_.outward_offset * e.local_radius));
+    }
+    const Junction_shape& J = junctions_[pl.index];
+    auto inside = [&](double rho) {
+      const Vec3d q = add3(J.centre, mul3(pl.dir, rho));
+      for(const Round_cone& c : J.cones) if(c.signed_distance(q) < 0) return true;
+      return false;
+    };
+    double lo = 0, hi = 2 * J.reach;
+    for(int i = 0; i < 60; ++i)
+    {
+      const double mid = 0.5 * (lo + hi);
+      (inside(mid) ? lo : hi) = mid;
+    }
+    return add3(J.centre, mul3(pl.dir, lo + p_.outward_offset * J.radius));
+  }
+
+  void make_dual()
+  {
+    const std::size_t nv = pos_.size(), nf = tris_.size();
+    // Orientation: make each triangle agree with its neighbours, then each component outward.
+    // Strips, caps and hulls are stitched with orientations of their own; a breadth-first pass
+    // over shared edges reconciles them (the triangulation is a closed orientable manifold).
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> edge_faces;
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k)
+      {
+        const std::size_t a = tris_[f][k], b = tris_[f][(k + 1) % 3];
+        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+      }
+    for(const auto& ef : edge_faces)
+      if(ef.second.size() != 2)
+      {
+        std::ostringstream os;
+        os << "internal error: primal edge (" << ef.first.first << ", " << ef.first.second << ") has "
+           << ef.second.size() << " triangles";
+        throw std::runtime_error(os.str());
+      }
+    auto has_directed = [&](std::size_t f, std::size_t a, std::size_t b) {
+      for(int k = 0; k < 3; ++k) if(tris_[f][k] == a && tris_[f][(k + 1) % 3] == b) return true;
+      return false;
+    };
+    std::vector<int> component(nf, -1);
+    int components = 0;
+    for(std::size_t seed = 0; seed < nf; ++seed)
+    {
+      if(component[seed] >= 0) continue;
+      std::vector<std::size_t> stack{seed}, members;
+      component[seed] = components;
+      while(!stack.empty())
+      {
+        const std::size_t f = stack.back(); stack.pop_back();
+        members.push_back(f);
+        for(int k = 0; k < 3; ++k)
+        {
+          const std::size_t a = tris_[f][k], b = tris_[f][(k + 1) % 3];
+          const auto& fs = edge_faces[{std::min(a, b), std::max(a, b)}];
+          const std::size_t g = fs[0] == f ? fs[1] : fs[0];
+          if(component[g] >= 0)
+          {
+            if(has_directed(g, a, b)) throw std::runtime_error("internal error: non-orientable primal");
+            continue;
+          }
+          if(has_directed(g, a, b)) std::swap(tris_[g][0], tris_[g][1]);
+          component[g] = components;
+          stack.push_back(g);
+        }
+      }
+      // Outward: positive signed volume of the placed primal surface.
+      double volume = 0;
+      for(std::size_t f : members)
+      {
+        const Vec3d& p0 = pos_[tris_[f][0]];
+        volume += dot3(p0, cross3(pos_[tris_[f][1]], pos_[tris_[f][2]]));
+      }
+      if(volume < 0) for(std::size_t f : members) std::swap(tris_[f][0], tris_[f][1]);
+      ++components;
+    }
+    // Dual faces: the triangles around each primal vertex, in rotation order.
+    std::vector<std::vector<std::size_t>> around(nv);
+    for(std::size_t f = 0; f < nf; ++f) for(int k = 0; k < 3; ++k) around[tris_[f][k]].push_back(f);
+    dual_faces_.assign(nv, {});
+    for(std::size_t v = 0; v < nv; ++v)
+    {
+      if(around[v].empty()) throw std::runtime_error("internal error: unused primal vertex");
+      std::map<std::size_t, std::size_t> by_next;
+      for(std::size_t f : around[v])
+      {
+        int k = 0;
+        while(tris_[f][k] != v) ++k;
+        by_next[tris_[f][(k + 1) % 3]] = f;
+      }
+      std::vector<std::size_t> cycle;
+      std::size_t f = around[v].front();
+      for(std::size_t guard = 0; guard <= around[v].size(); ++guard)
+      {
+        cycle.push_back(f);
+        int k = 0;
+        while(tris_[f][k] != v) ++k;
+        auto it = by_next.find(tris_[f][(k + 2) % 3]);
+        if(it == by_next.end()) throw std::runtime_error("internal error: open fan around a primal vertex");
+        f = it->second;
+        if(f == cycle.front()) break;
+      }
+      if(cycle.size() != around[v].size())
+        throw std::runtime_error("internal error: non-manifold primal vertex");
+      // (v, a, b) is followed by (v, b, c): the fan turns counter-clockwise about the outward
+      // normal, as the dual face must.
+      dual_faces_[v] = cycle;
+    }
+    dual_pos_.resize(nf);
+    for(std::size_t f = 0; f < nf; ++f) dual_pos_[f] = place(f);
+  }
+
+  Topo t_;
+  const Initial_mesh_parameters& p_;
+  double abs_tol_ = 0;
+  std::vector<std::vector<Sample>> chains_;
+  std::vector<std::size_t> first_, last_;
+  std::vector<double> shrink_first_, shrink_last_;
+  std::vector<std::vector<Station>> stations_;
+  std::vector<std::vector<std::vector<std::size_t>>> rings_;
+  std::vector<Vec3d> pos_;
+  std::vector<Tube_face_label> vlabel_;
+  std::vector<std::array<std::size_t, 3>> tris_;
+  std::vector<Placement> place_;
+  std::vector<Tube_vertex_origin> origin_;
+  std::vector<Round_cone> cones_;
+  std::vector<Junction_shape> junctions_;
+  std::vector<Vec3d> dual_pos_;
+  std::vector<std::vector<std::size_t>> dual_faces_;
+};
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_SIMPLEX_MESH_BUILDER_H

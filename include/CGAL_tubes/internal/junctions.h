@@ -1,0 +1,135 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_JUNCTIONS_H
+#define CGAL_TUBES_INTERNAL_JUNCTIONS_H
+
+// The hot-spot region of a furcation (paper 3.2 "Connection of branches", DESIGN 4.5) as a small
+// closed junction polyhedron. On the sphere of directions around the node, each incident link owns
+// a cap: the directions of its terminal cross-section ring. The convex hull of the cap rings and of
+// padding directions elsewhere is a triangulation of the sphere in which every cap ring is a loop
+// of hull edges (its points are coplanar: the cap is a plane section of the sphere); removing the
+// triangles inside each cap leaves one hole per link, bounded by that link's own ring. Since every
+// link owns a separate patch of the sphere, connections cannot cross each other, for any number of
+// children (bi-, tri-, ..., 16-furcations and SWC somata alike).
+
+#include <CGAL_tubes/internal/round_cone.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/convex_hull_3.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+/// One link's cap on the node's sphere of directions.
+struct Junction_cap
+{
+  Vec3d axis{0, 0, 1};                 ///< unit direction of the cap centre
+  double angle = 0;                    ///< angular radius
+  std::vector<std::size_t> loop;       ///< primal vertices of the terminal ring, in ring order
+  std::vector<Vec3d> ring;             ///< their 3D positions
+};
+
+/// Padding directions: a Fibonacci sphere, deterministic, with about `n` points.
+inline std::vector<Vec3d> fibonacci_directions(std::size_t n)
+{
+  std::vector<Vec3d> out;
+  const double golden = pi_d * (3 - std::sqrt(5.0));
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const double z = 1 - (2 * double(i) + 1) / double(n);
+    const double rho = std::sqrt(std::max(0., 1 - z * z));
+    const double t = golden * double(i) + 0.5; // offset: avoid aligning with coordinate axes
+    out.push_back({rho * std::cos(t), rho * std::sin(t), z});
+  }
+  return out;
+}
+
+/*!
+  Builds the junction triangulation. Cap ring directions are placed on their cap's circle at the
+  angle their 3D point has around the cap axis, so the ring order is kept. Padding directions are
+  appended to `pos` (at `centre + radius * direction`) as new primal vertices, their ids returned
+  in `padding`. Triangles go to `tris` with, for each, the unit direction of its centre in `dirs`.
+  Throws std::runtime_error when a cap ring does not come out as a hole boundary (overlapping caps).
+*/
+inline void build_junction(const Vec3d& centre, double radius, double spacing,
+                           const std::vector<Junction_cap>& caps, std::vector<Vec3d>& pos,
+                           std::vector<std::size_t>& padding,
+                           std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
+{
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using P = Epick::Point_3;
+  std::vector<Vec3d> dir;         // direction of every hull input point
+  std::vector<std::size_t> id;    // its primal vertex id
+  std::vector<int> cap_of;        // its cap, -1 for padding
+  for(std::size_t c = 0; c < caps.size(); ++c)
+  {
+    const Junction_cap& cap = caps[c];
+    const Vec3d e1 = any_orthogonal(cap.axis), e2 = cross3(cap.axis, e1);
+    for(std::size_t j = 0; j < cap.loop.size(); ++j)
+    {
+      const Vec3d v = sub3(cap.ring[j], centre);
+      const double t = std::atan2(dot3(v, e2), dot3(v, e1));
+      const double ca = std::cos(cap.angle), sa = std::sin(cap.angle);
+      dir.push_back(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t)), mul3(e2, sa * std::sin(t)))));
+      id.push_back(cap.loop[j]);
+      cap_of.push_back(int(c));
+    }
+  }
+  // Padding: enough directions for edges of about `spacing` radians (hexagonal packing).
+  const std::size_t n_pad = std::max<std::size_t>(12, std::size_t(4 * pi_d / (0.866 * spacing * spacing)));
+  for(const Vec3d& d : fibonacci_directions(n_pad))
+  {
+    bool free = true;
+    for(const Junction_cap& cap : caps)
+      if(std::acos(std::min(1., std::max(-1., dot3(d, cap.axis)))) < cap.angle + 0.5 * spacing) { free = false; break; }
+    if(!free) continue;
+    padding.push_back(pos.size());
+    pos.push_back(add3(centre, mul3(d, radius)));
+    dir.push_back(d);
+    id.push_back(padding.back());
+    cap_of.push_back(-1);
+  }
+  if(dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
+
+  std::vector<P> pts;
+  std::map<std::array<double, 3>, std::size_t> index_of;
+  for(std::size_t i = 0; i < dir.size(); ++i)
+  {
+    pts.emplace_back(dir[i][0], dir[i][1], dir[i][2]);
+    index_of[{dir[i][0], dir[i][1], dir[i][2]}] = i;
+  }
+  CGAL::Surface_mesh<P> hull;
+  CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
+  if(num_vertices(hull) != pts.size())
+    throw std::runtime_error("junction directions not in convex position (caps overlap)");
+  std::vector<std::size_t> hull_to_input(num_vertices(hull));
+  for(auto v : vertices(hull))
+  {
+    const P& p = hull.point(v);
+    hull_to_input[std::size_t(v)] = index_of.at({p.x(), p.y(), p.z()});
+  }
+  for(auto f : faces(hull))
+  {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, hull), hull)) t[k++] = hull_to_input[std::size_t(v)];
+    // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
+    if(cap_of[t[0]] >= 0 && cap_of[t[0]] == cap_of[t[1]] && cap_of[t[0]] == cap_of[t[2]]) continue;
+    tris.push_back({id[t[0]], id[t[1]], id[t[2]]});
+    const Vec3d sum = add3(add3(dir[t[0]], dir[t[1]]), dir[t[2]]);
+    dirs.push_back(mul3(sum, 1. / norm3(sum)));
+  }
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_JUNCTIONS_H

@@ -1,0 +1,590 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_REFINE_TUBE_MESH_H
+#define CGAL_TUBES_REFINE_TUBE_MESH_H
+
+// Stage 2 of the pipeline (paper 3.3, DESIGN.md section 5): the simplex mesh as a deformable model
+// (Delingette 1999). Only vertex positions move; the topology of the input never changes.
+//
+// Law of motion (paper 3.3):
+//   P(t+1) = P(t) + (1 - gamma) (P(t) - P(t-1)) + alpha_i F_int + beta_i F_ext
+// Internal force (Delingette 1999, DESIGN.md 5), see internal/simplex_geometry.h for the notation:
+//   F_int = (eps~1 P1 + eps~2 P2 + eps~3 P3 - F) + (L(r, d~, phi~) - h) N
+// with h = (P - F).N = L(r, d, phi) (the identity holds whenever d <= r; using h itself keeps the
+// force exact when the projection falls outside the circumcircle), d~ = |F~ - C|, F~ = sum eps~_j P_j,
+// and phi~ the mean simplex angle over the `rigidity`-ring neighbourhood of the vertex.
+
+#include <CGAL_tubes/internal/simplex_geometry.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+
+#ifdef CGAL_TUBES_HAS_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <ostream>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+
+/*!
+  \brief Sets the deformable model of stage 2 (paper 3.3). The defaults were chosen on simplex
+  tubes and spheres (see test/test_refinement.cpp, "[defaults]"): they converge in a few tens of
+  iterations without oscillation and keep the shape of a tube while evening out its vertices.
+*/
+struct Refinement_parameters
+{
+  /// Weight of the internal (regularising) force. Stable up to about 1 with the default damping.
+  double alpha = 0.5;
+  /// Weight of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
+  double beta = 0.2;
+  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as Delingette.
+  double gamma = 0.65;
+  /*!
+    Neighbourhood size for the target simplex angle phi~: the mean of phi over every vertex at
+    graph distance <= `rigidity` from the vertex (0 = the vertex alone, 1 = itself and its three
+    neighbours, 2 = up to ten vertices, ...). Larger values smooth the curvature at a larger scale.
+  */
+  std::size_t rigidity = 1;
+  /// Target metric parameters eps~ (barycentric, summing to 1); (1/3,1/3,1/3) spaces vertices evenly.
+  std::array<double, 3> target_metric{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  /// Maximal number of iterations.
+  std::size_t iterations = 50;
+  /// Convergence: stop when the largest displacement of an iteration is below
+  /// `tolerance` times the mean edge length of the mesh.
+  double tolerance = 1e-3;
+  /// Each vertex moves at most this fraction of the mean length of its three edges per iteration.
+  double max_step_fraction = 0.2;
+  /// The triangulated mesh is tested for self-intersections every `check_every` iterations and
+  /// always at the end (0 = only at the end); face folds are tested at every iteration.
+  std::size_t check_every = 5;
+  /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
+  std::vector<double> alpha_per_vertex, beta_per_vertex;
+  /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
+  bool use_normal_internal_force = true;
+  /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.
+  bool parallel = true;
+};
+
+/*! \brief Records one iteration of the refinement, as the visitor receives it. */
+struct Refinement_iteration_stats
+{
+  std::size_t iteration = 0;      ///< 1-based
+  double max_displacement = 0;    ///< largest vertex displacement of the iteration (mesh units)
+  double mean_displacement = 0;   ///< mean vertex displacement of the iteration
+  double time_ms = 0;             ///< wall time of the iteration, checks included
+};
+
+/*! \brief Reports what `refine_tube_mesh()` did. */
+struct Refinement_report
+{
+  std::size_t iterations = 0;         ///< iterations run
+  bool converged = false;             ///< stopped because the displacement fell below the tolerance
+  double max_displacement = 0;        ///< largest displacement of the last iteration
+  double mean_edge_length = 0;        ///< of the returned mesh (the tolerance's unit)
+  std::size_t back_offs = 0;          ///< halved steps + restored states (folds, self-intersections)
+  std::size_t self_intersection_checks = 0;
+  bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected
+  /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
+  bool valid = true;
+  std::vector<Refinement_iteration_stats> stats;
+
+  /// Writes the report as one JSON object.
+  void write_json(std::ostream& os) const
+  {
+    os << "{\"iterations\":" << iterations << ",\"converged\":" << (converged ? "true" : "false")
+       << ",\"max_displacement\":" << max_displacement << ",\"mean_edge_length\":" << mean_edge_length
+       << ",\"back_offs\":" << back_offs << ",\"self_intersection_checks\":" << self_intersection_checks
+       << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
+       << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
+    for(std::size_t i = 0; i < stats.size(); ++i)
+      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration
+         << ",\"max_displacement\":" << stats[i].max_displacement
+         << ",\"mean_displacement\":" << stats[i].mean_displacement << ",\"time_ms\":" << stats[i].time_ms
+         << "}";
+    os << "]}";
+  }
+};
+
+namespace internal {
+
+/*! \brief The two parts of F_int: along the plane of the neighbours (metric) and along N (shape). */
+template <typename Kernel>
+struct Internal_force
+{
+  typename Kernel::Vector_3 tangential, normal;
+};
+
+/*!
+  \brief Computes Delingette's internal force at a vertex from its geometry `g`, its neighbours and
+  the targets (metric parameters `eps_t`, simplex angle `phi_t`). See the top of this file.
+*/
+template <typename Kernel>
+Internal_force<Kernel> simplex_internal_force(const Simplex_vertex_geometry<Kernel>& g,
+                                              const typename Kernel::Point_3& p1,
+                                              const typename Kernel::Point_3& p2,
+                                              const typename Kernel::Point_3& p3,
+                                              const std::array<double, 3>& eps_t,
+                                              typename Kernel::FT phi_t)
+{
+  using FT = typename Kernel::FT;
+  using Vector_3 = typename Kernel::Vector_3;
+  const auto o = CGAL::ORIGIN;
+  const typename Kernel::Point_3 ft = o + (FT(eps_t[0]) * (p1 - o) + FT(eps_t[1]) * (p2 - o)
+                                           + FT(eps_t[2]) * (p3 - o));
+  Internal_force<Kernel> f{ft - g.projection, Vector_3(0, 0, 0)};
+  if(g.degenerate) return f; // no plane: only the metric (Laplacian-like) part acts
+  const FT dt = std::sqrt(CGAL::squared_distance(ft, g.circumcenter));
+  f.normal = (simplex_height(g.circumradius, dt, phi_t) - g.height) * g.normal;
+  return f;
+}
+
+template <typename Fn>
+void for_each_index(std::size_t n, bool parallel, const Fn& fn)
+{
+#ifdef CGAL_TUBES_HAS_TBB
+  if(parallel)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for(std::size_t i = r.begin(); i != r.end(); ++i) fn(i);
+                      });
+    return;
+  }
+#else
+  (void)parallel;
+#endif
+  for(std::size_t i = 0; i < n; ++i) fn(i);
+}
+
+/*!
+  \brief Fan triangulation of the simplex mesh (k - 2 triangles per k-gon, fanned from the face's
+  first vertex) used to check folds and self-intersections. The check mesh uses Epick whatever the
+  user's kernel, so `does_self_intersect` runs on filtered exact predicates.
+*/
+class Fan_triangulation_check
+{
+public:
+  using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<EK::Point_3>;
+
+  Fan_triangulation_check(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces)
+  {
+    for(std::size_t i = 0; i < nv; ++i) vertex_.push_back(add_vertex(mesh_));
+    face_first_.push_back(0);
+    for(const auto& f : faces)
+    {
+      for(std::size_t j = 1; j + 1 < f.size(); ++j)
+      {
+        triangles_.push_back({{f[0], f[j], f[j + 1]}});
+        // A fan of an embedded polygon mesh is a valid triangle mesh (same vertices, no new edge
+        // shared by more than two triangles), so add_face cannot fail here.
+        CGAL::Euler::add_face(std::array<Mesh::Vertex_index, 3>{{vertex_[f[0]], vertex_[f[j]],
+                                                                 vertex_[f[j + 1]]}}, mesh_);
+      }
+      face_first_.push_back(triangles_.size());
+    }
+  }
+
+  /*!
+    Orientation of a state: the vector area of every face (the sum of its fan triangles' normals)
+    and whether each fan triangle agrees with its face (positive dot product).
+  */
+  struct Orientation
+  {
+    std::vector<std::array<double, 3>> face_normal;
+    std::vector<char> agrees;
+  };
+
+  template <typename Point_3>
+  void orientation(const std::vector<Point_3>& x, Orientation& o) const
+  {
+    o.face_normal.assign(face_first_.size() - 1, std::array<double, 3>{{0, 0, 0}});
+    o.agrees.resize(triangles_.size());
+    for(std::size_t f = 0; f + 1 < face_first_.size(); ++f)
+    {
+      auto& nf = o.face_normal[f];
+      for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t)
+      {
+        const auto n = normal(x, t);
+        for(int k = 0; k < 3; ++k) nf[k] += n[k];
+      }
+      for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t) o.agrees[t] = dot(normal(x, t), nf) > 0;
+    }
+  }
+
+  /*!
+    True when `x` folds with respect to the state of orientation `ref`: a face's vector area turned
+    by more than 90 degrees, or a fan triangle that agreed with its face no longer does. A triangle
+    that disagreed already (a non-convex face) may move freely, so the model can repair it.
+  */
+  template <typename Point_3>
+  bool folds(const std::vector<Point_3>& x, const Orientation& ref) const
+  {
+    Orientation o;
+    orientation(x, o);
+    for(std::size_t f = 0; f < o.face_normal.size(); ++f)
+      if(!(dot(o.face_normal[f], ref.face_normal[f]) > 0)) return true;
+    for(std::size_t t = 0; t < o.agrees.size(); ++t)
+      if(ref.agrees[t] && !o.agrees[t]) return true;
+    return false;
+  }
+
+  template <typename Point_3>
+  bool self_intersects(const std::vector<Point_3>& x)
+  {
+    for(std::size_t i = 0; i < x.size(); ++i)
+      put(CGAL::get(CGAL::vertex_point, mesh_), vertex_[i],
+          EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
+    return CGAL::Polygon_mesh_processing::does_self_intersect(mesh_);
+  }
+
+private:
+  static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  }
+
+  template <typename Point_3>
+  std::array<double, 3> normal(const std::vector<Point_3>& x, std::size_t t) const
+  {
+    const auto& tr = triangles_[t];
+    const auto u = x[tr[1]] - x[tr[0]], v = x[tr[2]] - x[tr[0]];
+    const auto n = CGAL::cross_product(u, v);
+    return {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+  }
+
+  Mesh mesh_;
+  std::vector<Mesh::Vertex_index> vertex_;
+  std::vector<std::array<std::size_t, 3>> triangles_;
+  std::vector<std::size_t> face_first_; // fan triangles of face f: [face_first_[f], face_first_[f+1])
+};
+
+/*!
+  \brief The deformable model on plain arrays: positions, the three neighbours of every vertex in
+  orientation order, and the faces (for the checks). `refine_tube_mesh()` fills it from a mesh.
+*/
+template <typename Kernel>
+class Deformable_simplex_model
+{
+public:
+  using FT = typename Kernel::FT;
+  using Point_3 = typename Kernel::Point_3;
+  using Vector_3 = typename Kernel::Vector_3;
+  static_assert(std::is_floating_point<FT>::value,
+                "refine_tube_mesh needs a kernel with a floating-point number type (e.g. Epick)");
+
+  Deformable_simplex_model(std::vector<Point_3> positions,
+                           std::vector<std::array<std::size_t, 3>> neighbors,
+                           std::vector<std::vector<std::size_t>> faces)
+    : x_(std::move(positions)), nbr_(std::move(neighbors)), faces_(std::move(faces)),
+      check_(x_.size(), faces_)
+  {}
+
+  const std::vector<Point_3>& positions() const { return x_; }
+
+  /// Geometry of every vertex in the current state.
+  std::vector<Simplex_vertex_geometry<Kernel>> geometry(bool parallel = false) const
+  {
+    std::vector<Simplex_vertex_geometry<Kernel>> g(x_.size());
+    for_each_index(x_.size(), parallel, [&](std::size_t i) {
+      g[i] = simplex_vertex_geometry(x_[i], x_[nbr_[i][0]], x_[nbr_[i][1]], x_[nbr_[i][2]]);
+    });
+    return g;
+  }
+
+  /// Vertices within `rings` graph steps of each vertex (itself included), in CSR form.
+  void build_neighborhoods(std::size_t rings)
+  {
+    const std::size_t n = x_.size();
+    ring_start_.assign(1, 0);
+    ring_.clear();
+    std::vector<std::size_t> mark(n, std::size_t(-1)), frontier, next;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      frontier.assign(1, i);
+      mark[i] = i;
+      ring_.push_back(i);
+      for(std::size_t k = 0; k < rings && !frontier.empty(); ++k)
+      {
+        next.clear();
+        for(std::size_t v : frontier)
+          for(std::size_t w : nbr_[v])
+            if(mark[w] != i) { mark[w] = i; next.push_back(w); ring_.push_back(w); }
+        frontier.swap(next);
+      }
+      ring_start_.push_back(ring_.size());
+    }
+  }
+
+  template <typename Force, typename Visitor>
+  Refinement_report run(const Force& force, const Refinement_parameters& p, Visitor&& visitor)
+  {
+    const std::size_t n = x_.size();
+    if(!p.alpha_per_vertex.empty() && p.alpha_per_vertex.size() != n)
+      throw std::invalid_argument("refine_tube_mesh: alpha_per_vertex must have one value per vertex");
+    if(!p.beta_per_vertex.empty() && p.beta_per_vertex.size() != n)
+      throw std::invalid_argument("refine_tube_mesh: beta_per_vertex must have one value per vertex");
+    build_neighborhoods(p.rigidity);
+
+    Refinement_report report;
+    std::vector<Point_3> prev = x_, next(n), valid = x_;
+    std::vector<Vector_3> step(n);
+    std::vector<Simplex_vertex_geometry<Kernel>> geo(n);
+    std::vector<FT> phi_t(n), local_edge(n), disp(n);
+    Fan_triangulation_check::Orientation ref_orientation;
+
+    report.input_self_intersects = check_.self_intersects(x_);
+    ++report.self_intersection_checks;
+    bool valid_is_current = true; // `valid` == x_ and x_ passed the self-intersection check
+    FT scale = 1;                 // global step scale, halved after each restored state
+
+    for(std::size_t it = 1; it <= p.iterations; ++it)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      // Pass 1: geometry and local edge length of every vertex (reads x_ only).
+      for_each_index(n, p.parallel, [&](std::size_t i) {
+        const auto& q = nbr_[i];
+        geo[i] = simplex_vertex_geometry(x_[i], x_[q[0]], x_[q[1]], x_[q[2]]);
+        local_edge[i] = (std::sqrt(CGAL::squared_distance(x_[i], x_[q[0]]))
+                         + std::sqrt(CGAL::squared_distance(x_[i], x_[q[1]]))
+                         + std::sqrt(CGAL::squared_distance(x_[i], x_[q[2]]))) / 3;
+      });
+      // Pass 2: the motion of every vertex (reads x_, prev, geo; writes step[i] only).
+      for_each_index(n, p.parallel, [&](std::size_t i) {
+        FT s = 0;
+        for(std::size_t k = ring_start_[i]; k < ring_start_[i + 1]; ++k) s += geo[ring_[k]].phi;
+        phi_t[i] = s / FT(ring_start_[i + 1] - ring_start_[i]);
+        const auto& q = nbr_[i];
+        const Internal_force<Kernel> fi =
+          simplex_internal_force(geo[i], x_[q[0]], x_[q[1]], x_[q[2]], p.target_metric, phi_t[i]);
+        const Vector_3 fint = p.use_normal_internal_force ? fi.tangential + fi.normal : fi.tangential;
+        const Vector_3 fext = force(x_[i], geo[i].normal, i);
+        const FT a = p.alpha_per_vertex.empty() ? FT(p.alpha) : FT(p.alpha_per_vertex[i]);
+        const FT b = p.beta_per_vertex.empty() ? FT(p.beta) : FT(p.beta_per_vertex[i]);
+        Vector_3 d = FT(1 - p.gamma) * (x_[i] - prev[i]) + a * fint + b * fext;
+        // Bound the step by a fraction of the local edge length (DESIGN 5): no single iteration
+        // can move a vertex across its neighbours.
+        const FT len = std::sqrt(d.squared_length()), cap = FT(p.max_step_fraction) * local_edge[i];
+        if(!(len <= cap)) d = (len > 0 && std::isfinite(len)) ? (cap / len) * d : Vector_3(0, 0, 0);
+        step[i] = scale * d;
+      });
+
+      // Fold check (every iteration, cheap): halve the step up to 4 times, else stand still.
+      check_.orientation(x_, ref_orientation);
+      FT f = 1;
+      bool moved = false;
+      for(int attempt = 0; attempt < 5; ++attempt, f /= 2)
+      {
+        for(std::size_t i = 0; i < n; ++i) next[i] = x_[i] + f * step[i];
+        if(!check_.folds(next, ref_orientation)) { moved = true; break; }
+        ++report.back_offs;
+      }
+      if(!moved) next = x_;
+      prev.swap(x_);
+      x_.swap(next);
+      if(!moved)
+      {
+        // Standing still kills the velocity; halving later steps makes a stuck model stop below.
+        prev = x_;
+        scale /= 2;
+      }
+
+      FT dmax = 0, dsum = 0;
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        disp[i] = std::sqrt(CGAL::squared_distance(x_[i], prev[i]));
+        dmax = (std::max)(dmax, disp[i]);
+        dsum += disp[i];
+      }
+      valid_is_current = valid_is_current && !moved;
+
+      // Self-intersection check every `check_every` iterations: restore the last valid state and
+      // halve all later steps when it fails.
+      if(p.check_every > 0 && it % p.check_every == 0 && !report.input_self_intersects && !valid_is_current)
+      {
+        ++report.self_intersection_checks;
+        if(check_.self_intersects(x_))
+        {
+          ++report.back_offs;
+          x_ = valid;
+          prev = valid;
+          scale /= 2;
+        }
+        else
+          valid = x_;
+        valid_is_current = true;
+      }
+
+      Refinement_iteration_stats st;
+      st.iteration = it;
+      st.max_displacement = CGAL::to_double(dmax);
+      st.mean_displacement = n ? CGAL::to_double(dsum) / double(n) : 0.;
+      st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      report.stats.push_back(st);
+      report.iterations = it;
+      report.max_displacement = st.max_displacement;
+      if(!notify(visitor, st)) break;
+      if(moved && dmax < FT(p.tolerance) * mean_edge_length()) { report.converged = true; break; }
+      if(!moved && scale < FT(1) / 1024) break; // stalled: nothing can move safely any more
+    }
+
+    // Final check, always: never hand back a state that was not verified.
+    if(!valid_is_current && !report.input_self_intersects)
+    {
+      ++report.self_intersection_checks;
+      if(check_.self_intersects(x_))
+      {
+        ++report.back_offs;
+        x_ = valid;
+      }
+    }
+    report.valid = !report.input_self_intersects;
+    report.mean_edge_length = CGAL::to_double(mean_edge_length());
+    return report;
+  }
+
+  FT mean_edge_length() const
+  {
+    FT s = 0;
+    std::size_t c = 0;
+    for(std::size_t i = 0; i < x_.size(); ++i)
+      for(std::size_t j : nbr_[i])
+        if(j > i) { s += std::sqrt(CGAL::squared_distance(x_[i], x_[j])); ++c; }
+    return c ? s / FT(c) : FT(0);
+  }
+
+private:
+  template <typename Visitor>
+  static bool notify(Visitor& v, const Refinement_iteration_stats& s)
+  {
+    if constexpr(std::is_same<decltype(v(s)), bool>::value) return v(s);
+    else { v(s); return true; }
+  }
+
+  std::vector<Point_3> x_;
+  std::vector<std::array<std::size_t, 3>> nbr_;
+  std::vector<std::vector<std::size_t>> faces_;
+  std::vector<std::size_t> ring_start_, ring_;
+  Fan_triangulation_check check_;
+};
+
+/// The visitor used when none is given: ignores the statistics.
+struct Default_refinement_visitor
+{
+  void operator()(const Refinement_iteration_stats&) const {}
+};
+
+} // namespace internal
+
+/*!
+  \brief Returns the three neighbours of the vertex `v` of a 2-simplex mesh in orientation order:
+  on an outward-oriented mesh, (P2 - P1) x (P3 - P1) points outward.
+  \pre `v` has degree 3.
+*/
+template <typename PolygonMesh>
+std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 3>
+simplex_neighbors(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& mesh)
+{
+  // halfedges_around_target visits the incoming halfedges clockwise seen from outside
+  // (h, opposite(next(h)), ...), so the second and third are swapped.
+  const auto h0 = halfedge(v, mesh);
+  const auto h1 = opposite(next(h0, mesh), mesh);
+  const auto h2 = opposite(next(h1, mesh), mesh);
+  return {{source(h0, mesh), source(h2, mesh), source(h1, mesh)}};
+}
+
+/*!
+  \brief Refines a closed 2-simplex mesh with the deformable model of paper 3.3 (DESIGN.md 5),
+  moving its vertices only.
+
+  \tparam PolygonMesh a model of `MutableFaceGraph`: closed, every vertex of degree 3, outward oriented
+  \tparam ExternalForce a model of the `ExternalForce` concept (External_force.h): a callable
+          `Vector_3 operator()(const Point_3& p, const Vector_3& n, std::size_t i) const`, with `i` the
+          position of the vertex in `vertices(mesh)`; it must be safe to call concurrently when TBB is on.
+  \param simplex_mesh the mesh to refine, modified in place
+  \param force the external force
+  \param p the parameters of the model
+  \param np optional named parameters among
+    - `vertex_point_map`: read/write property map of the points (default: the internal one)
+    - `visitor`: a callable taking a `const Refinement_iteration_stats&` after each iteration;
+      when it returns `bool`, `false` stops the refinement.
+
+  Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the local
+  edge length; no iteration folds a face of the fan triangulation; the returned state was checked
+  with `CGAL::Polygon_mesh_processing::does_self_intersect` on the fan triangulation (with Epick),
+  so a mesh whose input was free of self-intersections is returned free of them.
+
+  \throw std::invalid_argument if a vertex does not have degree 3, the mesh has a border, or a
+         per-vertex parameter vector has the wrong size.
+*/
+template <typename PolygonMesh, typename ExternalForce,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForce& force,
+                                   const Refinement_parameters& p = Refinement_parameters(),
+                                   const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
+  using Point_3 = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+
+  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                             get_property_map(CGAL::vertex_point, simplex_mesh));
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                  internal::Default_refinement_visitor());
+
+  const auto vindex = CGAL::get_initialized_vertex_index_map(simplex_mesh);
+  std::vector<vertex_descriptor> verts;
+  std::vector<Point_3> x;
+  for(vertex_descriptor v : vertices(simplex_mesh)) { verts.push_back(v); x.push_back(get(vpm, v)); }
+  // Work in the order of vertices(mesh): that is the index the force and the per-vertex vectors see.
+  std::vector<std::size_t> pos(verts.size());
+  for(std::size_t i = 0; i < verts.size(); ++i) pos[get(vindex, verts[i])] = i;
+
+  std::vector<std::array<std::size_t, 3>> nbr(verts.size());
+  for(std::size_t i = 0; i < verts.size(); ++i)
+  {
+    if(CGAL::halfedges_around_target(verts[i], simplex_mesh).size() != 3)
+      throw std::invalid_argument("refine_tube_mesh: every vertex of a 2-simplex mesh has degree 3");
+    const auto q = simplex_neighbors(verts[i], simplex_mesh);
+    for(int j = 0; j < 3; ++j) nbr[i][j] = pos[get(vindex, q[j])];
+  }
+  std::vector<std::vector<std::size_t>> face_list;
+  for(auto f : faces(simplex_mesh))
+  {
+    face_list.emplace_back();
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, simplex_mesh), simplex_mesh))
+      face_list.back().push_back(pos[get(vindex, v)]);
+  }
+  for(auto h : halfedges(simplex_mesh))
+    if(is_border(h, simplex_mesh))
+      throw std::invalid_argument("refine_tube_mesh: the simplex mesh must be closed");
+
+  internal::Deformable_simplex_model<K> model(std::move(x), std::move(nbr), std::move(face_list));
+  Refinement_report report = model.run(force, p, visitor);
+  for(std::size_t i = 0; i < verts.size(); ++i) put(vpm, verts[i], model.positions()[i]);
+  return report;
+}
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_REFINE_TUBE_MESH_H

@@ -1,0 +1,829 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// Text-format centerline readers: SWC, VMV, node/edge CSV, Triangle .node/.edge.
+
+#include <CGAL_tubes/IO/read_SWC.h>
+#include <CGAL_tubes/IO/read_VMV.h>
+#include <CGAL_tubes/IO/read_graph_CSV.h>
+#include <CGAL_tubes/IO/read_node_edge.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SC = CGAL::Simple_cartesian<double>;
+using CGAL_tubes::Centerline_input;
+using CGAL_tubes::IO::Read_error;
+using CGAL_tubes::IO::Read_options;
+namespace fs = std::filesystem;
+
+template <typename K = Epick>
+Centerline_input<K> swc(const std::string& text, const Read_options& o = {})
+{
+  std::istringstream in(text);
+  return CGAL_tubes::IO::read_SWC<K>(in, "mem.swc", o);
+}
+
+template <typename K = Epick>
+Centerline_input<K> vmv(const std::string& text, const Read_options& o = {})
+{
+  std::istringstream in(text);
+  return CGAL_tubes::IO::read_VMV<K>(in, "mem.vmv", o);
+}
+
+template <typename K = Epick>
+Centerline_input<K> csv(const std::string& nodes, const std::string& edges, const Read_options& o = {})
+{
+  std::istringstream n(nodes), e(edges);
+  return CGAL_tubes::IO::read_graph_CSV<K>(n, e, "v.csv", "e.csv", o);
+}
+
+template <typename K = Epick>
+Centerline_input<K> node_edge(const std::string& nodes, const std::string& edges, const Read_options& o = {})
+{
+  std::istringstream n(nodes), e(edges);
+  return CGAL_tubes::IO::read_node_edge<K>(n, e, "t.node", "t.edge", o);
+}
+
+/// Runs `f`, which must throw a Read_error for `file` at `line` whose text holds every word.
+template <typename F>
+void check_error(F&& f, const std::string& file, long line, const std::vector<std::string>& words)
+{
+  try
+  {
+    f();
+    FAIL("no Read_error thrown (expected " << file << ":" << line << ")");
+  }
+  catch(const Read_error& e)
+  {
+    const std::string w = e.what();
+    INFO("what(): " << w);
+    CHECK(e.file() == file);
+    CHECK(e.line() == line);
+    const std::string prefix = line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
+    CHECK(w.compare(0, prefix.size(), prefix) == 0);
+    for(const std::string& k : words) CHECK(w.find(k) != std::string::npos);
+  }
+}
+
+template <typename K>
+std::size_t vertex_with_id(const CGAL_tubes::Centerline_graph<K>& g, long long id)
+{
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    if(g[v].id == id) return v;
+  FAIL("no vertex with id " << id);
+  return 0;
+}
+
+template <typename K>
+bool adjacent(const CGAL_tubes::Centerline_graph<K>& g, std::size_t a, std::size_t b)
+{
+  return edge(a, b, g).second;
+}
+
+bool has_warning(const std::vector<std::string>& w, const std::string& word)
+{
+  return std::any_of(w.begin(), w.end(), [&](const std::string& s) { return s.find(word) != std::string::npos; });
+}
+
+struct Temp_dir
+{
+  fs::path path;
+  explicit Temp_dir(const std::string& tag)
+    : path(fs::temp_directory_path() / ("cgal_tubes_test_readers_" + tag + "_" + std::to_string(::getpid())))
+  {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Temp_dir() { std::error_code ec; fs::remove_all(path, ec); }
+  std::string write(const std::string& name, const std::string& text) const
+  {
+    std::ofstream(path / name, std::ios::binary) << text;
+    return (path / name).string();
+  }
+};
+
+} // namespace
+
+// ------------------------------------------------------------------------------------------------
+// SWC conventions
+// ------------------------------------------------------------------------------------------------
+
+TEMPLATE_TEST_CASE("SWC: layout conventions", "[read_SWC]", Epick, SC)
+{
+  // Tabs, several spaces, CRLF, blank lines, comments (whole-line and trailing), ids out of
+  // order, parents after children, gaps in ids.
+  const std::string text = "# header comment\r\n"
+                           "\r\n"
+                           "7\t3\t0 0 3   1.0   5  # trailing comment\r\n"
+                           "   5 3 0 0 2 1.0 1\r\n"
+                           "1 1 0 0 0 2.0 -1\r\n"
+                           "\t\r\n"
+                           "10 2 0 0 -2 0.5 1\r\n";
+  const auto in = swc<TestType>(text);
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  CHECK(num_edges(g) == 3);
+  CHECK(in.format == "swc");
+  CHECK(in.source == "mem.swc");
+  const std::size_t s1 = vertex_with_id(g, 1), s5 = vertex_with_id(g, 5), s7 = vertex_with_id(g, 7),
+                    s10 = vertex_with_id(g, 10);
+  CHECK(adjacent(g, s7, s5));
+  CHECK(adjacent(g, s5, s1));
+  CHECK(adjacent(g, s10, s1));
+  CHECK_FALSE(adjacent(g, s7, s1));
+  CHECK(g[s1].type == 1);
+  CHECK(g[s7].type == 3);
+  CHECK(g[s10].type == 2);
+  CHECK(g[s10].radius == 0.5);
+  CHECK(g[s7].point == typename TestType::Point_3(0, 0, 3));
+  CHECK(in.roots == std::vector<std::size_t>{s1});
+  CHECK(in.warnings.empty());
+}
+
+TEST_CASE("SWC: 0-based ids, several roots, any negative parent", "[read_SWC]")
+{
+  const auto in = swc("0 2 0 0 0 1 -1\n1 2 1 0 0 1 0\n2 2 5 0 0 1 -2\n3 2 6 0 0 1 2\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  CHECK(num_edges(g) == 2);
+  CHECK(adjacent(g, vertex_with_id(g, 0), vertex_with_id(g, 1)));
+  CHECK(adjacent(g, vertex_with_id(g, 2), vertex_with_id(g, 3)));
+  CHECK(in.roots == std::vector<std::size_t>{vertex_with_id(g, 0), vertex_with_id(g, 2)});
+}
+
+TEST_CASE("SWC: extra columns are ignored with a warning", "[read_SWC]")
+{
+  const auto in = swc("1 1 0 0 0 1 -1 7 8\n2 3 0 0 1 1 1\n3 3 0 0 2 1 2 0 0 0\n");
+  CHECK(num_vertices(in.graph) == 3);
+  REQUIRE(in.warnings.size() == 1);
+  CHECK(in.warnings[0].find("2 sample lines with more than 7 columns (first: line 1)") != std::string::npos);
+}
+
+TEST_CASE("SWC: single-point soma", "[read_SWC][soma]")
+{
+  const auto in = swc("1 1 0 0 0 3 -1\n2 3 0 0 4 1 1\n3 3 0 0 8 1 2\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 3);
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].radius == 3);
+  CHECK(g[s].point == Epick::Point_3(0, 0, 0));
+  CHECK(in.roots == std::vector<std::size_t>{s});
+}
+
+TEST_CASE("SWC: NeuroMorpho three-point soma collapses to its centre", "[read_SWC][soma]")
+{
+  // Centre (1,1,1) r = 2, two soma children at +-r along y, then a dendrite from each of them
+  // and an axon from the centre.
+  const auto in = swc("1 1 1 1 1 2 -1\n"
+                      "2 1 1 3 1 2 1\n"
+                      "3 1 1 -1 1 2 1\n"
+                      "4 3 1 6 1 0.5 2\n"
+                      "5 3 1 -4 1 0.5 3\n"
+                      "6 2 5 1 1 0.5 1\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  CHECK(num_edges(g) == 3);
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].point == Epick::Point_3(1, 1, 1));
+  CHECK(g[s].radius == 2);
+  CHECK(g[s].type == 1);
+  for(long long id : {4, 5, 6}) CHECK(adjacent(g, s, vertex_with_id(g, id)));
+  CHECK(in.roots == std::vector<std::size_t>{s});
+}
+
+TEST_CASE("SWC: soma contour collapses to the centroid, radius = mean distance", "[read_SWC][soma]")
+{
+  // 8 contour points on a circle of radius 5 around (10,0,0), small radii, then a neurite.
+  std::ostringstream os;
+  os.precision(17);
+  const double pi = std::acos(-1.0);
+  for(int k = 0; k < 8; ++k)
+    os << k + 1 << " 1 " << 10 + 5 * std::cos(k * pi / 4) << " " << 5 * std::sin(k * pi / 4) << " 0 0.1 "
+       << (k == 0 ? -1 : k) << "\n";
+  os << "9 3 20 0 0 1 3\n10 3 25 0 0 1 9\n";
+  const auto in = swc(os.str());
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 3);
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].point.x() == Approx(10).margin(1e-9));
+  CHECK(g[s].point.y() == Approx(0).margin(1e-9));
+  CHECK(g[s].radius == Approx(5).epsilon(1e-6));
+  CHECK(adjacent(g, s, vertex_with_id(g, 9)));
+  CHECK(in.roots == std::vector<std::size_t>{s});
+}
+
+TEST_CASE("SWC: cylinder-stack soma: centroid, largest cross-section", "[read_SWC][soma]")
+{
+  // morphio's soma_cylinders layout: 4 samples along x, radius 40; the axon starts at a middle
+  // soma sample and its first two samples coincide (a zero-length segment, merged).
+  const auto in = swc("1 1 0 0 0 40 -1\n2 1 1 0 0 40 1\n3 1 2 0 0 40 2\n4 1 3 0 0 40 3\n"
+                      "5 2 0 0 0 40 2\n6 2 0 0 0 40 5\n7 2 0 0 -100 10 6\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 3);  // soma, axon start (5 and 6 merged), 7
+  CHECK(num_edges(g) == 2);
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].point == Epick::Point_3(1.5, 0, 0));
+  CHECK(g[s].radius == 40);
+  CHECK(adjacent(g, s, vertex_with_id(g, 5)));
+  CHECK(has_warning(in.warnings, "1 zero-length segment"));
+  CHECK(in.roots == std::vector<std::size_t>{s});
+}
+
+TEST_CASE("SWC: a soma that branches and several somata", "[read_SWC][soma]")
+{
+  // Soma 1-2-3 with 3 also a child of 1 (branching soma): one node. A second, separate soma 10.
+  const auto in = swc("1 1 0 0 0 1 -1\n2 1 1 0 0 1 1\n3 1 0 1 0 1 1\n4 3 0 5 0 1 3\n"
+                      "10 1 50 0 0 2 -1\n11 3 55 0 0 1 10\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  const std::size_t a = vertex_with_id(g, 1), b = vertex_with_id(g, 10);
+  CHECK(g[a].point.x() == Approx(1.0 / 3));
+  CHECK(g[a].point.y() == Approx(1.0 / 3));
+  CHECK(adjacent(g, a, vertex_with_id(g, 4)));
+  CHECK(adjacent(g, b, vertex_with_id(g, 11)));
+  CHECK(in.roots == std::vector<std::size_t>{a, b});
+}
+
+TEST_CASE("SWC: type filter", "[read_SWC][filter]")
+{
+  // 1 soma; 2,3 axon; 4,5 basal; 6 apical hanging from basal 5; 20 a separate soma.
+  const std::string text = "1 1 0 0 0 2 -1\n2 2 0 -5 0 1 1\n3 2 0 -9 0 1 2\n4 3 0 5 0 1 1\n"
+                           "5 3 0 9 0 1 4\n6 4 0 13 0 1 5\n20 1 40 0 0 3 -1\n";
+  SECTION("axon only: the soma it hangs from is kept, the isolated soma is not")
+  {
+    Read_options o;
+    o.swc_types = {2};
+    const auto in = swc(text, o);
+    const auto& g = in.graph;
+    REQUIRE(num_vertices(g) == 3);
+    CHECK(num_edges(g) == 2);
+    CHECK(adjacent(g, vertex_with_id(g, 1), vertex_with_id(g, 2)));
+    CHECK(in.roots == std::vector<std::size_t>{vertex_with_id(g, 1)});
+  }
+  SECTION("apical only: its parent is dropped, it becomes a root")
+  {
+    Read_options o;
+    o.swc_types = {4};
+    const auto in = swc(text, o);
+    REQUIRE(num_vertices(in.graph) == 1);
+    CHECK(in.graph[0].id == 6);
+    CHECK(in.roots == std::vector<std::size_t>{0});
+  }
+  SECTION("dendrites {3,4} and the soma listed explicitly")
+  {
+    Read_options o;
+    o.swc_types = {1, 3, 4};
+    const auto in = swc(text, o);
+    const auto& g = in.graph;
+    REQUIRE(num_vertices(g) == 5);  // 1, 4, 5, 6, 20
+    CHECK(num_edges(g) == 3);
+    CHECK(in.roots == std::vector<std::size_t>{vertex_with_id(g, 1), vertex_with_id(g, 20)});
+  }
+  SECTION("no sample of the types")
+  {
+    Read_options o;
+    o.swc_types = {7};
+    check_error([&] { swc(text, o); }, "mem.swc", 0, {"no sample of the requested types {7}"});
+  }
+}
+
+TEST_CASE("SWC: zero radius is repaired, zero-length segments merged or refused", "[read_SWC][repairs]")
+{
+  const std::string text = "1 1 0 0 0 1 -1\n2 3 0 0 1 1 1\n3 3 0 0 2 0 2\n";
+  const auto in = swc(text);
+  REQUIRE(num_vertices(in.graph) == 3);
+  CHECK(in.graph[vertex_with_id(in.graph, 3)].radius == Approx(0.5));
+  CHECK(has_warning(in.warnings, "zero radius"));
+
+  const std::string dup = "1 1 0 0 0 1 -1\n2 3 0 0 1 1 1\n3 3 0 0 1 2 2\n4 3 0 0 3 1 3\n";
+  const auto merged = swc(dup);
+  CHECK(num_vertices(merged.graph) == 3);
+  CHECK(num_edges(merged.graph) == 2);
+  CHECK(has_warning(merged.warnings, "zero-length"));
+  Read_options strict;
+  strict.strict = true;
+  check_error([&] { swc(dup, strict); }, "mem.swc", 0, {"sample 2", "sample 3", "same position"});
+}
+
+TEST_CASE("SWC: negative radius is refused or repaired", "[read_SWC][errors]")
+{
+  const std::string text = "1 1 0 0 0 1 -1\n2 3 0 0 1 -1.5 1\n3 3 0 0 2 -1 2\n";
+  check_error([&] { swc(text); }, "mem.swc", 2, {"negative radius", "-1.5", "sample 2"});
+  Read_options o;
+  o.repair_negative_radii = true;
+  const auto in = swc(text, o);
+  CHECK(in.graph[vertex_with_id(in.graph, 2)].radius == 1.5);
+  CHECK(has_warning(in.warnings, "2 negative radii"));
+}
+
+TEST_CASE("SWC: errors name file, line and reason", "[read_SWC][errors]")
+{
+  check_error([] { swc("# c\n1 1 0 0 0 1 -1\n2 3 0 0 1\n"); }, "mem.swc", 3,
+              {"missing fields", "found 5", "'radius'"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 abc 1 1 1\n"); }, "mem.swc", 2, {"field 'y'", "not a number", "abc"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 x 0 0 1 1 1\n"); }, "mem.swc", 2, {"field 'type'", "not a number"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 0 1 1 1.5\n"); }, "mem.swc", 2, {"field 'parent'", "not an integer"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 nan 0 1 1 1\n"); }, "mem.swc", 2, {"field 'x'", "not a finite"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n\n2 3 0 0 inf 1 1\n"); }, "mem.swc", 3, {"field 'z'", "not a finite"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 0 1 1e999 1\n"); }, "mem.swc", 2, {"field 'radius'", "not a finite"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 0 1 1 1\n# x\n2 3 0 0 2 1 1\n"); }, "mem.swc", 4,
+              {"duplicate sample id 2", "first defined on line 2"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 0 1 1 1\n3 3 0 0 2 1 9\n"); }, "mem.swc", 3,
+              {"parent 9", "sample 3", "does not exist"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n2 3 0 0 1 1 2\n"); }, "mem.swc", 2, {"sample 2 is its own parent"});
+  check_error([] { swc("1 1 0 0 0 1 -1\n5 3 0 0 1 1 7\n6 3 0 0 2 1 5\n7 3 0 0 3 1 6\n"); }, "mem.swc", 2,
+              {"cycle", "5 -> 7 -> 6 -> 5"});
+  check_error([] { swc("-3 1 0 0 0 1 -1\n"); }, "mem.swc", 1, {"negative sample id"});
+  check_error([] { swc(""); }, "mem.swc", 0, {"no SWC sample"});
+  check_error([] { swc("# only comments\n\n   \n"); }, "mem.swc", 0, {"no SWC sample"});
+  check_error([] { CGAL_tubes::IO::read_SWC<Epick>("/nonexistent/dir/x.swc"); }, "/nonexistent/dir/x.swc", 0,
+              {"cannot open"});
+}
+
+TEST_CASE("SWC: 100k samples, reversed order, and a 100k cycle, without recursion", "[read_SWC]")
+{
+  const int n = 100000;
+  std::string chain, cycle;
+  chain.reserve(std::size_t(n) * 24);
+  for(int i = n; i >= 1; --i)  // children before parents
+    chain += std::to_string(i) + " 3 0 0 " + std::to_string(i) + " 1 " + std::to_string(i == 1 ? -1 : i - 1) + "\n";
+  const auto in = swc(chain);
+  CHECK(num_vertices(in.graph) == std::size_t(n));
+  CHECK(num_edges(in.graph) == std::size_t(n - 1));
+  REQUIRE(in.roots.size() == 1);
+  CHECK(in.graph[in.roots[0]].id == 1);
+
+  cycle.reserve(std::size_t(n) * 24);
+  cycle += "100001 1 0 0 -5 1 -1\n";
+  for(int i = 1; i <= n; ++i)
+    cycle += std::to_string(i) + " 3 0 0 " + std::to_string(i) + " 1 " + std::to_string(i == 1 ? n : i - 1) + "\n";
+  check_error([&] { swc(cycle); }, "mem.swc", 2, {"cycle", "(100000 samples)"});
+}
+
+// ------------------------------------------------------------------------------------------------
+// VMV
+// ------------------------------------------------------------------------------------------------
+
+TEMPLATE_TEST_CASE("VMV: Ultraliser layout, junctions shared by strands", "[read_VMV]", Epick, SC)
+{
+  // As Ultraliser's exportSkeletonVMV writes it: "%lu %f %f %f %f" vertices, strands with a
+  // trailing blank, 1-based indices; a Y: trunk 1-2-3, branches 3-4 and 3-5.
+  const std::string text = "$PARAM_BEGIN\n$NUM_VERTS 5\n$NUM_STRANDS 3\n$PARAM_END\n\n"
+                           "$VERT_LIST_BEGIN\n"
+                           "1 0.000000 0.000000 0.000000 2.000000\n"
+                           "2 0.000000 0.000000 5.000000 2.000000\n"
+                           "3 0.000000 0.000000 10.000000 1.500000\n"
+                           "4 5.000000 0.000000 15.000000 1.000000\n"
+                           "5 -5.000000 0.000000 15.000000 1.000000\n"
+                           "$VERT_LIST_END\n\n"
+                           "$STRANDS_LIST_BEGIN\n1 1 2 3 \n2 3 4 \n3 3 5 \n$STRANDS_LIST_END\n";
+  const auto in = vmv<TestType>(text);
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 5);
+  CHECK(num_edges(g) == 4);
+  const std::size_t j = vertex_with_id(g, 3);
+  CHECK(degree(j, g) == 3);
+  CHECK(g[j].radius == 1.5);
+  CHECK(adjacent(g, j, vertex_with_id(g, 4)));
+  CHECK(adjacent(g, j, vertex_with_id(g, 5)));
+  CHECK(in.roots.empty());
+  CHECK(in.format == "vmv");
+  CHECK(in.warnings.empty());
+}
+
+TEST_CASE("VMV: Python writer layout (tabs, NUM_ATTRIB_PER_VERT, no final newline), other blocks", "[read_VMV]")
+{
+  const std::string text = "$PARAM_BEGIN\nNUM_VERTS\t4\nNUM_STRANDS\t2\nNUM_ATTRIB_PER_VERT\t4\n$PARAM_END\n\n"
+                           "$VERT_LIST_BEGIN\n"
+                           "1\t0.000000\t0.000000\t0.000000\t1.000000\n"
+                           "2\t1.000000\t0.000000\t0.000000\t1.000000\n"
+                           "3\t2.000000\t0.000000\t0.000000\t1.000000\n"
+                           "4\t9.000000\t9.000000\t9.000000\t1.000000\n"
+                           "$VERT_LIST_END\n\n"
+                           "$STRANDS_LIST_BEGIN\n1\t1\t2\n2\t2\t3\t2\n$STRANDS_LIST_END\n\n"
+                           "$CONNECTIVITY_LIST_BEGIN\n1 None 2\n2 1 None\n$CONNECTIVITY_LIST_END";
+  const auto in = vmv(text);
+  REQUIRE(num_vertices(in.graph) == 3);  // vertex 4 is in no strand
+  CHECK(num_edges(in.graph) == 2);       // 2-3 given twice
+  CHECK(has_warning(in.warnings, "1 vertex in no strand"));
+}
+
+TEST_CASE("VMV: errors name file, line and reason", "[read_VMV][errors]")
+{
+  const std::string head = "$PARAM_BEGIN\n$NUM_VERTS 2\n$NUM_STRANDS 1\n$PARAM_END\n$VERT_LIST_BEGIN\n";  // lines 1-5
+  const std::string v1 = "1 0 0 0 1\n", v2 = "2 0 0 1 1\n";
+  const std::string strands = "$VERT_LIST_END\n$STRANDS_LIST_BEGIN\n1 1 2\n$STRANDS_LIST_END\n";
+  CHECK(num_vertices(vmv(head + v1 + v2 + strands).graph) == 2);
+  check_error([&] { vmv(head + v1 + v2 + "3 0 0 2 1\n" + strands); }, "mem.vmv", 9,
+              {"NUM_VERTS is 2 (line 2)", "3 vertices"});
+  check_error([&] { vmv(head + v1 + v2 + "$VERT_LIST_END\n$STRANDS_LIST_BEGIN\n1 1 2\n2 2 1\n$STRANDS_LIST_END\n"); },
+              "mem.vmv", 12, {"NUM_STRANDS is 1 (line 3)", "2 strands"});
+  check_error([&] { vmv(head + v1 + v2 + "$VERT_LIST_END\n$STRANDS_LIST_BEGIN\n1 1 3\n$STRANDS_LIST_END\n"); },
+              "mem.vmv", 10, {"strand 1", "vertex 3", "out of the vertex list", "1..2"});
+  check_error([&] { vmv(head + v1 + "2 0 zz 1 1\n" + strands); }, "mem.vmv", 7, {"y is not a number", "zz"});
+  check_error([&] { vmv(head + v1 + "2 0 0 nan 1\n" + strands); }, "mem.vmv", 7, {"z is not a finite"});
+  check_error([&] { vmv(head + v1 + "2 0 0 1 -2\n" + strands); }, "mem.vmv", 7, {"negative radius", "vertex 2"});
+  check_error([&] { vmv(head + v1 + "2 0 0 1\n" + strands); }, "mem.vmv", 7, {"needs 5 fields", "found 4"});
+  check_error([&] { vmv(head + v1 + "1 0 0 1 1\n" + strands); }, "mem.vmv", 7,
+              {"duplicate vertex index 1", "first on line 6"});
+  check_error([&] { vmv(head + v1 + v2 + "$VERT_LIST_END\n$STRANDS_LIST_BEGIN\n1 1 x\n$STRANDS_LIST_END\n"); },
+              "mem.vmv", 10, {"vertex index 2 of the strand", "not a number"});
+  check_error([&] { vmv(head + v1 + v2 + "$VERT_LIST_END\n"); }, "mem.vmv", 0, {"no $STRANDS_LIST_BEGIN"});
+  check_error([&] { vmv(head + v1 + v2); }, "mem.vmv", 5, {"not closed"});
+  check_error([&] { vmv("$PARAM_BEGIN\n$NUM_STRANDS 1\n$PARAM_END\n$VERT_LIST_BEGIN\n1 0 0 0 1\n$VERT_LIST_END\n"
+                        "$STRANDS_LIST_BEGIN\n1 1\n$STRANDS_LIST_END\n"); },
+              "mem.vmv", 0, {"no NUM_VERTS"});
+}
+
+// ------------------------------------------------------------------------------------------------
+// node / edge CSV
+// ------------------------------------------------------------------------------------------------
+
+TEMPLATE_TEST_CASE("CSV: VesselGraph layout, radius per edge", "[read_graph_CSV]", Epick, SC)
+{
+  // A Y whose radii shrink outwards: every node carries the largest radius of its edges.
+  const std::string nodes = "id;pos_x;pos_y;pos_z;degree\n0;0;0;0;1\n1;0;0;10;3\n2;5;0;15;1\n3;-5;0;15;1\n";
+  const std::string edges = "id;node1id;node2id;length;minRadiusAvg;avgRadiusAvg;avgRadiusStd\r\n"
+                            "0;0;1;10;1.5;3;0.1\r\n1;1;2;7;0.5;2;0.1\r\n2;3;1;7;0.5;1;0.1\r\n";
+  const auto in = csv<TestType>(nodes, edges);
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  CHECK(num_edges(g) == 3);
+  CHECK(g[vertex_with_id(g, 0)].radius == 3);
+  CHECK(g[vertex_with_id(g, 1)].radius == 3);
+  CHECK(g[vertex_with_id(g, 2)].radius == 2);
+  CHECK(g[vertex_with_id(g, 3)].radius == 1);
+  CHECK(g[vertex_with_id(g, 2)].point == typename TestType::Point_3(5, 0, 15));
+  CHECK(in.format == "csv");
+  CHECK(in.roots.empty());
+}
+
+TEST_CASE("CSV: separators, header names, row index ids, node radius, diameter", "[read_graph_CSV]")
+{
+  SECTION("comma, upper case, no id column (0-based row index), node radius wins")
+  {
+    const auto in = csv("X,Y,Z,Radius\n0,0,0,4\n1,0,0,5\n2,0,0,6\n", "Source,Target,radius\n0,1,1\n1,2,1\n");
+    REQUIRE(num_vertices(in.graph) == 3);
+    CHECK(num_edges(in.graph) == 2);
+    CHECK(in.graph[2].radius == 6);
+    CHECK(in.graph[2].id == 2);
+  }
+  SECTION("tab, quoted names, from/to, edge diameter halved, self loop and duplicate edge")
+  {
+    const auto in = csv("\"node_id\"\t\"x\"\t\"y\"\t\"z\"\n10\t0\t0\t0\n20\t0\t0\t1\n30\t0\t0\t2\n",
+                        "from\tto\tdiameter\n10\t20\t4\n20\t30\t2\n20\t20\t9\n30\t20\t2\n");
+    REQUIRE(num_vertices(in.graph) == 3);
+    CHECK(num_edges(in.graph) == 2);
+    CHECK(in.graph[vertex_with_id(in.graph, 10)].radius == 2);
+    CHECK(in.graph[vertex_with_id(in.graph, 30)].radius == 1);
+    CHECK(has_warning(in.warnings, "from a node to itself"));
+    CHECK(has_warning(in.warnings, "given twice"));
+  }
+}
+
+TEST_CASE("CSV: errors name file, line and reason", "[read_graph_CSV][errors]")
+{
+  const std::string nodes = "id;x;y;z\n0;0;0;0\n1;0;0;1\n2;0;0;2\n";
+  const std::string edges = "node1id;node2id;radius\n0;1;1\n1;2;1\n";
+  CHECK(num_vertices(csv(nodes, edges).graph) == 3);
+  check_error([&] { csv(nodes, "node1id;node2id;radius\n0;1;1\n1;7;1\n"); }, "e.csv", 3,
+              {"unknown node id 7", "node2id"});
+  check_error([&] { csv("id;x;y;z\n0;0;0;0\n1;0;0;1\n0;0;0;2\n", edges); }, "v.csv", 4,
+              {"duplicate node id 0", "first on line 2"});
+  check_error([&] { csv("id;x;y;height\n0;0;0;0\n", edges); }, "v.csv", 1, {"no z column", "pos_z", "z"});
+  check_error([&] { csv(nodes, "a;b;radius\n0;1;1\n"); }, "e.csv", 1, {"edge end columns", "node1id/node2id", "source/target"});
+  check_error([&] { csv("id;x;y;z\n0;0;0;0\n1;0;q;1\n", edges); }, "v.csv", 3, {"field 'y'", "not a number"});
+  check_error([&] { csv("id;x;y;z\n0;0;0;0\n1;0;0;NaN\n", edges); }, "v.csv", 3, {"field 'z'", "not a finite"});
+  check_error([&] { csv(nodes, "node1id;node2id;radius\n0;1;1\n1;2;-1\n"); }, "e.csv", 3,
+              {"negative radius", "'radius'"});
+  check_error([&] { csv("id;x;y;z\n0;0;0;0\n1;0;0;1\n2;0;0;2\n3;5;5;5\n", edges); }, "v.csv", 5,
+              {"node 3 has no radius"});
+  check_error([&] { csv(nodes, "node1id;node2id;length\n0;1;1\n"); }, "v.csv", 0, {"no radius column", "avgRadiusAvg"});
+  check_error([&] { csv("id;x;y;z\n0;0;0\n", edges); }, "v.csv", 2, {"missing field 'z'"});
+  Read_options o;
+  o.repair_negative_radii = true;
+  const auto repaired = csv(nodes, "node1id;node2id;radius\n0;1;1\n1;2;-3\n", o);
+  CHECK(repaired.graph[2].radius == 3);
+  CHECK(has_warning(repaired.warnings, "negative radius"));
+}
+
+TEST_CASE("CSV: the pair is found from either file", "[read_graph_CSV]")
+{
+  Temp_dir dir("csv");
+  const std::string nodes = "id,x,y,z\n0,0,0,0\n1,0,0,1\n", edges = "source,target,radius\n0,1,2\n";
+  const std::string v = dir.write("tree_vertices.csv", nodes), e = dir.write("tree_edges.csv", edges);
+  for(const std::string& p : {v, e})
+  {
+    const auto in = CGAL_tubes::IO::read_graph_CSV<Epick>(p);
+    CHECK(num_vertices(in.graph) == 2);
+    CHECK(num_edges(in.graph) == 1);
+    CHECK(in.source == v);
+  }
+  const std::string n2 = dir.write("nodes.csv", nodes), e2 = dir.write("edges.csv", edges);
+  CHECK(num_vertices(CGAL_tubes::IO::read_graph_CSV<Epick>(e2).graph) == 2);
+  CHECK(num_vertices(CGAL_tubes::IO::read_graph_CSV<Epick>(n2).graph) == 2);
+  Read_options o;
+  o.edges_file = dir.write("links.txt", edges);
+  CHECK(num_edges(CGAL_tubes::IO::read_graph_CSV<Epick>(dir.write("points.csv", nodes), o).graph) == 1);
+
+  const std::string lonely = dir.write("lonely_edges.csv", edges);
+  check_error([&] { CGAL_tubes::IO::read_graph_CSV<Epick>(lonely); }, lonely, 0,
+              {"cannot find the node file", "lonely_vertices.csv", "lonely_nodes.csv"});
+  const std::string alone = dir.write("alone_nodes.csv", nodes);
+  check_error([&] { CGAL_tubes::IO::read_graph_CSV<Epick>(alone); }, alone, 0,
+              {"cannot find the edge file", "alone_edges.csv"});
+  const std::string other = dir.write("graph.csv", nodes);
+  check_error([&] { CGAL_tubes::IO::read_graph_CSV<Epick>(other); }, other, 0, {"cannot tell", "edges_file"});
+}
+
+// ------------------------------------------------------------------------------------------------
+// Triangle / TetGen .node + .edge
+// ------------------------------------------------------------------------------------------------
+
+TEST_CASE("node/edge: 1-based and 0-based, first attribute is the radius", "[read_node_edge]")
+{
+  const auto one = node_edge("# comment\n3 3 2 1\n1 0 0 0 2.5 7 1\n2 0 0 5 2 7 0\n3 0 3 9 1 7 0\n",
+                             "2 0\n1 1 2\n2 2 3\n");
+  REQUIRE(num_vertices(one.graph) == 3);
+  CHECK(num_edges(one.graph) == 2);
+  CHECK(one.graph[vertex_with_id(one.graph, 1)].radius == 2.5);
+  CHECK(one.format == "node");
+  const auto zero = node_edge<SC>("2 3 1 0\n0 0 0 0 1\n1 0 0 1 1\n", "1 1\n0 0 1 -1\n");
+  CHECK(num_edges(zero.graph) == 1);
+  CHECK(zero.graph[1].point == SC::Point_3(0, 0, 1));
+}
+
+TEST_CASE("node/edge: errors name file, line and reason", "[read_node_edge][errors]")
+{
+  const std::string nodes = "2 3 1 0\n1 0 0 0 1\n2 0 0 1 1\n";
+  check_error([&] { node_edge(nodes, "1 0\n1 1 5\n"); }, "t.edge", 2, {"unknown node index 5"});
+  check_error([&] { node_edge(nodes, "2 0\n1 1 2\n"); }, "t.edge", 1, {"announces 2 edges", "has 1"});
+  check_error([&] { node_edge("3 3 1 0\n1 0 0 0 1\n2 0 0 1 1\n", "1 0\n1 1 2\n"); }, "t.node", 1,
+              {"announces 3 nodes", "has 2"});
+  check_error([&] { node_edge("2 3 0 0\n1 0 0 0\n2 0 0 1\n", "1 0\n1 1 2\n"); }, "t.node", 1, {"no node attribute"});
+  check_error([&] { node_edge("2 3 1 0\n1 0 0 0 1\n2 0 0 1 -1\n", "1 0\n1 1 2\n"); }, "t.node", 3, {"negative radius"});
+  check_error([&] { node_edge("2 3 1 0\n1 0 0 0 1\n2 0 0 inf 1\n", "1 0\n1 1 2\n"); }, "t.node", 3, {"z is not a finite"});
+  check_error([&] { node_edge("2 3 1 0\n1 0 0 0 1\n1 0 0 1 1\n", "1 0\n1 1 2\n"); }, "t.node", 3,
+              {"duplicate node index 1", "first on line 2"});
+  check_error([] { CGAL_tubes::IO::read_node_edge<Epick>("/nonexistent/t.edge"); }, "/nonexistent/t.node", 0,
+              {"cannot open"});
+}
+
+// ------------------------------------------------------------------------------------------------
+// Shared data: every file reads, with counts from an independent trivial parser
+// ------------------------------------------------------------------------------------------------
+
+namespace {
+
+struct Raw_sample { long long id, type, parent; double x, y, z; };
+
+std::vector<Raw_sample> trivial_swc_parse(const std::string& path)
+{
+  std::vector<Raw_sample> out;
+  std::ifstream in(path);
+  std::string line;
+  while(std::getline(in, line))
+  {
+    const auto h = line.find('#');
+    if(h != std::string::npos) line.resize(h);
+    std::istringstream ls(line);
+    Raw_sample s;
+    double r;
+    if(ls >> s.id >> s.type >> s.x >> s.y >> s.z >> r >> s.parent) out.push_back(s);
+  }
+  return out;
+}
+
+// Rows from SOURCES.md: samples, roots, zero-length (-1 = not listed), soma samples.
+struct Swc_stats { long samples, roots, zero_len, soma; };
+const std::map<std::string, Swc_stats>& sources_table()
+{
+  static const std::map<std::string, Swc_stats> t = {
+    {"neurom_simple.swc", {9, 1, 2, 1}}, {"neurom_Neuron.swc", {847, 1, 4, 3}},
+    {"neurom_Neuron_disconnected_components.swc", {843, 5, 4, 3}}, {"neurom_multiple_somata.swc", {10, 2, 2, 2}},
+    {"neurom_soma_zero_radius.swc", {9, 1, 2, 1}}, {"neurom_Neuron_zero_length_sections.swc", {847, 1, 23, 3}},
+    {"neurom_Neuron_small_radius.swc", {847, 1, 8, 3}}, {"neurom_fat_end.swc", {10, 1, 1, 1}},
+    {"morphio_complexe.swc", {30, 1, 0, 21}}, {"morphio_simple-windows-eol.swc", {9, 1, 2, 1}},
+    {"morphio_soma_cylinders.swc", {6, 1, 1, 4}}, {"morphio_soma_single_frustum.swc", {2, 1, 0, 2}},
+    {"morphio_nrn_ordering.swc", {3783, 1, 0, 1}}, {"morphio_disconnected_neurite.swc", {10, 2, 2, 1}},
+    {"morphtool_circle_contour.swc", {23, 1, 0, 21}}, {"arbor_pyramidal.swc", {5799, 1, 0, 3}},
+    {"arbor_single_cell_detailed.swc", {14, 1, 2, 2}}, {"arbor_flywire_720575940661205633.swc", {2777, 1, 0, 1}},
+    {"navis_1734350788.swc", {4465, 1, 0, 1}}, {"navis_722817260.swc", {4332, 1, 0, 0}},
+    {"nmv_C040600B3.CNG.swc", {5543, 1, 0, 1}}, {"nmv_BG001.CNG.swc", {2810, 1, 0, 1}},
+    {"allen_Ctgf-2A-dgCre-D_Ai14_BT_-245170.06.06.01_539748835_m_pia.swc", {2497, 1, 0, 1}},
+    {"snt_OP_1-gs.swc", {1544, 1, 48, 0}}, {"snt_21dpi_contra_infra_01.swc", {2195, 1, 0, 14}},
+    {"snt_AA0002.swc", {2685, 1, 0, 1}}, {"neuror_zero-diameter-beginning-of-neurite.swc", {6, 1, 3, 1}},
+    {"vascgraph_GraphValidation_exp.swc", {692, 1, -1, 0}}, {"vascgraph_GraphValidationtrue.swc", {12420, 1, -1, 0}}};
+  return t;
+}
+
+std::size_t uf_find(std::vector<std::size_t>& p, std::size_t v)
+{
+  while(p[v] != v) v = p[v] = p[p[v]];
+  return v;
+}
+
+} // namespace
+
+TEST_CASE("shared data: every SWC file reads with the expected counts", "[read_SWC][data]")
+{
+  const fs::path root(CGAL_TUBES_SHARED_DATA);
+  if(!fs::is_directory(root / "swc"))
+  {
+    WARN("shared data folder absent (" << root.string() << "); skipped");
+    return;
+  }
+  std::vector<fs::path> files;
+  for(const char* sub : {"swc", "vessels"})
+    for(const auto& e : fs::directory_iterator(root / sub))
+      if(e.path().extension() == ".swc") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  CHECK(files.size() == sources_table().size());
+  for(const fs::path& p : files)
+  {
+    const std::string name = p.filename().string();
+    INFO("file: " << name);
+    const std::vector<Raw_sample> raw = trivial_swc_parse(p.string());
+    const std::size_t n = raw.size();
+    std::map<long long, std::size_t> at;
+    for(std::size_t i = 0; i < n; ++i) at[raw[i].id] = i;
+    std::vector<std::size_t> par(n, n);
+    long roots = 0, soma = 0, zero_len_raw = 0;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(raw[i].type == 1) ++soma;
+      if(raw[i].parent < 0) { ++roots; continue; }
+      par[i] = at.at(raw[i].parent);
+      const Raw_sample& q = raw[par[i]];
+      if(raw[i].x == q.x && raw[i].y == q.y && raw[i].z == q.z) ++zero_len_raw;
+    }
+    // Cross-check the trivial parser against SOURCES.md.
+    const auto it = sources_table().find(name);
+    REQUIRE(it != sources_table().end());
+    CHECK(long(n) == it->second.samples);
+    CHECK(roots == it->second.roots);
+    CHECK(soma == it->second.soma);
+    if(it->second.zero_len >= 0) CHECK(zero_len_raw == it->second.zero_len);
+
+    // Soma groups (type-1 samples joined by parent links) become one node at their centroid.
+    std::vector<std::size_t> grp(n);
+    std::iota(grp.begin(), grp.end(), std::size_t(0));
+    for(std::size_t i = 0; i < n; ++i)
+      if(par[i] < n && raw[i].type == 1 && raw[par[i]].type == 1) grp[uf_find(grp, i)] = uf_find(grp, par[i]);
+    std::map<std::size_t, std::vector<std::size_t>> groups;
+    for(std::size_t i = 0; i < n; ++i)
+      if(raw[i].type == 1) groups[uf_find(grp, i)].push_back(i);
+    std::vector<std::array<double, 3>> pos(n);
+    long collapsed = 0;
+    for(std::size_t i = 0; i < n; ++i) pos[i] = {raw[i].x, raw[i].y, raw[i].z};
+    for(const auto& kv : groups)
+    {
+      collapsed += long(kv.second.size()) - 1;
+      std::array<double, 3> c{0, 0, 0};
+      for(std::size_t i : kv.second)
+        for(int a = 0; a < 3; ++a) c[a] += pos[i][a];
+      for(int a = 0; a < 3; ++a) c[a] /= double(kv.second.size());
+      for(std::size_t i : kv.second) pos[i] = c;
+    }
+    long zero_len = 0;  // after the collapse
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(par[i] >= n || (raw[i].type == 1 && raw[par[i]].type == 1)) continue;
+      if(std::abs(pos[i][0] - pos[par[i]][0]) + std::abs(pos[i][1] - pos[par[i]][1]) +
+           std::abs(pos[i][2] - pos[par[i]][2]) == 0)
+        ++zero_len;
+    }
+    const auto in = CGAL_tubes::IO::read_SWC<Epick>(p.string());
+    const std::size_t expected = n - std::size_t(collapsed) - std::size_t(zero_len);
+    CHECK(num_vertices(in.graph) == expected);
+    CHECK(num_edges(in.graph) == expected - std::size_t(roots));
+    CHECK(in.roots.size() == std::size_t(roots));
+    CHECK(has_warning(in.warnings, "zero-length") == (zero_len > 0));
+    bool positive = true;
+    for(std::size_t v = 0; v < num_vertices(in.graph); ++v) positive = positive && in.graph[v].radius > 0;
+    CHECK(positive);
+  }
+}
+
+TEST_CASE("shared data: VesselGraph CSV pair", "[read_graph_CSV][data]")
+{
+  const fs::path dir = fs::path(CGAL_TUBES_SHARED_DATA) / "vessels";
+  const fs::path vpath = dir / "vesselvio_vesselgraph_vertices.csv", epath = dir / "vesselvio_vesselgraph_edges.csv";
+  if(!fs::exists(vpath) || !fs::exists(epath))
+  {
+    WARN("VesselGraph CSV pair absent; skipped");
+    return;
+  }
+  // Independent count: split on ';', positions by node id, zero-length edges merged.
+  auto rows = [](const fs::path& p) {
+    std::vector<std::vector<std::string>> out;
+    std::ifstream in(p);
+    std::string line;
+    std::getline(in, line);
+    while(std::getline(in, line))
+    {
+      if(!line.empty() && line.back() == '\r') line.pop_back();
+      if(line.empty()) continue;
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      std::string s;
+      while(std::getline(ls, s, ';')) f.push_back(s);
+      out.push_back(f);
+    }
+    return out;
+  };
+  const auto nodes = rows(vpath), edges = rows(epath);
+  CHECK(nodes.size() == 3197);  // SOURCES.md
+  CHECK(edges.size() == 3249);
+  std::map<long long, std::size_t> at;
+  for(std::size_t i = 0; i < nodes.size(); ++i) at[std::stoll(nodes[i][0])] = i;
+  std::vector<std::size_t> cls(nodes.size());
+  std::iota(cls.begin(), cls.end(), std::size_t(0));
+  std::vector<double> rmax(nodes.size(), 0);
+  for(const auto& e : edges)
+  {
+    const std::size_t a = at.at(std::stoll(e[1])), b = at.at(std::stoll(e[2]));
+    const double r = std::stod(e[10]);  // avgRadiusAvg
+    rmax[a] = std::max(rmax[a], r);
+    rmax[b] = std::max(rmax[b], r);
+    if(nodes[a][1] == nodes[b][1] && nodes[a][2] == nodes[b][2] && nodes[a][3] == nodes[b][3])
+      cls[uf_find(cls, a)] = uf_find(cls, b);
+  }
+  std::set<std::size_t> reps;
+  for(std::size_t i = 0; i < nodes.size(); ++i) reps.insert(uf_find(cls, i));
+  std::set<std::pair<std::size_t, std::size_t>> links;
+  for(const auto& e : edges)
+  {
+    const std::size_t a = uf_find(cls, at.at(std::stoll(e[1]))), b = uf_find(cls, at.at(std::stoll(e[2])));
+    if(a != b) links.insert(std::minmax(a, b));
+  }
+
+  const auto in = CGAL_tubes::IO::read_graph_CSV<Epick>(epath.string());
+  CHECK(in.source == vpath.string());
+  CHECK(num_vertices(in.graph) == reps.size());
+  CHECK(num_edges(in.graph) == links.size());
+  if(reps.size() == nodes.size())
+  {
+    // 53 independent cycles, one component (SOURCES.md).
+    CHECK(long(num_edges(in.graph)) - long(num_vertices(in.graph)) + 1 == 53);
+    for(std::size_t i : {std::size_t(0), std::size_t(1), std::size_t(1000), nodes.size() - 1})
+      CHECK(in.graph[vertex_with_id(in.graph, std::stoll(nodes[i][0]))].radius == Approx(rmax[i]));
+  }
+}
+
+TEST_CASE("shared data: Chaste airway .node/.edge pair", "[read_node_edge][data]")
+{
+  const fs::path stem = fs::path(CGAL_TUBES_SHARED_DATA) / "vessels" / "chaste_top_of_tree";
+  if(!fs::exists(stem.string() + ".node"))
+  {
+    WARN("Chaste node/edge pair absent; skipped");
+    return;
+  }
+  auto data_lines = [](const std::string& p) {
+    std::ifstream in(p);
+    std::string line;
+    long count = -1;  // the header line is not data
+    while(std::getline(in, line))
+      if(line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t\r")] != '#') ++count;
+    return count;
+  };
+  const long nodes = data_lines(stem.string() + ".node"), edges = data_lines(stem.string() + ".edge");
+  CHECK(nodes == 31);  // SOURCES.md
+  CHECK(edges == 30);
+  for(const std::string ext : {".node", ".edge"})
+  {
+    const auto in = CGAL_tubes::IO::read_node_edge<Epick>(stem.string() + ext);
+    CHECK(num_vertices(in.graph) == std::size_t(nodes));
+    CHECK(num_edges(in.graph) == std::size_t(edges));
+    CHECK(in.warnings.empty());
+    CHECK(in.graph[vertex_with_id(in.graph, 1)].radius == Approx(8.8));
+    std::size_t tips = 0, bifurcations = 0;
+    for(std::size_t v = 0; v < num_vertices(in.graph); ++v)
+    {
+      if(degree(v, in.graph) == 1) ++tips;
+      if(degree(v, in.graph) == 3) ++bifurcations;
+    }
+    CHECK(tips == 16);  // degree-1 nodes (SOURCES.md: 16 tips, inlet included)
+    CHECK(bifurcations == 14);
+  }
+}

@@ -1,0 +1,764 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// Stage 2 (paper 3.3, DESIGN.md 5): simplex geometry, the deformable model, external forces.
+
+#include <CGAL_tubes/Centerline_graph.h>
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/External_force.h>
+#include <CGAL_tubes/internal/simplex_geometry.h>
+#include <CGAL_tubes/refine_tube_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+#include <vector>
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SC = CGAL::Simple_cartesian<double>;
+using Epick_SM = CGAL::Surface_mesh<Epick::Point_3>;
+using Epick_PH = CGAL::Polyhedron_3<Epick>;
+using SC_SM = CGAL::Surface_mesh<SC::Point_3>;
+const double pi = 3.14159265358979323846;
+
+template <typename Mesh>
+using Point_of = typename boost::property_traits<
+  typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+template <typename Mesh>
+using Kernel_of = typename CGAL::Kernel_traits<Point_of<Mesh>>::Kernel;
+
+// ---------- fixtures: simplex meshes as duals of closed oriented triangle meshes ----------
+
+struct Tri_mesh
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int, 3>> triangles; // counter-clockwise seen from outside
+};
+
+// Subdivided icosahedron on the unit sphere.
+Tri_mesh icosphere(int subdivisions)
+{
+  Tri_mesh m;
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  m.points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  m.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                 {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                 {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  auto normalize = [](std::array<double, 3> p) {
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return std::array<double, 3>{{p[0] / l, p[1] / l, p[2] / l}};
+  };
+  for(auto& p : m.points) p = normalize(p);
+  for(int s = 0; s < subdivisions; ++s)
+  {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      const auto& p = m.points[a];
+      const auto& q = m.points[b];
+      m.points.push_back(normalize({{p[0] + q[0], p[1] + q[1], p[2] + q[2]}}));
+      return mid[key] = int(m.points.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    for(const auto& tr : m.triangles)
+    {
+      const int a = midpoint(tr[0], tr[1]), b = midpoint(tr[1], tr[2]), c = midpoint(tr[2], tr[0]);
+      next.push_back({{tr[0], a, c}});
+      next.push_back({{tr[1], b, a}});
+      next.push_back({{tr[2], c, b}});
+      next.push_back({{a, b, c}});
+    }
+    m.triangles = next;
+  }
+  return m;
+}
+
+// Closed cylinder of radius 1 along z in [0, length]: `rings` rings of n vertices (each ring turned
+// by half a step), a flat fan at each end.
+Tri_mesh capped_cylinder(int n, int rings, double length)
+{
+  Tri_mesh m;
+  for(int k = 0; k < rings; ++k)
+    for(int j = 0; j < n; ++j)
+    {
+      const double a = 2 * pi * (j + 0.5 * k) / n;
+      m.points.push_back({{std::cos(a), std::sin(a), length * k / (rings - 1)}});
+    }
+  const int bottom = int(m.points.size());
+  m.points.push_back({{0, 0, 0}});
+  const int top = int(m.points.size());
+  m.points.push_back({{0, 0, length}});
+  auto v = [n](int k, int j) { return k * n + (j % n); };
+  for(int k = 0; k + 1 < rings; ++k)
+    for(int j = 0; j < n; ++j)
+    {
+      m.triangles.push_back({{v(k, j), v(k, j + 1), v(k + 1, j)}});
+      m.triangles.push_back({{v(k, j + 1), v(k + 1, j + 1), v(k + 1, j)}});
+    }
+  for(int j = 0; j < n; ++j)
+  {
+    m.triangles.push_back({{bottom, v(0, j + 1), v(0, j)}});
+    m.triangles.push_back({{top, v(rings - 1, j), v(rings - 1, j + 1)}});
+  }
+  return m;
+}
+
+// The dual simplex mesh: one vertex per triangle (placed by `place(centroid)`), one face per vertex.
+template <typename Mesh, typename Place>
+void make_dual(const Tri_mesh& t, Mesh& mesh, const Place& place)
+{
+  using P = Point_of<Mesh>;
+  using vd = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  auto vpm = get(CGAL::vertex_point, mesh);
+  std::vector<vd> dual;
+  std::map<std::pair<int, int>, int> tri_of_edge; // directed edge -> triangle
+  std::vector<int> some_tri(t.points.size(), -1);
+  for(std::size_t i = 0; i < t.triangles.size(); ++i)
+  {
+    const auto& tr = t.triangles[i];
+    std::array<double, 3> c{{0, 0, 0}};
+    for(int j = 0; j < 3; ++j)
+    {
+      for(int k = 0; k < 3; ++k) c[k] += t.points[tr[j]][k] / 3;
+      tri_of_edge[{tr[j], tr[(j + 1) % 3]}] = int(i);
+      some_tri[tr[j]] = int(i);
+    }
+    const std::array<double, 3> q = place(c);
+    dual.push_back(add_vertex(mesh));
+    put(vpm, dual.back(), P(q[0], q[1], q[2]));
+  }
+  for(std::size_t v = 0; v < t.points.size(); ++v)
+  {
+    // Around v: triangle (v, x, y) is followed by the triangle holding the directed edge (v, y).
+    std::vector<vd> face;
+    const int first = some_tri[v];
+    int cur = first;
+    do
+    {
+      face.push_back(dual[cur]);
+      const auto& tr = t.triangles[cur];
+      int j = 0;
+      while(tr[j] != int(v)) ++j;
+      cur = tri_of_edge.at({int(v), tr[(j + 2) % 3]});
+    } while(cur != first);
+    REQUIRE(CGAL::Euler::add_face(face, mesh) != boost::graph_traits<Mesh>::null_face());
+  }
+}
+
+template <typename Mesh>
+void simplex_sphere(Mesh& mesh, int subdivisions, double radius = 1)
+{
+  make_dual(icosphere(subdivisions), mesh, [&](std::array<double, 3> c) {
+    const double l = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    return std::array<double, 3>{{radius * c[0] / l, radius * c[1] / l, radius * c[2] / l}};
+  });
+}
+
+// A closed simplex tube of radius `radius`: hexagons on the side, an n-gon at each end.
+template <typename Mesh>
+void simplex_tube(Mesh& mesh, int n, int rings, double length, double radius)
+{
+  make_dual(capped_cylinder(n, rings, length), mesh, [&](std::array<double, 3> c) {
+    const double l = std::hypot(c[0], c[1]);
+    const bool cap = c[2] < 1e-9 || c[2] > length - 1e-9;
+    const double s = cap ? radius : radius / l; // side vertices on the cylinder
+    return std::array<double, 3>{{s * c[0], s * c[1], c[2]}};
+  });
+}
+
+template <typename Mesh>
+void perturb(Mesh& mesh, double amplitude, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-amplitude, amplitude);
+  auto vpm = get(CGAL::vertex_point, mesh);
+  for(auto v : vertices(mesh))
+  {
+    const auto p = get(vpm, v);
+    const double dx = u(rng), dy = u(rng), dz = u(rng);
+    put(vpm, v, Point_of<Mesh>(p.x() + dx, p.y() + dy, p.z() + dz));
+  }
+}
+
+template <typename Mesh>
+std::vector<Point_of<Mesh>> positions(const Mesh& mesh)
+{
+  std::vector<Point_of<Mesh>> out;
+  for(auto v : vertices(mesh)) out.push_back(get(CGAL::vertex_point, mesh, v));
+  return out;
+}
+
+// Independent check: fan-triangulate into an Epick Surface_mesh and ask PMP.
+template <typename Mesh>
+bool fan_self_intersects(const Mesh& mesh)
+{
+  Epick_SM tm;
+  std::map<typename boost::graph_traits<Mesh>::vertex_descriptor, Epick_SM::Vertex_index> vmap;
+  for(auto v : vertices(mesh))
+  {
+    const auto p = get(CGAL::vertex_point, mesh, v);
+    vmap[v] = tm.add_vertex(Epick::Point_3(p.x(), p.y(), p.z()));
+  }
+  for(auto f : faces(mesh))
+  {
+    std::vector<Epick_SM::Vertex_index> poly;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) poly.push_back(vmap[v]);
+    for(std::size_t j = 1; j + 1 < poly.size(); ++j) tm.add_face(poly[0], poly[j], poly[j + 1]);
+  }
+  return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
+}
+
+template <typename Mesh>
+bool all_degree_3(const Mesh& mesh)
+{
+  for(auto v : vertices(mesh))
+    if(CGAL::halfedges_around_target(v, mesh).size() != 3) return false;
+  return true;
+}
+
+// Geometry of every vertex, for statistics.
+template <typename Mesh>
+std::vector<CGAL_tubes::internal::Simplex_vertex_geometry<Kernel_of<Mesh>>> all_geometry(const Mesh& mesh)
+{
+  std::vector<CGAL_tubes::internal::Simplex_vertex_geometry<Kernel_of<Mesh>>> out;
+  for(auto v : vertices(mesh))
+  {
+    const auto q = CGAL_tubes::simplex_neighbors(v, mesh);
+    auto P = [&](auto w) { return get(CGAL::vertex_point, mesh, w); };
+    out.push_back(CGAL_tubes::internal::simplex_vertex_geometry(P(v), P(q[0]), P(q[1]), P(q[2])));
+  }
+  return out;
+}
+
+template <typename G>
+double phi_variance(const std::vector<G>& g)
+{
+  double m = 0, s = 0;
+  for(const auto& x : g) m += x.phi;
+  m /= double(g.size());
+  for(const auto& x : g) s += (x.phi - m) * (x.phi - m);
+  return s / double(g.size());
+}
+
+// Pulls every vertex onto the sphere of radius `radius` centred at the origin.
+template <typename K>
+struct Sphere_force
+{
+  double radius = 1;
+  typename K::Vector_3 operator()(const typename K::Point_3& p, const typename K::Vector_3&, std::size_t) const
+  {
+    const typename K::Vector_3 v = p - CGAL::ORIGIN;
+    const double l = std::sqrt(v.squared_length());
+    return (radius / l - 1) * v;
+  }
+};
+
+// A bumpy sphere: radius 1 + a sin(k x) sin(k y) sin(k z) along each ray (the "data").
+template <typename K>
+struct Bumpy_sphere_force
+{
+  double a = 0.08, k = 7;
+  double radius_at(const typename K::Vector_3& u) const
+  {
+    return 1 + a * std::sin(k * u.x()) * std::sin(k * u.y()) * std::sin(k * u.z());
+  }
+  typename K::Vector_3 operator()(const typename K::Point_3& p, const typename K::Vector_3&, std::size_t) const
+  {
+    const typename K::Vector_3 v = p - CGAL::ORIGIN;
+    const double l = std::sqrt(v.squared_length());
+    return (radius_at(v / l) / l - 1) * v;
+  }
+  double error(const typename K::Point_3& p) const
+  {
+    const typename K::Vector_3 v = p - CGAL::ORIGIN;
+    const double l = std::sqrt(v.squared_length());
+    return std::abs(l - radius_at(v / l));
+  }
+};
+
+template <typename Mesh>
+std::pair<double, double> radius_error(const Mesh& mesh, double radius) // (mean, max) of |r - radius|
+{
+  double s = 0, mx = 0;
+  std::size_t n = 0;
+  for(const auto& p : positions(mesh))
+  {
+    const double e = std::abs(std::sqrt(CGAL::to_double((p - CGAL::ORIGIN).squared_length())) - radius);
+    s += e;
+    mx = std::max(mx, e);
+    ++n;
+  }
+  return {s / double(n), mx};
+}
+
+} // namespace
+
+using CGAL_tubes::internal::simplex_height;
+using CGAL_tubes::internal::simplex_height_tan_form;
+using CGAL_tubes::internal::simplex_vertex_geometry;
+
+// ------------------------------------ simplex geometry ------------------------------------
+
+TEST_CASE("simplex geometry of a regular tetrahedral corner", "[simplex_geometry]")
+{
+  using P = Epick::Point_3;
+  const P p1(1, 0, 0), p2(std::cos(2 * pi / 3), std::sin(2 * pi / 3), 0),
+    p3(std::cos(4 * pi / 3), std::sin(4 * pi / 3), 0);
+  const P p(0, 0, std::sqrt(2.0)); // apex of the regular tetrahedron of edge sqrt(3)
+  const auto g = simplex_vertex_geometry(p, p1, p2, p3);
+  CHECK_FALSE(g.degenerate);
+  CHECK(g.normal.z() == Approx(1));
+  CHECK(g.normal.x() == Approx(0).margin(1e-15));
+  CHECK(g.projection.z() == Approx(0).margin(1e-15));
+  for(int j = 0; j < 3; ++j) CHECK(g.eps[j] == Approx(1.0 / 3));
+  CHECK(g.circumradius == Approx(1));
+  CHECK(std::sqrt(CGAL::squared_distance(g.circumcenter, P(0, 0, 0))) == Approx(0).margin(1e-15));
+  CHECK(g.d == Approx(0).margin(1e-15));
+  CHECK(g.height == Approx(std::sqrt(2.0)));
+  CHECK(g.sphere_radius == Approx(3 * std::sqrt(2.0) / 4)); // circumradius of the tetrahedron
+  CHECK(g.phi == Approx(std::acos(-1.0 / 3)));              // obtuse: 109.47 degrees
+  CHECK(simplex_height(g.circumradius, g.d, g.phi) == Approx(g.height));
+  CHECK(simplex_height_tan_form(g.circumradius, g.d, g.phi) == Approx(g.height));
+  // Reversed orientation: the normal flips, P lies below, phi changes sign.
+  const auto h = simplex_vertex_geometry(p, p1, p3, p2);
+  CHECK(h.normal.z() == Approx(-1));
+  CHECK(h.height == Approx(-std::sqrt(2.0)));
+  CHECK(h.phi == Approx(-std::acos(-1.0 / 3)));
+  CHECK(simplex_height(h.circumradius, h.d, h.phi) == Approx(h.height));
+}
+
+TEST_CASE("simplex geometry of a flat vertex", "[simplex_geometry]")
+{
+  using P = Epick::Point_3;
+  const P p1(1, 0, 0), p2(-0.5, std::sqrt(3.0) / 2, 0), p3(-0.5, -std::sqrt(3.0) / 2, 0);
+  const P p(0.1, 0.2, 0);
+  const auto g = simplex_vertex_geometry(p, p1, p2, p3);
+  CHECK(g.phi == 0);
+  CHECK(g.height == 0);
+  CHECK(std::isinf(g.sphere_radius));
+  CHECK(g.projection == p);
+  CHECK(g.eps[0] == Approx(0.4));
+  CHECK(g.eps[1] == Approx(0.3 + 0.2 / std::sqrt(3.0)));
+  CHECK(g.eps[2] == Approx(0.3 - 0.2 / std::sqrt(3.0)));
+  CHECK(g.d == Approx(std::sqrt(0.05)));
+  CHECK(simplex_height(g.circumradius, g.d, g.phi) == 0);
+  // Outside the circumcircle, still in the plane: phi = 0 by definition, no NaN.
+  const auto o = simplex_vertex_geometry(P(3, 1, 0), p1, p2, p3);
+  CHECK(o.phi == 0);
+  CHECK(o.height == 0);
+  CHECK(simplex_height(o.circumradius, o.d, o.phi) == 0);
+}
+
+TEST_CASE("simplex geometry of a vertex on a sphere", "[simplex_geometry]")
+{
+  using P = Epick::Point_3;
+  const double rho = 2, s3 = std::sqrt(3.0);
+  auto on_circle = [&](double deg, double z) {
+    return P(s3 * std::cos(deg * pi / 180), s3 * std::sin(deg * pi / 180), z);
+  };
+  const double th = 20 * pi / 180, az = 40 * pi / 180;
+  const P p(rho * std::sin(th) * std::cos(az), rho * std::sin(th) * std::sin(az), rho * std::cos(th));
+  SECTION("acute: the neighbours' plane cuts the sphere above its centre")
+  {
+    // Circle z = 1 of the sphere |x| = 2 (radius sqrt 3); a scalene triangle on it.
+    const auto g = simplex_vertex_geometry(p, on_circle(0, 1), on_circle(100, 1), on_circle(230, 1));
+    CHECK(g.sphere_radius == Approx(rho));
+    CHECK(g.circumradius == Approx(s3));
+    CHECK(g.circumcenter.z() == Approx(1));
+    CHECK(g.circumcenter.x() == Approx(0).margin(1e-14));
+    CHECK(g.phi == Approx(pi / 3)); // sin phi = sqrt(3)/2, centre on the other side of the plane
+    CHECK(g.height == Approx(rho * std::cos(th) - 1));
+    CHECK(g.d == Approx(rho * std::sin(th)));
+    CHECK(g.eps[0] + g.eps[1] + g.eps[2] == Approx(1));
+    const auto f = CGAL::ORIGIN + (g.eps[0] * (on_circle(0, 1) - CGAL::ORIGIN)
+                                   + g.eps[1] * (on_circle(100, 1) - CGAL::ORIGIN)
+                                   + g.eps[2] * (on_circle(230, 1) - CGAL::ORIGIN));
+    CHECK(std::sqrt(CGAL::squared_distance(f, g.projection)) == Approx(0).margin(1e-14));
+    CHECK(simplex_height(g.circumradius, g.d, g.phi) == Approx(g.height));
+  }
+  SECTION("obtuse: P beyond the hemisphere")
+  {
+    const auto g = simplex_vertex_geometry(p, on_circle(0, -1), on_circle(100, -1), on_circle(230, -1));
+    CHECK(g.sphere_radius == Approx(rho));
+    CHECK(g.phi == Approx(2 * pi / 3));
+    CHECK(g.height == Approx(rho * std::cos(th) + 1));
+    CHECK(simplex_height(g.circumradius, g.d, g.phi) == Approx(g.height));
+    CHECK(simplex_height_tan_form(g.circumradius, g.d, g.phi) == Approx(g.height));
+  }
+}
+
+TEST_CASE("L(r, d, phi) reproduces the height whenever F is inside the circumcircle", "[simplex_geometry]")
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  using P = Epick::Point_3;
+  int tested = 0, obtuse = 0;
+  for(int i = 0; i < 2000; ++i)
+  {
+    const P p1(u(rng), u(rng), u(rng)), p2(u(rng), u(rng), u(rng)), p3(u(rng), u(rng), u(rng));
+    const P p(u(rng) * 2, u(rng) * 2, u(rng) * 2);
+    const auto g = simplex_vertex_geometry(p, p1, p2, p3);
+    if(g.degenerate || g.d > g.circumradius) continue;
+    ++tested;
+    if(std::abs(g.phi) > pi / 2) ++obtuse;
+    INFO("r " << g.circumradius << " d " << g.d << " phi " << g.phi);
+    CHECK(simplex_height(g.circumradius, g.d, g.phi) == Approx(g.height).margin(1e-9));
+    if(std::abs(std::abs(g.phi) - pi / 2) > 1e-3)
+      CHECK(simplex_height_tan_form(g.circumradius, g.d, g.phi) == Approx(g.height).margin(1e-9));
+    // sin(phi) = (r / R) sign(h)
+    CHECK(std::sin(g.phi) == Approx(g.circumradius / g.sphere_radius * (g.height > 0 ? 1 : -1)).margin(1e-12));
+  }
+  CHECK(tested > 200);
+  CHECK(obtuse > 20);
+  // phi = +-pi/2 (P on the hemisphere) is finite, where the tan form is not usable.
+  CHECK(simplex_height(1.0, 0.6, pi / 2) == Approx(0.8));
+  CHECK(simplex_height(1.0, 1.0, pi / 2) == 0);
+  CHECK(std::isfinite(simplex_height(1.0, 0.5, pi)));
+  CHECK(std::isfinite(simplex_height(1.0, 2.0, 2.5)));
+}
+
+TEST_CASE("degenerate neighbours give finite geometry", "[simplex_geometry]")
+{
+  using P = Epick::Point_3;
+  const auto g = simplex_vertex_geometry(P(0, 1, 0), P(0, 0, 0), P(1, 0, 0), P(2, 0, 0));
+  CHECK(g.degenerate);
+  CHECK(g.phi == 0);
+  CHECK(g.normal == Epick::Vector_3(0, 0, 0));
+  CHECK(std::isfinite(g.circumradius));
+  const auto z = simplex_vertex_geometry(P(0, 0, 0), P(0, 0, 0), P(0, 0, 0), P(0, 0, 0));
+  CHECK(z.degenerate);
+  CHECK(std::isfinite(z.d));
+  // The internal force stays finite (metric part only).
+  const auto f = CGAL_tubes::internal::simplex_internal_force(g, P(0, 0, 0), P(1, 0, 0), P(2, 0, 0),
+                                                              {{1.0 / 3, 1.0 / 3, 1.0 / 3}}, 0.0);
+  CHECK(f.tangential == Epick::Vector_3(1, -1, 0));
+  CHECK(f.normal == Epick::Vector_3(0, 0, 0));
+}
+
+TEST_CASE("neighbour order gives outward normals", "[simplex_geometry]")
+{
+  Epick_SM sm;
+  simplex_sphere(sm, 2);
+  for(const auto& g : all_geometry(sm)) REQUIRE(g.phi > 0); // convex everywhere
+  Epick_PH ph;
+  simplex_tube(ph, 10, 6, 4.0, 1.0);
+  std::size_t positive = 0, n = 0;
+  for(auto v : vertices(ph))
+  {
+    const auto q = CGAL_tubes::simplex_neighbors(v, ph);
+    const auto p = v->point();
+    const auto g = simplex_vertex_geometry(p, q[0]->point(), q[1]->point(), q[2]->point());
+    const Epick::Vector_3 radial(p.x(), p.y(), 0);
+    if(p.z() > 0.5 && p.z() < 3.5) { ++n; if(g.normal * radial > 0) ++positive; }
+  }
+  CHECK(n > 0);
+  CHECK(positive == n);
+}
+
+// ------------------------------------ internal force ------------------------------------
+
+TEST_CASE("the normal part of the internal force acts", "[internal_force]")
+{
+  using P = Epick::Point_3;
+  // A vertex sticking out of a flat neighbourhood: its target angle (mean over a flat ring) is
+  // smaller than its own, so the normal force pulls it back towards the plane.
+  const P p1(1, 0, 0), p2(-0.5, std::sqrt(3.0) / 2, 0), p3(-0.5, -std::sqrt(3.0) / 2, 0);
+  const P p(0.05, 0, 0.5);
+  const auto g = simplex_vertex_geometry(p, p1, p2, p3);
+  const double phi_t = g.phi / 4;
+  const auto f = CGAL_tubes::internal::simplex_internal_force(g, p1, p2, p3, {{1.0 / 3, 1.0 / 3, 1.0 / 3}}, phi_t);
+  CHECK(f.normal.z() < -0.1);
+  // Exactly: L(1, 0, phi/4) - h, since the target projection is the circumcentre.
+  CHECK(f.normal.z() == Approx(std::tan(phi_t / 2) - 0.5));
+  CHECK(f.tangential.x() == Approx(-0.05));
+  // With the target angle equal to the vertex's own and F~ = F (d~ = d), the normal force vanishes.
+  const auto g2 = simplex_vertex_geometry(P(0, 0, 0.5), p1, p2, p3);
+  const auto f2 = CGAL_tubes::internal::simplex_internal_force(g2, p1, p2, p3, {{1.0 / 3, 1.0 / 3, 1.0 / 3}}, g2.phi);
+  CHECK(std::sqrt(f2.normal.squared_length()) == Approx(0).margin(1e-14));
+}
+
+// ------------------------------------ the deformable model ------------------------------------
+
+TEMPLATE_TEST_CASE("a perturbed simplex sphere converges to the sphere", "[refine]", Epick_SM, Epick_PH, SC_SM)
+{
+  using K = Kernel_of<TestType>;
+  TestType mesh;
+  simplex_sphere(mesh, 2); // 320 vertices
+  const std::size_t nv = num_vertices(mesh), ne = num_edges(mesh), nf = num_faces(mesh);
+  perturb(mesh, 0.04, 3);
+  const double before = radius_error(mesh, 1).first;
+  CGAL_tubes::Refinement_parameters p;
+  std::vector<CGAL_tubes::Refinement_iteration_stats> seen;
+  const auto report = CGAL_tubes::refine_tube_mesh(
+    mesh, Sphere_force<K>{1.0}, p,
+    CGAL::parameters::visitor([&](const CGAL_tubes::Refinement_iteration_stats& s) { seen.push_back(s); }));
+  INFO("iterations " << report.iterations << " max displacement " << report.max_displacement);
+  CHECK(report.converged);
+  CHECK(report.iterations <= p.iterations);
+  CHECK(report.max_displacement < p.tolerance * report.mean_edge_length);
+  CHECK(report.valid);
+  CHECK(seen.size() == report.iterations);
+  CHECK(report.stats.size() == report.iterations);
+  const auto after = radius_error(mesh, 1);
+  CHECK(after.first < before / 10);
+  CHECK(after.second < 0.01);
+  // Topology untouched, still a closed simplex mesh, no self-intersection.
+  CHECK(num_vertices(mesh) == nv);
+  CHECK(num_edges(mesh) == ne);
+  CHECK(num_faces(mesh) == nf);
+  CHECK(all_degree_3(mesh));
+  CHECK(CGAL::is_valid_polygon_mesh(mesh));
+  CHECK(CGAL::is_closed(mesh));
+  CHECK_FALSE(fan_self_intersects(mesh));
+}
+
+TEST_CASE("regularisation evens out the vertices", "[refine]")
+{
+  // No data force: the metric part pulls each vertex over the centroid of its neighbours.
+  Epick_SM mesh;
+  simplex_sphere(mesh, 2);
+  perturb(mesh, 0.03, 11);
+  auto spread = [](const Epick_SM& m) {
+    double s = 0;
+    for(const auto& g : all_geometry(m))
+      for(double e : g.eps) s += (e - 1.0 / 3) * (e - 1.0 / 3);
+    return s;
+  };
+  const double before = spread(mesh);
+  CGAL_tubes::Refinement_parameters p;
+  p.iterations = 30;
+  CGAL_tubes::refine_tube_mesh(mesh, CGAL_tubes::Null_external_force<Epick>(), p);
+  CHECK(spread(mesh) < before / 4);
+}
+
+TEST_CASE("alpha, beta and rigidity act in the expected direction", "[refine]")
+{
+  // Data = a bumpy sphere. More alpha or more rigidity: smoother (lower variance of phi).
+  // More beta: closer to the data.
+  const Bumpy_sphere_force<Epick> data;
+  auto run = [&](double alpha, double beta, std::size_t rigidity) {
+    Epick_SM mesh;
+    simplex_sphere(mesh, 2);
+    CGAL_tubes::Refinement_parameters p;
+    p.alpha = alpha;
+    p.beta = beta;
+    p.rigidity = rigidity;
+    p.iterations = 150;
+    CGAL_tubes::refine_tube_mesh(mesh, data, p);
+    double err = 0;
+    for(const auto& x : positions(mesh)) err += data.error(x);
+    return std::make_pair(phi_variance(all_geometry(mesh)), err / double(num_vertices(mesh)));
+  };
+  const auto base = run(0.3, 0.2, 1);
+  const auto stiff = run(0.9, 0.2, 1);
+  const auto rigid = run(0.3, 0.2, 3);
+  const auto greedy = run(0.3, 0.6, 1);
+  INFO("base " << base.first << " " << base.second << " stiff " << stiff.first << " " << stiff.second
+       << " rigid " << rigid.first << " " << rigid.second << " greedy " << greedy.first << " " << greedy.second);
+  CHECK(stiff.first < base.first);
+  CHECK(rigid.first < base.first);
+  CHECK(greedy.second < base.second);
+  CHECK(stiff.second > base.second);
+}
+
+TEST_CASE("the normal internal force changes the result", "[refine]")
+{
+  const Bumpy_sphere_force<Epick> data;
+  auto run = [&](bool normal) {
+    Epick_SM mesh;
+    simplex_sphere(mesh, 2);
+    CGAL_tubes::Refinement_parameters p;
+    p.use_normal_internal_force = normal;
+    p.iterations = 100;
+    CGAL_tubes::refine_tube_mesh(mesh, data, p);
+    return std::make_pair(positions(mesh), phi_variance(all_geometry(mesh)));
+  };
+  const auto with = run(true), without = run(false);
+  double diff = 0;
+  for(std::size_t i = 0; i < with.first.size(); ++i)
+    diff = std::max(diff, std::sqrt(CGAL::squared_distance(with.first[i], without.first[i])));
+  INFO("max difference " << diff << " phi variance with " << with.second << " without " << without.second);
+  CHECK(diff > 1e-3);
+  CHECK(with.second < without.second); // the shape term smooths
+}
+
+TEST_CASE("sequential and parallel runs are identical", "[refine]")
+{
+  auto run = [](bool parallel) {
+    Epick_SM mesh;
+    simplex_sphere(mesh, 3); // 1280 vertices: several TBB chunks
+    perturb(mesh, 0.01, 5);
+    CGAL_tubes::Refinement_parameters p;
+    p.parallel = parallel;
+    p.iterations = 20;
+    p.tolerance = 0;
+    CGAL_tubes::refine_tube_mesh(mesh, Bumpy_sphere_force<Epick>(), p);
+    return positions(mesh);
+  };
+  const auto a = run(false), b = run(true);
+  REQUIRE(a.size() == b.size());
+  std::size_t same = 0;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    if(a[i].x() == b[i].x() && a[i].y() == b[i].y() && a[i].z() == b[i].z()) ++same;
+  CHECK(same == a.size());
+}
+
+TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refine][safety]")
+{
+  // Flattening the sphere onto z = 0 would make the two caps meet; random kicks fold faces.
+  Epick_SM mesh;
+  simplex_sphere(mesh, 2);
+  const auto flatten = [](const Epick::Point_3& p, const Epick::Vector_3&, std::size_t) {
+    return Epick::Vector_3(0, 0, -4 * p.z());
+  };
+  CGAL_tubes::Refinement_parameters p;
+  p.iterations = 200;
+  p.alpha = 0.05;
+  p.beta = 1;
+  p.max_step_fraction = 0.5;
+  p.check_every = 3;
+  const auto r = CGAL_tubes::refine_tube_mesh(mesh, flatten, p);
+  INFO("back-offs " << r.back_offs << " iterations " << r.iterations);
+  CHECK(r.back_offs > 0);
+  CHECK(r.valid);
+  CHECK_FALSE(fan_self_intersects(mesh));
+  CHECK(all_degree_3(mesh));
+
+  Epick_SM mesh2;
+  simplex_sphere(mesh2, 2);
+  std::vector<Epick::Vector_3> kick;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for(std::size_t i = 0; i < num_vertices(mesh2); ++i) kick.emplace_back(u(rng), u(rng), u(rng));
+  const auto random_kick = [&](const Epick::Point_3&, const Epick::Vector_3&, std::size_t i) { return kick[i]; };
+  p.alpha = 0;
+  p.iterations = 40;
+  p.check_every = 0; // only the final check
+  const auto r2 = CGAL_tubes::refine_tube_mesh(mesh2, random_kick, p);
+  CHECK(r2.back_offs > 0);
+  CHECK_FALSE(fan_self_intersects(mesh2));
+  std::ostringstream os;
+  r2.write_json(os);
+  CHECK(os.str().find("\"back_offs\":" + std::to_string(r2.back_offs)) != std::string::npos);
+}
+
+TEST_CASE("per-vertex weights and input checks", "[refine]")
+{
+  Epick_SM mesh;
+  simplex_sphere(mesh, 1);
+  perturb(mesh, 0.05, 2);
+  const auto start = positions(mesh);
+  CGAL_tubes::Refinement_parameters p;
+  p.alpha_per_vertex.assign(num_vertices(mesh), 0.0);
+  p.beta_per_vertex.assign(num_vertices(mesh), 0.0);
+  p.gamma = 1;
+  p.alpha_per_vertex[7] = 0.5; // only vertex 7 may move
+  p.iterations = 5;
+  CGAL_tubes::refine_tube_mesh(mesh, Sphere_force<Epick>{1.0}, p);
+  const auto end = positions(mesh);
+  for(std::size_t i = 0; i < end.size(); ++i)
+    if(i == 7) CHECK(end[i] != start[i]);
+    else CHECK(end[i] == start[i]);
+  p.beta_per_vertex.resize(3);
+  CHECK_THROWS_AS(CGAL_tubes::refine_tube_mesh(mesh, Sphere_force<Epick>{1.0}, p), std::invalid_argument);
+  // A triangle mesh is not a simplex mesh (degree 6 vertices).
+  Epick_SM tri;
+  CGAL::make_icosahedron<Epick_SM, Epick::Point_3>(tri);
+  CHECK_THROWS_AS(CGAL_tubes::refine_tube_mesh(tri, Sphere_force<Epick>{1.0}), std::invalid_argument);
+}
+
+TEST_CASE("vertex_point_map is honoured and a visitor can stop", "[refine]")
+{
+  Epick_SM mesh;
+  simplex_sphere(mesh, 1);
+  auto other = mesh.add_property_map<Epick_SM::Vertex_index, Epick::Point_3>("v:other").first;
+  for(auto v : vertices(mesh)) other[v] = Epick::Point_3(0, 0, 0) + 2 * (mesh.point(v) - CGAL::ORIGIN);
+  const auto internal_before = positions(mesh);
+  std::size_t calls = 0;
+  const auto r = CGAL_tubes::refine_tube_mesh(
+    mesh, Sphere_force<Epick>{1.0}, CGAL_tubes::Refinement_parameters(),
+    CGAL::parameters::vertex_point_map(other).visitor([&](const CGAL_tubes::Refinement_iteration_stats&) {
+      return ++calls < 3;
+    }));
+  CHECK(calls == 3);
+  CHECK(r.iterations == 3);
+  CHECK_FALSE(r.converged);
+  CHECK(positions(mesh) == internal_before);   // the internal points did not move
+  double mean = 0;
+  for(auto v : vertices(mesh)) mean += std::sqrt((other[v] - CGAL::ORIGIN).squared_length());
+  CHECK(mean / double(num_vertices(mesh)) < 2); // the radius-2 copy moved towards radius 1
+}
+
+TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 1", "[refine][centerline]",
+                   Epick_SM, Epick_PH)
+{
+  using K = Kernel_of<TestType>;
+  // Built directly: make_centerline_topology() does not compile in a unit that includes
+  // CGAL/boost/graph/iterator.h (reported), and only the topology matters here.
+  const double length = 6;
+  CGAL_tubes::Centerline_topology<K> topo;
+  topo.nodes.resize(2);
+  topo.nodes[0].sample.point = typename K::Point_3(0, 0, 0);
+  topo.nodes[1].sample.point = typename K::Point_3(0, 0, length);
+  topo.nodes[0].sample.radius = topo.nodes[1].sample.radius = 1;
+  topo.links.resize(1);
+  topo.links[0].source = 0;
+  topo.links[0].target = 1;
+  topo.nodes[0].links = {0};
+  topo.nodes[1].links = {0};
+  topo.orient_from_roots({0});
+  topo.compute_normals(false);
+  TestType mesh;
+  simplex_tube(mesh, 16, 17, length, 0.8);
+  const std::size_t nv = num_vertices(mesh);
+  const CGAL_tubes::Centerline_external_force<K> force(topo);
+  const auto report = CGAL_tubes::refine_tube_mesh(mesh, force, CGAL_tubes::Refinement_parameters());
+  INFO("iterations " << report.iterations << " converged " << report.converged);
+  double mean = 0, worst = 0;
+  std::size_t n = 0;
+  for(const auto& p : positions(mesh))
+    if(p.z() > 0.25 * length && p.z() < 0.75 * length)
+    {
+      const double r = std::hypot(p.x(), p.y());
+      mean += r;
+      worst = std::max(worst, std::abs(r - 1));
+      ++n;
+    }
+  REQUIRE(n > 0);
+  mean /= double(n);
+  INFO("mean radius " << mean << " worst " << worst);
+  CHECK(mean == Approx(1).margin(0.01));
+  CHECK(worst < 0.03);
+  CHECK(num_vertices(mesh) == nv);
+  CHECK(all_degree_3(mesh));
+  CHECK_FALSE(fan_self_intersects(mesh));
+  // The normal-only variant moves the side the same way.
+  TestType mesh2;
+  simplex_tube(mesh2, 16, 17, length, 0.8);
+  CGAL_tubes::refine_tube_mesh(mesh2, CGAL_tubes::Centerline_external_force<K>(topo, true),
+                               CGAL_tubes::Refinement_parameters());
+  double mean2 = 0;
+  std::size_t n2 = 0;
+  for(const auto& p : positions(mesh2))
+    if(p.z() > 0.25 * length && p.z() < 0.75 * length) { mean2 += std::hypot(p.x(), p.y()); ++n2; }
+  CHECK(mean2 / double(n2) == Approx(1).margin(0.02));
+}

@@ -1,0 +1,829 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of the ideal surface, the triangulation, the validation report and the accuracy metrics
+// (DESIGN sections 6 and 7).
+
+#include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/Centerline_graph.h>
+#include <CGAL_tubes/Centerline_topology.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <utility>
+#include <vector>
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SC = CGAL::Simple_cartesian<double>;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+// A centerline graph from polylines of (point, radius); each polyline shares no vertex with others
+// unless given the same index through `shared`.
+template <typename K>
+struct Polyline_builder
+{
+  CGAL_tubes::Centerline_graph<K> g;
+  std::size_t add(double x, double y, double z, double r)
+  {
+    CGAL_tubes::Centerline_sample<K> s;
+    s.point = typename K::Point_3(x, y, z);
+    s.radius = r;
+    return add_vertex(s, g);
+  }
+  void edge(std::size_t a, std::size_t b) { add_edge(a, b, g); }
+  CGAL_tubes::Centerline_topology<K> topology() const
+  {
+    return CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                CGAL_tubes::centerline_radius_map(g));
+  }
+};
+
+// One round cone between two spheres, as a centerline of one link.
+template <typename K>
+CGAL_tubes::Centerline_topology<K> one_cone(double ax, double ay, double az, double ra, double bx, double by,
+                                            double bz, double rb)
+{
+  Polyline_builder<K> b;
+  const auto i = b.add(ax, ay, az, ra), j = b.add(bx, by, bz, rb);
+  b.edge(i, j);
+  return b.topology();
+}
+
+// Reference: the round cone is the union of the balls lerped between its end balls, and its signed
+// distance is min_t |p - c(t)| - r(t) everywhere (inside too: every interior point's nearest
+// boundary point is on the ball that is tangent there). The function is convex in t.
+double brute_cone_sd(const std::array<double, 3>& p, const std::array<double, 3>& a, double ra,
+                     const std::array<double, 3>& b, double rb)
+{
+  auto f = [&](double t) {
+    double d2 = 0;
+    for(int k = 0; k < 3; ++k) { const double c = a[k] + t * (b[k] - a[k]) - p[k]; d2 += c * c; }
+    return std::sqrt(d2) - (ra + t * (rb - ra));
+  };
+  double lo = 0, hi = 1;
+  for(int it = 0; it < 100; ++it)
+  {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    if(f(m1) < f(m2)) hi = m2; else lo = m1;
+  }
+  return std::min({f(0), f(1), f(0.5 * (lo + hi))});
+}
+
+template <typename P>
+double dist(const P& p, const P& q) { return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))); }
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Ideal surface
+
+TEMPLATE_TEST_CASE("round cone signed distance: hand-computed values", "[ideal]", Epick, SC)
+{
+  using K = TestType;
+  using P = typename K::Point_3;
+  SECTION("cylinder of radius 1 from (0,0,0) to (10,0,0)")
+  {
+    const CGAL_tubes::Ideal_tube_surface<K> s(one_cone<K>(0, 0, 0, 1, 10, 0, 0, 1));
+    REQUIRE(s.number_of_cones() == 1);
+    auto q = s.query(P(5, 0, 0)); // on the axis
+    CHECK(q.signed_distance == Approx(-1));
+    CHECK(dist(q.closest, P(5, 0, 0)) == Approx(1));
+    CHECK(CGAL::to_double(q.closest.x()) == Approx(5));
+    CHECK(q.local_radius == Approx(1));
+    CHECK(q.link == 0);
+    CHECK(q.segment == 0);
+    q = s.query(P(5, 2, 0)); // outside the side
+    CHECK(q.signed_distance == Approx(1));
+    CHECK(dist(q.closest, P(5, 1, 0)) == Approx(0).margin(1e-12));
+    CHECK(s.query(P(3, 0, 1)).signed_distance == Approx(0).margin(1e-12)); // on the surface
+    CHECK(s.query(P(7, 0.3, 0.4)).signed_distance == Approx(-0.5));
+    q = s.query(P(-2, 0, 0)); // beyond the cap at a
+    CHECK(q.signed_distance == Approx(1));
+    CHECK(dist(q.closest, P(-1, 0, 0)) == Approx(0).margin(1e-12));
+    CHECK(q.local_radius == Approx(1));
+    CHECK(s.query(P(12, 0, 0)).signed_distance == Approx(1));
+    CHECK(s.query(P(-1, 1, 0)).signed_distance == Approx(std::sqrt(2.) - 1)); // cap region, diagonal
+    CHECK(s.query(P(10.3, 0, 0.4)).signed_distance == Approx(-0.5));         // inside the cap at b
+    CHECK(s.signed_distance(P(5, 0, 3)) == Approx(2));
+    const CGAL::Bbox_3 bb = s.bbox();
+    CHECK(bb.xmin() == Approx(-1));
+    CHECK(bb.xmax() == Approx(11));
+    CHECK(bb.ymin() == Approx(-1));
+    CHECK(bb.zmax() == Approx(1));
+  }
+  SECTION("tapered cone: ra = 2 at the origin, rb = 1 at (10,0,0)")
+  {
+    const CGAL_tubes::Ideal_tube_surface<K> s(one_cone<K>(0, 0, 0, 2, 10, 0, 0, 1));
+    const double sn = 0.1, cs = std::sqrt(0.99);
+    // Side region: distance to the tangent line through (ra sn, ra cs) with normal (sn, cs).
+    auto q = s.query(P(5, 5, 0));
+    CHECK(q.signed_distance == Approx((5 - 2 * sn) * sn + (5 - 2 * cs) * cs));
+    CHECK(q.local_radius == Approx(1.5)); // axis projection at x = 5
+    CHECK(dist(q.closest, P(5, 5, 0)) == Approx(CGAL::to_double(q.signed_distance)));
+    CHECK(s.query(P(5, 0, 0)).signed_distance == Approx(5 * sn - 2)); // on the axis: -(distance to the side)
+    CHECK(s.query(P(-3, 0, 0)).signed_distance == Approx(1));          // cap of the big sphere
+    CHECK(s.query(P(13, 0, 0)).signed_distance == Approx(2));          // cap of the small sphere
+    CHECK(s.query(P(13, 0, 0)).local_radius == Approx(1));
+    // Tangent point on the small sphere is on the surface.
+    CHECK(s.query(P(10 + 1 * sn, 1 * cs, 0)).signed_distance == Approx(0).margin(1e-12));
+    // Growing cone (ra < rb) is the mirror image.
+    const CGAL_tubes::Ideal_tube_surface<K> m(one_cone<K>(10, 0, 0, 1, 0, 0, 0, 2));
+    CHECK(m.query(P(5, 5, 0)).signed_distance == Approx(CGAL::to_double(q.signed_distance)));
+  }
+  SECTION("one sphere contains the other: the bigger sphere")
+  {
+    const CGAL_tubes::Ideal_tube_surface<K> s(one_cone<K>(0, 0, 0, 3, 1, 0, 0, 1));
+    CHECK(s.query(P(5, 0, 0)).signed_distance == Approx(2));
+    CHECK(s.query(P(0, -5, 0)).signed_distance == Approx(2));
+    CHECK(s.query(P(0, 0, 0)).signed_distance == Approx(-3));
+    CHECK(s.query(P(0, 0, 0)).local_radius == Approx(3));
+    const CGAL_tubes::Ideal_tube_surface<K> t(one_cone<K>(0, 0, 0, 1, 0, 1, 0, 3)); // b contains a
+    CHECK(t.query(P(0, 5, 0)).signed_distance == Approx(1));
+    CHECK(t.query(P(0, -3, 0)).signed_distance == Approx(1));
+    CHECK(t.query(P(0, -3, 0)).closest.y() == Approx(-2));
+  }
+  SECTION("zero-length axis and isolated node")
+  {
+    Polyline_builder<K> b;
+    b.add(1, 2, 3, 0.5); // a node with no link: a sphere
+    const auto i = b.add(0, 0, 0, 1), j = b.add(0, 0, 0, 2);
+    b.edge(i, j); // coincident samples: the bigger sphere
+    const CGAL_tubes::Ideal_tube_surface<K> s(b.topology());
+    CHECK(s.number_of_cones() == 2);
+    CHECK(s.query(P(0, 0, -5)).signed_distance == Approx(3));
+    auto q = s.query(P(1, 2, 3.75));
+    CHECK(q.signed_distance == Approx(0.25));
+    CHECK(q.link == CGAL_tubes::Ideal_tube_surface<K>::no_link);
+    CHECK(q.local_radius == Approx(0.5));
+  }
+  SECTION("empty")
+  {
+    const CGAL_tubes::Ideal_tube_surface<K> s{CGAL_tubes::Centerline_topology<K>{}};
+    CHECK(s.number_of_cones() == 0);
+    CHECK(std::isinf(CGAL::to_double(s.signed_distance(P(0, 0, 0)))));
+    CHECK(s.sample_boundary(10, 1).empty());
+  }
+}
+
+TEST_CASE("round cone signed distance matches the brute-force reference", "[ideal]")
+{
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> U(-1, 1), R(0, 2);
+  int checked = 0;
+  for(int c = 0; c < 200; ++c)
+  {
+    std::array<double, 3> a{U(rng), U(rng), U(rng)}, b{U(rng) * 3, U(rng) * 3, U(rng) * 3};
+    double ra = R(rng), rb = (c % 5 == 0) ? ra : R(rng); // every fifth is a cylinder
+    if(c % 7 == 0) rb = 0;                                // some cones end in a point
+    if(c % 11 == 0) b = a;                                // zero-length axis
+    const CGAL_tubes::Ideal_tube_surface<Epick> s(one_cone<Epick>(a[0], a[1], a[2], ra, b[0], b[1], b[2], rb));
+    for(int k = 0; k < 30; ++k)
+    {
+      const std::array<double, 3> p{U(rng) * 5, U(rng) * 5, U(rng) * 5};
+      const auto q = s.query(Epick::Point_3(p[0], p[1], p[2]));
+      const double ref = brute_cone_sd(p, a, ra, b, rb);
+      INFO("cone " << c << " point " << k);
+      REQUIRE(q.signed_distance == Approx(ref).margin(1e-9));
+      // The closest point is at |sd| and on the surface.
+      REQUIRE(dist(q.closest, Epick::Point_3(p[0], p[1], p[2])) == Approx(std::abs(ref)).margin(1e-9));
+      REQUIRE(s.signed_distance(q.closest) == Approx(0).margin(1e-9));
+      ++checked;
+    }
+  }
+  CHECK(checked == 6000);
+}
+
+TEST_CASE("union of many cones: the hierarchy returns the exact minimum", "[ideal]")
+{
+  // A random forest of polylines; compare each query with the minimum over all cones, near and far.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Polyline_builder<Epick> b;
+  struct C { std::array<double, 3> a, b; double ra, rb; };
+  std::vector<C> all;
+  for(int line = 0; line < 30; ++line)
+  {
+    std::array<double, 3> p{U(rng) * 20, U(rng) * 20, U(rng) * 20};
+    double r = 0.5 + 0.4 * U(rng);
+    std::size_t prev = b.add(p[0], p[1], p[2], r);
+    for(int k = 0; k < 20; ++k)
+    {
+      std::array<double, 3> q{p[0] + U(rng), p[1] + U(rng), p[2] + U(rng)};
+      const double rq = std::max(0.05, r + 0.2 * U(rng));
+      const std::size_t cur = b.add(q[0], q[1], q[2], rq);
+      b.edge(prev, cur);
+      all.push_back({p, q, r, rq});
+      p = q; r = rq; prev = cur;
+    }
+  }
+  const CGAL_tubes::Ideal_tube_surface<Epick> s(b.topology());
+  REQUIRE(s.number_of_cones() == all.size());
+  for(int k = 0; k < 600; ++k)
+  {
+    const double scale = (k % 4 == 0) ? 200 : 25; // some points far outside
+    const std::array<double, 3> p{U(rng) * scale, U(rng) * scale, U(rng) * scale};
+    double ref = std::numeric_limits<double>::infinity();
+    for(const C& c : all) ref = std::min(ref, brute_cone_sd(p, c.a, c.ra, c.b, c.rb));
+    REQUIRE(CGAL::to_double(s.signed_distance(Epick::Point_3(p[0], p[1], p[2]))) == Approx(ref).margin(1e-8));
+  }
+}
+
+TEMPLATE_TEST_CASE("boundary samples lie on the union's boundary, uniformly", "[ideal]", Epick, SC)
+{
+  using K = TestType;
+  SECTION("capsule: cylinder of radius 1, length 10, with hemispherical caps")
+  {
+    const CGAL_tubes::Ideal_tube_surface<K> s(one_cone<K>(0, 0, 0, 1, 10, 0, 0, 1));
+    const auto pts = s.sample_boundary(20000, 3);
+    REQUIRE(pts.size() == 20000);
+    std::size_t on_side = 0;
+    for(const auto& [p, r] : pts)
+    {
+      REQUIRE(s.signed_distance(p) == Approx(0).margin(1e-9));
+      REQUIRE(r == Approx(1));
+      if(p.x() >= 0 && p.x() <= 10) ++on_side;
+    }
+    // Area fractions: side 20 pi, caps 4 pi -> 5/6 on the side (binomial sd ~ 0.0026).
+    CHECK(double(on_side) / pts.size() == Approx(5. / 6.).margin(0.012));
+    // Deterministic for a seed, different for another seed.
+    const auto again = s.sample_boundary(20000, 3);
+    CHECK(again.front().first == pts.front().first);
+    CHECK(again.back().first == pts.back().first);
+    CHECK(s.sample_boundary(10, 4).front().first != pts.front().first);
+  }
+  SECTION("polyline with a bend: no sample is inside the union, shared caps counted once")
+  {
+    Polyline_builder<K> b;
+    const auto i = b.add(0, 0, 0, 1), j = b.add(5, 0, 0, 1), k = b.add(5, 5, 0, 1);
+    b.edge(i, j);
+    b.edge(j, k);
+    const auto topo = b.topology();
+    const CGAL_tubes::Ideal_tube_surface<K> s(topo);
+    REQUIRE(s.number_of_cones() == 2);
+    const auto pts = s.sample_boundary(30000, 11);
+    REQUIRE(pts.size() == 30000);
+    std::size_t quarter = 0; // the outer quarter sphere at the bend: x > 5, y < 0
+    for(const auto& [p, r] : pts)
+    {
+      REQUIRE(s.signed_distance(p) == Approx(0).margin(1e-9));
+      if(p.x() > 5 && p.y() < 0) ++quarter;
+    }
+    // Exposed area: two side walls 2 * 10 pi, two end caps 2 * 2 pi, the outer quarter sphere pi.
+    CHECK(double(quarter) / pts.size() == Approx(1. / 25.).margin(0.005));
+  }
+}
+
+TEST_CASE("ideal surface query cost: 100k points against 10k cones", "[ideal]")
+{
+  Polyline_builder<Epick> b;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for(int line = 0; line < 100; ++line)
+  {
+    double x = 100 * U(rng), y = 100 * U(rng), z = 100 * U(rng);
+    std::size_t prev = b.add(x, y, z, 1);
+    for(int k = 0; k < 100; ++k)
+    {
+      x += U(rng); y += U(rng); z += U(rng);
+      const std::size_t cur = b.add(x, y, z, 0.5 + 0.2 * U(rng));
+      b.edge(prev, cur);
+      prev = cur;
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const CGAL_tubes::Ideal_tube_surface<Epick> s(b.topology());
+  REQUIRE(s.number_of_cones() == 10000);
+  const auto pts = s.sample_boundary(100000, 1);
+  REQUIRE(pts.size() == 100000);
+  const auto t1 = std::chrono::steady_clock::now();
+  double sum = 0;
+  for(const auto& pr : pts)
+  {
+    // Perturb so the queries are off the surface, both sides.
+    const auto q = s.query(Epick::Point_3(pr.first.x() + 0.1 * U(rng), pr.first.y(), pr.first.z()));
+    sum += std::abs(q.signed_distance);
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  CHECK(sum > 0);
+  WARN("build + 100k boundary samples: " << std::chrono::duration<double>(t1 - t0).count()
+       << " s; 100k queries: " << std::chrono::duration<double>(t2 - t1).count() << " s");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Triangulation and validation
+
+#include <CGAL_tubes/triangulate_tube_mesh.h>
+#include <CGAL_tubes/validation.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+
+#include <map>
+#include <sstream>
+
+using SM = CGAL::Surface_mesh<Epick::Point_3>;
+using PH = CGAL::Polyhedron_3<Epick>;
+using SM_sc = CGAL::Surface_mesh<SC::Point_3>;
+using PH_sc = CGAL::Polyhedron_3<SC>;
+
+namespace {
+
+template <typename Mesh>
+using Point_of = typename boost::property_traits<
+  typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+
+// Builds meshes with BGL free functions only, so the same fixture serves every mesh type.
+template <typename Mesh>
+struct Mesh_builder
+{
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  Mesh& m;
+  std::vector<vertex_descriptor> v;
+  explicit Mesh_builder(Mesh& mesh) : m(mesh) {}
+  std::size_t point(double x, double y, double z)
+  {
+    const vertex_descriptor w = add_vertex(m);
+    put(get(CGAL::vertex_point, m), w, Point_of<Mesh>(x, y, z));
+    v.push_back(w);
+    return v.size() - 1;
+  }
+  bool face(const std::vector<std::size_t>& ids)
+  {
+    std::vector<vertex_descriptor> f;
+    for(std::size_t i : ids) f.push_back(v[i]);
+    return CGAL::Euler::add_face(f, m) != boost::graph_traits<Mesh>::null_face();
+  }
+};
+
+// An n-gon prism: a closed simplex mesh of 2n vertices (bottom ring 0..n-1, top ring n..2n-1),
+// n + 2 faces (top n-gon is face 0, bottom n-gon face 1, then the side quads), outward oriented.
+template <typename Mesh>
+void make_prism(Mesh& m, std::size_t n, double dx = 0, double radius = 1, double height = 2)
+{
+  Mesh_builder<Mesh> b(m);
+  const std::size_t base = num_vertices(m);
+  for(int level = 0; level < 2; ++level)
+    for(std::size_t i = 0; i < n; ++i)
+      b.point(dx + radius * std::cos(2 * pi * i / n), radius * std::sin(2 * pi * i / n), level * height);
+  // Builder indices count from the first vertex this call added; `base` offsets nothing there.
+  (void)base;
+  std::vector<std::size_t> top, bottom;
+  for(std::size_t i = 0; i < n; ++i) { top.push_back(n + i); bottom.push_back(n - 1 - i); }
+  REQUIRE(b.face(top));
+  REQUIRE(b.face(bottom));
+  for(std::size_t i = 0; i < n; ++i) REQUIRE(b.face({i, (i + 1) % n, n + (i + 1) % n, n + i}));
+}
+
+// The dual of a subdivided icosahedron: a closed genus-0 simplex mesh on the unit sphere
+// (subdivision 0: the dodecahedron, 20 vertices, 12 pentagons; each subdivision quadruples V).
+template <typename Mesh>
+void make_dual_icosphere(Mesh& m, int subdivisions)
+{
+  using Tri = CGAL::Surface_mesh<Epick::Point_3>;
+  using P = Epick::Point_3;
+  Tri t;
+  const double g = (1 + std::sqrt(5.)) / 2;
+  const double xyz[12][3] = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
+                             {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  const int tris[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                           {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
+                           {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<P> pts;
+  std::vector<std::array<std::size_t, 3>> faces;
+  auto unit = [](double x, double y, double z) { const double l = std::sqrt(x * x + y * y + z * z); return P(x / l, y / l, z / l); };
+  for(auto& p : xyz) pts.push_back(unit(p[0], p[1], p[2]));
+  for(auto& f : tris) faces.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
+  for(int s = 0; s < subdivisions; ++s)
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto midpoint = [&](std::size_t a, std::size_t b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = mid.find(key);
+      if(it != mid.end()) return it->second;
+      pts.push_back(unit(pts[a].x() + pts[b].x(), pts[a].y() + pts[b].y(), pts[a].z() + pts[b].z()));
+      return mid[key] = pts.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> next;
+    for(const auto& f : faces)
+    {
+      const std::size_t a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
+      next.push_back({f[0], a, c}); next.push_back({f[1], b, a}); next.push_back({f[2], c, b}); next.push_back({a, b, c});
+    }
+    faces.swap(next);
+  }
+  std::vector<Tri::Vertex_index> tv;
+  for(const P& p : pts) tv.push_back(t.add_vertex(p));
+  for(const auto& f : faces) REQUIRE(t.add_face(tv[f[0]], tv[f[1]], tv[f[2]]) != Tri::null_face());
+  // Dual: one vertex per triangle at its centroid pushed to the sphere, one face per vertex.
+  Mesh_builder<Mesh> b(m);
+  for(auto f : t.faces())
+  {
+    double c[3] = {0, 0, 0};
+    for(auto v : CGAL::vertices_around_face(t.halfedge(f), t))
+    { c[0] += t.point(v).x(); c[1] += t.point(v).y(); c[2] += t.point(v).z(); }
+    const P p = unit(c[0], c[1], c[2]);
+    b.point(p.x(), p.y(), p.z());
+  }
+  for(auto v : t.vertices())
+  {
+    std::vector<std::size_t> ids;
+    for(auto f : CGAL::faces_around_target(t.halfedge(v), t)) ids.push_back(std::size_t(f));
+    // faces_around_target turns clockwise seen from outside: reverse for an outward face.
+    std::reverse(ids.begin(), ids.end());
+    REQUIRE(b.face(ids));
+  }
+}
+
+template <typename Mesh>
+void square_pyramid(Mesh& m)
+{
+  Mesh_builder<Mesh> b(m);
+  b.point(0, 0, 0); b.point(1, 0, 0); b.point(1, 1, 0); b.point(0, 1, 0); b.point(0.5, 0.5, 1);
+  REQUIRE(b.face({0, 3, 2, 1}));
+  REQUIRE(b.face({0, 1, 4}));
+  REQUIRE(b.face({1, 2, 4}));
+  REQUIRE(b.face({2, 3, 4}));
+  REQUIRE(b.face({3, 0, 4}));
+}
+
+// Expected outcome of every check, in report order.
+struct Expect
+{
+  bool valid = true, closed = true, manifold = true, degree = true, components = true, euler = true,
+       self_intersection = true, orientation = true, degenerate = true;
+};
+void check_outcome(const CGAL_tubes::Tube_mesh_validation& r, const Expect& e)
+{
+  INFO(r.summary());
+  CHECK(r.valid_polygon_mesh.passed == e.valid);
+  CHECK(r.closed.passed == e.closed);
+  CHECK(r.manifold.passed == e.manifold);
+  CHECK(r.vertex_degree.passed == e.degree);
+  CHECK(r.connected_components.passed == e.components);
+  CHECK(r.euler.passed == e.euler);
+  CHECK(r.self_intersection.passed == e.self_intersection);
+  CHECK(r.orientation.passed == e.orientation);
+  CHECK(r.degenerate_faces.passed == e.degenerate);
+  CHECK(r.valid() == (e.valid && e.closed && e.manifold && e.degree && e.components && e.euler &&
+                      e.self_intersection && e.orientation && e.degenerate));
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("triangulation keeps the vertices and gives k - 2 triangles per k-gon", "[triangulate]",
+                   SM, PH, SM_sc, PH_sc)
+{
+  using Mesh = TestType;
+  SECTION("octagonal prism")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    REQUIRE(num_vertices(m) == 16);
+    SM out;
+    std::vector<std::size_t> t2p;
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, &t2p));
+    CHECK(num_vertices(out) == 16);
+    CHECK(num_faces(out) == 28); // 2V - 4
+    CHECK(num_edges(out) == 42);
+    REQUIRE(t2p.size() == 28);
+    std::vector<std::size_t> per_polygon(10, 0);
+    for(std::size_t p : t2p) ++per_polygon[p];
+    CHECK(per_polygon[0] == 6); // top octagon
+    CHECK(per_polygon[1] == 6);
+    for(std::size_t i = 2; i < 10; ++i) CHECK(per_polygon[i] == 2);
+    // Same vertex order.
+    std::size_t i = 0;
+    auto vpm = get(CGAL::vertex_point, m);
+    std::vector<Point_of<Mesh>> in_pts;
+    for(auto v : vertices(m)) in_pts.push_back(get(vpm, v));
+    for(auto v : vertices(out))
+    {
+      CHECK(CGAL::to_double(out.point(v).x()) == CGAL::to_double(in_pts[i].x()));
+      CHECK(CGAL::to_double(out.point(v).z()) == CGAL::to_double(in_pts[i].z()));
+      ++i;
+    }
+    CHECK(CGAL::is_closed(out));
+    CHECK(CGAL::Polygon_mesh_processing::is_outward_oriented(out));
+  }
+  SECTION("a straight vertex: the triangulation avoids the degenerate ear")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    // Put top vertex 9 on the segment of its neighbours 8 and 10: the top octagon has a 180-degree corner.
+    auto vpm = get(CGAL::vertex_point, m);
+    std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> vs(vertices(m).begin(), vertices(m).end());
+    const auto a = get(vpm, vs[8]), c = get(vpm, vs[10]);
+    put(vpm, vs[9], CGAL::midpoint(a, c));
+    SM out;
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out));
+    CHECK(num_faces(out) == 28);
+    for(auto f : faces(out)) CHECK_FALSE(CGAL::Polygon_mesh_processing::is_degenerate_triangle_face(f, out));
+  }
+  SECTION("dual icosphere: 2V - 4 triangles")
+  {
+    Mesh m;
+    make_dual_icosphere(m, 2);
+    REQUIRE(num_vertices(m) == 320);
+    Mesh out; // the same type as output too
+    std::vector<std::size_t> t2p;
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, &t2p));
+    CHECK(num_faces(out) == 2 * 320 - 4);
+    CHECK(t2p.size() == 636);
+    CHECK(CGAL::is_closed(out));
+  }
+}
+
+TEST_CASE("triangulation of non-planar and non-convex polygons", "[triangulate]")
+{
+  // A hexagon twisted out of plane and a non-convex (L-shaped) hexagon, as open one-face meshes.
+  SM m;
+  Mesh_builder<SM> b(m);
+  b.point(0, 0, 0); b.point(2, 0, 0.3); b.point(2, 1, -0.3); b.point(1, 1, 0.3); b.point(1, 2, -0.3); b.point(0, 2, 0.3);
+  REQUIRE(b.face({0, 1, 2, 3, 4, 5}));
+  SM out;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out));
+  REQUIRE(num_faces(out) == 4);
+  // A diagonal leaving the L (e.g. 1-4 passes outside the reflex corner 3) would give a triangle
+  // facing -z; every triangle's normal must agree with the polygon's (+z).
+  for(auto f : faces(out))
+  {
+    const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(f, out);
+    CHECK(n.z() > 0);
+  }
+}
+
+TEMPLATE_TEST_CASE("validation of good simplex meshes", "[validation]", SM, PH, SM_sc)
+{
+  using Mesh = TestType;
+  SECTION("octagonal prism: exact counts")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    check_outcome(r, Expect{});
+    CHECK(r.number_of_vertices == 16);
+    CHECK(r.number_of_edges == 24);
+    CHECK(r.number_of_faces == 10);
+    CHECK(r.triangulation_vertices == 16);
+    CHECK(r.triangulation_edges == 42);
+    CHECK(r.triangulation_faces == 28);
+    CHECK(r.triangulation_complete);
+    CHECK(r.euler.euler_characteristic == 2);
+    REQUIRE(r.components.size() == 1);
+    CHECK(r.components[0].genus == 0);
+    CHECK(r.components[0].vertices == 16);
+    CHECK(r.components[0].edges == 24);
+    CHECK(r.components[0].faces == 10);
+    // Volume of the prism: 8 triangles of the unit octagon (area 2 sqrt 2) times height 2.
+    CHECK(r.components[0].signed_volume == Approx(4 * std::sqrt(2.)));
+    CHECK(r.min_triangle_angle > 0);
+    CHECK(r.min_triangle_angle < 60);
+    CHECK(r.failed_checks().empty());
+    // Wrong expectation of the number of trees: only that check fails.
+    Expect e;
+    e.components = false;
+    check_outcome(CGAL_tubes::validate_tube_mesh(m, 2), e);
+  }
+  SECTION("dual icosphere")
+  {
+    Mesh m;
+    make_dual_icosphere(m, 1);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    check_outcome(r, Expect{});
+    CHECK(r.number_of_vertices == 80);
+    CHECK(r.number_of_edges == 120);
+    CHECK(r.number_of_faces == 42);
+    CHECK(r.triangulation_faces == 156);
+  }
+  SECTION("two disjoint prisms are two components")
+  {
+    Mesh m;
+    make_prism(m, 6);
+    make_prism(m, 6, 5.0);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 2);
+    check_outcome(r, Expect{});
+    CHECK(r.connected_components.found == 2);
+    CHECK(r.euler.euler_characteristic == 4);
+  }
+}
+
+TEMPLATE_TEST_CASE("validation of broken meshes: each check fails exactly when it should", "[validation]", SM, PH)
+{
+  using Mesh = TestType;
+  SECTION("open: a face removed")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    CGAL::Euler::remove_face(halfedge(*faces(m).begin(), m), m); // the top octagon
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    Expect e;
+    e.closed = false;
+    e.euler = false;
+    e.orientation = false;
+    check_outcome(r, e);
+    CHECK(r.closed.border_halfedges == 8);
+    CHECK(r.closed.border_cycles == 1);
+    CHECK(r.number_of_faces == 9);
+    CHECK(r.euler.euler_characteristic == 1);
+    REQUIRE(r.components.size() == 1);
+    CHECK(r.components[0].border_cycles == 1);
+    CHECK(r.components[0].genus == 0);
+    CHECK_FALSE(r.orientation.evaluated);
+    CHECK(r.triangulation_faces == 22);
+  }
+  SECTION("two overlapping copies: self-intersections")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    make_prism(m, 8, 0.5);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 2);
+    Expect e;
+    e.self_intersection = false;
+    check_outcome(r, e);
+    CHECK(r.self_intersection.intersecting_pairs > 0);
+    REQUIRE_FALSE(r.self_intersection.face_pairs.empty());
+    // Every pair joins a face of the first copy (ids 0..9) to one of the second (10..19).
+    for(const auto& p : r.self_intersection.face_pairs)
+    {
+      CHECK(p.first < 10);
+      CHECK(p.second >= 10);
+    }
+  }
+  SECTION("inverted orientation")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(m);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    Expect e;
+    e.orientation = false;
+    check_outcome(r, e);
+    CHECK(r.orientation.inward_components == std::vector<std::size_t>{0});
+    CHECK(r.components[0].signed_volume == Approx(-4 * std::sqrt(2.)));
+  }
+  SECTION("one of two components inverted")
+  {
+    Mesh m;
+    make_prism(m, 6);
+    Mesh other;
+    make_prism(other, 6, 5.0);
+    CGAL::Polygon_mesh_processing::reverse_face_orientations(other);
+    CGAL::copy_face_graph(other, m);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 2);
+    Expect e;
+    e.orientation = false;
+    check_outcome(r, e);
+    REQUIRE(r.orientation.inward_components.size() == 1);
+    CHECK(r.components[r.orientation.inward_components[0]].signed_volume < 0);
+  }
+  SECTION("a vertex of degree 4")
+  {
+    Mesh m;
+    square_pyramid(m);
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    Expect e;
+    e.degree = false;
+    check_outcome(r, e);
+    CHECK(r.vertex_degree.wrong_degree_vertices == 1);
+    CHECK(r.vertex_degree.vertex_ids == std::vector<std::size_t>{4});
+    CHECK(r.vertex_degree.degrees == std::vector<std::size_t>{4});
+    CHECK(r.triangulation_faces == 6);
+  }
+  SECTION("coincident vertices: degenerate triangles")
+  {
+    Mesh m;
+    make_prism(m, 8);
+    auto vpm = get(CGAL::vertex_point, m);
+    std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> vs(vertices(m).begin(), vertices(m).end());
+    put(vpm, vs[9], get(vpm, vs[8])); // top vertices 8 and 9 at the same place
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    Expect e;
+    e.degenerate = false;
+    e.self_intersection = false; // CGAL reports a degenerate triangle as intersecting itself
+    check_outcome(r, e);
+    CHECK(r.degenerate_faces.degenerate_triangles == 2);
+    CHECK(r.degenerate_faces.degenerate_polygons == 0);
+    // The top octagon (face 0) and the side quad on edge 8-9 (face 2 + 0).
+    CHECK(r.degenerate_faces.polygon_ids == std::vector<std::size_t>{0, 2});
+    CHECK(r.min_triangle_angle == 0);
+  }
+  SECTION("a zero-area polygon")
+  {
+    // A flat tetrahedron: face 0 has three collinear vertices.
+    Mesh m;
+    Mesh_builder<Mesh> b(m);
+    b.point(0, 0, 0); b.point(1, 0, 0); b.point(2, 0, 0); b.point(0, 1, 1);
+    REQUIRE(b.face({0, 2, 1}));
+    REQUIRE(b.face({0, 1, 3}));
+    REQUIRE(b.face({1, 2, 3}));
+    REQUIRE(b.face({2, 0, 3}));
+    const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+    INFO(r.summary());
+    CHECK(r.closed.passed);
+    CHECK(r.vertex_degree.passed);
+    CHECK(r.euler.passed);
+    CHECK_FALSE(r.degenerate_faces.passed);
+    CHECK(r.degenerate_faces.degenerate_polygons == 1);
+    CHECK(r.degenerate_faces.degenerate_triangles == 1);
+    CHECK(r.degenerate_faces.polygon_ids == std::vector<std::size_t>{0});
+    CHECK_FALSE(r.valid());
+  }
+}
+
+TEST_CASE("validation: non-manifold vertex", "[validation]")
+{
+  // Two tetrahedra pinched at vertex 0, built so that Surface_mesh accepts the second umbrella.
+  SM m;
+  Mesh_builder<SM> b(m);
+  b.point(0, 0, 0);
+  b.point(1, 0, 0); b.point(0, 1, 0); b.point(0, 0, 1);
+  b.point(-1, 0, 0); b.point(0, -1, 0); b.point(0, 0, -1);
+  REQUIRE(b.face({0, 2, 1}));
+  REQUIRE(b.face({0, 1, 3}));
+  REQUIRE(b.face({0, 4, 5}));
+  REQUIRE(b.face({0, 6, 4}));
+  REQUIRE(b.face({4, 6, 5}));
+  REQUIRE(b.face({1, 2, 3}));
+  const bool a = b.face({0, 3, 2});
+  const bool c = b.face({0, 5, 6});
+  if(!a || !c) { WARN("Surface_mesh refused the pinched vertex; test skipped"); return; }
+  REQUIRE(CGAL::is_valid_polygon_mesh(m));
+  const auto r = CGAL_tubes::validate_tube_mesh(m, 2);
+  INFO(r.summary());
+  CHECK_FALSE(r.manifold.passed);
+  CHECK(r.manifold.non_manifold_vertices == 1);
+  CHECK(r.manifold.vertex_ids == std::vector<std::size_t>{0});
+  CHECK(r.connected_components.found == 2);
+  CHECK_FALSE(r.vertex_degree.passed); // vertex 0 has degree 6
+  CHECK_FALSE(r.euler.passed);         // V - E + F = 7 - 12 + 8 = 3
+  CHECK(r.euler.euler_characteristic == 3);
+  CHECK_FALSE(r.orientation.evaluated);
+}
+
+TEST_CASE("validation report prints valid JSON-like output and a summary", "[validation]")
+{
+  SM m;
+  make_prism(m, 8);
+  CGAL::Euler::remove_face(halfedge(*faces(m).begin(), m), m);
+  const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+  std::ostringstream os;
+  r.write_json(os);
+  const std::string j = os.str();
+  CHECK(j.find("\"valid\": false") != std::string::npos);
+  CHECK(j.find("\"name\": \"closed\"") != std::string::npos);
+  CHECK(j.find("\"border_halfedges\": 8") != std::string::npos);
+  CHECK(j.find("\"triangulation_faces\": 22") != std::string::npos);
+  // Balanced brackets and braces, outside strings.
+  int depth = 0; bool in_string = false, escaped = false, balanced = true;
+  for(char ch : j)
+  {
+    if(in_string) { if(escaped) escaped = false; else if(ch == '\\') escaped = true; else if(ch == '"') in_string = false; continue; }
+    if(ch == '"') in_string = true;
+    else if(ch == '{' || ch == '[') ++depth;
+    else if(ch == '}' || ch == ']') { if(--depth < 0) balanced = false; }
+  }
+  CHECK(balanced);
+  CHECK(depth == 0);
+  CHECK_FALSE(in_string);
+  const std::string s = r.summary();
+  CHECK(s.find("FAILED closed") != std::string::npos);
+  CHECK(s.find("FAILED euler_characteristic") != std::string::npos);
+  CHECK(s.find("FAILED self_intersection") == std::string::npos);
+  CHECK(r.failed_checks() == std::vector<std::string>{"closed", "euler_characteristic", "outward_oriented"});
+  // Named parameters: an explicit vertex_point_map and geom_traits give the same report.
+  const auto r2 = CGAL_tubes::validate_tube_mesh(m, 1, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, m)).geom_traits(Epick()));
+  std::ostringstream os2;
+  r2.write_json(os2);
+  CHECK(os2.str() == j);
+}
+
+TEST_CASE("json helper escapes strings and writes non-finite numbers as null", "[json]")
+{
+  std::ostringstream os;
+  CGAL_tubes::internal::write_json_string(os, std::string("a\"b\\c\n\t\x01"));
+  CHECK(os.str() == "\"a\\\"b\\\\c\\n\\t\\u0001\"");
+  std::ostringstream n;
+  CGAL_tubes::internal::write_json_number(n, std::numeric_limits<double>::quiet_NaN());
+  n << ' ';
+  CGAL_tubes::internal::write_json_number(n, std::numeric_limits<double>::infinity());
+  n << ' ';
+  CGAL_tubes::internal::write_json_number(n, 0.1);
+  CHECK(n.str() == "null null 0.1");
+  std::ostringstream w;
+  CGAL_tubes::internal::Json_writer jw(w, 0, 0);
+  jw.begin_object(); jw.member("a", 1); jw.key("b"); jw.begin_array(); jw.value(true); jw.null(); jw.end_array();
+  jw.member("c", std::vector<std::size_t>{}); jw.end_object();
+  CHECK(w.str() == "{\"a\":1,\"b\":[true,null],\"c\":[]}");
+}
