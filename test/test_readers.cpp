@@ -249,6 +249,20 @@ TEST_CASE("SWC: cylinder-stack soma: centroid, largest cross-section", "[read_SW
   CHECK(in.roots == std::vector<std::size_t>{s});
 }
 
+TEST_CASE("SWC: a two-point cylinder soma is not mistaken for a contour", "[read_SWC][soma]")
+{
+  // arbor's single_cell_detailed layout: a cylinder 40 long of radius 2 along x; a dendrite from
+  // its distal end, an axon from its proximal end.
+  const auto in = swc("1 1 0 0 0 2 -1\n2 1 40 0 0 2 1\n3 3 40 0 0 0.8 2\n4 3 80 0 0 0.8 3\n5 2 -70 0 0 0.4 1\n");
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 4);
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].point == Epick::Point_3(20, 0, 0));
+  CHECK(g[s].radius == 2);
+  CHECK(adjacent(g, s, vertex_with_id(g, 3)));
+  CHECK(adjacent(g, s, vertex_with_id(g, 5)));
+}
+
 TEST_CASE("SWC: a soma that branches and several somata", "[read_SWC][soma]")
 {
   // Soma 1-2-3 with 3 also a child of 1 (branching soma): one node. A second, separate soma 10.

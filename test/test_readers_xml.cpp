@@ -201,7 +201,7 @@ struct Encoding
   bool compressed = false;
   bool uint64_header = false;
   bool big_endian = false;
-  std::size_t block_size = 64;    ///< small, so arrays span several blocks
+  std::size_t block_size = 40;    ///< small, so arrays span several blocks and end in a partial one
 
   std::string name() const
   {
@@ -599,7 +599,7 @@ TEST_CASE("two-point cells (SimVascular) and polylines joined at their ends", "[
   // within 0.1 radius of the bar: they must not be snapped (two-point cells never are).
   Polydata pd;
   for(int i = 0; i <= 10; ++i) pd.points.push_back({double(i), 0, 0});
-  for(int i = 1; i <= 6; ++i) pd.points.push_back({5 + i, 0.01 * i * i, 0});
+  for(int i = 1; i <= 6; ++i) pd.points.push_back({5.0 + i, 0.01 * i * i, 0});
   for(int i = 0; i < 10; ++i) pd.lines.push_back({std::size_t(i), std::size_t(i + 1)});
   pd.lines.push_back({5, 11});
   for(int i = 11; i < 16; ++i) pd.lines.push_back({std::size_t(i), std::size_t(i + 1)});
@@ -650,15 +650,15 @@ TEST_CASE("merge tolerance decides which end points are one point", "[vtk][layou
 
 TEST_CASE("a path running along an earlier one with another sampling is snapped onto it", "[vtk][layout]")
 {
-  // Path A: x = 0..10 step 1. Path B: from the same inlet, x = 0..6.3 step 0.7 at y = 0.02 (within
-  // 0.1 radius of A), then up to (6.3, 5). Expected: A once, B's tail hanging from a junction on A.
+  // Path A: x = 0..10 step 1. Path B: from the same inlet, x = 0..6.3 step 0.7 at y = 0.004 (within
+  // 0.02 radius of A), then up to (6.3, 5). Expected: A once, B's tail hanging from a junction on A.
   Polydata pd;
   std::vector<std::size_t> a, b;
   for(int i = 0; i <= 10; ++i) pd.points.push_back({double(i), 0, 0}), a.push_back(pd.points.size() - 1);
   pd.points.push_back({0, 0, 0});
   b.push_back(pd.points.size() - 1);
-  for(int i = 1; i <= 9; ++i) pd.points.push_back({0.7 * i, 0.02, 0}), b.push_back(pd.points.size() - 1);
-  for(int i = 1; i <= 5; ++i) pd.points.push_back({6.3, 0.02 + i, 0}), b.push_back(pd.points.size() - 1);
+  for(int i = 1; i <= 9; ++i) pd.points.push_back({0.7 * i, 0.004, 0}), b.push_back(pd.points.size() - 1);
+  for(int i = 1; i <= 5; ++i) pd.points.push_back({6.3, 0.004 + i, 0}), b.push_back(pd.points.size() - 1);
   pd.lines = {a, b};
   pd.arrays = {{"MaximumInscribedSphereRadius", 1, std::vector<double>(pd.points.size(), 0.5)}};
   const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(temp().write("snap.vtp", vtp(pd, Encoding{})));
@@ -733,6 +733,11 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   REQUIRE(at != std::string::npos);
   return s.replace(at, from.size(), to);
 }
+/// 1-based line of the first occurrence of `needle`.
+long line_of(const std::string& s, const std::string& needle)
+{
+  return 1 + long(std::count(s.begin(), s.begin() + std::ptrdiff_t(s.find(needle)), '\n'));
+}
 std::string vtp_error(const std::string& name, const std::string& content, const Read_options& o = {})
 {
   const std::string path = temp().write(name, content);
@@ -745,10 +750,12 @@ std::string vtp_error(const std::string& name, const std::string& content, const
 TEST_CASE("VTK XML errors name the file, the element and the reason", "[vtk][errors]")
 {
   const std::string ascii = vtp(vmtk_y(), Encoding{});
-  CHECK_THAT(vtp_error("bad.vtp", replace(ascii, "</Points>", "</Pointz>")),
-             Catch::Contains(":12: malformed XML"));
+  {
+    const std::string bad = replace(ascii, "</Points>", "</Pointz>");
+    CHECK_THAT(vtp_error("bad.vtp", bad), Catch::Contains(":" + std::to_string(line_of(bad, "</Pointz>")) + ": malformed XML"));
+  }
   CHECK_THAT(vtp_error("nopoints.vtp", replace(replace(ascii, "<Points>", "<Pts>"), "</Points>", "</Pts>")),
-             Catch::Contains("Piece (line 3)") && Catch::Contains("missing <Points>"));
+             Catch::Contains("VTKFile/PolyData/Piece (line 4)") && Catch::Contains("missing <Points>"));
   CHECK_THAT(vtp_error("count.vtp", replace(ascii, "NumberOfPoints=\"16\"", "NumberOfPoints=\"17\"")),
              Catch::Contains("DataArray[Name=\"Points\"]") && Catch::Contains("wrong number of values: 48 found, 51 expected"));
   CHECK_THAT(vtp_error("nan.vtp", replace(ascii, "\n0 0 0.5 1 0 0.5", "\n0 0 0.5 nan 0 0.5")),
@@ -778,10 +785,12 @@ TEST_CASE("VTK XML errors name the file, the element and the reason", "[vtk][err
   Encoding bin;
   bin.format = "binary";
   {
+    // Only the arrays used are decoded: corrupt the radius array.
     std::string s = vtp(vmtk_y(), bin);
-    const std::size_t at = s.find("format=\"binary\">\n  ") + 20;
+    const std::size_t at = s.find("format=\"binary\">\n  ", s.find("Name=\"MaximumInscribedSphereRadius\"")) + 19;
     s[at + 9] = '*';
-    CHECK_THAT(vtp_error("b64.vtp", s), Catch::Contains("DataArray[Name=\"Other\"]") && Catch::Contains("bad base64"));
+    CHECK_THAT(vtp_error("b64.vtp", s), Catch::Contains("DataArray[Name=\"MaximumInscribedSphereRadius\"]") &&
+                                             Catch::Contains("bad base64 character '*'"));
   }
   {
     // Drop the last value of the binary point array: the header promises more bytes than exist.
@@ -802,9 +811,11 @@ TEST_CASE("VTK XML errors name the file, the element and the reason", "[vtk][err
     z.compressed = true;
     Polydata pd = vmtk_y();
     std::string s = vtp(pd, z);
-    // Corrupt the compressed bytes of the points (after their separately encoded header).
-    const std::size_t at = s.find("Name=\"Points\"");
-    const std::size_t data = s.find("==", at) + 2;  // the header stream ends with padding here
+    // Corrupt the compressed bytes of the points, after their separately encoded header:
+    // 192 bytes in blocks of 40 = 5 blocks, a header of 8 UInt32 = 32 bytes = 44 characters.
+    const std::size_t at = s.find("format=\"binary\">\n  ", s.find("Name=\"Points\"")) + 19;
+    const std::size_t data = at + 44;
+    REQUIRE(s[data - 1] == '=');  // the header stream's padding
     s[data + 8] = s[data + 8] == 'A' ? 'B' : 'A';
     s[data + 9] = s[data + 9] == 'A' ? 'B' : 'A';
     CHECK_THAT(vtp_error("zlib.vtp", s), Catch::Contains("DataArray[Name=\"Points\"]") && Catch::Contains("zlib failure"));
@@ -834,7 +845,7 @@ TEST_CASE("legacy VTK errors name the file and the line", "[vtk][errors][legacy]
   CHECK_THAT(vtp_error("range.vtk", replace(ascii, "LINES 2 18\n8 0 1", "LINES 2 18\n8 0 99")),
              Catch::Contains("range.vtk:12: connectivity index 99"));
   CHECK_THAT(vtp_error("size.vtk", replace(ascii, "LINES 2 18", "LINES 2 17")),
-             Catch::Contains("size.vtk:") && Catch::Contains("wrong number of values or bad number"));
+             Catch::Contains("size.vtk:12: LINES size 17 does not match its 2 cells"));
   CHECK_THAT(vtp_error("nolines.vtk", replace(replace(ascii, "LINES 2 18", "POLYGONS 2 18"), "CELL_DATA 2", "CELL_DATA 2")),
              Catch::Contains("no line cells"));
   CHECK_THAT(vtp_error("noheader.vtk", "hello\n"), Catch::Contains("noheader.vtk:1: not a legacy VTK file"));
@@ -910,7 +921,7 @@ TEST_CASE("GXL errors name the file, the element with its id, and the reason", "
     return what;
   };
   const std::string y = gxl_y_body();
-  CHECK_THAT(err("noid.gxl", gxl(replace(y, "<node id=\"n2\"", "<node"))), Catch::Contains("node (line 6)") && Catch::Contains("node without an id"));
+  CHECK_THAT(err("noid.gxl", gxl(replace(y, "<node id=\"n2\"", "<node"))), Catch::Contains("node (line 10)") && Catch::Contains("node without an id"));
   CHECK_THAT(err("dup.gxl", gxl(replace(y, "<node id=\"n2\"", "<node id=\"n1\""))), Catch::Contains("node 'n1'") && Catch::Contains("duplicate node id"));
   CHECK_THAT(err("unknown.gxl", gxl(replace(y, "from=\"n1\">", "from=\"n9\">"))), Catch::Contains("edge 'e2'") && Catch::Contains("unknown node 'n9'"));
   CHECK_THAT(err("nopos.gxl", gxl(y + gxl_node("n4", ""))), Catch::Contains("node 'n4'") && Catch::Contains("without a position"));
@@ -960,7 +971,10 @@ TEST_CASE("shared VTK centerlines", "[vtk][shared]")
     CHECK(s.max_degree == 3);
     CHECK(s.ends == 3);
     CHECK_FALSE(has_duplicate_edges(in.graph));
-    CHECK(any_warning(in.warnings, "2 polylines overlapping along 63 points were merged"));
+    // 409 points = 346 distinct + 62 trunk points repeated by the second path + 1 point repeated
+    // consecutively (a zero-length segment).
+    CHECK(any_warning(in.warnings, "2 polylines overlapping along 62 points were merged"));
+    CHECK(any_warning(in.warnings, "1 zero-length segment"));
   }
   SECTION("VMTK aorta branches")
   {
@@ -1013,10 +1027,19 @@ TEST_CASE("shared VTK centerlines", "[vtk][shared]")
   }
   SECTION("MicrovesselChaste network: polylines joined at their ends, with loops")
   {
+    // 883 points, 807 distinct coordinates. Vessel tips taper to radius ~1e-5 with samples
+    // ~3e-5 apart (the float32 resolution at coordinates ~600): the default tolerance, 1e-6 of the
+    // diagonal (~8e-4), merges 5 such consecutive pairs; an exact merge keeps them.
+    Read_options exact;
+    exact.merge_tolerance = 0;
+    const auto ex = CGAL_tubes::IO::read_VTK_centerlines<Epick>(shared("microvesselchaste_tapmeier_network.vtp"), exact);
+    CHECK(stats(ex.graph).vertices == 807);
+    CHECK(stats(ex.graph).cycle_rank == 4);
     const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(shared("microvesselchaste_tapmeier_network.vtp"));
     INFO(join(in.warnings));
     const Stats s = stats(in.graph);
-    CHECK(s.vertices == 806);
+    CHECK(s.vertices == 802);
+    CHECK(any_warning(in.warnings, "5 zero-length segments"));
     CHECK(s.components == 5);
     CHECK(s.cycle_rank == 4);
     CHECK(s.max_degree == 4);
@@ -1039,8 +1062,11 @@ TEST_CASE("shared VTK centerlines", "[vtk][shared]")
 TEST_CASE("shared GXL trees", "[gxl][shared]")
 {
   if(!shared_data_present()) return;
-  struct Case { const char* file; std::size_t nodes; };
-  for(const Case c : {Case{"opencco_fig6_tree_3D.gxl.xml", 1990}, Case{"opencco_fig6_vascusynth_tree_structure.gxl.xml", 400}})
+  // Degree-1 counts from the edge lists (counted with a script): tree_3D labels only 994 nodes
+  // "terminal node" but has 995 leaves besides the inlet n0, and calls the degree-3 node n1 its
+  // "root node"; the edge directions make n0 (no incoming edge) the root in both files.
+  struct Case { const char* file; std::size_t nodes, ends; };
+  for(const Case c : {Case{"opencco_fig6_tree_3D.gxl.xml", 1990, 996}, Case{"opencco_fig6_vascusynth_tree_structure.gxl.xml", 400, 201}})
   {
     INFO(c.file);
     const std::string path = shared(c.file);
@@ -1052,9 +1078,9 @@ TEST_CASE("shared GXL trees", "[gxl][shared]")
     CHECK(s.edges == count_in_file(path, "<edge "));
     CHECK(s.components == 1);
     CHECK(s.cycle_rank == 0);
-    // Degree-1 vertices: the terminals plus the root (whose only edge leads into the tree).
-    CHECK(s.ends == count_in_file(path, "terminal node") + 1);
-    CHECK(in.roots.size() == 1);
+    CHECK(s.ends == c.ends);
+    CHECK(s.branching == s.ends - 2);  // a binary tree
+    REQUIRE(in.roots == std::vector<std::size_t>{0});
     CHECK(out_degree(in.roots[0], in.graph) == 1);
     CHECK(in.warnings.empty());
   }

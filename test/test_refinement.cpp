@@ -8,6 +8,7 @@
 #include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
+#include <CGAL_tubes/triangulate_tube_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -224,6 +225,15 @@ bool fan_self_intersects(const Mesh& mesh)
     for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) poly.push_back(vmap[v]);
     for(std::size_t j = 1; j + 1 < poly.size(); ++j) tm.add_face(poly[0], poly[j], poly[j + 1]);
   }
+  return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
+}
+
+// The triangulation the pipeline outputs must be free of self-intersections too.
+template <typename Mesh>
+bool output_self_intersects(const Mesh& mesh)
+{
+  Epick_SM tm;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, tm));
   return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
 }
 
@@ -529,6 +539,7 @@ TEMPLATE_TEST_CASE("a perturbed simplex sphere converges to the sphere", "[refin
   CHECK(CGAL::is_valid_polygon_mesh(mesh));
   CHECK(CGAL::is_closed(mesh));
   CHECK_FALSE(fan_self_intersects(mesh));
+  CHECK_FALSE(output_self_intersects(mesh));
 }
 
 TEST_CASE("regularisation evens out the vertices", "[refine]")
@@ -569,15 +580,18 @@ TEST_CASE("alpha, beta and rigidity act in the expected direction", "[refine]")
     return std::make_pair(phi_variance(all_geometry(mesh)), err / double(num_vertices(mesh)));
   };
   const auto base = run(0.3, 0.2, 1);
-  const auto stiff = run(0.9, 0.2, 1);
+  const auto stiff = run(0.6, 0.2, 1);
   const auto rigid = run(0.3, 0.2, 3);
   const auto greedy = run(0.3, 0.6, 1);
+  const auto loose = run(0.3, 0.2, 0); // phi~ = phi: no curvature smoothing at all
   INFO("base " << base.first << " " << base.second << " stiff " << stiff.first << " " << stiff.second
        << " rigid " << rigid.first << " " << rigid.second << " greedy " << greedy.first << " " << greedy.second);
   CHECK(stiff.first < base.first);
   CHECK(rigid.first < base.first);
   CHECK(greedy.second < base.second);
   CHECK(stiff.second > base.second);
+  CHECK(loose.first > 2 * base.first);
+  CHECK(loose.second < base.second);
 }
 
 TEST_CASE("the normal internal force changes the result", "[refine]")
@@ -637,10 +651,13 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   p.max_step_fraction = 0.5;
   p.check_every = 3;
   const auto r = CGAL_tubes::refine_tube_mesh(mesh, flatten, p);
-  INFO("back-offs " << r.back_offs << " iterations " << r.iterations);
-  CHECK(r.back_offs > 0);
+  INFO("fold back-offs " << r.fold_back_offs << " restored " << r.restored_states << " iterations " << r.iterations);
+  CHECK(r.fold_back_offs > 0);
+  CHECK(r.restored_states > 0); // both guards were needed (16 and 9 when written)
+  CHECK(r.back_offs == r.fold_back_offs + r.restored_states);
   CHECK(r.valid);
   CHECK_FALSE(fan_self_intersects(mesh));
+  CHECK_FALSE(output_self_intersects(mesh));
   CHECK(all_degree_3(mesh));
 
   Epick_SM mesh2;
@@ -656,6 +673,7 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   const auto r2 = CGAL_tubes::refine_tube_mesh(mesh2, random_kick, p);
   CHECK(r2.back_offs > 0);
   CHECK_FALSE(fan_self_intersects(mesh2));
+  CHECK_FALSE(output_self_intersects(mesh2));
   std::ostringstream os;
   r2.write_json(os);
   CHECK(os.str().find("\"back_offs\":" + std::to_string(r2.back_offs)) != std::string::npos);
@@ -709,24 +727,19 @@ TEST_CASE("vertex_point_map is honoured and a visitor can stop", "[refine]")
 }
 
 TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 1", "[refine][centerline]",
-                   Epick_SM, Epick_PH)
+                   Epick_SM, Epick_PH, SC_SM)
 {
   using K = Kernel_of<TestType>;
-  // Built directly: make_centerline_topology() does not compile in a unit that includes
-  // CGAL/boost/graph/iterator.h (reported), and only the topology matters here.
+  CGAL_tubes::Centerline_graph<K> g;
   const double length = 6;
-  CGAL_tubes::Centerline_topology<K> topo;
-  topo.nodes.resize(2);
-  topo.nodes[0].sample.point = typename K::Point_3(0, 0, 0);
-  topo.nodes[1].sample.point = typename K::Point_3(0, 0, length);
-  topo.nodes[0].sample.radius = topo.nodes[1].sample.radius = 1;
-  topo.links.resize(1);
-  topo.links[0].source = 0;
-  topo.links[0].target = 1;
-  topo.nodes[0].links = {0};
-  topo.nodes[1].links = {0};
-  topo.orient_from_roots({0});
-  topo.compute_normals(false);
+  const auto a = add_vertex(g), b = add_vertex(g);
+  g[a].point = typename K::Point_3(0, 0, 0);
+  g[b].point = typename K::Point_3(0, 0, length);
+  g[a].radius = g[b].radius = 1;
+  add_edge(a, b, g);
+  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                         CGAL_tubes::centerline_radius_map(g));
+  REQUIRE(topo.links.size() == 1);
   TestType mesh;
   simplex_tube(mesh, 16, 17, length, 0.8);
   const std::size_t nv = num_vertices(mesh);
@@ -751,6 +764,7 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   CHECK(num_vertices(mesh) == nv);
   CHECK(all_degree_3(mesh));
   CHECK_FALSE(fan_self_intersects(mesh));
+  CHECK_FALSE(output_self_intersects(mesh));
   // The normal-only variant moves the side the same way.
   TestType mesh2;
   simplex_tube(mesh2, 16, 17, length, 0.8);

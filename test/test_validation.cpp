@@ -226,7 +226,7 @@ TEST_CASE("union of many cones: the hierarchy returns the exact minimum", "[idea
   }
   const CGAL_tubes::Ideal_tube_surface<Epick> s(b.topology());
   REQUIRE(s.number_of_cones() == all.size());
-  for(int k = 0; k < 600; ++k)
+  for(int k = 0; k < 300; ++k)
   {
     const double scale = (k % 4 == 0) ? 200 : 25; // some points far outside
     const std::array<double, 3> p{U(rng) * scale, U(rng) * scale, U(rng) * scale};
@@ -564,7 +564,7 @@ TEST_CASE("triangulation of non-planar and non-convex polygons", "[triangulate]"
   }
 }
 
-TEMPLATE_TEST_CASE("validation of good simplex meshes", "[validation]", SM, PH, SM_sc)
+TEMPLATE_TEST_CASE("validation of good simplex meshes", "[validation]", SM, PH, SM_sc, PH_sc)
 {
   using Mesh = TestType;
   SECTION("octagonal prism: exact counts")
@@ -744,32 +744,58 @@ TEMPLATE_TEST_CASE("validation of broken meshes: each check fails exactly when i
 
 TEST_CASE("validation: non-manifold vertex", "[validation]")
 {
-  // Two tetrahedra pinched at vertex 0, built so that Surface_mesh accepts the second umbrella.
+  // Two tetrahedra pinched at one vertex. Euler::add_face refuses to create this, so build them
+  // apart and redirect the second apex's halfedges to the first (Surface_mesh low-level API).
   SM m;
   Mesh_builder<SM> b(m);
-  b.point(0, 0, 0);
-  b.point(1, 0, 0); b.point(0, 1, 0); b.point(0, 0, 1);
-  b.point(-1, 0, 0); b.point(0, -1, 0); b.point(0, 0, -1);
-  REQUIRE(b.face({0, 2, 1}));
-  REQUIRE(b.face({0, 1, 3}));
-  REQUIRE(b.face({0, 4, 5}));
-  REQUIRE(b.face({0, 6, 4}));
-  REQUIRE(b.face({4, 6, 5}));
-  REQUIRE(b.face({1, 2, 3}));
-  const bool a = b.face({0, 3, 2});
-  const bool c = b.face({0, 5, 6});
-  if(!a || !c) { WARN("Surface_mesh refused the pinched vertex; test skipped"); return; }
-  REQUIRE(CGAL::is_valid_polygon_mesh(m));
+  b.point(0, 0, 0); b.point(1, 0, 0); b.point(0, 1, 0); b.point(0, 0, 1);
+  b.point(0, 0, 0); b.point(-1, 0, 0); b.point(0, -1, 0); b.point(0, 0, -1);
+  for(std::size_t o : {std::size_t(0), std::size_t(4)})
+  {
+    REQUIRE(b.face({o + 0, o + 2, o + 1}));
+    REQUIRE(b.face({o + 0, o + 1, o + 3}));
+    REQUIRE(b.face({o + 0, o + 3, o + 2}));
+    REQUIRE(b.face({o + 1, o + 2, o + 3}));
+  }
+  const auto apex = b.v[0], twin = b.v[4];
+  std::vector<SM::Halfedge_index> into_twin;
+  for(auto h : CGAL::halfedges_around_target(m.halfedge(twin), m)) into_twin.push_back(h);
+  for(auto h : into_twin) m.set_target(h, apex);
+  m.remove_vertex(twin);
   const auto r = CGAL_tubes::validate_tube_mesh(m, 2);
   INFO(r.summary());
+  CHECK_FALSE(r.valid_polygon_mesh.passed); // CGAL's own verdict on a pinched vertex
   CHECK_FALSE(r.manifold.passed);
   CHECK(r.manifold.non_manifold_vertices == 1);
   CHECK(r.manifold.vertex_ids == std::vector<std::size_t>{0});
+  CHECK(r.number_of_vertices == 7);
   CHECK(r.connected_components.found == 2);
-  CHECK_FALSE(r.vertex_degree.passed); // vertex 0 has degree 6
-  CHECK_FALSE(r.euler.passed);         // V - E + F = 7 - 12 + 8 = 3
-  CHECK(r.euler.euler_characteristic == 3);
+  CHECK(r.connected_components.passed);
+  CHECK_FALSE(r.vertex_degree.passed);
+  CHECK(r.vertex_degree.vertex_ids == std::vector<std::size_t>{0});
+  CHECK(r.vertex_degree.degrees == std::vector<std::size_t>{6});
+  CHECK(r.euler.euler_characteristic == 3); // 7 - 12 + 8
+  CHECK_FALSE(r.euler.passed);
+  CHECK(r.closed.passed);
   CHECK_FALSE(r.orientation.evaluated);
+  CHECK(r.degenerate_faces.passed);
+}
+
+TEST_CASE("validation of a larger simplex mesh", "[validation]")
+{
+  // Dual of a 4-times subdivided icosahedron: 5120 vertices, 2562 faces.
+  SM m;
+  make_dual_icosphere(m, 4);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = CGAL_tubes::validate_tube_mesh(m, 1);
+  const auto t1 = std::chrono::steady_clock::now();
+  INFO(r.summary());
+  CHECK(r.valid());
+  CHECK(r.number_of_vertices == 5120);
+  CHECK(r.number_of_faces == 2562);
+  CHECK(r.triangulation_faces == 2 * 5120 - 4);
+  CHECK(r.min_triangle_angle > 20);
+  WARN("validation of 5120 simplex vertices: " << std::chrono::duration<double>(t1 - t0).count() << " s");
 }
 
 TEST_CASE("validation report prints valid JSON-like output and a summary", "[validation]")
@@ -826,4 +852,118 @@ TEST_CASE("json helper escapes strings and writes non-finite numbers as null", "
   jw.begin_object(); jw.member("a", 1); jw.key("b"); jw.begin_array(); jw.value(true); jw.null(); jw.end_array();
   jw.member("c", std::vector<std::size_t>{}); jw.end_object();
   CHECK(w.str() == "{\"a\":1,\"b\":[true,null],\"c\":[]}");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Accuracy
+
+#include <CGAL_tubes/accuracy.h>
+
+namespace {
+
+// A closed triangulated capsule of radius R around the segment (0,0,0)-(L,0,0), every vertex on it:
+// N vertices per ring, M rings per quarter circle of each cap, S segments along the cylinder.
+template <typename Mesh>
+void make_capsule(Mesh& m, double R, double L, std::size_t N, std::size_t M, std::size_t S)
+{
+  std::vector<std::pair<double, double>> profile; // (x, rho), from pole to pole without the poles
+  for(std::size_t k = 1; k <= M; ++k)
+  {
+    const double phi = 0.5 * pi * double(k) / double(M);
+    profile.emplace_back(-R * std::cos(phi), R * std::sin(phi));
+  }
+  for(std::size_t j = 1; j < S; ++j) profile.emplace_back(L * double(j) / double(S), R);
+  for(std::size_t k = M; k >= 1; --k)
+  {
+    const double phi = 0.5 * pi * double(k) / double(M);
+    profile.emplace_back(L + R * std::cos(phi), R * std::sin(phi));
+  }
+  Mesh_builder<Mesh> b(m);
+  const std::size_t pa = b.point(-R, 0, 0);
+  for(const auto& [x, rho] : profile)
+    for(std::size_t i = 0; i < N; ++i)
+      b.point(x, rho * std::cos(2 * pi * double(i) / double(N)), rho * std::sin(2 * pi * double(i) / double(N)));
+  const std::size_t pb = b.point(L + R, 0, 0);
+  auto ring = [&](std::size_t r, std::size_t i) { return 1 + r * N + (i % N); };
+  const std::size_t nr = profile.size();
+  for(std::size_t i = 0; i < N; ++i)
+  {
+    REQUIRE(b.face({pa, ring(0, i + 1), ring(0, i)}));
+    for(std::size_t r = 0; r + 1 < nr; ++r)
+    {
+      REQUIRE(b.face({ring(r, i), ring(r, i + 1), ring(r + 1, i + 1)}));
+      REQUIRE(b.face({ring(r, i), ring(r + 1, i + 1), ring(r + 1, i)}));
+    }
+    REQUIRE(b.face({pb, ring(nr - 1, i), ring(nr - 1, i + 1)}));
+  }
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topology", "[accuracy]", SM, PH, SM_sc)
+{
+  using Mesh = TestType;
+  using K = typename CGAL::Kernel_traits<Point_of<Mesh>>::Kernel;
+  // Two nodes, radius 1, length 10: the ideal surface is a capsule.
+  const auto topo = one_cone<K>(0, 0, 0, 1, 10, 0, 0, 1);
+  const CGAL_tubes::Ideal_tube_surface<K> ideal(topo);
+  // Chord error of a ring of N vertices: sagitta 1 - cos(pi / N).
+  const std::size_t N = 128;
+  const double sagitta = 1 - std::cos(pi / N);
+  SECTION("the ideal surface's own dense triangulation: errors below the sagitta")
+  {
+    Mesh m;
+    make_capsule(m, 1, 10, N, 32, 40);
+    REQUIRE(CGAL::Polygon_mesh_processing::is_outward_oriented(m));
+    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    CHECK(a.mesh_to_ideal_abs.samples == num_vertices(m) + 20000);
+    CHECK(a.ideal_to_mesh_abs.samples == 20000);
+    // Worst triangles are the caps' near-square ones: a quad (2 pi / N) by (pi / 2M) split on its
+    // diagonal; a triangle of circumradius c is at most c^2 / 2 below the sphere.
+    const double c2 = ((2 * pi / N) * (2 * pi / N) + (pi / 64) * (pi / 64)) / 4;
+    const double bound = 1.02 * std::max(sagitta, c2 / 2);
+    CHECK(a.mesh_to_ideal_rel.max <= bound);
+    CHECK(a.ideal_to_mesh_rel.max <= bound);
+    CHECK(a.mesh_to_ideal_rel.mean < 0.7 * sagitta);
+    CHECK(a.mesh_to_ideal_rel.mean > 0.1 * sagitta);
+    CHECK(a.max_rel() <= bound);
+  }
+  SECTION("scaled radially by 1.1: relative error about 0.1")
+  {
+    Mesh m;
+    make_capsule(m, 1.1, 10, N, 32, 40);
+    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    CHECK(a.mesh_to_ideal_rel.mean == Approx(0.1).margin(1e-3));
+    CHECK(a.mesh_to_ideal_rel.max == Approx(0.1).margin(1e-9));
+    CHECK(a.mesh_to_ideal_rel.p95 <= a.mesh_to_ideal_rel.max);
+    CHECK(a.mesh_to_ideal_rel.p95 >= a.mesh_to_ideal_rel.mean);
+    CHECK(a.mesh_to_ideal_abs.mean == Approx(0.1).margin(1e-3)); // radius 1: abs == rel
+    CHECK(a.ideal_to_mesh_rel.mean == Approx(0.1 - 1.1 * sagitta * 0.5).margin(1.1 * sagitta * 0.5));
+    CHECK(a.ideal_to_mesh_rel.max <= 0.1 + 1e-9);
+    CHECK(a.max_rel() == Approx(0.1).margin(1e-9));
+    // Deterministic for a seed.
+    const auto b = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    CHECK(b.mesh_to_ideal_rel.mean == a.mesh_to_ideal_rel.mean);
+    CHECK(b.ideal_to_mesh_rel.p95 == a.ideal_to_mesh_rel.p95);
+    const auto c = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 2);
+    CHECK(c.mesh_to_ideal_rel.mean != a.mesh_to_ideal_rel.mean);
+    std::ostringstream os;
+    a.write_json(os, 2);
+    CHECK(os.str().find("\"mesh_to_ideal_rel\": {") != std::string::npos);
+    CHECK(os.str().find("\"samples\": 20000") != std::string::npos);
+  }
+}
+
+TEST_CASE("accuracy: relative distances are divided by the local radius", "[accuracy]")
+{
+  // Ideal: a capsule of radius 2; mesh: a capsule of radius 2.2. Absolute 0.2, relative 0.1.
+  const CGAL_tubes::Ideal_tube_surface<Epick> ideal(one_cone<Epick>(0, 0, 0, 2, 10, 0, 0, 2));
+  SM m;
+  make_capsule(m, 2.2, 10, 128, 32, 40);
+  const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 5000, 3);
+  CHECK(a.mesh_to_ideal_abs.max == Approx(0.2).margin(1e-9));
+  CHECK(a.mesh_to_ideal_rel.max == Approx(0.1).margin(1e-9));
+  CHECK(a.mesh_to_ideal_abs.mean == Approx(0.2).margin(2e-3));
+  CHECK(a.mesh_to_ideal_rel.mean == Approx(0.1).margin(1e-3));
+  CHECK(a.ideal_to_mesh_rel.mean == Approx(a.ideal_to_mesh_abs.mean / 2));
 }

@@ -1,5 +1,309 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Placeholder main; the subcommands are being written.
+// The command-line program: `cgal_tubes info INPUT` and `cgal_tubes mesh INPUT -o OUTPUT`.
+// Exit codes: 0 success, 1 usage error, 2 bad input (message names file and line), 3 the mesh
+// failed validation (nothing written unless --keep-invalid), 4 an output could not be written.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/IO/Write_error.h>
+#include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/IO/write_tube_mesh.h>
+#include <CGAL_tubes/make_tube_mesh.h>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
-int main() { std::cerr << "cgal_tubes: under construction\n"; return 1; }
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+const char* usage_text =
+  "usage:\n"
+  "  cgal_tubes info INPUT [reader options]\n"
+  "  cgal_tubes mesh INPUT -o OUTPUT [options] [reader options]\n"
+  "\n"
+  "mesh options:\n"
+  "  -o, --output FILE        .off .obj .ply (polygons; triangles with --triangulate), .stl (triangles), .vtp\n"
+  "  --iterations N           refinement iterations (stage 2; default 0: the initial mesh)\n"
+  "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (see README)\n"
+  "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
+  "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
+  "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
+  "  --triangulate            write the triangulation instead of the simplex mesh (.off .obj .ply .vtp)\n"
+  "  --keep-invalid           write the mesh even when a validation check fails (exit code stays 3)\n"
+  "  --no-accuracy            skip the accuracy measurement against the ideal surface\n"
+  "  --ascii                  ASCII instead of binary for .ply .stl .vtp\n"
+  "  --quiet                  print only errors\n"
+  "reader options:\n"
+  "  --format F               swc vtp vtu vtk vmv gxl csv node (default: from the extension)\n"
+  "  --radius-array NAME      VTK: the point array holding the radius\n"
+  "  --types T1,T2,...        SWC: keep only these structure types (the soma is kept)\n"
+  "  --edges FILE             CSV: the edge file of the pair\n"
+  "  --repair-negative-radii  use |r| for negative radii instead of refusing the file\n"
+  "  --strict                 refuse zero-length segments instead of merging them\n";
+
+struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
+
+struct Arguments
+{
+  std::string command, input, output, report;
+  CGAL_tubes::IO::Read_options read;
+  CGAL_tubes::Tube_meshing_parameters mesh;
+  bool triangulate = false, keep_invalid = false, ascii = false, quiet = false;
+};
+
+double number(const std::string& flag, const std::string& value)
+{
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if(value.empty() || *end != '\0' || !std::isfinite(v)) throw Usage_error(flag + " needs a number, got '" + value + "'");
+  return v;
+}
+
+Arguments parse(int argc, char** argv)
+{
+  Arguments a;
+  if(argc < 2) throw Usage_error("no command");
+  a.command = argv[1];
+  for(int i = 2; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if(arg == "-o" || arg == "--output") a.output = value();
+    else if(arg == "--report") a.report = value();
+    else if(arg == "--iterations") a.mesh.refinement.iterations = std::size_t(number(arg, value()));
+    else if(arg == "--alpha") a.mesh.refinement.alpha = number(arg, value());
+    else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
+    else if(arg == "--gamma") a.mesh.refinement.gamma = number(arg, value());
+    else if(arg == "--rigidity") a.mesh.refinement.rigidity = std::size_t(number(arg, value()));
+    else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
+    else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
+    else if(arg == "--triangulate") a.triangulate = true;
+    else if(arg == "--keep-invalid") a.keep_invalid = true;
+    else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;
+    else if(arg == "--ascii") a.ascii = true;
+    else if(arg == "--quiet") a.quiet = true;
+    else if(arg == "--format") a.read.format = value();
+    else if(arg == "--radius-array") a.read.radius_array = value();
+    else if(arg == "--edges") a.read.edges_file = value();
+    else if(arg == "--repair-negative-radii") a.read.repair_negative_radii = true;
+    else if(arg == "--strict") a.read.strict = true;
+    else if(arg == "--types")
+    {
+      std::stringstream ss(value());
+      std::string t;
+      while(std::getline(ss, t, ',')) a.read.swc_types.push_back(int(number("--types", t)));
+    }
+    else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
+    else if(a.input.empty()) a.input = arg;
+    else throw Usage_error("unexpected argument " + arg);
+  }
+  if(a.input.empty()) throw Usage_error("no INPUT file");
+  if(a.command == "mesh" && a.output.empty()) throw Usage_error("mesh needs -o OUTPUT");
+  return a;
+}
+
+/// Writes text to `path` through a temporary and a rename: a failure never leaves a partial file.
+void write_text_atomically(const std::string& path, const std::string& text)
+{
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if(!out)
+    {
+      std::remove(tmp.c_str());
+      throw CGAL_tubes::IO::Write_error(path, "cannot write the file");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if(ec)
+  {
+    std::remove(tmp.c_str());
+    throw CGAL_tubes::IO::Write_error(path, ec.message());
+  }
+}
+
+int info(const Arguments& a)
+{
+  const auto in = CGAL_tubes::IO::read_centerline<K>(a.input, a.read);
+  const auto& g = in.graph;
+  const auto t = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                      CGAL_tubes::centerline_radius_map(g), in.roots);
+  std::map<std::size_t, std::size_t> orders;
+  std::size_t branching = 0, ends = 0;
+  for(std::size_t n = 0; n < t.nodes.size(); ++n)
+  {
+    const std::size_t deg = t.nodes[n].links.size();
+    if(deg == 1) ++ends;
+    const std::size_t c = t.number_of_children(n);
+    if(c >= 2) { ++orders[c]; ++branching; }
+  }
+  double rmin = std::numeric_limits<double>::infinity(), rmax = 0;
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+  {
+    rmin = std::min(rmin, CGAL::to_double(g[v].radius));
+    rmax = std::max(rmax, CGAL::to_double(g[v].radius));
+  }
+  std::cout << "file:        " << a.input << " (" << in.format << ")\n"
+            << "samples:     " << num_vertices(g) << "\n"
+            << "segments:    " << num_edges(g) << "\n"
+            << "trees:       " << t.trees.size() << "\n"
+            << "nodes:       " << t.nodes.size() << " (" << branching << " furcations, " << ends << " ends)\n"
+            << "branches:    " << t.links.size() << "\n"
+            << "furcations:  ";
+  if(orders.empty()) std::cout << "none";
+  for(const auto& o : orders) std::cout << o.second << " of order " << o.first << "  ";
+  std::cout << "\nradius:      " << rmin << " .. " << rmax << "\n"
+            << "cycles:      " << t.cycle_rank() << (t.cycle_rank() ? " (the graph is not a tree)" : "") << "\n";
+  std::cout << "problems:    " << (in.warnings.empty() ? "none" : std::to_string(in.warnings.size())) << "\n";
+  for(const auto& w : in.warnings) std::cout << "  warning: " << w << "\n";
+  return 0;
+}
+
+int mesh(const Arguments& a)
+{
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto ms = [](clock::time_point s) { return std::chrono::duration<double, std::milli>(clock::now() - s).count(); };
+  const auto in = CGAL_tubes::IO::read_centerline<K>(a.input, a.read);
+  const double read_ms = ms(start);
+  if(!a.quiet) for(const auto& w : in.warnings) std::cerr << a.input << ": warning: " << w << "\n";
+  const auto& g = in.graph;
+  const auto topology = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                             CGAL_tubes::centerline_radius_map(g), in.roots);
+  Mesh simplex, triangles;
+  auto labels = simplex.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  auto tri_labels = triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  CGAL_tubes::Tube_meshing_parameters p = a.mesh;
+  if(!a.quiet && p.refinement.iterations >= 20)
+    p.progress = [&](const CGAL_tubes::Refinement_iteration_stats& s) {
+      if(s.iteration % 10 == 0 || s.iteration == p.refinement.iterations)
+        std::cerr << "refinement: iteration " << s.iteration << "/" << p.refinement.iterations
+                  << ", max displacement " << s.max_displacement << "\n";
+    };
+  CGAL_tubes::Tube_meshing_report report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p, labels, tri_labels);
+  report.timings_ms["read"] = read_ms;
+
+  // For a graph with cycles, name the samples with the file's own ids.
+  if(report.status == CGAL_tubes::Tube_meshing_status::INVALID_INPUT)
+  {
+    for(std::size_t l = 0; l < topology.links.size(); ++l)
+      if(topology.links[l].closes_cycle)
+      {
+        const auto& L = topology.links[l];
+        std::ostringstream os;
+        os << a.input << ": the centerline graph has " << report.cycle_rank << " independent cycle"
+           << (report.cycle_rank > 1 ? "s" : "") << "; one is closed by the branch from sample "
+           << g[topology.nodes[L.source].sample.vertex].id << " to sample " << g[topology.nodes[L.target].sample.vertex].id
+           << "; meshing graphs with cycles is not supported yet";
+        throw CGAL_tubes::IO::Read_error(a.input, 0, os.str().substr(a.input.size() + 2));
+      }
+  }
+
+  const bool write = report.valid() || a.keep_invalid;
+  const auto w0 = clock::now();
+  if(write && report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+  {
+    CGAL_tubes::IO::Write_options wo;
+    wo.binary = !a.ascii;
+    wo.comment = "CGAL_tubes simplex mesh of " + a.input;
+    const std::string fmt = CGAL_tubes::internal::resolve_mesh_format(a.output, wo);
+    if(a.triangulate || fmt == "stl") CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
+    else CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
+  }
+  report.timings_ms["write"] = ms(w0);
+  report.timings_ms["total"] = ms(start);
+  if(!a.report.empty())
+  {
+    std::ostringstream os;
+    report.write_json(os);
+    write_text_atomically(a.report, os.str());
+  }
+  if(!a.quiet || !report.valid())
+  {
+    std::ostream& out = report.valid() ? std::cout : std::cerr;
+    out << a.input << ": " << report.trees << " tree" << (report.trees > 1 ? "s" : "") << ", " << report.links
+        << " branches, " << report.samples << " samples (" << report.thinning.samples_after << " after thinning)\n";
+    if(report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+    {
+      out << "simplex mesh: " << report.vertices << " vertices, " << report.edges << " edges, " << report.faces
+          << " faces; triangulation: " << report.triangles << " triangles\n";
+      out << report.validation.summary();
+      if(report.has_accuracy) out << report.accuracy.summary();
+    }
+    out << to_string(report.status) << ": " << report.message << "\n";
+    if(write && report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+      out << "wrote " << a.output << (report.valid() ? "" : " (INVALID, kept by --keep-invalid)") << "\n";
+    else if(!report.valid()) out << "nothing written (use --keep-invalid to write it anyway)\n";
+  }
+  return report.valid() ? 0 : 3;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    if(argc >= 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h" || std::string(argv[1]) == "help"))
+    {
+      std::cout << usage_text;
+      return 0;
+    }
+    if(argc >= 2 && std::string(argv[1]) == "--version")
+    {
+      std::cout << "cgal_tubes 0.1.0\n";
+      return 0;
+    }
+    const Arguments a = parse(argc, argv);
+    if(a.command == "info") return info(a);
+    if(a.command == "mesh") return mesh(a);
+    throw Usage_error("unknown command '" + a.command + "'");
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "cgal_tubes: " << e.what() << "\n\n" << usage_text;
+    return 1;
+  }
+  catch(const CGAL_tubes::IO::Read_error& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 2;
+  }
+  catch(const CGAL_tubes::IO::Write_error& e)
+  {
+    std::cerr << e.what() << "\n";
+    return 4;
+  }
+  catch(const std::bad_alloc&)
+  {
+    std::cerr << "cgal_tubes: out of memory\n";
+    return 5;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "cgal_tubes: internal error: " << e.what() << "\n";
+    return 5;
+  }
+}

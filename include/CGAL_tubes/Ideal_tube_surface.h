@@ -34,8 +34,9 @@ namespace internal {
   A bounding-volume hierarchy over the cones' boxes, with the maximal radius per node. It supports
   the one query CGAL's AABB_tree does not: the minimum of a *signed* distance. A box gives a lower
   bound of the signed distance of every cone in it: the distance to the box when the point is
-  outside it (the cones lie in the box), else minus the largest radius in it (no point is deeper
-  in a cone than its largest ball). Nodes whose bound is not below the best value found are pruned,
+  outside it (the cones lie in the box), else minus the smaller of the largest radius in it (no
+  point is deeper in a cone than its largest ball) and the distance to the box's boundary (a ball
+  inside a cone is inside the box). Nodes whose bound is not below the best value found are pruned,
   so a far-away point still gets the exact minimum.
 */
 class Cone_hierarchy
@@ -62,13 +63,14 @@ public:
     std::size_t best_i = std::numeric_limits<std::size_t>::max();
     double best = std::numeric_limits<double>::infinity();
     if(nodes_.empty()) return {best_i, best};
-    std::vector<std::pair<std::size_t, double>> stack;
-    stack.reserve(64);
-    stack.emplace_back(0, lower_bound(nodes_[0], p));
-    while(!stack.empty())
+    // A fixed stack: the tree is balanced (median splits), so its depth is about log2(n / 4) and a
+    // depth-first walk holds at most one pending sibling per level. No allocation per query.
+    std::array<std::pair<std::size_t, double>, 2 * max_depth + 2> stack;
+    std::size_t top = 0;
+    stack[top++] = {0, lower_bound(nodes_[0], p)};
+    while(top > 0)
     {
-      const auto [n, lb] = stack.back();
-      stack.pop_back();
+      const auto [n, lb] = stack[--top];
       if(lb >= best) continue;
       const Node& node = nodes_[n];
       if(node.leaf)
@@ -83,8 +85,8 @@ public:
       }
       const double l0 = lower_bound(nodes_[node.first], p), l1 = lower_bound(nodes_[node.last], p);
       // Push the farther child first so the nearer one is explored first (tightens `best` early).
-      if(l0 <= l1) { stack.emplace_back(node.last, l1); stack.emplace_back(node.first, l0); }
-      else { stack.emplace_back(node.first, l0); stack.emplace_back(node.last, l1); }
+      if(l0 <= l1) { stack[top++] = {node.last, l1}; stack[top++] = {node.first, l0}; }
+      else { stack[top++] = {node.first, l0}; stack[top++] = {node.last, l1}; }
     }
     return {best_i, best};
   }
@@ -113,6 +115,8 @@ public:
   }
 
 private:
+  // Median splits halve the count: depth <= log2(n) + 1, far below this for any feasible n.
+  static constexpr std::size_t max_depth = 64;
   struct Node
   {
     std::array<double, 6> box;
@@ -134,7 +138,11 @@ private:
       const double e = std::max(0., std::max(lo, hi));
       d2 += e * e;
     }
-    return d2 > 0 ? std::sqrt(d2) : -n.r_max;
+    if(d2 > 0) return std::sqrt(d2);
+    // Inside the box: no cone in it holds a ball around p larger than the box does.
+    double inner = n.r_max;
+    for(int k = 0; k < 3; ++k) inner = std::min(inner, std::min(p[k] - n.box[k], n.box[k + 3] - p[k]));
+    return -inner;
   }
 
   std::size_t build_node(const std::vector<Round_cone>& cones, std::size_t first, std::size_t last)

@@ -70,7 +70,7 @@ namespace CGAL_tubes {
   \tparam Kernel a CGAL kernel with floating-point `FT`
   \tparam PolygonMesh a model of `MutableFaceGraph`
   \param topology the centerline, usually after `thin_centerline()`
-  \param mesh the output; it is cleared first
+  \param mesh the output; cleared first when not empty (attach label maps to an empty mesh)
   \param np optional named parameters: `vertex_point_map`;
   \param face_labels writable property map face -> `Tube_face_label` (default: ignored)
   \param vertex_origins writable property map vertex -> `Tube_vertex_origin` (default: ignored)
@@ -90,7 +90,9 @@ Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& to
                                                 get_property_map(CGAL::vertex_point, mesh));
   internal::Simplex_mesh_builder<Kernel> builder(topology, parameters);
   Initial_mesh_report report = builder.build();
-  clear(mesh);
+  // Only a non-empty mesh is cleared: clearing a Surface_mesh also drops the property maps a
+  // caller attached for the labels.
+  if(!is_empty(mesh)) clear(mesh);
   if(!report.ok()) return report;
   builder.emit(mesh, vpm, face_labels, vertex_origins, report);
   return report;

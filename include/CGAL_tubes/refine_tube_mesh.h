@@ -14,7 +14,9 @@
 // force exact when the projection falls outside the circumcircle), d~ = |F~ - C|, F~ = sum eps~_j P_j,
 // and phi~ the mean simplex angle over the `rigidity`-ring neighbourhood of the vertex.
 
+#include <CGAL_tubes/internal/json.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
+#include <CGAL_tubes/triangulate_tube_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -44,36 +46,51 @@
 namespace CGAL_tubes {
 
 /*!
-  \brief Sets the deformable model of stage 2 (paper 3.3). The defaults were chosen on simplex
-  tubes and spheres (see test/test_refinement.cpp, "[defaults]"): they converge in a few tens of
-  iterations without oscillation and keep the shape of a tube while evening out its vertices.
+  \brief Sets the deformable model of stage 2 (paper 3.3, DESIGN.md 5).
+
+  How the defaults were chosen (sweeps over alpha, beta, gamma, rigidity on a perturbed simplex
+  sphere of 320 vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the
+  ideal radius 1; see test/test_refinement.cpp): alpha = 0.5, beta = 0.2, gamma = 0.65, rigidity = 1
+  converge fastest on the sphere (about 25 iterations to a displacement below 1e-3 edge lengths),
+  bring the tube to radius 1 within 1e-4 in its middle, and stay clear of the stability limit.
+
+  Stability: on a honeycomb the stiffest mode of the shape force is the "checkerboard" (alternate
+  vertices up and down); for rigidity 1 its gain is about 3 alpha per iteration, so with the
+  inertia 1 - gamma the iteration is stable for alpha < 2 (2 - gamma) / 3 (0.9 at gamma = 0.65).
+  Larger rigidities are more forgiving (gain about 1.2 alpha for rigidity 2). Beyond the limit the
+  surface crumples; the safety checks still prevent folds and self-intersections.
 */
 struct Refinement_parameters
 {
-  /// Weight of the internal (regularising) force. Stable up to about 1 with the default damping.
+  /// Weight alpha of the internal (regularising) force; see the stability note above.
   double alpha = 0.5;
-  /// Weight of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
+  /// Weight beta of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
   double beta = 0.2;
-  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as Delingette.
+  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as in Delingette.
   double gamma = 0.65;
   /*!
-    Neighbourhood size for the target simplex angle phi~: the mean of phi over every vertex at
-    graph distance <= `rigidity` from the vertex (0 = the vertex alone, 1 = itself and its three
-    neighbours, 2 = up to ten vertices, ...). Larger values smooth the curvature at a larger scale.
+    Neighbourhood size for the target simplex angle phi~: the unweighted mean of phi over every
+    vertex at graph distance <= `rigidity` from the vertex (0 = the vertex alone, so phi~ = phi and
+    the shape force only reacts to the metric change d -> d~; 1 = itself and its three neighbours;
+    2 = up to ten vertices; ...). Larger values smooth the curvature at a larger scale.
   */
   std::size_t rigidity = 1;
   /// Target metric parameters eps~ (barycentric, summing to 1); (1/3,1/3,1/3) spaces vertices evenly.
   std::array<double, 3> target_metric{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-  /// Maximal number of iterations.
+  /// Maximal number of iterations (the paper runs 10 to 40).
   std::size_t iterations = 50;
   /// Convergence: stop when the largest displacement of an iteration is below
   /// `tolerance` times the mean edge length of the mesh.
   double tolerance = 1e-3;
   /// Each vertex moves at most this fraction of the mean length of its three edges per iteration.
   double max_step_fraction = 0.2;
-  /// The triangulated mesh is tested for self-intersections every `check_every` iterations and
-  /// always at the end (0 = only at the end); face folds are tested at every iteration.
-  std::size_t check_every = 5;
+  /*!
+    The output triangulation is tested for self-intersections every `check_every` iterations and
+    always at the end (0 = only at the end); folds are tested at every iteration. A full check costs
+    about 30 iterations (about 15 ms for 5000 vertices), hence 10: the checks then cost about as
+    much as the iterations, and a failed check loses at most 10 iterations.
+  */
+  std::size_t check_every = 10;
   /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
   std::vector<double> alpha_per_vertex, beta_per_vertex;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
@@ -98,26 +115,39 @@ struct Refinement_report
   bool converged = false;             ///< stopped because the displacement fell below the tolerance
   double max_displacement = 0;        ///< largest displacement of the last iteration
   double mean_edge_length = 0;        ///< of the returned mesh (the tolerance's unit)
-  std::size_t back_offs = 0;          ///< halved steps + restored states (folds, self-intersections)
+  std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + restored_states`
+  std::size_t fold_back_offs = 0;     ///< steps halved (or cancelled) because a face would fold
+  std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected
   /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
 
-  /// Writes the report as one JSON object.
+  /// Writes the report as one JSON object (non-finite numbers become `null`).
   void write_json(std::ostream& os) const
   {
+    using internal::write_json_number;
     os << "{\"iterations\":" << iterations << ",\"converged\":" << (converged ? "true" : "false")
-       << ",\"max_displacement\":" << max_displacement << ",\"mean_edge_length\":" << mean_edge_length
-       << ",\"back_offs\":" << back_offs << ",\"self_intersection_checks\":" << self_intersection_checks
+       << ",\"max_displacement\":";
+    write_json_number(os, max_displacement);
+    os << ",\"mean_edge_length\":";
+    write_json_number(os, mean_edge_length);
+    os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
+       << ",\"restored_states\":" << restored_states
+       << ",\"self_intersection_checks\":" << self_intersection_checks
        << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
        << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
     for(std::size_t i = 0; i < stats.size(); ++i)
-      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration
-         << ",\"max_displacement\":" << stats[i].max_displacement
-         << ",\"mean_displacement\":" << stats[i].mean_displacement << ",\"time_ms\":" << stats[i].time_ms
-         << "}";
+    {
+      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration << ",\"max_displacement\":";
+      write_json_number(os, stats[i].max_displacement);
+      os << ",\"mean_displacement\":";
+      write_json_number(os, stats[i].mean_displacement);
+      os << ",\"time_ms\":";
+      write_json_number(os, stats[i].time_ms);
+      os << "}";
+    }
     os << "]}";
   }
 };
@@ -174,30 +204,32 @@ void for_each_index(std::size_t n, bool parallel, const Fn& fn)
 }
 
 /*!
-  \brief Fan triangulation of the simplex mesh (k - 2 triangles per k-gon, fanned from the face's
-  first vertex) used to check folds and self-intersections. The check mesh uses Epick whatever the
-  user's kernel, so `does_self_intersect` runs on filtered exact predicates.
+  \brief The safety checks of the refinement (DESIGN.md 5).
+  - Folds, at every iteration: on the fan triangulation (k - 2 triangles per k-gon, fanned from
+    the face's first vertex), cheap and local.
+  - Self-intersections, every `check_every` iterations and at the end: on the triangulation the
+    pipeline outputs (`triangulate_tube_mesh()`, rebuilt for the current positions because its
+    diagonals depend on the geometry), with `does_self_intersect` on Epick whatever the user's
+    kernel, so the predicates are filtered and exact.
 */
-class Fan_triangulation_check
+class Refinement_checks
 {
 public:
   using EK = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Mesh = CGAL::Surface_mesh<EK::Point_3>;
 
-  Fan_triangulation_check(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces)
+  Refinement_checks(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces)
   {
-    for(std::size_t i = 0; i < nv; ++i) vertex_.push_back(add_vertex(mesh_));
+    for(std::size_t i = 0; i < nv; ++i) vertex_.push_back(add_vertex(polygons_));
     face_first_.push_back(0);
+    std::vector<Mesh::Vertex_index> poly;
     for(const auto& f : faces)
     {
-      for(std::size_t j = 1; j + 1 < f.size(); ++j)
-      {
-        triangles_.push_back({{f[0], f[j], f[j + 1]}});
-        // A fan of an embedded polygon mesh is a valid triangle mesh (same vertices, no new edge
-        // shared by more than two triangles), so add_face cannot fail here.
-        CGAL::Euler::add_face(std::array<Mesh::Vertex_index, 3>{{vertex_[f[0]], vertex_[f[j]],
-                                                                 vertex_[f[j + 1]]}}, mesh_);
-      }
+      poly.clear();
+      for(std::size_t v : f) poly.push_back(vertex_[v]);
+      // The faces come from a valid polygon mesh, so add_face cannot fail here.
+      CGAL::Euler::add_face(poly, polygons_);
+      for(std::size_t j = 1; j + 1 < f.size(); ++j) triangles_.push_back({{f[0], f[j], f[j + 1]}});
       face_first_.push_back(triangles_.size());
     }
   }
@@ -210,6 +242,7 @@ public:
   {
     std::vector<std::array<double, 3>> face_normal;
     std::vector<char> agrees;
+    std::vector<std::array<double, 3>> triangle_normal; // scratch
   };
 
   template <typename Point_3>
@@ -217,15 +250,17 @@ public:
   {
     o.face_normal.assign(face_first_.size() - 1, std::array<double, 3>{{0, 0, 0}});
     o.agrees.resize(triangles_.size());
+    o.triangle_normal.resize(triangles_.size());
     for(std::size_t f = 0; f + 1 < face_first_.size(); ++f)
     {
       auto& nf = o.face_normal[f];
       for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t)
       {
-        const auto n = normal(x, t);
+        const auto n = o.triangle_normal[t] = normal(x, t);
         for(int k = 0; k < 3; ++k) nf[k] += n[k];
       }
-      for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t) o.agrees[t] = dot(normal(x, t), nf) > 0;
+      for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t)
+        o.agrees[t] = dot(o.triangle_normal[t], nf) > 0;
     }
   }
 
@@ -235,9 +270,8 @@ public:
     that disagreed already (a non-convex face) may move freely, so the model can repair it.
   */
   template <typename Point_3>
-  bool folds(const std::vector<Point_3>& x, const Orientation& ref) const
+  bool folds(const std::vector<Point_3>& x, const Orientation& ref, Orientation& o) const
   {
-    Orientation o;
     orientation(x, o);
     for(std::size_t f = 0; f < o.face_normal.size(); ++f)
       if(!(dot(o.face_normal[f], ref.face_normal[f]) > 0)) return true;
@@ -246,13 +280,17 @@ public:
     return false;
   }
 
+  /// True when the output triangulation of `x` self-intersects (or cannot be built).
   template <typename Point_3>
   bool self_intersects(const std::vector<Point_3>& x)
   {
+    auto vpm = get(CGAL::vertex_point, polygons_);
     for(std::size_t i = 0; i < x.size(); ++i)
-      put(CGAL::get(CGAL::vertex_point, mesh_), vertex_[i],
+      put(vpm, vertex_[i],
           EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
-    return CGAL::Polygon_mesh_processing::does_self_intersect(mesh_);
+    Mesh tm;
+    if(!triangulate_tube_mesh(polygons_, tm)) return true;
+    return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
   }
 
 private:
@@ -270,7 +308,7 @@ private:
     return {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
   }
 
-  Mesh mesh_;
+  Mesh polygons_; // the simplex mesh itself, with Epick points
   std::vector<Mesh::Vertex_index> vertex_;
   std::vector<std::array<std::size_t, 3>> triangles_;
   std::vector<std::size_t> face_first_; // fan triangles of face f: [face_first_[f], face_first_[f+1])
@@ -348,7 +386,8 @@ public:
     std::vector<Vector_3> step(n);
     std::vector<Simplex_vertex_geometry<Kernel>> geo(n);
     std::vector<FT> phi_t(n), local_edge(n), disp(n);
-    Fan_triangulation_check::Orientation ref_orientation;
+    Refinement_checks::Orientation ref_orientation, new_orientation;
+    check_.orientation(x_, ref_orientation); // updated with each accepted step
 
     report.input_self_intersects = check_.self_intersects(x_);
     ++report.self_intersection_checks;
@@ -366,6 +405,11 @@ public:
                          + std::sqrt(CGAL::squared_distance(x_[i], x_[q[1]]))
                          + std::sqrt(CGAL::squared_distance(x_[i], x_[q[2]]))) / 3;
       });
+      // Mean edge length (the tolerance's unit): each edge is counted once per end, and
+      // sum_i local_edge[i] = (2/3) sum_e |e| = (V/E) sum_e |e| since 2E = 3V.
+      FT edge_sum = 0;
+      for(std::size_t i = 0; i < n; ++i) edge_sum += local_edge[i];
+      const FT mean_edge = n ? edge_sum / FT(n) : FT(0);
       // Pass 2: the motion of every vertex (reads x_, prev, geo; writes step[i] only).
       for_each_index(n, p.parallel, [&](std::size_t i) {
         FT s = 0;
@@ -387,16 +431,16 @@ public:
       });
 
       // Fold check (every iteration, cheap): halve the step up to 4 times, else stand still.
-      check_.orientation(x_, ref_orientation);
       FT f = 1;
       bool moved = false;
       for(int attempt = 0; attempt < 5; ++attempt, f /= 2)
       {
         for(std::size_t i = 0; i < n; ++i) next[i] = x_[i] + f * step[i];
-        if(!check_.folds(next, ref_orientation)) { moved = true; break; }
-        ++report.back_offs;
+        if(!check_.folds(next, ref_orientation, new_orientation)) { moved = true; break; }
+        ++report.fold_back_offs;
       }
-      if(!moved) next = x_;
+      if(moved) std::swap(ref_orientation, new_orientation);
+      else next = x_;
       prev.swap(x_);
       x_.swap(next);
       if(!moved)
@@ -417,14 +461,17 @@ public:
 
       // Self-intersection check every `check_every` iterations: restore the last valid state and
       // halve all later steps when it fails.
+      bool restored = false;
       if(p.check_every > 0 && it % p.check_every == 0 && !report.input_self_intersects && !valid_is_current)
       {
         ++report.self_intersection_checks;
         if(check_.self_intersects(x_))
         {
-          ++report.back_offs;
+          restored = true;
+          ++report.restored_states;
           x_ = valid;
           prev = valid;
+          check_.orientation(x_, ref_orientation);
           scale /= 2;
         }
         else
@@ -441,8 +488,8 @@ public:
       report.iterations = it;
       report.max_displacement = st.max_displacement;
       if(!notify(visitor, st)) break;
-      if(moved && dmax < FT(p.tolerance) * mean_edge_length()) { report.converged = true; break; }
-      if(!moved && scale < FT(1) / 1024) break; // stalled: nothing can move safely any more
+      if(moved && !restored && dmax < FT(p.tolerance) * mean_edge) { report.converged = true; break; }
+      if(scale < FT(1) / 1024) break; // stalled: nothing can move safely any more
     }
 
     // Final check, always: never hand back a state that was not verified.
@@ -451,10 +498,11 @@ public:
       ++report.self_intersection_checks;
       if(check_.self_intersects(x_))
       {
-        ++report.back_offs;
+        ++report.restored_states;
         x_ = valid;
       }
     }
+    report.back_offs = report.fold_back_offs + report.restored_states;
     report.valid = !report.input_self_intersects;
     report.mean_edge_length = CGAL::to_double(mean_edge_length());
     return report;
@@ -482,7 +530,7 @@ private:
   std::vector<std::array<std::size_t, 3>> nbr_;
   std::vector<std::vector<std::size_t>> faces_;
   std::vector<std::size_t> ring_start_, ring_;
-  Fan_triangulation_check check_;
+  Refinement_checks check_;
 };
 
 /// The visitor used when none is given: ignores the statistics.
@@ -526,10 +574,18 @@ simplex_neighbors(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v
     - `visitor`: a callable taking a `const Refinement_iteration_stats&` after each iteration;
       when it returns `bool`, `false` stops the refinement.
 
-  Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the local
-  edge length; no iteration folds a face of the fan triangulation; the returned state was checked
-  with `CGAL::Polygon_mesh_processing::does_self_intersect` on the fan triangulation (with Epick),
-  so a mesh whose input was free of self-intersections is returned free of them.
+  Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the mean
+  length of the vertex's edges; a step that would fold a face (its vector area turning by more than
+  90 degrees, or a fan triangle that agreed with its face turning over) is halved, up to four
+  times, else cancelled; every `p.check_every` iterations and at the end, the triangulation of
+  `triangulate_tube_mesh()` is tested with `CGAL::Polygon_mesh_processing::does_self_intersect`
+  (Epick), and a failing state is replaced by the last state that passed (all later steps are then
+  halved). So an input whose triangulation is free of self-intersections is returned free of them;
+  when the input already self-intersects, `report.input_self_intersects` is set, the
+  self-intersection guard is skipped and `report.valid` is false. All of it is counted in the report.
+
+  Determinism: every vertex's new position depends only on the previous state, so the TBB run
+  (`CGAL_TUBES_HAS_TBB`, `p.parallel`) is bit-identical to the sequential one.
 
   \throw std::invalid_argument if a vertex does not have degree 3, the mesh has a border, or a
          per-vertex parameter vector has the wrong size.

@@ -275,13 +275,49 @@ struct Tube_mesh_validation
   }
 };
 
+namespace internal {
+
+// The pointer integrity part of CGAL::is_valid_halfedge_graph, without the count of halfedges
+// around each vertex (which fails at a non-manifold vertex).
+template <typename PolygonMesh>
+bool halfedge_pointers_are_sound(const PolygonMesh& pm)
+{
+  using GT = boost::graph_traits<PolygonMesh>;
+  for(auto h : halfedges(pm))
+  {
+    const auto n = next(h, pm), o = opposite(h, pm);
+    if(n == GT::null_halfedge() || o == GT::null_halfedge() || o == h || opposite(o, pm) != h) return false;
+    if(prev(n, pm) != h || target(h, pm) == GT::null_vertex()) return false;
+    if(target(h, pm) != source(n, pm)) return false;
+  }
+  for(auto f : faces(pm))
+  {
+    const auto h = halfedge(f, pm);
+    if(h == GT::null_halfedge() || face(h, pm) != f) return false;
+    std::size_t k = 0;
+    for(auto g : CGAL::halfedges_around_face(h, pm))
+    {
+      if(face(g, pm) != f || ++k > std::size_t(num_halfedges(pm))) return false;
+    }
+  }
+  for(auto v : vertices(pm))
+  {
+    const auto h = halfedge(v, pm);
+    if(h != GT::null_halfedge() && target(h, pm) != v) return false;
+  }
+  return true;
+}
+
+} // namespace internal
+
 /*!
   \brief Validates a simplex mesh as DESIGN section 6 requires and returns the report.
 
   Every check is computed unconditionally (none is an assertion), on the polygon mesh for the
   combinatorial ones and on its triangulation without new vertices (`triangulate_tube_mesh()`) for
-  self-intersection, orientation and degeneracy. When the halfedge structure is invalid, only that
-  check is evaluated. Orientation is evaluated only for a closed, manifold mesh whose triangulation
+  self-intersection, orientation and degeneracy. When `CGAL::is_valid_polygon_mesh` fails only
+  because of a non-manifold vertex (sound pointers), the other checks still run and locate it; when
+  the pointers themselves are broken, nothing else is evaluated. Orientation is evaluated only for a closed, manifold mesh whose triangulation
   is complete. Note that `PMP::self_intersections` reports a degenerate triangle as intersecting
   itself, so a degenerate face also fails the self-intersection check.
 
@@ -314,19 +350,29 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
 
   Report r;
   r.connected_components.expected = expected_components;
-  r.number_of_vertices = std::size_t(num_vertices(pm));
-  r.number_of_edges = std::size_t(num_edges(pm));
-  r.number_of_faces = std::size_t(num_faces(pm));
+  // Counted over the ranges: num_faces() of a Surface_mesh includes removed elements.
+  auto count = [](const auto& range) { return std::size_t(std::distance(range.begin(), range.end())); };
+  r.number_of_vertices = count(vertices(pm));
+  r.number_of_edges = count(edges(pm));
+  r.number_of_faces = count(faces(pm));
 
   r.valid_polygon_mesh.evaluated = true;
   r.valid_polygon_mesh.passed = CGAL::is_valid_polygon_mesh(pm);
   if(!r.valid_polygon_mesh.passed)
   {
-    const std::string why = "not evaluated: invalid halfedge structure";
-    for(Report::Check* c : std::vector<Report::Check*>{&r.closed, &r.manifold, &r.vertex_degree,
-          &r.connected_components, &r.euler, &r.self_intersection, &r.orientation, &r.degenerate_faces})
-      c->note = why;
-    return r;
+    // CGAL also calls a mesh with a pinched (non-manifold) vertex invalid, because the vertex's
+    // umbrella does not reach all its halfedges. When the pointers themselves are sound, the other
+    // checks are still safe and say where the problem is; otherwise nothing else is evaluated.
+    if(!internal::halfedge_pointers_are_sound(pm))
+    {
+      const std::string why = "not evaluated: invalid halfedge structure";
+      for(Report::Check* c : std::vector<Report::Check*>{&r.closed, &r.manifold, &r.vertex_degree,
+            &r.connected_components, &r.euler, &r.self_intersection, &r.orientation, &r.degenerate_faces})
+        c->note = why;
+      return r;
+    }
+    r.valid_polygon_mesh.note = "halfedge pointers are consistent, but some vertex's halfedge cycle "
+                                "misses some of its halfedges (a non-manifold vertex)";
   }
 
   // Indices in iteration order: ids in the report refer to them.
@@ -371,12 +417,13 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
     r.manifold.passed = r.manifold.non_manifold_vertices == 0;
   }
 
-  // Degree 3 everywhere (simplex mesh, paper 3.2).
+  // Degree 3 everywhere (simplex mesh, paper 3.2). Counted over all halfedges rather than around
+  // the vertex, so that a non-manifold vertex gets its full degree.
+  std::vector<std::size_t> degree(r.number_of_vertices, 0);
+  for(halfedge_descriptor h : halfedges(pm)) ++degree[get(vid, target(h, pm))];
   for(vertex_descriptor v : vertices(pm))
   {
-    std::size_t d = 0;
-    if(halfedge(v, pm) != boost::graph_traits<PolygonMesh>::null_halfedge())
-      for(halfedge_descriptor h : CGAL::halfedges_around_target(v, pm)) { (void)h; ++d; }
+    const std::size_t d = degree[get(vid, v)];
     if(d == 0) ++r.connected_components.isolated_vertices;
     if(d != 3)
     {
@@ -441,9 +488,9 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
   Tri_mesh tm;
   std::vector<std::size_t> t2p;
   r.triangulation_complete = triangulate_tube_mesh(pm, tm, &t2p, CGAL::parameters::vertex_point_map(vpm));
-  r.triangulation_vertices = num_vertices(tm);
-  r.triangulation_edges = num_edges(tm);
-  r.triangulation_faces = num_faces(tm);
+  r.triangulation_vertices = count(vertices(tm));
+  r.triangulation_edges = count(edges(tm));
+  r.triangulation_faces = count(faces(tm));
 
   // Degenerate faces: triangles (CGAL's exact predicate) and polygons (repeated vertex or collinear).
   {

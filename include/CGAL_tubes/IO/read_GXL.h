@@ -60,7 +60,9 @@ inline bool parse_number(const std::string& text, double& v)
   radius of its incident edges, so in a tree whose radii shrink outwards every node carries its
   parent edge's radius and the junction is as wide as the widest vessel entering it. A node
   without edges gets radius 0, which `finish_centerline_input` replaces (with a warning).
-  Nodes whose nodeType is "root node" are the `roots`. Vertex `id`s are the node order in the file;
+  Roots: in a directed graph (GXL's default, edgemode="directed") the nodes with edges but no
+  incoming edge; in an undirected one the nodes whose nodeType is "root node". (The edge
+  direction is the reliable one: OpenCCO's tree_3D labels a degree-3 node "root node".) Vertex `id`s are the node order in the file;
   duplicate edges are added once and reported.
 
   \tparam K a CGAL kernel with a floating-point `FT`
@@ -90,6 +92,8 @@ Centerline_input<K> read_GXL(const std::string& path, const Read_options& option
   out.source = path;
   out.format = "gxl";
   std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::size_t> labelled_roots;
+  const bool directed = internal::trim(graph.attribute("edgemode").as_string("directed")) != "undirected";
   for(pugi::xml_node n = graph.child("node"); n; n = n.next_sibling("node"))
   {
     const std::string id = n.attribute("id").as_string("");
@@ -115,8 +119,9 @@ Centerline_input<K> read_GXL(const std::string& path, const Read_options& option
     s.id = (long long)index.size();
     index[id] = add_vertex(s, out.graph);
     if(internal::trim(internal::gxl_attr(n, "nodeType").child("string").child_value()) == "root node")
-      out.roots.push_back(index[id]);
+      labelled_roots.push_back(index[id]);
   }
+  std::vector<std::size_t> incoming;
   std::size_t duplicates = 0, loops = 0, negative = 0;
   std::string first_negative;
   for(pugi::xml_node e = graph.child("edge"); e; e = e.next_sibling("edge"))
@@ -149,11 +154,19 @@ Centerline_input<K> read_GXL(const std::string& path, const Read_options& option
       radius = -radius;
     }
     if(ends[0] == ends[1]) { ++loops; continue; }
+    if(incoming.size() < num_vertices(out.graph)) incoming.resize(num_vertices(out.graph), 0);
+    ++incoming[ends[1]];
     for(std::size_t v : ends)
       if(radius > out.graph[v].radius) out.graph[v].radius = radius;
     if(edge(ends[0], ends[1], out.graph).second) ++duplicates;
     else add_edge(ends[0], ends[1], out.graph);
   }
+  if(directed)
+  {
+    for(std::size_t v = 0; v < incoming.size(); ++v)
+      if(incoming[v] == 0 && out_degree(v, out.graph) > 0) out.roots.push_back(v);
+  }
+  else out.roots = labelled_roots;
   if(negative > 0)
     out.warnings.push_back(std::to_string(negative) + " negative radi" + (negative > 1 ? "i" : "us") + " (first: " +
                            first_negative + ") replaced by their absolute value");

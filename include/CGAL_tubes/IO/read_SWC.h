@@ -122,12 +122,30 @@ Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std
   for(std::size_t m : members) { cx += s[m].x; cy += s[m].y; cz += s[m].z; max_r = std::max(max_r, s[m].r); }
   const double n = double(members.size());
   cx /= n; cy /= n; cz /= n;
+  auto d2 = [&](std::size_t i, double x, double y, double z) {
+    return (s[i].x - x) * (s[i].x - x) + (s[i].y - y) * (s[i].y - y) + (s[i].z - z) * (s[i].z - z);
+  };
   double mean_d = 0;
-  for(std::size_t m : members)
-    mean_d += std::sqrt((s[m].x - cx) * (s[m].x - cx) + (s[m].y - cy) * (s[m].y - cy) + (s[m].z - cz) * (s[m].z - cz));
+  for(std::size_t m : members) mean_d += std::sqrt(d2(m, cx, cy, cz));
   mean_d /= n;
+  // Contour or stack? A stack of cylinders lies along an axis; a contour spreads in a plane.
+  // Axis: a = the sample farthest from the centroid, b = the sample farthest from a.
+  std::size_t a = members.front(), b = members.front();
+  for(std::size_t m : members) if(d2(m, cx, cy, cz) > d2(a, cx, cy, cz)) a = m;
+  for(std::size_t m : members) if(d2(m, s[a].x, s[a].y, s[a].z) > d2(b, s[a].x, s[a].y, s[a].z)) b = m;
+  const double ux = s[b].x - s[a].x, uy = s[b].y - s[a].y, uz = s[b].z - s[a].z;
+  const double length = std::sqrt(ux * ux + uy * uy + uz * uz);
+  double off_axis = 0;
+  if(length > 0)
+    for(std::size_t m : members)
+    {
+      const double vx = s[m].x - s[a].x, vy = s[m].y - s[a].y, vz = s[m].z - s[a].z;
+      const double cxp = vy * uz - vz * uy, cyp = vz * ux - vx * uz, czp = vx * uy - vy * ux;
+      off_axis = std::max(off_axis, std::sqrt(cxp * cxp + cyp * cyp + czp * czp) / length);
+    }
+  const bool contour = length > 0 && off_axis > 0.25 * length;
   out.point = typename K::Point_3(cx, cy, cz);
-  out.radius = std::max(max_r, mean_d);
+  out.radius = contour ? std::max(max_r, mean_d) : max_r;
   return out;
 }
 
@@ -146,10 +164,14 @@ Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std
   - a single sample keeps its position and radius;
   - NeuroMorpho's three-point soma (a centre with two type-1 children at distance r on opposite
     sides, 5% tolerance) becomes the centre with radius r;
-  - any other group (contours, stacks of cylinders or frustums, branching somata) becomes a
-    node at the centroid of its samples with radius max(largest sample radius, mean distance of
-    the samples to the centroid). The first term is the largest cross-section of a cylinder stack,
-    the second the radius of a contour whose samples carry small radii; each dominates in its case.
+  - any other group becomes a node at the centroid of its samples. Its radius depends on the
+    group's shape. With a = the sample farthest from the centroid, b = the sample farthest from a,
+    and h = the largest distance of a sample to the line ab:
+    - h > |ab| / 4: a contour (samples around the soma's outline, spread in a plane): the radius
+      is the mean distance of the samples to the centroid (at least the largest sample radius);
+    - otherwise a stack of cylinders or frustums along an axis (MorphIO, morph-tool, arbor's
+      two-point soma, TREES' branching soma): the radius is the largest sample radius, the
+      largest cross-section, so the node's sphere is never wider than the soma was.
   Every child of a soma sample hangs from that node, and the node is the root of its tree (in
   `roots`; a component keeps one root, a soma node before a parent -1 sample).
 

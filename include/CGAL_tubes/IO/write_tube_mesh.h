@@ -70,13 +70,13 @@ inline std::vector<std::string> supported_mesh_formats()
 
 namespace internal {
 
-inline std::string to_lower(std::string s)
+inline std::string lower_case_format_name(std::string s)
 {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return s;
 }
 
-inline std::string supported_list()
+inline std::string supported_mesh_format_list()
 {
   std::string list;
   for(const std::string& f : IO::supported_mesh_formats())
@@ -93,15 +93,15 @@ inline std::string resolve_mesh_format(const std::string& path, const IO::Write_
     format = std::filesystem::path(path).extension().string();
   if(!format.empty() && format.front() == '.')
     format.erase(0, 1);
-  format = to_lower(format);
+  format = lower_case_format_name(format);
   const std::vector<std::string> all = IO::supported_mesh_formats();
   if(std::find(all.begin(), all.end(), format) != all.end())
     return format;
   if(!from_extension)
-    throw IO::Write_error(path, "unknown mesh format '" + opt.format + "'; supported: " + supported_list());
+    throw IO::Write_error(path, "unknown mesh format '" + opt.format + "'; supported: " + supported_mesh_format_list());
   if(format.empty())
-    throw IO::Write_error(path, "no file extension to choose the mesh format from; supported: " + supported_list());
-  throw IO::Write_error(path, "unknown mesh file extension '." + format + "'; supported: " + supported_list());
+    throw IO::Write_error(path, "no file extension to choose the mesh format from; supported: " + supported_mesh_format_list());
+  throw IO::Write_error(path, "unknown mesh file extension '." + format + "'; supported: " + supported_mesh_format_list());
 }
 
 template <typename FaceLabelMap>

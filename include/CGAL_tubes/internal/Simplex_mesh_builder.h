@@ -210,6 +210,33 @@ private:
     return g;
   }
 
+  // Whether the terminal ring of end `a` has a point inside the tube of end `b` near the node: the
+  // cone from the node to b's terminal ring, and b's segments beyond it.
+  bool ring_inside_tube(const Vec3d& centre, double R, const End& a, const End& b) const
+  {
+    Station s = station(a.link, a.index);
+    s.r *= a.shrink;
+    const std::vector<Vec3d> ring = ring_points(s, any_orthogonal(s.n), 16);
+    const Station sb = station(b.link, b.index);
+    std::vector<Round_cone> tube(1);
+    tube[0].set(centre, R, sb.c, sb.r * b.shrink);
+    const std::size_t N = chains_[b.link].size();
+    for(std::size_t k = 0; k < 24; ++k)
+    {
+      const std::size_t i0 = b.at_source ? b.index + k : b.index - k;
+      const std::size_t i1 = b.at_source ? i0 + 1 : i0 - 1;
+      if(b.at_source ? i1 >= N : (b.index < k + 1)) break;
+      const Station p = station(b.link, i0), q = station(b.link, i1);
+      Round_cone c;
+      c.set(p.c, p.r, q.c, q.r);
+      tube.push_back(c);
+    }
+    for(const Vec3d& q : ring)
+      for(const Round_cone& c : tube)
+        if(c.signed_distance(q) < 0.05 * s.r) return true;
+    return false;
+  }
+
   // Candidate chain indices for the terminal ring of a link end at a junction.
   std::pair<std::size_t, std::size_t> candidate_range(const End& e) const
   {
@@ -251,6 +278,13 @@ private:
         bool changed = false;
         for(std::size_t i = 0; i < ends.size() && !changed; ++i)
           if(caps[i].nearest < 1.02 * R && can_advance(ends[i])) { advance(ends[i]); changed = true; }
+        // A ring still inside a sibling's tube would make the two tubes interpenetrate.
+        for(std::size_t i = 0; i < ends.size() && !changed; ++i)
+          for(std::size_t j = 0; j < ends.size() && !changed; ++j)
+          {
+            if(i == j || ends[i].link == ends[j].link || !can_advance(ends[i])) continue;
+            if(ring_inside_tube(centre, R, ends[i], ends[j])) { advance(ends[i]); changed = true; }
+          }
         for(std::size_t i = 0; i < ends.size() && !changed; ++i)
           for(std::size_t j = i + 1; j < ends.size() && !changed; ++j)
           {

@@ -37,19 +37,25 @@ namespace IO {
   2. Polylines are then added in file order. A point of a polyline that is not one of the points
      already placed is *near* the graph built from the earlier polylines when its distance to it is
      below `snap_fraction` times the smaller of its radius and the radius interpolated there.
-     A run of at least `min_snapped_run` consecutive points that are each shared or near (with at
-     least one near) runs along the earlier graph: its points are dropped and the polyline is
-     joined to the graph where the run begins and ends (splitting the earlier segment at the
-     projection). Shorter runs are kept as they are, so that the first samples of a branch leaving
-     its parent at a small angle, or one two-point cell, never move the junction.
+     A run of consecutive points that are each shared or near, with at least `min_snapped_run`
+     near ones, runs along the earlier graph: its points are dropped and the polyline is joined to
+     the graph where the run begins and ends (splitting the earlier segment at the projection).
+     Shorter runs are kept as they are, so that the first samples of a branch leaving its parent
+     at a small angle, or one two-point cell, do not move the junction.
+
+  Why 0.02 and 3: resampling a smooth centerline moves its points off the old chords by about
+  s^2 k / 8 (s the spacing, k the curvature), below 0.01 r even for s = r/2 in a bend of radius 5r,
+  while two VMTK paths that part at a bifurcation stay within 0.1 r of each other for several
+  samples (8 in the VMTK aorta test case, 2 within 0.02 r): a larger fraction would move its
+  junction downstream.
 */
 struct Polyline_merge_options
 {
   /// Points closer than this are one point; negative: 1e-6 times the bounding-box diagonal.
   double merge_tolerance = -1;
   /// A point within this fraction of the local radius of an earlier polyline runs along it; 0 disables.
-  double snap_fraction = 0.1;
-  /// The shortest run of consecutive shared or near points that is snapped.
+  double snap_fraction = 0.02;
+  /// The fewest near (not shared) points a run needs to be snapped.
   std::size_t min_snapped_run = 3;
 };
 
@@ -325,20 +331,21 @@ private:
     {
       if(status[i] == NEW) { items.push_back(seq[i]); bridge.push_back(0); ++i; continue; }
       std::size_t j = i;
-      bool any_near = false;
-      while(j < seq.size() && status[j] != NEW) any_near |= status[j] == NEAR, ++j;
+      std::size_t near_count = 0;
+      while(j < seq.size() && status[j] != NEW) near_count += status[j] == NEAR, ++j;
+      const bool snap = near_count > 0 && near_count >= opt_.min_snapped_run;
       const std::size_t len = j - i;
       bool shares_edge = false;
       for(std::size_t k = i; k + 1 < j && !shares_edge; ++k)
         shares_edge = status[k] == SHARED && status[k + 1] == SHARED && edge_keys_.count(edge_key(seq[k], seq[k + 1])) > 0;
-      if(shares_edge || (any_near && len >= opt_.min_snapped_run))
+      if(shares_edge || snap)
       {
         overlapped = true;
-        overlap_points_ += len;
+        overlap_points_ += snap ? len : len - near_count;  // unsnapped near points stay apart
         for(std::size_t k = i; k < j; ++k)
           if(status[k] == SHARED && vertices[seq[k]].line >= 0) overlapped_lines_.insert(std::size_t(vertices[seq[k]].line));
       }
-      if(!any_near || len < opt_.min_snapped_run)
+      if(!snap)
       {
         for(std::size_t k = i; k < j; ++k) items.push_back(seq[k]), bridge.push_back(0);
         i = j;

@@ -1,0 +1,343 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_MAKE_TUBE_MESH_H
+#define CGAL_TUBES_MAKE_TUBE_MESH_H
+
+// The pipeline, top-down: thin (paper 3.1) -> initial simplex mesh (3.2) -> refine (3.3) ->
+// validate with CGAL (DESIGN 6) -> measure against the ideal surface (DESIGN 7).
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/External_force.h>
+#include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/accuracy.h>
+#include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/internal/json.h>
+#include <CGAL_tubes/refine_tube_mesh.h>
+#include <CGAL_tubes/thin_centerline.h>
+#include <CGAL_tubes/triangulate_tube_mesh.h>
+#include <CGAL_tubes/validation.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+
+/*! \brief How the pipeline ended. */
+enum class Tube_meshing_status
+{
+  SUCCESS = 0,          ///< the mesh passed every validation check
+  INVALID_INPUT,        ///< e.g. a graph with cycles (their meshing is a separate feature)
+  CONSTRUCTION_FAILED,  ///< stage 1 could not build a closed mesh (internal error, reported)
+  CROSSING_BRANCHES,    ///< branches of the input overlap in space: no intersection-free genus-0 surface exists
+  VALIDATION_FAILED     ///< a validation check failed (see the report)
+};
+
+inline const char* to_string(Tube_meshing_status s)
+{
+  switch(s)
+  {
+    case Tube_meshing_status::SUCCESS: return "success";
+    case Tube_meshing_status::INVALID_INPUT: return "invalid_input";
+    case Tube_meshing_status::CONSTRUCTION_FAILED: return "construction_failed";
+    case Tube_meshing_status::CROSSING_BRANCHES: return "crossing_branches";
+    case Tube_meshing_status::VALIDATION_FAILED: return "validation_failed";
+  }
+  return "unknown";
+}
+
+/*! \brief Every parameter of the pipeline, grouped by stage. */
+struct Tube_meshing_parameters
+{
+  Thinning_parameters thinning;
+  Initial_mesh_parameters initial_mesh;
+  Refinement_parameters refinement;      ///< `refinement.iterations == 0` skips stage 2
+  bool compute_accuracy = true;
+  std::size_t accuracy_samples = 20000;  ///< per direction
+  unsigned random_seed = 0;
+  /// Called after each refinement iteration (progress display); may be empty.
+  std::function<void(const Refinement_iteration_stats&)> progress;
+
+  Tube_meshing_parameters()
+  {
+    // Compactness (paper 3.1): consecutive kept cross-sections at least one radius apart.
+    thinning.min_spacing_factor = 1.0;
+    refinement.iterations = 0;
+  }
+};
+
+/*! \brief What the pipeline did: every figure, every check, where time went. */
+struct Tube_meshing_report
+{
+  Tube_meshing_status status = Tube_meshing_status::SUCCESS;
+  std::string message;
+  std::size_t trees = 0, links = 0, samples = 0, cycle_rank = 0;
+  Thinning_report thinning;
+  Initial_mesh_report initial_mesh;
+  bool refined = false;
+  Refinement_report refinement;
+  Tube_mesh_validation validation;
+  bool has_accuracy = false, has_initial_accuracy = false;
+  Tube_accuracy accuracy, initial_accuracy;
+  /// Pairs of links whose ideal tubes overlap in space although they share no node.
+  std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
+  std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
+  std::map<std::string, double> timings_ms;
+
+  bool valid() const { return status == Tube_meshing_status::SUCCESS; }
+
+  void write_json(std::ostream& os) const
+  {
+    using internal::write_json_number;
+    using internal::write_json_string;
+    os << "{\n  \"status\": ";
+    write_json_string(os, to_string(status));
+    os << ",\n  \"valid\": " << (valid() ? "true" : "false") << ",\n  \"message\": ";
+    write_json_string(os, message);
+    os << ",\n  \"input\": {\"trees\": " << trees << ", \"links\": " << links << ", \"samples\": " << samples
+       << ", \"cycle_rank\": " << cycle_rank << "}";
+    os << ",\n  \"counts\": {\"simplex_mesh\": {\"vertices\": " << vertices << ", \"edges\": " << edges
+       << ", \"faces\": " << faces << "}, \"triangulation\": {\"vertices\": " << vertices
+       << ", \"faces\": " << triangles << "}}";
+    os << ",\n  \"thinning\": ";
+    thinning.write_json(os, 2);
+    os << ",\n  \"initial_mesh\": {\"rings\": " << initial_mesh.rings << ", \"junctions\": " << initial_mesh.junctions
+       << ", \"caps\": " << initial_mesh.caps << ", \"shrunk_caps\": " << initial_mesh.shrunk_caps
+       << ", \"max_furcation_order\": " << initial_mesh.max_furcation_order << ", \"error\": ";
+    write_json_string(os, initial_mesh.error);
+    os << "}";
+    os << ",\n  \"refinement\": ";
+    if(refined) refinement.write_json(os);
+    else os << "null";
+    os << ",\n  \"validation\": ";
+    validation.write_json(os, 2);
+    os << ",\n  \"crossing_links\": [";
+    for(std::size_t i = 0; i < crossing_links.size(); ++i)
+      os << (i ? ", " : "") << "[" << crossing_links[i].first << ", " << crossing_links[i].second << "]";
+    os << "]";
+    os << ",\n  \"accuracy\": ";
+    if(has_accuracy) accuracy.write_json(os, 2);
+    else os << "null";
+    os << ",\n  \"initial_accuracy\": ";
+    if(has_initial_accuracy) initial_accuracy.write_json(os, 2);
+    else os << "null";
+    os << ",\n  \"timings_ms\": {";
+    bool first = true;
+    for(const auto& t : timings_ms)
+    {
+      os << (first ? "" : ", ");
+      write_json_string(os, t.first);
+      os << ": ";
+      write_json_number(os, t.second);
+      first = false;
+    }
+    os << "}\n}\n";
+  }
+};
+
+namespace internal {
+
+/// Whether the ideal tubes of two links overlap: a sample sphere of one meets a cone of the other.
+template <typename K>
+bool links_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
+{
+  auto v = [](const typename K::Point_3& p) {
+    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  const auto ca = t.chain(a), cb = t.chain(b);
+  for(std::size_t j = 0; j + 1 < cb.size(); ++j)
+  {
+    Round_cone cone;
+    cone.set(v(cb[j].point), CGAL::to_double(cb[j].radius), v(cb[j + 1].point), CGAL::to_double(cb[j + 1].radius));
+    for(const auto& s : ca)
+      if(cone.signed_distance(v(s.point)) < CGAL::to_double(s.radius)) return true;
+  }
+  return false;
+}
+
+inline double elapsed_ms(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+} // namespace internal
+
+/*!
+  \brief Meshes a centerline topology: thinning, initial simplex mesh, optional refinement, then
+  validation with CGAL's own checks and accuracy against the ideal surface.
+
+  \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point map
+  \param topology the centerline as read (the ideal surface is built from it, before thinning)
+  \param mesh the simplex mesh; always filled when stage 1 succeeded, even when a check fails
+         (the status says so: callers must not present such a mesh as valid)
+  \param triangles its triangulation without new vertices (2V - 4 triangles per genus-0 component)
+  \param face_labels, triangle_labels writable maps face -> `Tube_face_label` (or dummies)
+*/
+template <typename Kernel, typename PolygonMesh, typename TriangleMesh,
+          typename FaceLabelMap = boost::dummy_property_map,
+          typename TriangleLabelMap = boost::dummy_property_map>
+Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                   TriangleMesh& triangles,
+                                   const Tube_meshing_parameters& parameters = Tube_meshing_parameters(),
+                                   FaceLabelMap face_labels = FaceLabelMap(),
+                                   TriangleLabelMap triangle_labels = TriangleLabelMap())
+{
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  Tube_meshing_report report;
+  report.trees = topology.trees.size();
+  report.links = topology.links.size();
+  report.samples = topology.number_of_samples();
+  report.cycle_rank = topology.cycle_rank();
+  if(report.cycle_rank > 0)
+  {
+    std::ostringstream os;
+    for(std::size_t l = 0; l < topology.links.size(); ++l)
+      if(topology.links[l].closes_cycle)
+      {
+        os << "the centerline graph has " << report.cycle_rank << " independent cycle"
+           << (report.cycle_rank > 1 ? "s" : "") << "; one closes at the link between samples "
+           << topology.nodes[topology.links[l].source].sample.vertex << " and "
+           << topology.nodes[topology.links[l].target].sample.vertex
+           << " (graph vertex indices); meshing graphs with cycles is not supported yet";
+        break;
+      }
+    report.status = Tube_meshing_status::INVALID_INPUT;
+    report.message = os.str();
+    return report;
+  }
+
+  // Stage 0 (paper 3.1).
+  auto t0 = clock::now();
+  Centerline_topology<Kernel> thinned = topology;
+  report.thinning = thin_centerline(thinned, parameters.thinning);
+  report.timings_ms["thinning"] = internal::elapsed_ms(t0);
+
+  // Stage 1 (paper 3.2).
+  t0 = clock::now();
+  // Labels are kept internally too: crossing detection needs them whatever the caller passes.
+  auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
+  auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
+  report.initial_mesh = make_initial_tube_mesh(thinned, mesh, parameters.initial_mesh, labels, vertex_origins);
+  for(auto f : faces(mesh)) put(face_labels, f, get(labels, f));
+  report.timings_ms["initial_mesh"] = internal::elapsed_ms(t0);
+  if(!report.initial_mesh.ok())
+  {
+    report.status = Tube_meshing_status::CONSTRUCTION_FAILED;
+    report.message = "the initial mesh could not be built: " + report.initial_mesh.error;
+    report.timings_ms["total"] = internal::elapsed_ms(start);
+    return report;
+  }
+
+  auto ideal = std::make_shared<const Ideal_tube_surface<Kernel>>(topology);
+  auto measure = [&](Tube_accuracy& into) {
+    TriangleMesh tm;
+    triangulate_tube_mesh(mesh, tm);
+    into = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
+  };
+
+  // Stage 2 (paper 3.3).
+  t0 = clock::now();
+  if(parameters.refinement.iterations > 0)
+  {
+    if(parameters.compute_accuracy)
+    {
+      measure(report.initial_accuracy);
+      report.has_initial_accuracy = true;
+    }
+    t0 = clock::now();
+    Centerline_external_force<Kernel> force(ideal);
+    auto visitor = [&](const Refinement_iteration_stats& s) {
+      if(parameters.progress) parameters.progress(s);
+      return true;
+    };
+    report.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
+    report.refined = true;
+  }
+  report.timings_ms["refinement"] = internal::elapsed_ms(t0);
+
+  // Validation (DESIGN 6): CGAL's checks, on every output.
+  t0 = clock::now();
+  std::vector<std::size_t> triangle_to_polygon;
+  if(!is_empty(triangles)) clear(triangles); // clearing a Surface_mesh drops its property maps
+  triangulate_tube_mesh(mesh, triangles, &triangle_to_polygon);
+  {
+    std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> polygon;
+    for(auto f : faces(mesh)) polygon.push_back(f);
+    std::size_t i = 0;
+    for(auto f : faces(triangles)) put(triangle_labels, f, get(labels, polygon[triangle_to_polygon[i++]]));
+  }
+  report.validation = validate_tube_mesh(mesh, topology.trees.size());
+  report.timings_ms["validation"] = internal::elapsed_ms(t0);
+  report.vertices = num_vertices(mesh);
+  report.edges = num_edges(mesh);
+  report.faces = num_faces(mesh);
+  report.triangles = num_faces(triangles);
+
+  if(parameters.compute_accuracy)
+  {
+    t0 = clock::now();
+    report.accuracy = compute_tube_accuracy(triangles, *ideal, parameters.accuracy_samples, parameters.random_seed);
+    report.has_accuracy = true;
+    report.timings_ms["accuracy"] = internal::elapsed_ms(t0);
+  }
+
+  if(report.validation.valid())
+  {
+    report.status = Tube_meshing_status::SUCCESS;
+    report.message = "valid: closed, manifold, genus 0 per tree, no self-intersection, outward";
+  }
+  else
+  {
+    report.status = Tube_meshing_status::VALIDATION_FAILED;
+    report.message = "validation failed";
+    // Crossing branches (DESIGN 6): name them when the input itself overlaps where the mesh does.
+    if(!report.validation.self_intersection.passed)
+    {
+      std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> polygon;
+      for(auto f : faces(mesh)) polygon.push_back(f);
+      std::set<std::pair<std::size_t, std::size_t>> pairs;
+      for(const auto& fp : report.validation.self_intersection.face_pairs)
+      {
+        const Tube_face_label a = get(labels, polygon[fp.first]);
+        const Tube_face_label b = get(labels, polygon[fp.second]);
+        if(a.link < 0 || b.link < 0 || a.link == b.link) continue;
+        const auto& A = thinned.links[std::size_t(a.link)];
+        const auto& B = thinned.links[std::size_t(b.link)];
+        if(A.source == B.source || A.source == B.target || A.target == B.source || A.target == B.target) continue;
+        pairs.insert({std::size_t(std::min(a.link, b.link)), std::size_t(std::max(a.link, b.link))});
+      }
+      for(const auto& p : pairs)
+        if(internal::links_overlap(thinned, p.first, p.second) || internal::links_overlap(thinned, p.second, p.first))
+          report.crossing_links.push_back(p);
+      if(!report.crossing_links.empty())
+      {
+        report.status = Tube_meshing_status::CROSSING_BRANCHES;
+        std::ostringstream os;
+        os << "branches of the input cross each other in space (" << report.crossing_links.size()
+           << " pair" << (report.crossing_links.size() > 1 ? "s" : "") << " of links, first: " << report.crossing_links[0].first
+           << " and " << report.crossing_links[0].second << "): no intersection-free genus-0 surface exists";
+        report.message = os.str();
+      }
+    }
+  }
+  report.timings_ms["total"] = internal::elapsed_ms(start);
+  return report;
+}
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_MAKE_TUBE_MESH_H
