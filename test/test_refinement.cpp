@@ -6,6 +6,8 @@
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/External_force.h>
+#include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
@@ -21,6 +23,8 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <catch2/catch.hpp>
+
+#include "fixtures.h"
 
 #include <array>
 #include <cmath>
@@ -702,6 +706,14 @@ TEST_CASE("per-vertex weights and input checks", "[refine]")
   Epick_SM tri;
   CGAL::make_icosahedron<Epick_SM, Epick::Point_3>(tri);
   CHECK_THROWS_AS(CGAL_tubes::refine_tube_mesh(tri, Sphere_force<Epick>{1.0}), std::invalid_argument);
+  // An open mesh is refused too; an empty one is trivially done.
+  Epick_SM open = mesh;
+  CGAL::Euler::remove_face(halfedge(*faces(open).begin(), open), open);
+  CHECK_THROWS_AS(CGAL_tubes::refine_tube_mesh(open, Sphere_force<Epick>{1.0}), std::invalid_argument);
+  Epick_SM empty;
+  const auto r = CGAL_tubes::refine_tube_mesh(empty, Sphere_force<Epick>{1.0});
+  CHECK(r.converged);
+  CHECK(r.iterations == 0);
 }
 
 TEST_CASE("vertex_point_map is honoured and a visitor can stop", "[refine]")
@@ -775,4 +787,46 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   for(const auto& p : positions(mesh2))
     if(p.z() > 0.25 * length && p.z() < 0.75 * length) { mean2 += std::hypot(p.x(), p.y()); ++n2; }
   CHECK(mean2 / double(n2) == Approx(1).margin(0.02));
+}
+
+TEST_CASE("refining stage-1 meshes of furcations brings them closer to the ideal surface", "[refine][pipeline]")
+{
+  // Stage 0 + 1 + 2 on real junction meshes (n-gon junction faces, caps): the refinement must keep
+  // them valid and move them towards the union of round cones.
+  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "furcation8");
+  INFO("fixture " << name);
+  const auto fx = fixtures::make<Epick>(name);
+  auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                   CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  const auto ideal = std::make_shared<const CGAL_tubes::Ideal_tube_surface<Epick>>(topo);
+  CGAL_tubes::thin_centerline(topo);
+  Epick_SM mesh;
+  REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh).ok());
+  REQUIRE(all_degree_3(mesh));
+  REQUIRE_FALSE(output_self_intersects(mesh));
+  auto distance = [&](const Epick_SM& m) {
+    double sum = 0, mx = 0;
+    for(const auto& p : positions(m))
+    {
+      const double d = std::abs(ideal->signed_distance(p));
+      sum += d;
+      mx = std::max(mx, d);
+    }
+    return std::make_pair(sum / double(num_vertices(m)), mx);
+  };
+  const auto before = distance(mesh);
+  const std::size_t nv = num_vertices(mesh), nf = num_faces(mesh);
+  const auto r = CGAL_tubes::refine_tube_mesh(mesh, CGAL_tubes::Centerline_external_force<Epick>(ideal),
+                                              CGAL_tubes::Refinement_parameters());
+  const auto after = distance(mesh);
+  INFO("mean distance " << before.first << " -> " << after.first << ", max " << before.second << " -> "
+       << after.second << ", fold back-offs " << r.fold_back_offs << ", restored " << r.restored_states);
+  CHECK(r.valid);
+  CHECK(after.first < before.first / 2);
+  CHECK(after.second < before.second / 1.5);
+  CHECK(num_vertices(mesh) == nv);
+  CHECK(num_faces(mesh) == nf);
+  CHECK(all_degree_3(mesh));
+  CHECK(CGAL::is_closed(mesh));
+  CHECK_FALSE(output_self_intersects(mesh));
 }

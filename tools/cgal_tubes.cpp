@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -75,6 +76,16 @@ double number(const std::string& flag, const std::string& value)
   return v;
 }
 
+/// A non-negative whole number (iterations, rigidity, SWC types): refused otherwise, because a cast
+/// of -1 to std::size_t would silently ask for 2^64 - 1 refinement iterations.
+std::size_t count(const std::string& flag, const std::string& value)
+{
+  const double v = number(flag, value);
+  if(v < 0 || v != std::floor(v) || v > 1e9)
+    throw Usage_error(flag + " needs a whole number between 0 and 1e9, got '" + value + "'");
+  return std::size_t(v);
+}
+
 Arguments parse(int argc, char** argv)
 {
   Arguments a;
@@ -89,11 +100,11 @@ Arguments parse(int argc, char** argv)
     };
     if(arg == "-o" || arg == "--output") a.output = value();
     else if(arg == "--report") a.report = value();
-    else if(arg == "--iterations") a.mesh.refinement.iterations = std::size_t(number(arg, value()));
+    else if(arg == "--iterations") a.mesh.refinement.iterations = count(arg, value());
     else if(arg == "--alpha") a.mesh.refinement.alpha = number(arg, value());
     else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
     else if(arg == "--gamma") a.mesh.refinement.gamma = number(arg, value());
-    else if(arg == "--rigidity") a.mesh.refinement.rigidity = std::size_t(number(arg, value()));
+    else if(arg == "--rigidity") a.mesh.refinement.rigidity = count(arg, value());
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
     else if(arg == "--triangulate") a.triangulate = true;
@@ -110,7 +121,7 @@ Arguments parse(int argc, char** argv)
     {
       std::stringstream ss(value());
       std::string t;
-      while(std::getline(ss, t, ',')) a.read.swc_types.push_back(int(number("--types", t)));
+      while(std::getline(ss, t, ',')) a.read.swc_types.push_back(int(count("--types", t)));
     }
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else if(a.input.empty()) a.input = arg;
@@ -118,6 +129,12 @@ Arguments parse(int argc, char** argv)
   }
   if(a.input.empty()) throw Usage_error("no INPUT file");
   if(a.command == "mesh" && a.output.empty()) throw Usage_error("mesh needs -o OUTPUT");
+  if(a.command == "mesh")
+  {
+    // Refuse an unknown output extension now, not after minutes of meshing.
+    try { CGAL_tubes::internal::resolve_mesh_format(a.output, CGAL_tubes::IO::Write_options()); }
+    catch(const CGAL_tubes::IO::Write_error& e) { throw Usage_error(e.what()); }
+  }
   return a;
 }
 
@@ -255,6 +272,8 @@ int mesh(const Arguments& a)
     out << to_string(report.status) << ": " << report.message << "\n";
     if(write && report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
       out << "wrote " << a.output << (report.valid() ? "" : " (INVALID, kept by --keep-invalid)") << "\n";
+    else if(report.status == CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+      out << "nothing written (no mesh was built)\n";
     else if(!report.valid()) out << "nothing written (use --keep-invalid to write it anyway)\n";
   }
   return report.valid() ? 0 : 3;

@@ -242,7 +242,8 @@ void Centerline_topology<K>::orient_from_roots(const std::vector<std::size_t>& r
 /*!
   \brief Sets every sample's normal to the smoothed tangent (central differences averaged over a
   window of two samples each side), oriented along the link; node normals follow the parent link
-  (the child link at a root). Given normals are kept when `keep_given_normals` and non-null.
+  (the first child link at a root, and (0, 0, 1) at an isolated sample). Given normals are kept
+  when `keep_given_normals` and non-null.
 */
 template <typename K>
 void Centerline_topology<K>::compute_normals(bool keep_given_normals)
@@ -277,11 +278,22 @@ void Centerline_topology<K>::compute_normals(bool keep_given_normals)
       }
       else
       {
-        Node& src = nodes[links[l].source];
-        if(src.parent_link == none && src.links.front() == l && !given(src.sample)) src.sample.normal = t;
+        // At a root, follow its first child link; a link closing a cycle only when there is none
+        // (a pure ring), since a cycle link's direction says nothing about the tree's axis.
+        const std::size_t source = links[l].source;
+        Node& src = nodes[source];
+        if(src.parent_link == none && !given(src.sample))
+        {
+          const std::vector<std::size_t> kids = children(source);
+          if((kids.empty() ? src.links.front() : kids.front()) == l) src.sample.normal = t;
+        }
       }
     }
   }
+  // An isolated sample has no link to take a tangent from; the documented default keeps every
+  // normal a unit vector.
+  for(Node& n : nodes)
+    if(n.links.empty() && !given(n.sample)) n.sample.normal = Vector_3(0, 0, 1);
 }
 
 /*!

@@ -200,9 +200,9 @@ private:
   sphere per node without links (DESIGN section 7).
 
   The signed distance of the union is the minimum of the exact per-cone signed distances (negative
-  inside). It is exact outside the union; inside, it is the depth in the deepest cone, which can
-  exceed no cone's true depth (a standard union bound; it is the boundary distance wherever one cone
-  dominates). Queries use a bounding-volume hierarchy with a signed lower bound per box, so each
+  inside). It is exact outside the union and on its boundary; inside, it is minus the depth in the
+  deepest single cone, which can underestimate the depth in the union where cones overlap (only the
+  interior of joints is affected; the zero level set is exact). Queries use a bounding-volume hierarchy with a signed lower bound per box, so each
   query examines only nearby cones and remains exact for far-away points.
 
   \tparam Kernel a CGAL kernel with a floating-point `FT`; computations are done in `double`.

@@ -116,7 +116,7 @@ struct Refinement_report
   double max_displacement = 0;        ///< largest displacement of the last iteration
   double mean_edge_length = 0;        ///< of the returned mesh (the tolerance's unit)
   std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + restored_states`
-  std::size_t fold_back_offs = 0;     ///< steps halved (or cancelled) because a face would fold
+  std::size_t fold_back_offs = 0;     ///< rounds of local step halving (or freezing) because faces would fold
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected
@@ -265,19 +265,36 @@ public:
   }
 
   /*!
-    True when `x` folds with respect to the state of orientation `ref`: a face's vector area turned
-    by more than 90 degrees, or a fan triangle that agreed with its face no longer does. A triangle
-    that disagreed already (a non-convex face) may move freely, so the model can repair it.
+    Collects in `folded` the faces of `x` that fold with respect to the state of orientation `ref`:
+    the face's vector area turned by more than 90 degrees, or a fan triangle that agreed with its
+    face no longer does. A triangle that disagreed already (a non-convex face) may move freely, so
+    the model can repair it. Returns true when some face folds.
   */
   template <typename Point_3>
-  bool folds(const std::vector<Point_3>& x, const Orientation& ref, Orientation& o) const
+  bool folds(const std::vector<Point_3>& x, const Orientation& ref, Orientation& o,
+             std::vector<std::size_t>& folded) const
   {
     orientation(x, o);
+    folded.clear();
     for(std::size_t f = 0; f < o.face_normal.size(); ++f)
-      if(!(dot(o.face_normal[f], ref.face_normal[f]) > 0)) return true;
-    for(std::size_t t = 0; t < o.agrees.size(); ++t)
-      if(ref.agrees[t] && !o.agrees[t]) return true;
-    return false;
+    {
+      // A face of zero area before has no orientation to lose; only its triangles are compared.
+      const auto& r = ref.face_normal[f];
+      const bool had_area = r[0] != 0 || r[1] != 0 || r[2] != 0;
+      bool bad = had_area && !(dot(o.face_normal[f], r) > 0);
+      for(std::size_t t = face_first_[f]; t < face_first_[f + 1] && !bad; ++t)
+        bad = ref.agrees[t] && !o.agrees[t];
+      if(bad) folded.push_back(f);
+    }
+    return !folded.empty();
+  }
+
+  /// The vertices of face `f` (its fan triangles' corners).
+  template <typename Fn>
+  void for_each_vertex_of_face(std::size_t f, const Fn& fn) const
+  {
+    fn(triangles_[face_first_[f]][0]);
+    for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t) { fn(triangles_[t][1]); fn(triangles_[t][2]); }
   }
 
   /// True when the output triangulation of `x` self-intersects (or cannot be built).
@@ -386,6 +403,8 @@ public:
     std::vector<Vector_3> step(n);
     std::vector<Simplex_vertex_geometry<Kernel>> geo(n);
     std::vector<FT> phi_t(n), local_edge(n), disp(n);
+    std::vector<FT> factor(n, FT(1));
+    std::vector<std::size_t> folded;
     Refinement_checks::Orientation ref_orientation, new_orientation;
     check_.orientation(x_, ref_orientation); // updated with each accepted step
 
@@ -430,25 +449,42 @@ public:
         step[i] = scale * d;
       });
 
-      // Fold check (every iteration, cheap): halve the step up to 4 times, else stand still.
-      FT f = 1;
-      bool moved = false;
-      for(int attempt = 0; attempt < 5; ++attempt, f /= 2)
+      // Fold check (every iteration, cheap), local: the vertices of a face that would fold get
+      // their step halved, up to four times, then frozen; the other vertices keep theirs. The
+      // frozen set only grows, so the loop ends (at worst with every vertex frozen).
+      std::fill(factor.begin(), factor.end(), FT(1));
+      bool reduced = false;
+      for(int attempt = 0;; ++attempt)
       {
-        for(std::size_t i = 0; i < n; ++i) next[i] = x_[i] + f * step[i];
-        if(!check_.folds(next, ref_orientation, new_orientation)) { moved = true; break; }
+        for(std::size_t i = 0; i < n; ++i) next[i] = x_[i] + factor[i] * step[i];
+        if(!check_.folds(next, ref_orientation, new_orientation, folded)) break;
         ++report.fold_back_offs;
+        reduced = true;
+        bool changed = false;
+        for(std::size_t f : folded)
+          check_.for_each_vertex_of_face(f, [&](std::size_t v) {
+            const FT g = attempt < 4 ? factor[v] / 2 : FT(0);
+            changed = changed || g != factor[v];
+            factor[v] = g;
+          });
+        if(!changed)
+        {
+          // Cannot happen (a face whose vertices all stand still keeps its orientation), but
+          // never loop: stand still everywhere.
+          std::fill(factor.begin(), factor.end(), FT(0));
+          next = x_;
+          check_.orientation(next, new_orientation);
+          break;
+        }
       }
-      if(moved) std::swap(ref_orientation, new_orientation);
-      else next = x_;
+      std::swap(ref_orientation, new_orientation);
+      bool moved = false;
+      for(std::size_t i = 0; i < n && !moved; ++i) moved = factor[i] > 0 && step[i] != CGAL::NULL_VECTOR;
       prev.swap(x_);
       x_.swap(next);
-      if(!moved)
-      {
-        // Standing still kills the velocity; halving later steps makes a stuck model stop below.
-        prev = x_;
-        scale /= 2;
-      }
+      for(std::size_t i = 0; i < n; ++i)
+        if(factor[i] == FT(0)) prev[i] = x_[i]; // a frozen vertex loses its velocity
+      if(!moved) scale /= 2; // a stuck model stops below
 
       FT dmax = 0, dsum = 0;
       for(std::size_t i = 0; i < n; ++i)
@@ -488,7 +524,12 @@ public:
       report.iterations = it;
       report.max_displacement = st.max_displacement;
       if(!notify(visitor, st)) break;
-      if(moved && !restored && dmax < FT(p.tolerance) * mean_edge) { report.converged = true; break; }
+      // Converged only on a full, unreduced step: a step cut by the safety checks says nothing.
+      if(moved && !reduced && !restored && dmax < FT(p.tolerance) * mean_edge)
+      {
+        report.converged = true;
+        break;
+      }
       if(scale < FT(1) / 1024) break; // stalled: nothing can move safely any more
     }
 
@@ -575,9 +616,9 @@ simplex_neighbors(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v
       when it returns `bool`, `false` stops the refinement.
 
   Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the mean
-  length of the vertex's edges; a step that would fold a face (its vector area turning by more than
-  90 degrees, or a fan triangle that agreed with its face turning over) is halved, up to four
-  times, else cancelled; every `p.check_every` iterations and at the end, the triangulation of
+  length of the vertex's edges; where a step would fold a face (its vector area turning by more
+  than 90 degrees, or a fan triangle that agreed with its face turning over), the steps of that
+  face's vertices are halved, up to four times, then cancelled (the rest of the mesh moves on); every `p.check_every` iterations and at the end, the triangulation of
   `triangulate_tube_mesh()` is tested with `CGAL::Polygon_mesh_processing::does_self_intersect`
   (Epick), and a failing state is replaced by the last state that passed (all later steps are then
   halved). So an input whose triangulation is free of self-intersections is returned free of them;
@@ -616,6 +657,16 @@ Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForc
   std::vector<std::size_t> pos(verts.size());
   for(std::size_t i = 0; i < verts.size(); ++i) pos[get(vindex, verts[i])] = i;
 
+  for(auto h : halfedges(simplex_mesh))
+    if(is_border(h, simplex_mesh))
+      throw std::invalid_argument("refine_tube_mesh: the simplex mesh must be closed");
+  if(verts.empty())
+  {
+    Refinement_report empty;
+    empty.converged = true; // nothing to move
+    return empty;
+  }
+
   std::vector<std::array<std::size_t, 3>> nbr(verts.size());
   for(std::size_t i = 0; i < verts.size(); ++i)
   {
@@ -631,9 +682,6 @@ Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForc
     for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, simplex_mesh), simplex_mesh))
       face_list.back().push_back(pos[get(vindex, v)]);
   }
-  for(auto h : halfedges(simplex_mesh))
-    if(is_border(h, simplex_mesh))
-      throw std::invalid_argument("refine_tube_mesh: the simplex mesh must be closed");
 
   internal::Deformable_simplex_model<K> model(std::move(x), std::move(nbr), std::move(face_list));
   Refinement_report report = model.run(force, p, visitor);

@@ -328,17 +328,123 @@ private:
     vlabel_.push_back(label);
     return pos_.size() - 1;
   }
+  // A cone of link `l` at position `key` along it (segment index; -1 and stations for the caps).
+  void add_cone(const Round_cone& cone, std::size_t l, long key)
+  {
+    cones_.push_back(cone);
+    cone_link_.push_back(l);
+    cone_key_.push_back(key);
+    if(link_cones_.size() < t_.links.size()) link_cones_.resize(t_.links.size());
+    link_cones_[l].push_back(cones_.size() - 1);
+  }
   void add_strip(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b,
-                 const Round_cone& cone, const Tube_vertex_origin& origin)
+                 const Round_cone& cone, const Tube_vertex_origin& origin, long key)
   {
     const std::size_t first = tris_.size();
     stitch_loops(a, b, pos_, tris_);
-    cones_.push_back(cone);
+    add_cone(cone, origin.link, key);
     for(std::size_t i = first; i < tris_.size(); ++i)
     {
       place_.push_back({Placement_kind::CONE, cones_.size() - 1, {0, 0, 0}});
       origin_.push_back(origin);
     }
+  }
+
+  /*
+    Ring planes and corners. Between kept cross-sections the tube is a straight round cone, so a
+    ring's plane bisects the two segments that meet there (a mitre; the smoothed tangent of the
+    dense input can be far from it once thinning has removed samples). Where a long segment meets
+    a corner, the simplex faces around the corner ring would span the whole segment and cut the
+    corner through the tube; an extra ring perpendicular to the segment, 1.5 radii from the corner,
+    keeps those faces short. Terminal rings at junctions keep the normal the junction walk used.
+  */
+  std::vector<Station> resolve_corners(std::size_t l, std::vector<Station> st) const
+  {
+    const bool junction_first = !is_end(t_.links[l].source), junction_last = !is_end(t_.links[l].target);
+    std::vector<Vec3d> dir;
+    std::vector<double> turn;
+    auto measure = [&]() {
+      const std::size_t n = st.size();
+      dir.assign(n > 1 ? n - 1 : 0, Vec3d{0, 0, 1});
+      turn.assign(n, 0.0);
+      for(std::size_t k = 0; k + 1 < n; ++k) dir[k] = normalized(sub3(st[k + 1].c, st[k].c), st[k].n);
+      for(std::size_t k = 1; k + 1 < n; ++k)
+        turn[k] = std::acos(std::min(1., std::max(-1., dot3(dir[k - 1], dir[k]))));
+    };
+    // The mitre of a turn theta reaches r tan(theta / 2) along each segment; where two mitres of one
+    // segment would cross, the segment is too short for both corners: drop the gentler one (the
+    // tube then turns once, by about the sum, at the other).
+    const double max_turn = 140 * pi_d / 180;
+    measure();
+    for(bool changed = true; changed && st.size() > 2;)
+    {
+      changed = false;
+      for(std::size_t k = 0; k + 1 < st.size() && !changed; ++k)
+      {
+        const double L = norm3(sub3(st[k + 1].c, st[k].c));
+        const double ra = st[k].r, rb = st[k + 1].r;
+        const double need = 1.1 * (ra * std::tan(0.5 * std::min(turn[k], max_turn)) +
+                                   rb * std::tan(0.5 * std::min(turn[k + 1], max_turn)));
+        if(L >= need) continue;
+        const bool k_interior = k > 0, k1_interior = k + 2 < st.size();
+        if(!k_interior && !k1_interior) continue;
+        const std::size_t drop = !k_interior ? k + 1 : !k1_interior ? k : (turn[k] <= turn[k + 1] ? k : k + 1);
+        st.erase(st.begin() + long(drop));
+        measure();
+        changed = true;
+      }
+    }
+    const std::size_t n = st.size();
+    if(n < 2) return st;
+    std::vector<Station> out = st;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      if(k > 0 && k + 1 < n)
+      {
+        out[k].n = normalized(add3(dir[k - 1], dir[k]), dir[k]);
+        // The mitre of two straight tubes of radius r turning by theta is an ellipse with
+        // semi-axes r and r / cos(theta / 2): the ring there is exactly where the two tubes meet,
+        // so neither strip enters the other tube on the inner side of the bend.
+        const Vec3d bend = sub3(dir[k], dir[k - 1]);
+        if(norm3(bend) > 1e-9)
+        {
+          out[k].stretch_dir = normalized(bend, any_orthogonal(out[k].n));
+          out[k].stretch = 1.0 / std::cos(0.5 * std::min(turn[k], max_turn));
+        }
+      }
+      else if(k == 0 && !junction_first) out[k].n = dir[0];
+      else if(k + 1 == n && !junction_last) out[k].n = dir[n - 2];
+    }
+    // Where a long segment meets a corner, the simplex faces around the mitre ring would span the
+    // whole segment; a ring perpendicular to the segment just past the mitre keeps them short.
+    const double corner = 20 * pi_d / 180;
+    std::vector<Station> result;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      result.push_back(out[k]);
+      if(k + 1 == n) break;
+      const double L = norm3(sub3(st[k + 1].c, st[k].c));
+      const double ra = st[k].r, rb = st[k + 1].r;
+      const double da = ra * (std::tan(0.5 * std::min(turn[k], max_turn)) + 1.0);
+      const double db = rb * (std::tan(0.5 * std::min(turn[k + 1], max_turn)) + 1.0);
+      if(L <= 1.5 * (da + db) || L <= 4 * std::max(ra, rb)) continue;
+      auto at = [&](double d, std::size_t nearest) {
+        Station x;
+        const double t = d / L;
+        x.c = add3(st[k].c, mul3(sub3(st[k + 1].c, st[k].c), t));
+        x.r = ra + t * (rb - ra);
+        x.n = dir[k];
+        x.chain_index = st[nearest].chain_index;
+        return x;
+      };
+      // A face around the mitre reaches a third of the segment; bent by theta there it strays by
+      // about (L / 3) sin(theta / 2) from the tube: keep that below a fifth of the radius.
+      const double corner_a = std::min(corner, 2 * std::asin(std::min(1., 0.6 * ra / L)));
+      const double corner_b = std::min(corner, 2 * std::asin(std::min(1., 0.6 * rb / L)));
+      if(turn[k] > corner_a || (k == 0 && junction_first)) result.push_back(at(da, k));
+      if(turn[k + 1] > corner_b || (k + 2 == n && junction_last)) result.push_back(at(L - db, k + 1));
+    }
+    return result;
   }
 
   void build_link(std::size_t l, Initial_mesh_report& report)
@@ -348,6 +454,7 @@ private:
     // Narrowed junction caps narrow their ring too, so ring and cap stay one circle.
     st.front().r *= shrink_first_[l];
     if(st.size() > 1) st.back().r *= shrink_last_[l];
+    st = resolve_corners(l, st);
     Vec3d e1 = any_orthogonal(st.front().n);
     rings_.resize(t_.links.size());
     rings_[l].clear();
@@ -367,7 +474,7 @@ private:
         Tube_vertex_origin o;
         o.link = l;
         o.sample = st[k].chain_index;
-        add_strip(rings_[l][k - 1], rings_[l][k], cone, o);
+        add_strip(rings_[l][k - 1], rings_[l][k], cone, o, long(k) - 1);
       }
     }
     stations_.resize(t_.links.size());
@@ -389,6 +496,7 @@ private:
     o.link = l;
     o.node = n;
     o.sample = s.chain_index;
+    const long cap_key = at_source ? -1 : long(stations_[l].size()) - 1;
     // Rounded cap (DESIGN 4.6): shrinking rings on the end sphere, then the pole.
     std::vector<std::size_t> previous = ring;
     const Vec3d e1 = sub3(pos_[ring[0]], s.c);
@@ -402,11 +510,11 @@ private:
       std::vector<std::size_t> next;
       for(const Vec3d& q : ring_points(c, normalized(e1, any_orthogonal(s.n)), ring.size(), 0.5 * double(k)))
         next.push_back(add_primal(q, label));
-      add_strip(previous, next, sphere, o);
+      add_strip(previous, next, sphere, o, cap_key);
       previous.swap(next);
     }
     const std::size_t pole = add_primal(add3(s.c, mul3(d, s.r)), label);
-    cones_.push_back(sphere);
+    add_cone(sphere, l, cap_key);
     for(std::size_t j = 0; j < previous.size(); ++j)
     {
       tris_.push_back({previous[j], previous[(j + 1) % previous.size()], pole});
@@ -473,6 +581,17 @@ private:
     {
       const Vec3d bary = mul3(add3(add3(pos_[t[0]], pos_[t[1]]), pos_[t[2]]), 1. / 3);
       const Round_cone& cone = cones_[pl.index];
+      if(!cone.is_sphere)
+      {
+        // Radially from the segment's axis line, not to the nearest point of the round cone: at a
+        // mitre ring the strip reaches past the segment's end on the outer side of a bend.
+        const double x = dot3(sub3(bary, cone.a), cone.u);
+        const double t01 = std::min(1., std::max(0., x / cone.L));
+        const double r = cone.ra + t01 * (cone.rb - cone.ra);
+        const Vec3d axis = add3(cone.a, mul3(cone.u, x));
+        const Vec3d radial = normalized(sub3(bary, axis), cone.e1);
+        return add3(axis, mul3(radial, r * (1 + p_.outward_offset)));
+      }
       const Round_cone_eval e = cone.evaluate(bary);
       const Vec3d out = normalized(sub3(e.closest, bary), normalized(sub3(bary, cone.a), {0, 0, 1}));
       // The closest point lies along the cone's outward normal from inside points.
@@ -605,6 +724,9 @@ private:
   std::vector<Placement> place_;
   std::vector<Tube_vertex_origin> origin_;
   std::vector<Round_cone> cones_;
+  std::vector<std::size_t> cone_link_;
+  std::vector<long> cone_key_;
+  std::vector<std::vector<std::size_t>> link_cones_;
   std::vector<Junction_shape> junctions_;
   std::vector<Vec3d> dual_pos_;
   std::vector<std::vector<std::size_t>> dual_faces_;

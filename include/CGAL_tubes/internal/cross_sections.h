@@ -23,6 +23,9 @@ struct Station
   double r = 0;
   Vec3d n{0, 0, 1};
   std::size_t chain_index = 0;
+  /// A mitre ring at a corner is an ellipse: stretched by `stretch` along `stretch_dir` (in its plane).
+  Vec3d stretch_dir{0, 0, 0};
+  double stretch = 1;
 };
 
 /*!
@@ -73,7 +76,9 @@ inline std::vector<Vec3d> ring_points(const Station& s, const Vec3d& e1, std::si
   for(std::size_t j = 0; j < m; ++j)
   {
     const double t = 2 * pi_d * (double(j) + phase) / double(m);
-    out[j] = add3(s.c, add3(mul3(e1, s.r * std::cos(t)), mul3(e2, s.r * std::sin(t))));
+    Vec3d v = add3(mul3(e1, s.r * std::cos(t)), mul3(e2, s.r * std::sin(t)));
+    if(s.stretch != 1) v = add3(v, mul3(s.stretch_dir, (s.stretch - 1) * dot3(v, s.stretch_dir)));
+    out[j] = add3(s.c, v);
   }
   return out;
 }

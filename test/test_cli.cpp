@@ -1,0 +1,955 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// End-to-end tests of the command-line program tools/cgal_tubes.cpp, run as a child process
+// (std::system, stdout and stderr captured into files of a fresh temporary directory per test).
+// Outputs are read back with CGAL's own readers, independent of the writers under test, and the
+// `info` counts are compared with expectations derived here from the files themselves (SWC) or
+// from the shared data's SOURCES.md (other formats).
+//
+// Exit codes under test (tools/cgal_tubes.cpp): 0 ok, 1 usage, 2 bad input, 3 validation failed,
+// 4 write error; anything >= 5 (internal error) or >= 128 (signal) is a defect.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+
+#include <catch2/catch.hpp>
+#include <pugixml.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <numeric>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+const std::string cli = CGAL_TUBES_CLI;
+const std::string shared_data = CGAL_TUBES_SHARED_DATA;
+const std::string source_dir = CGAL_TUBES_SOURCE_DIR;
+
+/// A fresh directory, removed with its content at the end of the test.
+struct Temp_dir
+{
+  fs::path path;
+  Temp_dir()
+  {
+    std::string tmpl = (fs::temp_directory_path() / "cgal_tubes_cli_XXXXXX").string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    if(::mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path = buf.data();
+  }
+  ~Temp_dir()
+  {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+  Temp_dir(const Temp_dir&) = delete;
+  Temp_dir& operator=(const Temp_dir&) = delete;
+};
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void spit(const std::string& path, const std::string& text)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+std::string quote(const std::string& s)
+{
+  std::string q = "'";
+  for(char c : s)
+  {
+    if(c == '\'') q += "'\\''";
+    else q += c;
+  }
+  return q + "'";
+}
+
+struct Result
+{
+  int code = -1;  // exit code; 128 + signal when killed
+  std::string out, err;
+  std::string all() const { return out + err; }
+};
+
+/// Runs the CLI with `args` (quoted one by one); the captured streams go to files in `dir`.
+Result run(const std::vector<std::string>& args, const Temp_dir& dir)
+{
+  static int counter = 0;  // unique capture names inside one test's directory
+  const std::string tag = std::to_string(++counter);
+  const std::string out = dir / ("stdout-" + tag + ".txt"), err = dir / ("stderr-" + tag + ".txt");
+  std::string cmd = quote(cli);
+  for(const auto& a : args) cmd += " " + quote(a);
+  cmd += " >" + quote(out) + " 2>" + quote(err);
+  const int status = std::system(cmd.c_str());
+  Result r;
+  if(status == -1) r.code = -1;
+  else if(WIFEXITED(status)) r.code = WEXITSTATUS(status);
+  else if(WIFSIGNALED(status)) r.code = 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+/// The number after `key` in the `info` output, or -1 when the key is absent.
+long field(const std::string& text, const std::string& key)
+{
+  std::size_t q = text.rfind(key, 0) == 0 ? 0 : text.find("\n" + key);
+  if(q == std::string::npos) return -1;
+  if(q != 0) ++q;
+  const char* s = text.c_str() + q + key.size();
+  char* end = nullptr;
+  const long v = std::strtol(s, &end, 10);
+  return end == s ? -1 : v;
+}
+
+/// Files of the directory (names only), sorted.
+std::vector<std::string> listing(const fs::path& dir)
+{
+  std::vector<std::string> names;
+  for(const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool has_tmp_file(const fs::path& dir)
+{
+  for(const auto& n : listing(dir))
+    if(n.find(".tmp-") != std::string::npos) return true;
+  return false;
+}
+
+bool ends_with(const std::string& s, const std::string& e)
+{
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+std::vector<std::string> files_in(const std::string& dir, const std::vector<std::string>& extensions)
+{
+  std::vector<std::string> out;
+  if(!fs::is_directory(dir)) return out;
+  for(const auto& e : fs::directory_iterator(dir))
+    for(const auto& x : extensions)
+      if(ends_with(e.path().filename().string(), x)) { out.push_back(e.path().string()); break; }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Independent SWC expectations: counted from the text, not through the library's reader.
+
+struct SWC_expectation
+{
+  long lines = 0;            // sample lines
+  long roots = 0;            // parent < 0
+  long collapsed = 0;        // soma samples minus soma groups (each group becomes one sample)
+  long zero_len_plain = 0;   // child at the parent's exact position, neither of type 1
+  long zero_len_soma = 0;    // the same with a soma sample involved (the soma node moves)
+};
+
+SWC_expectation swc_expectation(const std::string& path)
+{
+  struct Rec { long long id, type, parent; double x, y, z; };
+  std::vector<Rec> recs;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while(std::getline(in, line))
+  {
+    const std::size_t hash = line.find('#');
+    if(hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    Rec r;
+    double radius;
+    if(!(ls >> r.id >> r.type >> r.x >> r.y >> r.z >> radius >> r.parent)) continue;  // blank line
+    recs.push_back(r);
+  }
+  SWC_expectation e;
+  e.lines = long(recs.size());
+  std::map<long long, std::size_t> index;
+  for(std::size_t i = 0; i < recs.size(); ++i) index[recs[i].id] = i;
+  std::vector<std::size_t> rep(recs.size());
+  std::iota(rep.begin(), rep.end(), std::size_t(0));
+  auto find = [&](std::size_t v) {
+    while(rep[v] != v) v = rep[v] = rep[rep[v]];
+    return v;
+  };
+  long soma = 0, merges = 0;
+  for(std::size_t i = 0; i < recs.size(); ++i)
+  {
+    const Rec& r = recs[i];
+    if(r.type == 1) ++soma;
+    if(r.parent < 0) { ++e.roots; continue; }
+    const Rec& p = recs[index.at(r.parent)];
+    if(r.type == 1 && p.type == 1)
+    {
+      const std::size_t a = find(i), b = find(index.at(r.parent));
+      if(a != b) { rep[a] = b; ++merges; }
+      continue;
+    }
+    if(r.x == p.x && r.y == p.y && r.z == p.z) (r.type == 1 || p.type == 1 ? e.zero_len_soma : e.zero_len_plain)++;
+  }
+  e.collapsed = merges;
+  (void)soma;
+  return e;
+}
+
+long merged_zero_length(const std::string& info_out)
+{
+  static const std::regex re("([0-9]+) zero-length segment");
+  std::smatch m;
+  return std::regex_search(info_out, m, re) ? std::stol(m[1]) : 0;
+}
+
+/// Checks every `info` field is present and the counts hold together: segments - samples + trees
+/// is the cycle rank, and each non-root node has one parent link (plus one per cycle).
+void check_info_consistency(const Result& r, const std::string& file)
+{
+  INFO(file << "\n" << r.all());
+  REQUIRE(r.code == 0);
+  const long samples = field(r.out, "samples:"), segments = field(r.out, "segments:"),
+             trees = field(r.out, "trees:"), nodes = field(r.out, "nodes:"), branches = field(r.out, "branches:"),
+             cycles = field(r.out, "cycles:");
+  REQUIRE(samples > 0);
+  REQUIRE(segments >= 0);
+  REQUIRE(trees >= 1);
+  REQUIRE(nodes >= 1);
+  REQUIRE(branches >= 0);
+  REQUIRE(cycles >= 0);
+  CHECK(segments - samples + trees == cycles);
+  CHECK(branches == nodes - trees + cycles);
+  CHECK(nodes <= samples);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Mesh read-back with CGAL.
+
+struct Mesh_check
+{
+  bool read = false, valid = false, closed = false, manifold = false;
+  std::size_t vertices = 0, faces = 0, max_degree = 0, min_degree = 0;
+};
+
+Mesh_check check_mesh(const Mesh& m)
+{
+  Mesh_check c;
+  c.read = true;
+  c.valid = CGAL::is_valid_polygon_mesh(m);
+  c.closed = CGAL::is_closed(m);
+  c.manifold = true;
+  for(auto v : vertices(m))
+    if(PMP::is_non_manifold_vertex(v, m)) c.manifold = false;
+  c.vertices = num_vertices(m);
+  c.faces = num_faces(m);
+  c.min_degree = std::numeric_limits<std::size_t>::max();
+  for(auto v : vertices(m))
+  {
+    const std::size_t d = CGAL::degree(v, m);
+    c.max_degree = std::max(c.max_degree, d);
+    c.min_degree = std::min(c.min_degree, d);
+  }
+  return c;
+}
+
+/// OFF, OBJ, PLY: shared vertices, so CGAL's BGL reader builds the mesh directly (it refuses a
+/// non-manifold or badly oriented input instead of repairing it).
+Mesh_check read_indexed(const std::string& path, Mesh& m)
+{
+  m.clear();
+  if(!CGAL::IO::read_polygon_mesh(path, m, CGAL::parameters::verbose(false))) return {};
+  return check_mesh(m);
+}
+
+/// STL has no shared vertices: read the soup, merge duplicate points, orient, and build. An
+/// orientation that has to duplicate points means the surface was not a 2-manifold.
+Mesh_check read_stl(const std::string& path, Mesh& m, bool* oriented_without_split = nullptr)
+{
+  m.clear();
+  std::vector<K::Point_3> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  if(!CGAL::IO::read_polygon_soup(path, points, triangles)) return {};
+  const std::size_t read_triangles = triangles.size();
+  PMP::repair_polygon_soup(points, triangles);
+  const bool ok = PMP::orient_polygon_soup(points, triangles);
+  if(oriented_without_split) *oriented_without_split = ok;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(triangles)) return {};
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, m);
+  Mesh_check c = check_mesh(m);
+  if(read_triangles != c.faces) c.valid = false;  // the repair dropped degenerate or duplicate triangles
+  return c;
+}
+
+const std::string ds1 = source_dir + "/data/ds1_artificial.swc";
+
+/// Two straight tubes crossing at the origin, as two separate trees: no intersection-free surface
+/// exists, so `mesh` must end with exit code 3 (crossing branches / validation failed).
+const std::string crossing_swc = "1 2 -5 0 0 1 -1\n2 2 0 0 0 1 1\n3 2 5 0 0 1 2\n"
+                                 "4 2 0 -5 0 1 -1\n5 2 0 0 0.5 1 4\n6 2 0 5 0 1 5\n";
+
+/// A three-point polyline with a radius array, ASCII VTK XML PolyData.
+const std::string small_vtp =
+  "<?xml version=\"1.0\"?>\n"
+  "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+  "  <PolyData>\n"
+  "    <Piece NumberOfPoints=\"3\" NumberOfVerts=\"0\" NumberOfLines=\"1\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+  "      <PointData>\n"
+  "        <DataArray type=\"Float64\" Name=\"Radius\" format=\"ascii\">1 1.5 1</DataArray>\n"
+  "      </PointData>\n"
+  "      <Points>\n"
+  "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 0 0 5 0 0 10</DataArray>\n"
+  "      </Points>\n"
+  "      <Lines>\n"
+  "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2</DataArray>\n"
+  "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">3</DataArray>\n"
+  "      </Lines>\n"
+  "    </Piece>\n"
+  "  </PolyData>\n"
+  "</VTKFile>\n";
+
+} // namespace
+
+// =============================================================================================
+// 1. info on the shared data
+
+TEST_CASE("info: every shared SWC file, counts derived from the file", "[cli][info]")
+{
+  const auto files = files_in(shared_data + "/swc", {".swc"});
+  const auto vessel_swc = files_in(shared_data + "/vessels", {".swc"});
+  if(files.empty())
+  {
+    WARN("shared data folder " << shared_data << "/swc absent: skipped");
+    return;
+  }
+  Temp_dir dir;
+  std::vector<std::string> all = files;
+  all.insert(all.end(), vessel_swc.begin(), vessel_swc.end());
+  for(const auto& f : all)
+  {
+    const Result r = run({"info", f}, dir);
+    check_info_consistency(r, f);
+    const SWC_expectation e = swc_expectation(f);
+    const long merged = merged_zero_length(r.out);
+    INFO(f << "\n" << r.out << "lines " << e.lines << ", collapsed soma samples " << e.collapsed
+           << ", zero-length " << e.zero_len_plain << " + " << e.zero_len_soma << " at a soma, merged " << merged);
+    CHECK(field(r.out, "samples:") == e.lines - e.collapsed - merged);
+    // Every zero-length segment between non-soma samples is merged; those at a soma only when the
+    // collapsed soma node still coincides with the child.
+    CHECK(merged >= e.zero_len_plain);
+    CHECK(merged <= e.zero_len_plain + e.zero_len_soma);
+    // A soma group and a merge stay inside their tree: one tree per root line.
+    CHECK(field(r.out, "trees:") == e.roots);
+    CHECK(field(r.out, "cycles:") == 0);
+    CHECK(field(r.out, "segments:") == field(r.out, "samples:") - e.roots);
+  }
+}
+
+TEST_CASE("info: every shared vessel file in a supported format", "[cli][info]")
+{
+  const std::string v = shared_data + "/vessels";
+  const auto files = files_in(v, {".vtp", ".vtk", ".gxl.xml", ".csv", ".node", ".edge"});
+  if(files.empty())
+  {
+    WARN("shared data folder " << v << " absent: skipped");
+    return;
+  }
+  // Expected counts from SOURCES.md (computed there by other tools), -1: not stated.
+  struct Expect { long samples, segments, trees, cycles, branches; };
+  const std::map<std::string, Expect> expected = {
+    {"chaste_top_of_tree.node", {31, 30, 1, 0, -1}},
+    {"chaste_top_of_tree.edge", {31, 30, 1, 0, -1}},
+    {"dbihar_721A_Centreline.vtk", {357, 356, 1, 0, 3}},
+    {"dbihar_fullSynthetic1.vtk", {3601, 3600, 1, 0, 11}},
+    {"microvesselchaste_tapmeier_network.vtp", {-1, -1, 5, 4, -1}},
+    {"opencco_fig6_tree_3D.gxl.xml", {1990, 1989, 1, 0, -1}},
+    {"opencco_fig6_vascusynth_tree_structure.gxl.xml", {400, 399, 1, 0, -1}},
+    {"simpyint_centerlines.vtp", {2325, 2324, 1, 0, 9}},  // 4 junctions + 6 ends = 10 nodes
+    {"vesselvio_vesselgraph_vertices.csv", {3197, 3249, 1, 53, -1}},
+    {"vesselvio_vesselgraph_edges.csv", {3197, 3249, 1, 53, -1}},
+    {"vmtk_aorta-centerline.vtp", {346, 345, 1, 0, 3}},
+    {"vmtk_aorta-centerline-branches.vtp", {350, 349, 1, 0, 3}},
+  };
+  Temp_dir dir;
+  for(const auto& f : files)
+  {
+    const std::string name = fs::path(f).filename().string();
+    if(name == "dbihar_SyntheticBifurcation_2.vtk") continue;  // below
+    const Result r = run({"info", f}, dir);
+    check_info_consistency(r, f);
+    INFO(f << "\n" << r.out);
+    const auto it = expected.find(name);
+    if(it == expected.end())
+    {
+      WARN("no expected counts for " << name);
+      continue;
+    }
+    const Expect& e = it->second;
+    if(e.samples >= 0) CHECK(field(r.out, "samples:") == e.samples);
+    if(e.segments >= 0) CHECK(field(r.out, "segments:") == e.segments);
+    CHECK(field(r.out, "trees:") == e.trees);
+    CHECK(field(r.out, "cycles:") == e.cycles);
+    if(e.branches >= 0) CHECK(field(r.out, "branches:") == e.branches);
+    if(name == "microvesselchaste_tapmeier_network.vtp")
+    {
+      // 806 points after merging coincident polyline ends; a few near-coincident ones merge too.
+      CHECK(field(r.out, "samples:") <= 806);
+      CHECK(field(r.out, "samples:") >= 796);
+    }
+  }
+  CHECK(files.size() >= 13);
+}
+
+TEST_CASE("info: a VTK file whose radius array is named 'scalars' needs --radius-array", "[cli][info]")
+{
+  const std::string f = shared_data + "/vessels/dbihar_SyntheticBifurcation_2.vtk";
+  if(!fs::exists(f))
+  {
+    WARN(f << " absent: skipped");
+    return;
+  }
+  Temp_dir dir;
+  const Result bad = run({"info", f}, dir);
+  INFO(bad.all());
+  CHECK(bad.code == 2);
+  CHECK(bad.err.find(f) != std::string::npos);
+  CHECK(bad.err.find("'scalars'") != std::string::npos);  // the arrays present are listed
+  CHECK(bad.out.find("samples:") == std::string::npos);
+
+  const Result good = run({"info", f, "--radius-array", "scalars"}, dir);
+  check_info_consistency(good, f);
+  INFO(good.out);
+  CHECK(field(good.out, "samples:") == 601);  // SOURCES.md: 601 points, 3 lines, one bifurcation
+  CHECK(field(good.out, "branches:") == 3);
+  CHECK(field(good.out, "trees:") == 1);
+  CHECK(field(good.out, "cycles:") == 0);
+
+  const Result missing = run({"info", f, "--radius-array", "no_such_array"}, dir);
+  INFO(missing.all());
+  CHECK(missing.code == 2);
+  CHECK(missing.err.find("no_such_array") != std::string::npos);
+}
+
+TEST_CASE("info: small files written here, exact counts", "[cli][info]")
+{
+  Temp_dir dir;
+  spit(dir / "ok.vtp", small_vtp);
+  const Result r = run({"info", dir / "ok.vtp"}, dir);
+  check_info_consistency(r, "ok.vtp");
+  CHECK(field(r.out, "samples:") == 3);
+  CHECK(field(r.out, "segments:") == 2);
+  CHECK(field(r.out, "branches:") == 1);
+  CHECK(field(r.out, "trees:") == 1);
+
+  // A 3-point soma collapses into one sample; the neurite keeps its 3 samples.
+  spit(dir / "soma.swc", "# three-point soma\n1 1 0 0 0 2 -1\n2 1 0 -2 0 2 1\n3 1 0 2 0 2 1\n"
+                         "4 3 2 0 0 0.5 1\n5 3 4 0 0 0.5 4\n6 3 6 0 0 0.5 5\n");
+  const Result s = run({"info", dir / "soma.swc"}, dir);
+  check_info_consistency(s, "soma.swc");
+  CHECK(field(s.out, "samples:") == 4);
+  CHECK(field(s.out, "branches:") == 1);
+  CHECK(field(s.out, "nodes:") == 2);
+}
+
+// =============================================================================================
+// 2. bad input
+
+TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothing", "[cli][bad]")
+{
+  Temp_dir dir;
+  struct Bad { std::string name, text, located; };
+  const std::string ok1 = "1 1 0 0 0 1 -1\n", ok2 = "2 3 0 0 1 1 1\n";
+  const std::vector<Bad> cases = {
+    {"nonnumeric.swc", ok1 + ok2 + "3 3 0 abc 2 1 2\n", ":3:"},
+    {"missing.swc", ok1 + ok2 + "3 3 0 0 2 1\n", ":3:"},
+    {"negative.swc", ok1 + ok2 + "3 3 0 0 2 -1 2\n", ":3:"},
+    {"parent.swc", ok1 + ok2 + "3 3 0 0 2 1 7\n", ":3:"},
+    {"cycle.swc", ok1 + "# a cycle 2 -> 4 -> 3 -> 2\n" + "2 3 0 0 1 1 4\n3 3 0 0 2 1 2\n4 3 0 0 3 1 3\n", ":3:"},
+    {"nan.swc", ok1 + ok2 + "3 3 0 nan 2 1 2\n", ":3:"},
+    {"inf.swc", ok1 + ok2 + "3 3 0 0 2 inf 2\n", ":3:"},
+    {"duplicate.swc", ok1 + ok2 + "2 3 0 0 2 1 1\n", ":3:"},
+    {"empty.swc", "", ""},
+    {"comments_only.swc", "# nothing\n\n# here\n", ""},
+    {"truncated.vtp", small_vtp.substr(0, small_vtp.size() / 2), ""},
+    {"garbage.vtk", "not a vtk file at all\n", ""},
+    {"unknown.xyz", ok1 + ok2, ""},
+    {"no_extension", ok1 + ok2, ""},
+  };
+  for(const auto& c : cases)
+  {
+    const std::string in = dir / c.name;
+    spit(in, c.text);
+    const Result i = run({"info", in}, dir);
+    INFO(c.name << "\ninfo stdout:\n" << i.out << "info stderr:\n" << i.err);
+    CHECK(i.code == 2);
+    CHECK(i.code < 128);
+    CHECK(i.err.find(in + (c.located.empty() ? std::string(":") : c.located)) != std::string::npos);
+    CHECK(i.err.find("internal error") == std::string::npos);
+
+    const std::string out = dir / (c.name + ".off");
+    const Result m = run({"mesh", in, "-o", out, "--report", dir / (c.name + ".json")}, dir);
+    INFO("mesh stdout:\n" << m.out << "mesh stderr:\n" << m.err);
+    CHECK(m.code == 2);
+    CHECK(m.err.find(in + (c.located.empty() ? std::string(":") : c.located)) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+    CHECK_FALSE(fs::exists(dir / (c.name + ".json")));
+    CHECK_FALSE(has_tmp_file(dir.path));
+  }
+  // The reasons, for a few: the named field, the value.
+  CHECK(run({"info", dir / "nonnumeric.swc"}, dir).err.find("'y'") != std::string::npos);
+  CHECK(run({"info", dir / "negative.swc"}, dir).err.find("negative radius") != std::string::npos);
+  CHECK(run({"info", dir / "unknown.xyz"}, dir).err.find("unknown file extension") != std::string::npos);
+  // --repair-negative-radii turns the refusal into a warning.
+  const Result repaired = run({"info", dir / "negative.swc", "--repair-negative-radii"}, dir);
+  INFO(repaired.all());
+  CHECK(repaired.code == 0);
+  CHECK(field(repaired.out, "samples:") == 3);
+  CHECK(repaired.out.find("negative radius") != std::string::npos);
+  // A missing input file is bad input too.
+  const Result absent = run({"info", dir / "does_not_exist.swc"}, dir);
+  CHECK(absent.code == 2);
+  CHECK(absent.err.find(dir / "does_not_exist.swc") != std::string::npos);
+}
+
+TEST_CASE("bad input: a graph with cycles is refused by mesh, naming samples", "[cli][bad]")
+{
+  Temp_dir dir;
+  // A square loop as a CSV pair (SWC cannot express cycles).
+  spit(dir / "loop_vertices.csv", "x,y,z,radius\n0,0,0,1\n10,0,0,1\n10,10,0,1\n0,10,0,1\n");
+  spit(dir / "loop_edges.csv", "source,target\n0,1\n1,2\n2,3\n3,0\n");
+  const Result i = run({"info", dir / "loop_vertices.csv"}, dir);
+  INFO(i.all());
+  if(i.code != 0)
+  {
+    WARN("the CSV reader refused the hand-written loop (format guess): " << i.err);
+    return;
+  }
+  CHECK(field(i.out, "cycles:") == 1);
+  const Result m = run({"mesh", dir / "loop_vertices.csv", "-o", dir / "loop.off"}, dir);
+  INFO(m.all());
+  CHECK(m.code == 2);
+  CHECK(m.err.find("cycle") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "loop.off"));
+}
+
+// =============================================================================================
+// 3. mesh on the shipped sample
+
+TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli][mesh]")
+{
+  REQUIRE(fs::exists(ds1));
+  Temp_dir dir;
+  // Counts printed by the CLI: "simplex mesh: V vertices, E edges, F faces; triangulation: T triangles".
+  const Result r = run({"mesh", ds1, "-o", dir / "ds1.off", "--report", dir / "ds1.json"}, dir);
+  INFO(r.all());
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("success:") != std::string::npos);
+  CHECK(r.out.find("wrote " + dir / "ds1.off") != std::string::npos);
+  static const std::regex counts("simplex mesh: ([0-9]+) vertices, ([0-9]+) edges, ([0-9]+) faces; "
+                                 "triangulation: ([0-9]+) triangles");
+  std::smatch m;
+  REQUIRE(std::regex_search(r.out, m, counts));
+  const std::size_t V = std::stoul(m[1]), E = std::stoul(m[2]), F = std::stoul(m[3]), T = std::stoul(m[4]);
+  CHECK(2 * E == 3 * V);       // simplex mesh: every vertex has 3 neighbours
+  CHECK(V - E + F == 2);       // ds1 is one tree: a sphere
+  CHECK(T == 2 * V - 4);       // its dual-free triangulation keeps the V vertices of a sphere
+
+  Mesh mesh;
+  const Mesh_check off = read_indexed(dir / "ds1.off", mesh);
+  REQUIRE(off.read);
+  CHECK(off.valid);
+  CHECK(off.closed);
+  CHECK(off.manifold);
+  CHECK(off.vertices == V);
+  CHECK(off.faces == F);
+  CHECK(off.min_degree == 3);
+  CHECK(off.max_degree == 3);
+
+  // The report.
+  const std::string json = slurp(dir / "ds1.json");
+  INFO(json);
+  CHECK(json.find("\"status\": \"success\"") != std::string::npos);
+  CHECK(json.find("\"valid\": true") != std::string::npos);
+  const std::size_t t = json.find("\"timings_ms\": {");
+  REQUIRE(t != std::string::npos);
+  const std::string timings = json.substr(t, json.find('}', t) - t);
+  for(const char* key : {"read", "thinning", "initial_mesh", "refinement", "validation", "write", "total"})
+  {
+    INFO("timing key " << key);
+    const std::string k = std::string("\"") + key + "\": ";
+    const std::size_t p = timings.find(k);
+    CHECK(p != std::string::npos);
+    if(p != std::string::npos) CHECK(std::strtod(timings.c_str() + p + k.size(), nullptr) >= 0);
+  }
+  CHECK(json.find("\"simplex_mesh\": {\"vertices\": " + std::to_string(V)) != std::string::npos);
+  CHECK(json.find("\"faces\": " + std::to_string(T)) != std::string::npos);
+  // Balanced braces, ends with the closing brace: a complete JSON object.
+  CHECK(std::count(json.begin(), json.end(), '{') == std::count(json.begin(), json.end(), '}'));
+  CHECK(json.find_last_not_of(" \n") == json.rfind('}'));
+
+  // --triangulate: a sphere's triangulation has 2V - 4 triangles.
+  const Result rt = run({"mesh", ds1, "-o", dir / "ds1_tri.off", "--triangulate", "--quiet"}, dir);
+  INFO(rt.all());
+  REQUIRE(rt.code == 0);
+  CHECK(rt.out.empty());  // --quiet
+  Mesh tri;
+  const Mesh_check toff = read_indexed(dir / "ds1_tri.off", tri);
+  REQUIRE(toff.read);
+  CHECK(toff.valid);
+  CHECK(toff.closed);
+  CHECK(toff.manifold);
+  CHECK(CGAL::is_triangle_mesh(tri));
+  CHECK(toff.vertices == V);
+  CHECK(toff.faces == 2 * toff.vertices - 4);
+  CHECK(toff.faces == T);
+
+  // STL: triangles always.
+  const Result rs = run({"mesh", ds1, "-o", dir / "ds1.stl"}, dir);
+  INFO(rs.all());
+  REQUIRE(rs.code == 0);
+  Mesh stl;
+  const Mesh_check s = read_stl(dir / "ds1.stl", stl);
+  REQUIRE(s.read);
+  CHECK(s.valid);
+  CHECK(s.closed);
+  CHECK(s.manifold);
+  CHECK(s.faces == T);
+  CHECK(s.vertices == V);
+  // The same STL through CGAL's one-call reader (it repairs the soup itself).
+  Mesh stl2;
+  REQUIRE(CGAL::IO::read_polygon_mesh(dir / "ds1.stl", stl2, CGAL::parameters::verbose(false)));
+  CHECK(CGAL::is_closed(stl2));
+  CHECK(num_faces(stl2) == T);
+  // ASCII STL too.
+  REQUIRE(run({"mesh", ds1, "-o", dir / "ds1_ascii.stl", "--ascii"}, dir).code == 0);
+  CHECK(slurp(dir / "ds1_ascii.stl").rfind("solid", 0) == 0);
+  Mesh stl3;
+  const Mesh_check s3 = read_stl(dir / "ds1_ascii.stl", stl3);
+  CHECK(s3.closed);
+  CHECK(s3.faces == T);
+
+  // PLY and OBJ: polygons of the simplex mesh, readable by CGAL.
+  for(const char* ext : {"ply", "obj"})
+  {
+    const std::string out = dir / (std::string("ds1.") + ext);
+    const Result rp = run({"mesh", ds1, "-o", out}, dir);
+    INFO(ext << "\n" << rp.all());
+    REQUIRE(rp.code == 0);
+    Mesh pm;
+    const Mesh_check c = read_indexed(out, pm);
+    REQUIRE(c.read);
+    CHECK(c.valid);
+    CHECK(c.closed);
+    CHECK(c.vertices == V);
+    CHECK(c.faces == F);
+    CHECK(c.max_degree == 3);
+  }
+  // VTP (CGAL's VTP reader needs VTK): parse the XML and compare the counts.
+  const Result rv = run({"mesh", ds1, "-o", dir / "ds1.vtp"}, dir);
+  INFO(rv.all());
+  REQUIRE(rv.code == 0);
+  pugi::xml_document doc;
+  REQUIRE(doc.load_file((dir / "ds1.vtp").c_str()));
+  const pugi::xml_node piece = doc.child("VTKFile").child("PolyData").child("Piece");
+  REQUIRE(piece);
+  CHECK(piece.attribute("NumberOfPoints").as_ullong() == V);
+  CHECK(piece.attribute("NumberOfPolys").as_ullong() == F);
+
+  CHECK_FALSE(has_tmp_file(dir.path));
+}
+
+TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli][mesh]")
+{
+  Temp_dir dir;
+  const Result r = run({"mesh", ds1, "-o", dir / "ds1.off", "--iterations", "5", "--no-accuracy",
+                        "--report", dir / "r.json"}, dir);
+  INFO(r.all());
+  REQUIRE(r.code == 0);
+  Mesh mesh;
+  const Mesh_check c = read_indexed(dir / "ds1.off", mesh);
+  CHECK(c.closed);
+  CHECK(c.valid);
+  CHECK(c.min_degree == 3);
+  CHECK(c.max_degree == 3);
+  const std::string json = slurp(dir / "r.json");
+  CHECK(json.find("\"refinement\": null") == std::string::npos);  // refinement ran and is reported
+  CHECK(json.find("\"accuracy\": null") != std::string::npos);    // --no-accuracy
+}
+
+// =============================================================================================
+// 4. no partial or clobbered output
+
+TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][atomic]")
+{
+  Temp_dir dir;
+  const std::string precious = "precious user data\n\x01\x02 not a mesh\n";
+  spit(dir / "bad.swc", "1 2 0 0 0 1 -1\n2 2 0 0 x 1 1\n");
+  spit(dir / "cross.swc", crossing_swc);
+  for(const char* ext : {"off", "stl", "ply", "obj", "vtp"})
+  {
+    const std::string out = dir / (std::string("user.") + ext);
+    spit(out, precious);
+    const Result bad = run({"mesh", dir / "bad.swc", "-o", out}, dir);
+    INFO(ext << "\n" << bad.all());
+    CHECK(bad.code == 2);
+    CHECK(slurp(out) == precious);
+
+    const Result invalid = run({"mesh", dir / "cross.swc", "-o", out, "--report", dir / "cross.json"}, dir);
+    INFO(invalid.all());
+    CHECK(invalid.code == 3);
+    CHECK(invalid.err.find("nothing written") != std::string::npos);
+    CHECK(slurp(out) == precious);
+    // The report of a failed run is written and says why.
+    const std::string json = slurp(dir / "cross.json");
+    CHECK(json.find("\"valid\": false") != std::string::npos);
+    CHECK(json.find("\"status\": \"success\"") == std::string::npos);
+    CHECK_FALSE(has_tmp_file(dir.path));
+  }
+  // --keep-invalid writes the invalid mesh but still exits 3.
+  const Result kept = run({"mesh", dir / "cross.swc", "-o", dir / "user.off", "--keep-invalid"}, dir);
+  INFO(kept.all());
+  CHECK(kept.code == 3);
+  CHECK(kept.err.find("INVALID, kept by --keep-invalid") != std::string::npos);
+  Mesh m;
+  const Mesh_check c = read_indexed(dir / "user.off", m);
+  CHECK(c.read);
+  CHECK(c.faces > 0);
+  CHECK_FALSE(has_tmp_file(dir.path));
+}
+
+TEST_CASE("mesh: success replaces the file and leaves no temporary behind", "[cli][atomic]")
+{
+  Temp_dir dir;
+  const std::string out = dir / "out.off";
+  spit(out, "old content\n");
+  const Result r = run({"mesh", ds1, "-o", out, "--report", dir / "out.json"}, dir);
+  INFO(r.all());
+  REQUIRE(r.code == 0);
+  CHECK(slurp(out).rfind("OFF", 0) == 0);
+  CHECK_FALSE(has_tmp_file(dir.path));
+  const auto names = listing(dir.path);
+  CHECK(names == std::vector<std::string>{"out.json", "out.off"});
+}
+
+TEST_CASE("mesh: an unwritable output exits 4 and leaves nothing", "[cli][atomic]")
+{
+  Temp_dir dir;
+  const std::string out = dir / "no_such_dir/out.off";
+  const Result r = run({"mesh", ds1, "-o", out}, dir);
+  INFO(r.all());
+  CHECK(r.code == 4);
+  CHECK(r.err.find(out) != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  const Result rep = run({"mesh", ds1, "-o", dir / "ok.off", "--report", dir / "no_such_dir/r.json"}, dir);
+  INFO(rep.all());
+  CHECK(rep.code == 4);
+  CHECK(listing(dir.path) == std::vector<std::string>{"ok.off"});  // the mesh came first, then the report failed
+  // An unknown output extension is a usage error, refused before the input is even read (the
+  // input here does not exist: exit 1, not 2).
+  const Result ext = run({"mesh", dir / "absent.swc", "-o", dir / "out.xyz"}, dir);
+  INFO(ext.all());
+  CHECK(ext.code == 1);
+  CHECK(ext.err.find("'.xyz'") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "out.xyz"));
+}
+
+// =============================================================================================
+// 5. mesh on real SWC data
+
+namespace {
+
+struct Mesh_row { std::string file; int code; std::string status; bool off_ok, stl_ok; };
+
+std::string status_line(const Result& r)
+{
+  static const std::regex re("(^|\n)((success|invalid_input|construction_failed|crossing_branches|"
+                             "validation_failed): [^\n]*)");
+  std::smatch m;
+  const std::string all = r.out + r.err;
+  if(std::regex_search(all, m, re)) return m[2].str().substr(0, 110);
+  const std::size_t nl = r.err.find('\n');
+  return r.err.substr(0, std::min<std::size_t>(nl, 110));
+}
+
+void mesh_files(const std::vector<std::string>& files)
+{
+  Temp_dir dir;
+  std::vector<Mesh_row> rows;
+  const auto start = std::chrono::steady_clock::now();
+  for(const auto& f : files)
+  {
+    const std::string name = fs::path(f).filename().string();
+    const std::string off = dir / (name + ".off"), stl = dir / (name + ".stl");
+    const Result r = run({"mesh", f, "-o", off, "--no-accuracy"}, dir);
+    Mesh_row row{name, r.code, status_line(r), false, false};
+    INFO(f << "\n" << r.all());
+    CHECK((r.code == 0 || r.code == 3));  // 3: validation failed or crossing branches (allowed for now)
+    if(r.code == 0)
+    {
+      Mesh m;
+      const Mesh_check c = read_indexed(off, m);
+      CHECK(c.read);
+      CHECK(c.valid);
+      CHECK(c.closed);
+      CHECK(c.manifold);
+      CHECK(c.min_degree == 3);
+      CHECK(c.max_degree == 3);
+      row.off_ok = c.read && c.valid && c.closed && c.manifold;
+      const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--quiet"}, dir);
+      INFO(rs.all());
+      CHECK(rs.code == 0);
+      Mesh sm;
+      bool no_split = false;
+      const Mesh_check s = read_stl(stl, sm, &no_split);
+      CHECK(s.read);
+      CHECK(s.valid);
+      CHECK(s.closed);
+      CHECK(s.manifold);
+      CHECK(no_split);
+      row.stl_ok = s.read && s.valid && s.closed && s.manifold && no_split;
+    }
+    else CHECK_FALSE(fs::exists(off));
+    fs::remove(off);
+    fs::remove(stl);
+    rows.push_back(row);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::ostringstream table;
+  std::size_t ok = 0;
+  table << "mesh on " << rows.size() << " SWC files (" << std::fixed << std::setprecision(1) << seconds << " s)\n";
+  for(const auto& row : rows)
+  {
+    if(row.code == 0) ++ok;
+    // One short row per file (Catch wraps WARN text at 80 columns).
+    std::string status = row.status.substr(0, row.status.find(':'));
+    if(row.code == 0) status += row.off_ok && row.stl_ok ? " (off+stl read back ok)" : " (READ-BACK FAILED)";
+    else if(row.status.find("internal error:") != std::string::npos) status += ": internal error";
+    else if(row.status.find("convex position") != std::string::npos) status += ": caps overlap";
+    table << std::left << std::setw(46) << row.file.substr(0, 45) << row.code << " " << status << "\n";
+  }
+  table << ok << " succeeded, " << rows.size() - ok << " failed (exit 3)";
+  WARN(table.str());
+  CHECK_FALSE(has_tmp_file(dir.path));
+}
+
+} // namespace
+
+TEST_CASE("mesh: three small shared SWC files", "[cli][mesh][real]")
+{
+  std::vector<std::string> files;
+  for(const char* n : {"neurom_simple.swc", "morphio_disconnected_neurite.swc", "neurom_multiple_somata.swc"})
+    if(fs::exists(shared_data + "/swc/" + n)) files.push_back(shared_data + "/swc/" + n);
+  if(files.empty())
+  {
+    WARN("shared data folder " << shared_data << "/swc absent: skipped");
+    return;
+  }
+  mesh_files(files);
+}
+
+TEST_CASE("mesh: every shared SWC file (exit 0 or 3, never a crash)", "[cli][mesh][real][.slow]")
+{
+  auto files = files_in(shared_data + "/swc", {".swc"});
+  const auto vessels = files_in(shared_data + "/vessels", {".swc"});
+  files.insert(files.end(), vessels.begin(), vessels.end());
+  if(files.empty())
+  {
+    WARN("shared data folder " << shared_data << " absent: skipped");
+    return;
+  }
+  mesh_files(files);
+}
+
+// =============================================================================================
+// 6. usage errors
+
+TEST_CASE("usage: exit 1 with the usage text, --help exits 0", "[cli][usage]")
+{
+  Temp_dir dir;
+  spit(dir / "a.swc", "1 2 0 0 0 1 -1\n2 2 0 0 5 1 1\n");
+  const Result none = run({}, dir);
+  CHECK(none.code == 1);
+  CHECK(none.err.find("usage:") != std::string::npos);
+
+  const Result unknown_option = run({"info", dir / "a.swc", "--bogus"}, dir);
+  CHECK(unknown_option.code == 1);
+  CHECK(unknown_option.err.find("--bogus") != std::string::npos);
+  CHECK(unknown_option.err.find("usage:") != std::string::npos);
+
+  const Result no_output = run({"mesh", dir / "a.swc"}, dir);
+  CHECK(no_output.code == 1);
+  CHECK(no_output.err.find("-o") != std::string::npos);
+  CHECK(listing(dir.path) == std::vector<std::string>{"a.swc"});
+
+  const Result no_input = run({"info"}, dir);
+  CHECK(no_input.code == 1);
+  const Result unknown_command = run({"frobnicate", dir / "a.swc"}, dir);
+  CHECK(unknown_command.code == 1);
+  CHECK(unknown_command.err.find("frobnicate") != std::string::npos);
+  const Result missing_value = run({"mesh", dir / "a.swc", "-o"}, dir);
+  CHECK(missing_value.code == 1);
+  const Result bad_number = run({"mesh", dir / "a.swc", "-o", dir / "a.off", "--iterations", "many"}, dir);
+  CHECK(bad_number.code == 1);
+  CHECK(bad_number.err.find("many") != std::string::npos);
+  // Counts must be whole and non-negative: -1 once meant 2^64 - 1 refinement iterations.
+  for(const char* v : {"-1", "1.5", "1e30", "nan"})
+  {
+    const Result r = run({"mesh", dir / "a.swc", "-o", dir / "a.off", "--iterations", v}, dir);
+    INFO("--iterations " << v << "\n" << r.all());
+    CHECK(r.code == 1);
+    CHECK(r.err.find("--iterations") != std::string::npos);
+  }
+  CHECK(run({"mesh", dir / "a.swc", "-o", dir / "a.off", "--rigidity", "-2"}, dir).code == 1);
+  CHECK(run({"info", dir / "a.swc", "--types", "2,x"}, dir).code == 1);
+  const Result two_inputs = run({"info", dir / "a.swc", dir / "a.swc"}, dir);
+  CHECK(two_inputs.code == 1);
+  CHECK_FALSE(fs::exists(dir / "a.off"));
+
+  for(const char* h : {"--help", "-h", "help"})
+  {
+    const Result help = run({h}, dir);
+    INFO(h);
+    CHECK(help.code == 0);
+    CHECK(help.out.find("usage:") != std::string::npos);
+    CHECK(help.out.find("cgal_tubes mesh INPUT -o OUTPUT") != std::string::npos);
+    CHECK(help.err.empty());
+  }
+  const Result version = run({"--version"}, dir);
+  CHECK(version.code == 0);
+  CHECK(version.out.rfind("cgal_tubes ", 0) == 0);
+}

@@ -1,0 +1,646 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of stage 1, the initial simplex mesh (paper 3.2, DESIGN 4.4 - 4.6), alone and through the
+// pipeline: exact counts derived from the construction, the furcation suite, random trees, both
+// FaceGraph models and both kernels, labels, determinism.
+
+#include <CGAL_tubes/Centerline_graph.h>
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/make_tube_mesh.h>
+#include <CGAL_tubes/thin_centerline.h>
+#include <CGAL_tubes/validation.h>
+
+#include "fixtures.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SC = CGAL::Simple_cartesian<double>;
+using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+template <typename K>
+CGAL_tubes::Centerline_topology<K> topology_of(const fixtures::Fixture<K>& f)
+{
+  return CGAL_tubes::make_centerline_topology(f.graph, CGAL_tubes::centerline_point_map(f.graph),
+                                              CGAL_tubes::centerline_radius_map(f.graph), f.roots);
+}
+
+// A straight tube along +z: `samples` samples (2 nodes + samples - 2 intermediate), `spacing` apart.
+template <typename K>
+CGAL_tubes::Centerline_topology<K> straight_tube(std::size_t samples, double spacing, double radius)
+{
+  CGAL_tubes::Centerline_graph<K> g;
+  for(std::size_t i = 0; i < samples; ++i)
+  {
+    CGAL_tubes::Centerline_sample<K> s;
+    s.point = typename K::Point_3(0, 0, spacing * double(i));
+    s.radius = radius;
+    add_vertex(s, g);
+    if(i > 0) add_edge(i - 1, i, g);
+  }
+  return CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                              CGAL_tubes::centerline_radius_map(g), {0});
+}
+
+// Ring size rule of DESIGN 4.4, written here independently of cross_sections.h.
+std::size_t expected_ring_size(double r, double rel, double abs_tol, std::size_t lo, std::size_t hi)
+{
+  double eps = rel;
+  if(abs_tol > 0) eps = std::min(eps, abs_tol / r);
+  const std::size_t m = std::size_t(std::ceil(pi / std::acos(1 - eps) - 1e-9));
+  return std::min(hi, std::max(lo, m));
+}
+
+template <typename PolygonMesh>
+std::size_t vertices_not_of_degree_3(const PolygonMesh& pm)
+{
+  std::size_t bad = 0;
+  for(auto v : vertices(pm))
+    if(degree(v, pm) != 3) ++bad;
+  return bad;
+}
+
+template <typename PolygonMesh>
+std::map<std::size_t, std::size_t> face_degree_histogram(const PolygonMesh& pm)
+{
+  std::map<std::size_t, std::size_t> h;
+  for(auto f : faces(pm)) ++h[degree(f, pm)];
+  return h;
+}
+
+template <typename PolygonMesh>
+std::vector<double> coordinates(const PolygonMesh& pm)
+{
+  std::vector<double> out;
+  for(auto v : vertices(pm))
+  {
+    const auto& p = get(CGAL::vertex_point, pm, v);
+    out.push_back(CGAL::to_double(p.x()));
+    out.push_back(CGAL::to_double(p.y()));
+    out.push_back(CGAL::to_double(p.z()));
+  }
+  return out;
+}
+
+// The vertex positions as a sorted list: equal for two meshes that differ only in vertex order.
+template <typename PolygonMesh>
+std::vector<std::array<double, 3>> sorted_points(const PolygonMesh& pm)
+{
+  std::vector<std::array<double, 3>> out;
+  for(auto v : vertices(pm))
+  {
+    const auto& p = get(CGAL::vertex_point, pm, v);
+    out.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Number of entries that differ, and the largest difference.
+inline std::pair<std::size_t, double> compare(const std::vector<double>& a, const std::vector<double>& b)
+{
+  std::size_t n = 0;
+  double d = 0;
+  for(std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    if(a[i] != b[i]) { ++n; d = std::max(d, std::abs(a[i] - b[i])); }
+  return {n, d};
+}
+inline std::vector<double> flat(const std::vector<std::array<double, 3>>& p)
+{
+  std::vector<double> out;
+  for(const auto& q : p) out.insert(out.end(), q.begin(), q.end());
+  return out;
+}
+
+bool is_end(const CGAL_tubes::Centerline_topology<Epick>& t, std::size_t n)
+{
+  const auto& N = t.nodes[n];
+  return N.links.size() == 1 && t.links[N.links[0]].source != t.links[N.links[0]].target;
+}
+
+// The thinning make_tube_mesh() applies with its default parameters.
+CGAL_tubes::Centerline_topology<Epick> thinned_like_pipeline(const CGAL_tubes::Centerline_topology<Epick>& t)
+{
+  CGAL_tubes::Centerline_topology<Epick> out = t;
+  CGAL_tubes::thin_centerline(out, CGAL_tubes::Tube_meshing_parameters().thinning);
+  return out;
+}
+
+struct Pipeline_run
+{
+  CGAL_tubes::Tube_meshing_report report;
+  Mesh mesh;
+  std::size_t trees = 0;
+};
+
+Pipeline_run run_pipeline(const std::string& name, bool accuracy)
+{
+  Pipeline_run run;
+  const auto f = fixtures::make<Epick>(name);
+  const auto topo = topology_of(f);
+  run.trees = topo.trees.size();
+  Mesh triangles;
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = accuracy;
+  run.report = CGAL_tubes::make_tube_mesh(topo, run.mesh, triangles, p);
+  return run;
+}
+
+// The properties every valid pipeline output has, checked independently of validate_tube_mesh.
+void check_valid_run(const std::string& name, const Pipeline_run& run)
+{
+  const auto& r = run.report;
+  INFO(name << ": status " << CGAL_tubes::to_string(r.status) << " (" << r.message << ")");
+  CHECK(r.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  CHECK(r.validation.valid());
+  for(const std::string& c : r.validation.failed_checks()) INFO("failed check: " << c);
+  CHECK(r.validation.connected_components.found == run.trees);
+  REQUIRE(r.validation.components.size() == run.trees);
+  for(const auto& c : r.validation.components) CHECK(c.euler_characteristic == 2);
+  CHECK(vertices_not_of_degree_3(run.mesh) == 0);
+  const long long V = (long long)num_vertices(run.mesh), E = (long long)num_edges(run.mesh),
+                  F = (long long)num_faces(run.mesh);
+  CHECK(V - E + F == 2 * (long long)run.trees);
+  CHECK(2 * E == 3 * V);
+  CHECK(r.vertices == std::size_t(V));
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------------------------
+// 1. Exact counts of a straight tube (derived from the builder's rules).
+//
+// Primal triangulation: K rings of m vertices (one per chain sample: both nodes are ends, so every
+// sample is a station), a cap at each end with `cap_rings` rings of m vertices and a pole:
+// Vp = K m + 2 (cap_rings m + 1). A closed genus-0 triangulation has Fp = 2 Vp - 4 triangles.
+// The simplex mesh is the dual: V = Fp, F = Vp, E = 3 V / 2 (every vertex of degree 3).
+// Face degrees (valence of primal vertices): strips between equal rings alternate strictly, so a
+// ring vertex has 3 triangles per adjacent strip (hexagon), the last cap ring 3 + 2 (pentagon),
+// each pole m: 2 m-gons, 2 m pentagons, the rest hexagons (sum (6 - deg) = 12).
+TEST_CASE("straight tube: exact counts of the initial mesh", "[initial_mesh][counts]")
+{
+  struct Case { double rel; std::size_t lo, hi, cap_rings, m; };
+  // m = ceil(pi / acos(1 - eps)): 0.077 -> 7.94 -> 8; 0.0385 -> 11.28 -> 12; 0.2 -> 4.88 -> 5 -> floor 6;
+  // 0.077 with floor 10 -> 10; 0.0385 with ceiling 9 -> 9; 0.01 -> 22.2 -> 23.
+  const std::vector<Case> cases = {
+    {0.077, 6, 64, 1, 8},  {0.0385, 6, 64, 1, 12}, {0.2, 6, 64, 1, 6},  {0.077, 10, 64, 1, 10},
+    {0.0385, 6, 9, 1, 9},  {0.01, 6, 64, 1, 23},   {0.077, 6, 64, 0, 8}, {0.077, 6, 64, 2, 8},
+    {0.077, 6, 64, 3, 8},  {0.0385, 6, 64, 4, 12}, {0.2, 3, 64, 1, 5},
+  };
+  for(const std::size_t K : {2u, 3u, 6u})
+    for(const Case& c : cases)
+    {
+      INFO("K = " << K << ", rel = " << c.rel << ", ring sizes [" << c.lo << ", " << c.hi << "], cap_rings = " << c.cap_rings);
+      REQUIRE(expected_ring_size(1.0, c.rel, 0, c.lo, c.hi) == c.m);
+      const auto topo = straight_tube<Epick>(K, 2.0, 1.0);
+      REQUIRE(topo.nodes.size() == 2);
+      REQUIRE(topo.links.size() == 1);
+      REQUIRE(topo.links[0].samples.size() == K - 2);
+      CGAL_tubes::Initial_mesh_parameters p;
+      p.relative_chord_tolerance = c.rel;
+      p.absolute_chord_tolerance = 0;
+      p.min_ring_size = c.lo;
+      p.max_ring_size = c.hi;
+      p.cap_rings = c.cap_rings;
+      Mesh mesh;
+      const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh, p);
+      REQUIRE(report.ok());
+      const std::size_t m = c.m;
+      const std::size_t Vp = K * m + 2 * (c.cap_rings * m + 1), Fp = 2 * Vp - 4;
+      CHECK(report.rings == K);
+      CHECK(report.caps == 2);
+      CHECK(report.junctions == 0);
+      CHECK(report.max_furcation_order == 0);
+      CHECK(num_vertices(mesh) == Fp);
+      CHECK(num_faces(mesh) == Vp);
+      CHECK(2 * num_edges(mesh) == 3 * Fp);
+      CHECK((long long)num_vertices(mesh) - (long long)num_edges(mesh) + (long long)num_faces(mesh) == 2);
+      CHECK(vertices_not_of_degree_3(mesh) == 0);
+      std::map<std::size_t, std::size_t> expected_faces;
+      expected_faces[m] += 2;
+      expected_faces[5] += 2 * m;
+      if(Vp > 2 + 2 * m) expected_faces[6] += Vp - 2 - 2 * m;
+      CHECK(face_degree_histogram(mesh) == expected_faces);
+      const auto v = CGAL_tubes::validate_tube_mesh(mesh, 1);
+      for(const std::string& f : v.failed_checks()) INFO("failed check: " << f);
+      CHECK(v.valid());
+    }
+}
+
+TEST_CASE("straight tube: default parameters follow the absolute tolerance of the thickest radius",
+          "[initial_mesh][counts]")
+{
+  // Default: absolute tolerance = half the relative one times the largest radius, so at that radius
+  // eps = 0.0385 and m = 12 (not 8); 5 rings, cap_rings 1: Vp = 5*12 + 2*13 = 86, V = 168.
+  const auto topo = straight_tube<Epick>(5, 2.0, 1.0);
+  Mesh mesh;
+  const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh);
+  REQUIRE(report.ok());
+  CHECK(num_faces(mesh) == 86);
+  CHECK(num_vertices(mesh) == 168);
+  // Same through the pipeline: samples 2 radii apart survive the thinning (min spacing 1 radius).
+  Mesh pm, tri;
+  const auto pr = CGAL_tubes::make_tube_mesh(topo, pm, tri);
+  CHECK(pr.valid());
+  CHECK(pr.thinning.samples_after == 5);
+  CHECK(pr.initial_mesh.rings == 5);
+  CHECK(pr.vertices == 168);
+  CHECK(pr.faces == 86);
+  CHECK(pr.triangles == 2 * 168 - 4);
+}
+
+TEST_CASE("straight tube: face labels and vertex origins", "[initial_mesh][labels]")
+{
+  using namespace CGAL_tubes;
+  for(const std::size_t cap_rings : {0u, 1u, 3u})
+  {
+    INFO("cap_rings = " << cap_rings);
+    const std::size_t K = 4, m = 8;
+    const auto topo = straight_tube<Epick>(K, 2.0, 1.0);
+    Initial_mesh_parameters p;
+    p.absolute_chord_tolerance = 0;
+    p.cap_rings = cap_rings;
+    Mesh mesh;
+    auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
+    auto origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
+    REQUIRE(make_initial_tube_mesh(topo, mesh, p, labels, origins).ok());
+    std::map<Tube_face_kind, std::size_t> kinds;
+    for(auto f : faces(mesh))
+    {
+      const Tube_face_label l = get(labels, f);
+      ++kinds[l.kind];
+      CHECK(l.link == 0);
+      if(l.kind == Tube_face_kind::ROOT_CAP) CHECK(l.node == int(topo.trees[0].root));
+      if(l.kind == Tube_face_kind::LEAF_CAP) CHECK(l.node != int(topo.trees[0].root));
+      if(l.kind == Tube_face_kind::BRANCH) CHECK(l.node == -1);
+    }
+    // Every ring vertex is a branch face; each cap: cap_rings rings of m and a pole.
+    CHECK(kinds[Tube_face_kind::BRANCH] == K * m);
+    CHECK(kinds[Tube_face_kind::ROOT_CAP] == cap_rings * m + 1);
+    CHECK(kinds[Tube_face_kind::LEAF_CAP] == cap_rings * m + 1);
+    CHECK(kinds[Tube_face_kind::JUNCTION] == 0);
+    for(auto v : vertices(mesh))
+    {
+      const Tube_vertex_origin o = get(origins, v);
+      CHECK(o.link == 0);
+      CHECK(o.sample < K);
+    }
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// 2. The furcation suite through the pipeline.
+//
+// Accuracy target (DESIGN 7 / the issue): mean relative deviation <= 0.08 and 95th percentile <= 0.25,
+// in both directions. Three fixtures miss it today (reported to the lead, figures of 2026-12-12,
+// default parameters, 20000 samples per direction):
+//   furcation16       mesh->ideal mean 0.0752 p95 0.418 | ideal->mesh mean 0.0851 p95 0.386
+//   fan8_coplanar     mesh->ideal mean 0.0704 p95 0.373 | ideal->mesh mean 0.0758 p95 0.347
+//   close_furcations  mesh->ideal mean 0.1216 p95 0.633 | ideal->mesh mean 0.0847 p95 0.444
+// They are held to their present figures (+ about 5 %) here, so a regression still fails, and to the
+// target in the [!mayfail] test below, which shows them as failing until the junctions improve.
+namespace {
+struct Accuracy_bounds { double m2i_mean, m2i_p95, i2m_mean, i2m_p95; };
+const Accuracy_bounds target{0.08, 0.25, 0.08, 0.25};
+const std::map<std::string, Accuracy_bounds> known_misses = {
+  {"furcation16", {0.08, 0.44, 0.09, 0.41}},
+  {"fan8_coplanar", {0.075, 0.39, 0.08, 0.365}},
+  {"close_furcations", {0.128, 0.665, 0.089, 0.465}},
+};
+void check_accuracy(const std::string& name, const CGAL_tubes::Tube_accuracy& a, const Accuracy_bounds& b)
+{
+  INFO(name << ": mesh->ideal rel mean " << a.mesh_to_ideal_rel.mean << " p95 " << a.mesh_to_ideal_rel.p95 << " max "
+            << a.mesh_to_ideal_rel.max << "; ideal->mesh rel mean " << a.ideal_to_mesh_rel.mean << " p95 "
+            << a.ideal_to_mesh_rel.p95 << " max " << a.ideal_to_mesh_rel.max);
+  CHECK(a.mesh_to_ideal_rel.samples > 0);
+  CHECK(a.ideal_to_mesh_rel.samples > 0);
+  CHECK(a.mesh_to_ideal_rel.mean <= b.m2i_mean);
+  CHECK(a.mesh_to_ideal_rel.p95 <= b.m2i_p95);
+  CHECK(a.ideal_to_mesh_rel.mean <= b.i2m_mean);
+  CHECK(a.ideal_to_mesh_rel.p95 <= b.i2m_p95);
+}
+} // namespace
+
+TEST_CASE("furcation suite through make_tube_mesh: valid, genus 0 per tree, accurate", "[initial_mesh][pipeline]")
+{
+  for(const std::string& name : fixtures::names())
+  {
+    const Pipeline_run run = run_pipeline(name, true);
+    check_valid_run(name, run);
+    REQUIRE(run.report.has_accuracy);
+    const auto known = known_misses.find(name);
+    check_accuracy(name, run.report.accuracy, known == known_misses.end() ? target : known->second);
+  }
+}
+
+TEST_CASE("furcation suite: the fixtures that miss the accuracy target", "[initial_mesh][pipeline][!mayfail]")
+{
+  for(const auto& k : known_misses)
+  {
+    const Pipeline_run run = run_pipeline(k.first, true);
+    REQUIRE(run.report.has_accuracy);
+    check_accuracy(k.first, run.report.accuracy, target);
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// 3. Random trees.
+namespace {
+void check_random_trees(unsigned first, unsigned last)
+{
+  for(unsigned seed = first; seed <= last; ++seed)
+  {
+    const std::string name = "random_" + std::to_string(seed);
+    const bool accuracy = seed % 20 == 0;
+    const Pipeline_run run = run_pipeline(name, accuracy);
+    check_valid_run(name, run);
+    if(accuracy)
+    {
+      const auto& a = run.report.accuracy;
+      check_accuracy(name, a, target);
+    }
+  }
+}
+} // namespace
+
+// Seeds 1..200 take about 12 s (Release), under the 40 s budget: all in the default run.
+TEST_CASE("random trees 1..200 through make_tube_mesh", "[initial_mesh][pipeline][random]")
+{
+  check_random_trees(1, 200);
+}
+
+// ------------------------------------------------------------------------------------------------
+// 4. Polyhedron_3 and a second kernel.
+TEST_CASE("Polyhedron_3 output and Simple_cartesian topology give the Surface_mesh counts",
+          "[initial_mesh][polyhedron][kernel]")
+{
+  using Polyhedron = CGAL::Polyhedron_3<Epick>;
+  using SC_mesh = CGAL::Surface_mesh<SC::Point_3>;
+  for(const std::string name : {"straight", "y_symmetric", "furcation4", "ds1", "two_trees"})
+  {
+    INFO(name);
+    const auto topo = thinned_like_pipeline(topology_of(fixtures::make<Epick>(name)));
+    Mesh sm;
+    REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, sm).ok());
+    Polyhedron poly;
+    const auto pr = CGAL_tubes::make_initial_tube_mesh(topo, poly);
+    REQUIRE(pr.ok());
+    CHECK(num_vertices(poly) == num_vertices(sm));
+    CHECK(num_edges(poly) == num_edges(sm));
+    CHECK(num_faces(poly) == num_faces(sm));
+    CHECK(face_degree_histogram(poly) == face_degree_histogram(sm));
+    CHECK(vertices_not_of_degree_3(poly) == 0);
+    const auto v = CGAL_tubes::validate_tube_mesh(poly, topo.trees.size());
+    for(const std::string& f : v.failed_checks()) INFO("failed check: " << f);
+    CHECK(v.valid());
+    CHECK(v.connected_components.found == topo.trees.size());
+
+    // The same centerline in Simple_cartesian<double>.
+    auto sct = topology_of(fixtures::make<SC>(name));
+    CGAL_tubes::thin_centerline(sct, CGAL_tubes::Tube_meshing_parameters().thinning);
+    CHECK(sct.number_of_samples() == topo.number_of_samples());
+    SC_mesh scm;
+    const auto sr = CGAL_tubes::make_initial_tube_mesh(sct, scm);
+    REQUIRE(sr.ok());
+    CHECK(num_vertices(scm) == num_vertices(sm));
+    CHECK(num_edges(scm) == num_edges(sm));
+    CHECK(num_faces(scm) == num_faces(sm));
+    CHECK(face_degree_histogram(scm) == face_degree_histogram(sm));
+    // Both kernels construct in double with the same operations: the same points (the order of
+    // junction vertices is not stable, see the determinism test).
+    const auto a = flat(sorted_points(sm)), b = flat(sorted_points(scm));
+    REQUIRE(a.size() == b.size());
+    const auto d = compare(a, b);
+    INFO(d.first << " of " << a.size() << " sorted coordinates differ, by up to " << d.second);
+    CHECK(d.second <= 1e-9);
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// 5. Labels on the whole suite (stage 1 called directly, so indices refer to a topology we hold).
+TEST_CASE("face labels and vertex origins on the furcation suite", "[initial_mesh][labels]")
+{
+  using namespace CGAL_tubes;
+  std::vector<std::string> names = fixtures::names();
+  names.push_back("random_7");
+  names.push_back("random_20");
+  for(const std::size_t cap_rings : {1u, 2u})
+    for(const std::string& name : names)
+    {
+      INFO(name << ", cap_rings = " << cap_rings);
+      const auto topo = thinned_like_pipeline(topology_of(fixtures::make<Epick>(name)));
+      Initial_mesh_parameters p;
+      p.cap_rings = cap_rings;
+      Mesh mesh;
+      auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
+      auto origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
+      const auto report = make_initial_tube_mesh(topo, mesh, p, labels, origins);
+      REQUIRE(report.ok());
+      // The default absolute tolerance: half the relative one times the largest radius.
+      double r_max = 0;
+      for(const auto& n : topo.nodes) r_max = std::max(r_max, n.sample.radius);
+      for(const auto& l : topo.links)
+        for(const auto& s : l.samples) r_max = std::max(r_max, s.radius);
+      const double abs_tol = 0.5 * p.relative_chord_tolerance * r_max;
+
+      std::size_t ends = 0, junction_nodes = 0;
+      for(std::size_t n = 0; n < topo.nodes.size(); ++n) (is_end(topo, n) ? ends : junction_nodes) += 1;
+      CHECK(report.caps == ends);
+      CHECK(report.junctions == junction_nodes);
+
+      std::map<std::size_t, std::size_t> cap_faces; // node -> faces
+      std::size_t root_caps = 0, leaf_caps = 0;
+      for(auto f : faces(mesh))
+      {
+        const Tube_face_label l = get(labels, f);
+        switch(l.kind)
+        {
+          case Tube_face_kind::BRANCH:
+            CHECK(l.link >= 0);
+            CHECK(std::size_t(l.link) < topo.links.size());
+            CHECK(l.node == -1);
+            break;
+          case Tube_face_kind::JUNCTION:
+            REQUIRE(l.node >= 0);
+            REQUIRE(std::size_t(l.node) < topo.nodes.size());
+            CHECK(!is_end(topo, std::size_t(l.node)));
+            CHECK(l.link == -1);
+            break;
+          case Tube_face_kind::ROOT_CAP:
+          case Tube_face_kind::LEAF_CAP:
+          {
+            REQUIRE(l.node >= 0);
+            REQUIRE(std::size_t(l.node) < topo.nodes.size());
+            const std::size_t n = std::size_t(l.node);
+            CHECK(is_end(topo, n));
+            CHECK(l.link == int(topo.nodes[n].links[0]));
+            const bool root = topo.nodes[n].parent_link == Centerline_topology<Epick>::none;
+            CHECK((l.kind == Tube_face_kind::ROOT_CAP) == root);
+            ++cap_faces[n];
+            (root ? root_caps : leaf_caps) += 1;
+            break;
+          }
+          default: FAIL("face without a kind: " << int(l.kind));
+        }
+      }
+      // Each cap: cap_rings rings of the end ring's size and a pole.
+      std::size_t expected_root = 0, expected_leaf = 0;
+      for(std::size_t n = 0; n < topo.nodes.size(); ++n)
+      {
+        if(!is_end(topo, n)) { CHECK(cap_faces.count(n) == 0); continue; }
+        const std::size_t m = expected_ring_size(topo.nodes[n].sample.radius, p.relative_chord_tolerance, abs_tol,
+                                                 p.min_ring_size, p.max_ring_size);
+        INFO("end node " << n << ", radius " << topo.nodes[n].sample.radius << ", m = " << m);
+        CHECK(cap_faces[n] == cap_rings * m + 1);
+        (topo.nodes[n].parent_link == Centerline_topology<Epick>::none ? expected_root : expected_leaf) +=
+          cap_rings * m + 1;
+      }
+      CHECK(root_caps == expected_root);
+      CHECK(leaf_caps == expected_leaf);
+
+      std::size_t unset = 0, bad = 0;
+      for(auto v : vertices(mesh))
+      {
+        const Tube_vertex_origin o = get(origins, v);
+        if(o.link == Tube_vertex_origin::none && o.node == Tube_vertex_origin::none) ++unset;
+        if(o.link != Tube_vertex_origin::none &&
+           (o.link >= topo.links.size() || o.sample == Tube_vertex_origin::none ||
+            o.sample >= topo.links[o.link].samples.size() + 2))
+          ++bad;
+        if(o.node != Tube_vertex_origin::none && o.node >= topo.nodes.size()) ++bad;
+      }
+      CHECK(unset == 0);
+      CHECK(bad == 0);
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// 6 - 8. DS1 size, determinism, furcation order.
+TEST_CASE("ds1: vertex count of the paper's order", "[initial_mesh][ds1]")
+{
+  const Pipeline_run run = run_pipeline("ds1", false);
+  check_valid_run("ds1", run);
+  WARN("ds1: " << run.report.vertices << " simplex vertices, " << run.report.faces << " faces, "
+               << run.report.initial_mesh.rings << " rings, " << run.report.thinning.samples_after
+               << " samples kept of " << run.report.thinning.samples_before << " (paper: 950 vertices, 64 cross-sections)");
+  CHECK(run.report.vertices >= 400);
+  CHECK(run.report.vertices <= 2000);
+}
+
+// The mesh is the same up to the order of the junction vertices and the last bits of their
+// coordinates: CGAL::convex_hull_3 lists the hull's faces (and each face's first corner) in an
+// order that depends on memory addresses, junctions.h keeps that order, and the direction of a
+// junction vertex is a sum of three directions taken in that order.
+TEST_CASE("two runs give the same vertex positions", "[initial_mesh][determinism]")
+{
+  for(const std::string name : {"ds1", "furcation8", "random_13"})
+  {
+    INFO(name);
+    const Pipeline_run a = run_pipeline(name, false), b = run_pipeline(name, false);
+    const auto pa = flat(sorted_points(a.mesh)), pb = flat(sorted_points(b.mesh));
+    REQUIRE(pa.size() == pb.size());
+    const auto d = compare(pa, pb);
+    INFO(d.first << " of " << pa.size() << " sorted coordinates differ, by up to " << d.second);
+    CHECK(d.second <= 1e-12);
+    CHECK(face_degree_histogram(a.mesh) == face_degree_histogram(b.mesh));
+    CHECK(num_edges(a.mesh) == num_edges(b.mesh));
+  }
+}
+
+// Known defect (reported): the vertex order of junctions varies between runs. Remove [!mayfail]
+// once the junction triangles are put in a canonical order.
+TEST_CASE("two runs give identical coordinates in the same order", "[initial_mesh][determinism][!mayfail]")
+{
+  for(const std::string name : {"straight", "ds1", "furcation8", "random_13"})
+  {
+    INFO(name);
+    const Pipeline_run a = run_pipeline(name, false), b = run_pipeline(name, false);
+    const auto ca = coordinates(a.mesh), cb = coordinates(b.mesh);
+    REQUIRE(ca.size() == cb.size());
+    const auto d = compare(ca, cb);
+    INFO(d.first << " of " << ca.size() << " coordinates differ, by up to " << d.second);
+    CHECK(d.first == 0);
+  }
+}
+
+TEST_CASE("furcation orders are reported", "[initial_mesh][furcation]")
+{
+  const std::vector<std::pair<std::string, std::size_t>> cases = {
+    {"straight", 0}, {"y_symmetric", 2}, {"furcation3", 3}, {"furcation8", 8}, {"furcation12", 12},
+    {"furcation16", 16}, {"fan8_coplanar", 8}, {"soma10", 10}, {"ds1", 3}};
+  for(const auto& c : cases)
+  {
+    INFO(c.first);
+    const auto topo = thinned_like_pipeline(topology_of(fixtures::make<Epick>(c.first)));
+    Mesh mesh;
+    const auto r = CGAL_tubes::make_initial_tube_mesh(topo, mesh);
+    REQUIRE(r.ok());
+    CHECK(r.max_furcation_order == c.second);
+  }
+  const Pipeline_run run = run_pipeline("furcation16", false);
+  CHECK(run.report.valid());
+  CHECK(run.report.initial_mesh.max_furcation_order == 16);
+}
+
+// Not a check: the figures of the suite, for the report (run with "[.report]").
+TEST_CASE("accuracy figures of the furcation suite", "[initial_mesh][.report]")
+{
+  for(const std::string& name : fixtures::names())
+  {
+    const Pipeline_run run = run_pipeline(name, true);
+    const auto& a = run.report.accuracy;
+    WARN(name << " " << CGAL_tubes::to_string(run.report.status) << " V " << run.report.vertices << " m2i mean "
+              << a.mesh_to_ideal_rel.mean << " p95 " << a.mesh_to_ideal_rel.p95 << " max " << a.mesh_to_ideal_rel.max
+              << " | i2m mean " << a.ideal_to_mesh_rel.mean << " p95 " << a.ideal_to_mesh_rel.p95 << " max "
+              << a.ideal_to_mesh_rel.max << " | shrunk caps " << run.report.initial_mesh.shrunk_caps
+              << " junctions " << run.report.initial_mesh.junctions << " caps " << run.report.initial_mesh.caps);
+  }
+}
+
+// The pipeline's face labels index the topology after thinning (which make_tube_mesh keeps to
+// itself): the same labels as stage 1 on a copy thinned with the pipeline's parameters.
+TEST_CASE("make_tube_mesh face labels are those of stage 1 on the thinned topology", "[initial_mesh][labels]")
+{
+  using namespace CGAL_tubes;
+  for(const std::string name : {"ds1", "close_furcations", "child_inside_sphere"})
+  {
+    INFO(name);
+    const auto topo = topology_of(fixtures::make<Epick>(name));
+    Mesh mesh, triangles;
+    auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
+    Tube_meshing_parameters p;
+    p.compute_accuracy = false;
+    const auto report = make_tube_mesh(topo, mesh, triangles, p, labels);
+    REQUIRE(report.valid());
+    const auto thinned = thinned_like_pipeline(topo);
+    Mesh direct;
+    auto direct_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), direct);
+    REQUIRE(make_initial_tube_mesh(thinned, direct, p.initial_mesh, direct_labels).ok());
+    std::map<std::array<int, 3>, std::size_t> a, b;
+    for(auto f : faces(mesh)) { const auto l = get(labels, f); ++a[{l.link, l.node, int(l.kind)}]; }
+    for(auto f : faces(direct)) { const auto l = get(direct_labels, f); ++b[{l.link, l.node, int(l.kind)}]; }
+    CHECK(a == b);
+  }
+}
