@@ -26,8 +26,9 @@ namespace CGAL_tubes {
 
   The ring size follows the radius: m = ceil(pi / acos(1 - eps)) with eps the tighter of
   `relative_chord_tolerance` and `absolute_chord_tolerance / r`, clamped to
-  [`min_ring_size`, `max_ring_size`]. The default relative tolerance gives 8-vertex rings, the
-  paper's compact resolution (DS1: about 950 vertices for 64 cross-sections).
+  [`min_ring_size`, `max_ring_size`]. The default relative tolerance gives 8-vertex rings on
+  vessels up to half the largest radius of the input and up to 12 on the thickest (the automatic
+  absolute tolerance), the paper's compact resolution (DS1: 624 vertices here, 950 in the paper).
 */
 struct Initial_mesh_parameters
 {

@@ -551,6 +551,24 @@ private:
         shape.reach = std::max(shape.reach, norm3(sub3(s.c, shape.centre)) + s.r);
       }
     }
+    // The hull needs disjoint caps. Where the walk could not separate two rings (a short link, or
+    // two links leaving almost together), narrow the caps on the sphere of directions only: the
+    // hull's combinatorics then stay valid, and the placement (by rays onto the real cones) keeps
+    // the geometry close.
+    for(std::size_t i = 0; i < caps.size(); ++i)
+      for(std::size_t j = 0; j < caps.size(); ++j)
+      {
+        if(i == j) continue;
+        const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
+        if(sep < 1e-6)
+        {
+          std::ostringstream os;
+          os << "two branches (links " << caps[i].loop.size() << "-ring and " << caps[j].loop.size()
+             << "-ring) leave node " << n << " in the same direction";
+          throw std::runtime_error(os.str());
+        }
+        if(caps[i].angle > 0.45 * sep) { caps[i].angle = 0.45 * sep; ++report.shrunk_caps; }
+      }
     Round_cone sphere;
     sphere.set(shape.centre, shape.radius, shape.centre, shape.radius);
     shape.cones.push_back(sphere);
@@ -630,8 +648,15 @@ private:
       if(ef.second.size() != 2)
       {
         std::ostringstream os;
+        const Tube_face_label& a = vlabel_[ef.first.first];
         os << "internal error: primal edge (" << ef.first.first << ", " << ef.first.second << ") has "
-           << ef.second.size() << " triangles";
+           << ef.second.size() << " triangles (" << to_string(a.kind) << " of link " << a.link
+           << ", node " << a.node << "; triangles from";
+        for(std::size_t f : ef.second)
+          os << " [" << (place_[f].kind == Placement_kind::CONE ? "strip" : "junction") << " link "
+             << long(origin_[f].link == none ? -1 : long(origin_[f].link)) << " node "
+             << long(origin_[f].node == none ? -1 : long(origin_[f].node)) << "]";
+        os << ")";
         throw std::runtime_error(os.str());
       }
     auto has_directed = [&](std::size_t f, std::size_t a, std::size_t b) {

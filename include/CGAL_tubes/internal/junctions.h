@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -116,11 +117,20 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
     const P& p = hull.point(v);
     hull_to_input[std::size_t(v)] = index_of.at({p.x(), p.y(), p.z()});
   }
+  // convex_hull_3 lists faces in an address-dependent order: rotate each triangle to start at its
+  // smallest input index and sort, so the output (and every coordinate) is the same on every run.
+  std::vector<std::array<std::size_t, 3>> hull_tris;
   for(auto f : faces(hull))
   {
     std::array<std::size_t, 3> t;
     int k = 0;
     for(auto v : vertices_around_face(halfedge(f, hull), hull)) t[k++] = hull_to_input[std::size_t(v)];
+    while(t[0] > t[1] || t[0] > t[2]) t = {t[1], t[2], t[0]};
+    hull_tris.push_back(t);
+  }
+  std::sort(hull_tris.begin(), hull_tris.end());
+  for(const auto& t : hull_tris)
+  {
     // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
     if(cap_of[t[0]] >= 0 && cap_of[t[0]] == cap_of[t[1]] && cap_of[t[0]] == cap_of[t[2]]) continue;
     tris.push_back({id[t[0]], id[t[1]], id[t[2]]});
