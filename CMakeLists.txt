@@ -26,6 +26,7 @@ find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(TBB QUIET)
 
+include(GNUInstallDirs) # before the target: its install include directory uses CMAKE_INSTALL_INCLUDEDIR
 add_library(CGAL_tubes INTERFACE)
 add_library(CGAL_tubes::CGAL_tubes ALIAS CGAL_tubes)
 target_compile_features(CGAL_tubes INTERFACE cxx_std_17)
@@ -41,7 +42,6 @@ endif()
 # Warnings for our own targets only; they never leak to consumers through the INTERFACE target.
 set(CGAL_TUBES_WARNINGS -Wall -Wextra)
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/CGAL_tubes DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS CGAL_tubes EXPORT CGAL_tubesTargets)

@@ -452,8 +452,13 @@ private:
     std::vector<Station> st;
     for(std::size_t i = first_[l]; i <= last_[l]; ++i) st.push_back(station(l, i));
     // Narrowed junction caps narrow their ring too, so ring and cap stay one circle.
-    st.front().r *= shrink_first_[l];
-    if(st.size() > 1) st.back().r *= shrink_last_[l];
+    // A single ring shared by two junctions takes the narrower of the two.
+    if(st.size() == 1) st.front().r *= std::min(shrink_first_[l], shrink_last_[l]);
+    else
+    {
+      st.front().r *= shrink_first_[l];
+      st.back().r *= shrink_last_[l];
+    }
     st = resolve_corners(l, st);
     Vec3d e1 = any_orthogonal(st.front().n);
     rings_.resize(t_.links.size());
@@ -556,18 +561,23 @@ private:
     // hull's combinatorics then stay valid, and the placement (by rays onto the real cones) keeps
     // the geometry close.
     for(std::size_t i = 0; i < caps.size(); ++i)
-      for(std::size_t j = 0; j < caps.size(); ++j)
+      for(std::size_t j = i + 1; j < caps.size(); ++j)
       {
-        if(i == j) continue;
         const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
         if(sep < 1e-6)
         {
           std::ostringstream os;
-          os << "two branches (links " << caps[i].loop.size() << "-ring and " << caps[j].loop.size()
-             << "-ring) leave node " << n << " in the same direction";
+          os << "two branches leave node " << n << " in the same direction (they overlap)";
           throw std::runtime_error(os.str());
         }
-        if(caps[i].angle > 0.45 * sep) { caps[i].angle = 0.45 * sep; ++report.shrunk_caps; }
+        const double sum = caps[i].angle + caps[j].angle;
+        if(sum > 0.9 * sep)
+        {
+          const double f = 0.9 * sep / sum;
+          caps[i].angle *= f;
+          caps[j].angle *= f;
+          ++report.shrunk_caps;
+        }
       }
     Round_cone sphere;
     sphere.set(shape.centre, shape.radius, shape.centre, shape.radius);

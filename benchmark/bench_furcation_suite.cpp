@@ -1,0 +1,94 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Runs the whole pipeline (default parameters: thinning, initial mesh, validation, accuracy; no
+// refinement) on every fixture of test/fixtures.h, on random_1..random_20, and on each centerline
+// file given on the command line. Prints one tab-separated line per run under a header line;
+// lines starting with '#' are comments. Peak RSS is the process's VmHWM after the run (so it is
+// the running maximum over all runs so far, not the run's own peak).
+
+#include "fixtures.h"
+
+#include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/make_tube_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+namespace {
+
+long peak_rss_kb()
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while(std::getline(in, line))
+    if(line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
+}
+
+double timing(const CGAL_tubes::Tube_meshing_report& r, const std::string& key)
+{
+  const auto it = r.timings_ms.find(key);
+  return it == r.timings_ms.end() ? 0.0 : it->second;
+}
+
+void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in)
+{
+  std::cout << name << '\t' << boost::num_vertices(in.graph) << '\t' << std::flush;
+  try
+  {
+    const auto topology = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
+                                                               CGAL_tubes::centerline_radius_map(in.graph), in.roots);
+    Mesh simplex, triangles;
+    const auto r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
+    const auto& a = r.accuracy;
+    std::cout << r.links << '\t' << r.thinning.samples_after << '\t' << r.vertices << '\t' << r.triangles << '\t'
+              << CGAL_tubes::to_string(r.status) << '\t' << timing(r, "thinning") << '\t' << timing(r, "initial_mesh")
+              << '\t' << timing(r, "validation") << '\t' << timing(r, "accuracy") << '\t' << timing(r, "total");
+    if(r.has_accuracy)
+      for(const auto* s : {&a.mesh_to_ideal_rel, &a.ideal_to_mesh_rel}) std::cout << '\t' << s->mean << '\t' << s->p95 << '\t' << s->max;
+    else
+      std::cout << "\t-\t-\t-\t-\t-\t-";
+  }
+  catch(const std::exception& e)
+  {
+    std::cout << "-\t-\t-\t-\texception\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-";
+    std::cerr << name << ": " << e.what() << "\n";
+  }
+  std::cout << '\t' << peak_rss_kb() << std::endl;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::cout << "# bench_furcation_suite: default Tube_meshing_parameters (no refinement), times in ms, "
+               "accuracy relative to the local radius (m2i: mesh to ideal, i2m: ideal to mesh)\n"
+            << "name\tsamples\tlinks\tkept\tvertices\ttriangles\tstatus\tthinning_ms\tinitial_mesh_ms\tvalidation_ms"
+               "\taccuracy_ms\ttotal_ms\tm2i_mean_rel\tm2i_p95_rel\tm2i_max_rel\ti2m_mean_rel\ti2m_p95_rel\ti2m_max_rel"
+               "\tpeak_rss_kb\n";
+  std::vector<std::string> names = fixtures::names();
+  for(int seed = 1; seed <= 20; ++seed) names.push_back("random_" + std::to_string(seed));
+  for(const auto& n : names) run(n, fixtures::make<K>(n));
+  for(int i = 1; i < argc; ++i)
+  {
+    try
+    {
+      const auto in = CGAL_tubes::IO::read_centerline<K>(argv[i]);
+      run(argv[i], in);
+    }
+    catch(const std::exception& e)
+    {
+      std::cerr << e.what() << "\n";
+      std::cout << argv[i] << "\t-\t-\t-\t-\t-\tread_error\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t" << peak_rss_kb() << std::endl;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,59 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 2 (paper 3.3) cost and effect: for a few fixtures and 10, 20, 40 refinement iterations,
+// prints one tab-separated line per run: wall time per iteration (and normalised per 10k
+// vertices), and the accuracy against the ideal surface before and after refinement.
+// Optional arguments: fixture names (default y_symmetric furcation8 ds1 random_3).
+
+#include "fixtures.h"
+
+#include <CGAL_tubes/make_tube_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> names(argv + 1, argv + argc);
+  if(names.empty()) names = {"y_symmetric", "furcation8", "ds1", "random_3"};
+  std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations; "
+               "mean_rel/max_rel = larger of both directions, relative to the local radius\n"
+            << "name\tvertices\titerations\titerations_run\tconverged\tback_offs\tstatus\tinitial_mesh_ms"
+               "\trefinement_ms\tms_per_iteration\tms_per_iteration_per_10k_vertices\tmedian_iteration_ms"
+               "\tinitial_mean_rel\tinitial_max_rel\trefined_mean_rel\trefined_max_rel\n";
+  for(const auto& name : names)
+  {
+    const auto f = fixtures::make<K>(name);
+    const auto topology = CGAL_tubes::make_centerline_topology(f.graph, CGAL_tubes::centerline_point_map(f.graph),
+                                                               CGAL_tubes::centerline_radius_map(f.graph), f.roots);
+    for(std::size_t iterations : {10, 20, 40})
+    {
+      CGAL_tubes::Tube_meshing_parameters p;
+      p.refinement.iterations = iterations;
+      Mesh simplex, triangles;
+      const auto r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p);
+      const std::size_t run = r.refinement.iterations;
+      const double total = r.timings_ms.at("refinement");
+      const double per = run ? total / double(run) : 0.0;
+      std::vector<double> t;
+      for(const auto& s : r.refinement.stats) t.push_back(s.time_ms);
+      std::sort(t.begin(), t.end());
+      std::cout << name << '\t' << r.vertices << '\t' << iterations << '\t' << run << '\t'
+                << (r.refinement.converged ? "yes" : "no") << '\t' << r.refinement.back_offs << '\t'
+                << CGAL_tubes::to_string(r.status) << '\t' << r.timings_ms.at("initial_mesh") << '\t' << total << '\t'
+                << per << '\t' << (r.vertices ? per * 10000.0 / double(r.vertices) : 0.0) << '\t'
+                << (t.empty() ? 0.0 : t[t.size() / 2]) << '\t' << r.initial_accuracy.mean_rel() << '\t'
+                << r.initial_accuracy.max_rel() << '\t' << r.accuracy.mean_rel() << '\t' << r.accuracy.max_rel()
+                << std::endl;
+    }
+  }
+  return 0;
+}

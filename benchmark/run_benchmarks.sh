@@ -1,0 +1,22 @@
+#!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Builds the `benchmarks` target (Release) in BUILD_DIR and runs both benchmarks, writing their
+# tab-separated output to doc/benchmark-results.txt. Usage:
+#   benchmark/run_benchmarks.sh [BUILD_DIR] [centerline files for bench_furcation_suite...]
+set -eu
+source_dir=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${1:-"$source_dir/build-bench"}
+[ $# -gt 0 ] && shift
+out="$source_dir/doc/benchmark-results.txt"
+cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$build_dir" --target benchmarks -j"${JOBS:-1}"
+mkdir -p "$source_dir/doc"
+tmp="$out.tmp"
+{
+  echo "# commit $(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown), $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
+  "$build_dir/bin/bench_furcation_suite" "$@"
+  echo
+  "$build_dir/bin/bench_refinement"
+} >"$tmp"
+mv "$tmp" "$out"
+echo "wrote $out"
