@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the whole pipeline (default parameters: thinning, initial mesh, validation, accuracy; no
 // refinement) on every fixture of test/fixtures.h, on random_1..random_20, and on each centerline
-// file given on the command line. Prints one tab-separated line per run under a header line;
-// lines starting with '#' are comments. Peak RSS is the process's VmHWM after the run (so it is
-// the running maximum over all runs so far, not the run's own peak).
+// file given on the command line. Prints one tab-separated line per input under a header line;
+// lines starting with '#' are comments. Usage: [--repeat=N] [centerline files...]
+// Each input is meshed N times (default 3) and every time is the minimum over the N runs, since
+// the machine may be shared; the other figures are deterministic. Peak RSS is the process's VmHWM
+// after the input (the running maximum over all inputs so far, not the input's own peak).
 
 #include "fixtures.h"
 
@@ -14,6 +16,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -39,19 +43,26 @@ double timing(const CGAL_tubes::Tube_meshing_report& r, const std::string& key)
   return it == r.timings_ms.end() ? 0.0 : it->second;
 }
 
-void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in)
+void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in, int repeat)
 {
   std::cout << name << '\t' << boost::num_vertices(in.graph) << '\t' << std::flush;
   try
   {
     const auto topology = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
                                                                CGAL_tubes::centerline_radius_map(in.graph), in.roots);
-    Mesh simplex, triangles;
-    const auto r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
+    CGAL_tubes::Tube_meshing_report r;
+    const std::vector<std::string> keys = {"thinning", "initial_mesh", "validation", "accuracy", "total"};
+    std::vector<double> best(keys.size(), 1e300);
+    for(int i = 0; i < repeat; ++i)
+    {
+      Mesh simplex, triangles;
+      r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
+      for(std::size_t k = 0; k < keys.size(); ++k) best[k] = std::min(best[k], timing(r, keys[k]));
+    }
     const auto& a = r.accuracy;
     std::cout << r.links << '\t' << r.thinning.samples_after << '\t' << r.vertices << '\t' << r.triangles << '\t'
-              << CGAL_tubes::to_string(r.status) << '\t' << timing(r, "thinning") << '\t' << timing(r, "initial_mesh")
-              << '\t' << timing(r, "validation") << '\t' << timing(r, "accuracy") << '\t' << timing(r, "total");
+              << CGAL_tubes::to_string(r.status);
+    for(double t : best) std::cout << '\t' << t;
     if(r.has_accuracy)
       for(const auto* s : {&a.mesh_to_ideal_rel, &a.ideal_to_mesh_rel}) std::cout << '\t' << s->mean << '\t' << s->p95 << '\t' << s->max;
     else
@@ -69,25 +80,33 @@ void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in)
 
 int main(int argc, char** argv)
 {
-  std::cout << "# bench_furcation_suite: default Tube_meshing_parameters (no refinement), times in ms, "
-               "accuracy relative to the local radius (m2i: mesh to ideal, i2m: ideal to mesh)\n"
+  int repeat = 3;
+  std::vector<std::string> files;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if(arg.rfind("--repeat=", 0) == 0) repeat = std::max(1, std::atoi(arg.c_str() + 9));
+    else files.push_back(arg);
+  }
+  std::cout << "# bench_furcation_suite: default Tube_meshing_parameters (no refinement), times in ms (best of "
+            << repeat << "), accuracy relative to the local radius (m2i: mesh to ideal, i2m: ideal to mesh)\n"
             << "name\tsamples\tlinks\tkept\tvertices\ttriangles\tstatus\tthinning_ms\tinitial_mesh_ms\tvalidation_ms"
                "\taccuracy_ms\ttotal_ms\tm2i_mean_rel\tm2i_p95_rel\tm2i_max_rel\ti2m_mean_rel\ti2m_p95_rel\ti2m_max_rel"
                "\tpeak_rss_kb\n";
   std::vector<std::string> names = fixtures::names();
   for(int seed = 1; seed <= 20; ++seed) names.push_back("random_" + std::to_string(seed));
-  for(const auto& n : names) run(n, fixtures::make<K>(n));
-  for(int i = 1; i < argc; ++i)
+  for(const auto& n : names) run(n, fixtures::make<K>(n), repeat);
+  for(const std::string& file : files)
   {
     try
     {
-      const auto in = CGAL_tubes::IO::read_centerline<K>(argv[i]);
-      run(argv[i], in);
+      const auto in = CGAL_tubes::IO::read_centerline<K>(file);
+      run(file, in, repeat);
     }
     catch(const std::exception& e)
     {
       std::cerr << e.what() << "\n";
-      std::cout << argv[i] << "\t-\t-\t-\t-\t-\tread_error\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t" << peak_rss_kb() << std::endl;
+      std::cout << file << "\t-\t-\t-\t-\t-\tread_error\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t-\t" << peak_rss_kb() << std::endl;
     }
   }
   return 0;

@@ -3,7 +3,9 @@
 // Stage 2 (paper 3.3) cost and effect: for a few fixtures and 10, 20, 40 refinement iterations,
 // prints one tab-separated line per run: wall time per iteration (and normalised per 10k
 // vertices), and the accuracy against the ideal surface before and after refinement.
-// Optional arguments: fixture names (default y_symmetric furcation8 ds1 random_3).
+// Usage: [--repeat=N] [fixture names...] (default y_symmetric furcation8 ds1 random_3). Each
+// configuration runs N times (default 3); times are the minimum over the runs (shared machines),
+// the other figures are deterministic.
 
 #include "fixtures.h"
 
@@ -13,6 +15,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -22,9 +25,17 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 int main(int argc, char** argv)
 {
-  std::vector<std::string> names(argv + 1, argv + argc);
+  int repeat = 3;
+  std::vector<std::string> names;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if(arg.rfind("--repeat=", 0) == 0) repeat = std::max(1, std::atoi(arg.c_str() + 9));
+    else names.push_back(arg);
+  }
   if(names.empty()) names = {"y_symmetric", "furcation8", "ds1", "random_3"};
-  std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations; "
+  std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations; times in ms, best of "
+            << repeat << "; "
                "mean_rel/max_rel = larger of both directions, relative to the local radius\n"
             << "name\tvertices\titerations\titerations_run\tconverged\tback_offs\tstatus\tinitial_mesh_ms"
                "\trefinement_ms\tms_per_iteration\tms_per_iteration_per_10k_vertices\tmedian_iteration_ms"
@@ -38,19 +49,26 @@ int main(int argc, char** argv)
     {
       CGAL_tubes::Tube_meshing_parameters p;
       p.refinement.iterations = iterations;
-      Mesh simplex, triangles;
-      const auto r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p);
+      CGAL_tubes::Tube_meshing_report r;
+      double total = 1e300, initial = 1e300, median = 1e300;
+      for(int i = 0; i < repeat; ++i)
+      {
+        Mesh simplex, triangles;
+        r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p);
+        total = std::min(total, r.timings_ms.at("refinement"));
+        initial = std::min(initial, r.timings_ms.at("initial_mesh"));
+        std::vector<double> t;
+        for(const auto& s : r.refinement.stats) t.push_back(s.time_ms);
+        std::sort(t.begin(), t.end());
+        median = std::min(median, t.empty() ? 0.0 : t[t.size() / 2]);
+      }
       const std::size_t run = r.refinement.iterations;
-      const double total = r.timings_ms.at("refinement");
       const double per = run ? total / double(run) : 0.0;
-      std::vector<double> t;
-      for(const auto& s : r.refinement.stats) t.push_back(s.time_ms);
-      std::sort(t.begin(), t.end());
       std::cout << name << '\t' << r.vertices << '\t' << iterations << '\t' << run << '\t'
                 << (r.refinement.converged ? "yes" : "no") << '\t' << r.refinement.back_offs << '\t'
-                << CGAL_tubes::to_string(r.status) << '\t' << r.timings_ms.at("initial_mesh") << '\t' << total << '\t'
+                << CGAL_tubes::to_string(r.status) << '\t' << initial << '\t' << total << '\t'
                 << per << '\t' << (r.vertices ? per * 10000.0 / double(r.vertices) : 0.0) << '\t'
-                << (t.empty() ? 0.0 : t[t.size() / 2]) << '\t' << r.initial_accuracy.mean_rel() << '\t'
+                << median << '\t' << r.initial_accuracy.mean_rel() << '\t'
                 << r.initial_accuracy.max_rel() << '\t' << r.accuracy.mean_rel() << '\t' << r.accuracy.max_rel()
                 << std::endl;
     }

@@ -2,10 +2,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the `benchmarks` target (Release) in BUILD_DIR and runs both benchmarks, writing their
 # tab-separated output to doc/benchmark-results.txt. Usage:
-#   benchmark/run_benchmarks.sh [BUILD_DIR] [centerline files for bench_furcation_suite...]
+#   benchmark/run_benchmarks.sh [BUILD_DIR (default build-release)] [centerline files for bench_furcation_suite...]
+# JOBS sets the build parallelism (default 1).
 set -eu
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
-build_dir=${1:-"$source_dir/build-bench"}
+build_dir=${1:-"$source_dir/build-release"}
 [ $# -gt 0 ] && shift
 out="$source_dir/doc/benchmark-results.txt"
 cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null

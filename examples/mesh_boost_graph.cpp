@@ -3,16 +3,13 @@
 // Meshes a plain boost::adjacency_list of samples whose points and radii live in separate property
 // maps, as a user of CGAL::Mean_curvature_flow_skeletonization would have them, into a Polyhedron_3.
 // Usage: [number of branches, default 3]
-
 #include <CGAL_tubes/make_tube_mesh.h>
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
-
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/property_map/property_map.hpp>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -48,8 +45,9 @@ int main(int argc, char** argv)
     }
   }
   const auto index = get(boost::vertex_index, g);
-  const auto topology = CGAL_tubes::make_centerline_topology(
-    g, boost::make_iterator_property_map(point.begin(), index), boost::make_iterator_property_map(radius.begin(), index));
+  const auto points = boost::make_iterator_property_map(point.begin(), index);
+  const auto topology =
+    CGAL_tubes::make_centerline_topology(g, points, boost::make_iterator_property_map(radius.begin(), index));
   // Any MutableFaceGraph works, e.g. CGAL::Surface_mesh<K::Point_3> for both meshes.
   CGAL::Polyhedron_3<K> simplex, triangles;
   const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);

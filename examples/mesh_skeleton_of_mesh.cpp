@@ -1,8 +1,7 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Closed triangle mesh -> CGAL mean curvature flow skeleton -> radius per skeleton vertex (mean
-// distance to the surface points contracted into it) -> CGAL_tubes mesh. Usage: [closed.off]
-// Without an argument, an elongated ellipsoid (semi-axes 1, 1, 5) is generated.
+// Closed triangle mesh (argv[1], default: an ellipsoid of semi-axes 1, 1, 5) -> CGAL mean curvature flow
+// skeleton -> radius per skeleton vertex (mean distance to the input points contracted into it) -> tube mesh.
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
@@ -14,23 +13,22 @@
 #include <boost/property_map/vector_property_map.hpp>
 #include <cmath>
 #include <iostream>
-
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 using Skeleton = CGAL::Mean_curvature_flow_skeletonization<Mesh>::Skeleton;
-
 int main(int argc, char** argv)
 {
-  Mesh input;
-  if(argc > 1 && !CGAL::IO::read_polygon_mesh(argv[1], input)) return (std::cerr << "cannot read " << argv[1] << "\n", 1);
+  Mesh input, simplex, triangles;
+  if(argc > 1 && !CGAL::IO::read_polygon_mesh(argv[1], input))
+    return (std::cerr << "cannot read " << argv[1] << "\n", 1);
   if(argc <= 1)
   {
     CGAL::make_icosahedron(input, K::Point_3(0, 0, 0), 1.0);
     CGAL::Subdivision_method_3::Loop_subdivision(input, CGAL::parameters::number_of_iterations(4));
     for(auto v : vertices(input)) // back onto the unit sphere, then stretched along z
     {
-      const K::Vector_3 d = (input.point(v) - CGAL::ORIGIN) / std::sqrt((input.point(v) - CGAL::ORIGIN).squared_length());
-      input.point(v) = K::Point_3(d.x(), d.y(), 5 * d.z());
+      const K::Vector_3 d = input.point(v) - CGAL::ORIGIN;
+      input.point(v) = CGAL::ORIGIN + K::Vector_3(d.x(), d.y(), 5 * d.z()) / std::sqrt(d.squared_length());
     }
   }
   CGAL::Polygon_mesh_processing::triangulate_faces(input); // the skeletonization needs triangles
@@ -51,10 +49,11 @@ int main(int argc, char** argv)
         if(radii[target(e, skeleton)] > 0) { sum += radii[target(e, skeleton)]; ++n; }
       if(radii[s] == 0 && n > 0) radii[s] = sum / n;
     }
-  const auto topology = CGAL_tubes::make_centerline_topology(skeleton, get(&Skeleton::vertex_property_type::point, skeleton), radii);
-  Mesh simplex, triangles;
+  const auto topology =
+    CGAL_tubes::make_centerline_topology(skeleton, get(&Skeleton::vertex_property_type::point, skeleton), radii);
   const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
   std::cout << num_vertices(input) << " input vertices, skeleton: " << num_vertices(skeleton) << " vertices, "
-            << topology.links.size() << " links\n" << report.validation.summary() << "status: " << CGAL_tubes::to_string(report.status) << ": " << report.message << "\n";
+            << topology.links.size() << " links\n" << report.validation.summary()
+            << "status: " << CGAL_tubes::to_string(report.status) << ": " << report.message << "\n";
   return report.valid() ? 0 : 1;
 }

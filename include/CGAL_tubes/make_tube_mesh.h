@@ -75,6 +75,8 @@ struct Tube_meshing_parameters
   {
     // Compactness (paper 3.1): consecutive kept cross-sections at least one radius apart.
     thinning.min_spacing_factor = 1.0;
+    // Furcations whose node spheres overlap become one junction (stage 1 needs a ring between two).
+    thinning.merge_close_furcations = 1.1;
     refinement.iterations = 0;
   }
 };

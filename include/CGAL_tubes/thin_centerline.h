@@ -36,6 +36,13 @@ struct Thinning_parameters
   double min_spacing_factor = 0.0;
   /// Merge child branches lying inside an influence sphere (paper Fig. 1a, arrows).
   bool restructure = true;
+  /*!
+    Also merge a branching child node into its branching parent when their distance is below this
+    factor times the sum of their radii (0 = off): two furcations that close have overlapping node
+    spheres, and stage 1 needs room for a cross-section between them. `Tube_meshing_parameters`
+    sets 1.1.
+  */
+  double merge_close_furcations = 0.0;
 };
 
 /*!
@@ -236,7 +243,15 @@ private:
   bool try_collapse_child(std::size_t P, std::size_t l)
   {
     const std::size_t T = topo.links[l].target;
-    if(T == P || !meets_sphere(topo.nodes[T].sample, P)) return false;
+    if(T == P) return false;
+    bool close_furcation = false;
+    if(param.merge_close_furcations > 0 && topo.nodes[T].links.size() > 1)
+    {
+      const Vec3d d = sub(centre(T), centre(P));
+      const double rp = CGAL::to_double(topo.nodes[P].sample.radius), rt = CGAL::to_double(topo.nodes[T].sample.radius);
+      close_furcation = std::sqrt(dot3(d, d)) < param.merge_close_furcations * (rp + rt);
+    }
+    if(!close_furcation && !meets_sphere(topo.nodes[T].sample, P)) return false;
     // No restructuring across cycles: their links keep their end nodes.
     if(has_cycle_link(T)) return false;
     const std::size_t mid = topo.links[l].samples.size();
