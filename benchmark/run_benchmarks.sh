@@ -7,14 +7,16 @@
 set -eu
 source_dir=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-"$source_dir/build-release"}
-[ $# -gt 0 ] && shift
+if [ $# -gt 0 ]; then shift; fi
 out="$source_dir/doc/benchmark-results.txt"
 cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build_dir" --target benchmarks -j"${JOBS:-1}"
 mkdir -p "$source_dir/doc"
 tmp="$out.tmp"
 {
-  echo "# commit $(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown), $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
+  commit=$(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown)
+  git -C "$source_dir" diff --quiet HEAD -- include 2>/dev/null || commit="$commit + uncommitted changes in include/"
+  echo "# commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
   "$build_dir/bin/bench_furcation_suite" "$@"
   echo
   "$build_dir/bin/bench_refinement"

@@ -18,6 +18,7 @@
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 #include <CGAL_tubes/validation.h>
 
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -152,20 +153,44 @@ struct Tube_meshing_report
 
 namespace internal {
 
-/// Whether the ideal tubes of two links overlap: a sample sphere of one meets a cone of the other.
+/*
+  Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
+  - different links: a sample sphere of one meets a cone of the other, ignoring the samples of
+    either within twice the radius of a node they share (the junction itself);
+  - the same link: a sample sphere meets a cone at least two segments away (the tube folds back).
+*/
 template <typename K>
-bool links_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
+bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
 {
   auto v = [](const typename K::Point_3& p) {
     return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
   };
   const auto ca = t.chain(a), cb = t.chain(b);
+  std::vector<std::size_t> shared;
+  for(std::size_t na : {t.links[a].source, t.links[a].target})
+    for(std::size_t nb : {t.links[b].source, t.links[b].target})
+      if(na == nb) shared.push_back(na);
+  auto near_junction = [&](const Vec3d& p) {
+    for(std::size_t n : shared)
+    {
+      if(t.nodes[n].links.size() < 2) continue;
+      const double R = CGAL::to_double(t.nodes[n].sample.radius);
+      if(norm3(sub3(p, v(t.nodes[n].sample.point))) < 2.5 * R) return true;
+    }
+    return false;
+  };
   for(std::size_t j = 0; j + 1 < cb.size(); ++j)
   {
     Round_cone cone;
     cone.set(v(cb[j].point), CGAL::to_double(cb[j].radius), v(cb[j + 1].point), CGAL::to_double(cb[j + 1].radius));
-    for(const auto& s : ca)
-      if(cone.signed_distance(v(s.point)) < CGAL::to_double(s.radius)) return true;
+    if(a != b && near_junction(v(cb[j].point)) && near_junction(v(cb[j + 1].point))) continue;
+    for(std::size_t i = 0; i < ca.size(); ++i)
+    {
+      if(a == b && i + 2 > j && i < j + 3) continue;
+      const Vec3d p = v(ca[i].point);
+      if(a != b && near_junction(p)) continue;
+      if(cone.signed_distance(p) < 0.95 * CGAL::to_double(ca[i].radius)) return true;
+    }
   }
   return false;
 }
@@ -306,32 +331,61 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   {
     report.status = Tube_meshing_status::VALIDATION_FAILED;
     report.message = "validation failed";
-    // Crossing branches (DESIGN 6): name them when the input itself overlaps where the mesh does.
+    // Crossing branches (DESIGN 6): where the mesh self-intersects, look whether the input's own
+    // tubes overlap there (two branches crossing, siblings running into each other beyond their
+    // junction, a branch folding back onto itself). Such inputs have no intersection-free tube
+    // mesh without a union step; the report names the branches instead of just failing.
     if(!report.validation.self_intersection.passed)
     {
+      namespace PMP = CGAL::Polygon_mesh_processing;
+      std::vector<std::pair<typename boost::graph_traits<TriangleMesh>::face_descriptor,
+                            typename boost::graph_traits<TriangleMesh>::face_descriptor>> tri_pairs;
+      try
+      {
+        PMP::self_intersections(triangles, std::back_inserter(tri_pairs));
+      }
+      catch(...) { tri_pairs.clear(); }
+      std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> tri_faces;
+      for(auto f : faces(triangles)) tri_faces.push_back(f);
+      std::map<typename boost::graph_traits<TriangleMesh>::face_descriptor, std::size_t> tri_index;
+      for(std::size_t i = 0; i < tri_faces.size(); ++i) tri_index[tri_faces[i]] = i;
       std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> polygon;
       for(auto f : faces(mesh)) polygon.push_back(f);
-      std::set<std::pair<std::size_t, std::size_t>> pairs;
-      for(const auto& fp : report.validation.self_intersection.face_pairs)
+      std::map<std::pair<long, long>, bool> verdict; // link pair (or node as -1 - n) -> overlaps
+      std::set<std::pair<std::size_t, std::size_t>> crossing;
+      std::size_t explained = 0;
+      auto links_of = [&](const Tube_face_label& x) {
+        std::vector<std::size_t> out;
+        if(x.kind == Tube_face_kind::JUNCTION && x.node >= 0) out = thinned.nodes[std::size_t(x.node)].links;
+        else if(x.link >= 0) out.push_back(std::size_t(x.link));
+        return out;
+      };
+      for(const auto& tp : tri_pairs)
       {
-        const Tube_face_label a = get(labels, polygon[fp.first]);
-        const Tube_face_label b = get(labels, polygon[fp.second]);
-        if(a.link < 0 || b.link < 0 || a.link == b.link) continue;
-        const auto& A = thinned.links[std::size_t(a.link)];
-        const auto& B = thinned.links[std::size_t(b.link)];
-        if(A.source == B.source || A.source == B.target || A.target == B.source || A.target == B.target) continue;
-        pairs.insert({std::size_t(std::min(a.link, b.link)), std::size_t(std::max(a.link, b.link))});
+        const Tube_face_label a = get(labels, polygon[triangle_to_polygon[tri_index[tp.first]]]);
+        const Tube_face_label b = get(labels, polygon[triangle_to_polygon[tri_index[tp.second]]]);
+        bool found = false;
+        for(std::size_t la : links_of(a))
+          for(std::size_t lb : links_of(b))
+          {
+            if(found) break;
+            const auto key = std::make_pair(long(std::min(la, lb)), long(std::max(la, lb)));
+            auto it = verdict.find(key);
+            if(it == verdict.end()) it = verdict.emplace(key, internal::tubes_overlap(thinned, la, lb)).first;
+            if(it->second) { found = true; crossing.insert({std::min(la, lb), std::max(la, lb)}); }
+          }
+        if(found) ++explained;
       }
-      for(const auto& p : pairs)
-        if(internal::links_overlap(thinned, p.first, p.second) || internal::links_overlap(thinned, p.second, p.first))
-          report.crossing_links.push_back(p);
+      report.crossing_links.assign(crossing.begin(), crossing.end());
       if(!report.crossing_links.empty())
       {
         report.status = Tube_meshing_status::CROSSING_BRANCHES;
         std::ostringstream os;
-        os << "branches of the input cross each other in space (" << report.crossing_links.size()
-           << " pair" << (report.crossing_links.size() > 1 ? "s" : "") << " of links, first: " << report.crossing_links[0].first
-           << " and " << report.crossing_links[0].second << "): no intersection-free genus-0 surface exists";
+        os << "branches of the input overlap in space (" << report.crossing_links.size() << " pair"
+           << (report.crossing_links.size() > 1 ? "s" : "") << " of links, first: " << report.crossing_links[0].first
+           << " and " << report.crossing_links[0].second << "); " << explained << " of the " << tri_pairs.size()
+           << " intersecting triangle pairs lie there. A tube mesh of such an input cannot be intersection-free"
+              " without a union of the overlapping parts";
         report.message = os.str();
       }
     }
