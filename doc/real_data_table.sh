@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Meshes every supported file of the shared data set with the CLI and prints a markdown table
+# (file, exit code, status, vertices, time). Usage: doc/real_data_table.sh BUILD_DIR DATA_DIR
+set -u
+build=${1:-build}; data=${2:-../shared/data}
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+echo "| file | exit | status | simplex vertices | mean / p95 rel. deviation | total ms |"
+echo "|---|---|---|---|---|---|"
+for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk "$data"/vessels/*.xml \
+         "$data"/vessels/*.node "$data"/vessels/*_edges.csv; do
+  [ -e "$f" ] || continue
+  "$build/bin/cgal_tubes" mesh "$f" -o "$tmp/out.off" --report "$tmp/r.json" --quiet > "$tmp/log" 2>&1
+  rc=$?
+  status=$(grep -o '"status": "[a-z_]*"' "$tmp/r.json" 2>/dev/null | head -1 | cut -d'"' -f4)
+  [ -n "$status" ] || status="$(tail -1 "$tmp/log" | cut -c1-60)"
+  verts=$(grep -o '"simplex_mesh": {"vertices": [0-9]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9]*$')
+  acc=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
+import json,sys
+try:
+  r=json.load(open(sys.argv[1])); a=r["accuracy"]
+  print("%.3f / %.3f" % (a["mesh_to_ideal_rel"]["mean"], a["mesh_to_ideal_rel"]["p95"]))
+except Exception: print("")
+PY
+)
+  total=$(grep -o '"total": [0-9.]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9.]*$' | cut -d. -f1)
+  echo "| $(basename "$f") | $rc | $status | ${verts:-} | ${acc:-} | ${total:-} |"
+  rm -f "$tmp/r.json"
+done
