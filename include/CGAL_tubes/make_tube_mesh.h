@@ -6,6 +6,7 @@
 // The pipeline, top-down: thin (paper 3.1) -> initial simplex mesh (3.2) -> refine (3.3) ->
 // validate with CGAL (DESIGN 6) -> measure against the ideal surface (DESIGN 7).
 
+#include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
@@ -66,6 +67,8 @@ struct Tube_meshing_parameters
   Thinning_parameters thinning;
   Initial_mesh_parameters initial_mesh;
   Refinement_parameters refinement;      ///< `refinement.iterations == 0` skips stage 2
+  /// Stage 2 pulls each vertex along its normal only (no tangential drift into creases).
+  bool external_force_normal_only = true;
   bool compute_accuracy = true;
   std::size_t accuracy_samples = 20000;  ///< per direction
   unsigned random_seed = 0;
@@ -286,7 +289,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
       report.has_initial_accuracy = true;
     }
     t0 = clock::now();
-    Centerline_external_force<Kernel> force(ideal);
+    Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;
