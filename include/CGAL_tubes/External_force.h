@@ -58,9 +58,23 @@ public:
   {
     const auto q = surface_->query(p);
     if(!std::isfinite(CGAL::to_double(q.signed_distance))) return Vector_3(0, 0, 0); // no cone
-    const Vector_3 f = q.closest - p;
+    Vector_3 f = q.closest - p;
+    if(offset_ != 0)
+    {
+      // Aim `offset_` local radii outside the surface: the flat facets between vertices then
+      // straddle the ideal surface instead of lying inside it (DESIGN 4.4).
+      const double len = std::sqrt(CGAL::to_double(f.squared_length()));
+      if(len > 0)
+      {
+        const Vector_3 out = (CGAL::to_double(q.signed_distance) > 0 ? -f : f) / len;
+        f = f + out * (offset_ * q.local_radius);
+      }
+    }
     return normal_only_ ? (f * n) * n : f;
   }
+
+  /// Sets the target offset, in local radii outside the ideal surface (0 = on it).
+  void set_offset(FT offset) { offset_ = offset; }
 
   const Ideal_tube_surface<Kernel>& surface() const { return *surface_; }
   bool normal_only() const { return normal_only_; }
@@ -68,6 +82,7 @@ public:
 private:
   std::shared_ptr<const Ideal_tube_surface<Kernel>> surface_;
   bool normal_only_;
+  FT offset_ = 0;
 };
 
 /*! \brief A model of `ExternalForce` that exerts no force: the refinement then only regularises. */

@@ -82,6 +82,11 @@ struct Tube_meshing_parameters
     // Furcations whose node spheres overlap become one junction (stage 1 needs a ring between two).
     thinning.merge_close_furcations = 1.1;
     refinement.iterations = 0;
+    // Measured on the furcation suite (doc/benchmarks.md): with the initial mesh already on the
+    // ideal surface, Delingette's internal force trades accuracy for smoothness at every weight
+    // tried (alpha 0.01 to 0.5), so the pipeline lets the data force lead; --alpha adds it back.
+    refinement.alpha = 0.0;
+    refinement.beta = 0.3;
   }
 };
 
@@ -290,6 +295,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     }
     t0 = clock::now();
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
+    force.set_offset(parameters.initial_mesh.outward_offset);
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;

@@ -551,7 +551,10 @@ private:
         cap.angle = g.angle;
         caps.push_back(cap);
         Round_cone cone;
-        cone.set(shape.centre, shape.radius, s.c, s.r);
+        // A tube of the ring's radius from the node centre to the ring, not a cone from the node
+        // sphere: near a furcation the ideal surface is the node sphere with the (thinner) branches
+        // leaving it, and both pieces contain the centre, so rays from it still see one surface.
+        cone.set(shape.centre, s.r, s.c, s.r);
         shape.cones.push_back(cone);
         shape.reach = std::max(shape.reach, norm3(sub3(s.c, shape.centre)) + s.r);
       }

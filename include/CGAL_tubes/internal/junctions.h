@@ -84,19 +84,56 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
       cap_of.push_back(int(c));
     }
   }
-  // Padding: enough directions for edges of about `spacing` radians (hexagonal packing).
-  const std::size_t n_pad = std::max<std::size_t>(12, std::size_t(4 * pi_d / (0.866 * spacing * spacing)));
-  for(const Vec3d& d : fibonacci_directions(n_pad))
-  {
-    bool free = true;
-    for(const Junction_cap& cap : caps)
-      if(std::acos(std::min(1., std::max(-1., dot3(d, cap.axis)))) < cap.angle + 0.5 * spacing) { free = false; break; }
-    if(!free) continue;
+  auto add_padding = [&](const Vec3d& d) {
     padding.push_back(pos.size());
     pos.push_back(add3(centre, mul3(d, radius)));
     dir.push_back(d);
     id.push_back(padding.back());
     cap_of.push_back(-1);
+  };
+  auto angle_between = [](const Vec3d& a, const Vec3d& b) {
+    return std::acos(std::min(1., std::max(-1., dot3(a, b))));
+  };
+  // Graded collars: a thin branch's cap is far smaller than the padding spacing, and the faces
+  // joining its ring to the padding would be long slivers stretched along the branch's first
+  // segment. Concentric circles of directions around each cap, as many points as its ring, widen
+  // step by step (each step about one edge of the ring) up to the padding's scale, or to half the
+  // gap to the nearest other cap.
+  std::vector<double> outer(caps.size());
+  for(std::size_t c = 0; c < caps.size(); ++c)
+  {
+    const Junction_cap& cap = caps[c];
+    double limit = cap.angle + spacing;
+    for(std::size_t o = 0; o < caps.size(); ++o)
+      if(o != c) // half of the gap between the two caps
+        limit = std::min(limit, cap.angle + 0.5 * (angle_between(cap.axis, caps[o].axis) - cap.angle - caps[o].angle));
+    limit = std::min(limit, 0.5 * pi_d);
+    const std::size_t m = cap.loop.size();
+    const Vec3d e1 = any_orthogonal(cap.axis), e2 = cross3(cap.axis, e1);
+    double a = cap.angle;
+    outer[c] = a;
+    for(int k = 1; k < 64; ++k)
+    {
+      const double step = std::max(2 * pi_d * std::sin(a) / double(m), 0.02);
+      if(a + step > limit - 0.3 * step) break;
+      a += step;
+      outer[c] = a;
+      for(std::size_t j = 0; j < m; ++j)
+      {
+        const double t = 2 * pi_d * (double(j) + 0.5 * double(k % 2)) / double(m);
+        add_padding(add3(mul3(cap.axis, std::cos(a)),
+                         add3(mul3(e1, std::sin(a) * std::cos(t)), mul3(e2, std::sin(a) * std::sin(t)))));
+      }
+    }
+  }
+  // Padding: enough directions for edges of about `spacing` radians (hexagonal packing).
+  const std::size_t n_pad = std::max<std::size_t>(12, std::size_t(4 * pi_d / (0.866 * spacing * spacing)));
+  for(const Vec3d& d : fibonacci_directions(n_pad))
+  {
+    bool free = true;
+    for(std::size_t c = 0; c < caps.size(); ++c)
+      if(angle_between(d, caps[c].axis) < outer[c] + 0.5 * spacing) { free = false; break; }
+    if(free) add_padding(d);
   }
   if(dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
 
