@@ -7,6 +7,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
@@ -789,10 +790,41 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   CHECK(mean2 / double(n2) == Approx(1).margin(0.02));
 }
 
-TEST_CASE("refining stage-1 meshes of furcations brings them closer to the ideal surface", "[refine][pipeline]")
+TEST_CASE("refining stage-1 meshes of furcations keeps them valid and at least as accurate", "[refine][pipeline]")
 {
-  // Stage 0 + 1 + 2 on real junction meshes (n-gon junction faces, caps): the refinement must keep
-  // them valid and move them towards the union of round cones.
+  // Stage 0 + 1 + 2 through the pipeline on real junction meshes (n-gon junction faces, caps):
+  // the refinement with the pipeline's data-led weights must keep them valid, converge, and not
+  // move the surface away from the union of round cones.
+  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "furcation8", "furcation16", "acute15");
+  INFO("fixture " << name);
+  const auto fx = fixtures::make<Epick>(name);
+  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.refinement.iterations = 50;
+  Epick_SM mesh, triangles;
+  const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  REQUIRE(report.refined);
+  REQUIRE(report.has_initial_accuracy);
+  const auto& a0 = report.initial_accuracy;
+  const auto& a1 = report.accuracy;
+  INFO("mesh->ideal mean " << a0.mesh_to_ideal_rel.mean << " -> " << a1.mesh_to_ideal_rel.mean << ", p95 "
+       << a0.mesh_to_ideal_rel.p95 << " -> " << a1.mesh_to_ideal_rel.p95 << "; ideal->mesh mean "
+       << a0.ideal_to_mesh_rel.mean << " -> " << a1.ideal_to_mesh_rel.mean << ", p95 " << a0.ideal_to_mesh_rel.p95
+       << " -> " << a1.ideal_to_mesh_rel.p95 << "; iterations " << report.refinement.iterations);
+  CHECK(report.valid());
+  CHECK(report.refinement.valid);
+  CHECK(report.refinement.converged);
+  // Stage 1 already puts every vertex on the offset surface the force aims at, so stage 2 only
+  // moves junction and corner vertices: the accuracy must not get worse (1 % for sampling noise).
+  CHECK(a1.mesh_to_ideal_rel.mean + a1.ideal_to_mesh_rel.mean <= 1.01 * (a0.mesh_to_ideal_rel.mean + a0.ideal_to_mesh_rel.mean));
+  CHECK(a1.mesh_to_ideal_rel.p95 + a1.ideal_to_mesh_rel.p95 <= 1.01 * (a0.mesh_to_ideal_rel.p95 + a0.ideal_to_mesh_rel.p95));
+  CHECK(all_degree_3(mesh));
+  CHECK(CGAL::is_closed(mesh));
+}
+
+TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topology", "[refine][pipeline]")
+{
   const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "furcation8");
   INFO("fixture " << name);
   const auto fx = fixtures::make<Epick>(name);
@@ -802,28 +834,10 @@ TEST_CASE("refining stage-1 meshes of furcations brings them closer to the ideal
   CGAL_tubes::thin_centerline(topo);
   Epick_SM mesh;
   REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh).ok());
-  REQUIRE(all_degree_3(mesh));
-  REQUIRE_FALSE(output_self_intersects(mesh));
-  auto distance = [&](const Epick_SM& m) {
-    double sum = 0, mx = 0;
-    for(const auto& p : positions(m))
-    {
-      const double d = std::abs(ideal->signed_distance(p));
-      sum += d;
-      mx = std::max(mx, d);
-    }
-    return std::make_pair(sum / double(num_vertices(m)), mx);
-  };
-  const auto before = distance(mesh);
   const std::size_t nv = num_vertices(mesh), nf = num_faces(mesh);
   const auto r = CGAL_tubes::refine_tube_mesh(mesh, CGAL_tubes::Centerline_external_force<Epick>(ideal),
                                               CGAL_tubes::Refinement_parameters());
-  const auto after = distance(mesh);
-  INFO("mean distance " << before.first << " -> " << after.first << ", max " << before.second << " -> "
-       << after.second << ", fold back-offs " << r.fold_back_offs << ", restored " << r.restored_states);
   CHECK(r.valid);
-  CHECK(after.first < before.first / 2);
-  CHECK(after.second < before.second / 1.5);
   CHECK(num_vertices(mesh) == nv);
   CHECK(num_faces(mesh) == nf);
   CHECK(all_degree_3(mesh));

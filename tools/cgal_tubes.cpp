@@ -40,8 +40,10 @@ const char* usage_text =
   "\n"
   "mesh options:\n"
   "  -o, --output FILE        .off .obj .ply (polygons; triangles with --triangulate), .stl (triangles), .vtp\n"
-  "  --iterations N           refinement iterations (stage 2; default 0: the initial mesh)\n"
-  "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (see README)\n"
+  "  --iterations N           refinement iterations at most (stage 2; default 50, stops when converged;\n"
+  "                           0: the initial mesh of stage 1 only)\n"
+  "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.3, 0.65, 1;\n"
+  "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
@@ -66,6 +68,9 @@ struct Arguments
   CGAL_tubes::IO::Read_options read;
   CGAL_tubes::Tube_meshing_parameters mesh;
   bool triangulate = false, keep_invalid = false, ascii = false, quiet = false;
+  // The command line runs both stages by default (the library leaves stage 2 opt-in): at most 50
+  // iterations, stopping at convergence (20 or fewer on most of the furcation suite).
+  Arguments() { mesh.refinement.iterations = 50; }
 };
 
 double number(const std::string& flag, const std::string& value)
