@@ -1,8 +1,12 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Stage 2 (paper 3.3) cost and effect: for a few fixtures and 10, 20, 40 refinement iterations,
-// prints one tab-separated line per run: wall time per iteration (and normalised per 10k
-// vertices), and the accuracy against the ideal surface before and after refinement.
+// Stage 2 (paper 3.3) cost and effect: for a few fixtures, two weight configurations and 10, 20,
+// 40 refinement iterations, prints one tab-separated line per run: wall time per iteration (and
+// normalised per 10k vertices), and the accuracy against the ideal surface before and after
+// refinement. Configurations: `pipeline` = Tube_meshing_parameters().refinement (data-led,
+// alpha 0, beta 0.3); `refinement_defaults` = Refinement_parameters() (alpha 0.5, beta 0.2). Both
+// use the pipeline's external force (normal only, aimed at initial_mesh.outward_offset), as
+// make_tube_mesh.h sets it up.
 // Usage: [--repeat=N] [fixture names...] (default y_symmetric furcation8 ds1 random_3). Each
 // configuration runs N times (default 3); times are the minimum over the runs (shared machines),
 // the other figures are deterministic.
@@ -34,10 +38,16 @@ int main(int argc, char** argv)
     else names.push_back(arg);
   }
   if(names.empty()) names = {"y_symmetric", "furcation8", "ds1", "random_3"};
-  std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations; times in ms, best of "
-            << repeat << "; "
+  const CGAL_tubes::Tube_meshing_parameters pipeline_defaults;
+  std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations (config pipeline: alpha "
+            << pipeline_defaults.refinement.alpha << ", beta " << pipeline_defaults.refinement.beta
+            << ") or refinement = Refinement_parameters() (config refinement_defaults: alpha "
+            << CGAL_tubes::Refinement_parameters().alpha << ", beta " << CGAL_tubes::Refinement_parameters().beta
+            << "); external force normal only = " << (pipeline_defaults.external_force_normal_only ? "yes" : "no")
+            << ", offset " << pipeline_defaults.initial_mesh.outward_offset << "; times in ms, best of " << repeat
+            << "; "
                "mean_rel/max_rel = larger of both directions, relative to the local radius\n"
-            << "name\tvertices\titerations\titerations_run\tconverged\tback_offs\tstatus\tinitial_mesh_ms"
+            << "name\tconfig\tvertices\titerations\titerations_run\tconverged\tback_offs\tstatus\tinitial_mesh_ms"
                "\trefinement_ms\tms_per_iteration\tms_per_iteration_per_10k_vertices\tmedian_iteration_ms"
                "\tinitial_mean_rel\tinitial_max_rel\trefined_mean_rel\trefined_max_rel\n";
   for(const auto& name : names)
@@ -45,9 +55,11 @@ int main(int argc, char** argv)
     const auto f = fixtures::make<K>(name);
     const auto topology = CGAL_tubes::make_centerline_topology(f.graph, CGAL_tubes::centerline_point_map(f.graph),
                                                                CGAL_tubes::centerline_radius_map(f.graph), f.roots);
+    for(const std::string config : {"pipeline", "refinement_defaults"})
     for(std::size_t iterations : {10, 20, 40})
     {
       CGAL_tubes::Tube_meshing_parameters p;
+      if(config == "refinement_defaults") p.refinement = CGAL_tubes::Refinement_parameters();
       p.refinement.iterations = iterations;
       CGAL_tubes::Tube_meshing_report r;
       double total = 1e300, initial = 1e300, median = 1e300;
@@ -64,7 +76,7 @@ int main(int argc, char** argv)
       }
       const std::size_t run = r.refinement.iterations;
       const double per = run ? total / double(run) : 0.0;
-      std::cout << name << '\t' << r.vertices << '\t' << iterations << '\t' << run << '\t'
+      std::cout << name << '\t' << config << '\t' << r.vertices << '\t' << iterations << '\t' << run << '\t'
                 << (r.refinement.converged ? "yes" : "no") << '\t' << r.refinement.back_offs << '\t'
                 << CGAL_tubes::to_string(r.status) << '\t' << initial << '\t' << total << '\t'
                 << per << '\t' << (r.vertices ? per * 10000.0 / double(r.vertices) : 0.0) << '\t'
