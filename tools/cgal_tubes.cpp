@@ -44,6 +44,8 @@ const char* usage_text =
   "                           0: the initial mesh of stage 1 only)\n"
   "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.3, 0.65, 1;\n"
   "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
+  "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
+  "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
@@ -110,6 +112,14 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
     else if(arg == "--gamma") a.mesh.refinement.gamma = number(arg, value());
     else if(arg == "--rigidity") a.mesh.refinement.rigidity = count(arg, value());
+    else if(arg == "--resolution")
+    {
+      const std::string name = value();
+      if(name != "compact" && name != "fine") throw Usage_error("--resolution takes compact or fine, got '" + name + "'");
+      const std::size_t iterations = a.mesh.refinement.iterations;
+      a.mesh = CGAL_tubes::tube_meshing_preset(name);
+      a.mesh.refinement.iterations = iterations;
+    }
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
     else if(arg == "--triangulate") a.triangulate = true;

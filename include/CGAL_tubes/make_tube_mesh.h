@@ -24,7 +24,9 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <array>
 #include <chrono>
+#include <limits>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -32,6 +34,7 @@
 #include <ostream>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,6 +93,27 @@ struct Tube_meshing_parameters
   }
 };
 
+/*!
+  \brief Returns the parameters of a named resolution preset: "compact" (the default: 8-vertex rings,
+  up to 12 on the thickest vessels, cross-sections at least one radius apart; about the paper's
+  polygon counts) or "fine" (24-vertex rings, cross-sections at least half a radius apart: about
+  7 times the vertices, a quarter of the deviation on the furcation suite).
+  \throws std::invalid_argument for another name
+*/
+inline Tube_meshing_parameters tube_meshing_preset(const std::string& name)
+{
+  Tube_meshing_parameters p;
+  if(name == "compact") return p;
+  if(name == "fine")
+  {
+    p.initial_mesh.relative_chord_tolerance = 0.0086; // m = ceil(pi / acos(1 - eps)) = 24
+    p.initial_mesh.absolute_chord_tolerance = 0;
+    p.thinning.min_spacing_factor = 0.5;
+    return p;
+  }
+  throw std::invalid_argument("unknown resolution preset '" + name + "' (compact, fine)");
+}
+
 /*! \brief What the pipeline did: every figure, every check, where time went. */
 struct Tube_meshing_report
 {
@@ -102,6 +126,9 @@ struct Tube_meshing_report
   Refinement_report refinement;
   Tube_mesh_validation validation;
   bool has_accuracy = false, has_initial_accuracy = false;
+  /// Smallest triangle angle (degrees) of the triangulation before refinement (NaN without it);
+  /// the final one is `validation.min_triangle_angle`.
+  double initial_min_triangle_angle = std::numeric_limits<double>::quiet_NaN();
   Tube_accuracy accuracy, initial_accuracy;
   /// Pairs of links whose ideal tubes overlap in space although they share no node.
   std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
@@ -142,6 +169,8 @@ struct Tube_meshing_report
     os << ",\n  \"accuracy\": ";
     if(has_accuracy) accuracy.write_json(os, 2);
     else os << "null";
+    os << ",\n  \"initial_min_triangle_angle_deg\": ";
+    write_json_number(os, initial_min_triangle_angle);
     os << ",\n  \"initial_accuracy\": ";
     if(has_initial_accuracy) initial_accuracy.write_json(os, 2);
     else os << "null";
@@ -201,6 +230,32 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
     }
   }
   return false;
+}
+
+/// The smallest angle, in degrees, of the triangles of a triangle mesh (its internal point map).
+template <typename TriangleMesh>
+double min_triangle_angle_deg(const TriangleMesh& tm)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for(auto f : faces(tm))
+  {
+    std::array<Vec3d, 3> p;
+    int k = 0;
+    for(auto v : vertices_around_face(halfedge(f, tm), tm))
+    {
+      if(k == 3) break;
+      const auto& q = get(CGAL::vertex_point, tm, v);
+      p[k++] = Vec3d{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    }
+    for(int i = 0; i < 3; ++i)
+    {
+      const Vec3d a = sub3(p[(i + 1) % 3], p[i]), b = sub3(p[(i + 2) % 3], p[i]);
+      const double la = norm3(a), lb = norm3(b);
+      if(la > 0 && lb > 0)
+        best = std::min(best, std::acos(std::min(1., std::max(-1., dot3(a, b) / (la * lb)))) * 180 / pi_d);
+    }
+  }
+  return best;
 }
 
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)
@@ -282,6 +337,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     TriangleMesh tm;
     triangulate_tube_mesh(mesh, tm);
     into = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
+    report.initial_min_triangle_angle = internal::min_triangle_angle_deg(tm);
   };
 
   // Stage 2 (paper 3.3).
