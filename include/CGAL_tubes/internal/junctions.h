@@ -96,9 +96,10 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
   };
   // Graded collars: a thin branch's cap is far smaller than the padding spacing, and the faces
   // joining its ring to the padding would be long slivers stretched along the branch's first
-  // segment. Concentric circles of directions around each cap, as many points as its ring, widen
-  // step by step (each step about one edge of the ring) up to the padding's scale, or to half the
-  // gap to the nearest other cap.
+  // segment. Up to three circles of directions around the cap, as many points as its ring, each
+  // about one ring edge wider (within half the gap to the nearest other cap), bridge the scales.
+  // One circle already removes most of the error on the furcation suite; three keep the junction
+  // trees of OpenCCO and VascuSynth free of self-intersections.
   std::vector<double> outer(caps.size());
   for(std::size_t c = 0; c < caps.size(); ++c)
   {
@@ -112,7 +113,9 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
     const Vec3d e1 = any_orthogonal(cap.axis), e2 = cross3(cap.axis, e1);
     double a = cap.angle;
     outer[c] = a;
-    for(int k = 1; k < 64; ++k)
+    // Only thin branches need it: a cap of about the padding's size meets the padding directly.
+    const int circles = cap.angle < 0.5 * spacing ? 3 : 0;
+    for(int k = 1; k <= circles; ++k)
     {
       const double step = std::max(2 * pi_d * std::sin(a) / double(m), 0.02);
       if(a + step > limit - 0.3 * step) break;
