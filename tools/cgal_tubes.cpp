@@ -255,7 +255,7 @@ int mesh(const Arguments& a)
 
   const bool write = report.valid() || a.keep_invalid;
   const auto w0 = clock::now();
-  if(write && report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+  if(write && report.initial_mesh.ok())
   {
     CGAL_tubes::IO::Write_options wo;
     wo.binary = !a.ascii;
@@ -277,7 +277,7 @@ int mesh(const Arguments& a)
     std::ostream& out = report.valid() ? std::cout : std::cerr;
     out << a.input << ": " << report.trees << " tree" << (report.trees > 1 ? "s" : "") << ", " << report.links
         << " branches, " << report.samples << " samples (" << report.thinning.samples_after << " after thinning)\n";
-    if(report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+    if(report.initial_mesh.ok())
     {
       out << "simplex mesh: " << report.vertices << " vertices, " << report.edges << " edges, " << report.faces
           << " faces; triangulation: " << report.triangles << " triangles\n";
@@ -285,9 +285,9 @@ int mesh(const Arguments& a)
       if(report.has_accuracy) out << report.accuracy.summary();
     }
     out << to_string(report.status) << ": " << report.message << "\n";
-    if(write && report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+    if(write && report.initial_mesh.ok())
       out << "wrote " << a.output << (report.valid() ? "" : " (INVALID, kept by --keep-invalid)") << "\n";
-    else if(report.status == CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED)
+    else if(!report.initial_mesh.ok())
       out << "nothing written (no mesh was built)\n";
     else if(!report.valid()) out << "nothing written (use --keep-invalid to write it anyway)\n";
   }

@@ -18,6 +18,8 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace CGAL_tubes {
 
@@ -56,6 +58,8 @@ struct Initial_mesh_report
   std::size_t shrunk_caps = 0;     ///< junction caps narrowed because links leave too close together
   std::size_t max_furcation_order = 0;
   std::string error;               ///< empty on success
+  /// Links found to leave a node in the same direction (the input overlaps itself there).
+  std::vector<std::pair<std::size_t, std::size_t>> overlapping_links;
   bool ok() const { return error.empty(); }
 };
 

@@ -328,6 +328,13 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   {
     report.status = Tube_meshing_status::CONSTRUCTION_FAILED;
     report.message = "the initial mesh could not be built: " + report.initial_mesh.error;
+    if(!report.initial_mesh.overlapping_links.empty())
+    {
+      // Two branches leaving a node in exactly the same direction overlap: say so, by name.
+      report.status = Tube_meshing_status::CROSSING_BRANCHES;
+      report.crossing_links = report.initial_mesh.overlapping_links;
+      report.message = "branches of the input overlap in space: " + report.initial_mesh.error;
+    }
     report.timings_ms["total"] = internal::elapsed_ms(start);
     return report;
   }

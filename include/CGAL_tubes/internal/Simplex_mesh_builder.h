@@ -536,6 +536,7 @@ private:
     shape.radius = CGAL::to_double(t_.nodes[n].sample.radius);
     shape.reach = shape.radius;
     std::vector<Junction_cap> caps;
+    std::vector<std::size_t> cap_links;
     for(std::size_t l : t_.nodes[n].links)
     {
       for(int side = 0; side < 2; ++side)
@@ -550,10 +551,15 @@ private:
         cap.axis = g.axis;
         cap.angle = g.angle;
         caps.push_back(cap);
-        Round_cone cone;
+        cap_links.push_back(l);
         // A tube of the ring's radius from the node centre to the ring, not a cone from the node
-        // sphere: near a furcation the ideal surface is the node sphere with the (thinner) branches
-        // leaving it, and both pieces contain the centre, so rays from it still see one surface.
+        // sphere to the ring: near a furcation the ideal surface is the node sphere with the
+        // (thinner) branches leaving it, and a cone to a ring several samples out is far too fat.
+        // Both pieces contain the centre, so rays from it see one star-shaped surface.
+        // @todo For graphs whose links are single long segments (GXL trees: the node takes its
+        // parent edge's radius) the true first piece is a long taper from the node radius; adding
+        // that cone here halves their deviation but makes some OpenCCO junctions self-intersect.
+        Round_cone cone;
         cone.set(shape.centre, s.r, s.c, s.r);
         shape.cones.push_back(cone);
         shape.reach = std::max(shape.reach, norm3(sub3(s.c, shape.centre)) + s.r);
@@ -569,8 +575,10 @@ private:
         const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
         if(sep < 1e-6)
         {
+          report.overlapping_links.push_back({cap_links[i], cap_links[j]});
           std::ostringstream os;
-          os << "two branches leave node " << n << " in the same direction (they overlap)";
+          os << "branches " << cap_links[i] << " and " << cap_links[j] << " leave node " << n
+             << " in the same direction (they overlap)";
           throw std::runtime_error(os.str());
         }
         const double sum = caps[i].angle + caps[j].angle;
