@@ -435,7 +435,7 @@ TEST_CASE("info: every shared vessel file in a supported format", "[cli][info]")
   CHECK(files.size() >= 13);
 }
 
-TEST_CASE("info: a VTK file whose radius array is named 'scalars' needs --radius-array", "[cli][info]")
+TEST_CASE("info: a VTK file whose only point array is 'scalars' reads it as the radius", "[cli][info]")
 {
   const std::string f = shared_data + "/vessels/dbihar_SyntheticBifurcation_2.vtk";
   if(!fs::exists(f))
@@ -444,12 +444,12 @@ TEST_CASE("info: a VTK file whose radius array is named 'scalars' needs --radius
     return;
   }
   Temp_dir dir;
-  const Result bad = run({"info", f}, dir);
-  INFO(bad.all());
-  CHECK(bad.code == 2);
-  CHECK(bad.err.find(f) != std::string::npos);
-  CHECK(bad.err.find("'scalars'") != std::string::npos);  // the arrays present are listed
-  CHECK(bad.out.find("samples:") == std::string::npos);
+  // Its only point array is used as the radius, with a warning that names it.
+  const Result plain = run({"info", f}, dir);
+  INFO(plain.all());
+  CHECK(plain.code == 0);
+  CHECK(plain.out.find("'scalars'") != std::string::npos);
+  CHECK(field(plain.out, "samples:") == 601);
 
   const Result good = run({"info", f, "--radius-array", "scalars"}, dir);
   check_info_consistency(good, f);

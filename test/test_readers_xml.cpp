@@ -703,7 +703,14 @@ TEST_CASE("radius array choice", "[vtk][radius]")
   o.radius_array = "Normals";
   what = error_of([&] { CGAL_tubes::IO::read_VTK_centerlines<Epick>(path, o); });
   CHECK_THAT(what, Catch::Contains("DataArray[Name=\"Normals\"]") && Catch::Contains("3 components"));
+  // A single one-value array is taken as the radius, with a warning naming it.
   pd.arrays = {{"Pressure", 1, std::vector<double>(16, 3)}};
+  const std::string single = temp().write("single.vtp", vtp(pd, Encoding{}));
+  in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(single);
+  CHECK(in.graph[0].radius == 3);
+  CHECK_THAT(join(in.warnings), Catch::Contains("'Pressure'") && Catch::Contains("used as the radius"));
+  // Two arrays, none named as a radius: refused, listing them.
+  pd.arrays = {{"Pressure", 1, std::vector<double>(16, 3)}, {"Flow", 1, std::vector<double>(16, 4)}};
   const std::string none = temp().write("none.vtp", vtp(pd, Encoding{}));
   what = error_of([&] { CGAL_tubes::IO::read_VTK_centerlines<Epick>(none); });
   CHECK_THAT(what, Catch::Contains("no radius array") && Catch::Contains("'Pressure'"));
@@ -1011,11 +1018,13 @@ TEST_CASE("shared VTK centerlines", "[vtk][shared]")
     CHECK(s.components == 1);
     CHECK(s.cycle_rank == 0);
   }
-  SECTION("DBiharMesher SyntheticBifurcation_2: radius array named 'scalars'")
+  SECTION("DBiharMesher SyntheticBifurcation_2: its only point array, 'scalars', is the radius")
   {
     const std::string path = shared("dbihar_SyntheticBifurcation_2.vtk");
-    CHECK_THAT(error_of([&] { CGAL_tubes::IO::read_VTK_centerlines<Epick>(path); }),
-               Catch::Contains("no radius array") && Catch::Contains("'scalars'"));
+    // Its only point array is taken as the radius, with a warning; naming it gives the same.
+    const auto by_default = CGAL_tubes::IO::read_VTK_centerlines<Epick>(path);
+    CHECK_THAT(join(by_default.warnings), Catch::Contains("'scalars'") && Catch::Contains("used as the radius"));
+    CHECK(num_vertices(by_default.graph) == 601);
     Read_options o;
     o.radius_array = "scalars";
     const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(path, o);

@@ -76,11 +76,13 @@ inline std::string list_arrays(const std::vector<Vtk_array_info>& arrays)
 /*!
   Chooses the radius array (see `read_VTK_centerlines`): `options.radius_array` when given, else
   `MaximumInscribedSphereRadius` (VMTK, SimVascular), else the first array whose name contains
-  "radius" or "radii" (case-insensitive). Refuses a missing array or one with several components,
+  "radius" or "radii" (case-insensitive), else the only point array when there is exactly one
+  (with a warning). Refuses a missing array or one with several components,
   listing the arrays present. `where` locates the point data for the message.
 */
 inline std::size_t select_radius_array(const std::vector<Vtk_array_info>& arrays, const Read_options& options,
-                                       const std::string& file, const Vtk_location& where)
+                                       const std::string& file, const Vtk_location& where,
+                                       std::vector<std::string>* warnings = nullptr)
 {
   std::size_t chosen = arrays.size();
   std::string why;
@@ -101,10 +103,19 @@ inline std::size_t select_radius_array(const std::vector<Vtk_array_info>& arrays
       const std::string n = lower(arrays[i].name);
       if(n.find("radius") != std::string::npos || n.find("radii") != std::string::npos) chosen = i;
     }
+    // A file with a single one-value-per-point array (tools often call it "scalars") means it as
+    // the radius: use it, and say so.
+    if(chosen == arrays.size() && arrays.size() == 1 && arrays[0].components == 1)
+    {
+      chosen = 0;
+      if(warnings)
+        warnings->push_back("no array named as a radius; the only point array, '" + arrays[0].name +
+                            "', is used as the radius (choose another with --radius-array)");
+    }
     if(chosen == arrays.size())
       throw vtk_error(file, where, "no radius array found (looked for 'MaximumInscribedSphereRadius', then a name "
-                                   "containing 'radius' or 'radii'; choose one with the radius_array option); " +
-                                       list_arrays(arrays));
+                                   "containing 'radius' or 'radii', then a single point array; choose one with the "
+                                   "radius_array option); " + list_arrays(arrays));
   }
   if(arrays[chosen].components != 1)
     throw vtk_error(file, arrays[chosen].where,

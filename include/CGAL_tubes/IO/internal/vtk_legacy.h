@@ -359,7 +359,7 @@ inline Vtk_polylines read_vtk_legacy_polylines(const std::string& path, const Re
     out.lines = std::move(ugrid_cells);
   }
   if(out.lines.empty()) throw Read_error(path, 0, "no line cells (no LINES section, or it is empty)");
-  const std::size_t chosen = select_radius_array(arrays, options, path, {"", point_data_line});
+  const std::size_t chosen = select_radius_array(arrays, options, path, {"", point_data_line}, &out.warnings);
   out.radii = std::move(array_values[chosen]);
   check_radii(out.radii, 0, arrays[chosen].name, options, path, arrays[chosen].where, out.warnings);
   return out;

@@ -464,7 +464,8 @@ inline Vtk_polylines read_vtk_xml_polylines(const std::string& path, const Read_
     std::size_t chosen = arrays.size();
     if(radius_name.empty())
     {
-      chosen = select_radius_array(arrays, options, path, point_data ? xml_location(d, point_data) : piece_where);
+      chosen = select_radius_array(arrays, options, path, point_data ? xml_location(d, point_data) : piece_where,
+                                   &out.warnings);
       radius_name = arrays[chosen].name;
     }
     else
