@@ -376,8 +376,7 @@ Centerline_input<K> read_SWC(std::istream& in, const std::string& file_name, con
 template <typename K>
 Centerline_input<K> read_SWC(const std::string& path, const Read_options& options = {})
 {
-  std::ifstream in(path, std::ios::binary);
-  if(!in) throw Read_error(path, 0, "cannot open the file for reading");
+  std::ifstream in = internal::open_for_reading(path);
   return read_SWC<K>(in, path, options);
 }
 

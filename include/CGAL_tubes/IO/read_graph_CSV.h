@@ -357,9 +357,7 @@ Centerline_input<K> read_graph_CSV(const std::string& path, const Read_options& 
     vertex_file = path;
     edge_file = first_existing({dir + base.substr(0, base.size() - cut) + "edges.csv"}, "edge");
   }
-  std::ifstream vin(vertex_file, std::ios::binary), ein(edge_file, std::ios::binary);
-  if(!vin) throw Read_error(vertex_file, 0, "cannot open the file for reading");
-  if(!ein) throw Read_error(edge_file, 0, "cannot open the file for reading");
+  std::ifstream vin = internal::open_for_reading(vertex_file), ein = internal::open_for_reading(edge_file);
   return read_graph_CSV<K>(vin, ein, vertex_file, edge_file, options);
 }
 

@@ -175,9 +175,8 @@ Centerline_input<K> read_node_edge(const std::string& path, const Read_options& 
   auto ends = [&](const char* ext) { return stem.size() >= 5 && stem.compare(stem.size() - 5, 5, ext) == 0; };
   if(ends(".node") || ends(".edge")) stem.resize(stem.size() - 5);
   const std::string node_file = stem + ".node", edge_file = stem + ".edge";
-  std::ifstream nin(node_file, std::ios::binary), ein(edge_file, std::ios::binary);
-  if(!nin) throw Read_error(node_file, 0, "cannot open the file for reading");
-  if(!ein) throw Read_error(edge_file, 0, "cannot open the file for reading (the .edge file of the pair)");
+  std::ifstream nin = internal::open_for_reading(node_file);
+  std::ifstream ein = internal::open_for_reading(edge_file, "the .edge file of the pair");
   return read_node_edge<K>(nin, ein, node_file, edge_file, options);
 }
 

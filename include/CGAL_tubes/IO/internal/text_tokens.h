@@ -10,6 +10,7 @@
 #include <CGAL_tubes/IO/Read_error.h>
 
 #include <charconv>
+#include <fstream>
 #include <cmath>
 #include <istream>
 #include <string>
@@ -23,6 +24,15 @@ namespace internal {
 
 /// Reads the next line, dropping a trailing '\r' (CRLF files) and a UTF-8 byte-order mark on the
 /// first line. Counts lines from 1. Returns false at the end of the stream.
+/// Opens `path` for reading (binary: line ends are handled by the readers), or throws Read_error
+/// naming it; `which` says which file of a pair it is.
+inline std::ifstream open_for_reading(const std::string& path, const std::string& which = "")
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Read_error(path, 0, "cannot open the file for reading" + (which.empty() ? std::string() : " (" + which + ")"));
+  return in;
+}
+
 inline bool next_line(std::istream& in, std::string& line, long& line_number)
 {
   if(!std::getline(in, line)) return false;
