@@ -815,10 +815,12 @@ void mesh_files(const std::vector<std::string>& files)
   {
     const std::string name = fs::path(f).filename().string();
     const std::string off = dir / (name + ".off"), stl = dir / (name + ".stl");
-    const Result r = run({"mesh", f, "-o", off, "--no-accuracy"}, dir);
+    // Stages 0 + 1 (the initial mesh is what must be valid on every tree); refinement is tested elsewhere.
+    const Result r = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0"}, dir);
     Mesh_row row{name, r.code, status_line(r), false, false};
     INFO(f << "\n" << r.all());
-    CHECK((r.code == 0 || r.code == 3));  // 3: validation failed or crossing branches (allowed for now)
+    // Success, or the honest refusal of an input whose tubes overlap in space, naming the branches.
+    CHECK((r.code == 0 || (r.code == 3 && row.status.rfind("crossing_branches: branches of the input overlap", 0) == 0)));
     if(r.code == 0)
     {
       Mesh m;
@@ -830,7 +832,7 @@ void mesh_files(const std::vector<std::string>& files)
       CHECK(c.min_degree == 3);
       CHECK(c.max_degree == 3);
       row.off_ok = c.read && c.valid && c.closed && c.manifold;
-      const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--quiet"}, dir);
+      const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--quiet"}, dir);
       INFO(rs.all());
       CHECK(rs.code == 0);
       Mesh sm;
@@ -862,27 +864,17 @@ void mesh_files(const std::vector<std::string>& files)
     else if(row.status.find("convex position") != std::string::npos) status += ": caps overlap";
     table << std::left << std::setw(46) << row.file.substr(0, 45) << row.code << " " << status << "\n";
   }
-  table << ok << " succeeded, " << rows.size() - ok << " failed (exit 3)";
+  std::size_t crossing = 0;
+  for(const auto& row : rows) crossing += row.code == 3 && row.status.rfind("crossing_branches", 0) == 0;
+  table << ok << " succeeded, " << crossing << " refused as crossing/overlapping branches, "
+        << rows.size() - ok - crossing << " other failures";
   WARN(table.str());
   CHECK_FALSE(has_tmp_file(dir.path));
 }
 
 } // namespace
 
-TEST_CASE("mesh: three small shared SWC files", "[cli][mesh][real]")
-{
-  std::vector<std::string> files;
-  for(const char* n : {"neurom_simple.swc", "morphio_disconnected_neurite.swc", "neurom_multiple_somata.swc"})
-    if(fs::exists(shared_data + "/swc/" + n)) files.push_back(shared_data + "/swc/" + n);
-  if(files.empty())
-  {
-    WARN("shared data folder " << shared_data << "/swc absent: skipped");
-    return;
-  }
-  mesh_files(files);
-}
-
-TEST_CASE("mesh: every shared SWC file (exit 0 or 3, never a crash)", "[cli][mesh][real][.slow]")
+TEST_CASE("mesh: every shared SWC file is meshed validly or refused as overlapping", "[cli][mesh][real]")
 {
   auto files = files_in(shared_data + "/swc", {".swc"});
   const auto vessels = files_in(shared_data + "/vessels", {".swc"});

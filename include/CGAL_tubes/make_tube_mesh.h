@@ -258,6 +258,25 @@ double min_triangle_angle_deg(const TriangleMesh& tm)
   return best;
 }
 
+/// Whether the sphere of node `n` meets the ideal tube of link `l`.
+template <typename K>
+bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size_t l)
+{
+  auto v = [](const typename K::Point_3& p) {
+    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  const auto c = t.chain(l);
+  const Vec3d centre = v(t.nodes[n].sample.point);
+  const double R = CGAL::to_double(t.nodes[n].sample.radius);
+  for(std::size_t j = 0; j + 1 < c.size(); ++j)
+  {
+    Round_cone cone;
+    cone.set(v(c[j].point), CGAL::to_double(c[j].radius), v(c[j + 1].point), CGAL::to_double(c[j + 1].radius));
+    if(cone.signed_distance(centre) < R) return true;
+  }
+  return false;
+}
+
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
@@ -437,6 +456,16 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
         const Tube_face_label a = get(labels, polygon[triangle_to_polygon[tri_index[tp.first]]]);
         const Tube_face_label b = get(labels, polygon[triangle_to_polygon[tri_index[tp.second]]]);
         bool found = false;
+        // A tree that is a single sphere (an SWC soma without neurites) overlapping another tree.
+        for(const auto& xy : {std::make_pair(a, b), std::make_pair(b, a)})
+          if(!found && xy.first.kind == Tube_face_kind::JUNCTION && xy.first.node >= 0 &&
+             thinned.nodes[std::size_t(xy.first.node)].links.empty())
+            for(std::size_t l : links_of(xy.second))
+              if(!found && internal::sphere_meets_link(thinned, std::size_t(xy.first.node), l))
+              {
+                found = true;
+                crossing.insert({l, l});
+              }
         for(std::size_t la : links_of(a))
           for(std::size_t lb : links_of(b))
           {
