@@ -644,3 +644,34 @@ TEST_CASE("make_tube_mesh face labels are those of stage 1 on the thinned topolo
     CHECK(a == b);
   }
 }
+
+TEST_CASE("sharp corners and hairpins: mitre rings keep the tube from entering itself", "[initial_mesh][corners]")
+{
+  // One corner of `turn` degrees between two straight segments of `spacing` radii (radius 1):
+  // the mitre ellipse where the segments meet, and the extra rings beside it, must give a valid
+  // surface up to hairpins of 170 degrees.
+  const double turn_deg = GENERATE(30.0, 60.0, 90.0, 120.0, 150.0, 170.0);
+  const double spacing = GENERATE(2.0, 4.0, 8.0);
+  INFO("turn " << turn_deg << " degrees, segments of " << spacing << " radii");
+  const double t = turn_deg * 3.14159265358979323846 / 180;
+  CGAL_tubes::Centerline_graph<Epick> g;
+  const std::array<Epick::Point_3, 3> pts = {Epick::Point_3(-spacing, 0, 0), Epick::Point_3(0, 0, 0),
+                                             Epick::Point_3(spacing * std::cos(t), spacing * std::sin(t), 0)};
+  for(const auto& p : pts)
+  {
+    const auto v = add_vertex(g);
+    g[v].point = p;
+    g[v].radius = 1;
+  }
+  add_edge(0, 1, g);
+  add_edge(1, 2, g);
+  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                         CGAL_tubes::centerline_radius_map(g));
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = false;
+  Mesh mesh, triangles;
+  const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  INFO(report.message);
+  CHECK(report.valid());
+  CHECK(report.validation.self_intersection.passed);
+}

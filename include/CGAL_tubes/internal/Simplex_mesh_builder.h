@@ -374,7 +374,7 @@ private:
     // The mitre of a turn theta reaches r tan(theta / 2) along each segment; where two mitres of one
     // segment would cross, the segment is too short for both corners: drop the gentler one (the
     // tube then turns once, by about the sum, at the other).
-    const double max_turn = 140 * pi_d / 180;
+    const double max_turn = 165 * pi_d / 180;
     measure();
     for(bool changed = true; changed && st.size() > 2;)
     {
