@@ -414,6 +414,17 @@ private:
       }
       else if(k == 0 && !junction_first) out[k].n = dir[0];
       else if(k + 1 == n && !junction_last) out[k].n = dir[n - 2];
+      else if(k == 0)
+      {
+        // A terminal ring at a junction bisects the way in from the node and the first segment.
+        const Vec3d in = normalized(sub3(st[0].c, v3(t_.nodes[t_.links[l].source].sample.point)), dir[0]);
+        out[0].n = normalized(add3(in, dir[0]), dir[0]);
+      }
+      else
+      {
+        const Vec3d out_dir = normalized(sub3(v3(t_.nodes[t_.links[l].target].sample.point), st[n - 1].c), dir[n - 2]);
+        out[n - 1].n = normalized(add3(dir[n - 2], out_dir), dir[n - 2]);
+      }
     }
     // Where a long segment meets a corner, the simplex faces around the mitre ring would span the
     // whole segment; a ring perpendicular to the segment just past the mitre keeps them short.
