@@ -14,6 +14,7 @@
 #include <CGAL_tubes/accuracy.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
 #include <CGAL_tubes/internal/json.h>
+#include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
@@ -190,48 +191,6 @@ struct Tube_meshing_report
 
 namespace internal {
 
-/*
-  Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
-  - different links: a sample sphere of one meets a cone of the other, ignoring the samples of
-    either within twice the radius of a node they share (the junction itself);
-  - the same link: a sample sphere meets a cone at least two segments away (the tube folds back).
-*/
-template <typename K>
-bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
-{
-  auto v = [](const typename K::Point_3& p) {
-    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
-  const auto ca = t.chain(a), cb = t.chain(b);
-  std::vector<std::size_t> shared;
-  for(std::size_t na : {t.links[a].source, t.links[a].target})
-    for(std::size_t nb : {t.links[b].source, t.links[b].target})
-      if(na == nb) shared.push_back(na);
-  auto near_junction = [&](const Vec3d& p) {
-    for(std::size_t n : shared)
-    {
-      if(t.nodes[n].links.size() < 2) continue;
-      const double R = CGAL::to_double(t.nodes[n].sample.radius);
-      if(norm3(sub3(p, v(t.nodes[n].sample.point))) < 2.5 * R) return true;
-    }
-    return false;
-  };
-  for(std::size_t j = 0; j + 1 < cb.size(); ++j)
-  {
-    Round_cone cone;
-    cone.set(v(cb[j].point), CGAL::to_double(cb[j].radius), v(cb[j + 1].point), CGAL::to_double(cb[j + 1].radius));
-    if(a != b && near_junction(v(cb[j].point)) && near_junction(v(cb[j + 1].point))) continue;
-    for(std::size_t i = 0; i < ca.size(); ++i)
-    {
-      if(a == b && i + 2 > j && i < j + 3) continue;
-      const Vec3d p = v(ca[i].point);
-      if(a != b && near_junction(p)) continue;
-      if(cone.signed_distance(p) < 0.95 * CGAL::to_double(ca[i].radius)) return true;
-    }
-  }
-  return false;
-}
-
 /// The smallest angle, in degrees, of the triangles of a triangle mesh (its internal point map).
 template <typename TriangleMesh>
 double min_triangle_angle_deg(const TriangleMesh& tm)
@@ -256,25 +215,6 @@ double min_triangle_angle_deg(const TriangleMesh& tm)
     }
   }
   return best;
-}
-
-/// Whether the sphere of node `n` meets the ideal tube of link `l`.
-template <typename K>
-bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size_t l)
-{
-  auto v = [](const typename K::Point_3& p) {
-    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
-  const auto c = t.chain(l);
-  const Vec3d centre = v(t.nodes[n].sample.point);
-  const double R = CGAL::to_double(t.nodes[n].sample.radius);
-  for(std::size_t j = 0; j + 1 < c.size(); ++j)
-  {
-    Round_cone cone;
-    cone.set(v(c[j].point), CGAL::to_double(c[j].radius), v(c[j + 1].point), CGAL::to_double(c[j + 1].radius));
-    if(cone.signed_distance(centre) < R) return true;
-  }
-  return false;
 }
 
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)

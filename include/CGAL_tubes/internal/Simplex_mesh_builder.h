@@ -108,7 +108,9 @@ public:
     {
       vd[i] = add_vertex(mesh);
       put(vpm, vd[i], Point(dual_pos_[i][0], dual_pos_[i][1], dual_pos_[i][2]));
-      put(vertex_origins, vd[i], origin_[i]);
+      Tube_vertex_origin o = origin_[i];
+      if(o.link != none && o.sample != none) o.sample = chain_origin_[o.link][o.sample];
+      put(vertex_origins, vd[i], o);
     }
     std::vector<vertex_descriptor> face;
     for(std::size_t f = 0; f < dual_faces_.size(); ++f)
@@ -180,8 +182,56 @@ private:
       m.vertex = none;
       L.samples.push_back(m);
     }
+    // Where the first segment from a junction is long, the walk below could only put the
+    // terminal ring on the far sample, perhaps a sharp corner, with the junction polyhedron
+    // spanning the whole segment. Candidates on the segment itself, just clear of the node
+    // sphere, let the terminal ring stand where the tube leaves the junction.
     chains_.resize(t_.links.size());
-    for(std::size_t l = 0; l < t_.links.size(); ++l) chains_[l] = t_.chain(l);
+    chain_origin_.resize(t_.links.size());
+    for(std::size_t l = 0; l < t_.links.size(); ++l)
+    {
+      chains_[l] = t_.chain(l);
+      std::vector<std::size_t>& origin = chain_origin_[l];
+      origin.resize(chains_[l].size());
+      for(std::size_t i = 0; i < origin.size(); ++i) origin[i] = i;
+      for(int side = 0; side < 2; ++side)
+      {
+        const auto& L = t_.links[l];
+        const std::size_t node = side == 0 ? L.source : L.target;
+        std::vector<Sample>& c = chains_[l];
+        if(is_end(node) || c.size() < 3) continue;
+        const Sample& a = side == 0 ? c.front() : c.back();
+        const Sample& b = side == 0 ? c[1] : c[c.size() - 2];
+        const double R = CGAL::to_double(a.radius), rb = CGAL::to_double(b.radius);
+        const Vec3d pa = v3(a.point), pb = v3(b.point);
+        const double len = norm3(sub3(pb, pa));
+        std::vector<Sample> extra;
+        for(double f : {1.25, 1.75, 2.5, 3.5})
+        {
+          const double d = f * std::max(R, rb);
+          if(d > len - 1.5 * std::max(R, rb)) break;
+          Sample m = b;
+          const double t = d / len;
+          m.point = a.point + (b.point - a.point) * t;
+          m.radius = a.radius + (b.radius - a.radius) * t;
+          m.normal = (b.point - a.point) / (side == 0 ? len : -len);
+          m.vertex = none;
+          extra.push_back(m);
+        }
+        if(extra.empty()) continue;
+        const std::size_t near = side == 0 ? 0 : origin.back();
+        if(side == 0)
+        {
+          c.insert(c.begin() + 1, extra.begin(), extra.end());
+          origin.insert(origin.begin() + 1, extra.size(), near);
+        }
+        else
+        {
+          c.insert(c.end() - 1, extra.rbegin(), extra.rend());
+          origin.insert(origin.end() - 1, extra.size(), near);
+        }
+      }
+    }
     first_.assign(t_.links.size(), 0);
     last_.assign(t_.links.size(), 0);
     shrink_first_.assign(t_.links.size(), 1.);
@@ -771,6 +821,7 @@ private:
   const Initial_mesh_parameters& p_;
   double abs_tol_ = 0;
   std::vector<std::vector<Sample>> chains_;
+  std::vector<std::vector<std::size_t>> chain_origin_; // chains_ index -> index in t_'s chain
   std::vector<std::size_t> first_, last_;
   std::vector<double> shrink_first_, shrink_last_;
   std::vector<std::vector<Station>> stations_;

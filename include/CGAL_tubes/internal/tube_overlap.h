@@ -1,0 +1,153 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_TUBE_OVERLAP_H
+#define CGAL_TUBES_INTERNAL_TUBE_OVERLAP_H
+
+// Crossing branches (DESIGN 6): certificates that the input's own ideal tubes overlap in space,
+// so that no intersection-free mesh of one tube per branch exists without a union step. Every
+// test here is sound in one direction: it answers true only when two balls of the ideal surface
+// (a sample sphere, or the ball of a round cone at an interpolated point) really overlap.
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/internal/round_cone.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+/// A piece of ideal tube: the balls centred on the segment p0 p1 with radii lerped from r0 to r1.
+struct Tube_segment
+{
+  Vec3d p0, p1;
+  double r0, r1;
+  Vec3d at(double s) const { return add3(p0, mul3(sub3(p1, p0), s)); }
+  double radius(double s) const { return r0 + s * (r1 - r0); }
+  double length() const { return norm3(sub3(p1, p0)); }
+};
+
+struct Tube_gap
+{
+  double gap; // |P - Q| - rP - rQ at the minimum: negative when the two balls there overlap
+  double s, t;
+};
+
+/*
+  The smallest |P(s) - Q(t)| - rP(s) - rQ(t) over s, t in [0, 1]. The distance of two affine
+  points is jointly convex in (s, t) and the radii are linear, so the function is convex: a
+  nested golden-section search converges to its minimum (to well below a radius in 40 steps).
+*/
+inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b)
+{
+  auto f = [&](double s, double t) {
+    return norm3(sub3(a.at(s), b.at(t))) - a.radius(s) - b.radius(t);
+  };
+  const double g = 0.5 * (std::sqrt(5.) - 1.);
+  auto inner = [&](double s, double& t_best) {
+    double lo = 0, hi = 1;
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+    double f1 = f(s, x1), f2 = f(s, x2);
+    for(int k = 0; k < 40; ++k)
+    {
+      if(f1 <= f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(s, x1); }
+      else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(s, x2); }
+    }
+    t_best = 0.5 * (lo + hi);
+    return f(s, t_best);
+  };
+  double lo = 0, hi = 1, t1 = 0, t2 = 0;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = inner(x1, t1), f2 = inner(x2, t2);
+  for(int k = 0; k < 40; ++k)
+  {
+    if(f1 <= f2) { hi = x2; x2 = x1; f2 = f1; t2 = t1; x1 = hi - g * (hi - lo); f1 = inner(x1, t1); }
+    else { lo = x1; x1 = x2; f1 = f2; t1 = t2; x2 = lo + g * (hi - lo); f2 = inner(x2, t2); }
+  }
+  Tube_gap out;
+  out.s = 0.5 * (lo + hi);
+  out.gap = inner(out.s, out.t);
+  return out;
+}
+
+/*
+  Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
+  - different links: two balls of their tubes overlap, neither within 2.5 radii of a node the
+    links share (the junction itself, where tubes merge by design);
+  - the same link (the tube folds back onto itself: a hairpin with overlapping legs, a loop that
+    comes back to touch itself): two balls overlap and the centerline between them strays from
+    their midpoint by more than twice the sum of their radii. A single sharp corner does not
+    qualify (its overlapping balls lie close to the corner, and a mitre meshes it), nor does a
+    straight or gently bent tube, where overlapping balls are neighbours.
+*/
+template <typename K>
+bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
+{
+  auto v = [](const typename K::Point_3& p) {
+    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  auto segments = [&](std::size_t l) {
+    const auto c = t.chain(l);
+    std::vector<Tube_segment> out;
+    for(std::size_t i = 0; i + 1 < c.size(); ++i)
+      out.push_back({v(c[i].point), v(c[i + 1].point), CGAL::to_double(c[i].radius), CGAL::to_double(c[i + 1].radius)});
+    return out;
+  };
+  const std::vector<Tube_segment> sa = segments(a), sb = a == b ? sa : segments(b);
+  std::vector<std::size_t> shared;
+  for(std::size_t na : {t.links[a].source, t.links[a].target})
+    for(std::size_t nb : {t.links[b].source, t.links[b].target})
+      if(na == nb && t.nodes[na].links.size() >= 2) shared.push_back(na);
+  auto near_junction = [&](const Vec3d& p) {
+    for(std::size_t n : shared)
+      if(norm3(sub3(p, v(t.nodes[n].sample.point))) < 2.5 * CGAL::to_double(t.nodes[n].sample.radius)) return true;
+    return false;
+  };
+  for(std::size_t i = 0; i < sa.size(); ++i)
+    for(std::size_t j = (a == b ? i + 2 : 0); j < sb.size(); ++j)
+    {
+      const Tube_segment &x = sa[i], &y = sb[j];
+      // Bounding spheres first: most pairs are far apart.
+      const double reach = 0.5 * (x.length() + y.length()) + std::max(x.r0, x.r1) + std::max(y.r0, y.r1);
+      if(norm3(sub3(x.at(0.5), y.at(0.5))) >= reach) continue;
+      const Tube_gap g = tube_segment_gap(x, y);
+      if(g.gap >= 0) continue;
+      const Vec3d P = x.at(g.s), Q = y.at(g.t);
+      if(a == b)
+      {
+        const Vec3d M = mul3(add3(P, Q), 0.5);
+        const double limit = 2 * (x.radius(g.s) + y.radius(g.t));
+        for(std::size_t k = i + 1; k <= j; ++k)
+          if(norm3(sub3(sa[k].p0, M)) > limit) return true;
+      }
+      else if(!near_junction(P) && !near_junction(Q)) return true;
+    }
+  return false;
+}
+
+/// Whether the sphere of node `n` meets the ideal tube of link `l`.
+template <typename K>
+bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size_t l)
+{
+  auto v = [](const typename K::Point_3& p) {
+    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  const auto c = t.chain(l);
+  const Vec3d centre = v(t.nodes[n].sample.point);
+  const double R = CGAL::to_double(t.nodes[n].sample.radius);
+  for(std::size_t j = 0; j + 1 < c.size(); ++j)
+  {
+    Round_cone cone;
+    cone.set(v(c[j].point), CGAL::to_double(c[j].radius), v(c[j + 1].point), CGAL::to_double(c[j + 1].radius));
+    if(cone.signed_distance(centre) < R) return true;
+  }
+  return false;
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_TUBE_OVERLAP_H
