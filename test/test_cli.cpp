@@ -845,7 +845,32 @@ void mesh_files(const std::vector<std::string>& files)
       CHECK(no_split);
       row.stl_ok = s.read && s.valid && s.closed && s.manifold && no_split;
     }
-    else CHECK_FALSE(fs::exists(off));
+    else
+    {
+      CHECK_FALSE(fs::exists(off));
+      // An overlapping input still has a closed manifold tube mesh, only not an intersection-free
+      // one: --keep-invalid writes it (exit code still 3), and both formats read back closed.
+      const Result k = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0", "--keep-invalid", "--quiet"}, dir);
+      const Result ks = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--keep-invalid", "--quiet"}, dir);
+      INFO(k.all() << ks.all());
+      CHECK(k.code == 3);
+      CHECK(ks.code == 3);
+      Mesh m, sm;
+      const Mesh_check c = read_indexed(off, m);
+      bool no_split = false;
+      const Mesh_check s = read_stl(stl, sm, &no_split);
+      CHECK(c.read);
+      CHECK(c.valid);
+      CHECK(c.closed);
+      CHECK(c.manifold);
+      CHECK(c.min_degree == 3);
+      CHECK(c.max_degree == 3);
+      CHECK(s.read);
+      CHECK(s.closed);
+      CHECK(s.manifold);
+      row.off_ok = c.read && c.valid && c.closed && c.manifold;
+      row.stl_ok = s.read && s.closed && s.manifold;
+    }
     fs::remove(off);
     fs::remove(stl);
     rows.push_back(row);
@@ -860,6 +885,8 @@ void mesh_files(const std::vector<std::string>& files)
     // One short row per file (Catch wraps WARN text at 80 columns).
     std::string status = row.status.substr(0, row.status.find(':'));
     if(row.code == 0) status += row.off_ok && row.stl_ok ? " (off+stl read back ok)" : " (READ-BACK FAILED)";
+    else if(row.status.rfind("crossing_branches", 0) == 0)
+      status += row.off_ok && row.stl_ok ? " (kept: off+stl closed)" : " (KEPT MESH NOT CLOSED)";
     else if(row.status.find("internal error:") != std::string::npos) status += ": internal error";
     else if(row.status.find("convex position") != std::string::npos) status += ": caps overlap";
     table << std::left << std::setw(46) << row.file.substr(0, 45) << row.code << " " << status << "\n";

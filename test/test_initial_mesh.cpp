@@ -28,6 +28,8 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -349,6 +351,8 @@ TEST_CASE("furcation suite through make_tube_mesh: valid, genus 0 per tree, accu
   {
     const Pipeline_run run = run_pipeline(name, true);
     check_valid_run(name, run);
+    // Valid as built: the validity repair (which trades accuracy) is not what makes them pass.
+    CHECK(run.report.repair.removed_samples == 0);
     REQUIRE(run.report.has_accuracy);
     const auto known = known_misses.find(name);
     check_accuracy(name, run.report.accuracy, known == known_misses.end() ? target : known->second);
@@ -674,4 +678,83 @@ TEST_CASE("sharp corners and hairpins: mitre rings keep the tube from entering i
   INFO(report.message);
   CHECK(report.valid());
   CHECK(report.validation.self_intersection.passed);
+}
+
+namespace {
+
+// A chain of samples (x, y, z, r) as a one-tree topology.
+CGAL_tubes::Centerline_topology<Epick> chain_topology(const std::vector<std::array<double, 4>>& samples)
+{
+  CGAL_tubes::Centerline_graph<Epick> g;
+  for(std::size_t i = 0; i < samples.size(); ++i)
+  {
+    const auto v = add_vertex(g);
+    g[v].point = Epick::Point_3(samples[i][0], samples[i][1], samples[i][2]);
+    g[v].radius = samples[i][3];
+    if(i > 0) add_edge(i - 1, i, g);
+  }
+  return CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                              CGAL_tubes::centerline_radius_map(g));
+}
+
+} // namespace
+
+TEST_CASE("tube overlap certificates: ball gaps of round cones", "[initial_mesh][crossing]")
+{
+  using CGAL_tubes::internal::Tube_segment;
+  using CGAL_tubes::internal::tube_segment_gap;
+  // Two skew segments one unit apart at their closest points (x axis at z = 0, y axis at z = 1).
+  const Tube_segment a{{-1, 0, 0}, {1, 0, 0}, 0.3, 0.3}, b{{0, -1, 1}, {0, 1, 1}, 0.4, 0.4};
+  const auto g = tube_segment_gap(a, b);
+  CHECK(g.gap == Approx(1 - 0.7).margin(1e-6));
+  CHECK(g.s == Approx(0.5).margin(1e-4));
+  CHECK(g.t == Approx(0.5).margin(1e-4));
+  // Radii growing towards the ends move the minimum there: at s = 1 the gap is sqrt(2) - 2.
+  const Tube_segment c{{-1, 0, 0}, {1, 0, 0}, 0, 1}, d{{1, 1, 0}, {1, 2, 0}, 1, 1};
+  CHECK(tube_segment_gap(c, d).gap == Approx(1 - 2).margin(1e-6));
+  // Restricted to s <= 0.5 the closest point is (0, 0, 0), radius 0.5: sqrt(2) - 1.5.
+  CHECK(tube_segment_gap(c, d, 0, 0.5).gap == Approx(std::sqrt(2.) - 1.5).margin(1e-6));
+
+  // A hairpin whose legs overlap is certified; a single sharp corner is not (a mitre meshes it);
+  // a straight tube is not.
+  const auto hairpin = chain_topology({{0, 0, 0, 1}, {10, 0, 0, 1}, {11, 0.9, 0, 1}, {10, 1.8, 0, 1}, {0, 1.8, 0, 1}});
+  CHECK(CGAL_tubes::internal::tubes_overlap(hairpin, 0, 0));
+  const auto corner = chain_topology({{0, 0, 0, 1}, {4, 0, 0, 1}, {4 - 4 * std::cos(0.3), 4 * std::sin(0.3), 0, 1}});
+  CHECK_FALSE(CGAL_tubes::internal::tubes_overlap(corner, 0, 0));
+  const auto straight = chain_topology({{0, 0, 0, 1}, {1, 0, 0, 1}, {2, 0, 0, 1}, {3, 0, 0, 1}, {4, 0, 0, 1}});
+  CHECK_FALSE(CGAL_tubes::internal::tubes_overlap(straight, 0, 0));
+}
+
+TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampled", "[initial_mesh][repair]")
+{
+  // A thin tube turning by about 147 degrees where its radius halves (seen on traced dendrites):
+  // its tubes do not overlap, but the strips around the mitre would intersect. The repair
+  // removes the cross-sections there and the result is valid; without it, it is not.
+  const double c = 0.839, s = 0.545;
+  const auto topo = chain_topology({{0, 0, 0, 0.275}, {2, 0, 0, 0.275}, {4, 0, 0, 0.275}, {5.8, 0, 0, 0.14},
+                                    {5.8 - 2.2 * c, 2.2 * s, 0, 0.275}, {5.8 - 2.2 * c - 2, 2.2 * s + 1, 0, 0.275}});
+  REQUIRE_FALSE(CGAL_tubes::internal::tubes_overlap(topo, 0, 0));
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = false;
+  p.repair_rounds = 0;
+  Mesh mesh, triangles;
+  const auto plain = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  CHECK(plain.status == CGAL_tubes::Tube_meshing_status::VALIDATION_FAILED);
+  CHECK_FALSE(plain.validation.self_intersection.passed);
+  CHECK(plain.repair.rounds == 0);
+
+  p = CGAL_tubes::Tube_meshing_parameters();
+  p.compute_accuracy = false;
+  const auto repaired = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  INFO(repaired.message);
+  CHECK(repaired.valid());
+  CHECK(repaired.repair.removed_samples >= 1);
+  CHECK(repaired.repair.removed_samples <= 3);
+  CHECK(repaired.repair.links == std::set<std::size_t>{0});
+  CHECK(repaired.repair.unexplained_pairs == 0);
+  CHECK(num_vertices(mesh) < plain.vertices);
+  std::ostringstream json;
+  repaired.write_json(json);
+  CHECK(json.str().find("\"repair\": {\"rounds\": ") != std::string::npos);
+
 }

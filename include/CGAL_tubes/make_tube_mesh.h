@@ -15,6 +15,7 @@
 #include <CGAL_tubes/initial_tube_mesh.h>
 #include <CGAL_tubes/internal/json.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
+#include <CGAL_tubes/internal/validity_repair.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
@@ -74,6 +75,9 @@ struct Tube_meshing_parameters
   /// Stage 2 pulls each vertex along its normal only (no tangential drift into creases).
   bool external_force_normal_only = true;
   bool compute_accuracy = true;
+  /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
+  /// itself although the input's tubes do not overlap there (0 turns the repair off).
+  std::size_t repair_rounds = 8;
   std::size_t accuracy_samples = 20000;  ///< per direction
   unsigned random_seed = 0;
   /// Called after each refinement iteration (progress display); may be empty.
@@ -123,6 +127,8 @@ struct Tube_meshing_report
   std::size_t trees = 0, links = 0, samples = 0, cycle_rank = 0;
   Thinning_report thinning;
   Initial_mesh_report initial_mesh;
+  /// Cross-sections removed so that the initial mesh does not intersect itself.
+  internal::Validity_repair_report repair;
   bool refined = false;
   Refinement_report refinement;
   Tube_mesh_validation validation;
@@ -158,6 +164,11 @@ struct Tube_meshing_report
        << ", \"max_furcation_order\": " << initial_mesh.max_furcation_order << ", \"error\": ";
     write_json_string(os, initial_mesh.error);
     os << "}";
+    os << ",\n  \"repair\": {\"rounds\": " << repair.rounds << ", \"removed_samples\": " << repair.removed_samples
+       << ", \"links\": [";
+    std::size_t k = 0;
+    for(std::size_t l : repair.links) os << (k++ ? ", " : "") << l;
+    os << "], \"unexplained_pairs\": " << repair.unexplained_pairs << "}";
     os << ",\n  \"refinement\": ";
     if(refined) refinement.write_json(os);
     else os << "null";
@@ -278,9 +289,19 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   // Stage 1 (paper 3.2).
   t0 = clock::now();
   // Labels are kept internally too: crossing detection needs them whatever the caller passes.
+  // A reused mesh is cleared before they are attached (clearing drops a Surface_mesh's maps).
+  if(!is_empty(mesh)) clear(mesh);
   auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
   auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
-  report.initial_mesh = make_initial_tube_mesh(thinned, mesh, parameters.initial_mesh, labels, vertex_origins);
+  // The repair works on a copy: `thinned` stays the reference for what overlaps in the input.
+  Centerline_topology<Kernel> built = thinned;
+  if(parameters.repair_rounds > 0)
+  {
+    report.repair = internal::repair_unexplained_self_intersections(thinned, built, parameters.initial_mesh,
+                                                                    parameters.repair_rounds);
+    report.timings_ms["repair"] = internal::elapsed_ms(t0);
+  }
+  report.initial_mesh = make_initial_tube_mesh(built, mesh, parameters.initial_mesh, labels, vertex_origins);
   for(auto f : faces(mesh)) put(face_labels, f, get(labels, f));
   report.timings_ms["initial_mesh"] = internal::elapsed_ms(t0);
   if(!report.initial_mesh.ok())
@@ -382,41 +403,14 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
       for(std::size_t i = 0; i < tri_faces.size(); ++i) tri_index[tri_faces[i]] = i;
       std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> polygon;
       for(auto f : faces(mesh)) polygon.push_back(f);
-      std::map<std::pair<long, long>, bool> verdict; // link pair (or node as -1 - n) -> overlaps
-      std::set<std::pair<std::size_t, std::size_t>> crossing;
-      std::size_t explained = 0;
-      auto links_of = [&](const Tube_face_label& x) {
-        std::vector<std::size_t> out;
-        if(x.kind == Tube_face_kind::JUNCTION && x.node >= 0) out = thinned.nodes[std::size_t(x.node)].links;
-        else if(x.link >= 0) out.push_back(std::size_t(x.link));
-        return out;
+      std::map<std::pair<long, long>, bool> verdict;
+      auto label_of = [&](typename boost::graph_traits<TriangleMesh>::face_descriptor f) {
+        return get(labels, polygon[triangle_to_polygon[tri_index[f]]]);
       };
-      for(const auto& tp : tri_pairs)
-      {
-        const Tube_face_label a = get(labels, polygon[triangle_to_polygon[tri_index[tp.first]]]);
-        const Tube_face_label b = get(labels, polygon[triangle_to_polygon[tri_index[tp.second]]]);
-        bool found = false;
-        // A tree that is a single sphere (an SWC soma without neurites) overlapping another tree.
-        for(const auto& xy : {std::make_pair(a, b), std::make_pair(b, a)})
-          if(!found && xy.first.kind == Tube_face_kind::JUNCTION && xy.first.node >= 0 &&
-             thinned.nodes[std::size_t(xy.first.node)].links.empty())
-            for(std::size_t l : links_of(xy.second))
-              if(!found && internal::sphere_meets_link(thinned, std::size_t(xy.first.node), l))
-              {
-                found = true;
-                crossing.insert({l, l});
-              }
-        for(std::size_t la : links_of(a))
-          for(std::size_t lb : links_of(b))
-          {
-            if(found) break;
-            const auto key = std::make_pair(long(std::min(la, lb)), long(std::max(la, lb)));
-            auto it = verdict.find(key);
-            if(it == verdict.end()) it = verdict.emplace(key, internal::tubes_overlap(thinned, la, lb)).first;
-            if(it->second) { found = true; crossing.insert({std::min(la, lb), std::max(la, lb)}); }
-          }
-        if(found) ++explained;
-      }
+      const internal::Intersection_classification c =
+        internal::classify_self_intersections(thinned, tri_pairs, label_of, verdict);
+      const std::set<std::pair<std::size_t, std::size_t>>& crossing = c.crossing;
+      const std::size_t explained = c.explained;
       report.crossing_links.assign(crossing.begin(), crossing.end());
       if(!report.crossing_links.empty())
       {
@@ -427,6 +421,9 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
            << " and " << report.crossing_links[0].second << "); " << explained << " of the " << tri_pairs.size()
            << " intersecting triangle pairs lie there. A tube mesh of such an input cannot be intersection-free"
               " without a union of the overlapping parts";
+        if(explained < tri_pairs.size())
+          os << "; the other " << tri_pairs.size() - explained
+             << " pairs are where the construction itself failed (see repair.unexplained_pairs)";
         report.message = os.str();
       }
     }

@@ -37,18 +37,19 @@ struct Tube_gap
 };
 
 /*
-  The smallest |P(s) - Q(t)| - rP(s) - rQ(t) over s, t in [0, 1]. The distance of two affine
+  The smallest |P(s) - Q(t)| - rP(s) - rQ(t) over s in [s_lo, s_hi], t in [t_lo, t_hi]. The distance of two affine
   points is jointly convex in (s, t) and the radii are linear, so the function is convex: a
   nested golden-section search converges to its minimum (to well below a radius in 40 steps).
 */
-inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b)
+inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, double s_lo = 0, double s_hi = 1,
+                                 double t_lo = 0, double t_hi = 1)
 {
   auto f = [&](double s, double t) {
     return norm3(sub3(a.at(s), b.at(t))) - a.radius(s) - b.radius(t);
   };
   const double g = 0.5 * (std::sqrt(5.) - 1.);
   auto inner = [&](double s, double& t_best) {
-    double lo = 0, hi = 1;
+    double lo = t_lo, hi = t_hi;
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     double f1 = f(s, x1), f2 = f(s, x2);
     for(int k = 0; k < 40; ++k)
@@ -59,7 +60,7 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b)
     t_best = 0.5 * (lo + hi);
     return f(s, t_best);
   };
-  double lo = 0, hi = 1, t1 = 0, t2 = 0;
+  double lo = s_lo, hi = s_hi, t1 = 0, t2 = 0;
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
   double f1 = inner(x1, t1), f2 = inner(x2, t2);
   for(int k = 0; k < 40; ++k)
@@ -76,7 +77,10 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b)
 /*
   Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
   - different links: two balls of their tubes overlap, neither within 2.5 radii of a node the
-    links share (the junction itself, where tubes merge by design);
+    links share (the junction itself, where tubes merge by design; the radius is the largest of
+    the node's and of the first cross-sections of both links, as tubes wider than their node
+    merge further out). The search runs on the parts of the segments outside that zone, so the
+    overlap every pair has at the node itself does not hide one further out;
   - the same link (the tube folds back onto itself: a hairpin with overlapping legs, a loop that
     comes back to touch itself): two balls overlap and the centerline between them strays from
     their midpoint by more than twice the sum of their radii. A single sharp corner does not
@@ -97,14 +101,39 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
     return out;
   };
   const std::vector<Tube_segment> sa = segments(a), sb = a == b ? sa : segments(b);
-  std::vector<std::size_t> shared;
+  // Junction zones: centre and radius of each node the two links share.
+  std::vector<std::pair<Vec3d, double>> zones;
   for(std::size_t na : {t.links[a].source, t.links[a].target})
     for(std::size_t nb : {t.links[b].source, t.links[b].target})
-      if(na == nb && t.nodes[na].links.size() >= 2) shared.push_back(na);
-  auto near_junction = [&](const Vec3d& p) {
-    for(std::size_t n : shared)
-      if(norm3(sub3(p, v(t.nodes[n].sample.point))) < 2.5 * CGAL::to_double(t.nodes[n].sample.radius)) return true;
-    return false;
+      if(a != b && na == nb && t.nodes[na].links.size() >= 2)
+      {
+        double r = CGAL::to_double(t.nodes[na].sample.radius);
+        for(const auto* s : {&sa, &sb})
+          if(!s->empty())
+            r = std::max({r, s == &sa ? (na == t.links[a].source ? sa.front().r1 : sa.back().r0)
+                                      : (nb == t.links[b].source ? sb.front().r1 : sb.back().r0)});
+        zones.push_back({v(t.nodes[na].sample.point), 2.5 * r});
+      }
+  // The parameter intervals of a segment outside every zone (at most two per zone crossing).
+  auto outside = [&](const Tube_segment& x) {
+    std::vector<std::pair<double, double>> parts{{0., 1.}};
+    for(const auto& z : zones)
+    {
+      // |p0 + u d - c|^2 = Z^2: the segment is inside the zone for u between the roots.
+      const Vec3d d = sub3(x.p1, x.p0), w = sub3(x.p0, z.first);
+      const double A = dot3(d, d), B = 2 * dot3(d, w), C = dot3(w, w) - z.second * z.second;
+      const double disc = B * B - 4 * A * C;
+      if(A <= 0 || disc <= 0) continue;
+      const double u0 = (-B - std::sqrt(disc)) / (2 * A), u1 = (-B + std::sqrt(disc)) / (2 * A);
+      std::vector<std::pair<double, double>> next;
+      for(const auto& p : parts)
+      {
+        if(p.first < std::min(u0, p.second)) next.push_back({p.first, std::min(u0, p.second)});
+        if(std::max(u1, p.first) < p.second) next.push_back({std::max(u1, p.first), p.second});
+      }
+      parts.swap(next);
+    }
+    return parts;
   };
   for(std::size_t i = 0; i < sa.size(); ++i)
     for(std::size_t j = (a == b ? i + 2 : 0); j < sb.size(); ++j)
@@ -113,17 +142,20 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
       // Bounding spheres first: most pairs are far apart.
       const double reach = 0.5 * (x.length() + y.length()) + std::max(x.r0, x.r1) + std::max(y.r0, y.r1);
       if(norm3(sub3(x.at(0.5), y.at(0.5))) >= reach) continue;
-      const Tube_gap g = tube_segment_gap(x, y);
-      if(g.gap >= 0) continue;
-      const Vec3d P = x.at(g.s), Q = y.at(g.t);
       if(a == b)
       {
+        const Tube_gap g = tube_segment_gap(x, y);
+        if(g.gap >= 0) continue;
+        const Vec3d P = x.at(g.s), Q = y.at(g.t);
         const Vec3d M = mul3(add3(P, Q), 0.5);
         const double limit = 2 * (x.radius(g.s) + y.radius(g.t));
         for(std::size_t k = i + 1; k <= j; ++k)
           if(norm3(sub3(sa[k].p0, M)) > limit) return true;
+        continue;
       }
-      else if(!near_junction(P) && !near_junction(Q)) return true;
+      for(const auto& px : outside(x))
+        for(const auto& py : outside(y))
+          if(tube_segment_gap(x, y, px.first, px.second, py.first, py.second).gap < 0) return true;
     }
   return false;
 }
