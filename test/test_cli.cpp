@@ -273,9 +273,10 @@ Mesh_check check_mesh(const Mesh& m)
   c.read = true;
   c.valid = CGAL::is_valid_polygon_mesh(m);
   c.closed = CGAL::is_closed(m);
-  c.manifold = true;
-  for(auto v : vertices(m))
-    if(PMP::is_non_manifold_vertex(v, m)) c.manifold = false;
+  // All at once: PMP::is_non_manifold_vertex walks every halfedge of the mesh per call.
+  std::vector<Mesh::Halfedge_index> umbrellas;
+  PMP::non_manifold_vertices(m, std::back_inserter(umbrellas));
+  c.manifold = umbrellas.empty();
   c.vertices = num_vertices(m);
   c.faces = num_faces(m);
   c.min_degree = std::numeric_limits<std::size_t>::max();
@@ -793,7 +794,7 @@ TEST_CASE("mesh: an unwritable output exits 4 and leaves nothing", "[cli][atomic
 
 namespace {
 
-struct Mesh_row { std::string file; int code; std::string status; bool off_ok, stl_ok; };
+struct Mesh_row { std::string file; int code; std::string status; bool off_ok, stl_ok, no_mesh = false; };
 
 std::string status_line(const Result& r)
 {
@@ -855,6 +856,15 @@ void mesh_files(const std::vector<std::string>& files)
       INFO(k.all() << ks.all());
       CHECK(k.code == 3);
       CHECK(ks.code == 3);
+      // Two branches leaving a node in exactly the same direction stop the construction itself:
+      // there is no mesh to keep, and the message says why.
+      if(!fs::exists(off) && r.all().find("in the same direction") != std::string::npos)
+      {
+        row.no_mesh = true;
+        CHECK_FALSE(fs::exists(stl));
+        rows.push_back(row);
+        continue;
+      }
       Mesh m, sm;
       const Mesh_check c = read_indexed(off, m);
       bool no_split = false;
@@ -885,6 +895,7 @@ void mesh_files(const std::vector<std::string>& files)
     // One short row per file (Catch wraps WARN text at 80 columns).
     std::string status = row.status.substr(0, row.status.find(':'));
     if(row.code == 0) status += row.off_ok && row.stl_ok ? " (off+stl read back ok)" : " (READ-BACK FAILED)";
+    else if(row.no_mesh) status += " (no mesh: same direction)";
     else if(row.status.rfind("crossing_branches", 0) == 0)
       status += row.off_ok && row.stl_ok ? " (kept: off+stl closed)" : " (KEPT MESH NOT CLOSED)";
     else if(row.status.find("internal error:") != std::string::npos) status += ": internal error";

@@ -844,3 +844,36 @@ TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topo
   CHECK(CGAL::is_closed(mesh));
   CHECK_FALSE(output_self_intersects(mesh));
 }
+
+TEST_CASE("refinement leaves an already self-intersecting mesh unmoved", "[refinement][safety]")
+{
+  // Two straight tubes crossing at the origin, as two trees: the initial mesh intersects itself
+  // where the input overlaps, so no step could be checked against new intersections.
+  CGAL_tubes::Centerline_graph<Epick> g;
+  const double pts[6][3] = {{-5, 0, 0}, {0, 0, 0}, {5, 0, 0}, {0, -5, 0.2}, {0, 0, 0.2}, {0, 5, 0.2}};
+  for(const auto& p : pts)
+  {
+    const auto v = add_vertex(g);
+    g[v].point = Epick::Point_3(p[0], p[1], p[2]);
+    g[v].radius = 1;
+  }
+  add_edge(0, 1, g);
+  add_edge(1, 2, g);
+  add_edge(3, 4, g);
+  add_edge(4, 5, g);
+  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                         CGAL_tubes::centerline_radius_map(g));
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = false;
+  Epick_SM initial, refined, triangles;
+  CGAL_tubes::make_tube_mesh(topo, initial, triangles, p);
+  p.refinement.iterations = 10;
+  const auto report = CGAL_tubes::make_tube_mesh(topo, refined, triangles, p);
+  CHECK(report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
+  CHECK(report.refinement.input_self_intersects);
+  CHECK_FALSE(report.refinement.valid);
+  CHECK(report.refinement.iterations == 0);
+  REQUIRE(num_vertices(initial) == num_vertices(refined));
+  auto a = initial.vertices().begin();
+  for(auto v : refined.vertices()) CHECK(refined.point(v) == initial.point(*a++));
+}

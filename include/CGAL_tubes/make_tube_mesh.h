@@ -168,7 +168,7 @@ struct Tube_meshing_report
        << ", \"links\": [";
     std::size_t k = 0;
     for(std::size_t l : repair.links) os << (k++ ? ", " : "") << l;
-    os << "], \"unexplained_pairs\": " << repair.unexplained_pairs << "}";
+    os << "], \"merged_nodes\": " << repair.merged_nodes << ", \"unexplained_pairs\": " << repair.unexplained_pairs << "}";
     os << ",\n  \"refinement\": ";
     if(refined) refinement.write_json(os);
     else os << "null";
@@ -378,6 +378,10 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   {
     report.status = Tube_meshing_status::SUCCESS;
     report.message = "valid: closed, manifold, genus 0 per tree, no self-intersection, outward";
+    if(report.repair.removed_samples > 0 || report.repair.merged_nodes > 0)
+      report.message += " (after removing " + std::to_string(report.repair.removed_samples) +
+                        " cross-sections and merging " + std::to_string(report.repair.merged_nodes) +
+                        " nodes where the construction intersected itself)";
   }
   else
   {

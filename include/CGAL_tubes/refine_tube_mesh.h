@@ -119,7 +119,7 @@ struct Refinement_report
   std::size_t fold_back_offs = 0;     ///< rounds of local step halving (or freezing) because faces would fold
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
   std::size_t self_intersection_checks = 0;
-  bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected
+  bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
   /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
@@ -410,6 +410,14 @@ public:
 
     report.input_self_intersects = check_.self_intersects(x_);
     ++report.self_intersection_checks;
+    // An input that already intersects itself (branches that overlap in space) cannot be guarded
+    // against new intersections: it is handed back unmoved rather than refined unchecked.
+    if(report.input_self_intersects)
+    {
+      report.valid = false;
+      report.mean_edge_length = CGAL::to_double(mean_edge_length());
+      return report;
+    }
     bool valid_is_current = true; // `valid` == x_ and x_ passed the self-intersection check
     FT scale = 1;                 // global step scale, halved after each restored state
 

@@ -210,6 +210,41 @@ public:
     report.samples_after = topo.number_of_samples();
   }
 
+  // Validity repair (internal/validity_repair.h): the target node of each link is merged into its
+  // source, the link dropped and the target's other links re-attached, as for close furcations
+  // (a leaf target simply disappears with its link).
+  // Deterministic, so two topologies of the same structure get the same new numbering.
+  std::size_t merge_link_targets(const std::vector<std::size_t>& ls)
+  {
+    node_alive.assign(topo.nodes.size(), 1);
+    link_alive.assign(topo.links.size(), 1);
+    std::vector<std::size_t> roots;
+    for(const auto& tree : topo.trees) roots.push_back(tree.root);
+    std::size_t merged = 0;
+    for(std::size_t l : ls)
+    {
+      if(l >= topo.links.size() || !link_alive[l] || topo.links[l].closes_cycle) continue;
+      const std::size_t P = topo.links[l].source, T = topo.links[l].target;
+      if(P == T || !node_alive[P] || !node_alive[T] || has_cycle_link(T)) continue;
+      for(std::size_t m : topo.nodes[T].links)
+      {
+        if(m == l) continue;
+        auto& M = topo.links[m];
+        if(M.source == T) M.source = P; else M.target = P;
+        topo.nodes[P].links.push_back(m);
+      }
+      erase_link_from(P, l);
+      topo.nodes[T].links.clear();
+      link_alive[l] = 0;
+      node_alive[T] = 0;
+      ++merged;
+      // A dropped leaf can leave P with one parent and one child: no branching point any more.
+      if(topo.nodes[P].links.size() == 2) try_dissolve(P);
+    }
+    if(merged > 0) compact(roots);
+    return merged;
+  }
+
 private:
   Topo& topo;
   const Thinning_parameters& param;

@@ -13,6 +13,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 
@@ -112,6 +113,7 @@ struct Validity_repair_report
 {
   std::size_t rounds = 0;            ///< builds checked (0: repair off)
   std::size_t removed_samples = 0;   ///< cross-sections removed in all
+  std::size_t merged_nodes = 0;      ///< junctions merged into a neighbour (a link without samples between them)
   std::set<std::size_t> links;       ///< links that lost cross-sections
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
@@ -123,7 +125,7 @@ struct Validity_repair_report
   at most `max_rounds` times. Link and node indices never change, so labels stay meaningful.
 */
 template <typename K>
-Validity_repair_report repair_unexplained_self_intersections(const Centerline_topology<K>& reference,
+Validity_repair_report repair_unexplained_self_intersections(Centerline_topology<K>& reference,
                                                              Centerline_topology<K>& built,
                                                              const Initial_mesh_parameters& parameters,
                                                              std::size_t max_rounds)
@@ -157,6 +159,15 @@ Validity_repair_report repair_unexplained_self_intersections(const Centerline_to
     auto label_of = [&](face f) { return labels[polygon[to_polygon[std::size_t(f)]]]; };
     const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
     std::map<std::size_t, std::set<std::size_t>> doomed; // link -> chain indices to remove
+    std::set<std::size_t> contract;                       // sample-less links between junctions
+    auto branching = [&](std::size_t n) { return built.nodes[n].links.size() >= 2; };
+    // A link without cross-sections between two junctions, or from a junction to a leaf (a stub
+    // whose cap runs into the junction): the junctions become one, the stub goes.
+    auto bare_link = [&](std::size_t l) {
+      const auto& L = built.links[l];
+      return L.samples.empty() && !L.closes_cycle && branching(L.source) &&
+             (branching(L.target) || built.nodes[L.target].links.size() == 1);
+    };
     report.unexplained_pairs = 0;
     for(std::size_t i = 0; i < pairs.size(); ++i)
     {
@@ -165,6 +176,12 @@ Validity_repair_report repair_unexplained_self_intersections(const Centerline_to
       // A junction polyhedron meeting a link of its own: the link's nearest cross-section to
       // the node goes, so the tube leaves the junction straighter and its ring stands further out.
       const Tube_face_label la = label_of(pairs[i].first), lb = label_of(pairs[i].second);
+      for(const Tube_face_label& x : {la, lb})
+        if(x.link >= 0 && bare_link(std::size_t(x.link))) contract.insert(std::size_t(x.link));
+      if(la.kind == Tube_face_kind::JUNCTION && lb.kind == Tube_face_kind::JUNCTION && la.node >= 0 && lb.node >= 0)
+        for(std::size_t l : built.nodes[std::size_t(la.node)].links)
+          if(bare_link(l) && (built.links[l].source == std::size_t(lb.node) || built.links[l].target == std::size_t(lb.node)))
+            contract.insert(l);
       for(const auto& xy : {std::make_pair(la, lb), std::make_pair(lb, la)})
       {
         if(xy.first.kind != Tube_face_kind::JUNCTION || xy.first.node < 0 || xy.second.link < 0) continue;
@@ -185,13 +202,25 @@ Validity_repair_report repair_unexplained_self_intersections(const Centerline_to
           doomed[o.link].insert(std::min(std::max<std::size_t>(o.sample, 1), n));
         }
     }
-    if(doomed.empty()) return report;
+    if(doomed.empty() && contract.empty()) return report;
     for(const auto& d : doomed)
     {
       auto& samples = built.links[d.first].samples;
       for(auto it = d.second.rbegin(); it != d.second.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
       report.removed_samples += d.second.size();
       report.links.insert(d.first);
+    }
+    if(!contract.empty())
+    {
+      // Link numbers change: what was said of links so far refers to the old numbering.
+      const std::vector<std::size_t> ls(contract.begin(), contract.end());
+      Thinning_parameters none_;
+      Thinning_report ignored;
+      const std::size_t merged = Centerline_thinner<K>(built, none_, ignored).merge_link_targets(ls);
+      Centerline_thinner<K>(reference, none_, ignored).merge_link_targets(ls);
+      report.merged_nodes += merged;
+      report.links.clear();
+      verdict.clear();
     }
   }
   return report;
