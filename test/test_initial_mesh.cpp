@@ -316,21 +316,11 @@ TEST_CASE("straight tube: face labels and vertex origins", "[initial_mesh][label
 // 2. The furcation suite through the pipeline.
 //
 // Accuracy target (DESIGN 7 / the issue): mean relative deviation <= 0.08 and 95th percentile <= 0.25,
-// in both directions. Three fixtures miss it today (reported to the lead, figures of 2026-12-12,
-// default parameters, 20000 samples per direction):
-//   furcation16       mesh->ideal mean 0.0752 p95 0.418 | ideal->mesh mean 0.0851 p95 0.386
-//   fan8_coplanar     mesh->ideal mean 0.0704 p95 0.373 | ideal->mesh mean 0.0758 p95 0.347
-//   close_furcations  mesh->ideal mean 0.1216 p95 0.633 | ideal->mesh mean 0.0847 p95 0.444
-// They are held to their present figures (+ about 5 %) here, so a regression still fails, and to the
-// target in the [!mayfail] test below, which shows them as failing until the junctions improve.
+// in both directions, on every fixture of the suite before any refinement (since the terminal rings
+// of junctions stand on the first segment, the 16-furcation reaches p95 0.10 and close_furcations 0.16).
 namespace {
 struct Accuracy_bounds { double m2i_mean, m2i_p95, i2m_mean, i2m_p95; };
 const Accuracy_bounds target{0.08, 0.25, 0.08, 0.25};
-const std::map<std::string, Accuracy_bounds> known_misses = {
-  {"furcation16", {0.08, 0.44, 0.09, 0.41}},
-  {"fan8_coplanar", {0.075, 0.39, 0.08, 0.365}},
-  {"close_furcations", {0.128, 0.665, 0.089, 0.465}},
-};
 void check_accuracy(const std::string& name, const CGAL_tubes::Tube_accuracy& a, const Accuracy_bounds& b)
 {
   INFO(name << ": mesh->ideal rel mean " << a.mesh_to_ideal_rel.mean << " p95 " << a.mesh_to_ideal_rel.p95 << " max "
@@ -354,20 +344,10 @@ TEST_CASE("furcation suite through make_tube_mesh: valid, genus 0 per tree, accu
     // Valid as built: the validity repair (which trades accuracy) is not what makes them pass.
     CHECK(run.report.repair.removed_samples == 0);
     REQUIRE(run.report.has_accuracy);
-    const auto known = known_misses.find(name);
-    check_accuracy(name, run.report.accuracy, known == known_misses.end() ? target : known->second);
+    check_accuracy(name, run.report.accuracy, target);
   }
 }
 
-TEST_CASE("furcation suite: the fixtures that miss the accuracy target", "[initial_mesh][pipeline][!mayfail]")
-{
-  for(const auto& k : known_misses)
-  {
-    const Pipeline_run run = run_pipeline(k.first, true);
-    REQUIRE(run.report.has_accuracy);
-    check_accuracy(k.first, run.report.accuracy, target);
-  }
-}
 
 // ------------------------------------------------------------------------------------------------
 // 3. Random trees.

@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -455,6 +456,33 @@ TEST_CASE("a leaf removal leaves a degree-2 node: it becomes an intermediate sam
   // No sphere any more: the straight tube keeps all of its 24 intermediate samples + the old node.
   CHECK(t.links[0].samples.size() == 23);
   CHECK(rep.samples_before - rep.samples_after == rep.removed_total());
+}
+
+TEST_CASE("leaf stubs covered by a sibling stub's ball are dropped, the others kept", "[thinning]")
+{
+  // SWC files list neurite stubs that start at one point: without intermediate samples, a stub whose
+  // end ball lies in a sibling stub's end ball has its whole round cone inside the sibling's.
+  fixtures::detail::Builder<Epick> b("stubs");
+  const std::size_t r = b.root(V3{0, 0, -6}, 1.0);
+  const std::size_t n = b.straight(r, V3{0, 0, 0}, 1.0);
+  b.straight(n, V3{0, 0, 6}, 1.0);
+  b.straight(n, V3{3, 0, 0}, 0.5, 1);   // A: kept
+  b.straight(n, V3{3, 0, 0}, 0.5, 1);   // B: the same ball as A, dropped (the first is kept)
+  b.straight(n, V3{3, 0.1, 0}, 0.1, 1); // C: inside A's ball (0.1 + 0.1 <= 0.5), dropped
+  b.straight(n, V3{3, 1, 0}, 0.3, 1);   // D: 1 + 0.3 > 0.5, kept
+  auto t = topology_of(b.done(1, 6, {5}));
+  REQUIRE(t.links.size() == 6);
+  const auto rep = CGAL_tubes::thin_centerline(t);
+  CHECK(rep.removed_leaf_branches == 2);
+  CHECK(rep.removed_leaves == 2);
+  CHECK(t.links.size() == 4);
+  REQUIRE(t.trees.size() == 1);
+  std::vector<double> stub_radii;
+  for(const auto& L : t.links)
+    if(L.samples.empty() && t.nodes[L.target].links.size() == 1)
+      stub_radii.push_back(CGAL::to_double(t.nodes[L.target].sample.radius));
+  std::sort(stub_radii.begin(), stub_radii.end());
+  CHECK(stub_radii == std::vector<double>{0.3, 0.5});
 }
 
 TEST_CASE("a root leaf inside the sphere of the first furcation disappears", "[thinning]")

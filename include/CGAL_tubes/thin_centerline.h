@@ -315,6 +315,40 @@ private:
     return true;
   }
 
+  // A leaf branch without intermediate samples whose end ball lies inside the end ball of a sibling
+  // leaf branch of the same kind: its round cone lies inside the sibling's (both are hulls of the
+  // same node ball and a ball containing the other), so dropping it leaves the union unchanged.
+  // SWC files list neurite stubs that start at one point this way; meshed apart they would be
+  // tubes leaving the node in exactly the same direction.
+  bool try_remove_covered_leaf(std::size_t P, std::size_t l)
+  {
+    const auto& L = topo.links[l];
+    const std::size_t T = L.target;
+    if(T == P || !L.samples.empty() || topo.nodes[T].links.size() != 1 || L.closes_cycle) return false;
+    const Vec3d c = centre(T);
+    const double r = CGAL::to_double(topo.nodes[T].sample.radius);
+    for(std::size_t m : topo.children(P))
+    {
+      const auto& M = topo.links[m];
+      const std::size_t U = M.target;
+      if(m == l || U == P || !M.samples.empty() || topo.nodes[U].links.size() != 1) continue;
+      const Vec3d d = sub(centre(U), c);
+      const double R = CGAL::to_double(topo.nodes[U].sample.radius);
+      // Ties (the same ball twice) keep the first link.
+      if(std::sqrt(dot3(d, d)) + r <= R && (r < R || m < l))
+      {
+        report.removed_leaves += 1;
+        ++report.removed_leaf_branches;
+        erase_link_from(P, l);
+        topo.nodes[T].links.clear();
+        link_alive[l] = 0;
+        node_alive[T] = 0;
+        return true;
+      }
+    }
+    return false;
+  }
+
   // The symmetric case at the top of a tree: a root leaf inside its child's sphere disappears and
   // the branching node becomes the root.
   bool try_remove_root_leaf(std::size_t P, std::vector<std::size_t>& roots)
@@ -379,6 +413,13 @@ private:
             if(try_collapse_child(P, l)) { again = changed = true; removed_leaf |= leaf; break; }
           }
           if(!again && try_remove_root_leaf(P, roots)) again = changed = true;
+        }
+        // Not only at nodes with an influence sphere: coincident stubs leave any node.
+        for(bool again = true; again;)
+        {
+          again = false;
+          for(std::size_t l : topo.children(P))
+            if(try_remove_covered_leaf(P, l)) { again = changed = removed_leaf = true; break; }
         }
         if(removed_leaf) try_dissolve(P);
       }
@@ -463,7 +504,9 @@ private:
      cross-section meets the sphere is inside it: a leaf branch disappears; otherwise the child node
      is merged into the parent node and its children are re-attached to it. A root leaf inside its
      child's sphere disappears likewise (the branching node becomes the root); a node left with one
-     parent and one child becomes an intermediate sample. Repeated until stable; links that close a
+     parent and one child becomes an intermediate sample. At any node, a leaf branch without
+     intermediate samples whose end ball lies inside a sibling leaf's end ball is dropped (its
+     tube lies inside the sibling's: the union is unchanged). Repeated until stable; links that close a
      cycle are never restructured across. Trees are then rebuilt with `orient_from_roots()` from the
      existing roots.
   2. Every link: intermediate samples whose disk meets the sphere of either end node are removed;
