@@ -807,6 +807,29 @@ std::string status_line(const Result& r)
   return r.err.substr(0, std::min<std::size_t>(nl, 110));
 }
 
+// An independent reader (CGAL's) loads the OFF as a closed manifold simplex mesh (every vertex of
+// degree 3) and the STL soup as a closed manifold that orients without splitting.
+void read_back(const std::string& off, const std::string& stl, Mesh_row& row)
+{
+  Mesh m, sm;
+  const Mesh_check c = read_indexed(off, m);
+  CHECK(c.read);
+  CHECK(c.valid);
+  CHECK(c.closed);
+  CHECK(c.manifold);
+  CHECK(c.min_degree == 3);
+  CHECK(c.max_degree == 3);
+  row.off_ok = c.read && c.valid && c.closed && c.manifold;
+  bool no_split = false;
+  const Mesh_check s = read_stl(stl, sm, &no_split);
+  CHECK(s.read);
+  CHECK(s.valid);
+  CHECK(s.closed);
+  CHECK(s.manifold);
+  CHECK(no_split);
+  row.stl_ok = s.read && s.valid && s.closed && s.manifold && no_split;
+}
+
 void mesh_files(const std::vector<std::string>& files)
 {
   Temp_dir dir;
@@ -824,27 +847,10 @@ void mesh_files(const std::vector<std::string>& files)
     CHECK((r.code == 0 || (r.code == 3 && row.status.rfind("crossing_branches: branches of the input overlap", 0) == 0)));
     if(r.code == 0)
     {
-      Mesh m;
-      const Mesh_check c = read_indexed(off, m);
-      CHECK(c.read);
-      CHECK(c.valid);
-      CHECK(c.closed);
-      CHECK(c.manifold);
-      CHECK(c.min_degree == 3);
-      CHECK(c.max_degree == 3);
-      row.off_ok = c.read && c.valid && c.closed && c.manifold;
       const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--quiet"}, dir);
       INFO(rs.all());
       CHECK(rs.code == 0);
-      Mesh sm;
-      bool no_split = false;
-      const Mesh_check s = read_stl(stl, sm, &no_split);
-      CHECK(s.read);
-      CHECK(s.valid);
-      CHECK(s.closed);
-      CHECK(s.manifold);
-      CHECK(no_split);
-      row.stl_ok = s.read && s.valid && s.closed && s.manifold && no_split;
+      read_back(off, stl, row);
     }
     else
     {
@@ -865,21 +871,7 @@ void mesh_files(const std::vector<std::string>& files)
         rows.push_back(row);
         continue;
       }
-      Mesh m, sm;
-      const Mesh_check c = read_indexed(off, m);
-      bool no_split = false;
-      const Mesh_check s = read_stl(stl, sm, &no_split);
-      CHECK(c.read);
-      CHECK(c.valid);
-      CHECK(c.closed);
-      CHECK(c.manifold);
-      CHECK(c.min_degree == 3);
-      CHECK(c.max_degree == 3);
-      CHECK(s.read);
-      CHECK(s.closed);
-      CHECK(s.manifold);
-      row.off_ok = c.read && c.valid && c.closed && c.manifold;
-      row.stl_ok = s.read && s.closed && s.manifold;
+      read_back(off, stl, row);
     }
     fs::remove(off);
     fs::remove(stl);

@@ -233,10 +233,7 @@ public:
         if(M.source == T) M.source = P; else M.target = P;
         topo.nodes[P].links.push_back(m);
       }
-      erase_link_from(P, l);
-      topo.nodes[T].links.clear();
-      link_alive[l] = 0;
-      node_alive[T] = 0;
+      drop_link_and_end(P, l, T);
       ++merged;
       // A dropped leaf can leave P with one parent and one child: no branching point any more.
       if(topo.nodes[P].links.size() == 2) try_dissolve(P);
@@ -270,6 +267,14 @@ private:
   {
     auto& v = topo.nodes[n].links;
     v.erase(std::remove(v.begin(), v.end(), l), v.end());
+  }
+  // Link l leaves node P; its other end T goes with it (T's remaining links are already elsewhere).
+  void drop_link_and_end(std::size_t P, std::size_t l, std::size_t T)
+  {
+    erase_link_from(P, l);
+    topo.nodes[T].links.clear();
+    link_alive[l] = 0;
+    node_alive[T] = 0;
   }
 
   // Paper Fig. 1a: a child branch whose end cross-section meets the parent's influence sphere is
@@ -308,10 +313,7 @@ private:
       report.removed_child_branches += mid + 1;
       ++report.merged_nodes;
     }
-    erase_link_from(P, l);
-    topo.nodes[T].links.clear();
-    link_alive[l] = 0;
-    node_alive[T] = 0;
+    drop_link_and_end(P, l, T);
     return true;
   }
 
@@ -339,10 +341,7 @@ private:
       {
         report.removed_leaves += 1;
         ++report.removed_leaf_branches;
-        erase_link_from(P, l);
-        topo.nodes[T].links.clear();
-        link_alive[l] = 0;
-        node_alive[T] = 0;
+        drop_link_and_end(P, l, T);
         return true;
       }
     }
@@ -360,10 +359,7 @@ private:
     if(!meets_sphere(topo.nodes[G].sample, P)) return false;
     report.removed_leaves += topo.links[a].samples.size() + 1;
     ++report.removed_leaf_branches;
-    erase_link_from(P, a);
-    topo.nodes[G].links.clear();
-    link_alive[a] = 0;
-    node_alive[G] = 0;
+    drop_link_and_end(P, a, G);
     topo.nodes[P].parent_link = none;
     for(std::size_t& r : roots) if(r == G) r = P;
     return true;
