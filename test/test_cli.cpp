@@ -712,6 +712,34 @@ TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli]
   CHECK(json.find("\"accuracy\": null") != std::string::npos);    // --no-accuracy
 }
 
+TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][repair]")
+{
+  // A thin tube turning by about 147 degrees where its radius halves: its tubes do not overlap, but
+  // the strips around the corner intersect unless the repair removes the cross-sections there.
+  Temp_dir dir;
+  spit(dir / "corner.swc", "# sharp corner\n1 3 0 0 0 0.275 -1\n2 3 2 0 0 0.275 1\n3 3 4 0 0 0.275 2\n"
+                           "4 3 5.8 0 0 0.14 3\n5 3 3.9542 1.199 0 0.275 4\n6 3 1.9542 2.199 0 0.275 5\n");
+  const Result off = run({"mesh", dir / "corner.swc", "-o", dir / "plain.off", "--repair-rounds", "0",
+                          "--no-accuracy", "--report", dir / "plain.json"}, dir);
+  INFO(off.all());
+  CHECK(off.code == 3);
+  CHECK(off.all().find("validation_failed") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "plain.off"));
+  CHECK(slurp(dir / "plain.json").find("\"repair\": {\"rounds\": 0, \"removed_samples\": 0") != std::string::npos);
+  const Result on = run({"mesh", dir / "corner.swc", "-o", dir / "repaired.off", "--no-accuracy",
+                         "--report", dir / "repaired.json"}, dir);
+  INFO(on.all());
+  CHECK(on.code == 0);
+  CHECK(on.all().find("after removing") != std::string::npos);
+  CHECK(slurp(dir / "repaired.json").find("\"removed_samples\": 0") == std::string::npos);
+  Mesh mesh;
+  const Mesh_check c = read_indexed(dir / "repaired.off", mesh);
+  CHECK(c.closed);
+  CHECK(c.min_degree == 3);
+  CHECK(c.max_degree == 3);
+  CHECK(run({"mesh", dir / "corner.swc", "-o", dir / "x.off", "--repair-rounds", "many"}, dir).code == 1);
+}
+
 // =============================================================================================
 // 4. no partial or clobbered output
 

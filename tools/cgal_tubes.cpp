@@ -48,6 +48,8 @@ const char* usage_text =
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
+  "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
+  "                           mesh intersects itself without an overlap of the input (default 8; 0: off)\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
   "  --triangulate            write the triangulation instead of the simplex mesh (.off .obj .ply .vtp)\n"
   "  --keep-invalid           write the mesh even when a validation check fails (exit code stays 3)\n"
@@ -122,6 +124,7 @@ Arguments parse(int argc, char** argv)
     }
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
+    else if(arg == "--repair-rounds") a.mesh.repair_rounds = count(arg, value());
     else if(arg == "--triangulate") a.triangulate = true;
     else if(arg == "--keep-invalid") a.keep_invalid = true;
     else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;
