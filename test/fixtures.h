@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -473,6 +474,25 @@ Fixture<K> make(const std::string& name)
      name.find_first_not_of("0123456789", 7) == std::string::npos)
     return random_tree<K>(static_cast<unsigned>(std::stoul(name.substr(7))));
   throw std::invalid_argument("fixtures::make: unknown fixture '" + name + "'");
+}
+
+/*!
+  \brief A graph of separate polylines, each given as samples (x, y, z, r) joined in order: small
+  hand-made inputs (a sharp corner, two crossing tubes) for tests that need no fixture metadata.
+*/
+template <typename K>
+CGAL_tubes::Centerline_graph<K> polyline_graph(const std::vector<std::vector<std::array<double, 4>>>& polylines)
+{
+  CGAL_tubes::Centerline_graph<K> g;
+  for(const auto& line : polylines)
+    for(std::size_t i = 0; i < line.size(); ++i)
+    {
+      const auto v = add_vertex(g);
+      g[v].point = typename K::Point_3(line[i][0], line[i][1], line[i][2]);
+      g[v].radius = line[i][3];
+      if(i > 0) add_edge(v - 1, v, g);
+    }
+  return g;
 }
 
 } // namespace fixtures

@@ -665,14 +665,7 @@ namespace {
 // A chain of samples (x, y, z, r) as a one-tree topology.
 CGAL_tubes::Centerline_topology<Epick> chain_topology(const std::vector<std::array<double, 4>>& samples)
 {
-  CGAL_tubes::Centerline_graph<Epick> g;
-  for(std::size_t i = 0; i < samples.size(); ++i)
-  {
-    const auto v = add_vertex(g);
-    g[v].point = Epick::Point_3(samples[i][0], samples[i][1], samples[i][2]);
-    g[v].radius = samples[i][3];
-    if(i > 0) add_edge(i - 1, i, g);
-  }
+  const auto g = fixtures::polyline_graph<Epick>({samples});
   return CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
                                               CGAL_tubes::centerline_radius_map(g));
 }

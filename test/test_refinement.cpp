@@ -849,18 +849,8 @@ TEST_CASE("refinement leaves an already self-intersecting mesh unmoved", "[refin
 {
   // Two straight tubes crossing at the origin, as two trees: the initial mesh intersects itself
   // where the input overlaps, so no step could be checked against new intersections.
-  CGAL_tubes::Centerline_graph<Epick> g;
-  const double pts[6][3] = {{-5, 0, 0}, {0, 0, 0}, {5, 0, 0}, {0, -5, 0.2}, {0, 0, 0.2}, {0, 5, 0.2}};
-  for(const auto& p : pts)
-  {
-    const auto v = add_vertex(g);
-    g[v].point = Epick::Point_3(p[0], p[1], p[2]);
-    g[v].radius = 1;
-  }
-  add_edge(0, 1, g);
-  add_edge(1, 2, g);
-  add_edge(3, 4, g);
-  add_edge(4, 5, g);
+  const auto g = fixtures::polyline_graph<Epick>({{{-5, 0, 0, 1}, {0, 0, 0, 1}, {5, 0, 0, 1}},
+                                                   {{0, -5, 0.2, 1}, {0, 0, 0.2, 1}, {0, 5, 0.2, 1}}});
   const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
                                                          CGAL_tubes::centerline_radius_map(g));
   CGAL_tubes::Tube_meshing_parameters p;

@@ -293,7 +293,8 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   if(!is_empty(mesh)) clear(mesh);
   auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
   auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
-  // The repair works on a copy: `thinned` stays the reference for what overlaps in the input.
+  // The repair removes cross-sections from a copy only: `thinned` stays the reference for what
+  // overlaps in the input (junction merges are applied to both, so their numbering agrees).
   Centerline_topology<Kernel> built = thinned;
   if(parameters.repair_rounds > 0)
   {

@@ -226,13 +226,7 @@ public:
       if(l >= topo.links.size() || !link_alive[l] || topo.links[l].closes_cycle) continue;
       const std::size_t P = topo.links[l].source, T = topo.links[l].target;
       if(P == T || !node_alive[P] || !node_alive[T] || has_cycle_link(T)) continue;
-      for(std::size_t m : topo.nodes[T].links)
-      {
-        if(m == l) continue;
-        auto& M = topo.links[m];
-        if(M.source == T) M.source = P; else M.target = P;
-        topo.nodes[P].links.push_back(m);
-      }
+      reattach_links(T, P, l);
       drop_link_and_end(P, l, T);
       ++merged;
       // A dropped leaf can leave P with one parent and one child: no branching point any more.
@@ -268,6 +262,17 @@ private:
     auto& v = topo.nodes[n].links;
     v.erase(std::remove(v.begin(), v.end(), l), v.end());
   }
+  // T's links other than l move to P, in order, appended after P's own (T is about to merge into P).
+  void reattach_links(std::size_t T, std::size_t P, std::size_t l)
+  {
+    for(std::size_t m : topo.nodes[T].links)
+    {
+      if(m == l) continue;
+      auto& M = topo.links[m];
+      if(M.source == T) M.source = P; else M.target = P;
+      topo.nodes[P].links.push_back(m);
+    }
+  }
   // Link l leaves node P; its other end T goes with it (T's remaining links are already elsewhere).
   void drop_link_and_end(std::size_t P, std::size_t l, std::size_t T)
   {
@@ -302,14 +307,7 @@ private:
     }
     else
     {
-      // Re-attach T's children to P, parent link first order preserved (appended after P's).
-      for(std::size_t m : topo.nodes[T].links)
-      {
-        if(m == l) continue;
-        auto& M = topo.links[m];
-        if(M.source == T) M.source = P; else M.target = P;
-        topo.nodes[P].links.push_back(m);
-      }
+      reattach_links(T, P, l);
       report.removed_child_branches += mid + 1;
       ++report.merged_nodes;
     }

@@ -102,16 +102,17 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
   };
   const std::vector<Tube_segment> sa = segments(a), sb = a == b ? sa : segments(b);
   // Junction zones: centre and radius of each node the two links share.
+  // The radius of link l's first cross-section away from its end node n (chains have >= 2 samples).
+  auto next_radius = [&](const std::vector<Tube_segment>& s, std::size_t l, std::size_t n) {
+    return n == t.links[l].source ? s.front().r1 : s.back().r0;
+  };
   std::vector<std::pair<Vec3d, double>> zones;
   for(std::size_t na : {t.links[a].source, t.links[a].target})
     for(std::size_t nb : {t.links[b].source, t.links[b].target})
       if(a != b && na == nb && t.nodes[na].links.size() >= 2)
       {
-        double r = CGAL::to_double(t.nodes[na].sample.radius);
-        for(const auto* s : {&sa, &sb})
-          if(!s->empty())
-            r = std::max({r, s == &sa ? (na == t.links[a].source ? sa.front().r1 : sa.back().r0)
-                                      : (nb == t.links[b].source ? sb.front().r1 : sb.back().r0)});
+        const double r = std::max({CGAL::to_double(t.nodes[na].sample.radius), next_radius(sa, a, na),
+                                   next_radius(sb, b, na)});
         zones.push_back({v(t.nodes[na].sample.point), 2.5 * r});
       }
   // The parameter intervals of a segment outside every zone (at most two per zone crossing).

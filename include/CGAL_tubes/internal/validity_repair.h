@@ -114,7 +114,7 @@ struct Validity_repair_report
   std::size_t rounds = 0;            ///< builds checked (0: repair off)
   std::size_t removed_samples = 0;   ///< cross-sections removed in all
   std::size_t merged_nodes = 0;      ///< junctions merged into a neighbour (a link without samples between them)
-  std::set<std::size_t> links;       ///< links that lost cross-sections
+  std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
 
@@ -122,7 +122,10 @@ struct Validity_repair_report
   Builds the initial mesh of `built` (a copy of the thinned topology) into a scratch mesh, finds
   the triangle pairs that intersect where `reference` (the thinned topology, before any repair)
   has no overlap, and removes the interior cross-sections their vertices came from; then again,
-  at most `max_rounds` times. Link and node indices never change, so labels stay meaningful.
+  at most `max_rounds` times. Where the faces belong to a link without cross-sections between two
+  junctions, or to a stub from a junction to a leaf, the junctions become one or the stub goes: in
+  both topologies alike, so their numbering stays the same and `reference` still tells what
+  overlaps. The final mesh is left to the caller, who builds it from `built`.
 */
 template <typename K>
 Validity_repair_report repair_unexplained_self_intersections(Centerline_topology<K>& reference,
@@ -173,8 +176,6 @@ Validity_repair_report repair_unexplained_self_intersections(Centerline_topology
     {
       if(c.is_explained[i]) continue;
       ++report.unexplained_pairs;
-      // A junction polyhedron meeting a link of its own: the link's nearest cross-section to
-      // the node goes, so the tube leaves the junction straighter and its ring stands further out.
       const Tube_face_label la = label_of(pairs[i].first), lb = label_of(pairs[i].second);
       for(const Tube_face_label& x : {la, lb})
         if(x.link >= 0 && bare_link(std::size_t(x.link))) contract.insert(std::size_t(x.link));
@@ -182,6 +183,8 @@ Validity_repair_report repair_unexplained_self_intersections(Centerline_topology
         for(std::size_t l : built.nodes[std::size_t(la.node)].links)
           if(bare_link(l) && (built.links[l].source == std::size_t(lb.node) || built.links[l].target == std::size_t(lb.node)))
             contract.insert(l);
+      // A junction polyhedron meeting a link of its own: the link's nearest cross-section to
+      // the node goes, so the tube leaves the junction straighter and its ring stands further out.
       for(const auto& xy : {std::make_pair(la, lb), std::make_pair(lb, la)})
       {
         if(xy.first.kind != Tube_face_kind::JUNCTION || xy.first.node < 0 || xy.second.link < 0) continue;
@@ -214,10 +217,10 @@ Validity_repair_report repair_unexplained_self_intersections(Centerline_topology
     {
       // Link numbers change: what was said of links so far refers to the old numbering.
       const std::vector<std::size_t> ls(contract.begin(), contract.end());
-      Thinning_parameters none_;
+      const Thinning_parameters unused;
       Thinning_report ignored;
-      const std::size_t merged = Centerline_thinner<K>(built, none_, ignored).merge_link_targets(ls);
-      Centerline_thinner<K>(reference, none_, ignored).merge_link_targets(ls);
+      const std::size_t merged = Centerline_thinner<K>(built, unused, ignored).merge_link_targets(ls);
+      Centerline_thinner<K>(reference, unused, ignored).merge_link_targets(ls);
       report.merged_nodes += merged;
       report.links.clear();
       verdict.clear();
