@@ -5,6 +5,7 @@
 
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/accuracy.h>
 #include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
 #include <CGAL_tubes/make_tube_mesh.h>
@@ -790,6 +791,60 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   CHECK(mean2 / double(n2) == Approx(1).margin(0.02));
 }
 
+TEST_CASE("the surface fit lets a tube's facets straddle the ideal surface", "[refine][centerline]")
+{
+  // A straight tube of 8-vertex rings: with its vertices on the ideal surface (pinned), every
+  // facet lies inside it; the fit lifts the vertices so that the facets straddle it, and the mean
+  // deviation of the surface (not of the vertices) drops. Sequential and TBB runs agree exactly.
+  CGAL_tubes::Centerline_graph<Epick> g;
+  const double length = 6;
+  const auto a = add_vertex(g), b = add_vertex(g);
+  g[a].point = Epick::Point_3(0, 0, 0);
+  g[b].point = Epick::Point_3(0, 0, length);
+  g[a].radius = g[b].radius = 1;
+  add_edge(a, b, g);
+  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                         CGAL_tubes::centerline_radius_map(g));
+  const auto ideal = std::make_shared<const CGAL_tubes::Ideal_tube_surface<Epick>>(topo);
+  auto run = [&](bool fit, bool parallel, double& mean_radius) {
+    Epick_SM mesh;
+    simplex_tube(mesh, 8, 13, length, 1.0);
+    CGAL_tubes::Centerline_external_force<Epick> force(ideal, true);
+    force.set_surface_fit(fit);
+    CGAL_tubes::Refinement_parameters p;
+    p.alpha = 0;
+    p.beta = 0.5;
+    p.gamma = 0.4;
+    p.parallel = parallel;
+    const auto r = CGAL_tubes::refine_tube_mesh(mesh, force, p);
+    CHECK(r.valid);
+    CHECK(r.converged);
+    mean_radius = 0;
+    std::size_t n = 0;
+    for(const auto& q : positions(mesh))
+      if(q.z() > 0.25 * length && q.z() < 0.75 * length) { mean_radius += std::hypot(q.x(), q.y()); ++n; }
+    mean_radius /= double(n);
+    Epick_SM tm;
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, tm));
+    return std::make_pair(CGAL_tubes::compute_tube_accuracy(tm, *ideal, 20000), positions(mesh));
+  };
+  double r_pinned = 0, r_fit = 0, r_fit_parallel = 0;
+  const auto pinned = run(false, false, r_pinned);
+  const auto fit = run(true, false, r_fit);
+  const auto fit_parallel = run(true, true, r_fit_parallel);
+  INFO("mean vertex radius pinned " << r_pinned << " fit " << r_fit << "; mean deviation pinned "
+       << pinned.first.mesh_to_ideal_rel.mean << " / " << pinned.first.ideal_to_mesh_rel.mean << " fit "
+       << fit.first.mesh_to_ideal_rel.mean << " / " << fit.first.ideal_to_mesh_rel.mean);
+  CHECK(r_pinned == Approx(1).margin(0.005));
+  // The chords of an 8-gon sag by 1 - cos(22.5 deg) = 0.076: straddling lifts the vertices by
+  // several percent, but never past that sag.
+  CHECK(r_fit > 1.02);
+  CHECK(r_fit < 1.076);
+  CHECK(fit.first.mesh_to_ideal_rel.mean < 0.7 * pinned.first.mesh_to_ideal_rel.mean);
+  CHECK(fit.first.ideal_to_mesh_rel.mean < 0.7 * pinned.first.ideal_to_mesh_rel.mean);
+  CHECK(fit.second == fit_parallel.second);
+}
+
 TEST_CASE("refining stage-1 meshes of furcations keeps them valid and at least as accurate", "[refine][pipeline]")
 {
   // Stage 0 + 1 + 2 through the pipeline on real junction meshes (n-gon junction faces, caps):
@@ -815,10 +870,10 @@ TEST_CASE("refining stage-1 meshes of furcations keeps them valid and at least a
   CHECK(report.valid());
   CHECK(report.refinement.valid);
   CHECK(report.refinement.converged);
-  // Stage 1 already puts every vertex on the offset surface the force aims at, so stage 2 only
-  // moves junction and corner vertices: the accuracy must not get worse (1 % for sampling noise).
-  CHECK(a1.mesh_to_ideal_rel.mean + a1.ideal_to_mesh_rel.mean <= 1.01 * (a0.mesh_to_ideal_rel.mean + a0.ideal_to_mesh_rel.mean));
-  CHECK(a1.mesh_to_ideal_rel.p95 + a1.ideal_to_mesh_rel.p95 <= 1.01 * (a0.mesh_to_ideal_rel.p95 + a0.ideal_to_mesh_rel.p95));
+  // The surface fit must improve the mean deviation in both directions, and the p95.
+  CHECK(a1.mesh_to_ideal_rel.mean < a0.mesh_to_ideal_rel.mean);
+  CHECK(a1.ideal_to_mesh_rel.mean < a0.ideal_to_mesh_rel.mean);
+  CHECK(a1.mesh_to_ideal_rel.p95 + a1.ideal_to_mesh_rel.p95 < a0.mesh_to_ideal_rel.p95 + a0.ideal_to_mesh_rel.p95);
   CHECK(all_degree_3(mesh));
   CHECK(CGAL::is_closed(mesh));
 }

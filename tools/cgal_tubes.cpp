@@ -42,8 +42,9 @@ const char* usage_text =
   "  -o, --output FILE        .off .obj .ply (polygons; triangles with --triangulate), .stl (triangles), .vtp\n"
   "  --iterations N           refinement iterations at most (stage 2; default 50, stops when converged;\n"
   "                           0: the initial mesh of stage 1 only)\n"
-  "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.3, 0.65, 1;\n"
+  "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.5, 0.4, 1;\n"
   "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
+  "  --fit F                  stage 2 fits the surface (default) or its vertices to the ideal surface\n"
   "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
@@ -114,6 +115,12 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
     else if(arg == "--gamma") a.mesh.refinement.gamma = number(arg, value());
     else if(arg == "--rigidity") a.mesh.refinement.rigidity = count(arg, value());
+    else if(arg == "--fit")
+    {
+      const std::string how = value();
+      if(how != "surface" && how != "vertices") throw Usage_error("--fit takes surface or vertices, got '" + how + "'");
+      a.mesh.fit_surface = how == "surface";
+    }
     else if(arg == "--resolution")
     {
       const std::string name = value();

@@ -20,10 +20,12 @@
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 namespace CGAL_tubes {
 
@@ -53,9 +55,10 @@ public:
     : surface_(std::move(surface)), normal_only_(normal_only)
   {}
 
-  /// Returns the force at `p` with unit normal `n` (the index is unused).
-  Vector_3 operator()(const Point_3& p, const Vector_3& n, std::size_t /*i*/) const
+  /// Returns the force at `p` with unit normal `n` (`i` is used by the surface fit only).
+  Vector_3 operator()(const Point_3& p, const Vector_3& n, std::size_t i) const
   {
+    if(surface_fit_) return fit_step(n, i);
     const auto q = surface_->query(p);
     if(!std::isfinite(CGAL::to_double(q.signed_distance))) return Vector_3(0, 0, 0); // no cone
     Vector_3 f = q.closest - p;
@@ -73,8 +76,105 @@ public:
     return normal_only_ ? (f * n) * n : f;
   }
 
-  /// Sets the target offset, in local radii outside the ideal surface (0 = on it).
+  /*!
+    \brief With the surface fit on, gathers what the steps of the iteration about to run need (the
+    optional member of the `ExternalForce` concept; `refine_tube_mesh()` calls it from one thread).
+
+    The fit pulls the surface, not the vertices, to the ideal surface: the vertices' own distances
+    say little once they lie on it, since the flat facets between them cut inside a convex tube
+    and bridge over a concave crease. Each face is fanned from its centroid c (the output's own
+    diagonals depend on the geometry; the fan is close to them and independent of it); on each
+    triangle (c, v_j, v_j+1) the signed distance d and its gradient g (the unit normal of the
+    ideal surface at the closest point) are sampled at the three degree-2 quadrature points,
+    weighted by a third of the triangle's area. A sample's barycentric weight for face vertex v_m
+    is lambda_m = b_c / k + b_j [m = j] + b_j+1 [m = j+1]. Moving a vertex by delta along its
+    normal n changes d by about lambda delta (n.g); each vertex takes the delta that, applied to
+    it and the vertices around it alike, minimises the weighted squared distances of its samples:
+      delta = -sum(w lambda d (n.g)) / sum(w lambda (n.g)^2)
+    (a Gauss-Newton step that cannot overshoot on a smooth mode, since the lambdas of a sample sum
+    to 1). Weighting by n.g keeps a vertex whose normal runs along the surface (at a crease) from
+    chasing distances it cannot change. Per vertex the sums are kept as b = sum(w lambda d g) and
+    M = sum(w lambda g g^T), so that the call operator gets delta = -n.b / n^T M n for its n.
+  */
+  void begin_iteration(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                       bool parallel) const
+  {
+    if(!surface_fit_) return;
+    // Quadrature points of a triangle (c, a, b): barycentrics (2/3, 1/6, 1/6) and permutations.
+    static constexpr double bary[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
+    std::vector<std::size_t> first(faces.size() + 1, 0);
+    for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + 3 * faces[f].size();
+    struct Sample { double w, d; std::array<double, 3> g; };
+    std::vector<Sample> samples(first.back());
+    const auto o = CGAL::ORIGIN;
+    internal::for_each_index(faces.size(), parallel, [&](std::size_t f) {
+      const auto& fv = faces[f];
+      const std::size_t k = fv.size();
+      Vector_3 sum(0, 0, 0);
+      for(std::size_t v : fv) sum = sum + (x[v] - o);
+      const Point_3 c = o + sum / FT(k);
+      for(std::size_t j = 0; j < k; ++j)
+      {
+        const Point_3& a = x[fv[j]];
+        const Point_3& b = x[fv[(j + 1) % k]];
+        const Vector_3 u = a - c, v = b - c;
+        const std::array<double, 3> tn{{CGAL::to_double(u.y() * v.z() - u.z() * v.y()),
+                                        CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
+                                        CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
+        const double twice_area = std::sqrt(tn[0] * tn[0] + tn[1] * tn[1] + tn[2] * tn[2]);
+        for(int q = 0; q < 3; ++q)
+        {
+          const Point_3 sp = o + (FT(bary[q][0]) * (c - o) + FT(bary[q][1]) * (a - o) + FT(bary[q][2]) * (b - o));
+          const auto r = surface_->query(sp);
+          Sample& out = samples[first[f] + 3 * j + std::size_t(q)];
+          const double sd = CGAL::to_double(r.signed_distance);
+          out = Sample{0, 0, {{0, 0, 0}}};
+          if(!std::isfinite(sd) || !(twice_area > 0)) continue;
+          // The gradient of the signed distance points away from the closest point, outward.
+          const Vector_3 e = sp - r.closest;
+          const double len = std::sqrt(CGAL::to_double(e.squared_length()));
+          const double sign = sd < 0 ? -1 : 1;
+          if(len > 1e-9 * (std::max)(CGAL::to_double(r.local_radius), std::abs(sd)))
+            out.g = {{sign * CGAL::to_double(e.x()) / len, sign * CGAL::to_double(e.y()) / len,
+                      sign * CGAL::to_double(e.z()) / len}};
+          else // on the surface: its normal there is (nearly) the facet's
+            out.g = {{tn[0] / twice_area, tn[1] / twice_area, tn[2] / twice_area}};
+          out.w = twice_area / 6;
+          out.d = sd;
+        }
+      }
+    });
+    // Accumulation in face order, one thread: the sums do not depend on the schedule.
+    fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
+    fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    auto add = [&](std::size_t v, double wl, const Sample& sm) {
+      auto& b = fit_b_[v];
+      auto& m = fit_m_[v];
+      for(int t = 0; t < 3; ++t) b[t] += wl * sm.d * sm.g[t];
+      m[0] += wl * sm.g[0] * sm.g[0]; m[1] += wl * sm.g[0] * sm.g[1]; m[2] += wl * sm.g[0] * sm.g[2];
+      m[3] += wl * sm.g[1] * sm.g[1]; m[4] += wl * sm.g[1] * sm.g[2]; m[5] += wl * sm.g[2] * sm.g[2];
+    };
+    for(std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const auto& fv = faces[f];
+      const std::size_t k = fv.size();
+      for(std::size_t j = 0; j < k; ++j)
+        for(int q = 0; q < 3; ++q)
+        {
+          const Sample& sm = samples[first[f] + 3 * j + std::size_t(q)];
+          if(sm.w == 0) continue;
+          for(std::size_t v : fv) add(v, sm.w * bary[q][0] / double(k), sm);
+          add(fv[j], sm.w * bary[q][1], sm);
+          add(fv[(j + 1) % k], sm.w * bary[q][2], sm);
+        }
+    }
+  }
+
+  /// Sets the target offset, in local radii outside the ideal surface (0 = on it; unused by the fit).
   void set_offset(FT offset) { offset_ = offset; }
+  /// Fits the surface instead of the vertices to the ideal surface (see `begin_iteration()`).
+  void set_surface_fit(bool on) { surface_fit_ = on; }
+  bool surface_fit() const { return surface_fit_; }
 
   const Ideal_tube_surface<Kernel>& surface() const { return *surface_; }
   bool normal_only() const { return normal_only_; }
@@ -83,6 +183,26 @@ private:
   std::shared_ptr<const Ideal_tube_surface<Kernel>> surface_;
   bool normal_only_;
   FT offset_ = 0;
+  bool surface_fit_ = false;
+  // The sums of the current iteration (surface fit): written by begin_iteration() alone, before
+  // the concurrent per-vertex calls that only read them.
+  mutable std::vector<std::array<double, 3>> fit_b_;
+  mutable std::vector<std::array<double, 6>> fit_m_;
+
+  Vector_3 fit_step(const Vector_3& n, std::size_t i) const
+  {
+    if(i >= fit_b_.size()) return Vector_3(0, 0, 0);
+    const double nx = CGAL::to_double(n.x()), ny = CGAL::to_double(n.y()), nz = CGAL::to_double(n.z());
+    const auto& b = fit_b_[i];
+    const auto& m = fit_m_[i];
+    const double nb = nx * b[0] + ny * b[1] + nz * b[2];
+    const double nmn = m[0] * nx * nx + m[3] * ny * ny + m[5] * nz * nz
+                       + 2 * (m[1] * nx * ny + m[2] * nx * nz + m[4] * ny * nz);
+    // sum(w lambda) = trace(M): a normal nearly tangent to every sample's surface cannot fit them.
+    const double trace = m[0] + m[3] + m[5];
+    if(!(nmn > 1e-2 * trace)) return Vector_3(0, 0, 0);
+    return FT(-nb / nmn) * n;
+  }
 };
 
 /*! \brief A model of `ExternalForce` that exerts no force: the refinement then only regularises. */

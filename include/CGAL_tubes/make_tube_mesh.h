@@ -74,6 +74,14 @@ struct Tube_meshing_parameters
   Refinement_parameters refinement;      ///< `refinement.iterations == 0` skips stage 2
   /// Stage 2 pulls each vertex along its normal only (no tangential drift into creases).
   bool external_force_normal_only = true;
+  /*!
+    Stage 2 fits the surface, not its vertices, to the ideal surface
+    (`Centerline_external_force::begin_iteration()`): on the furcation suite it lowers the mean
+    deviation by about a quarter where pinning the vertices on the surface gains almost nothing
+    (doc/benchmarks.md). false: each vertex is pulled to its closest point, lifted by
+    `initial_mesh.outward_offset`.
+  */
+  bool fit_surface = true;
   bool compute_accuracy = true;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
   /// itself although the input's tubes do not overlap there (0 turns the repair off).
@@ -94,7 +102,11 @@ struct Tube_meshing_parameters
     // ideal surface, Delingette's internal force trades accuracy for smoothness at every weight
     // tried (alpha 0.01 to 0.5), so the pipeline lets the data force lead; --alpha adds it back.
     refinement.alpha = 0.0;
-    refinement.beta = 0.3;
+    // With the surface fit, whose step cannot overshoot on smooth modes: every fixture of the suite
+    // converges within 50 iterations at beta 0.5 and inertia 0.6 (gamma 0.4); at 0.3 / 0.65 three
+    // of them do not.
+    refinement.beta = 0.5;
+    refinement.gamma = 0.4;
   }
 };
 
@@ -340,6 +352,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     t0 = clock::now();
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
+    force.set_surface_fit(parameters.fit_surface);
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;

@@ -15,6 +15,7 @@
 // and phi~ the mean simplex angle over the `rigidity`-ring neighbourhood of the vertex.
 
 #include <CGAL_tubes/internal/json.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 
@@ -26,11 +27,6 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-
-#ifdef CGAL_TUBES_HAS_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <array>
@@ -185,23 +181,18 @@ Internal_force<Kernel> simplex_internal_force(const Simplex_vertex_geometry<Kern
   return f;
 }
 
-template <typename Fn>
-void for_each_index(std::size_t n, bool parallel, const Fn& fn)
+// The optional member of the ExternalForce concept (External_force.h): called once per iteration,
+// from one thread, before the per-vertex calls.
+template <typename Force, typename Point_3>
+auto begin_force_iteration(const Force& f, const std::vector<Point_3>& x,
+                           const std::vector<std::vector<std::size_t>>& faces, bool parallel)
+  -> decltype(f.begin_iteration(x, faces, parallel), void())
 {
-#ifdef CGAL_TUBES_HAS_TBB
-  if(parallel)
-  {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for(std::size_t i = r.begin(); i != r.end(); ++i) fn(i);
-                      });
-    return;
-  }
-#else
-  (void)parallel;
-#endif
-  for(std::size_t i = 0; i < n; ++i) fn(i);
+  f.begin_iteration(x, faces, parallel);
 }
+template <typename Force, typename... Ignored>
+void begin_force_iteration(const Force&, const Ignored&...) {}
+
 
 /*!
   \brief The safety checks of the refinement (DESIGN.md 5).
@@ -236,12 +227,16 @@ public:
 
   /*!
     Orientation of a state: the vector area of every face (the sum of its fan triangles' normals)
-    and whether each fan triangle agrees with its face (positive dot product).
+    and whether each fan triangle agrees with its face (positive dot product), and does so by more
+    than about 10 degrees (`guarded`). A triangle seen nearly edge-on from its face's normal (a
+    strongly bent junction face, or a sliver between nearly collinear vertices) flips under the
+    smallest motion; guarding it would freeze its face for good, while the output's own diagonals
+    need not use it. The self-intersection checks still judge every result.
   */
   struct Orientation
   {
     std::vector<std::array<double, 3>> face_normal;
-    std::vector<char> agrees;
+    std::vector<char> agrees, guarded;
     std::vector<std::array<double, 3>> triangle_normal; // scratch
   };
 
@@ -250,6 +245,7 @@ public:
   {
     o.face_normal.assign(face_first_.size() - 1, std::array<double, 3>{{0, 0, 0}});
     o.agrees.resize(triangles_.size());
+    o.guarded.resize(triangles_.size());
     o.triangle_normal.resize(triangles_.size());
     for(std::size_t f = 0; f + 1 < face_first_.size(); ++f)
     {
@@ -260,15 +256,20 @@ public:
         for(int k = 0; k < 3; ++k) nf[k] += n[k];
       }
       for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t)
-        o.agrees[t] = dot(o.triangle_normal[t], nf) > 0;
+      {
+        const auto& nt = o.triangle_normal[t];
+        o.agrees[t] = dot(nt, nf) > 0;
+        const double c = dot(nt, nf);
+        o.guarded[t] = c > 0 && c * c > guard_cosine * guard_cosine * dot(nt, nt) * dot(nf, nf);
+      }
     }
   }
 
   /*!
     Collects in `folded` the faces of `x` that fold with respect to the state of orientation `ref`:
-    the face's vector area turned by more than 90 degrees, or a fan triangle that agreed with its
-    face no longer does. A triangle that disagreed already (a non-convex face) may move freely, so
-    the model can repair it. Returns true when some face folds.
+    the face's vector area turned by more than 90 degrees, or a guarded fan triangle (see
+    `Orientation`) no longer agrees with its face. A triangle that disagreed already (a non-convex
+    face) may move freely, so the model can repair it. Returns true when some face folds.
   */
   template <typename Point_3>
   bool folds(const std::vector<Point_3>& x, const Orientation& ref, Orientation& o,
@@ -283,7 +284,7 @@ public:
       const bool had_area = r[0] != 0 || r[1] != 0 || r[2] != 0;
       bool bad = had_area && !(dot(o.face_normal[f], r) > 0);
       for(std::size_t t = face_first_[f]; t < face_first_[f + 1] && !bad; ++t)
-        bad = ref.agrees[t] && !o.agrees[t];
+        bad = ref.guarded[t] && !o.agrees[t];
       if(bad) folded.push_back(f);
     }
     return !folded.empty();
@@ -311,6 +312,8 @@ public:
   }
 
 private:
+  static constexpr double guard_cosine = 0.17; // about 10 degrees from edge-on
+
   static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
   {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -437,6 +440,8 @@ public:
       FT edge_sum = 0;
       for(std::size_t i = 0; i < n; ++i) edge_sum += local_edge[i];
       const FT mean_edge = n ? edge_sum / FT(n) : FT(0);
+      // A force that looks at the whole surface (not just the vertex) sees the current state first.
+      begin_force_iteration(force, x_, faces_, p.parallel);
       // Pass 2: the motion of every vertex (reads x_, prev, geo; writes step[i] only).
       for_each_index(n, p.parallel, [&](std::size_t i) {
         FT s = 0;

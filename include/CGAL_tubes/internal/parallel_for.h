@@ -1,0 +1,41 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_PARALLEL_FOR_H
+#define CGAL_TUBES_INTERNAL_PARALLEL_FOR_H
+
+// The one parallel loop of the package: fn(i) for i in [0, n), with TBB when the build has it
+// (CGAL_TUBES_HAS_TBB) and `parallel` is set. Callers write only to slot i, so results do not
+// depend on the schedule.
+
+#ifdef CGAL_TUBES_HAS_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <cstddef>
+
+namespace CGAL_tubes {
+namespace internal {
+
+template <typename Fn>
+void for_each_index(std::size_t n, bool parallel, const Fn& fn)
+{
+#ifdef CGAL_TUBES_HAS_TBB
+  if(parallel)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for(std::size_t i = r.begin(); i != r.end(); ++i) fn(i);
+                      });
+    return;
+  }
+#else
+  (void)parallel;
+#endif
+  for(std::size_t i = 0; i < n; ++i) fn(i);
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_PARALLEL_FOR_H
