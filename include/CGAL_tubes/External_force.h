@@ -17,6 +17,16 @@
 //   Returns the force (a displacement towards the data, in mesh units: the model scales it by beta).
 //   It is called once per vertex and iteration, concurrently from several threads when TBB is used,
 //   so it must be const-callable without data races. Any lambda with this signature is a model.
+//
+// Optional member, for forces that judge the surface rather than the vertex alone:
+//
+//     void begin_iteration(const std::vector<K::Point_3>& x,
+//                          const std::vector<std::vector<std::size_t>>& faces, bool parallel) const;
+//
+//   x  the positions of every vertex (indexed as i above), faces the vertex indices of every face
+//   in orientation order, parallel whether the force may use threads. Called once per iteration,
+//   from one thread, before the per-vertex calls of that iteration; what it stores (in mutable
+//   members) the per-vertex calls may read concurrently.
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
@@ -31,7 +41,9 @@ namespace CGAL_tubes {
 
 /*!
   \brief Pulls each vertex towards the ideal surface of a centerline (the union of round cones,
-  DESIGN.md section 7): F_ext = closest - P, or its component along the vertex normal.
+  DESIGN.md section 7): F_ext = closest - P, or its component along the vertex normal; or, with
+  `set_surface_fit(true)` (what `make_tube_mesh()` uses), pulls the surface: each vertex moves
+  along its normal so that the facets around it fit the ideal surface (`begin_iteration()`).
 
   The surface is shared (a `std::shared_ptr`), so copies of the force are cheap and a force made
   from a topology owns what it needs. Queries are const and thread-safe.
