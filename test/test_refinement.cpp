@@ -845,12 +845,13 @@ TEST_CASE("the surface fit lets a tube's facets straddle the ideal surface", "[r
   CHECK(fit.second == fit_parallel.second);
 }
 
-TEST_CASE("refining stage-1 meshes of furcations keeps them valid and at least as accurate", "[refine][pipeline]")
+TEST_CASE("the default refinement of the furcation suite: valid, converged, closer, no thinner triangle", "[refine][pipeline]")
 {
-  // Stage 0 + 1 + 2 through the pipeline on real junction meshes (n-gon junction faces, caps):
-  // the refinement with the pipeline's data-led weights must keep them valid, converge, and not
-  // move the surface away from the union of round cones.
-  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "furcation8", "furcation16", "acute15");
+  // Stage 0 + 1 + 2 through the pipeline with its defaults (what the command line runs), on every
+  // fixture of the suite: the compact targets of the refinement issue for the mean (0.03) and the
+  // 95th percentile (0.10), in the larger of the two directions. The maximum (target 0.30) is not
+  // met at junctions of high order yet and is not asserted (doc/benchmarks.md has the figures).
+  const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
   const auto fx = fixtures::make<Epick>(name);
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
@@ -866,16 +867,44 @@ TEST_CASE("refining stage-1 meshes of furcations keeps them valid and at least a
   INFO("mesh->ideal mean " << a0.mesh_to_ideal_rel.mean << " -> " << a1.mesh_to_ideal_rel.mean << ", p95 "
        << a0.mesh_to_ideal_rel.p95 << " -> " << a1.mesh_to_ideal_rel.p95 << "; ideal->mesh mean "
        << a0.ideal_to_mesh_rel.mean << " -> " << a1.ideal_to_mesh_rel.mean << ", p95 " << a0.ideal_to_mesh_rel.p95
-       << " -> " << a1.ideal_to_mesh_rel.p95 << "; iterations " << report.refinement.iterations);
+       << " -> " << a1.ideal_to_mesh_rel.p95 << "; iterations " << report.refinement.iterations << "; min angle "
+       << report.initial_min_triangle_angle << " -> " << report.validation.min_triangle_angle);
   CHECK(report.valid());
   CHECK(report.refinement.valid);
   CHECK(report.refinement.converged);
-  // The surface fit must improve the mean deviation in both directions, and the p95.
   CHECK(a1.mesh_to_ideal_rel.mean < a0.mesh_to_ideal_rel.mean);
   CHECK(a1.ideal_to_mesh_rel.mean < a0.ideal_to_mesh_rel.mean);
-  CHECK(a1.mesh_to_ideal_rel.p95 + a1.ideal_to_mesh_rel.p95 < a0.mesh_to_ideal_rel.p95 + a0.ideal_to_mesh_rel.p95);
+  CHECK(a1.mean_rel() <= 0.03);
+  CHECK(std::max(a1.mesh_to_ideal_rel.p95, a1.ideal_to_mesh_rel.p95) <= 0.10);
+  CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
+  CHECK(report.refinement.min_angle == Approx(report.validation.min_triangle_angle).margin(1e-6));
   CHECK(all_degree_3(mesh));
   CHECK(CGAL::is_closed(mesh));
+}
+
+TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipeline][random]")
+{
+  std::size_t converged = 0;
+  for(int seed = 1; seed <= 200; ++seed)
+  {
+    const std::string name = "random_" + std::to_string(seed);
+    INFO(name);
+    const auto fx = fixtures::make<Epick>(name);
+    const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                           CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+    CGAL_tubes::Tube_meshing_parameters p;
+    p.refinement.iterations = 50;
+    p.compute_accuracy = false;
+    Epick_SM mesh, triangles;
+    const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+    for(const std::string& f : report.validation.failed_checks()) INFO("failed check: " << f);
+    CHECK(report.valid());
+    CHECK(report.refinement.valid);
+    // 1e-9 degrees: the refinement and the validation compute angles by different formulas.
+    CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
+    if(report.refinement.converged) ++converged;
+  }
+  CHECK(converged == 200);
 }
 
 TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topology", "[refine][pipeline]")

@@ -333,21 +333,21 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   }
 
   auto ideal = std::make_shared<const Ideal_tube_surface<Kernel>>(topology);
-  auto measure = [&](Tube_accuracy& into) {
-    TriangleMesh tm;
-    triangulate_tube_mesh(mesh, tm);
-    into = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
-    report.initial_min_triangle_angle = internal::min_triangle_angle_deg(tm);
-  };
 
   // Stage 2 (paper 3.3).
   t0 = clock::now();
   if(parameters.refinement.iterations > 0)
   {
-    if(parameters.compute_accuracy)
     {
-      measure(report.initial_accuracy);
-      report.has_initial_accuracy = true;
+      // What refinement is judged against: the initial mesh's figures.
+      TriangleMesh tm;
+      triangulate_tube_mesh(mesh, tm);
+      report.initial_min_triangle_angle = internal::min_triangle_angle_deg(tm);
+      if(parameters.compute_accuracy)
+      {
+        report.initial_accuracy = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
+        report.has_initial_accuracy = true;
+      }
     }
     t0 = clock::now();
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);

@@ -89,6 +89,11 @@ struct Refinement_parameters
   std::size_t check_every = 10;
   /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
   std::vector<double> alpha_per_vertex, beta_per_vertex;
+  /*!
+    Never lower the smallest angle of the output triangulation below the input's: vertices of
+    thinner triangles are moved back towards their input positions after the last iteration.
+  */
+  bool keep_min_angle = true;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
   bool use_normal_internal_force = true;
   /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.
@@ -116,6 +121,10 @@ struct Refinement_report
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
+  /// Smallest angle (degrees) of the output triangulation before and after (with `keep_min_angle`).
+  double initial_min_angle = 0, min_angle = 0;
+  /// Vertices moved back towards the input so that no triangle got thinner than the input's thinnest.
+  std::size_t angle_restored_vertices = 0;
   /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
@@ -131,7 +140,11 @@ struct Refinement_report
     write_json_number(os, mean_edge_length);
     os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
        << ",\"restored_states\":" << restored_states
-       << ",\"self_intersection_checks\":" << self_intersection_checks
+       << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
+    write_json_number(os, initial_min_angle);
+    os << ",\"min_angle_deg\":";
+    write_json_number(os, min_angle);
+    os << ",\"angle_restored_vertices\":" << angle_restored_vertices
        << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
        << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
     for(std::size_t i = 0; i < stats.size(); ++i)
@@ -302,16 +315,58 @@ public:
   template <typename Point_3>
   bool self_intersects(const std::vector<Point_3>& x)
   {
+    Mesh tm;
+    if(!triangulation(x, tm)) return true;
+    return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
+  }
+
+  /*!
+    The smallest angle (degrees) of the output triangulation of `x` (-1 when it cannot be built);
+    the vertices of its triangles with an angle below `below` go to `low` (with repetitions).
+  */
+  template <typename Point_3>
+  double min_angle(const std::vector<Point_3>& x, double below, std::vector<std::size_t>& low)
+  {
+    low.clear();
+    Mesh tm;
+    if(!triangulation(x, tm)) return -1;
+    double best = 180;
+    for(auto f : faces(tm))
+    {
+      std::array<std::size_t, 3> v;
+      std::array<EK::Point_3, 3> q;
+      int k = 0;
+      for(auto w : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      {
+        if(k == 3) break;
+        v[k] = std::size_t(w); // triangulate_tube_mesh keeps the vertex order: index i is vertex i
+        q[k++] = tm.point(w);
+      }
+      double a = 180;
+      for(int j = 0; j < 3; ++j)
+      {
+        const auto u = q[(j + 1) % 3] - q[j], w = q[(j + 2) % 3] - q[j];
+        const double c = CGAL::to_double(u * w) / std::sqrt(CGAL::to_double(u.squared_length() * w.squared_length()));
+        a = (std::min)(a, std::acos((std::max)(-1., (std::min)(1., c))) * 180 / 3.14159265358979323846);
+      }
+      if(!(a == a)) a = 0; // a degenerate triangle
+      best = (std::min)(best, a);
+      if(a < below) low.insert(low.end(), v.begin(), v.end());
+    }
+    return best;
+  }
+
+private:
+  template <typename Point_3>
+  bool triangulation(const std::vector<Point_3>& x, Mesh& tm)
+  {
     auto vpm = get(CGAL::vertex_point, polygons_);
     for(std::size_t i = 0; i < x.size(); ++i)
       put(vpm, vertex_[i],
           EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
-    Mesh tm;
-    if(!triangulate_tube_mesh(polygons_, tm)) return true;
-    return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
+    return triangulate_tube_mesh(polygons_, tm);
   }
 
-private:
   static constexpr double guard_cosine = 0.17; // about 10 degrees from edge-on
 
   static double dot(const std::array<double, 3>& a, const std::array<double, 3>& b)
@@ -421,6 +476,10 @@ public:
       report.mean_edge_length = CGAL::to_double(mean_edge_length());
       return report;
     }
+    const std::vector<Point_3> input = x_;
+    std::vector<std::size_t> low;
+    const double input_angle = p.keep_min_angle ? check_.min_angle(x_, 0, low) : 0.;
+    report.initial_min_angle = input_angle;
     bool valid_is_current = true; // `valid` == x_ and x_ passed the self-intersection check
     FT scale = 1;                 // global step scale, halved after each restored state
 
@@ -556,6 +615,7 @@ public:
         x_ = valid;
       }
     }
+    if(p.keep_min_angle) keep_min_angle(input, input_angle, report);
     report.back_offs = report.fold_back_offs + report.restored_states;
     report.valid = !report.input_self_intersects;
     report.mean_edge_length = CGAL::to_double(mean_edge_length());
@@ -573,6 +633,51 @@ public:
   }
 
 private:
+  /*
+    Triangle quality is never worse than the input's (DESIGN 5): while some output triangle has
+    a smaller angle than the input's smallest, the vertices of those triangles are moved back
+    towards their input positions (half of their displacement, up to six times, then all of it);
+    if that does not do, or the result intersects itself, the input is handed back.
+  */
+  void keep_min_angle(const std::vector<Point_3>& input, double input_angle, Refinement_report& report)
+  {
+    const std::vector<Point_3> refined = x_;
+    std::vector<FT> t(x_.size(), FT(1));
+    std::vector<std::size_t> low;
+    bool changed = false;
+    for(int round = 0;; ++round)
+    {
+      const double a = check_.min_angle(x_, input_angle, low);
+      report.min_angle = a;
+      if(low.empty() && a >= 0) break;
+      if(round == 8 || a < 0)
+      {
+        x_ = input;
+        report.min_angle = input_angle;
+        report.angle_restored_vertices = x_.size();
+        return;
+      }
+      for(std::size_t v : low)
+        if(t[v] > 0)
+        {
+          if(t[v] == FT(1)) ++report.angle_restored_vertices;
+          t[v] = round < 6 ? t[v] / 2 : FT(0);
+          x_[v] = input[v] + t[v] * (refined[v] - input[v]);
+        }
+      changed = true;
+    }
+    if(changed)
+    {
+      ++report.self_intersection_checks;
+      if(check_.self_intersects(x_))
+      {
+        ++report.restored_states;
+        x_ = input;
+        report.min_angle = input_angle;
+      }
+    }
+  }
+
   template <typename Visitor>
   static bool notify(Visitor& v, const Refinement_iteration_stats& s)
   {
