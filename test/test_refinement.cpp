@@ -882,6 +882,32 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   CHECK(CGAL::is_closed(mesh));
 }
 
+TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the input's", "[refine][pipeline]")
+{
+  // close_furcations: the fit alone thins a junction triangle (about 5.7 -> 2.5 degrees).
+  const auto fx = fixtures::make<Epick>("close_furcations");
+  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  auto run = [&](bool keep) {
+    CGAL_tubes::Tube_meshing_parameters p;
+    p.refinement.iterations = 50;
+    p.refinement.keep_min_angle = keep;
+    p.compute_accuracy = false;
+    Epick_SM mesh, triangles;
+    return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  };
+  const auto loose = run(false), kept = run(true);
+  INFO("min angle " << loose.initial_min_triangle_angle << " -> " << loose.validation.min_triangle_angle
+       << " without, " << kept.validation.min_triangle_angle << " with (" << kept.refinement.angle_restored_vertices
+       << " vertices moved back)");
+  CHECK(loose.valid());
+  CHECK(kept.valid());
+  CHECK(loose.validation.min_triangle_angle < loose.initial_min_triangle_angle - 1);
+  CHECK(kept.validation.min_triangle_angle >= kept.initial_min_triangle_angle - 1e-9);
+  CHECK(kept.refinement.angle_restored_vertices > 0);
+  CHECK(loose.refinement.angle_restored_vertices == 0);
+}
+
 TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipeline][random]")
 {
   std::size_t converged = 0;

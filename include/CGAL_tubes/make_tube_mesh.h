@@ -107,6 +107,8 @@ struct Tube_meshing_parameters
     // of them do not.
     refinement.beta = 0.5;
     refinement.gamma = 0.4;
+    // Triangle quality not worse than stage 1's (the refinement issue's acceptance).
+    refinement.keep_min_angle = true;
   }
 };
 

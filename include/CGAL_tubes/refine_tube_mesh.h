@@ -91,9 +91,10 @@ struct Refinement_parameters
   std::vector<double> alpha_per_vertex, beta_per_vertex;
   /*!
     Never lower the smallest angle of the output triangulation below the input's: vertices of
-    thinner triangles are moved back towards their input positions after the last iteration.
+    thinner triangles are moved back towards their input positions after the last iteration
+    (off here, where the model is generic; the pipeline, `Tube_meshing_parameters`, turns it on).
   */
-  bool keep_min_angle = true;
+  bool keep_min_angle = false;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
   bool use_normal_internal_force = true;
   /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.
