@@ -159,6 +159,23 @@ public:
     // Accumulation in face order, one thread: the sums do not depend on the schedule.
     fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
     fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    // The vertex's own signed distance and the mean length of its face edges bound its target.
+    fit_sd_.assign(x.size(), 0.);
+    fit_edge_.assign(x.size(), 0.);
+    std::vector<double> edge_count(x.size(), 0.);
+    for(const auto& fv : faces)
+      for(std::size_t j = 0; j < fv.size(); ++j)
+      {
+        const std::size_t a = fv[j], b = fv[(j + 1) % fv.size()];
+        const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(x[a], x[b])));
+        fit_edge_[a] += l; fit_edge_[b] += l;
+        edge_count[a] += 1; edge_count[b] += 1;
+      }
+    internal::for_each_index(x.size(), parallel, [&](std::size_t v) {
+      if(edge_count[v] > 0) fit_edge_[v] /= edge_count[v];
+      const double sd = CGAL::to_double(surface_->signed_distance(x[v]));
+      fit_sd_[v] = std::isfinite(sd) ? sd : 0.;
+    });
     auto add = [&](std::size_t v, double wl, const Sample& sm) {
       auto& b = fit_b_[v];
       auto& m = fit_m_[v];
@@ -200,6 +217,7 @@ private:
   // the concurrent per-vertex calls that only read them.
   mutable std::vector<std::array<double, 3>> fit_b_;
   mutable std::vector<std::array<double, 6>> fit_m_;
+  mutable std::vector<double> fit_sd_, fit_edge_;
 
   Vector_3 fit_step(const Vector_3& n, std::size_t i) const
   {
@@ -213,7 +231,14 @@ private:
     // sum(w lambda) = trace(M): a normal nearly tangent to every sample's surface cannot fit them.
     const double trace = m[0] + m[3] + m[5];
     if(!(nmn > 1e-2 * trace)) return Vector_3(0, 0, 0);
-    return FT(-nb / nmn) * n;
+    double delta = -nb / nmn;
+    // A vertex never aims further from the ideal surface than a fraction of its edges: enough
+    // for facets to straddle a convex tube or come down into a crease, not enough for the two
+    // sides of a narrow crease to be pulled through each other.
+    const double bound = 0.5 * fit_edge_[i];
+    delta = (std::min)(delta, bound - fit_sd_[i]);
+    delta = (std::max)(delta, -bound - fit_sd_[i]);
+    return FT(delta) * n;
   }
 };
 
