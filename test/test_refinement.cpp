@@ -857,7 +857,7 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                          CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
   CGAL_tubes::Tube_meshing_parameters p;
-  p.refinement.iterations = 50;
+  p.refinement.iterations = 100; // the command line's default
   Epick_SM mesh, triangles;
   const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   REQUIRE(report.refined);
@@ -890,7 +890,7 @@ TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the 
                                                          CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
   auto run = [&](bool keep) {
     CGAL_tubes::Tube_meshing_parameters p;
-    p.refinement.iterations = 50;
+    p.refinement.iterations = 100; // the command line's default
     p.refinement.keep_min_angle = keep;
     p.compute_accuracy = false;
     Epick_SM mesh, triangles;
@@ -919,7 +919,7 @@ TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipel
     const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                            CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
     CGAL_tubes::Tube_meshing_parameters p;
-    p.refinement.iterations = 50;
+    p.refinement.iterations = 100; // the command line's default
     p.compute_accuracy = false;
     Epick_SM mesh, triangles;
     const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
@@ -930,8 +930,7 @@ TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipel
     CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
     if(report.refinement.converged) ++converged;
   }
-  // Measured: all but random_111 (3158 vertices), which needs 85 iterations after fold back-offs.
-  CHECK(converged >= 199);
+  CHECK(converged == 200);
 }
 
 TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topology", "[refine][pipeline]")

@@ -40,7 +40,7 @@ const char* usage_text =
   "\n"
   "mesh options:\n"
   "  -o, --output FILE        .off .obj .ply (polygons; triangles with --triangulate), .stl (triangles), .vtp\n"
-  "  --iterations N           refinement iterations at most (stage 2; default 50, stops when converged;\n"
+  "  --iterations N           refinement iterations at most (stage 2; default 100, stops when converged;\n"
   "                           0: the initial mesh of stage 1 only)\n"
   "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.5, 0.4, 1;\n"
   "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
@@ -73,9 +73,10 @@ struct Arguments
   CGAL_tubes::IO::Read_options read;
   CGAL_tubes::Tube_meshing_parameters mesh;
   bool triangulate = false, keep_invalid = false, ascii = false, quiet = false;
-  // The command line runs both stages by default (the library leaves stage 2 opt-in): at most 50
-  // iterations, stopping at convergence (20 or fewer on most of the furcation suite).
-  Arguments() { mesh.refinement.iterations = 50; }
+  // The command line runs both stages by default (the library leaves stage 2 opt-in): at most 100
+  // iterations, stopping at convergence (about 20 on the furcation suite; up to 81 on the random
+  // trees, where self-intersection checks restored a state and halved the steps).
+  Arguments() { mesh.refinement.iterations = 100; }
 };
 
 double number(const std::string& flag, const std::string& value)

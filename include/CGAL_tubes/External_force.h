@@ -163,14 +163,33 @@ public:
     fit_sd_.assign(x.size(), 0.);
     fit_edge_.assign(x.size(), 0.);
     std::vector<double> edge_count(x.size(), 0.);
+    // The direction of motion: the sum of the vector areas (Newell) of the vertex's faces. The
+    // plane of the three neighbours, the model's normal, turns over where a vertex and its
+    // neighbour nearly meet; two such vertices would be pushed apart and back forever.
+    fit_n_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
     for(const auto& fv : faces)
+    {
+      std::array<double, 3> nf{{0, 0, 0}};
       for(std::size_t j = 0; j < fv.size(); ++j)
       {
         const std::size_t a = fv[j], b = fv[(j + 1) % fv.size()];
-        const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(x[a], x[b])));
+        const double l = std::sqrt(CGAL::to_double((x[b] - x[a]).squared_length()));
         fit_edge_[a] += l; fit_edge_[b] += l;
         edge_count[a] += 1; edge_count[b] += 1;
+        const double ax = CGAL::to_double(x[a].x()), ay = CGAL::to_double(x[a].y()), az = CGAL::to_double(x[a].z());
+        const double bx = CGAL::to_double(x[b].x()), by = CGAL::to_double(x[b].y()), bz = CGAL::to_double(x[b].z());
+        nf[0] += (ay - by) * (az + bz);
+        nf[1] += (az - bz) * (ax + bx);
+        nf[2] += (ax - bx) * (ay + by);
       }
+      for(std::size_t v : fv)
+        for(int t = 0; t < 3; ++t) fit_n_[v][t] += nf[t];
+    }
+    for(auto& nv : fit_n_)
+    {
+      const double l = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+      if(l > 0) for(int t = 0; t < 3; ++t) nv[t] /= l;
+    }
     internal::for_each_index(x.size(), parallel, [&](std::size_t v) {
       if(edge_count[v] > 0) fit_edge_[v] /= edge_count[v];
       const double sd = CGAL::to_double(surface_->signed_distance(x[v]));
@@ -218,10 +237,13 @@ private:
   mutable std::vector<std::array<double, 3>> fit_b_;
   mutable std::vector<std::array<double, 6>> fit_m_;
   mutable std::vector<double> fit_sd_, fit_edge_;
+  mutable std::vector<std::array<double, 3>> fit_n_;
 
-  Vector_3 fit_step(const Vector_3& n, std::size_t i) const
+  Vector_3 fit_step(const Vector_3& model_normal, std::size_t i) const
   {
     if(i >= fit_b_.size()) return Vector_3(0, 0, 0);
+    const bool own = fit_n_[i][0] != 0 || fit_n_[i][1] != 0 || fit_n_[i][2] != 0;
+    const Vector_3 n = own ? Vector_3(FT(fit_n_[i][0]), FT(fit_n_[i][1]), FT(fit_n_[i][2])) : model_normal;
     const double nx = CGAL::to_double(n.x()), ny = CGAL::to_double(n.y()), nz = CGAL::to_double(n.z());
     const auto& b = fit_b_[i];
     const auto& m = fit_m_[i];

@@ -120,6 +120,7 @@ struct Refinement_report
   std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + restored_states`
   std::size_t fold_back_offs = 0;     ///< rounds of local step halving (or freezing) because faces would fold
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
+  std::size_t pinned_vertices = 0;    ///< vertices held back by the fold test three iterations in a row, then kept still
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
   /// Smallest angle (degrees) of the output triangulation before and after (with `keep_min_angle`).
@@ -140,7 +141,7 @@ struct Refinement_report
     os << ",\"mean_edge_length\":";
     write_json_number(os, mean_edge_length);
     os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
-       << ",\"restored_states\":" << restored_states
+       << ",\"restored_states\":" << restored_states << ",\"pinned_vertices\":" << pinned_vertices
        << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
     write_json_number(os, initial_min_angle);
     os << ",\"min_angle_deg\":";
@@ -463,6 +464,8 @@ public:
     std::vector<Simplex_vertex_geometry<Kernel>> geo(n);
     std::vector<FT> phi_t(n), local_edge(n), disp(n);
     std::vector<FT> factor(n, FT(1));
+    std::vector<unsigned char> pinned(n, 0);
+    std::vector<int> fold_streak(n, 0);
     std::vector<std::size_t> folded;
     Refinement_checks::Orientation ref_orientation, new_orientation;
     check_.orientation(x_, ref_orientation); // updated with each accepted step
@@ -519,7 +522,7 @@ public:
         // can move a vertex across its neighbours.
         const FT len = std::sqrt(d.squared_length()), cap = FT(p.max_step_fraction) * local_edge[i];
         if(!(len <= cap)) d = (len > 0 && std::isfinite(len)) ? (cap / len) * d : Vector_3(0, 0, 0);
-        step[i] = scale * d;
+        step[i] = pinned[i] ? Vector_3(0, 0, 0) : scale * d;
       });
 
       // Fold check (every iteration, cheap), local: the vertices of a face that would fold get
@@ -549,6 +552,13 @@ public:
           check_.orientation(next, new_orientation);
           break;
         }
+      }
+      // A vertex held back three iterations in a row presses against the fold constraint: it is
+      // pinned where it is for the rest of the run, so the others can settle (and the run converge).
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        fold_streak[i] = factor[i] < FT(1) ? fold_streak[i] + 1 : 0;
+        if(fold_streak[i] >= 3 && !pinned[i]) { pinned[i] = 1; ++report.pinned_vertices; }
       }
       std::swap(ref_orientation, new_orientation);
       bool moved = false;
@@ -737,7 +747,8 @@ simplex_neighbors(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v
   Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the mean
   length of the vertex's edges; where a step would fold a face (its vector area turning by more
   than 90 degrees, or a fan triangle that agreed with its face turning over), the steps of that
-  face's vertices are halved, up to four times, then cancelled (the rest of the mesh moves on); every `p.check_every` iterations and at the end, the triangulation of
+  face's vertices are halved, up to four times, then cancelled (the rest of the mesh moves on), and a
+  vertex held back three iterations in a row is pinned for the rest of the run; every `p.check_every` iterations and at the end, the triangulation of
   `triangulate_tube_mesh()` is tested with `CGAL::Polygon_mesh_processing::does_self_intersect`
   (Epick), and a failing state is replaced by the last state that passed (all later steps are then
   halved). So an input whose triangulation is free of self-intersections is returned free of them;
