@@ -4,8 +4,8 @@
 // 40 refinement iterations, prints one tab-separated line per run: wall time per iteration (and
 // normalised per 10k vertices), and the accuracy against the ideal surface before and after
 // refinement. Configurations: `pipeline` = Tube_meshing_parameters().refinement (data-led,
-// alpha 0, beta 0.3); `refinement_defaults` = Refinement_parameters() (alpha 0.5, beta 0.2). Both
-// use the pipeline's external force (normal only, aimed at initial_mesh.outward_offset), as
+// alpha 0, beta 0.5, gamma 0.4); `refinement_defaults` = Refinement_parameters() (alpha 0.5, beta 0.2,
+// gamma 0.65). Both use the pipeline's external force (the surface fit along the normal), as
 // make_tube_mesh.h sets it up.
 // Usage: [--repeat=N] [fixture names...] (default y_symmetric furcation8 ds1 random_3). Each
 // configuration runs N times (default 3); times are the minimum over the runs (shared machines),
@@ -44,7 +44,7 @@ int main(int argc, char** argv)
             << ") or refinement = Refinement_parameters() (config refinement_defaults: alpha "
             << CGAL_tubes::Refinement_parameters().alpha << ", beta " << CGAL_tubes::Refinement_parameters().beta
             << "); external force normal only = " << (pipeline_defaults.external_force_normal_only ? "yes" : "no")
-            << ", offset " << pipeline_defaults.initial_mesh.outward_offset << "; times in ms, best of " << repeat
+            << ", surface fit = " << (pipeline_defaults.fit_surface ? "yes" : "no") << "; times in ms, best of " << repeat
             << "; "
                "mean_rel/max_rel = larger of both directions, relative to the local radius\n"
             << "name\tconfig\tvertices\titerations\titerations_run\tconverged\tback_offs\tstatus\tinitial_mesh_ms"

@@ -1,7 +1,10 @@
 #!/bin/sh
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the `benchmarks` target (Release) in BUILD_DIR and runs both benchmarks, writing their
-# tab-separated output to doc/benchmark-results.txt. Usage:
+# tab-separated output to doc/benchmark-results.txt: the suite (and the files given) with stage 1
+# only, the suite refined as the command line does it (at most 100 iterations) at the compact and
+# at the fine resolution (one run each: the figures are deterministic, the times a single run), and
+# the refinement benchmark. Usage:
 #   benchmark/run_benchmarks.sh [BUILD_DIR (default build-release)] [centerline files for bench_furcation_suite...]
 # JOBS sets the build parallelism (default 1).
 set -eu
@@ -18,6 +21,10 @@ tmp="$out.tmp"
   git -C "$source_dir" diff --quiet HEAD -- include 2>/dev/null || commit="$commit + uncommitted changes in include/"
   echo "# commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
   "$build_dir/bin/bench_furcation_suite" "$@"
+  echo
+  "$build_dir/bin/bench_furcation_suite" --iterations=100 --repeat=1
+  echo
+  "$build_dir/bin/bench_furcation_suite" --iterations=100 --resolution=fine --repeat=1
   echo
   "$build_dir/bin/bench_refinement"
 } >"$tmp"
