@@ -5,8 +5,8 @@
 set -u
 build=${1:-build}; data=${2:-../shared/data}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-echo "| file | exit | status | simplex vertices | mean / p95 rel. deviation | total ms |"
-echo "|---|---|---|---|---|---|"
+echo "| file | exit | status | simplex vertices | mean / p95 rel. deviation, stage 1 | after refinement | iterations | total ms |"
+echo "|---|---|---|---|---|---|---|---|"
 for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk "$data"/vessels/*.xml \
          "$data"/vessels/*.node "$data"/vessels/*_edges.csv; do
   [ -e "$f" ] || continue
@@ -18,12 +18,19 @@ for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/v
   acc=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
 import json,sys
 try:
-  r=json.load(open(sys.argv[1])); a=r["accuracy"]
-  print("%.3f / %.3f" % (a["mesh_to_ideal_rel"]["mean"], a["mesh_to_ideal_rel"]["p95"]))
-except Exception: print("")
+  r=json.load(open(sys.argv[1]))
+  def f(a):  # the larger of the two directions
+    if not a: return ""
+    m=max(a["mesh_to_ideal_rel"]["mean"], a["ideal_to_mesh_rel"]["mean"])
+    p=max(a["mesh_to_ideal_rel"]["p95"], a["ideal_to_mesh_rel"]["p95"])
+    return "%.3f / %.3f" % (m, p)
+  ref=r.get("refinement") or {}
+  it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
+  print("%s | %s | %s" % (f(r.get("initial_accuracy")) or f(r.get("accuracy")), f(r.get("accuracy")) if r.get("initial_accuracy") else "", it))
+except Exception: print(" | | ")
 PY
 )
   total=$(grep -o '"total": [0-9.]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9.]*$' | cut -d. -f1)
-  echo "| $(basename "$f") | $rc | $status | ${verts:-} | ${acc:-} | ${total:-} |"
+  echo "| $(basename "$f") | $rc | $status | ${verts:-} | ${acc:- | | } | ${total:-} |"
   rm -f "$tmp/r.json"
 done

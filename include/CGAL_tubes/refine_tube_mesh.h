@@ -324,24 +324,26 @@ public:
 
   /*!
     The smallest angle (degrees) of the output triangulation of `x` (-1 when it cannot be built);
-    the vertices of its triangles with an angle below `below` go to `low` (with repetitions).
+    the vertices of the polygons holding a triangle with an angle below `below` go to `low` (with
+    repetitions): a polygon's diagonals depend on all its vertices, not just the thin triangle's.
   */
   template <typename Point_3>
   double min_angle(const std::vector<Point_3>& x, double below, std::vector<std::size_t>& low)
   {
     low.clear();
     Mesh tm;
-    if(!triangulation(x, tm)) return -1;
+    std::vector<std::size_t> polygon_of;
+    if(!triangulation(x, tm, &polygon_of)) return -1;
     double best = 180;
+    std::size_t triangle = 0;
     for(auto f : faces(tm))
     {
-      std::array<std::size_t, 3> v;
+      const std::size_t polygon = polygon_of[triangle++];
       std::array<EK::Point_3, 3> q;
       int k = 0;
       for(auto w : CGAL::vertices_around_face(halfedge(f, tm), tm))
       {
         if(k == 3) break;
-        v[k] = std::size_t(w); // triangulate_tube_mesh keeps the vertex order: index i is vertex i
         q[k++] = tm.point(w);
       }
       double a = 180;
@@ -353,20 +355,20 @@ public:
       }
       if(!(a == a)) a = 0; // a degenerate triangle
       best = (std::min)(best, a);
-      if(a < below) low.insert(low.end(), v.begin(), v.end());
+      if(a < below) for_each_vertex_of_face(polygon, [&](std::size_t w) { low.push_back(w); });
     }
     return best;
   }
 
 private:
   template <typename Point_3>
-  bool triangulation(const std::vector<Point_3>& x, Mesh& tm)
+  bool triangulation(const std::vector<Point_3>& x, Mesh& tm, std::vector<std::size_t>* polygon_of = nullptr)
   {
     auto vpm = get(CGAL::vertex_point, polygons_);
     for(std::size_t i = 0; i < x.size(); ++i)
       put(vpm, vertex_[i],
           EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
-    return triangulate_tube_mesh(polygons_, tm);
+    return triangulate_tube_mesh(polygons_, tm, polygon_of);
   }
 
   static constexpr double guard_cosine = 0.17; // about 10 degrees from edge-on
@@ -647,7 +649,7 @@ private:
   /*
     Triangle quality is never worse than the input's (DESIGN 5): while some output triangle has
     a smaller angle than the input's smallest, the vertices of those triangles are moved back
-    towards their input positions (half of their displacement, up to six times, then all of it);
+    towards their input positions (half of their displacement, up to four times, then all of it);
     if that does not do, or the result intersects itself, the input is handed back.
   */
   void keep_min_angle(const std::vector<Point_3>& input, double input_angle, Refinement_report& report)
@@ -661,7 +663,7 @@ private:
       const double a = check_.min_angle(x_, input_angle, low);
       report.min_angle = a;
       if(low.empty() && a >= 0) break;
-      if(round == 8 || a < 0)
+      if(round == 24 || a < 0)
       {
         x_ = input;
         report.min_angle = input_angle;
@@ -672,7 +674,7 @@ private:
         if(t[v] > 0)
         {
           if(t[v] == FT(1)) ++report.angle_restored_vertices;
-          t[v] = round < 6 ? t[v] / 2 : FT(0);
+          t[v] = round < 4 ? t[v] / 2 : FT(0);
           x_[v] = input[v] + t[v] * (refined[v] - input[v]);
         }
       changed = true;
