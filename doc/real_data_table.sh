@@ -25,7 +25,8 @@ try:
     p=max(a["mesh_to_ideal_rel"]["p95"], a["ideal_to_mesh_rel"]["p95"])
     return "%.3f / %.3f" % (m, p)
   ref=r.get("refinement") or {}
-  it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
+  if ref.get("input_self_intersects"): it="not run (the mesh intersects itself)"
+  else: it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
   print("%s | %s | %s" % (f(r.get("initial_accuracy")) or f(r.get("accuracy")), f(r.get("accuracy")) if r.get("initial_accuracy") else "", it))
 except Exception: print(" | | ")
 PY
