@@ -740,6 +740,34 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK(run({"mesh", dir / "corner.swc", "-o", dir / "x.off", "--repair-rounds", "many"}, dir).code == 1);
 }
 
+TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than --fit vertices", "[cli][mesh]")
+{
+  Temp_dir dir;
+  // The relative mean deviation of the refined mesh in one direction, from the JSON report.
+  auto mean_of = [](const std::string& json, const std::string& direction) {
+    std::size_t at = json.find("\"accuracy\": {");
+    REQUIRE(at != std::string::npos);
+    at = json.find("\"" + direction + "\"", at);
+    REQUIRE(at != std::string::npos);
+    at = json.find("\"mean\": ", at);
+    REQUIRE(at != std::string::npos);
+    return std::stod(json.substr(at + 8));
+  };
+  const Result fit = run({"mesh", ds1, "-o", dir / "fit.off", "--report", dir / "fit.json"}, dir);
+  const Result pin = run({"mesh", ds1, "-o", dir / "pin.off", "--fit", "vertices", "--report", dir / "pin.json"}, dir);
+  INFO(fit.all() << pin.all());
+  REQUIRE(fit.code == 0);
+  REQUIRE(pin.code == 0);
+  const std::string a = slurp(dir / "fit.json"), b = slurp(dir / "pin.json");
+  for(const std::string direction : {"mesh_to_ideal_rel", "ideal_to_mesh_rel"})
+  {
+    INFO(direction << ": surface fit " << mean_of(a, direction) << ", vertices " << mean_of(b, direction));
+    CHECK(mean_of(a, direction) < 0.95 * mean_of(b, direction));
+  }
+  CHECK(run({"mesh", ds1, "-o", dir / "x.off", "--fit", "both"}, dir).code == 1);
+  CHECK_FALSE(fs::exists(dir / "x.off"));
+}
+
 // =============================================================================================
 // 4. no partial or clobbered output
 
