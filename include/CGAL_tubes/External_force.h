@@ -250,9 +250,15 @@ private:
     const double nb = nx * b[0] + ny * b[1] + nz * b[2];
     const double nmn = m[0] * nx * nx + m[3] * ny * ny + m[5] * nz * nz
                        + 2 * (m[1] * nx * ny + m[2] * nx * nz + m[4] * ny * nz);
-    // sum(w lambda) = trace(M): a normal nearly tangent to every sample's surface cannot fit them.
+    // sum(w lambda) = trace(M), so n^T M n / trace(M) is the mean squared cosine between n and the
+    // samples' surface normals. Near the surface (within a tenth of an edge), below 1/2 (more than
+    // about 45 degrees apart), moving along n mostly slides the vertex along the surface: it would
+    // travel far for little fit (at the fine resolution such vertices ran into other sheets and
+    // made the run restore and stall), so it stays. Further away (a flat cap inside a round one)
+    // it must come closer whatever the angle, unless n is nearly tangent to every sample's surface.
     const double trace = m[0] + m[3] + m[5];
-    if(!(nmn > 1e-2 * trace)) return Vector_3(0, 0, 0);
+    const double min_cos2 = std::abs(fit_sd_[i]) < 0.1 * fit_edge_[i] ? 0.5 : 1e-2;
+    if(!(nmn > min_cos2 * trace)) return Vector_3(0, 0, 0);
     double delta = -nb / nmn;
     // A vertex never aims further from the ideal surface than a fraction of its edges: enough
     // for facets to straddle a convex tube or come down into a crease, not enough for the two
