@@ -882,6 +882,29 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   CHECK(CGAL::is_closed(mesh));
 }
 
+TEST_CASE("the fine preset refined: mean <= 0.01 and p95 <= 0.04 on small fixtures", "[refine][pipeline][fine]")
+{
+  // The refinement issue's fine targets, on the fixtures small enough for the test budget (the
+  // whole suite is in doc/benchmarks.md: furcation16's mean and acute15's p95 miss them).
+  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "t_junction", "bend180", "ds1");
+  INFO("fixture " << name);
+  const auto fx = fixtures::make<Epick>(name);
+  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  CGAL_tubes::Tube_meshing_parameters p = CGAL_tubes::tube_meshing_preset("fine");
+  p.refinement.iterations = 100;
+  Epick_SM mesh, triangles;
+  const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  const auto& a = report.accuracy;
+  INFO("mean " << a.mean_rel() << " p95 " << std::max(a.mesh_to_ideal_rel.p95, a.ideal_to_mesh_rel.p95)
+       << " iterations " << report.refinement.iterations);
+  CHECK(report.valid());
+  CHECK(report.refinement.converged);
+  CHECK(a.mean_rel() <= 0.01);
+  CHECK(std::max(a.mesh_to_ideal_rel.p95, a.ideal_to_mesh_rel.p95) <= 0.04);
+  CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
+}
+
 TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the input's", "[refine][pipeline]")
 {
   // close_furcations: the fit alone thins a junction triangle (about 5.7 -> 2.5 degrees).

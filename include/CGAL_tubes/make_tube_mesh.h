@@ -116,7 +116,7 @@ struct Tube_meshing_parameters
   \brief Returns the parameters of a named resolution preset: "compact" (the default: 8-vertex rings,
   up to 12 on the thickest vessels, cross-sections at least one radius apart; about the paper's
   polygon counts) or "fine" (24-vertex rings, cross-sections at least half a radius apart: about
-  7 times the vertices, a quarter of the deviation on the furcation suite).
+  4 to 7 times the vertices; refined, a third of the compact mean deviation on the furcation suite).
   \throws std::invalid_argument for another name
 */
 inline Tube_meshing_parameters tube_meshing_preset(const std::string& name)
