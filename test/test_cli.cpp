@@ -707,6 +707,8 @@ TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli]
   CHECK(c.valid);
   CHECK(c.min_degree == 3);
   CHECK(c.max_degree == 3);
+  CHECK(r.out.find("refinement: 5 iterations") != std::string::npos);
+  CHECK(r.out.find("min angle") != std::string::npos);
   const std::string json = slurp(dir / "r.json");
   CHECK(json.find("\"refinement\": null") == std::string::npos);  // refinement ran and is reported
   CHECK(json.find("\"accuracy\": null") != std::string::npos);    // --no-accuracy

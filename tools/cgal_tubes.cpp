@@ -292,6 +292,23 @@ int mesh(const Arguments& a)
     {
       out << "simplex mesh: " << report.vertices << " vertices, " << report.edges << " edges, " << report.faces
           << " faces; triangulation: " << report.triangles << " triangles\n";
+      if(report.refined)
+      {
+        const auto& r = report.refinement;
+        if(r.input_self_intersects)
+          out << "refinement: not run (the stage-1 mesh intersects itself)\n";
+        else
+        {
+          out << "refinement: " << r.iterations << " iterations, "
+              << (r.converged ? "converged" : "not converged") << " (last max displacement "
+              << r.max_displacement / r.mean_edge_length << " mean edge lengths), " << r.back_offs
+              << " back-offs, " << r.pinned_vertices << " pinned vertices";
+          if(report.has_initial_accuracy && report.has_accuracy)
+            out << "; mean deviation " << report.initial_accuracy.mean_rel() << " -> " << report.accuracy.mean_rel();
+          out << "; min angle " << report.initial_min_triangle_angle << " -> " << report.validation.min_triangle_angle
+              << " deg\n";
+        }
+      }
       out << report.validation.summary();
       if(report.has_accuracy) out << report.accuracy.summary();
     }
