@@ -100,7 +100,8 @@ public:
     ideal surface at the closest point) are sampled at the three degree-2 quadrature points,
     weighted by a third of the triangle's area. A sample's barycentric weight for face vertex v_m
     is lambda_m = b_c / k + b_j [m = j] + b_j+1 [m = j+1]. Moving a vertex by delta along its
-    normal n changes d by about lambda delta (n.g); each vertex takes the delta that, applied to
+    normal n (the sum of its faces' vector areas, normalised; the model's normal only where that
+    vanishes) changes d by about lambda delta (n.g); each vertex takes the delta that, applied to
     it and the vertices around it alike, minimises the weighted squared distances of its samples:
       delta = -sum(w lambda d (n.g)) / sum(w lambda (n.g)^2)
     (a Gauss-Newton step that cannot overshoot on a smooth mode, since the lambdas of a sample sum

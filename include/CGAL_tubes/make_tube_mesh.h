@@ -216,32 +216,6 @@ struct Tube_meshing_report
 
 namespace internal {
 
-/// The smallest angle, in degrees, of the triangles of a triangle mesh (its internal point map).
-template <typename TriangleMesh>
-double min_triangle_angle_deg(const TriangleMesh& tm)
-{
-  double best = std::numeric_limits<double>::infinity();
-  for(auto f : faces(tm))
-  {
-    std::array<Vec3d, 3> p;
-    int k = 0;
-    for(auto v : vertices_around_face(halfedge(f, tm), tm))
-    {
-      if(k == 3) break;
-      const auto& q = get(CGAL::vertex_point, tm, v);
-      p[k++] = Vec3d{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-    }
-    for(int i = 0; i < 3; ++i)
-    {
-      const Vec3d a = sub3(p[(i + 1) % 3], p[i]), b = sub3(p[(i + 2) % 3], p[i]);
-      const double la = norm3(a), lb = norm3(b);
-      if(la > 0 && lb > 0)
-        best = std::min(best, std::acos(std::min(1., std::max(-1., dot3(a, b) / (la * lb)))) * 180 / pi_d);
-    }
-  }
-  return best;
-}
-
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
@@ -340,16 +314,13 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   t0 = clock::now();
   if(parameters.refinement.iterations > 0)
   {
+    if(parameters.compute_accuracy)
     {
-      // What refinement is judged against: the initial mesh's figures.
+      // What refinement is judged against (its minimum angle comes with the refinement's report).
       TriangleMesh tm;
       triangulate_tube_mesh(mesh, tm);
-      report.initial_min_triangle_angle = internal::min_triangle_angle_deg(tm);
-      if(parameters.compute_accuracy)
-      {
-        report.initial_accuracy = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
-        report.has_initial_accuracy = true;
-      }
+      report.initial_accuracy = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
+      report.has_initial_accuracy = true;
     }
     t0 = clock::now();
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
@@ -360,6 +331,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
       return true;
     };
     report.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
+    report.initial_min_triangle_angle = report.refinement.initial_min_angle;
     report.refined = true;
   }
   report.timings_ms["refinement"] = internal::elapsed_ms(t0);

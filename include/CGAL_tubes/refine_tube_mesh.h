@@ -123,7 +123,7 @@ struct Refinement_report
   std::size_t pinned_vertices = 0;    ///< vertices held back by the fold test three iterations in a row, then kept still
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
-  /// Smallest angle (degrees) of the output triangulation before and after (with `keep_min_angle`).
+  /// Smallest angle (degrees) of the output triangulation before and after.
   double initial_min_angle = 0, min_angle = 0;
   /// Vertices moved back towards the input so that no triangle got thinner than the input's thinnest.
   std::size_t angle_restored_vertices = 0;
@@ -339,21 +339,15 @@ public:
     for(auto f : faces(tm))
     {
       const std::size_t polygon = polygon_of[triangle++];
-      std::array<EK::Point_3, 3> q;
+      std::array<std::array<double, 3>, 3> q;
       int k = 0;
       for(auto w : CGAL::vertices_around_face(halfedge(f, tm), tm))
       {
         if(k == 3) break;
-        q[k++] = tm.point(w);
+        const EK::Point_3& pt = tm.point(w);
+        q[k++] = {{pt.x(), pt.y(), pt.z()}};
       }
-      double a = 180;
-      for(int j = 0; j < 3; ++j)
-      {
-        const auto u = q[(j + 1) % 3] - q[j], w = q[(j + 2) % 3] - q[j];
-        const double c = CGAL::to_double(u * w) / std::sqrt(CGAL::to_double(u.squared_length() * w.squared_length()));
-        a = (std::min)(a, std::acos((std::max)(-1., (std::min)(1., c))) * 180 / 3.14159265358979323846);
-      }
-      if(!(a == a)) a = 0; // a degenerate triangle
+      const double a = internal::triangle_min_angle_deg(q);
       best = (std::min)(best, a);
       if(a < below) for_each_vertex_of_face(polygon, [&](std::size_t w) { low.push_back(w); });
     }
@@ -472,6 +466,10 @@ public:
     Refinement_checks::Orientation ref_orientation, new_orientation;
     check_.orientation(x_, ref_orientation); // updated with each accepted step
 
+    const std::vector<Point_3> input = x_;
+    std::vector<std::size_t> low;
+    const double input_angle = check_.min_angle(x_, 0, low);
+    report.initial_min_angle = report.min_angle = input_angle;
     report.input_self_intersects = check_.self_intersects(x_);
     ++report.self_intersection_checks;
     // An input that already intersects itself (branches that overlap in space) cannot be guarded
@@ -482,10 +480,6 @@ public:
       report.mean_edge_length = CGAL::to_double(mean_edge_length());
       return report;
     }
-    const std::vector<Point_3> input = x_;
-    std::vector<std::size_t> low;
-    const double input_angle = p.keep_min_angle ? check_.min_angle(x_, 0, low) : 0.;
-    report.initial_min_angle = input_angle;
     bool valid_is_current = true; // `valid` == x_ and x_ passed the self-intersection check
     FT scale = 1;                 // global step scale, halved after each restored state
 
@@ -629,6 +623,7 @@ public:
       }
     }
     if(p.keep_min_angle) keep_min_angle(input, input_angle, report);
+    else report.min_angle = check_.min_angle(x_, 0, low);
     report.back_offs = report.fold_back_offs + report.restored_states;
     report.valid = !report.input_self_intersects;
     report.mean_edge_length = CGAL::to_double(mean_edge_length());

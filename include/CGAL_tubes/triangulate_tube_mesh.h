@@ -27,6 +27,26 @@ namespace CGAL_tubes {
 namespace internal {
 
 /*
+  The smallest angle of the triangle (p0, p1, p2), in degrees (0 for a degenerate one). The one
+  formula of the package for the reported minimum angle: validation, the pipeline's report and the
+  refinement's angle guard all use it, so their figures agree exactly.
+*/
+inline double triangle_min_angle_deg(const std::array<std::array<double, 3>, 3>& p)
+{
+  double best = 180;
+  for(int i = 0; i < 3; ++i)
+  {
+    const auto& a = p[i]; const auto& b = p[(i + 1) % 3]; const auto& c = p[(i + 2) % 3];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double cr[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double sn = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+    const double d = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    best = std::min(best, (sn == 0 && d == 0) ? 0. : std::atan2(sn, d) * 180. / 3.14159265358979323846);
+  }
+  return best;
+}
+
+/*
   Quality of a candidate triangle (i, j, k) of a polygon with unit Newell normal N:
     - a triangle whose new edge already exists in the mesh elsewhere, or with a repeated vertex,
       cannot be added to a halfedge mesh: -3;

@@ -547,16 +547,7 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
         const Point& q = tm.point(v); // Tri_mesh is our own Surface_mesh
         p[k++] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
       }
-      for(int i = 0; i < 3; ++i)
-      {
-        const auto& a = p[i]; const auto& b = p[(i + 1) % 3]; const auto& c = p[(i + 2) % 3];
-        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        const double cr[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-        const double s = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-        const double d = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-        const double angle = (s == 0 && d == 0) ? 0. : std::atan2(s, d) * 180. / 3.14159265358979323846;
-        min_angle = std::min(min_angle, angle);
-      }
+      min_angle = std::min(min_angle, internal::triangle_min_angle_deg(p));
     }
     if(std::isfinite(min_angle)) r.min_triangle_angle = min_angle;
   }
