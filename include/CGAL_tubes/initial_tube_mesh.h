@@ -16,7 +16,9 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <array>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,6 +49,22 @@ struct Initial_mesh_parameters
   double outward_offset = 0.012;
   /// Two caps at a junction must be this much (relative to their angular radii) apart.
   double junction_clearance = 0.2;
+  /// Junction vertices whose triangle straddles a concave crease of the junction (two tubes, or a
+  /// tube and the node sphere, meeting) are placed on the crease instead of on one side of it.
+  bool snap_to_creases = true;
+  /// Smoothing passes spreading the vertices on each crease evenly along it.
+  int crease_relaxation = 10;
+  /// Faces whose best triangulation would have an angle (degrees) below this, or below the
+  /// smallest angle without snapping if that is smaller, keep their vertices off the creases.
+  double crease_min_angle = 5;
+  /*!
+    Optional: the signed distance from a point to the surface the mesh stands for, relative to
+    the local radius (negative inside), e.g. from `Ideal_tube_surface` of the unthinned input. A
+    crease point deeper than 5 % inside it is not a crease of that surface (a fat first segment
+    of a graph whose links are single segments fills the crease in) and is not snapped to.
+    `make_tube_mesh()` sets it.
+  */
+  std::function<double(const std::array<double, 3>&)> surface_reference;
 };
 
 /// Figures of the initial mesh construction.
@@ -56,6 +74,7 @@ struct Initial_mesh_report
   std::size_t junctions = 0;       ///< junction polyhedra (furcations, somata, isolated samples)
   std::size_t caps = 0;            ///< rounded end caps
   std::size_t shrunk_caps = 0;     ///< junction caps narrowed because links leave too close together
+  std::size_t crease_vertices = 0; ///< junction vertices placed on a crease (`snap_to_creases`)
   std::size_t max_furcation_order = 0;
   std::string error;               ///< empty on success
   /// Links found to leave a node in the same direction (the input overlaps itself there).

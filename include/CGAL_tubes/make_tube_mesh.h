@@ -175,6 +175,7 @@ struct Tube_meshing_report
     thinning.write_json(os, 2);
     os << ",\n  \"initial_mesh\": {\"rings\": " << initial_mesh.rings << ", \"junctions\": " << initial_mesh.junctions
        << ", \"caps\": " << initial_mesh.caps << ", \"shrunk_caps\": " << initial_mesh.shrunk_caps
+       << ", \"crease_vertices\": " << initial_mesh.crease_vertices
        << ", \"max_furcation_order\": " << initial_mesh.max_furcation_order << ", \"error\": ";
     write_json_string(os, initial_mesh.error);
     os << "}";
@@ -284,13 +285,43 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   // The repair removes cross-sections from a copy only: `thinned` stays the reference for what
   // overlaps in the input (junction merges are applied to both, so their numbering agrees).
   Centerline_topology<Kernel> built = thinned;
+  // The ideal surface of the unthinned input: what junction creases are checked against here,
+  // what refinement pulls to and what accuracy is measured against below.
+  auto ideal = std::make_shared<const Ideal_tube_surface<Kernel>>(topology);
+  Initial_mesh_parameters initial_parameters = parameters.initial_mesh;
+  if(!initial_parameters.surface_reference)
+    initial_parameters.surface_reference = [ideal](const std::array<double, 3>& p) {
+      const auto q = ideal->query(typename Kernel::Point_3(p[0], p[1], p[2]));
+      return CGAL::to_double(q.signed_distance) / std::max(1e-300, CGAL::to_double(q.local_radius));
+    };
   if(parameters.repair_rounds > 0)
   {
-    report.repair = internal::repair_unexplained_self_intersections(thinned, built, parameters.initial_mesh,
+    const Centerline_topology<Kernel> before_repair = thinned;
+    report.repair = internal::repair_unexplained_self_intersections(thinned, built, initial_parameters,
                                                                     parameters.repair_rounds);
+    // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
+    // repairs with them, the same repair without them is tried, and the one that intersects
+    // itself less (then removes fewer cross-sections) is kept.
+    auto cost = [](const internal::Validity_repair_report& r) { return r.removed_samples + r.merged_nodes; };
+    if(initial_parameters.snap_to_creases && (report.repair.unexplained_pairs > 0 || cost(report.repair) > 0))
+    {
+      Initial_mesh_parameters off = initial_parameters;
+      off.snap_to_creases = false;
+      Centerline_topology<Kernel> reference_off = before_repair, built_off = before_repair;
+      const internal::Validity_repair_report r_off =
+        internal::repair_unexplained_self_intersections(reference_off, built_off, off, parameters.repair_rounds);
+      if(r_off.unexplained_pairs < report.repair.unexplained_pairs ||
+         (r_off.unexplained_pairs == report.repair.unexplained_pairs && cost(r_off) < cost(report.repair)))
+      {
+        thinned = std::move(reference_off);
+        built = std::move(built_off);
+        report.repair = r_off;
+        initial_parameters = off;
+      }
+    }
     report.timings_ms["repair"] = internal::elapsed_ms(t0);
   }
-  report.initial_mesh = make_initial_tube_mesh(built, mesh, parameters.initial_mesh, labels, vertex_origins);
+  report.initial_mesh = make_initial_tube_mesh(built, mesh, initial_parameters, labels, vertex_origins);
   for(auto f : faces(mesh)) put(face_labels, f, get(labels, f));
   report.timings_ms["initial_mesh"] = internal::elapsed_ms(t0);
   if(!report.initial_mesh.ok())
@@ -307,8 +338,6 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     report.timings_ms["total"] = internal::elapsed_ms(start);
     return report;
   }
-
-  auto ideal = std::make_shared<const Ideal_tube_surface<Kernel>>(topology);
 
   // Stage 2 (paper 3.3).
   t0 = clock::now();

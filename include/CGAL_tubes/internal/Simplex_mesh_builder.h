@@ -19,6 +19,7 @@
 #include <CGAL_tubes/internal/junctions.h>
 #include <CGAL_tubes/internal/ring_stitching.h>
 #include <CGAL_tubes/internal/round_cone.h>
+#include <CGAL_tubes/triangulate_tube_mesh.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -57,7 +58,9 @@ class Simplex_mesh_builder
   {
     Vec3d centre{0, 0, 0};
     double radius = 0;
-    std::vector<Round_cone> cones; // node sphere to each terminal ring
+    std::vector<Round_cone> cones; // the pieces: per link end, then the node sphere
+    std::vector<std::size_t> group; // per piece: the link end it belongs to (the sphere: its own)
+    std::vector<std::size_t> group_begin; // pieces of group g: [group_begin[g], group_begin[g + 1])
     double reach = 0;
   };
   // A link end at a junction node: which link, which end, current terminal chain index.
@@ -88,6 +91,7 @@ public:
         else build_junction_at(n, report);
       }
       make_dual();
+      report.crease_vertices = std::size_t(std::count(snapped_.begin(), snapped_.end(), true));
     }
     catch(const std::exception& e)
     {
@@ -620,9 +624,25 @@ private:
         // @todo For graphs whose links are single long segments (GXL trees: the node takes its
         // parent edge's radius) the true first piece is a long taper from the node radius; adding
         // that cone here halves their deviation but makes some OpenCCO junctions self-intersect.
+        // Beyond the link's first sample, its own segments: where thinning re-attached the
+        // children of a nearby furcation to this node, the tube from the centre straight to the
+        // terminal ring would cut their real crotch short.
+        const std::size_t group = caps.size() - 1;
+        const std::size_t ring_index = s.chain_index;
+        const std::size_t first = at_source ? 1 : chains_[l].size() - 2;
+        const Station s1 = station(l, first);
         Round_cone cone;
-        cone.set(shape.centre, s.r, s.c, s.r);
+        cone.set(shape.centre, s.r, s1.c, s.r);
         shape.cones.push_back(cone);
+        shape.group.push_back(group);
+        for(std::size_t i = first; i != ring_index; i = at_source ? i + 1 : i - 1)
+        {
+          const Station a = station(l, i), b = station(l, at_source ? i + 1 : i - 1);
+          cone.set(a.c, a.r, b.c, b.r);
+          shape.cones.push_back(cone);
+          shape.group.push_back(group);
+          shape.reach = std::max(shape.reach, norm3(sub3(a.c, shape.centre)) + a.r);
+        }
         shape.reach = std::max(shape.reach, norm3(sub3(s.c, shape.centre)) + s.r);
       }
     }
@@ -654,6 +674,10 @@ private:
     Round_cone sphere;
     sphere.set(shape.centre, shape.radius, shape.centre, shape.radius);
     shape.cones.push_back(sphere);
+    shape.group.push_back(caps.size());
+    for(std::size_t k = 0; k < shape.group.size(); ++k)
+      if(k == 0 || shape.group[k] != shape.group[k - 1]) shape.group_begin.push_back(k);
+    shape.group_begin.push_back(shape.group.size());
     const double spacing = 2 * pi_d / double(ring_size_for(shape.radius));
     std::vector<std::size_t> padding;
     std::vector<std::array<std::size_t, 3>> tris;
@@ -673,7 +697,7 @@ private:
   }
 
   // ---------------------------------------------------------------- the dual
-  Vec3d place(std::size_t f) const
+  Vec3d place(std::size_t f, bool snap) const
   {
     const auto& t = tris_[f];
     const Placement& pl = place_[f];
@@ -699,18 +723,225 @@ private:
       return add3(e.closest, mul3(normal, p_.outward_offset * e.local_radius));
     }
     const Junction_shape& J = junctions_[pl.index];
+    Vec3d dir = pl.dir;
+    if(snap) dir = crease_direction(J, t, dir);
+    return add3(J.centre, mul3(dir, exit_distance(J, dir, nullptr) + p_.outward_offset * J.radius));
+  }
+
+  /*
+    Which piece a ray leaves last decides which part of the surface a direction sees. A triangle
+    whose corners see two different pieces straddles a concave crease (two tubes, or a tube and
+    the node sphere, meeting), and its ray-placed vertex would sit on one side with its faces
+    bridging the crease. Its vertex belongs on the crease, between the two points where the crease
+    crosses the triangle's edges, so that neighbouring vertices along the crease keep the spacing
+    of the triangles (a vertex moved towards one corner would meet its neighbour's there). Left
+    where it was when three pieces meet in the triangle, or where a neighbouring junction covers
+    the crease.
+  */
+  Vec3d crease_direction(const Junction_shape& J, const std::array<std::size_t, 3>& t, const Vec3d& centre_dir) const
+  {
+    Vec3d d[3];
+    std::size_t piece[3];
+    for(int k = 0; k < 3; ++k)
+    {
+      d[k] = normalized(sub3(pos_[t[k]], J.centre), centre_dir);
+      exit_distance(J, d[k], &piece[k]);
+    }
+    if(piece[0] == piece[1] && piece[1] == piece[2]) return centre_dir;
+    if(piece[0] != piece[1] && piece[1] != piece[2] && piece[0] != piece[2]) return centre_dir;
+    // The two pieces; the corners seeing each.
+    const std::size_t pa = piece[0], pb = piece[1] != pa ? piece[1] : piece[2];
+    std::vector<Vec3d> cross;
+    for(int k = 0; k < 3; ++k)
+    {
+      const int n = (k + 1) % 3;
+      if(piece[k] != piece[n])
+        cross.push_back(piece[k] == pa ? crease_crossing(J, d[k], d[n], pa, pb) : crease_crossing(J, d[n], d[k], pa, pb));
+    }
+    // The mean of the two crease points is off the crease by its curvature: back onto it along
+    // the arc towards a corner on the other side.
+    const Vec3d m = normalized(add3(cross[0], cross[1]), centre_dir);
+    const bool m_sees_a = group_exit(J, m, pa) >= group_exit(J, m, pb);
+    Vec3d on = m;
+    for(int k = 0; k < 3; ++k)
+      if((piece[k] == pa) != m_sees_a) { on = m_sees_a ? crease_crossing(J, m, d[k], pa, pb) : crease_crossing(J, d[k], m, pa, pb); break; }
+    // A third piece covering the crease point, or a neighbouring junction covering it: the
+    // surface there is not this crease.
+    std::size_t seen = 0;
+    const double rho = exit_distance(J, on, &seen);
+    if(seen != pa && seen != pb) return centre_dir;
+    const Vec3d q = add3(J.centre, mul3(on, rho));
+    if(p_.surface_reference && p_.surface_reference(q) < -0.05) return centre_dir;
+    for(const Junction_shape& o : junctions_)
+    {
+      if(&o == &J || norm3(sub3(q, o.centre)) > o.reach) continue;
+      for(const Round_cone& c : o.cones)
+        if(c.signed_distance(q) < -0.02 * J.radius) return centre_dir;
+    }
+    return on;
+  }
+
+  // The crease between pieces pa and pb on the arc from a (which sees pa) to b (which sees pb).
+  Vec3d crease_crossing(const Junction_shape& J, Vec3d a, Vec3d b, std::size_t pa, std::size_t pb) const
+  {
+    for(int i = 0; i < 32 && norm3(sub3(a, b)) > 1e-9; ++i)
+    {
+      const Vec3d m = normalized(add3(a, b), a);
+      (group_exit(J, m, pa) >= group_exit(J, m, pb) ? a : b) = m;
+    }
+    return a;
+  }
+
+  /*
+    Where the crease passes near a corner of the junction triangulation, the triangles around
+    that corner all meet it at about one point, and their vertices would leave slivers. Each
+    vertex on a crease with a neighbour on the same crease at both sides moves halfway towards
+    their midpoint and back onto the crease, a few times: vertices spread evenly along each crease
+    and keep their order (a one-dimensional smoothing).
+  */
+  void relax_along_creases(const std::vector<bool>& snapped)
+  {
+    struct Node { std::size_t f; Vec3d dir, side[2]; std::size_t piece[2]; std::vector<std::size_t> nb; };
+    std::vector<Node> nodes;
+    std::map<std::size_t, std::size_t> node_of;
+    for(std::size_t f = 0; f < tris_.size(); ++f)
+    {
+      if(!snapped[f]) continue;
+      const Junction_shape& J = junctions_[place_[f].index];
+      Node n;
+      n.f = f;
+      n.dir = normalized(sub3(dual_pos_[f], J.centre), place_[f].dir);
+      int sides = 0;
+      for(int k = 0; k < 3 && sides < 2; ++k)
+      {
+        const Vec3d d = normalized(sub3(pos_[tris_[f][k]], J.centre), n.dir);
+        std::size_t pk = 0;
+        exit_distance(J, d, &pk);
+        if(sides == 1 && pk == n.piece[0]) continue;
+        n.side[sides] = d;
+        n.piece[sides++] = pk;
+      }
+      if(sides < 2) continue;
+      node_of[f] = nodes.size();
+      nodes.push_back(n);
+    }
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> by_edge;
+    for(const Node& n : nodes)
+      for(int k = 0; k < 3; ++k)
+      {
+        const std::size_t a = tris_[n.f][k], b = tris_[n.f][(k + 1) % 3];
+        by_edge[{std::min(a, b), std::max(a, b)}].push_back(node_of[n.f]);
+      }
+    auto same_crease = [&](const Node& a, const Node& b) {
+      return place_[a.f].index == place_[b.f].index &&
+             std::min(a.piece[0], a.piece[1]) == std::min(b.piece[0], b.piece[1]) &&
+             std::max(a.piece[0], a.piece[1]) == std::max(b.piece[0], b.piece[1]);
+    };
+    for(const auto& e : by_edge)
+      if(e.second.size() == 2 && same_crease(nodes[e.second[0]], nodes[e.second[1]]))
+      {
+        nodes[e.second[0]].nb.push_back(e.second[1]);
+        nodes[e.second[1]].nb.push_back(e.second[0]);
+      }
+    for(int iteration = 0; iteration < p_.crease_relaxation; ++iteration)
+    {
+      std::vector<Vec3d> next(nodes.size());
+      for(std::size_t i = 0; i < nodes.size(); ++i)
+      {
+        const Node& n = nodes[i];
+        next[i] = n.dir;
+        if(n.nb.size() != 2) continue;
+        const Junction_shape& J = junctions_[place_[n.f].index];
+        const Vec3d mid = mul3(add3(nodes[n.nb[0]].dir, nodes[n.nb[1]].dir), 0.5);
+        const Vec3d m = normalized(add3(mul3(n.dir, 0.5), mul3(mid, 0.5)), n.dir);
+        const std::size_t pa = n.piece[0], pb = n.piece[1];
+        next[i] = group_exit(J, m, pa) >= group_exit(J, m, pb) ? crease_crossing(J, m, n.side[1], pa, pb)
+                                                              : crease_crossing(J, n.side[0], m, pa, pb);
+      }
+      for(std::size_t i = 0; i < nodes.size(); ++i) nodes[i].dir = next[i];
+    }
+    for(const Node& n : nodes)
+    {
+      const Junction_shape& J = junctions_[place_[n.f].index];
+      dual_pos_[n.f] = add3(J.centre, mul3(n.dir, exit_distance(J, n.dir, nullptr) + p_.outward_offset * J.radius));
+    }
+  }
+
+  // The farthest point along the ray from the junction's centre in direction `dir` (unit) that
+  // piece group `g` (a link's tube, or the node sphere) may hold: the far intersections with its
+  // pieces' bounding spheres (0 when the ray misses them all).
+  double group_bound(const Junction_shape& J, const Vec3d& dir, std::size_t g) const
+  {
+    double far = 0;
+    for(std::size_t k = J.group_begin[g]; k < J.group_begin[g + 1]; ++k)
+    {
+      const Round_cone& c = J.cones[k];
+      const Vec3d m = sub3(mul3(add3(c.a, c.b), 0.5), J.centre);
+      const double rad = 0.5 * norm3(sub3(c.b, c.a)) + std::max(c.ra, c.rb);
+      const double along = dot3(m, dir), off2 = dot3(m, m) - along * along;
+      if(off2 <= rad * rad) far = std::max(far, along + std::sqrt(rad * rad - off2));
+    }
+    return far;
+  }
+
+  // Where a ray from `o` in direction `d` (unit) leaves a sphere or a cylinder-with-round-ends
+  // (ra == rb) starting at `o`: closed form, the hot path of the crease search. -1 otherwise.
+  static double exit_from_start(const Round_cone& c, const Vec3d& o, const Vec3d& d)
+  {
+    if(c.is_sphere && norm3(sub3(c.a, o)) == 0) return c.ra;
+    if(c.is_sphere || c.ra != c.rb || norm3(sub3(c.a, o)) != 0) return -1;
+    const double r = c.ra, du = dot3(d, c.u), side2 = std::max(0., 1 - du * du);
+    if(du <= 0) return r; // backwards: through the start's sphere
+    // Sideways through the cylinder, when that point lies before the far end.
+    if(side2 > 0 && du * r <= c.L * std::sqrt(side2)) return r / std::sqrt(side2);
+    // Through the far end's sphere (the larger root of |t d - L u|^2 = r^2).
+    const double bl = du * c.L, disc = bl * bl - (c.L * c.L - r * r);
+    return disc >= 0 ? bl + std::sqrt(disc) : r;
+  }
+
+  // How far a ray from the junction's centre stays inside piece group `g` (each group contains
+  // the centre, so it is one interval); `hi` bounds it from above.
+  double group_exit(const Junction_shape& J, const Vec3d& dir, std::size_t g, double hi = -1) const
+  {
+    // The first piece of every group starts at the centre; the segments beyond it (rare) need a
+    // bisection over the whole group, from the first piece's exit outwards.
+    const std::size_t first = J.group_begin[g], end = J.group_begin[g + 1];
+    double lo = exit_from_start(J.cones[first], J.centre, dir);
+    if(lo >= 0 && end == first + 1) return lo;
     auto inside = [&](double rho) {
-      const Vec3d q = add3(J.centre, mul3(pl.dir, rho));
-      for(const Round_cone& c : J.cones) if(c.signed_distance(q) < 0) return true;
+      const Vec3d q = add3(J.centre, mul3(dir, rho));
+      for(std::size_t k = first; k < end; ++k)
+        if(J.cones[k].signed_distance(q) < 0) return true;
       return false;
     };
-    double lo = 0, hi = 2 * J.reach;
-    for(int i = 0; i < 60; ++i)
+    if(hi < 0) hi = group_bound(J, dir, g);
+    if(lo < 0) lo = 0;
+    if(hi <= lo || (!inside(0.5 * (lo + hi)) && !inside(lo + 1e-9 * J.reach))) return lo;
+    for(int i = 0; i < 48 && hi - lo > 1e-13 * J.reach; ++i)
     {
       const double mid = 0.5 * (lo + hi);
       (inside(mid) ? lo : hi) = mid;
     }
-    return add3(J.centre, mul3(pl.dir, lo + p_.outward_offset * J.radius));
+    return lo;
+  }
+
+  // How far a ray from the junction's centre stays inside the union of its pieces (each group
+  // contains the centre, so the union is star-shaped from it), and which group it leaves last.
+  double exit_distance(const Junction_shape& J, const Vec3d& dir, std::size_t* piece) const
+  {
+    // Ties go to the sphere, then to the first link: a tube as wide as the node coincides with
+    // the sphere over a whole hemisphere, and rounding must not make a crease of it.
+    const std::size_t groups = J.group_begin.size() - 1;
+    double best = group_exit(J, dir, groups - 1);
+    if(piece) *piece = groups - 1;
+    for(std::size_t g = 0; g + 1 < groups; ++g)
+    {
+      const double bound = group_bound(J, dir, g);
+      if(bound <= best + 1e-9 * J.radius) continue;
+      const double rho = group_exit(J, dir, g, bound);
+      if(rho > best + 1e-9 * J.radius) { best = rho; if(piece) *piece = g; }
+    }
+    return best;
   }
 
   void make_dual()
@@ -814,7 +1045,52 @@ private:
       dual_faces_[v] = cycle;
     }
     dual_pos_.resize(nf);
-    for(std::size_t f = 0; f < nf; ++f) dual_pos_[f] = place(f);
+    std::vector<bool>& snapped = snapped_;
+    snapped.assign(nf, false);
+    std::vector<Vec3d> ray(nf);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      ray[f] = place(f, false);
+      dual_pos_[f] = ray[f];
+      if(p_.snap_to_creases && place_[f].kind == Placement_kind::JUNCTION)
+      {
+        dual_pos_[f] = place(f, true);
+        snapped[f] = dual_pos_[f] != ray[f];
+      }
+    }
+    if(std::find(snapped.begin(), snapped.end(), true) == snapped.end()) return;
+    relax_along_creases(snapped);
+    // Vertices moved onto a crease can come close together where the crease passes near a
+    // corner of the junction triangulation, and leave slivers: the faces whose best
+    // triangulation is thinner than the ray-placed mesh's thinnest (or than
+    // `crease_min_angle`, whichever is smaller) take their vertices back off the crease.
+    auto face_min_angle = [&](const std::vector<std::size_t>& cycle) {
+      std::vector<std::array<double, 3>> pts;
+      std::vector<std::size_t> ids;
+      for(std::size_t f : cycle) { pts.push_back(dual_pos_[f]); ids.push_back(f); }
+      double worst = 180;
+      for(const auto& tr : triangulate_polygon(pts, ids, [](std::size_t, std::size_t) { return false; }))
+        worst = std::min(worst, triangle_min_angle_deg({pts[tr[0]], pts[tr[1]], pts[tr[2]]}));
+      return worst;
+    };
+    std::vector<Vec3d> placed = dual_pos_;
+    dual_pos_ = ray;
+    double floor = p_.crease_min_angle;
+    for(const auto& cycle : dual_faces_) floor = std::min(floor, face_min_angle(cycle));
+    dual_pos_ = placed;
+    for(bool changed = true; changed;)
+    {
+      changed = false;
+      for(const auto& cycle : dual_faces_)
+      {
+        bool any = false;
+        for(std::size_t f : cycle) any = any || snapped[f];
+        if(!any || face_min_angle(cycle) >= floor) continue;
+        for(std::size_t f : cycle)
+          if(snapped[f]) { snapped[f] = false; dual_pos_[f] = ray[f]; }
+        changed = true;
+      }
+    }
   }
 
   Topo t_;
@@ -838,6 +1114,7 @@ private:
   std::vector<Junction_shape> junctions_;
   std::vector<Vec3d> dual_pos_;
   std::vector<std::vector<std::size_t>> dual_faces_;
+  std::vector<bool> snapped_; // per dual vertex: placed on a junction crease
 };
 
 } // namespace internal
