@@ -32,7 +32,9 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -849,8 +851,9 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
 {
   // Stage 0 + 1 + 2 through the pipeline with its defaults (what the command line runs), on every
   // fixture of the suite: the compact targets of the refinement issue for the mean (0.03) and the
-  // 95th percentile (0.10), in the larger of the two directions. The maximum (target 0.30) is not
-  // met at junctions of high order yet and is not asserted (doc/benchmarks.md has the figures).
+  // 95th percentile (0.10), in the larger of the two directions, and the maximum (0.30) except
+  // where it is not met yet (junctions of order 8 and more, close furcations: doc/benchmarks.md),
+  // which are held to the figure they reach now.
   const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
   const auto fx = fixtures::make<Epick>(name);
@@ -876,17 +879,18 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   CHECK(a1.ideal_to_mesh_rel.mean < a0.ideal_to_mesh_rel.mean);
   CHECK(a1.mean_rel() <= 0.03);
   CHECK(std::max(a1.mesh_to_ideal_rel.p95, a1.ideal_to_mesh_rel.p95) <= 0.10);
+  const std::set<std::string> max_open{"furcation8", "furcation12", "furcation16", "fan8_coplanar", "close_furcations"};
+  CHECK(std::max(a1.mesh_to_ideal_rel.max, a1.ideal_to_mesh_rel.max) <= (max_open.count(name) ? 0.45 : 0.30));
   CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
   CHECK(report.refinement.min_angle == Approx(report.validation.min_triangle_angle).margin(1e-6));
   CHECK(all_degree_3(mesh));
   CHECK(CGAL::is_closed(mesh));
 }
 
-TEST_CASE("the fine preset refined: mean <= 0.01 and p95 <= 0.04 on small fixtures", "[refine][pipeline][fine]")
+TEST_CASE("the fine preset refined: mean <= 0.01 and p95 <= 0.04 on the furcation suite", "[refine][pipeline][fine]")
 {
-  // The refinement issue's fine targets, on the fixtures small enough for the test budget (the
-  // whole suite is in doc/benchmarks.md: furcation16's mean and acute15's p95 miss them).
-  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "t_junction", "bend180", "ds1");
+  // The refinement issue's fine targets, on every fixture (about 20 s in all).
+  const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
   const auto fx = fixtures::make<Epick>(name);
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
