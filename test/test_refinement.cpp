@@ -852,8 +852,8 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   // Stage 0 + 1 + 2 through the pipeline with its defaults (what the command line runs), on every
   // fixture of the suite: the compact targets of the refinement issue for the mean (0.03) and the
   // 95th percentile (0.10), in the larger of the two directions, and the maximum (0.30) except
-  // where it is not met yet (junctions of order 8 and more, close furcations: doc/benchmarks.md),
-  // which are held to the figure they reach now.
+  // where it is not met yet (the 12-fold junction, close furcations: doc/benchmarks.md), which are
+  // held to about the figure they reach now.
   const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
   const auto fx = fixtures::make<Epick>(name);
@@ -879,7 +879,7 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   CHECK(a1.ideal_to_mesh_rel.mean < a0.ideal_to_mesh_rel.mean);
   CHECK(a1.mean_rel() <= 0.03);
   CHECK(std::max(a1.mesh_to_ideal_rel.p95, a1.ideal_to_mesh_rel.p95) <= 0.10);
-  const std::set<std::string> max_open{"furcation8", "furcation12", "furcation16", "fan8_coplanar", "close_furcations"};
+  const std::set<std::string> max_open{"furcation12", "close_furcations"};
   CHECK(std::max(a1.mesh_to_ideal_rel.max, a1.ideal_to_mesh_rel.max) <= (max_open.count(name) ? 0.45 : 0.30));
   CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
   CHECK(report.refinement.min_angle == Approx(report.validation.min_triangle_angle).margin(1e-6));

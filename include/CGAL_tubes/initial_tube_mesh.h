@@ -56,7 +56,7 @@ struct Initial_mesh_parameters
   int crease_relaxation = 10;
   /// Faces whose best triangulation would have an angle (degrees) below this, or below the
   /// smallest angle without snapping if that is smaller, keep their vertices off the creases.
-  double crease_min_angle = 5;
+  double crease_min_angle = 3;
   /*!
     Optional: the signed distance from a point to the surface the mesh stands for, relative to
     the local radius (negative inside), e.g. from `Ideal_tube_surface` of the unthinned input. A
