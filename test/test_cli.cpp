@@ -770,6 +770,32 @@ TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than
   CHECK_FALSE(fs::exists(dir / "x.off"));
 }
 
+TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and reports its crease vertices", "[cli][mesh]")
+{
+  Temp_dir dir;
+  auto number_after = [](const std::string& json, const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    REQUIRE(at != std::string::npos);
+    return std::stod(json.substr(at + key.size() + 4));
+  };
+  // ds1's stage-1 mesh: the crease vertices act on its junctions before any refinement.
+  const Result snap = run({"mesh", ds1, "-o", dir / "snap.off", "--iterations", "0", "--report", dir / "snap.json"}, dir);
+  const Result off = run({"mesh", ds1, "-o", dir / "off.off", "--iterations", "0", "--creases", "off",
+                          "--report", dir / "off.json"}, dir);
+  INFO(snap.all() << off.all());
+  REQUIRE(snap.code == 0);
+  REQUIRE(off.code == 0);
+  const std::string a = slurp(dir / "snap.json"), b = slurp(dir / "off.json");
+  CHECK(number_after(a, "crease_vertices") > 0);
+  CHECK(number_after(b, "crease_vertices") == 0);
+  const std::size_t acc_a = a.find("\"accuracy\": {"), acc_b = b.find("\"accuracy\": {");
+  REQUIRE(acc_a != std::string::npos);
+  REQUIRE(acc_b != std::string::npos);
+  CHECK(number_after(a.substr(acc_a), "mean") < number_after(b.substr(acc_b), "mean"));
+  CHECK(run({"mesh", ds1, "-o", dir / "x.off", "--creases", "maybe"}, dir).code == 1);
+  CHECK_FALSE(fs::exists(dir / "x.off"));
+}
+
 // =============================================================================================
 // 4. no partial or clobbered output
 

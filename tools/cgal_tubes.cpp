@@ -45,6 +45,8 @@ const char* usage_text =
   "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.5, 0.4, 1;\n"
   "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
   "  --fit F                  stage 2 fits the surface (default) or its vertices to the ideal surface\n"
+  "  --creases C              snap (default): junction vertices on the creases where branches meet (closer,\n"
+  "                           triangles down to 3 degrees there); off: along rays from the node (fatter)\n"
   "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
@@ -121,6 +123,12 @@ Arguments parse(int argc, char** argv)
       const std::string how = value();
       if(how != "surface" && how != "vertices") throw Usage_error("--fit takes surface or vertices, got '" + how + "'");
       a.mesh.fit_surface = how == "surface";
+    }
+    else if(arg == "--creases")
+    {
+      const std::string how = value();
+      if(how != "snap" && how != "off") throw Usage_error("--creases takes snap or off, got '" + how + "'");
+      a.mesh.initial_mesh.snap_to_creases = how == "snap";
     }
     else if(arg == "--resolution")
     {
