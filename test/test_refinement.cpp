@@ -847,6 +847,19 @@ TEST_CASE("the surface fit lets a tube's facets straddle the ideal surface", "[r
   CHECK(fit.second == fit_parallel.second);
 }
 
+namespace {
+// A fixture through the pipeline with `p`, refined as the command line does it (100 iterations).
+CGAL_tubes::Tube_meshing_report mesh_fixture(const std::string& name, CGAL_tubes::Tube_meshing_parameters p, Epick_SM& mesh)
+{
+  const auto fx = fixtures::make<Epick>(name);
+  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  p.refinement.iterations = 100; // the command line's default
+  Epick_SM triangles;
+  return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+}
+} // namespace
+
 TEST_CASE("the default refinement of the furcation suite: valid, converged, closer, no thinner triangle", "[refine][pipeline]")
 {
   // Stage 0 + 1 + 2 through the pipeline with its defaults (what the command line runs), on every
@@ -856,13 +869,8 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   // held to about the figure they reach now.
   const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
-  const auto fx = fixtures::make<Epick>(name);
-  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
-                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
-  CGAL_tubes::Tube_meshing_parameters p;
-  p.refinement.iterations = 100; // the command line's default
-  Epick_SM mesh, triangles;
-  const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  Epick_SM mesh;
+  const auto report = mesh_fixture(name, CGAL_tubes::Tube_meshing_parameters(), mesh);
   REQUIRE(report.refined);
   REQUIRE(report.has_initial_accuracy);
   const auto& a0 = report.initial_accuracy;
@@ -892,13 +900,8 @@ TEST_CASE("the fine preset refined: mean <= 0.01 and p95 <= 0.04 on the furcatio
   // The refinement issue's fine targets, on every fixture (about 20 s in all).
   const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
-  const auto fx = fixtures::make<Epick>(name);
-  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
-                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
-  CGAL_tubes::Tube_meshing_parameters p = CGAL_tubes::tube_meshing_preset("fine");
-  p.refinement.iterations = 100;
-  Epick_SM mesh, triangles;
-  const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  Epick_SM mesh;
+  const auto report = mesh_fixture(name, CGAL_tubes::tube_meshing_preset("fine"), mesh);
   const auto& a = report.accuracy;
   INFO("mean " << a.mean_rel() << " p95 " << std::max(a.mesh_to_ideal_rel.p95, a.ideal_to_mesh_rel.p95)
        << " iterations " << report.refinement.iterations);

@@ -296,7 +296,9 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     };
   if(parameters.repair_rounds > 0)
   {
-    const Centerline_topology<Kernel> before_repair = thinned;
+    // Kept only for the retry below (the repair edits both topologies).
+    const Centerline_topology<Kernel> before_repair =
+      initial_parameters.snap_to_creases ? thinned : Centerline_topology<Kernel>();
     report.repair = internal::repair_unexplained_self_intersections(thinned, built, initial_parameters,
                                                                     parameters.repair_rounds);
     // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed

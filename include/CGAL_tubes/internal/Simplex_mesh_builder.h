@@ -697,7 +697,7 @@ private:
   }
 
   // ---------------------------------------------------------------- the dual
-  Vec3d place(std::size_t f, bool snap) const
+  Vec3d place(std::size_t f) const
   {
     const auto& t = tris_[f];
     const Placement& pl = place_[f];
@@ -722,9 +722,13 @@ private:
       const Vec3d normal = e.signed_distance < 0 ? out : mul3(out, -1.);
       return add3(e.closest, mul3(normal, p_.outward_offset * e.local_radius));
     }
-    const Junction_shape& J = junctions_[pl.index];
-    Vec3d dir = pl.dir;
-    if(snap) dir = crease_direction(J, t, dir);
+    return junction_point(junctions_[pl.index], pl.dir);
+  }
+
+  // Where the ray from the junction's centre in direction `dir` leaves the junction, lifted by
+  // the outward offset.
+  Vec3d junction_point(const Junction_shape& J, const Vec3d& dir) const
+  {
     return add3(J.centre, mul3(dir, exit_distance(J, dir, nullptr) + p_.outward_offset * J.radius));
   }
 
@@ -738,15 +742,11 @@ private:
     where it was when three pieces meet in the triangle, or where a neighbouring junction covers
     the crease.
   */
-  Vec3d crease_direction(const Junction_shape& J, const std::array<std::size_t, 3>& t, const Vec3d& centre_dir) const
+  Vec3d crease_direction(const Junction_shape& J, const std::array<std::size_t, 3>& t, const Vec3d& centre_dir,
+                         const std::array<std::size_t, 3>& piece) const
   {
     Vec3d d[3];
-    std::size_t piece[3];
-    for(int k = 0; k < 3; ++k)
-    {
-      d[k] = normalized(sub3(pos_[t[k]], J.centre), centre_dir);
-      exit_distance(J, d[k], &piece[k]);
-    }
+    for(int k = 0; k < 3; ++k) d[k] = normalized(sub3(pos_[t[k]], J.centre), centre_dir);
     if(piece[0] == piece[1] && piece[1] == piece[2]) return centre_dir;
     if(piece[0] != piece[1] && piece[1] != piece[2] && piece[0] != piece[2]) return centre_dir;
     // The two pieces; the corners seeing each.
@@ -772,8 +772,12 @@ private:
     if(seen != pa && seen != pb) return centre_dir;
     const Vec3d q = add3(J.centre, mul3(on, rho));
     if(p_.surface_reference && p_.surface_reference(q) < -0.05) return centre_dir;
-    for(const Junction_shape& o : junctions_)
+    // Junctions whose centre is within the largest reach of q along x (sorted by x), not all.
+    const auto first = std::lower_bound(junctions_by_x_.begin(), junctions_by_x_.end(), q[0] - max_reach_,
+                                        [&](std::size_t j, double x) { return junctions_[j].centre[0] < x; });
+    for(auto it = first; it != junctions_by_x_.end() && junctions_[*it].centre[0] <= q[0] + max_reach_; ++it)
     {
+      const Junction_shape& o = junctions_[*it];
       if(&o == &J || norm3(sub3(q, o.centre)) > o.reach) continue;
       for(const Round_cone& c : o.cones)
         if(c.signed_distance(q) < -0.02 * J.radius) return centre_dir;
@@ -815,8 +819,7 @@ private:
       for(int k = 0; k < 3 && sides < 2; ++k)
       {
         const Vec3d d = normalized(sub3(pos_[tris_[f][k]], J.centre), n.dir);
-        std::size_t pk = 0;
-        exit_distance(J, d, &pk);
+        const std::size_t pk = corner_piece_[f][k];
         if(sides == 1 && pk == n.piece[0]) continue;
         n.side[sides] = d;
         n.piece[sides++] = pk;
@@ -860,11 +863,7 @@ private:
       }
       for(std::size_t i = 0; i < nodes.size(); ++i) nodes[i].dir = next[i];
     }
-    for(const Node& n : nodes)
-    {
-      const Junction_shape& J = junctions_[place_[n.f].index];
-      dual_pos_[n.f] = add3(J.centre, mul3(n.dir, exit_distance(J, n.dir, nullptr) + p_.outward_offset * J.radius));
-    }
+    for(const Node& n : nodes) dual_pos_[n.f] = junction_point(junctions_[place_[n.f].index], n.dir);
   }
 
   // The farthest point along the ray from the junction's centre in direction `dir` (unit) that
@@ -1048,15 +1047,38 @@ private:
     std::vector<bool>& snapped = snapped_;
     snapped.assign(nf, false);
     std::vector<Vec3d> ray(nf);
+    for(std::size_t f = 0; f < nf; ++f) dual_pos_[f] = ray[f] = place(f);
+    if(!p_.snap_to_creases) return;
+    // Which piece each corner of a junction triangle sees, once per junction and primal vertex.
+    corner_piece_.assign(nf, {0, 0, 0});
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> seen_by;
+    junctions_by_x_.resize(junctions_.size());
+    std::iota(junctions_by_x_.begin(), junctions_by_x_.end(), std::size_t(0));
+    std::sort(junctions_by_x_.begin(), junctions_by_x_.end(),
+              [&](std::size_t a, std::size_t b) { return junctions_[a].centre[0] < junctions_[b].centre[0]; });
+    max_reach_ = 0;
+    for(const Junction_shape& J : junctions_) max_reach_ = std::max(max_reach_, J.reach);
     for(std::size_t f = 0; f < nf; ++f)
     {
-      ray[f] = place(f, false);
-      dual_pos_[f] = ray[f];
-      if(p_.snap_to_creases && place_[f].kind == Placement_kind::JUNCTION)
+      const Placement& pl = place_[f];
+      if(pl.kind != Placement_kind::JUNCTION) continue;
+      const Junction_shape& J = junctions_[pl.index];
+      for(int k = 0; k < 3; ++k)
       {
-        dual_pos_[f] = place(f, true);
-        snapped[f] = dual_pos_[f] != ray[f];
+        const auto key = std::make_pair(pl.index, tris_[f][k]);
+        auto it = seen_by.find(key);
+        if(it == seen_by.end())
+        {
+          std::size_t piece = 0;
+          exit_distance(J, normalized(sub3(pos_[tris_[f][k]], J.centre), pl.dir), &piece);
+          it = seen_by.emplace(key, piece).first;
+        }
+        corner_piece_[f][k] = it->second;
       }
+      const Vec3d dir = crease_direction(J, tris_[f], pl.dir, corner_piece_[f]);
+      if(dir == pl.dir) continue;
+      dual_pos_[f] = junction_point(J, dir);
+      snapped[f] = true;
     }
     if(std::find(snapped.begin(), snapped.end(), true) == snapped.end()) return;
     relax_along_creases(snapped);
@@ -1064,20 +1086,17 @@ private:
     // corner of the junction triangulation, and leave slivers: the faces whose best
     // triangulation is thinner than the ray-placed mesh's thinnest (or than
     // `crease_min_angle`, whichever is smaller) take their vertices back off the crease.
-    auto face_min_angle = [&](const std::vector<std::size_t>& cycle) {
+    auto face_min_angle = [&](const std::vector<std::size_t>& cycle, const std::vector<Vec3d>& at) {
       std::vector<std::array<double, 3>> pts;
       std::vector<std::size_t> ids;
-      for(std::size_t f : cycle) { pts.push_back(dual_pos_[f]); ids.push_back(f); }
+      for(std::size_t f : cycle) { pts.push_back(at[f]); ids.push_back(f); }
       double worst = 180;
       for(const auto& tr : triangulate_polygon(pts, ids, [](std::size_t, std::size_t) { return false; }))
         worst = std::min(worst, triangle_min_angle_deg({pts[tr[0]], pts[tr[1]], pts[tr[2]]}));
       return worst;
     };
-    std::vector<Vec3d> placed = dual_pos_;
-    dual_pos_ = ray;
     double floor = p_.crease_min_angle;
-    for(const auto& cycle : dual_faces_) floor = std::min(floor, face_min_angle(cycle));
-    dual_pos_ = placed;
+    for(const auto& cycle : dual_faces_) floor = std::min(floor, face_min_angle(cycle, ray));
     for(bool changed = true; changed;)
     {
       changed = false;
@@ -1085,7 +1104,7 @@ private:
       {
         bool any = false;
         for(std::size_t f : cycle) any = any || snapped[f];
-        if(!any || face_min_angle(cycle) >= floor) continue;
+        if(!any || face_min_angle(cycle, dual_pos_) >= floor) continue;
         for(std::size_t f : cycle)
           if(snapped[f]) { snapped[f] = false; dual_pos_[f] = ray[f]; }
         changed = true;
@@ -1115,6 +1134,9 @@ private:
   std::vector<Vec3d> dual_pos_;
   std::vector<std::vector<std::size_t>> dual_faces_;
   std::vector<bool> snapped_; // per dual vertex: placed on a junction crease
+  std::vector<std::array<std::size_t, 3>> corner_piece_; // per junction triangle: the piece each corner sees
+  std::vector<std::size_t> junctions_by_x_;               // junction indices by centre x (crease checks)
+  double max_reach_ = 0;
 };
 
 } // namespace internal
