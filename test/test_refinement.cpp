@@ -864,9 +864,8 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
 {
   // Stage 0 + 1 + 2 through the pipeline with its defaults (what the command line runs), on every
   // fixture of the suite: the compact targets of the refinement issue for the mean (0.03) and the
-  // 95th percentile (0.10), in the larger of the two directions, and the maximum (0.30) except
-  // where it is not met yet (the 12-fold junction, close furcations: doc/benchmarks.md), which are
-  // held to about the figure they reach now.
+  // 95th percentile (0.10) and the maximum (0.30), in the larger of the two directions; the
+  // output's diagonals follow the ideal surface, and the validation judged those triangles.
   const std::string name = GENERATE(from_range(fixtures::names()));
   INFO("fixture " << name);
   Epick_SM mesh;
@@ -887,8 +886,8 @@ TEST_CASE("the default refinement of the furcation suite: valid, converged, clos
   CHECK(a1.ideal_to_mesh_rel.mean < a0.ideal_to_mesh_rel.mean);
   CHECK(a1.mean_rel() <= 0.03);
   CHECK(std::max(a1.mesh_to_ideal_rel.p95, a1.ideal_to_mesh_rel.p95) <= 0.10);
-  const std::set<std::string> max_open{"furcation12", "close_furcations"};
-  CHECK(std::max(a1.mesh_to_ideal_rel.max, a1.ideal_to_mesh_rel.max) <= (max_open.count(name) ? 0.45 : 0.30));
+  CHECK(std::max(a1.mesh_to_ideal_rel.max, a1.ideal_to_mesh_rel.max) <= 0.30);
+  CHECK(report.triangulation == "near_surface");
   CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
   CHECK(report.refinement.min_angle == Approx(report.validation.min_triangle_angle).margin(1e-6));
   CHECK(all_degree_3(mesh));
@@ -912,9 +911,65 @@ TEST_CASE("the fine preset refined: mean <= 0.01 and p95 <= 0.04 on the furcatio
   CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
 }
 
+TEST_CASE("diagonals near the surface: closer output, same minimum angle, schedule-independent", "[refine][pipeline][triangulate]")
+{
+  // fan8_coplanar refined: eight branches in a plane, whose neighbours meet in concave creases
+  // that shape-only diagonals bridge (doc/benchmarks.md: max 0.58 radii on one such triangle).
+  Epick_SM mesh;
+  const auto report = mesh_fixture("fan8_coplanar", CGAL_tubes::Tube_meshing_parameters(), mesh);
+  REQUIRE(report.valid());
+  const auto fx = fixtures::make<Epick>("fan8_coplanar");
+  const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                         CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  const CGAL_tubes::Ideal_tube_surface<Epick> ideal(topo);
+  const CGAL_tubes::Ideal_surface_triangle_deviation<Epick> deviation(ideal);
+  Epick_SM shape, near;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, shape));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, near, deviation));
+  CHECK(num_faces(near) == num_faces(shape));
+  const auto a_shape = CGAL_tubes::compute_tube_accuracy(shape, ideal, 20000, 0);
+  const auto a_near = CGAL_tubes::compute_tube_accuracy(near, ideal, 20000, 0);
+  INFO("shape-only mean " << a_shape.mean_rel() << " max " << a_shape.mesh_to_ideal_rel.max << "; near mean "
+       << a_near.mean_rel() << " max " << a_near.mesh_to_ideal_rel.max);
+  CHECK(a_near.mean_rel() < 0.9 * a_shape.mean_rel());
+  CHECK(a_near.mesh_to_ideal_rel.max < a_shape.mesh_to_ideal_rel.max);
+  const auto v_shape = CGAL_tubes::validate_tube_mesh(mesh, 1), v_near = CGAL_tubes::validate_tube_mesh(mesh, 1, deviation);
+  CHECK(v_near.valid());
+  CHECK(v_near.min_triangle_angle == Approx(v_shape.min_triangle_angle).margin(1e-9));
+  CHECK(report.validation.min_triangle_angle == Approx(v_near.min_triangle_angle).margin(1e-9));
+  // The pipeline's triangles are these very ones.
+  std::vector<std::array<double, 3>> x;
+  for(auto v : vertices(mesh)) x.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
+  std::vector<std::vector<std::size_t>> polygons;
+  for(auto f : faces(mesh))
+  {
+    polygons.emplace_back();
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) polygons.back().push_back(std::size_t(v));
+  }
+  std::vector<std::size_t> face_seq, face_par;
+  const auto seq = CGAL_tubes::internal::triangulate_faces_near_surface(x, polygons, deviation, false, face_seq);
+  const auto par = CGAL_tubes::internal::triangulate_faces_near_surface(x, polygons, deviation, true, face_par);
+  CHECK(seq == par);
+  CHECK(face_seq == face_par);
+  std::size_t t = 0;
+  bool same = true;
+  for(auto f : faces(near))
+  {
+    std::array<std::size_t, 3> tri;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, near), near)) tri[k++] = std::size_t(v);
+    // add_face keeps the given cyclic order, possibly rotated
+    const auto& e = seq[t++];
+    bool match = false;
+    for(int r = 0; r < 3; ++r) match = match || (tri[r] == e[0] && tri[(r + 1) % 3] == e[1] && tri[(r + 2) % 3] == e[2]);
+    same = same && match;
+  }
+  CHECK(same);
+}
+
 TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the input's", "[refine][pipeline]")
 {
-  // close_furcations: the fit alone thins a junction triangle (about 5.7 -> 2.5 degrees).
+  // close_furcations: the fit alone thins a junction triangle (about 2.1 -> 1.1 degrees).
   const auto fx = fixtures::make<Epick>("close_furcations");
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                          CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
@@ -932,7 +987,7 @@ TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the 
        << " vertices moved back)");
   CHECK(loose.valid());
   CHECK(kept.valid());
-  CHECK(loose.validation.min_triangle_angle < loose.initial_min_triangle_angle - 1);
+  CHECK(loose.validation.min_triangle_angle < loose.initial_min_triangle_angle - 0.5);
   CHECK(kept.validation.min_triangle_angle >= kept.initial_min_triangle_angle - 1e-9);
   CHECK(kept.refinement.angle_restored_vertices > 0);
   CHECK(loose.refinement.angle_restored_vertices == 0);

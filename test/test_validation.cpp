@@ -564,6 +564,86 @@ TEST_CASE("triangulation of non-planar and non-convex polygons", "[triangulate]"
   }
 }
 
+namespace {
+// A V-shaped valley z = |x - y|: the deviation of a point is its height above or below it.
+struct Valley_deviation
+{
+  static constexpr bool active = true;
+  static double at(const std::array<double, 3>& p) { return std::abs(p[2] - std::abs(p[0] - p[1])); }
+  double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    return std::max({at(lerp(a, b, 0.25)), at(lerp(a, b, 0.5)), at(lerp(a, b, 0.75))});
+  }
+  double interior(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) const
+  {
+    const auto g = lerp(lerp(a, b, 0.5), c, 1. / 3);
+    return at(g);
+  }
+  static std::array<double, 3> lerp(const std::array<double, 3>& a, const std::array<double, 3>& b, double t)
+  {
+    return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+  }
+};
+} // namespace
+
+TEST_CASE("triangulation near a surface: the diagonal along the crease, never a thinner minimum", "[triangulate]")
+{
+  // A quad over the valley z = |x - y| whose corners 0 and 2 lie in its bottom: the diagonal 0-2
+  // lies in the surface, the diagonal 1-3 bridges the valley 0.5 high. Shape alone prefers 1-3
+  // (smallest angles 50.8 vs 41.2 degrees). A separate thin triangle (about 11 degrees) sets the
+  // mesh's minimum, which the near-surface triangulation may not go below.
+  SM m;
+  Mesh_builder<SM> b(m);
+  b.point(0, 0, 0); b.point(1, 0, 0.5); b.point(1.2, 1.2, 0); b.point(0, 1, 0.5);
+  b.point(5, 0, 0); b.point(7, 0, 0); b.point(5, 0.4, 0);
+  REQUIRE(b.face({0, 1, 2, 3}));
+  REQUIRE(b.face({4, 5, 6}));
+  auto has_edge = [](const SM& t, unsigned i, unsigned j) {
+    return halfedge(SM::Vertex_index(i), SM::Vertex_index(j), t).second;
+  };
+  auto min_angle = [](const SM& t) { return CGAL_tubes::validate_tube_mesh(t, 2).min_triangle_angle; };
+  SM shape, near;
+  std::vector<std::size_t> t2p_shape, t2p_near;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, shape, &t2p_shape));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, Valley_deviation(), &t2p_near));
+  CHECK(has_edge(shape, 1, 3));
+  CHECK_FALSE(has_edge(shape, 0, 2));
+  CHECK(has_edge(near, 0, 2));
+  CHECK_FALSE(has_edge(near, 1, 3));
+  CHECK(num_faces(near) == 3);
+  CHECK(t2p_near == t2p_shape);
+  CHECK(min_angle(near) == Approx(min_angle(shape)));
+  // The validation judges the triangles the deviation chooses (same counts, same minimum here).
+  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, Valley_deviation());
+  CHECK(v.triangulation_faces == 3);
+  CHECK(v.min_triangle_angle == Approx(min_angle(shape)));
+
+  // Without the thin triangle, the quad's own shape-only minimum is the floor: 0-2 would be
+  // thinner, so the shape-only diagonal stays.
+  SM alone, alone_near;
+  Mesh_builder<SM> c(alone);
+  c.point(0, 0, 0); c.point(1, 0, 0.5); c.point(1.2, 1.2, 0); c.point(0, 1, 0.5);
+  REQUIRE(c.face({0, 1, 2, 3}));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(alone, alone_near, Valley_deviation()));
+  CHECK(has_edge(alone_near, 1, 3));
+}
+
+TEST_CASE("the ideal surface's triangle deviation on a cylinder", "[triangulate][ideal]")
+{
+  // Radius 1 along x: a chord between two surface points 90 degrees apart sags 1 - cos 45 at its
+  // middle, the deepest of the side's sample points (1/4 and 3/4 sag less).
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const CGAL_tubes::Ideal_tube_surface<K> s(one_cone<K>(-10, 0, 0, 1, 10, 0, 0, 1));
+  const CGAL_tubes::Ideal_surface_triangle_deviation<K> d(s);
+  const std::array<double, 3> a{0, 1, 0}, b{0, 0, 1}, c{0, -1, 0}, far_a{3, 1, 0};
+  CHECK(d.edge(a, b) == Approx(1 - std::cos(CGAL_PI / 4)));
+  // Along a generator the segment lies in the surface.
+  CHECK(d.edge(a, far_a) == Approx(0).margin(1e-12));
+  // Inside the triangle (a, b, c), the deepest of the points (1/2, 1/4, 1/4) and permutations is
+  // (0, 0.25, 0.25) (and its mirror), 1 - sqrt(1/8) radii deep; (0, 0, 0.5) is only 0.5 deep.
+  CHECK(d.interior(a, b, c) == Approx(1 - std::sqrt(0.125)));
+}
+
 TEMPLATE_TEST_CASE("validation of good simplex meshes", "[validation]", SM, PH, SM_sc, PH_sc)
 {
   using Mesh = TestType;

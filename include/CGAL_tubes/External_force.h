@@ -31,6 +31,8 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/internal/parallel_for.h>
+#include <CGAL_tubes/internal/surface_triangulation.h>
+#include <CGAL_tubes/triangulate_tube_mesh.h>
 
 #include <cmath>
 #include <cstddef>
@@ -113,6 +115,61 @@ public:
                        bool parallel) const
   {
     if(!surface_fit_) return;
+    if(near_surface_refresh_ > 0)
+    {
+      // Fit the triangles the output will have (diagonals along the creases), not a fan.
+      if(iteration_ <= near_surface_until_ && iteration_ % near_surface_refresh_ == 0)
+        fit_triangles_ = near_surface_triangles(x, faces, parallel);
+      ++iteration_;
+      fit_polygons(x, fit_triangles_, parallel);
+      return;
+    }
+    fit_polygons(x, faces, parallel);
+  }
+
+  /*!
+    With the fit near the surface on, triangulates `polygons` as the pipeline's output will be
+    (`triangulate_tube_mesh()` with `Ideal_surface_triangle_deviation`), else for shape alone: the
+    optional member through which `refine_tube_mesh()` checks the triangles that will be output.
+  */
+  template <typename PolygonMesh, typename TriangleMesh>
+  bool triangulate_output(const PolygonMesh& polygons, TriangleMesh& triangles,
+                          std::vector<std::size_t>* triangle_to_polygon) const
+  {
+    if(surface_fit_ && near_surface_refresh_ > 0)
+      return triangulate_tube_mesh(polygons, triangles, Ideal_surface_triangle_deviation<Kernel>(*surface_),
+                                   triangle_to_polygon);
+    return triangulate_tube_mesh(polygons, triangles, triangle_to_polygon);
+  }
+
+  /// Refreshes every `every` iterations the triangulation the fit uses (0: a fan per face).
+  void set_near_surface_fit(std::size_t every, std::size_t until) { near_surface_refresh_ = every; near_surface_until_ = until; iteration_ = 0; }
+
+private:
+  mutable std::size_t iteration_ = 0;
+  std::size_t near_surface_refresh_ = 0, near_surface_until_ = 0;
+  mutable std::vector<std::vector<std::size_t>> fit_triangles_;
+
+  std::vector<std::vector<std::size_t>> near_surface_triangles(const std::vector<Point_3>& x,
+                                                               const std::vector<std::vector<std::size_t>>& faces,
+                                                               bool parallel) const
+  {
+    std::vector<std::array<double, 3>> xd(x.size());
+    for(std::size_t i = 0; i < x.size(); ++i)
+      xd[i] = {CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())};
+    std::vector<std::size_t> face_of;
+    const auto tris = internal::triangulate_faces_near_surface(xd, faces, Ideal_surface_triangle_deviation<Kernel>(*surface_),
+                                                               parallel, face_of);
+    std::vector<std::vector<std::size_t>> out;
+    out.reserve(tris.size());
+    for(const auto& t : tris) out.push_back({t[0], t[1], t[2]});
+    return out;
+  }
+
+public:
+  void fit_polygons(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                    bool parallel) const
+  {
     // Quadrature points of a triangle (c, a, b): barycentrics (2/3, 1/6, 1/6) and permutations.
     static constexpr double bary[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
     std::vector<std::size_t> first(faces.size() + 1, 0);

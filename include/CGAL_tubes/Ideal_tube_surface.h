@@ -354,6 +354,54 @@ private:
   static Point_3 to_point(const internal::Vec3d& v) { return Point_3(FT(v[0]), FT(v[1]), FT(v[2])); }
 };
 
+/*!
+  \brief A model of `TriangleDeviation` (see `triangulate_tube_mesh()`): how far a triangle strays
+  from an ideal tube surface, as the largest |signed distance| / local radius over the points of
+  the degree-4 lattice of the triangle other than its corners (3 on each side, 3 inside).
+
+  Why so many points: a concave crease between two branches is a narrow valley, and a triangle
+  whose corners, centroid and side midpoints all lie near the surface can still bridge it half a
+  radius high between them (fan8_coplanar: 0.58 radii, while those four points said 0.13).
+  The surface must outlive the functor; calls are const and thread-safe.
+*/
+template <typename Kernel>
+class Ideal_surface_triangle_deviation
+{
+public:
+  static constexpr bool active = true;
+
+  explicit Ideal_surface_triangle_deviation(const Ideal_tube_surface<Kernel>& surface) : surface_(&surface) {}
+
+  /// The largest relative deviation at 1/4, 1/2 and 3/4 of the segment (a, b).
+  double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    double worst = 0;
+    for(double t : {0.25, 0.5, 0.75}) worst = (std::max)(worst, at(a, b, a, 1 - t, t, 0));
+    return worst;
+  }
+
+  /// The largest relative deviation at the three inner points (1/2, 1/4, 1/4) and permutations.
+  double interior(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                  const std::array<double, 3>& c) const
+  {
+    return (std::max)({at(a, b, c, 0.5, 0.25, 0.25), at(a, b, c, 0.25, 0.5, 0.25), at(a, b, c, 0.25, 0.25, 0.5)});
+  }
+
+private:
+  const Ideal_tube_surface<Kernel>* surface_;
+
+  double at(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
+            double u, double v, double w) const
+  {
+    using FT = typename Kernel::FT;
+    const typename Kernel::Point_3 p(FT(u * a[0] + v * b[0] + w * c[0]), FT(u * a[1] + v * b[1] + w * c[1]),
+                                     FT(u * a[2] + v * b[2] + w * c[2]));
+    const auto q = surface_->query(p);
+    const double sd = CGAL::to_double(q.signed_distance), r = CGAL::to_double(q.local_radius);
+    return std::isfinite(sd) && r > 0 ? std::abs(sd) / r : 0.;
+  }
+};
+
 } // namespace CGAL_tubes
 
 #endif // CGAL_TUBES_IDEAL_TUBE_SURFACE_H

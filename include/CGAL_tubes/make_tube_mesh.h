@@ -82,6 +82,16 @@ struct Tube_meshing_parameters
     `initial_mesh.outward_offset`.
   */
   bool fit_surface = true;
+  /*!
+    The output's diagonals follow the ideal surface (`Ideal_surface_triangle_deviation`, see
+    `triangulate_tube_mesh()`) instead of the best shapes alone; the minimum angle stays that of
+    the shape-only triangulation. On the furcation suite, refined at the compact resolution, it
+    lowers the mean deviation by a fifth and the largest by 0.42 -> 0.25 radii: shape-only
+    diagonals cross the creases between neighbouring branches and bridge them (doc/benchmarks.md).
+    Validation checks the triangles that are output; were they to intersect where the shape-only
+    ones do not, the shape-only ones are output (`Tube_meshing_report::triangulation`).
+  */
+  bool triangulate_near_surface = true;
   bool compute_accuracy = true;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
   /// itself although the input's tubes do not overlap there (0 turns the repair off).
@@ -150,6 +160,9 @@ struct Tube_meshing_report
   /// Smallest triangle angle (degrees) of the triangulation before refinement (NaN without it);
   /// the final one is `validation.min_triangle_angle`.
   double initial_min_triangle_angle = std::numeric_limits<double>::quiet_NaN();
+  /// How the output was triangulated: "near_surface" or "shape" (see
+  /// `Tube_meshing_parameters::triangulate_near_surface`).
+  std::string triangulation = "shape";
   Tube_accuracy accuracy, initial_accuracy;
   /// Pairs of links whose ideal tubes overlap in space although they share no node.
   std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
@@ -170,7 +183,9 @@ struct Tube_meshing_report
        << ", \"cycle_rank\": " << cycle_rank << "}";
     os << ",\n  \"counts\": {\"simplex_mesh\": {\"vertices\": " << vertices << ", \"edges\": " << edges
        << ", \"faces\": " << faces << "}, \"triangulation\": {\"vertices\": " << vertices
-       << ", \"faces\": " << triangles << "}}";
+       << ", \"faces\": " << triangles << ", \"diagonals\": ";
+    write_json_string(os, triangulation);
+    os << "}}";
     os << ",\n  \"thinning\": ";
     thinning.write_json(os, 2);
     os << ",\n  \"initial_mesh\": {\"rings\": " << initial_mesh.rings << ", \"junctions\": " << initial_mesh.junctions
@@ -288,6 +303,11 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   // The ideal surface of the unthinned input: what junction creases are checked against here,
   // what refinement pulls to and what accuracy is measured against below.
   auto ideal = std::make_shared<const Ideal_tube_surface<Kernel>>(topology);
+  const Ideal_surface_triangle_deviation<Kernel> deviation(*ideal);
+  auto triangulate = [&deviation](const PolygonMesh& in, TriangleMesh& out, std::vector<std::size_t>* t2p,
+                                  bool near_surface) {
+    return near_surface ? triangulate_tube_mesh(in, out, deviation, t2p) : triangulate_tube_mesh(in, out, t2p);
+  };
   Initial_mesh_parameters initial_parameters = parameters.initial_mesh;
   if(!initial_parameters.surface_reference)
     initial_parameters.surface_reference = [ideal](const std::array<double, 3>& p) {
@@ -349,7 +369,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     {
       // What refinement is judged against (its minimum angle comes with the refinement's report).
       TriangleMesh tm;
-      triangulate_tube_mesh(mesh, tm);
+      triangulate(mesh, tm, nullptr, parameters.triangulate_near_surface);
       report.initial_accuracy = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
       report.has_initial_accuracy = true;
     }
@@ -357,6 +377,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
+    if(parameters.triangulate_near_surface) force.set_near_surface_fit(5, 20);
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;
@@ -370,15 +391,33 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   // Validation (DESIGN 6): CGAL's checks, on every output.
   t0 = clock::now();
   std::vector<std::size_t> triangle_to_polygon;
+  // Validity first: the triangles that are output are the ones validated; where the diagonals
+  // near the surface make them intersect and the shape-only ones do not, the latter are output.
+  bool near_surface = parameters.triangulate_near_surface;
+  if(near_surface)
+  {
+    report.validation = validate_tube_mesh(mesh, topology.trees.size(), deviation);
+    if(!report.validation.valid())
+    {
+      Tube_mesh_validation shape = validate_tube_mesh(mesh, topology.trees.size());
+      if(shape.valid())
+      {
+        report.validation = std::move(shape);
+        near_surface = false;
+      }
+    }
+  }
+  else
+    report.validation = validate_tube_mesh(mesh, topology.trees.size());
+  report.triangulation = near_surface ? "near_surface" : "shape";
   if(!is_empty(triangles)) clear(triangles); // clearing a Surface_mesh drops its property maps
-  triangulate_tube_mesh(mesh, triangles, &triangle_to_polygon);
+  triangulate(mesh, triangles, &triangle_to_polygon, near_surface);
   {
     std::vector<typename boost::graph_traits<PolygonMesh>::face_descriptor> polygon;
     for(auto f : faces(mesh)) polygon.push_back(f);
     std::size_t i = 0;
     for(auto f : faces(triangles)) put(triangle_labels, f, get(labels, polygon[triangle_to_polygon[i++]]));
   }
-  report.validation = validate_tube_mesh(mesh, topology.trees.size());
   report.timings_ms["validation"] = internal::elapsed_ms(t0);
   report.vertices = num_vertices(mesh);
   report.edges = num_edges(mesh);

@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <ostream>
 #include <stdexcept>
 #include <type_traits>
@@ -208,6 +209,23 @@ auto begin_force_iteration(const Force& f, const std::vector<Point_3>& x,
 template <typename Force, typename... Ignored>
 void begin_force_iteration(const Force&, const Ignored&...) {}
 
+// The optional member `triangulate_output(polygons, triangles, triangle_to_polygon)` of a force
+// that knows how the pipeline will triangulate the result (`Centerline_external_force` with the
+// fit near the surface): the self-intersection checks then judge those very triangles.
+template <typename Mesh, typename Force>
+auto output_triangulator(const Force& f, const Mesh&)
+  -> decltype(f.triangulate_output(std::declval<const Mesh&>(), std::declval<Mesh&>(),
+                                   std::declval<std::vector<std::size_t>*>()),
+              std::function<bool(const Mesh&, Mesh&, std::vector<std::size_t>*)>())
+{
+  return [&f](const Mesh& in, Mesh& out, std::vector<std::size_t>* t2p) { return f.triangulate_output(in, out, t2p); };
+}
+template <typename Mesh, typename... Ignored>
+std::function<bool(const Mesh&, Mesh&, std::vector<std::size_t>*)> output_triangulator(const Ignored&...)
+{
+  return [](const Mesh& in, Mesh& out, std::vector<std::size_t>* t2p) { return triangulate_tube_mesh(in, out, t2p); };
+}
+
 
 /*!
   \brief The safety checks of the refinement (DESIGN.md 5).
@@ -362,8 +380,15 @@ private:
     for(std::size_t i = 0; i < x.size(); ++i)
       put(vpm, vertex_[i],
           EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
-    return triangulate_tube_mesh(polygons_, tm, polygon_of);
+    return triangulate_(polygons_, tm, polygon_of);
   }
+
+public:
+  /// How the output is triangulated (shape-only unless the force says otherwise).
+  std::function<bool(const Mesh&, Mesh&, std::vector<std::size_t>*)> triangulate_ =
+    [](const Mesh& in, Mesh& out, std::vector<std::size_t>* t2p) { return triangulate_tube_mesh(in, out, t2p); };
+
+private:
 
   static constexpr double guard_cosine = 0.17; // about 10 degrees from edge-on
 
@@ -453,6 +478,7 @@ public:
     if(!p.beta_per_vertex.empty() && p.beta_per_vertex.size() != n)
       throw std::invalid_argument("refine_tube_mesh: beta_per_vertex must have one value per vertex");
     build_neighborhoods(p.rigidity);
+    check_.triangulate_ = output_triangulator<Refinement_checks::Mesh>(force, Refinement_checks::Mesh());
 
     Refinement_report report;
     std::vector<Point_3> prev = x_, next(n), valid = x_;

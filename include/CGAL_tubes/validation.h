@@ -323,13 +323,18 @@ bool halfedge_pointers_are_sound(const PolygonMesh& pm)
 
   \tparam PolygonMesh a model of `FaceListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`)
   \param expected_components the number of trees of the centerline (one closed surface each)
+  \param deviation (optional) the `TriangleDeviation` the triangulation follows, as given to
+         `triangulate_tube_mesh()`: the checks then see the very triangles that were output
   \param np optional `vertex_point_map` and `geom_traits`.
   \warning `does_self_intersect` is only trustworthy with filtered (exact) predicates, as in
            `Exact_predicates_inexact_constructions_kernel`; with `Simple_cartesian<double>` the
            report compiles and runs but near-degenerate configurations may be misjudged.
 */
-template <typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+template <typename PolygonMesh, typename Deviation,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          typename = std::enable_if_t<internal::is_triangle_deviation<Deviation>::value>>
 Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expected_components,
+                                        const Deviation& deviation,
                                         const NamedParameters& np = CGAL::parameters::default_values())
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
@@ -487,7 +492,7 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
   // The triangulation without new vertices: self-intersection, orientation and degeneracy live there.
   Tri_mesh tm;
   std::vector<std::size_t> t2p;
-  r.triangulation_complete = triangulate_tube_mesh(pm, tm, &t2p, CGAL::parameters::vertex_point_map(vpm));
+  r.triangulation_complete = triangulate_tube_mesh(pm, tm, deviation, &t2p, CGAL::parameters::vertex_point_map(vpm));
   r.triangulation_vertices = count(vertices(tm));
   r.triangulation_edges = count(edges(tm));
   r.triangulation_faces = count(faces(tm));
@@ -638,6 +643,15 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
     r.orientation.note = "not evaluated: needs a closed, manifold mesh with a complete triangulation";
 
   return r;
+}
+
+/// Validates with the shape-only triangulation (the form above without a deviation).
+template <typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_triangle_deviation<NamedParameters>::value>>
+Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expected_components,
+                                        const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return validate_tube_mesh(pm, expected_components, internal::No_triangle_deviation(), np);
 }
 
 } // namespace CGAL_tubes
