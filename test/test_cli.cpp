@@ -796,6 +796,31 @@ TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and r
   CHECK_FALSE(fs::exists(dir / "x.off"));
 }
 
+TEST_CASE("mesh: --diagonals near (the default) is closer than --diagonals shape at the same smallest angle", "[cli][mesh]")
+{
+  Temp_dir dir;
+  auto after = [](const std::string& json, const std::string& key) {
+    const std::size_t at = json.find("\"" + key + "\": ");
+    REQUIRE(at != std::string::npos);
+    return json.substr(at + key.size() + 4);
+  };
+  const Result near = run({"mesh", ds1, "-o", dir / "near.off", "--report", dir / "near.json"}, dir);
+  const Result shape = run({"mesh", ds1, "-o", dir / "shape.off", "--diagonals", "shape", "--report", dir / "shape.json"}, dir);
+  INFO(near.all() << shape.all());
+  REQUIRE(near.code == 0);
+  REQUIRE(shape.code == 0);
+  const std::string a = slurp(dir / "near.json"), b = slurp(dir / "shape.json");
+  CHECK(after(a, "diagonals").rfind("\"near_surface\"", 0) == 0);
+  CHECK(after(b, "diagonals").rfind("\"shape\"", 0) == 0);
+  const std::string acc_a = after(a, "accuracy"), acc_b = after(b, "accuracy");
+  CHECK(std::stod(after(acc_a, "mean")) < 0.8 * std::stod(after(acc_b, "mean")));
+  // The near-surface triangles are never thinner than the shape-only minimum of the same mesh;
+  // here both runs start from the same stage-1 mesh and keep stage 1's thinnest triangle.
+  CHECK(std::stod(after(a, "min_triangle_angle_deg")) >= std::stod(after(a, "initial_min_triangle_angle_deg")) - 1e-9);
+  CHECK(run({"mesh", ds1, "-o", dir / "x.off", "--diagonals", "fan"}, dir).code == 1);
+  CHECK_FALSE(fs::exists(dir / "x.off"));
+}
+
 // =============================================================================================
 // 4. no partial or clobbered output
 

@@ -47,6 +47,8 @@ const char* usage_text =
   "  --fit F                  stage 2 fits the surface (default) or its vertices to the ideal surface\n"
   "  --creases C              snap (default): junction vertices on the creases where branches meet (closer,\n"
   "                           triangles down to 3 degrees there); off: along rays from the node (fatter)\n"
+  "  --diagonals D            near (default): the output's diagonals follow the ideal surface (along the\n"
+  "                           creases between branches; same smallest angle); shape: the fattest triangles\n"
   "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
@@ -129,6 +131,12 @@ Arguments parse(int argc, char** argv)
       const std::string how = value();
       if(how != "snap" && how != "off") throw Usage_error("--creases takes snap or off, got '" + how + "'");
       a.mesh.initial_mesh.snap_to_creases = how == "snap";
+    }
+    else if(arg == "--diagonals")
+    {
+      const std::string how = value();
+      if(how != "near" && how != "shape") throw Usage_error("--diagonals takes near or shape, got '" + how + "'");
+      a.mesh.triangulate_near_surface = how == "near";
     }
     else if(arg == "--resolution")
     {

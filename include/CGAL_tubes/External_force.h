@@ -142,8 +142,25 @@ public:
     return triangulate_tube_mesh(polygons, triangles, triangle_to_polygon);
   }
 
-  /// Refreshes every `every` iterations the triangulation the fit uses (0: a fan per face).
-  void set_near_surface_fit(std::size_t every, std::size_t until) { near_surface_refresh_ = every; near_surface_until_ = until; iteration_ = 0; }
+  /*!
+    \brief Makes the surface fit work on the triangles the output will have: each face's
+    triangulation near the ideal surface (`triangulate_tube_mesh()` with
+    `Ideal_surface_triangle_deviation`) instead of a fan from its centroid, rebuilt every `every`
+    iterations up to iteration `until` and then kept (`every == 0`: the fan).
+
+    Why it matters: where a concave crease runs through a face the output's diagonal follows it,
+    and a fan-fitted face sits too high there; fitted to its own triangles it comes down. Why the
+    triangles are frozen: a diagonal that flips between two near-equal choices changes the fit's
+    target, and the run would not settle (with a rebuild at every iteration, 4 fixtures of the
+    suite did not converge within 100 iterations; with rebuilds up to iteration 15, none fails).
+    `make_tube_mesh()` uses (5, 15). Also makes `triangulate_output()` use that triangulation.
+  */
+  void set_near_surface_fit(std::size_t every, std::size_t until)
+  {
+    near_surface_refresh_ = every;
+    near_surface_until_ = until;
+    iteration_ = 0;
+  }
 
 private:
   mutable std::size_t iteration_ = 0;

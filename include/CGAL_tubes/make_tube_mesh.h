@@ -84,12 +84,13 @@ struct Tube_meshing_parameters
   bool fit_surface = true;
   /*!
     The output's diagonals follow the ideal surface (`Ideal_surface_triangle_deviation`, see
-    `triangulate_tube_mesh()`) instead of the best shapes alone; the minimum angle stays that of
-    the shape-only triangulation. On the furcation suite, refined at the compact resolution, it
-    lowers the mean deviation by a fifth and the largest by 0.42 -> 0.25 radii: shape-only
-    diagonals cross the creases between neighbouring branches and bridge them (doc/benchmarks.md).
-    Validation checks the triangles that are output; were they to intersect where the shape-only
-    ones do not, the shape-only ones are output (`Tube_meshing_report::triangulation`).
+    `triangulate_tube_mesh()`) instead of the best shapes alone, and stage 2 fits those triangles
+    (`Centerline_external_force::set_near_surface_fit()`); the minimum angle stays that of the
+    shape-only triangulation. On the furcation suite, refined at the compact resolution, the mean
+    deviation halves and the largest drops from 0.42 to 0.25 radii: shape-only diagonals cross the
+    creases between neighbouring branches and bridge them (doc/benchmarks.md). Validity first:
+    where those triangles of the initial mesh intersect each other, or those of the result do and
+    the shape-only ones do not, the shape-only ones are used (`Tube_meshing_report::triangulation`).
   */
   bool triangulate_near_surface = true;
   bool compute_accuracy = true;
@@ -361,6 +362,18 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     return report;
   }
 
+  // Diagonals near the surface only where they keep the initial mesh free of self-intersections
+  // (at junctions of the fine preset they can reach a neighbouring sheet): otherwise stage 2 would
+  // refuse to move a mesh whose shape-only triangles are fine, and should not fit triangles that
+  // will not be output.
+  bool near_surface = parameters.triangulate_near_surface;
+  if(near_surface)
+  {
+    CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3> check;
+    near_surface = triangulate_tube_mesh(mesh, check, deviation) &&
+                   !CGAL::Polygon_mesh_processing::does_self_intersect(check);
+  }
+
   // Stage 2 (paper 3.3).
   t0 = clock::now();
   if(parameters.refinement.iterations > 0)
@@ -369,7 +382,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     {
       // What refinement is judged against (its minimum angle comes with the refinement's report).
       TriangleMesh tm;
-      triangulate(mesh, tm, nullptr, parameters.triangulate_near_surface);
+      triangulate(mesh, tm, nullptr, near_surface);
       report.initial_accuracy = compute_tube_accuracy(tm, *ideal, parameters.accuracy_samples, parameters.random_seed);
       report.has_initial_accuracy = true;
     }
@@ -377,7 +390,7 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
-    if(parameters.triangulate_near_surface) force.set_near_surface_fit(5, 20);
+    if(near_surface) force.set_near_surface_fit(5, 15);
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;
@@ -393,7 +406,6 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   std::vector<std::size_t> triangle_to_polygon;
   // Validity first: the triangles that are output are the ones validated; where the diagonals
   // near the surface make them intersect and the shape-only ones do not, the latter are output.
-  bool near_surface = parameters.triangulate_near_surface;
   if(near_surface)
   {
     report.validation = validate_tube_mesh(mesh, topology.trees.size(), deviation);
