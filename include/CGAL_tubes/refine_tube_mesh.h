@@ -341,7 +341,7 @@ public:
   }
 
   /*!
-    The smallest angle (degrees) of the output triangulation of `x` (-1 when it cannot be built);
+    The smallest angle (degrees) of the shape-only triangulation of `x` (-1 when it cannot be built);
     the vertices of the polygons holding a triangle with an angle below `below` go to `low` (with
     repetitions): a polygon's diagonals depend on all its vertices, not just the thin triangle's.
   */
@@ -351,7 +351,10 @@ public:
     low.clear();
     Mesh tm;
     std::vector<std::size_t> polygon_of;
-    if(!triangulation(x, tm, &polygon_of)) return -1;
+    // Shape-only, whatever the output uses: a triangulation near the surface has the same
+    // smallest angle by construction, but its floor is that smallest angle, so one thin face
+    // would let every face go down to it and be moved back.
+    if(!triangulation(x, tm, &polygon_of, true)) return -1;
     double best = 180;
     std::size_t triangle = 0;
     for(auto f : faces(tm))
@@ -374,13 +377,14 @@ public:
 
 private:
   template <typename Point_3>
-  bool triangulation(const std::vector<Point_3>& x, Mesh& tm, std::vector<std::size_t>* polygon_of = nullptr)
+  bool triangulation(const std::vector<Point_3>& x, Mesh& tm, std::vector<std::size_t>* polygon_of = nullptr,
+                     bool shape_only = false)
   {
     auto vpm = get(CGAL::vertex_point, polygons_);
     for(std::size_t i = 0; i < x.size(); ++i)
       put(vpm, vertex_[i],
           EK::Point_3(CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())));
-    return triangulate_(polygons_, tm, polygon_of);
+    return shape_only ? triangulate_tube_mesh(polygons_, tm, polygon_of) : triangulate_(polygons_, tm, polygon_of);
   }
 
 public:
