@@ -183,7 +183,7 @@ private:
     return out;
   }
 
-public:
+  // What begin_iteration() does, on the given faces (the polygons, or the near-surface triangles).
   void fit_polygons(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
                     bool parallel) const
   {
@@ -293,6 +293,7 @@ public:
     }
   }
 
+public:
   /// Sets the target offset, in local radii outside the ideal surface (0 = on it; unused by the fit).
   void set_offset(FT offset) { offset_ = offset; }
   /// Fits the surface instead of the vertices to the ideal surface (see `begin_iteration()`).
