@@ -99,28 +99,21 @@ bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out, const Devia
   auto out_vpm = get(CGAL::vertex_point, out);
   using Out_point = typename boost::property_traits<decltype(out_vpm)>::value_type;
 
-  // Vertex correspondence in a dynamic map (no index map is assumed on the input).
-  auto to_out = get(CGAL::dynamic_vertex_property_t<out_vertex>(), in);
-  for(in_vertex v : vertices(in))
-  {
-    const out_vertex w = add_vertex(out);
-    const auto& p = get(vpm, v);
-    put(out_vpm, w, Out_point(p.x(), p.y(), p.z()));
-    put(to_out, v, w);
-  }
-  if(triangle_to_polygon) triangle_to_polygon->clear();
-
-  // Plain arrays: vertex indices in vertices(in) order, faces in faces(in) order.
+  // Plain arrays for the per-face programmes: vertex i is the i-th of vertices(in), as in `out`.
   auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), in);
   std::vector<std::array<double, 3>> x;
   std::vector<out_vertex> out_of;
   for(in_vertex v : vertices(in))
   {
-    put(index, v, x.size());
+    const out_vertex w = add_vertex(out);
     const auto& p = get(vpm, v);
+    put(out_vpm, w, Out_point(p.x(), p.y(), p.z()));
+    put(index, v, x.size());
     x.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-    out_of.push_back(get(to_out, v));
+    out_of.push_back(w);
   }
+  if(triangle_to_polygon) triangle_to_polygon->clear();
+
   std::vector<std::vector<std::size_t>> polygons;
   for(auto f : faces(in))
   {
