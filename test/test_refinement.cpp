@@ -662,6 +662,7 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   INFO("fold back-offs " << r.fold_back_offs << " restored " << r.restored_states << " iterations " << r.iterations);
   CHECK(r.fold_back_offs > 0);
   CHECK(r.restored_states > 0); // both guards were needed (16 and 9 when written)
+  CHECK(r.angle_back_offs == 0); // keep_min_angle is off
   CHECK(r.back_offs == r.fold_back_offs + r.restored_states);
   CHECK(r.valid);
   CHECK_FALSE(fan_self_intersects(mesh));
@@ -967,7 +968,7 @@ TEST_CASE("diagonals near the surface: closer output, same minimum angle, schedu
   CHECK(same);
 }
 
-TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the input's", "[refine][pipeline]")
+TEST_CASE("keep_min_angle holds back the vertices of faces getting thinner than the input's", "[refine][pipeline]")
 {
   // close_furcations: the fit alone thins a junction triangle (about 2.1 -> 1.1 degrees).
   const auto fx = fixtures::make<Epick>("close_furcations");
@@ -983,19 +984,22 @@ TEST_CASE("keep_min_angle moves back the vertices of triangles thinner than the 
   };
   const auto loose = run(false), kept = run(true);
   INFO("min angle " << loose.initial_min_triangle_angle << " -> " << loose.validation.min_triangle_angle
-       << " without, " << kept.validation.min_triangle_angle << " with (" << kept.refinement.angle_restored_vertices
-       << " vertices moved back)");
+       << " without, " << kept.validation.min_triangle_angle << " with (" << kept.refinement.angle_back_offs
+       << " rounds of held-back steps, " << kept.refinement.angle_restored_vertices << " vertices moved back)");
   CHECK(loose.valid());
   CHECK(kept.valid());
   CHECK(loose.validation.min_triangle_angle < loose.initial_min_triangle_angle - 0.5);
   CHECK(kept.validation.min_triangle_angle >= kept.initial_min_triangle_angle - 1e-9);
-  CHECK(kept.refinement.angle_restored_vertices > 0);
+  CHECK(kept.refinement.angle_back_offs + kept.refinement.angle_restored_vertices > 0);
+  CHECK(loose.refinement.angle_back_offs == 0);
   CHECK(loose.refinement.angle_restored_vertices == 0);
 }
 
-TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipeline][random]")
+TEST_CASE("the default refinement keeps 200 random trees valid and within the compact targets",
+          "[refine][pipeline][random]")
 {
   std::size_t converged = 0;
+  double worst_p95 = 0, worst_max = 0;
   for(int seed = 1; seed <= 200; ++seed)
   {
     const std::string name = "random_" + std::to_string(seed);
@@ -1005,16 +1009,31 @@ TEST_CASE("the default refinement keeps 200 random trees valid", "[refine][pipel
                                                            CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
     CGAL_tubes::Tube_meshing_parameters p;
     p.refinement.iterations = 100; // the command line's default
-    p.compute_accuracy = false;
     Epick_SM mesh, triangles;
     const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
     for(const std::string& f : report.validation.failed_checks()) INFO("failed check: " << f);
     CHECK(report.valid());
     CHECK(report.refinement.valid);
+    // The refinement issue's targets at the compact resolution, both directions.
+    const auto& a = report.accuracy;
+    const double mean = std::max(a.mesh_to_ideal_rel.mean, a.ideal_to_mesh_rel.mean);
+    const double p95 = std::max(a.mesh_to_ideal_rel.p95, a.ideal_to_mesh_rel.p95);
+    const double max = std::max(a.mesh_to_ideal_rel.max, a.ideal_to_mesh_rel.max);
+    INFO("mean " << mean << " p95 " << p95 << " max " << max);
+    CHECK(mean <= 0.03);
+    CHECK(p95 <= 0.10);
+    CHECK(max <= 0.30);
+    // Closer than the initial mesh in both directions.
+    REQUIRE(report.has_initial_accuracy);
+    CHECK(a.mesh_to_ideal_rel.mean < report.initial_accuracy.mesh_to_ideal_rel.mean);
+    CHECK(a.ideal_to_mesh_rel.mean < report.initial_accuracy.ideal_to_mesh_rel.mean);
+    worst_p95 = std::max(worst_p95, p95);
+    worst_max = std::max(worst_max, max);
     // 1e-9 degrees: the refinement and the validation compute angles by different formulas.
     CHECK(report.validation.min_triangle_angle >= report.initial_min_triangle_angle - 1e-9);
     if(report.refinement.converged) ++converged;
   }
+  INFO("worst p95 " << worst_p95 << ", worst max " << worst_max);
   CHECK(converged == 200);
 }
 

@@ -583,6 +583,22 @@ struct Valley_deviation
   {
     return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
   }
+  // Unknown: flips are judged against the face's Newell normal.
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {0, 0, 0}; }
+};
+
+// A deviation that hides its surface's normal.
+template <typename Deviation>
+struct Without_normal
+{
+  const Deviation* d;
+  static constexpr bool active = true;
+  double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const { return d->edge(a, b); }
+  double interior(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) const
+  {
+    return d->interior(a, b, c);
+  }
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {0, 0, 0}; }
 };
 } // namespace
 
@@ -628,6 +644,49 @@ TEST_CASE("triangulation near a surface: the diagonal along the crease, never a 
   CHECK(has_edge(alone_near, 1, 3));
 }
 
+TEST_CASE("triangulation near a surface: flips judged against the surface's normal", "[triangulate][ideal]")
+{
+  // A 9-gon on the unit cylinder around z that wraps 250 degrees: two rows at angles 100, 30, -40,
+  // -100 (z = 1 and z = 0) and a tip at 150 degrees, z = 0.5 (as a face wraps around a crease
+  // corner between two branches). Against the face's Newell normal (about angle 0) the ear at the
+  // tip is flipped, so a Newell-judged triangulation cuts across the tube instead (0.50 radii off);
+  // against the surface's normal it lies flat, and the strip of 70-degree chords is left (sag
+  // 1 - cos 35 = 0.18).
+  const CGAL_tubes::Ideal_tube_surface<Epick> s(one_cone<Epick>(0, 0, -10, 1, 0, 0, 10, 1));
+  const CGAL_tubes::Ideal_surface_triangle_deviation<Epick> d(s);
+  SM m;
+  Mesh_builder<SM> b(m);
+  auto at = [&](double deg, double z) { b.point(std::cos(deg * pi / 180), std::sin(deg * pi / 180), z); };
+  for(double a : {100, 30, -40, -100}) at(a, 1);
+  for(double a : {-100, -40, 30, 100}) at(a, 0);
+  at(150, 0.5);
+  REQUIRE(b.face({0, 1, 2, 3, 4, 5, 6, 7, 8}));
+  auto worst = [&](const SM& t, double& outward) {
+    double w = 0;
+    outward = 1;
+    for(auto f : faces(t))
+    {
+      std::vector<std::array<double, 3>> p;
+      for(auto v : vertices_around_face(halfedge(f, t), t)) p.push_back({t.point(v).x(), t.point(v).y(), t.point(v).z()});
+      w = std::max({w, d.edge(p[0], p[1]), d.edge(p[1], p[2]), d.edge(p[2], p[0]), d.interior(p[0], p[1], p[2])});
+      const auto n = CGAL::Polygon_mesh_processing::compute_face_normal(f, t);
+      const auto c = CGAL::centroid(t.point(target(halfedge(f, t), t)), t.point(source(halfedge(f, t), t)),
+                                    t.point(target(next(halfedge(f, t), t), t)));
+      outward = std::min(outward, (n.x() * c.x() + n.y() * c.y()) / std::sqrt(c.x() * c.x() + c.y() * c.y()));
+    }
+    return w;
+  };
+  SM with, without;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, with, d));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, without, Without_normal<decltype(d)>{&d}));
+  double out_with, out_without;
+  CHECK(worst(with, out_with) == Approx(1 - std::cos(35 * pi / 180)).epsilon(0.02));
+  CHECK(out_with > 0.95);
+  CHECK(halfedge(SM::Vertex_index(7), SM::Vertex_index(0), with).second);
+  CHECK(worst(without, out_without) > 0.3);
+  CHECK(out_without < 0.8);
+}
+
 TEST_CASE("the ideal surface's triangle deviation on a cylinder", "[triangulate][ideal]")
 {
   // Radius 1 along x: a chord between two surface points 90 degrees apart sags 1 - cos 45 at its
@@ -642,6 +701,15 @@ TEST_CASE("the ideal surface's triangle deviation on a cylinder", "[triangulate]
   // Inside the triangle (a, b, c), the deepest of the points (1/2, 1/4, 1/4) and permutations is
   // (0, 0.25, 0.25) (and its mirror), 1 - sqrt(1/8) radii deep; (0, 0, 0.5) is only 0.5 deep.
   CHECK(d.interior(a, b, c) == Approx(1 - std::sqrt(0.125)));
+  // The outward normal, outside and inside alike; unknown on the surface itself.
+  using A = std::array<double, 3>;
+  auto close = [](const A& u, const A& v) {
+    return std::abs(u[0] - v[0]) < 1e-12 && std::abs(u[1] - v[1]) < 1e-12 && std::abs(u[2] - v[2]) < 1e-12;
+  };
+  CHECK(close(d.normal({0, 0, 3}), A{0, 0, 1}));
+  CHECK(close(d.normal({0, 0.3, -0.4}), A{0, 0.6, -0.8}));
+  CHECK(close(d.normal({1, 0, 0.5}), A{0, 0, 1}));
+  CHECK(close(d.normal(b), A{0, 0, 0}));
 }
 
 TEMPLATE_TEST_CASE("validation of good simplex meshes", "[validation]", SM, PH, SM_sc, PH_sc)

@@ -387,6 +387,21 @@ public:
     return (std::max)({at(a, b, c, 0.5, 0.25, 0.25), at(a, b, c, 0.25, 0.5, 0.25), at(a, b, c, 0.25, 0.25, 0.5)});
   }
 
+  /// The outward normal of the nearest cone at p ((0, 0, 0) on the surface itself or far from every cone).
+  std::array<double, 3> normal(const std::array<double, 3>& p) const
+  {
+    using FT = typename Kernel::FT;
+    const auto q = surface_->query(typename Kernel::Point_3(FT(p[0]), FT(p[1]), FT(p[2])));
+    const double sd = CGAL::to_double(q.signed_distance);
+    const std::array<double, 3> d{p[0] - CGAL::to_double(q.closest.x()), p[1] - CGAL::to_double(q.closest.y()),
+                                  p[2] - CGAL::to_double(q.closest.z())};
+    const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    // Inside, the closest point lies outward of p: the sign of sd turns the difference outward.
+    if(!std::isfinite(sd) || !(l > 0) || sd == 0) return {0, 0, 0};
+    const double s = sd > 0 ? 1 / l : -1 / l;
+    return {d[0] * s, d[1] * s, d[2] * s};
+  }
+
 private:
   const Ideal_tube_surface<Kernel>* surface_;
 

@@ -91,9 +91,12 @@ struct Refinement_parameters
   /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
   std::vector<double> alpha_per_vertex, beta_per_vertex;
   /*!
-    Never lower the smallest angle of the output triangulation below the input's: vertices of
-    thinner triangles are moved back towards their input positions after the last iteration
-    (off here, where the model is generic; the pipeline, `Tube_meshing_parameters`, turns it on).
+    Never lower the smallest angle of the output triangulation below the input's: at every
+    iteration, the vertices of a face whose fattest triangulation would get thinner than that (and
+    than it is) have their steps halved like those of a folding face; after the last iteration,
+    vertices of triangles still thinner (the whole mesh's triangulation may forbid a face's best
+    diagonal) are moved back towards their input positions. Off here, where the model is generic;
+    the pipeline, `Tube_meshing_parameters`, turns it on.
   */
   bool keep_min_angle = false;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
@@ -118,15 +121,19 @@ struct Refinement_report
   bool converged = false;             ///< stopped because the displacement fell below the tolerance
   double max_displacement = 0;        ///< largest displacement of the last iteration
   double mean_edge_length = 0;        ///< of the returned mesh (the tolerance's unit)
-  std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + restored_states`
+  std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + angle_back_offs + restored_states`
   std::size_t fold_back_offs = 0;     ///< rounds of local step halving (or freezing) because faces would fold
+  /// rounds of local step halving because faces would get thinner than the input's thinnest
+  /// triangle, and none would fold (`Refinement_parameters::keep_min_angle`)
+  std::size_t angle_back_offs = 0;
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
-  std::size_t pinned_vertices = 0;    ///< vertices held back by the fold test three iterations in a row, then kept still
+  std::size_t pinned_vertices = 0;    ///< vertices held back by the fold or angle test three iterations in a row, then kept still
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
   /// Smallest angle (degrees) of the output triangulation before and after.
   double initial_min_angle = 0, min_angle = 0;
-  /// Vertices moved back towards the input so that no triangle got thinner than the input's thinnest.
+  /// Vertices moved back towards the input after the last iteration so that no triangle got
+  /// thinner than the input's thinnest (what the per-iteration angle test could not prevent).
   std::size_t angle_restored_vertices = 0;
   /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
   bool valid = true;
@@ -142,6 +149,7 @@ struct Refinement_report
     os << ",\"mean_edge_length\":";
     write_json_number(os, mean_edge_length);
     os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
+       << ",\"angle_back_offs\":" << angle_back_offs
        << ",\"restored_states\":" << restored_states << ",\"pinned_vertices\":" << pinned_vertices
        << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
     write_json_number(os, initial_min_angle);
@@ -500,6 +508,9 @@ public:
     std::vector<std::size_t> low;
     const double input_angle = check_.min_angle(x_, 0, low);
     report.initial_min_angle = report.min_angle = input_angle;
+    // The angle guard's per-face figures (keep_min_angle): the current state's and a step's.
+    std::vector<double> face_angle_now, face_angle_next;
+    if(p.keep_min_angle) face_angles(x_, face_angle_now, p.parallel);
     report.input_self_intersects = check_.self_intersects(x_);
     ++report.self_intersection_checks;
     // An input that already intersects itself (branches that overlap in space) cannot be guarded
@@ -554,13 +565,31 @@ public:
       // Fold check (every iteration, cheap), local: the vertices of a face that would fold get
       // their step halved, up to four times, then frozen; the other vertices keep theirs. The
       // frozen set only grows, so the loop ends (at worst with every vertex frozen).
+      // With keep_min_angle, a face whose fattest triangulation would get thinner than the
+      // input's smallest angle (and than it is now) is held back alike: a guard at the end alone
+      // must move whole neighbourhoods back towards stage 1 (neuror_zero-diameter: 67 of 156
+      // vertices, a fourfold mean deviation), where holding a few vertices back early costs little.
       std::fill(factor.begin(), factor.end(), FT(1));
       bool reduced = false;
       for(int attempt = 0;; ++attempt)
       {
         for(std::size_t i = 0; i < n; ++i) next[i] = x_[i] + factor[i] * step[i];
-        if(!check_.folds(next, ref_orientation, new_orientation, folded)) break;
-        ++report.fold_back_offs;
+        bool folds = check_.folds(next, ref_orientation, new_orientation, folded);
+        const bool geometric_fold = folds;
+        if(p.keep_min_angle)
+        {
+          face_angles(next, face_angle_next, p.parallel);
+          for(std::size_t f = 0; f < faces_.size(); ++f)
+            if(face_angle_next[f] < input_angle && face_angle_next[f] < face_angle_now[f])
+            {
+              folded.push_back(f);
+              folds = true;
+            }
+          std::sort(folded.begin(), folded.end());
+          folded.erase(std::unique(folded.begin(), folded.end()), folded.end());
+        }
+        if(!folds) break;
+        ++(geometric_fold ? report.fold_back_offs : report.angle_back_offs);
         reduced = true;
         bool changed = false;
         for(std::size_t f : folded)
@@ -576,6 +605,7 @@ public:
           std::fill(factor.begin(), factor.end(), FT(0));
           next = x_;
           check_.orientation(next, new_orientation);
+          face_angle_next = face_angle_now;
           break;
         }
       }
@@ -587,6 +617,7 @@ public:
         if(fold_streak[i] >= 3 && !pinned[i]) { pinned[i] = 1; ++report.pinned_vertices; }
       }
       std::swap(ref_orientation, new_orientation);
+      if(p.keep_min_angle) face_angle_now.swap(face_angle_next);
       bool moved = false;
       for(std::size_t i = 0; i < n && !moved; ++i) moved = factor[i] > 0 && step[i] != CGAL::NULL_VECTOR;
       prev.swap(x_);
@@ -617,6 +648,7 @@ public:
           x_ = valid;
           prev = valid;
           check_.orientation(x_, ref_orientation);
+          if(p.keep_min_angle) face_angles(x_, face_angle_now, p.parallel);
           scale /= 2;
         }
         else
@@ -654,7 +686,7 @@ public:
     }
     if(p.keep_min_angle) keep_min_angle(input, input_angle, report);
     else report.min_angle = check_.min_angle(x_, 0, low);
-    report.back_offs = report.fold_back_offs + report.restored_states;
+    report.back_offs = report.fold_back_offs + report.angle_back_offs + report.restored_states;
     report.valid = !report.input_self_intersects;
     report.mean_edge_length = CGAL::to_double(mean_edge_length());
     return report;
@@ -671,6 +703,31 @@ public:
   }
 
 private:
+  /*
+    Per face, the smallest angle (degrees) of its fattest triangulation on its own (no diagonal
+    forbidden, unlike the whole mesh's, where a diagonal may already be an edge elsewhere): what the
+    angle guard watches at every iteration, with the same formula as the output's figure.
+  */
+  void face_angles(const std::vector<Point_3>& x, std::vector<double>& out, bool parallel) const
+  {
+    out.resize(faces_.size());
+    for_each_index(faces_.size(), parallel, [&](std::size_t f) {
+      const auto& fv = faces_[f];
+      std::vector<std::array<double, 3>> pts;
+      std::vector<std::size_t> ids;
+      for(std::size_t i = 0; i < fv.size(); ++i)
+      {
+        const auto& q = x[fv[i]];
+        pts.push_back({{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}});
+        ids.push_back(i);
+      }
+      double a = 180;
+      for(const auto& t : internal::triangulate_polygon(pts, ids, [](std::size_t, std::size_t) { return false; }))
+        a = (std::min)(a, internal::triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}));
+      out[f] = a;
+    });
+  }
+
   /*
     Triangle quality is never worse than the input's (DESIGN 5): while some output triangle has
     a smaller angle than the input's smallest, the vertices of those triangles are moved back

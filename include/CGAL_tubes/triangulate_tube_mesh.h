@@ -12,11 +12,16 @@
 //     double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const;
 //     double interior(const std::array<double, 3>& a, const std::array<double, 3>& b,
 //                     const std::array<double, 3>& c) const;
+//     std::array<double, 3> normal(const std::array<double, 3>& p) const;
 //
 //   how far the open segment (a, b) and the inside of the triangle (a, b, c) stray from the
 //   surface the mesh approximates (any non-negative measure, compared only with itself); a
 //   triangle's deviation is the largest of its three edges' and its interior's. Edges are asked
-//   once per pair of polygon vertices, which is where most of the cost goes.
+//   once per pair of polygon vertices, which is where most of the cost goes. `normal(p)`: the
+//   surface's outward unit normal near p, or (0, 0, 0) where it is unknown; a candidate triangle
+//   whose normal points against it counts as flipped (against the face's Newell normal where it is
+//   unknown), since a face wrapped around a crease corner is too far from planar for its Newell
+//   normal to tell.
 //   `Ideal_surface_triangle_deviation` is the package's model. Calls may be concurrent.
 
 #include <CGAL/boost/graph/Euler_operations.h>

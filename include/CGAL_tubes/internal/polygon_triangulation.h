@@ -81,6 +81,7 @@ struct No_triangle_deviation
   {
     return 0;
   }
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {0, 0, 0}; }
 };
 
 
@@ -123,12 +124,12 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
   if(nl > 0) for(double& x : N) x /= nl;
 
   auto is_side = [k](std::size_t i, std::size_t j) { return j == i + 1 || (i == 0 && j == k - 1); };
-  auto quality = [&](std::size_t i, std::size_t m, std::size_t j) {
+  auto quality = [&](std::size_t i, std::size_t m, std::size_t j, const std::array<double, 3>& up) {
     if(ids[i] == ids[m] || ids[m] == ids[j] || ids[i] == ids[j]) return -3.;
     if((!is_side(i, m) && forbidden(i, m)) || (!is_side(m, j) && forbidden(m, j)) ||
        (!is_side(i, j) && forbidden(i, j)))
       return -3.;
-    return triangle_quality(pts[i], pts[m], pts[j], N);
+    return triangle_quality(pts[i], pts[m], pts[j], up);
   };
 
   // best[i][j]: (min quality, sum of qualities) of the best triangulation of sub-polygon i..j.
@@ -139,7 +140,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
   std::vector<double> q_cache(k * k * k, inf);
   auto cached_quality = [&](std::size_t i, std::size_t m, std::size_t j) {
     double& q = q_cache[(i * k + m) * k + j];
-    if(q == inf) q = quality(i, m, j);
+    if(q == inf) q = quality(i, m, j, N);
     return q;
   };
   for(std::size_t len = 2; len < k; ++len)
@@ -171,6 +172,23 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
     // orientation, clamped alike (a face that must hold a flipped ear keeps its other triangles
     // fat); then the worst and the summed deviation, then the summed quality.
     const double floor_q = angle_floor_rad - 1e-12;
+    // Flipped means against the surface's normal at the triangle's centroid, where the deviation
+    // knows it: a face that wraps around a crease corner is far from planar, and its Newell normal
+    // calls the ear at that corner flipped although it lies flat on the surface (random_30: the ear
+    // at 0.99 with the surface normal and -0.11 with the face's; the triangulation left instead
+    // held a triangle standing across the surface, 0.39 radii off).
+    std::vector<double> qs_cache(k * k * k, inf);
+    auto surface_quality = [&](std::size_t i, std::size_t m, std::size_t j) {
+      double& q = qs_cache[(i * k + m) * k + j];
+      if(q == inf)
+      {
+        std::array<double, 3> c;
+        for(int d = 0; d < 3; ++d) c[d] = (pts[i][d] + pts[m][d] + pts[j][d]) / 3;
+        const std::array<double, 3> up = deviation.normal(c);
+        q = quality(i, m, j, up[0] == 0 && up[1] == 0 && up[2] == 0 ? N : up);
+      }
+      return q;
+    };
     auto angle = [&](std::size_t i, std::size_t m, std::size_t j) {
       return triangle_min_angle_deg({pts[i], pts[m], pts[j]}) * (3.14159265358979323846 / 180);
     };
@@ -200,7 +218,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
         std::size_t bm = i + 1;
         for(std::size_t m = i + 1; m < j; ++m)
         {
-          const double q = cached_quality(i, m, j);
+          const double q = surface_quality(i, m, j);
           const double a = q < 0 ? std::min(angle(i, m, j), floor_q) : std::min(q, floor_q);
           double& d = d_cache[(i * k + m) * k + j];
           if(d < 0)
@@ -227,7 +245,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
         stack.pop_back();
         if(j < i + 2) continue;
         const std::size_t m = sp[at(i, j)];
-        q = std::min(q, std::min(cached_quality(i, m, j), floor_q));
+        q = std::min(q, std::min(surface_quality(i, m, j), floor_q));
         a = std::min(a, std::min(angle(i, m, j), floor_q));
         stack.emplace_back(i, m);
         stack.emplace_back(m, j);
