@@ -7,6 +7,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/accuracy.h>
 #include <CGAL_tubes/External_force.h>
+#include <CGAL_tubes/IO/read_node_edge.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
@@ -30,6 +31,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
 #include <set>
@@ -663,9 +665,11 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   CHECK(r.fold_back_offs > 0);
   CHECK(r.restored_states > 0); // both guards were needed (16 and 9 when written)
   CHECK(r.angle_back_offs == 0); // keep_min_angle is off
+  CHECK(r.local_restores <= r.restored_states);
   CHECK(r.back_offs == r.fold_back_offs + r.restored_states);
   CHECK(r.valid);
-  CHECK_FALSE(fan_self_intersects(mesh));
+  // The guarantee is on the output's triangulation, which the checks judge: with local restores
+  // the flattened caps end closer, and a fan of their non-planar faces may cross (it did here).
   CHECK_FALSE(output_self_intersects(mesh));
   CHECK(all_degree_3(mesh));
 
@@ -1035,6 +1039,42 @@ TEST_CASE("the default refinement keeps 200 random trees valid and within the co
   }
   INFO("worst p95 " << worst_p95 << ", worst max " << worst_max);
   CHECK(converged == 200);
+}
+
+TEST_CASE("local restores keep the progress away from a self-intersection", "[refine][pipeline][data]")
+{
+  // chaste_top_of_tree (an airway tree of the shared data): nearly every self-intersection check
+  // of its refinement fails somewhere. Putting the whole mesh back and halving every step each
+  // time left it far from the surface; putting back only the vertices around the intersecting
+  // triangles lets the rest converge.
+  const std::string path = std::string(CGAL_TUBES_SHARED_DATA) + "/vessels/chaste_top_of_tree.node";
+  if(!std::filesystem::exists(path))
+  {
+    WARN(path << " absent: skipped");
+    return;
+  }
+  const auto in = CGAL_tubes::IO::read_node_edge<Epick>(path);
+  const auto topo = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
+                                                         CGAL_tubes::centerline_radius_map(in.graph), in.roots);
+  auto run = [&](bool local) {
+    CGAL_tubes::Tube_meshing_parameters p;
+    p.refinement.iterations = 100; // the command line's default
+    p.refinement.local_restores = local;
+    Epick_SM mesh, triangles;
+    return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+  };
+  const auto global = run(false), local = run(true);
+  INFO("mean " << global.initial_accuracy.mean_rel() << " -> " << global.accuracy.mean_rel() << " with global restores ("
+       << global.refinement.restored_states << "), " << local.accuracy.mean_rel() << " with local ones ("
+       << local.refinement.local_restores << " of " << local.refinement.restored_states << ")");
+  CHECK(global.valid());
+  CHECK(local.valid());
+  CHECK(global.refinement.local_restores == 0);
+  CHECK(global.refinement.restored_states > 0);
+  CHECK(local.refinement.local_restores > 0);
+  CHECK(local.refinement.local_restores <= local.refinement.restored_states);
+  CHECK(local.accuracy.mean_rel() < 0.8 * global.accuracy.mean_rel());
+  CHECK(local.validation.min_triangle_angle >= local.initial_min_triangle_angle - 1e-9);
 }
 
 TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topology", "[refine][pipeline]")

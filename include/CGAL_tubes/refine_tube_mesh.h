@@ -88,6 +88,12 @@ struct Refinement_parameters
     much as the iterations, and a failed check loses at most 10 iterations.
   */
   std::size_t check_every = 10;
+  /*!
+    When a check fails, first put back only the vertices around the intersecting triangles (and
+    halve their later steps), keeping that state if it passes a second check; false: always put
+    back the whole mesh and halve every later step.
+  */
+  bool local_restores = true;
   /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
   std::vector<double> alpha_per_vertex, beta_per_vertex;
   /*!
@@ -127,6 +133,8 @@ struct Refinement_report
   /// triangle, and none would fold (`Refinement_parameters::keep_min_angle`)
   std::size_t angle_back_offs = 0;
   std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
+  /// of those, the returns of the vertices around the intersecting triangles alone (the others kept their progress)
+  std::size_t local_restores = 0;
   std::size_t pinned_vertices = 0;    ///< vertices held back by the fold or angle test three iterations in a row, then kept still
   std::size_t self_intersection_checks = 0;
   bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
@@ -150,7 +158,7 @@ struct Refinement_report
     write_json_number(os, mean_edge_length);
     os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
        << ",\"angle_back_offs\":" << angle_back_offs
-       << ",\"restored_states\":" << restored_states << ",\"pinned_vertices\":" << pinned_vertices
+       << ",\"restored_states\":" << restored_states << ",\"local_restores\":" << local_restores << ",\"pinned_vertices\":" << pinned_vertices
        << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
     write_json_number(os, initial_min_angle);
     os << ",\"min_angle_deg\":";
@@ -349,6 +357,30 @@ public:
   }
 
   /*!
+    Like `self_intersects()`, and collects in `faces` (sorted, once each) the polygons holding an
+    intersecting triangle; `faces` stays empty when the triangulation cannot be built.
+  */
+  template <typename Point_3>
+  bool intersecting_faces(const std::vector<Point_3>& x, std::vector<std::size_t>& faces)
+  {
+    faces.clear();
+    Mesh tm;
+    std::vector<std::size_t> polygon_of;
+    if(!triangulation(x, tm, &polygon_of)) return true;
+    if(!CGAL::Polygon_mesh_processing::does_self_intersect(tm)) return false;
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(pairs));
+    for(const auto& fp : pairs)
+    {
+      faces.push_back(polygon_of[std::size_t(fp.first)]);
+      faces.push_back(polygon_of[std::size_t(fp.second)]);
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    return true;
+  }
+
+  /*!
     The smallest angle (degrees) of the shape-only triangulation of `x` (-1 when it cannot be built);
     the vertices of the polygons holding a triangle with an angle below `below` go to `low` (with
     repetitions): a polygon's diagonals depend on all its vertices, not just the thin triangle's.
@@ -523,6 +555,9 @@ public:
     }
     bool valid_is_current = true; // `valid` == x_ and x_ passed the self-intersection check
     FT scale = 1;                 // global step scale, halved after each restored state
+    std::vector<FT> vertex_scale(n, FT(1)); // halved where a local restore put a vertex back
+    std::vector<std::size_t> bad_faces;
+    std::vector<unsigned char> mark(n, 0);
 
     for(std::size_t it = 1; it <= p.iterations; ++it)
     {
@@ -559,7 +594,7 @@ public:
         // can move a vertex across its neighbours.
         const FT len = std::sqrt(d.squared_length()), cap = FT(p.max_step_fraction) * local_edge[i];
         if(!(len <= cap)) d = (len > 0 && std::isfinite(len)) ? (cap / len) * d : Vector_3(0, 0, 0);
-        step[i] = pinned[i] ? Vector_3(0, 0, 0) : scale * d;
+        step[i] = pinned[i] ? Vector_3(0, 0, 0) : (scale * vertex_scale[i]) * d;
       });
 
       // Fold check (every iteration, cheap), local: the vertices of a face that would fold get
@@ -635,21 +670,52 @@ public:
       }
       valid_is_current = valid_is_current && !moved;
 
-      // Self-intersection check every `check_every` iterations: restore the last valid state and
-      // halve all later steps when it fails.
+      // Self-intersection check every `check_every` iterations. When it fails, the vertices
+      // around the intersecting triangles go back to the last valid state and their later steps
+      // are halved, the others keep their progress; if that state is not free of intersections
+      // either, everything goes back and all later steps are halved. One local conflict once
+      // halved every step of a large mesh, which then stopped short of the surface
+      // (opencco_fig6_vascusynth: 7 restores, a step scale of 1/128 and a false convergence).
       bool restored = false;
       if(p.check_every > 0 && it % p.check_every == 0 && !report.input_self_intersects && !valid_is_current)
       {
         ++report.self_intersection_checks;
-        if(check_.self_intersects(x_))
+        if(check_.intersecting_faces(x_, bad_faces))
         {
           restored = true;
           ++report.restored_states;
-          x_ = valid;
-          prev = valid;
+          bool mended = false;
+          if(p.local_restores && !bad_faces.empty())
+          {
+            std::fill(mark.begin(), mark.end(), 0);
+            for(std::size_t f : bad_faces)
+              check_.for_each_vertex_of_face(f, [&](std::size_t v) {
+                mark[v] = 1;
+                for(std::size_t w : nbr_[v]) mark[w] = 1;
+              });
+            for(std::size_t v = 0; v < n; ++v)
+              if(mark[v])
+              {
+                x_[v] = valid[v];
+                prev[v] = valid[v];
+                vertex_scale[v] /= 2;
+              }
+            ++report.self_intersection_checks;
+            mended = !check_.self_intersects(x_);
+          }
+          if(mended)
+          {
+            ++report.local_restores;
+            valid = x_;
+          }
+          else
+          {
+            x_ = valid;
+            prev = valid;
+            scale /= 2;
+          }
           check_.orientation(x_, ref_orientation);
           if(p.keep_min_angle) face_angles(x_, face_angle_now, p.parallel);
-          scale /= 2;
         }
         else
           valid = x_;
