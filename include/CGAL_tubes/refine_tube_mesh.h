@@ -687,21 +687,29 @@ public:
           bool mended = false;
           if(p.local_restores && !bad_faces.empty())
           {
+            // The mixed state must be free of intersections and, face by face, turned no more
+            // than a step could turn it (a face with vertices from both states could fold):
+            // up to three rounds, each putting back the faces still at fault, then everything.
             std::fill(mark.begin(), mark.end(), 0);
-            for(std::size_t f : bad_faces)
-              check_.for_each_vertex_of_face(f, [&](std::size_t v) {
-                mark[v] = 1;
-                for(std::size_t w : nbr_[v]) mark[w] = 1;
-              });
-            for(std::size_t v = 0; v < n; ++v)
-              if(mark[v])
-              {
-                x_[v] = valid[v];
-                prev[v] = valid[v];
-                vertex_scale[v] /= 2;
-              }
-            ++report.self_intersection_checks;
-            mended = !check_.self_intersects(x_);
+            for(int round = 0; round < 3 && !mended && !bad_faces.empty(); ++round)
+            {
+              for(std::size_t f : bad_faces)
+                check_.for_each_vertex_of_face(f, [&](std::size_t v) {
+                  if(mark[v] == 0) mark[v] = 1;
+                  for(std::size_t w : nbr_[v]) if(mark[w] == 0) mark[w] = 1;
+                });
+              for(std::size_t v = 0; v < n; ++v)
+                if(mark[v] == 1)
+                {
+                  x_[v] = valid[v];
+                  prev[v] = valid[v];
+                  vertex_scale[v] /= 2;
+                  mark[v] = 2; // put back once
+                }
+              ++report.self_intersection_checks;
+              if(check_.intersecting_faces(x_, bad_faces)) continue;
+              mended = !check_.folds(x_, ref_orientation, new_orientation, bad_faces);
+            }
           }
           if(mended)
           {
