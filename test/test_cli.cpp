@@ -84,6 +84,14 @@ std::string slurp(const std::string& path)
   return os.str();
 }
 
+// What follows `"key": ` in a JSON report (the first occurrence), for reading one figure.
+std::string json_after(const std::string& json, const std::string& key)
+{
+  const std::size_t at = json.find("\"" + key + "\": ");
+  REQUIRE(at != std::string::npos);
+  return json.substr(at + key.size() + 4);
+}
+
 void spit(const std::string& path, const std::string& text)
 {
   std::ofstream out(path, std::ios::binary);
@@ -773,11 +781,7 @@ TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than
 TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and reports its crease vertices", "[cli][mesh]")
 {
   Temp_dir dir;
-  auto number_after = [](const std::string& json, const std::string& key) {
-    const std::size_t at = json.find("\"" + key + "\": ");
-    REQUIRE(at != std::string::npos);
-    return std::stod(json.substr(at + key.size() + 4));
-  };
+  auto number_after = [](const std::string& json, const std::string& key) { return std::stod(json_after(json, key)); };
   // ds1's stage-1 mesh: the crease vertices act on its junctions before any refinement.
   const Result snap = run({"mesh", ds1, "-o", dir / "snap.off", "--iterations", "0", "--report", dir / "snap.json"}, dir);
   const Result off = run({"mesh", ds1, "-o", dir / "off.off", "--iterations", "0", "--creases", "off",
@@ -799,11 +803,7 @@ TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and r
 TEST_CASE("mesh: --diagonals near (the default) is closer than --diagonals shape at the same smallest angle", "[cli][mesh]")
 {
   Temp_dir dir;
-  auto after = [](const std::string& json, const std::string& key) {
-    const std::size_t at = json.find("\"" + key + "\": ");
-    REQUIRE(at != std::string::npos);
-    return json.substr(at + key.size() + 4);
-  };
+  const auto& after = json_after;
   const Result near = run({"mesh", ds1, "-o", dir / "near.off", "--report", dir / "near.json"}, dir);
   const Result shape = run({"mesh", ds1, "-o", dir / "shape.off", "--diagonals", "shape", "--report", dir / "shape.json"}, dir);
   INFO(near.all() << shape.all());

@@ -972,6 +972,19 @@ TEST_CASE("diagonals near the surface: closer output, same minimum angle, schedu
   CHECK(same);
 }
 
+namespace {
+// The pipeline as the command line runs it (at most 100 iterations), with `configure` applied.
+template <typename Topology, typename Configure>
+CGAL_tubes::Tube_meshing_report run_command_line_pipeline(const Topology& topo, const Configure& configure)
+{
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.refinement.iterations = 100; // the command line's default
+  configure(p);
+  Epick_SM mesh, triangles;
+  return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+}
+} // namespace
+
 TEST_CASE("keep_min_angle holds back the vertices of faces getting thinner than the input's", "[refine][pipeline]")
 {
   // close_furcations: the fit alone thins a junction triangle (about 2.1 -> 1.1 degrees).
@@ -979,12 +992,10 @@ TEST_CASE("keep_min_angle holds back the vertices of faces getting thinner than 
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                          CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
   auto run = [&](bool keep) {
-    CGAL_tubes::Tube_meshing_parameters p;
-    p.refinement.iterations = 100; // the command line's default
-    p.refinement.keep_min_angle = keep;
-    p.compute_accuracy = false;
-    Epick_SM mesh, triangles;
-    return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+    return run_command_line_pipeline(topo, [&](CGAL_tubes::Tube_meshing_parameters& p) {
+      p.refinement.keep_min_angle = keep;
+      p.compute_accuracy = false;
+    });
   };
   const auto loose = run(false), kept = run(true);
   INFO("min angle " << loose.initial_min_triangle_angle << " -> " << loose.validation.min_triangle_angle
@@ -1011,10 +1022,7 @@ TEST_CASE("the default refinement keeps 200 random trees valid and within the co
     const auto fx = fixtures::make<Epick>(name);
     const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                            CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
-    CGAL_tubes::Tube_meshing_parameters p;
-    p.refinement.iterations = 100; // the command line's default
-    Epick_SM mesh, triangles;
-    const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+    const auto report = run_command_line_pipeline(topo, [](CGAL_tubes::Tube_meshing_parameters&) {});
     for(const std::string& f : report.validation.failed_checks()) INFO("failed check: " << f);
     CHECK(report.valid());
     CHECK(report.refinement.valid);
@@ -1057,11 +1065,9 @@ TEST_CASE("local restores keep the progress away from a self-intersection", "[re
   const auto topo = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
                                                          CGAL_tubes::centerline_radius_map(in.graph), in.roots);
   auto run = [&](bool local) {
-    CGAL_tubes::Tube_meshing_parameters p;
-    p.refinement.iterations = 100; // the command line's default
-    p.refinement.local_restores = local;
-    Epick_SM mesh, triangles;
-    return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
+    return run_command_line_pipeline(topo, [&](CGAL_tubes::Tube_meshing_parameters& p) {
+      p.refinement.local_restores = local;
+    });
   };
   const auto global = run(false), local = run(true);
   INFO("mean " << global.initial_accuracy.mean_rel() << " -> " << global.accuracy.mean_rel() << " with global restores ("
