@@ -13,7 +13,7 @@ for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/v
   "$build/bin/cgal_tubes" mesh "$f" -o "$tmp/out.off" --report "$tmp/r.json" --quiet > "$tmp/log" 2>&1
   rc=$?
   status=$(grep -o '"status": "[a-z_]*"' "$tmp/r.json" 2>/dev/null | head -1 | cut -d'"' -f4)
-  [ -n "$status" ] || status="$(tail -1 "$tmp/log" | cut -c1-60)"
+  [ -n "$status" ] || status="$(tail -1 "$tmp/log" | sed "s|$data/||g" | cut -c1-60)"
   verts=$(grep -o '"simplex_mesh": {"vertices": [0-9]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9]*$')
   acc=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
 import json,sys
