@@ -10,6 +10,8 @@
 // Exit codes under test (tools/cgal_tubes.cpp): 0 ok, 1 usage, 2 bad input, 3 validation failed,
 // 4 write error; anything >= 5 (internal error) or >= 128 (signal) is a defect.
 
+#include "test_utilities.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -55,34 +57,7 @@ const std::string shared_data = CGAL_TUBES_SHARED_DATA;
 const std::string source_dir = CGAL_TUBES_SOURCE_DIR;
 
 /// A fresh directory, removed with its content at the end of the test.
-struct Temp_dir
-{
-  fs::path path;
-  Temp_dir()
-  {
-    std::string tmpl = (fs::temp_directory_path() / "cgal_tubes_cli_XXXXXX").string();
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if(::mkdtemp(buf.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path = buf.data();
-  }
-  ~Temp_dir()
-  {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-  Temp_dir(const Temp_dir&) = delete;
-  Temp_dir& operator=(const Temp_dir&) = delete;
-};
 
-std::string slurp(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 // What follows `"key": ` in a JSON report (the first occurrence), for reading one figure.
 std::string json_after(const std::string& json, const std::string& key)
@@ -117,7 +92,7 @@ struct Result
 };
 
 /// Runs the CLI with `args` (quoted one by one); the captured streams go to files in `dir`.
-Result run(const std::vector<std::string>& args, const Temp_dir& dir)
+Result run(const std::vector<std::string>& args, const test_utilities::Temp_dir& dir)
 {
   static int counter = 0;  // unique capture names inside one test's directory
   const std::string tag = std::to_string(++counter);
@@ -130,8 +105,8 @@ Result run(const std::vector<std::string>& args, const Temp_dir& dir)
   if(status == -1) r.code = -1;
   else if(WIFEXITED(status)) r.code = WEXITSTATUS(status);
   else if(WIFSIGNALED(status)) r.code = 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
+  r.out = test_utilities::read_file(out);
+  r.err = test_utilities::read_file(err);
   fs::remove(out);
   fs::remove(err);
   return r;
@@ -149,18 +124,9 @@ long field(const std::string& text, const std::string& key)
   return end == s ? -1 : v;
 }
 
-/// Files of the directory (names only), sorted.
-std::vector<std::string> listing(const fs::path& dir)
+bool has_tmp_file(const test_utilities::Temp_dir& dir)
 {
-  std::vector<std::string> names;
-  for(const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-bool has_tmp_file(const fs::path& dir)
-{
-  for(const auto& n : listing(dir))
+  for(const auto& n : dir.listing())
     if(n.find(".tmp-") != std::string::npos) return true;
   return false;
 }
@@ -366,7 +332,7 @@ TEST_CASE("info: every shared SWC file, counts derived from the file", "[cli][in
     WARN("shared data folder " << shared_data << "/swc absent: skipped");
     return;
   }
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   std::vector<std::string> all = files;
   all.insert(all.end(), vessel_swc.begin(), vessel_swc.end());
   for(const auto& f : all)
@@ -414,7 +380,7 @@ TEST_CASE("info: every shared vessel file in a supported format", "[cli][info]")
     {"vmtk_aorta-centerline.vtp", {346, 345, 1, 0, 3}},
     {"vmtk_aorta-centerline-branches.vtp", {350, 349, 1, 0, 3}},
   };
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   for(const auto& f : files)
   {
     const std::string name = fs::path(f).filename().string();
@@ -452,7 +418,7 @@ TEST_CASE("info: a VTK file whose only point array is 'scalars' reads it as the 
     WARN(f << " absent: skipped");
     return;
   }
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   // Its only point array is used as the radius, with a warning that names it.
   const Result plain = run({"info", f}, dir);
   INFO(plain.all());
@@ -476,7 +442,7 @@ TEST_CASE("info: a VTK file whose only point array is 'scalars' reads it as the 
 
 TEST_CASE("info: small files written here, exact counts", "[cli][info]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   spit(dir / "ok.vtp", small_vtp);
   const Result r = run({"info", dir / "ok.vtp"}, dir);
   check_info_consistency(r, "ok.vtp");
@@ -500,7 +466,7 @@ TEST_CASE("info: small files written here, exact counts", "[cli][info]")
 
 TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothing", "[cli][bad]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   struct Bad { std::string name, text, located; };
   const std::string ok1 = "1 1 0 0 0 1 -1\n", ok2 = "2 3 0 0 1 1 1\n";
   const std::vector<Bad> cases = {
@@ -537,7 +503,7 @@ TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothin
     CHECK(m.err.find(in + (c.located.empty() ? std::string(":") : c.located)) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
     CHECK_FALSE(fs::exists(dir / (c.name + ".json")));
-    CHECK_FALSE(has_tmp_file(dir.path));
+    CHECK_FALSE(has_tmp_file(dir));
   }
   // The reasons, for a few: the named field, the value.
   CHECK(run({"info", dir / "nonnumeric.swc"}, dir).err.find("'y'") != std::string::npos);
@@ -557,7 +523,7 @@ TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothin
 
 TEST_CASE("bad input: a graph with cycles is refused by mesh, naming samples", "[cli][bad]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   // A square loop as a CSV pair (SWC cannot express cycles).
   spit(dir / "loop_vertices.csv", "x,y,z,radius\n0,0,0,1\n10,0,0,1\n10,10,0,1\n0,10,0,1\n");
   spit(dir / "loop_edges.csv", "source,target\n0,1\n1,2\n2,3\n3,0\n");
@@ -582,7 +548,7 @@ TEST_CASE("bad input: a graph with cycles is refused by mesh, naming samples", "
 TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli][mesh]")
 {
   REQUIRE(fs::exists(ds1));
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   // Counts printed by the CLI: "simplex mesh: V vertices, E edges, F faces; triangulation: T triangles".
   const Result r = run({"mesh", ds1, "-o", dir / "ds1.off", "--report", dir / "ds1.json"}, dir);
   INFO(r.all());
@@ -610,7 +576,7 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(off.max_degree == 3);
 
   // The report.
-  const std::string json = slurp(dir / "ds1.json");
+  const std::string json = test_utilities::read_file(dir / "ds1.json");
   INFO(json);
   CHECK(json.find("\"status\": \"success\"") != std::string::npos);
   CHECK(json.find("\"valid\": true") != std::string::npos);
@@ -666,7 +632,7 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(num_faces(stl2) == T);
   // ASCII STL too.
   REQUIRE(run({"mesh", ds1, "-o", dir / "ds1_ascii.stl", "--ascii"}, dir).code == 0);
-  CHECK(slurp(dir / "ds1_ascii.stl").rfind("solid", 0) == 0);
+  CHECK(test_utilities::read_file(dir / "ds1_ascii.stl").rfind("solid", 0) == 0);
   Mesh stl3;
   const Mesh_check s3 = read_stl(dir / "ds1_ascii.stl", stl3);
   CHECK(s3.closed);
@@ -699,12 +665,12 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(piece.attribute("NumberOfPoints").as_ullong() == V);
   CHECK(piece.attribute("NumberOfPolys").as_ullong() == F);
 
-  CHECK_FALSE(has_tmp_file(dir.path));
+  CHECK_FALSE(has_tmp_file(dir));
 }
 
 TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli][mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const Result r = run({"mesh", ds1, "-o", dir / "ds1.off", "--iterations", "5", "--no-accuracy",
                         "--report", dir / "r.json"}, dir);
   INFO(r.all());
@@ -717,7 +683,7 @@ TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli]
   CHECK(c.max_degree == 3);
   CHECK(r.out.find("refinement: 5 iterations") != std::string::npos);
   CHECK(r.out.find("min angle") != std::string::npos);
-  const std::string json = slurp(dir / "r.json");
+  const std::string json = test_utilities::read_file(dir / "r.json");
   CHECK(json.find("\"refinement\": null") == std::string::npos);  // refinement ran and is reported
   CHECK(json.find("\"accuracy\": null") != std::string::npos);    // --no-accuracy
 }
@@ -726,7 +692,7 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
 {
   // A thin tube turning by about 147 degrees where its radius halves: its tubes do not overlap, but
   // the strips around the corner intersect unless the repair removes the cross-sections there.
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   spit(dir / "corner.swc", "# sharp corner\n1 3 0 0 0 0.275 -1\n2 3 2 0 0 0.275 1\n3 3 4 0 0 0.275 2\n"
                            "4 3 5.8 0 0 0.14 3\n5 3 3.9542 1.199 0 0.275 4\n6 3 1.9542 2.199 0 0.275 5\n");
   const Result off = run({"mesh", dir / "corner.swc", "-o", dir / "plain.off", "--repair-rounds", "0",
@@ -735,13 +701,13 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK(off.code == 3);
   CHECK(off.all().find("validation_failed") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "plain.off"));
-  CHECK(slurp(dir / "plain.json").find("\"repair\": {\"rounds\": 0, \"removed_samples\": 0") != std::string::npos);
+  CHECK(test_utilities::read_file(dir / "plain.json").find("\"repair\": {\"rounds\": 0, \"removed_samples\": 0") != std::string::npos);
   const Result on = run({"mesh", dir / "corner.swc", "-o", dir / "repaired.off", "--no-accuracy",
                          "--report", dir / "repaired.json"}, dir);
   INFO(on.all());
   CHECK(on.code == 0);
   CHECK(on.all().find("after removing") != std::string::npos);
-  CHECK(slurp(dir / "repaired.json").find("\"removed_samples\": 0") == std::string::npos);
+  CHECK(test_utilities::read_file(dir / "repaired.json").find("\"removed_samples\": 0") == std::string::npos);
   Mesh mesh;
   const Mesh_check c = read_indexed(dir / "repaired.off", mesh);
   CHECK(c.closed);
@@ -752,7 +718,7 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
 
 TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than --fit vertices", "[cli][mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   // The relative mean deviation of the refined mesh in one direction, from the JSON report.
   auto mean_of = [](const std::string& json, const std::string& direction) {
     std::size_t at = json.find("\"accuracy\": {");
@@ -768,7 +734,7 @@ TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than
   INFO(fit.all() << pin.all());
   REQUIRE(fit.code == 0);
   REQUIRE(pin.code == 0);
-  const std::string a = slurp(dir / "fit.json"), b = slurp(dir / "pin.json");
+  const std::string a = test_utilities::read_file(dir / "fit.json"), b = test_utilities::read_file(dir / "pin.json");
   for(const std::string direction : {"mesh_to_ideal_rel", "ideal_to_mesh_rel"})
   {
     INFO(direction << ": surface fit " << mean_of(a, direction) << ", vertices " << mean_of(b, direction));
@@ -780,7 +746,7 @@ TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than
 
 TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and reports its crease vertices", "[cli][mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   auto number_after = [](const std::string& json, const std::string& key) { return std::stod(json_after(json, key)); };
   // ds1's stage-1 mesh: the crease vertices act on its junctions before any refinement.
   const Result snap = run({"mesh", ds1, "-o", dir / "snap.off", "--iterations", "0", "--report", dir / "snap.json"}, dir);
@@ -789,7 +755,7 @@ TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and r
   INFO(snap.all() << off.all());
   REQUIRE(snap.code == 0);
   REQUIRE(off.code == 0);
-  const std::string a = slurp(dir / "snap.json"), b = slurp(dir / "off.json");
+  const std::string a = test_utilities::read_file(dir / "snap.json"), b = test_utilities::read_file(dir / "off.json");
   CHECK(number_after(a, "crease_vertices") > 0);
   CHECK(number_after(b, "crease_vertices") == 0);
   const std::size_t acc_a = a.find("\"accuracy\": {"), acc_b = b.find("\"accuracy\": {");
@@ -802,14 +768,14 @@ TEST_CASE("mesh: --creases snap (the default) is closer than --creases off and r
 
 TEST_CASE("mesh: --diagonals near (the default) is closer than --diagonals shape at the same smallest angle", "[cli][mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const auto& after = json_after;
   const Result near = run({"mesh", ds1, "-o", dir / "near.off", "--report", dir / "near.json"}, dir);
   const Result shape = run({"mesh", ds1, "-o", dir / "shape.off", "--diagonals", "shape", "--report", dir / "shape.json"}, dir);
   INFO(near.all() << shape.all());
   REQUIRE(near.code == 0);
   REQUIRE(shape.code == 0);
-  const std::string a = slurp(dir / "near.json"), b = slurp(dir / "shape.json");
+  const std::string a = test_utilities::read_file(dir / "near.json"), b = test_utilities::read_file(dir / "shape.json");
   CHECK(after(a, "diagonals").rfind("\"near_surface\"", 0) == 0);
   CHECK(after(b, "diagonals").rfind("\"shape\"", 0) == 0);
   const std::string acc_a = after(a, "accuracy"), acc_b = after(b, "accuracy");
@@ -826,7 +792,7 @@ TEST_CASE("mesh: --diagonals near (the default) is closer than --diagonals shape
 
 TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][atomic]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const std::string precious = "precious user data\n\x01\x02 not a mesh\n";
   spit(dir / "bad.swc", "1 2 0 0 0 1 -1\n2 2 0 0 x 1 1\n");
   spit(dir / "cross.swc", crossing_swc);
@@ -837,18 +803,18 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
     const Result bad = run({"mesh", dir / "bad.swc", "-o", out}, dir);
     INFO(ext << "\n" << bad.all());
     CHECK(bad.code == 2);
-    CHECK(slurp(out) == precious);
+    CHECK(test_utilities::read_file(out) == precious);
 
     const Result invalid = run({"mesh", dir / "cross.swc", "-o", out, "--report", dir / "cross.json"}, dir);
     INFO(invalid.all());
     CHECK(invalid.code == 3);
     CHECK(invalid.err.find("nothing written") != std::string::npos);
-    CHECK(slurp(out) == precious);
+    CHECK(test_utilities::read_file(out) == precious);
     // The report of a failed run is written and says why.
-    const std::string json = slurp(dir / "cross.json");
+    const std::string json = test_utilities::read_file(dir / "cross.json");
     CHECK(json.find("\"valid\": false") != std::string::npos);
     CHECK(json.find("\"status\": \"success\"") == std::string::npos);
-    CHECK_FALSE(has_tmp_file(dir.path));
+    CHECK_FALSE(has_tmp_file(dir));
   }
   // --keep-invalid writes the invalid mesh but still exits 3.
   const Result kept = run({"mesh", dir / "cross.swc", "-o", dir / "user.off", "--keep-invalid"}, dir);
@@ -859,26 +825,26 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
   const Mesh_check c = read_indexed(dir / "user.off", m);
   CHECK(c.read);
   CHECK(c.faces > 0);
-  CHECK_FALSE(has_tmp_file(dir.path));
+  CHECK_FALSE(has_tmp_file(dir));
 }
 
 TEST_CASE("mesh: success replaces the file and leaves no temporary behind", "[cli][atomic]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const std::string out = dir / "out.off";
   spit(out, "old content\n");
   const Result r = run({"mesh", ds1, "-o", out, "--report", dir / "out.json"}, dir);
   INFO(r.all());
   REQUIRE(r.code == 0);
-  CHECK(slurp(out).rfind("OFF", 0) == 0);
-  CHECK_FALSE(has_tmp_file(dir.path));
-  const auto names = listing(dir.path);
+  CHECK(test_utilities::read_file(out).rfind("OFF", 0) == 0);
+  CHECK_FALSE(has_tmp_file(dir));
+  const auto names = dir.listing();
   CHECK(names == std::vector<std::string>{"out.json", "out.off"});
 }
 
 TEST_CASE("mesh: an unwritable output exits 4 and leaves nothing", "[cli][atomic]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const std::string out = dir / "no_such_dir/out.off";
   const Result r = run({"mesh", ds1, "-o", out}, dir);
   INFO(r.all());
@@ -888,7 +854,7 @@ TEST_CASE("mesh: an unwritable output exits 4 and leaves nothing", "[cli][atomic
   const Result rep = run({"mesh", ds1, "-o", dir / "ok.off", "--report", dir / "no_such_dir/r.json"}, dir);
   INFO(rep.all());
   CHECK(rep.code == 4);
-  CHECK(listing(dir.path) == std::vector<std::string>{"ok.off"});  // the mesh came first, then the report failed
+  CHECK(dir.listing() == std::vector<std::string>{"ok.off"});  // the mesh came first, then the report failed
   // An unknown output extension is a usage error, refused before the input is even read (the
   // input here does not exist: exit 1, not 2).
   const Result ext = run({"mesh", dir / "absent.swc", "-o", dir / "out.xyz"}, dir);
@@ -941,7 +907,7 @@ void read_back(const std::string& off, const std::string& stl, Mesh_row& row)
 
 void mesh_files(const std::vector<std::string>& files)
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   std::vector<Mesh_row> rows;
   const auto start = std::chrono::steady_clock::now();
   for(const auto& f : files)
@@ -1008,7 +974,7 @@ void mesh_files(const std::vector<std::string>& files)
   table << ok << " succeeded, " << crossing << " refused as crossing/overlapping branches, "
         << rows.size() - ok - crossing << " other failures";
   WARN(table.str());
-  CHECK_FALSE(has_tmp_file(dir.path));
+  CHECK_FALSE(has_tmp_file(dir));
 }
 
 } // namespace
@@ -1031,7 +997,7 @@ TEST_CASE("mesh: every shared SWC file is meshed validly or refused as overlappi
 
 TEST_CASE("usage: exit 1 with the usage text, --help exits 0", "[cli][usage]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   spit(dir / "a.swc", "1 2 0 0 0 1 -1\n2 2 0 0 5 1 1\n");
   const Result none = run({}, dir);
   CHECK(none.code == 1);
@@ -1045,7 +1011,7 @@ TEST_CASE("usage: exit 1 with the usage text, --help exits 0", "[cli][usage]")
   const Result no_output = run({"mesh", dir / "a.swc"}, dir);
   CHECK(no_output.code == 1);
   CHECK(no_output.err.find("-o") != std::string::npos);
-  CHECK(listing(dir.path) == std::vector<std::string>{"a.swc"});
+  CHECK(dir.listing() == std::vector<std::string>{"a.swc"});
 
   const Result no_input = run({"info"}, dir);
   CHECK(no_input.code == 1);

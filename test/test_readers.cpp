@@ -3,6 +3,8 @@
 
 // Text-format centerline readers: SWC, VMV, node/edge CSV, Triangle .node/.edge.
 
+#include "test_utilities.h"
+
 #include <CGAL_tubes/IO/read_SWC.h>
 #include <CGAL_tubes/IO/read_VMV.h>
 #include <CGAL_tubes/IO/read_graph_CSV.h>
@@ -105,22 +107,6 @@ bool has_warning(const std::vector<std::string>& w, const std::string& word)
   return std::any_of(w.begin(), w.end(), [&](const std::string& s) { return s.find(word) != std::string::npos; });
 }
 
-struct Temp_dir
-{
-  fs::path path;
-  explicit Temp_dir(const std::string& tag)
-    : path(fs::temp_directory_path() / ("cgal_tubes_test_readers_" + tag + "_" + std::to_string(::getpid())))
-  {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Temp_dir() { std::error_code ec; fs::remove_all(path, ec); }
-  std::string write(const std::string& name, const std::string& text) const
-  {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return (path / name).string();
-  }
-};
 
 } // namespace
 
@@ -543,7 +529,7 @@ TEST_CASE("CSV: errors name file, line and reason", "[read_graph_CSV][errors]")
 
 TEST_CASE("CSV: the pair is found from either file", "[read_graph_CSV]")
 {
-  Temp_dir dir("csv");
+  test_utilities::Temp_dir dir("readers_csv");
   const std::string nodes = "id,x,y,z\n0,0,0,0\n1,0,0,1\n", edges = "source,target,radius\n0,1,2\n";
   const std::string v = dir.write("tree_vertices.csv", nodes), e = dir.write("tree_edges.csv", edges);
   for(const std::string& p : {v, e})

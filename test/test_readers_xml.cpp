@@ -5,6 +5,8 @@
 // written by a small VTK encoder of the test's own (base64, zlib blocks, headers, byte orders),
 // written from the VTK file-format description independently of the reader.
 
+#include "test_utilities.h"
+
 #include <CGAL_tubes/IO/read_GXL.h>
 #include <CGAL_tubes/IO/read_VTK_centerlines.h>
 
@@ -40,27 +42,10 @@ namespace {
 // ------------------------------------------------------------------------------------------------
 // Files
 
-struct Temp_dir
-{
-  fs::path path;
-  Temp_dir()
-  {
-    std::random_device rd;
-    path = fs::temp_directory_path() / ("cgal_tubes_rxml_" + std::to_string(rd()) + std::to_string(rd()));
-    fs::create_directories(path);
-  }
-  ~Temp_dir() { std::error_code ec; fs::remove_all(path, ec); }
-  std::string write(const std::string& name, const std::string& content) const
-  {
-    const fs::path p = path / name;
-    std::ofstream(p, std::ios::binary) << content;
-    return p.string();
-  }
-};
 
-const Temp_dir& temp()
+const test_utilities::Temp_dir& temp()
 {
-  static Temp_dir dir;  // one per test run, removed at exit
+  static test_utilities::Temp_dir dir("readers_xml");  // one per test run, removed at exit
   return dir;
 }
 

@@ -5,6 +5,8 @@
 // with CGAL's own readers (VTP with pugixml, since CGAL's VTP reader needs VTK), exact counts,
 // bit-exact coordinates, labels, and the atomic-replacement guarantees.
 
+#include "test_utilities.h"
+
 #include <CGAL_tubes/IO/write_tube_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -141,44 +143,7 @@ auto build_mesh(const Soup& s, Mesh& mesh)
 // ------------------------------------------------------------------------------------------------
 // File helpers
 
-class Temp_dir
-{
-public:
-  Temp_dir()
-  {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() /
-            ("cgal_tubes_test_writers-" + std::to_string(CGAL_tubes::internal::current_process_id()) + "-" +
-             std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~Temp_dir()
-  {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  const fs::path& path() const { return path_; }
-  std::vector<std::string> listing() const
-  {
-    std::vector<std::string> names;
-    for(const auto& e : fs::directory_iterator(path_))
-      names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
 
-private:
-  fs::path path_;
-};
-
-std::string read_bytes(const std::string& path)
-{
-  std::ifstream is(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
 
 double as_float(double x) { return static_cast<double>(static_cast<float>(x)); }
 
@@ -391,7 +356,7 @@ void check_vtp(const std::string& path, const Soup& expected)
   }
 }
 
-bool has_temporary_files(const Temp_dir& dir)
+bool has_temporary_files(const test_utilities::Temp_dir& dir)
 {
   for(const std::string& name : dir.listing())
     if(name.find(".tmp-") != std::string::npos)
@@ -405,7 +370,7 @@ void round_trip_all_formats(const Soup& s, bool with_labels)
 {
   Mesh mesh;
   const auto labels = build_mesh(s, mesh);
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const bool triangles = std::all_of(s.faces.begin(), s.faces.end(), [](const auto& f) { return f.size() == 3; });
 
   for(const std::string format : {"off", "obj", "ply", "stl", "vtp"})
@@ -478,7 +443,7 @@ TEST_CASE("a Simple_cartesian Surface_mesh and an explicit vertex_point_map", "[
   for(auto v : vertices(mesh))
     moved[v] = mesh.point(v);
   moved[*vertices(mesh).begin()] = SC::Point_3(-7.25, 8.5, 0.125);
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   write_tube_mesh(dir.file("moved.off"), mesh, Write_options(), CGAL::parameters::vertex_point_map(moved));
   write_tube_mesh(dir.file("moved_labels.off"), mesh, Write_options(), CGAL_tubes::IO::No_face_labels(),
                   CGAL::parameters::vertex_point_map(moved));
@@ -503,14 +468,14 @@ TEST_CASE("file contents: headers, comments, groups", "[write_tube_mesh]")
   const Soup s = hexagonal_prism_with_labels();
   SM mesh;
   const auto labels = build_mesh(s, mesh);
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   Write_options opt;
   opt.comment = "tube 1 -- test";
 
   SECTION("PLY binary header declares the label properties and the kind legend")
   {
     write_tube_mesh(dir.file("a.ply"), mesh, opt, labels);
-    const std::string bytes = read_bytes(dir.file("a.ply"));
+    const std::string bytes = test_utilities::read_file(dir.file("a.ply"));
     const std::string header = bytes.substr(0, bytes.find("end_header\n") + 11);
     CHECK(header ==
           "ply\nformat binary_little_endian 1.0\ncomment tube 1 -- test\n"
@@ -525,7 +490,7 @@ TEST_CASE("file contents: headers, comments, groups", "[write_tube_mesh]")
   SECTION("OBJ groups faces by label, in face order")
   {
     write_tube_mesh(dir.file("a.obj"), mesh, opt, labels);
-    std::istringstream is(read_bytes(dir.file("a.obj")));
+    std::istringstream is(test_utilities::read_file(dir.file("a.obj")));
     std::vector<std::string> groups;
     std::string line;
     std::size_t faces_seen = 0, v_lines = 0;
@@ -541,18 +506,18 @@ TEST_CASE("file contents: headers, comments, groups", "[write_tube_mesh]")
     CHECK(v_lines == 12);
     CHECK(faces_seen == 8);
     CHECK(groups == std::vector<std::string>{"root_cap_0", "leaf_cap_1", "branch_0", "junction_2", "branch_1"});
-    CHECK(read_bytes(dir.file("a.obj")).rfind("# tube 1 -- test\n", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("a.obj")).rfind("# tube 1 -- test\n", 0) == 0);
   }
   SECTION("OFF keeps comments as # lines after the keyword")
   {
     write_tube_mesh(dir.file("a.off"), mesh, opt);
-    CHECK(read_bytes(dir.file("a.off")).rfind("OFF\n# tube 1 -- test\n12 8 0\n", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("a.off")).rfind("OFF\n# tube 1 -- test\n12 8 0\n", 0) == 0);
   }
   SECTION("VTP comment is valid XML even with '--'")
   {
     write_tube_mesh(dir.file("a.vtp"), mesh, opt, labels);
     check_vtp(dir.file("a.vtp"), s);
-    CHECK(read_bytes(dir.file("a.vtp")).find("<!-- tube 1 - - test -->") != std::string::npos);
+    CHECK(test_utilities::read_file(dir.file("a.vtp")).find("<!-- tube 1 - - test -->") != std::string::npos);
   }
   SECTION("binary STL header never starts with 'solid'")
   {
@@ -560,7 +525,7 @@ TEST_CASE("file contents: headers, comments, groups", "[write_tube_mesh]")
     build_mesh(cube_triangles(), tri);
     opt.comment = "solid looking comment";
     write_tube_mesh(dir.file("a.stl"), tri, opt);
-    const std::string bytes = read_bytes(dir.file("a.stl"));
+    const std::string bytes = test_utilities::read_file(dir.file("a.stl"));
     REQUIRE(bytes.size() == 84 + 12 * 50);
     CHECK(bytes.rfind("solid", 0) == std::string::npos);
     CHECK(bytes[80] == 12);
@@ -575,14 +540,14 @@ TEST_CASE("format selection", "[write_tube_mesh]")
 {
   SM mesh;
   build_mesh(cube_quads(), mesh);
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
 
   SECTION("extensions are case-insensitive")
   {
     write_tube_mesh(dir.file("CUBE.OFF"), mesh);
-    CHECK(read_bytes(dir.file("CUBE.OFF")).rfind("OFF\n", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("CUBE.OFF")).rfind("OFF\n", 0) == 0);
     write_tube_mesh(dir.file("cube.Ply"), mesh);
-    CHECK(read_bytes(dir.file("cube.Ply")).rfind("ply\nformat binary_little_endian 1.0\n", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("cube.Ply")).rfind("ply\nformat binary_little_endian 1.0\n", 0) == 0);
   }
   SECTION("an explicit format overrides the extension")
   {
@@ -590,10 +555,10 @@ TEST_CASE("format selection", "[write_tube_mesh]")
     opt.format = "PLY";
     opt.binary = false;
     write_tube_mesh(dir.file("cube.dat"), mesh, opt);
-    CHECK(read_bytes(dir.file("cube.dat")).rfind("ply\nformat ascii 1.0\n", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("cube.dat")).rfind("ply\nformat ascii 1.0\n", 0) == 0);
     opt.format = ".vtp";
     write_tube_mesh(dir.file("cube.off"), mesh, opt);
-    CHECK(read_bytes(dir.file("cube.off")).rfind("<?xml", 0) == 0);
+    CHECK(test_utilities::read_file(dir.file("cube.off")).rfind("<?xml", 0) == 0);
   }
   SECTION("unknown extension: exception names the file and the formats, nothing created")
   {
@@ -624,7 +589,7 @@ TEST_CASE("format selection", "[write_tube_mesh]")
 
 TEST_CASE("refused meshes and atomic replacement", "[write_tube_mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   SM good;
   build_mesh(cube_quads(), good);
 
@@ -659,7 +624,7 @@ TEST_CASE("refused meshes and atomic replacement", "[write_tube_mesh]")
         CHECK(std::string(e.what()).find("non-finite") != std::string::npos);
         CHECK(std::string(e.what()).find("vertex 5") != std::string::npos);
       }
-      CHECK(read_bytes(path) == "old content\n");
+      CHECK(test_utilities::read_file(path) == "old content\n");
       CHECK(dir.listing() == std::vector<std::string>{"old.ply"});
     }
   }
@@ -714,14 +679,14 @@ TEST_CASE("refused meshes and atomic replacement", "[write_tube_mesh]")
     fs::create_symlink(real, link);
     write_tube_mesh(link, good);
     CHECK(fs::is_symlink(link));
-    CHECK(read_bytes(real).rfind("OFF\n", 0) == 0);
+    CHECK(test_utilities::read_file(real).rfind("OFF\n", 0) == 0);
     CHECK(dir.listing() == std::vector<std::string>{"link.off", "real.off"});
   }
 }
 
 TEST_CASE("a failure in the middle of a write removes the temporary file", "[write_tube_mesh]")
 {
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   const std::string path = dir.file("target.off");
   {
     std::ofstream os(path, std::ios::binary);
@@ -735,7 +700,7 @@ TEST_CASE("a failure in the middle of a write removes the temporary file", "[wri
                                                                 throw Disk_full();
                                                               }),
                   Disk_full);
-  CHECK(read_bytes(path) == "old content\n");
+  CHECK(test_utilities::read_file(path) == "old content\n");
   CHECK(dir.listing() == std::vector<std::string>{"target.off"});
 }
 
@@ -754,14 +719,14 @@ TEST_CASE("faces of more than 255 vertices use a wide PLY list count", "[write_t
   s.faces = {up, down};
   SM mesh;
   build_mesh(s, mesh);
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   for(const bool binary : {true, false})
   {
     Write_options opt;
     opt.binary = binary;
     const std::string path = dir.file(binary ? "disk_bin.ply" : "disk_ascii.ply");
     write_tube_mesh(path, mesh, opt);
-    CHECK(read_bytes(path).find("property list int int vertex_indices\n") != std::string::npos);
+    CHECK(test_utilities::read_file(path).find("property list int int vertex_indices\n") != std::string::npos);
     std::vector<Epick::Point_3> points;
     std::vector<std::vector<std::size_t>> faces;
     REQUIRE(CGAL::IO::read_PLY(path, points, faces, CGAL::parameters::verbose(false)));
@@ -788,7 +753,7 @@ TEST_CASE("a Surface_mesh with removed, uncollected elements", "[write_tube_mesh
   }
   mesh.remove_vertex(dummy);
   REQUIRE(mesh.has_garbage());
-  Temp_dir dir;
+  test_utilities::Temp_dir dir;
   for(const char* name : {"g.off", "g.ply"})
   {
     write_tube_mesh(dir.file(name), mesh);
