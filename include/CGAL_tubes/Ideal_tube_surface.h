@@ -10,6 +10,7 @@
 // Centerline_topology.h uses boost::vertex_index without including it (reported to the lead).
 #include <boost/graph/properties.hpp>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/round_cone.h>
 
 #include <CGAL/Bbox_3.h>
@@ -224,30 +225,8 @@ public:
     and a sphere for each node without links. Negative radii are treated as 0.
   */
   explicit Ideal_tube_surface(const Centerline_topology<Kernel>& topo)
+    : cones_(internal::topology_round_cones(topo, no_link))
   {
-    for(std::size_t l = 0; l < topo.links.size(); ++l)
-    {
-      const auto chain = topo.chain(l);
-      for(std::size_t i = 0; i + 1 < chain.size(); ++i)
-      {
-        internal::Round_cone c;
-        c.set(to_vec(chain[i].point), CGAL::to_double(chain[i].radius), to_vec(chain[i + 1].point),
-              CGAL::to_double(chain[i + 1].radius));
-        c.link = l;
-        c.segment = i;
-        cones_.push_back(c);
-      }
-    }
-    for(std::size_t n = 0; n < topo.nodes.size(); ++n)
-    {
-      if(!topo.nodes[n].links.empty()) continue;
-      internal::Round_cone c;
-      const auto& s = topo.nodes[n].sample;
-      c.set(to_vec(s.point), CGAL::to_double(s.radius), to_vec(s.point), CGAL::to_double(s.radius));
-      c.link = no_link;
-      c.segment = n;
-      cones_.push_back(c);
-    }
     tree_.build(cones_);
   }
 
@@ -272,18 +251,18 @@ public:
   /// Returns the signed distance, the closest point and the local radius at `p` (see `Query`).
   Query query(const Point_3& p) const
   {
-    const internal::Vec3d q = to_vec(p);
+    const internal::Vec3d q = internal::to_array(p);
     const auto [i, sd] = tree_.nearest(cones_, q);
     if(i >= cones_.size())
       return Query{FT(std::numeric_limits<double>::infinity()), p, FT(0), no_link, no_link};
     const internal::Round_cone_eval e = cones_[i].evaluate(q);
     (void)sd;
-    return Query{FT(e.signed_distance), to_point(e.closest), FT(e.local_radius), cones_[i].link,
+    return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[i].link,
                  cones_[i].segment};
   }
 
   /// Returns the signed distance of `p` to the union (negative inside).
-  FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, to_vec(p)).second); }
+  FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, internal::to_array(p)).second); }
 
   /// Returns the number of cones (link segments plus isolated-node spheres).
   std::size_t number_of_cones() const { return cones_.size(); }
@@ -338,7 +317,7 @@ public:
         return sd < -tol || (sd <= tol && j < i);
       });
       if(hidden) continue;
-      out.emplace_back(to_point(p), FT(c.local_radius(p)));
+      out.emplace_back(internal::to_point<Point_3>(p), FT(c.local_radius(p)));
     }
     return out;
   }
@@ -346,12 +325,6 @@ public:
 private:
   std::vector<internal::Round_cone> cones_;
   internal::Cone_hierarchy tree_;
-
-  static internal::Vec3d to_vec(const Point_3& p)
-  {
-    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  }
-  static Point_3 to_point(const internal::Vec3d& v) { return Point_3(FT(v[0]), FT(v[1]), FT(v[2])); }
 };
 
 /*!
@@ -390,11 +363,9 @@ public:
   /// The outward normal of the nearest cone at p ((0, 0, 0) on the surface itself or far from every cone).
   std::array<double, 3> normal(const std::array<double, 3>& p) const
   {
-    using FT = typename Kernel::FT;
-    const auto q = surface_->query(typename Kernel::Point_3(FT(p[0]), FT(p[1]), FT(p[2])));
+    const auto q = surface_->query(internal::to_point<typename Kernel::Point_3>(p));
     const double sd = CGAL::to_double(q.signed_distance);
-    const std::array<double, 3> d{p[0] - CGAL::to_double(q.closest.x()), p[1] - CGAL::to_double(q.closest.y()),
-                                  p[2] - CGAL::to_double(q.closest.z())};
+    const std::array<double, 3> d = internal::sub3(p, internal::to_array(q.closest));
     const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     // Inside, the closest point lies outward of p: the sign of sd turns the difference outward.
     if(!std::isfinite(sd) || !(l > 0) || sd == 0) return {0, 0, 0};
@@ -408,10 +379,9 @@ private:
   double at(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
             double u, double v, double w) const
   {
-    using FT = typename Kernel::FT;
-    const typename Kernel::Point_3 p(FT(u * a[0] + v * b[0] + w * c[0]), FT(u * a[1] + v * b[1] + w * c[1]),
-                                     FT(u * a[2] + v * b[2] + w * c[2]));
-    const auto q = surface_->query(p);
+    const internal::Vec3d x{u * a[0] + v * b[0] + w * c[0], u * a[1] + v * b[1] + w * c[1],
+                            u * a[2] + v * b[2] + w * c[2]};
+    const auto q = surface_->query(internal::to_point<typename Kernel::Point_3>(x));
     const double sd = CGAL::to_double(q.signed_distance), r = CGAL::to_double(q.local_radius);
     return std::isfinite(sd) && r > 0 ? std::abs(sd) / r : 0.;
   }

@@ -6,7 +6,11 @@
 // Cross-section rings of stage 1 (paper 3.2, DESIGN 4.4): how many vertices a ring gets and where
 // they sit, with frames transported along a link so consecutive rings do not twist.
 
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/round_cone.h>
+#include <CGAL_tubes/internal/vec3d.h>
+
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +51,27 @@ inline Vec3d normalized(const Vec3d& v, const Vec3d& fallback)
 {
   const double l = norm3(v);
   return (l > 0 && std::isfinite(l)) ? mul3(v, 1. / l) : fallback;
+}
+
+/// The cross-section of a centerline sample (anything with `point`, `radius`, `normal`) at index
+/// `chain_index` of its link's chain; a null normal becomes (0, 0, 1).
+template <typename Sample>
+Station station_of(const Sample& s, std::size_t chain_index)
+{
+  Station st;
+  st.c = to_array(s.point);
+  st.r = CGAL::to_double(s.radius);
+  st.n = normalized(to_array(s.normal), {0, 0, 1});
+  st.chain_index = chain_index;
+  return st;
+}
+
+/// The round cone between two cross-sections (their centres and radii).
+inline Round_cone cone_between_stations(const Station& a, const Station& b)
+{
+  Round_cone cone;
+  cone.set(a.c, a.r, b.c, b.r);
+  return cone;
 }
 
 /// Rotates the unit vector `e` by the smallest rotation taking unit `from` to unit `to`

@@ -12,9 +12,10 @@
 // link owns a separate patch of the sphere, connections cannot cross each other, for any number of
 // children (bi-, tri-, ..., 16-furcations and SWC somata alike).
 
-#include <CGAL_tubes/internal/round_cone.h>
+#include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/robust_kernel.h>
+#include <CGAL_tubes/internal/vec3d.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -53,23 +54,48 @@ inline std::vector<Vec3d> fibonacci_directions(std::size_t n)
   return out;
 }
 
-/*!
-  Builds the junction triangulation. Cap ring directions are placed on their cap's circle at the
-  angle their 3D point has around the cap axis, so the ring order is kept. Padding directions are
-  appended to `pos` (at `centre + radius * direction`) as new primal vertices, their ids returned
-  in `padding`. Triangles go to `tris` with, for each, the unit direction of its centre in `dirs`.
-  Throws std::runtime_error when a cap ring does not come out as a hole boundary (overlapping caps).
-*/
-inline void build_junction(const Vec3d& centre, double radius, double spacing,
-                           const std::vector<Junction_cap>& caps, std::vector<Vec3d>& pos,
-                           std::vector<std::size_t>& padding,
-                           std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
+/// The points of the junction's hull, as directions from the node centre: per point its primal
+/// vertex and its cap (-1 for padding).
+struct Junction_directions
 {
-  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using P = Epick::Point_3;
-  std::vector<Vec3d> dir;         // direction of every hull input point
-  std::vector<std::size_t> id;    // its primal vertex id
-  std::vector<int> cap_of;        // its cap, -1 for padding
+  std::vector<Vec3d> dir;
+  std::vector<std::size_t> id;
+  std::vector<int> cap_of;
+
+  void add(const Vec3d& d, std::size_t primal_vertex, int cap)
+  {
+    dir.push_back(d);
+    id.push_back(primal_vertex);
+    cap_of.push_back(cap);
+  }
+};
+
+inline double angle_between(const Vec3d& a, const Vec3d& b)
+{
+  return std::acos(std::min(1., std::max(-1., dot3(a, b))));
+}
+
+/// New primal vertices at `centre + radius * d` for padding directions: appended to `pos`, their
+/// ids to `padding`.
+struct Junction_padding
+{
+  const Vec3d& centre;
+  double radius;
+  std::vector<Vec3d>& pos;
+  std::vector<std::size_t>& padding;
+
+  void add(Junction_directions& dirs, const Vec3d& d) const
+  {
+    padding.push_back(pos.size());
+    pos.push_back(add3(centre, mul3(d, radius)));
+    dirs.add(d, padding.back(), -1);
+  }
+};
+
+// Cap ring directions are placed on their cap's circle at the angle their 3D point has around the
+// cap axis, so the ring order is kept.
+inline void add_cap_ring_directions(Junction_directions& dirs, const Vec3d& centre, const std::vector<Junction_cap>& caps)
+{
   for(std::size_t c = 0; c < caps.size(); ++c)
   {
     const Junction_cap& cap = caps[c];
@@ -79,27 +105,24 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
       const Vec3d v = sub3(cap.ring[j], centre);
       const double t = std::atan2(dot3(v, e2), dot3(v, e1));
       const double ca = std::cos(cap.angle), sa = std::sin(cap.angle);
-      dir.push_back(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t)), mul3(e2, sa * std::sin(t)))));
-      id.push_back(cap.loop[j]);
-      cap_of.push_back(int(c));
+      dirs.add(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t)), mul3(e2, sa * std::sin(t)))), cap.loop[j],
+               int(c));
     }
   }
-  auto add_padding = [&](const Vec3d& d) {
-    padding.push_back(pos.size());
-    pos.push_back(add3(centre, mul3(d, radius)));
-    dir.push_back(d);
-    id.push_back(padding.back());
-    cap_of.push_back(-1);
-  };
-  auto angle_between = [](const Vec3d& a, const Vec3d& b) {
-    return std::acos(std::min(1., std::max(-1., dot3(a, b))));
-  };
-  // Graded collars: a thin branch's cap is far smaller than the padding spacing, and the faces
-  // joining its ring to the padding would be long slivers stretched along the branch's first
-  // segment. Up to three circles of directions around the cap, as many points as its ring, each
-  // about one ring edge wider (within half the gap to the nearest other cap), bridge the scales.
-  // One circle already removes most of the error on the furcation suite; three keep the junction
-  // trees of OpenCCO and VascuSynth free of self-intersections.
+}
+
+/*
+  Graded collars: a thin branch's cap is far smaller than the padding spacing, and the faces
+  joining its ring to the padding would be long slivers stretched along the branch's first
+  segment. Up to three circles of directions around the cap, as many points as its ring, each
+  about one ring edge wider (within half the gap to the nearest other cap), bridge the scales.
+  One circle already removes most of the error on the furcation suite; three keep the junction
+  trees of OpenCCO and VascuSynth free of self-intersections. Returns per cap the angular radius
+  its collars reach (the cap's own without collars).
+*/
+inline std::vector<double> add_graded_collars(Junction_directions& dirs, const Junction_padding& padding,
+                                              const std::vector<Junction_cap>& caps, double spacing)
+{
   std::vector<double> outer(caps.size());
   for(std::size_t c = 0; c < caps.size(); ++c)
   {
@@ -124,41 +147,54 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
       for(std::size_t j = 0; j < m; ++j)
       {
         const double t = 2 * pi_d * (double(j) + 0.5 * double(k % 2)) / double(m);
-        add_padding(add3(mul3(cap.axis, std::cos(a)),
-                         add3(mul3(e1, std::sin(a) * std::cos(t)), mul3(e2, std::sin(a) * std::sin(t)))));
+        padding.add(dirs, add3(mul3(cap.axis, std::cos(a)),
+                               add3(mul3(e1, std::sin(a) * std::cos(t)), mul3(e2, std::sin(a) * std::sin(t)))));
       }
     }
   }
-  // Padding: enough directions for edges of about `spacing` radians (hexagonal packing).
+  return outer;
+}
+
+// Padding: enough directions for edges of about `spacing` radians (hexagonal packing), away from
+// the caps and their collars (`outer`).
+inline void add_padding_directions(Junction_directions& dirs, const Junction_padding& padding,
+                                   const std::vector<Junction_cap>& caps, const std::vector<double>& outer,
+                                   double spacing)
+{
   const std::size_t n_pad = std::max<std::size_t>(12, std::size_t(4 * pi_d / (0.866 * spacing * spacing)));
   for(const Vec3d& d : fibonacci_directions(n_pad))
   {
     bool free = true;
     for(std::size_t c = 0; c < caps.size(); ++c)
       if(angle_between(d, caps[c].axis) < outer[c] + 0.5 * spacing) { free = false; break; }
-    if(free) add_padding(d);
+    if(free) padding.add(dirs, d);
   }
-  if(dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
+}
 
+/*
+  The convex hull of the directions, as triangles of indices into `dir`, each rotated to start at
+  its smallest index and sorted: convex_hull_3 lists faces in an address-dependent order, and
+  this makes the output (and every coordinate) the same on every run. The hull needs exact
+  predicates (each cap ring is coplanar by construction): it runs on `Robust_kernel<Kernel>`, the
+  user's kernel when it has them (robust_kernel.h). Throws when a direction is not a hull vertex.
+*/
+template <typename Kernel>
+std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec3d>& dir)
+{
+  using P = typename Robust_kernel<Kernel>::Point_3;
   std::vector<P> pts;
   std::map<std::array<double, 3>, std::size_t> index_of;
   for(std::size_t i = 0; i < dir.size(); ++i)
   {
-    pts.emplace_back(dir[i][0], dir[i][1], dir[i][2]);
-    index_of[{dir[i][0], dir[i][1], dir[i][2]}] = i;
+    pts.push_back(to_point<P>(dir[i]));
+    index_of[dir[i]] = i;
   }
   CGAL::Surface_mesh<P> hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
   if(num_vertices(hull) != pts.size())
     throw std::runtime_error("junction directions not in convex position (caps overlap)");
   std::vector<std::size_t> hull_to_input(num_vertices(hull));
-  for(auto v : vertices(hull))
-  {
-    const P& p = hull.point(v);
-    hull_to_input[std::size_t(v)] = index_of.at({p.x(), p.y(), p.z()});
-  }
-  // convex_hull_3 lists faces in an address-dependent order: rotate each triangle to start at its
-  // smallest input index and sort, so the output (and every coordinate) is the same on every run.
+  for(auto v : vertices(hull)) hull_to_input[std::size_t(v)] = index_of.at(to_array(hull.point(v)));
   std::vector<std::array<std::size_t, 3>> hull_tris;
   for(auto f : faces(hull))
   {
@@ -169,12 +205,33 @@ inline void build_junction(const Vec3d& centre, double radius, double spacing,
     hull_tris.push_back(t);
   }
   std::sort(hull_tris.begin(), hull_tris.end());
-  for(const auto& t : hull_tris)
+  return hull_tris;
+}
+
+/*!
+  Builds the junction triangulation: the hull of the cap ring directions, their collars and
+  padding directions elsewhere, without the triangles inside the caps. Padding directions are
+  appended to `pos` (at `centre + radius * direction`) as new primal vertices, their ids returned
+  in `padding`. Triangles go to `tris` with, for each, the unit direction of its centre in `dirs`.
+  Throws std::runtime_error when a cap ring does not come out as a hole boundary (overlapping caps).
+*/
+template <typename Kernel>
+void build_junction(const Vec3d& centre, double radius, double spacing, const std::vector<Junction_cap>& caps,
+                    std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
+                    std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
+{
+  Junction_directions d;
+  const Junction_padding pad{centre, radius, pos, padding};
+  add_cap_ring_directions(d, centre, caps);
+  const std::vector<double> outer = add_graded_collars(d, pad, caps, spacing);
+  add_padding_directions(d, pad, caps, outer, spacing);
+  if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
+  for(const auto& t : hull_of_directions<Kernel>(d.dir))
   {
     // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
-    if(cap_of[t[0]] >= 0 && cap_of[t[0]] == cap_of[t[1]] && cap_of[t[0]] == cap_of[t[2]]) continue;
-    tris.push_back({id[t[0]], id[t[1]], id[t[2]]});
-    const Vec3d sum = add3(add3(dir[t[0]], dir[t[1]]), dir[t[2]]);
+    if(d.cap_of[t[0]] >= 0 && d.cap_of[t[0]] == d.cap_of[t[1]] && d.cap_of[t[0]] == d.cap_of[t[2]]) continue;
+    tris.push_back({d.id[t[0]], d.id[t[1]], d.id[t[2]]});
+    const Vec3d sum = add3(add3(d.dir[t[0]], d.dir[t[1]]), d.dir[t[2]]);
     dirs.push_back(mul3(sum, 1. / norm3(sum)));
   }
 }

@@ -6,37 +6,21 @@
 // Exact signed distance to a round cone: the convex hull of two spheres (a, ra) and (b, rb), the
 // piece of the ideal tube surface between two consecutive centerline samples (DESIGN section 7).
 // Everything is computed in double: the ideal surface is a measuring device, not a predicate.
+// At the end: the one builder that turns a centerline's samples into its cones.
+
+#include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/vec3d.h>
+
+#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 namespace CGAL_tubes {
 namespace internal {
-
-using Vec3d = std::array<double, 3>;
-constexpr double pi_d = 3.14159265358979323846;
-
-inline Vec3d sub3(const Vec3d& a, const Vec3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3d add3(const Vec3d& a, const Vec3d& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3d mul3(const Vec3d& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline double dot3(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-inline double norm3(const Vec3d& a) { return std::sqrt(dot3(a, a)); }
-inline Vec3d cross3(const Vec3d& a, const Vec3d& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-/// A unit vector orthogonal to the unit vector `u`, chosen deterministically.
-inline Vec3d any_orthogonal(const Vec3d& u)
-{
-  // Cross with the coordinate axis least aligned with u: never close to parallel.
-  const double ax = std::abs(u[0]), ay = std::abs(u[1]), az = std::abs(u[2]);
-  Vec3d e = (ax <= ay && ax <= az) ? Vec3d{1, 0, 0} : (ay <= az ? Vec3d{0, 1, 0} : Vec3d{0, 0, 1});
-  Vec3d w = cross3(u, e);
-  return mul3(w, 1. / norm3(w));
-}
 
 /// Result of evaluating one round cone at a point.
 struct Round_cone_eval
@@ -207,6 +191,62 @@ struct Round_cone
     return add3(a, add3(mul3(u, x), mul3(radial, y)));
   }
 };
+
+/*
+  The one way the radius becomes round cones (the ideal surface of DESIGN section 7):
+  the cone between two consecutive samples (anything with `point` and `radius`), the cones of a
+  link's chain, and the cones of a whole topology. The ideal surface, the stage-1 builder and the
+  pipeline's overlap checks all build their cones here.
+*/
+template <typename Sample>
+Round_cone round_cone_between(const Sample& a, const Sample& b)
+{
+  Round_cone cone;
+  cone.set(to_array(a.point), CGAL::to_double(a.radius), to_array(b.point), CGAL::to_double(b.radius));
+  return cone;
+}
+
+/// The cones between consecutive samples of `chain`, tagged with `link` and their segment index.
+template <typename Sample>
+void append_chain_cones(const std::vector<Sample>& chain, std::size_t link, std::vector<Round_cone>& cones)
+{
+  for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+  {
+    Round_cone cone = round_cone_between(chain[i], chain[i + 1]);
+    cone.link = link;
+    cone.segment = i;
+    cones.push_back(cone);
+  }
+}
+
+/// The cones of link `l` of a `Centerline_topology`, from source to target (segment i joins
+/// `topology.chain(l)[i]` and `[i + 1]`).
+template <typename Topology>
+std::vector<Round_cone> link_round_cones(const Topology& topology, std::size_t l)
+{
+  std::vector<Round_cone> cones;
+  append_chain_cones(topology.chain(l), l, cones);
+  return cones;
+}
+
+/// The cones of every link of a `Centerline_topology` (in link order), then a sphere for each
+/// node without links, tagged `link = no_link`, `segment = node`.
+template <typename Topology>
+std::vector<Round_cone> topology_round_cones(const Topology& topology, std::size_t no_link)
+{
+  std::vector<Round_cone> cones;
+  for(std::size_t l = 0; l < topology.links.size(); ++l) append_chain_cones(topology.chain(l), l, cones);
+  for(std::size_t n = 0; n < topology.nodes.size(); ++n)
+  {
+    if(!topology.nodes[n].links.empty()) continue;
+    const auto& s = topology.nodes[n].sample;
+    Round_cone cone = round_cone_between(s, s);
+    cone.link = no_link;
+    cone.segment = n;
+    cones.push_back(cone);
+  }
+  return cones;
+}
 
 } // namespace internal
 } // namespace CGAL_tubes

@@ -1,0 +1,82 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_THINNING_PARAMETERS_H
+#define CGAL_TUBES_THINNING_PARAMETERS_H
+
+// The options and the report of stage 0, thinning (paper 3.1): on their own, so the worker
+// (internal/thinning.h) and the pipeline can use them without the algorithm header.
+
+#include <algorithm>
+#include <cstddef>
+#include <ostream>
+#include <string>
+
+namespace CGAL_tubes {
+
+/*! \brief Options of `thin_centerline()`. */
+struct Thinning_parameters
+{
+  /// Influence sphere radius = `influence_factor` x node radius (paper 3.1); must be >= 1 so the
+  /// node's own cross-section lies inside its sphere.
+  double influence_factor = 1.0;
+  /// Relative safety margin of every intersection test: disk radii and sphere radii are scaled by
+  /// (1 + margin), so kept cross-sections are separated by a little more than touching.
+  double safety_margin = 0.05;
+  /// Optionally also drop a sample whose centre is closer than this factor x the larger of the two
+  /// radii to the last kept one (0 = off; the paper removes only intersecting cross-sections).
+  double min_spacing_factor = 0.0;
+  /// Merge child branches lying inside an influence sphere (paper Fig. 1a, arrows).
+  bool restructure = true;
+  /*!
+    Also merge a branching child node into its branching parent when their distance is below this
+    factor times the sum of their radii (0 = off): two furcations that close have overlapping node
+    spheres, and stage 1 needs room for a cross-section between them. `Tube_meshing_parameters`
+    sets 1.1.
+  */
+  double merge_close_furcations = 0.0;
+};
+
+/*!
+  \brief What `thin_centerline()` did. The `removed_*` counts are in samples (nodes and
+  intermediate samples), so `samples_before - samples_after == removed_total()`.
+*/
+struct Thinning_report
+{
+  std::size_t samples_before = 0, samples_after = 0;
+  std::size_t removed_near_nodes = 0;     ///< intermediate samples whose disk hit an influence sphere
+  std::size_t removed_in_branches = 0;    ///< intermediate samples whose disk hit the last kept disk or the end node's disk
+  std::size_t removed_child_branches = 0; ///< samples of child branches inside a sphere whose children were re-attached (link samples + merged node)
+  std::size_t removed_leaves = 0;         ///< samples of leaf branches inside a sphere (link samples + leaf node)
+  std::size_t merged_nodes = 0;           ///< child nodes merged into their parent node
+  std::size_t removed_leaf_branches = 0;  ///< leaf branches (a root leaf included) that disappeared
+  std::size_t dissolved_nodes = 0;        ///< nodes left with one parent and one child, turned into an intermediate sample
+
+  /// Sum of every removal, in samples.
+  std::size_t removed_total() const
+  {
+    return removed_near_nodes + removed_in_branches + removed_child_branches + removed_leaves;
+  }
+  /// Writes the report as one JSON object; `indent` spaces before each line after the first.
+  void write_json(std::ostream& os, int indent = 0) const
+  {
+    const std::string pad(static_cast<std::size_t>(std::max(indent, 0)), ' ');
+    auto field = [&](const char* name, std::size_t v, bool last) {
+      os << pad << "  \"" << name << "\": " << v << (last ? "\n" : ",\n");
+    };
+    os << "{\n";
+    field("samples_before", samples_before, false);
+    field("samples_after", samples_after, false);
+    field("removed_near_nodes", removed_near_nodes, false);
+    field("removed_in_branches", removed_in_branches, false);
+    field("removed_child_branches", removed_child_branches, false);
+    field("removed_leaves", removed_leaves, false);
+    field("merged_nodes", merged_nodes, false);
+    field("removed_leaf_branches", removed_leaf_branches, false);
+    field("dissolved_nodes", dissolved_nodes, true);
+    os << pad << "}";
+  }
+};
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_THINNING_PARAMETERS_H
