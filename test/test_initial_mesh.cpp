@@ -6,14 +6,19 @@
 
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/robust_kernel.h>
+#include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/validation.h>
 
 #include "fixtures.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -31,6 +36,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -769,4 +775,33 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   repaired.write_json(json);
   CHECK(json.str().find("\"repair\": {\"rounds\": ") != std::string::npos);
 
+}
+
+TEST_CASE("one round-cone builder, one point conversion, a robust kernel by trait", "[initial_mesh][kernel]")
+{
+  using CGAL_tubes::internal::Robust_kernel;
+  // The junction hull runs on the user's kernel when it has exact predicates over double.
+  static_assert(std::is_same<Robust_kernel<Epick>, Epick>::value, "Epick is used as it is");
+  static_assert(std::is_same<Robust_kernel<SC>, Epick>::value, "inexact predicates: Epick");
+  static_assert(std::is_same<Robust_kernel<CGAL::Epeck>, Epick>::value, "lazy constructions: Epick");
+
+  const Epick::Point_3 p(0.1, -2.5, 1e-300);
+  CHECK(CGAL_tubes::internal::to_point<Epick::Point_3>(CGAL_tubes::internal::to_array(p)) == p);
+
+  const auto topo = topology_of(fixtures::make<Epick>("furcation3"));
+  const std::size_t no_link = CGAL_tubes::Ideal_tube_surface<Epick>::no_link;
+  const auto cones = CGAL_tubes::internal::topology_round_cones(topo, no_link);
+  CHECK(cones.size() == CGAL_tubes::Ideal_tube_surface<Epick>(topo).number_of_cones());
+  std::size_t k = 0;
+  for(std::size_t l = 0; l < topo.links.size(); ++l)
+    for(const auto& c : CGAL_tubes::internal::link_round_cones(topo, l))
+    {
+      REQUIRE(k < cones.size());
+      CHECK(cones[k].link == l);
+      CHECK(cones[k].a == c.a);
+      CHECK(cones[k].b == c.b);
+      CHECK(cones[k].ra == c.ra);
+      ++k;
+    }
+  CHECK(k == cones.size());
 }
