@@ -687,6 +687,59 @@ TEST_CASE("triangulation near a surface: flips judged against the surface's norm
   CHECK(out_without < 0.8);
 }
 
+namespace {
+// The minimal model of TriangleDeviation (doc/Concepts/TriangleDeviation.h): the three required
+// members and nothing else (no `active`, no state). The deviation of a point is its height |z|
+// above the plane z = 0; the normal is unknown (flips are judged against each face's own normal).
+struct Minimal_triangle_deviation
+{
+  double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    return std::abs(0.5 * (a[2] + b[2]));
+  }
+  double interior(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) const
+  {
+    return std::abs((a[2] + b[2] + c[2]) / 3);
+  }
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {0, 0, 0}; }
+};
+} // namespace
+
+TEST_CASE("TriangleDeviation: a minimal model drives triangulate_tube_mesh and validate_tube_mesh", "[triangulate][concept]")
+{
+  static_assert(CGAL_tubes::internal::is_triangle_deviation<Minimal_triangle_deviation>::value,
+                "the three members make a TriangleDeviation");
+  static_assert(CGAL_tubes::internal::triangle_deviation_is_active<Minimal_triangle_deviation>::value,
+                "a model without `active` is used");
+  // A quad whose corners 0 and 2 lie in the plane z = 0 and 1, 3 above it: the diagonal 0-2 lies
+  // in the plane. Shape alone prefers 1-3 (see the valley test above); the model picks 0-2.
+  // A thin triangle sets the floor, so the near-plane diagonal is allowed.
+  SM m;
+  Mesh_builder<SM> b(m);
+  b.point(0, 0, 0); b.point(1, 0, 0.5); b.point(1.2, 1.2, 0); b.point(0, 1, 0.5);
+  b.point(5, 0, 0); b.point(7, 0, 0); b.point(5, 0.4, 0);
+  REQUIRE(b.face({0, 1, 2, 3}));
+  REQUIRE(b.face({4, 5, 6}));
+  SM near;
+  std::vector<std::size_t> t2p;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, Minimal_triangle_deviation(), &t2p));
+  CHECK(num_faces(near) == 3);
+  CHECK(t2p == std::vector<std::size_t>{0, 0, 1});
+  CHECK(halfedge(SM::Vertex_index(0), SM::Vertex_index(2), near).second);
+  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, Minimal_triangle_deviation());
+  CHECK(v.triangulation_faces == 3);
+  CHECK(v.triangulation_complete);
+  CHECK(v.self_intersection.passed);
+
+  // On a closed simplex mesh, every check runs and passes with the model as with the shape-only default.
+  SM prism;
+  make_prism(prism, 6);
+  const auto with = CGAL_tubes::validate_tube_mesh(prism, 1, Minimal_triangle_deviation());
+  INFO(with.summary());
+  CHECK(with.valid());
+  CHECK(with.triangulation_faces == CGAL_tubes::validate_tube_mesh(prism, 1).triangulation_faces);
+}
+
 TEST_CASE("the ideal surface's triangle deviation on a cylinder", "[triangulate][ideal]")
 {
   // Radius 1 along x: a chord between two surface points 90 degrees apart sags 1 - cos 45 at its

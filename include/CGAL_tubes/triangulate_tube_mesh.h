@@ -6,43 +6,17 @@
 // Triangulation of a simplex mesh without new vertices (DESIGN section 6): k - 2 triangles per
 // k-gon, hence 2V - 4 triangles for a genus-0 simplex mesh (the paper's DS2 count, 48394 = 2 * 24199 - 4).
 //
-// Concept `TriangleDeviation` (the optional argument that makes the diagonals follow a surface):
-//
-//     static constexpr bool active;   // true (false only for the shape-only default)
-//     double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const;
-//     double interior(const std::array<double, 3>& a, const std::array<double, 3>& b,
-//                     const std::array<double, 3>& c) const;
-//     std::array<double, 3> normal(const std::array<double, 3>& p) const;
-//
-//   how far the open segment (a, b) and the inside of the triangle (a, b, c) stray from the
-//   surface the mesh approximates (any non-negative measure, compared only with itself); a
-//   triangle's deviation is the largest of its three edges' and its interior's. Edges are asked
-//   once per pair of polygon vertices, which is where most of the cost goes. `normal(p)`: the
-//   surface's outward unit normal near p, or (0, 0, 0) where it is unknown; a candidate triangle
-//   whose normal points against it counts as flipped (against the face's Newell normal where it is
-//   unknown), since a face wrapped around a crease corner is too far from planar for its Newell
-//   normal to tell.
-//   `Ideal_surface_triangle_deviation` is the package's model. Calls may be concurrent.
+// The diagonals follow a surface when a model of `TriangleDeviation` (doc/Concepts/TriangleDeviation.h)
+// is given. This header is the façade; the work is in internal/output_triangulation.h.
 
-#include <CGAL/boost/graph/Euler_operations.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
+#include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/polygon_triangulation.h>
+
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/number_utils.h>
 
-#include <CGAL_tubes/internal/polygon_triangulation.h>
-#include <CGAL_tubes/internal/surface_triangulation.h>
-
-#include <boost/graph/graph_traits.hpp>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstddef>
-#include <limits>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -93,53 +67,9 @@ bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out, const Devia
                            std::vector<std::size_t>* triangle_to_polygon = nullptr,
                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using in_vertex = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  using out_vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  using out_face = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, in));
-  auto out_vpm = get(CGAL::vertex_point, out);
-  using Out_point = typename boost::property_traits<decltype(out_vpm)>::value_type;
-
-  // Plain arrays for the per-face programmes: vertex i is the i-th of vertices(in), as in `out`.
-  auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), in);
-  std::vector<std::array<double, 3>> x;
-  std::vector<out_vertex> out_of;
-  for(in_vertex v : vertices(in))
-  {
-    const out_vertex w = add_vertex(out);
-    const auto& p = get(vpm, v);
-    put(out_vpm, w, Out_point(p.x(), p.y(), p.z()));
-    put(index, v, x.size());
-    x.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-    out_of.push_back(w);
-  }
-  if(triangle_to_polygon) triangle_to_polygon->clear();
-
-  std::vector<std::vector<std::size_t>> polygons;
-  for(auto f : faces(in))
-  {
-    polygons.emplace_back();
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, in), in)) polygons.back().push_back(get(index, target(h, in)));
-  }
-  std::vector<std::size_t> face_of;
-  const auto tris = internal::triangulate_faces_near_surface(x, polygons, deviation, true, face_of);
-  bool complete = true;
-  std::vector<std::size_t> per_face(polygons.size(), 0);
-  for(std::size_t t = 0; t < tris.size(); ++t)
-  {
-    ++per_face[face_of[t]];
-    const std::array<out_vertex, 3> tv{out_of[tris[t][0]], out_of[tris[t][1]], out_of[tris[t][2]]};
-    const out_face nf = CGAL::Euler::add_face(tv, out);
-    if(nf == boost::graph_traits<TriangleMesh>::null_face()) { complete = false; continue; }
-    if(triangle_to_polygon) triangle_to_polygon->push_back(face_of[t]);
-  }
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    if(per_face[f] + 2 != polygons[f].size()) complete = false;
-  return complete;
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, in));
+  return internal::triangulate_output(in, vpm, out, triangle_to_polygon, &deviation);
 }
 
 /// The shape-only form of `triangulate_tube_mesh()` (documented above).
@@ -149,67 +79,9 @@ bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out,
                            std::vector<std::size_t>* triangle_to_polygon = nullptr,
                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using in_vertex = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  using out_vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  using out_face = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              get_const_property_map(CGAL::vertex_point, in));
-  auto out_vpm = get(CGAL::vertex_point, out);
-  using Out_point = typename boost::property_traits<decltype(out_vpm)>::value_type;
-
-  // Vertex correspondence in a dynamic map (no index map is assumed on the input).
-  auto to_out = get(CGAL::dynamic_vertex_property_t<out_vertex>(), in);
-  for(in_vertex v : vertices(in))
-  {
-    const out_vertex w = add_vertex(out);
-    const auto& p = get(vpm, v);
-    put(out_vpm, w, Out_point(p.x(), p.y(), p.z()));
-    put(to_out, v, w);
-  }
-  if(triangle_to_polygon) triangle_to_polygon->clear();
-
-  bool complete = true;
-  std::size_t polygon = 0;
-  std::vector<std::array<double, 3>> pts;
-  std::vector<in_vertex> verts;
-  std::vector<std::size_t> ids;
-  for(auto f : faces(in))
-  {
-    pts.clear(); verts.clear(); ids.clear();
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, in), in))
-    {
-      const in_vertex v = target(h, in);
-      const auto& p = get(vpm, v);
-      verts.push_back(v);
-      pts.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-    }
-    // Local ids detect repeated vertices within the face.
-    for(std::size_t i = 0; i < verts.size(); ++i)
-    {
-      std::size_t id = i;
-      for(std::size_t j = 0; j < i; ++j) if(verts[j] == verts[i]) { id = ids[j]; break; }
-      ids.push_back(id);
-    }
-    const auto tris = internal::triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-      // An edge of the input, or a diagonal an earlier face already created in `out`.
-      return halfedge(verts[i], verts[j], in).second ||
-             halfedge(get(to_out, verts[i]), get(to_out, verts[j]), out).second;
-    });
-    if(tris.size() + 2 != verts.size()) complete = false;
-    for(const auto& t : tris)
-    {
-      const std::array<out_vertex, 3> tv{get(to_out, verts[t[0]]), get(to_out, verts[t[1]]),
-                                         get(to_out, verts[t[2]])};
-      const out_face nf = CGAL::Euler::add_face(tv, out);
-      if(nf == boost::graph_traits<TriangleMesh>::null_face()) { complete = false; continue; }
-      if(triangle_to_polygon) triangle_to_polygon->push_back(polygon);
-    }
-    ++polygon;
-  }
-  return complete;
+  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                      get_const_property_map(CGAL::vertex_point, in));
+  return internal::triangulate_output(in, vpm, out, triangle_to_polygon);
 }
 
 } // namespace CGAL_tubes

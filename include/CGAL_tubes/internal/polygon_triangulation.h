@@ -72,7 +72,11 @@ inline double triangle_quality(const std::array<double, 3>& p, const std::array<
   return min_angle;
 }
 
-/// The default of `triangulate_polygon`: no deviation is known, triangles are chosen for shape alone.
+/*
+  The default of `triangulate_polygon`: no deviation is known, triangles are chosen for shape
+  alone. A model of `TriangleDeviation` that says it is inactive (`active == false`), so that the
+  second, deviation-driven pass is compiled out.
+*/
 struct No_triangle_deviation
 {
   static constexpr bool active = false;
@@ -86,6 +90,27 @@ struct No_triangle_deviation
 
 
 /*
+  Whether T models `TriangleDeviation` (doc/Concepts/TriangleDeviation.h): it has the member
+  `edge(a, b)`. Tells the overloads that take a deviation from those that take named parameters.
+*/
+template <typename T, typename = void>
+struct is_triangle_deviation : std::false_type {};
+template <typename T>
+struct is_triangle_deviation<T, std::void_t<decltype(std::declval<const T&>().edge(
+                                  std::declval<const std::array<double, 3>&>(),
+                                  std::declval<const std::array<double, 3>&>()))>> : std::true_type {};
+
+/*
+  Whether the deviation is to be used: true for every model of `TriangleDeviation`, false only for
+  a type that says `static constexpr bool active = false` (`No_triangle_deviation`, the shape-only
+  default); the member is optional and not part of the concept.
+*/
+template <typename T, typename = void>
+struct triangle_deviation_is_active : std::true_type {};
+template <typename T>
+struct triangle_deviation_is_active<T, std::void_t<decltype(T::active)>> : std::bool_constant<bool(T::active)> {};
+
+/*
   Optimal triangulation of a polygon (indices 0..k-1, in face order) by dynamic programming over
   its O(k^2) sub-polygons: O(k^3), immaterial for the hexagons of a simplex mesh and still fast for
   the large cap polygons. `forbidden(i, j)` says the diagonal (i, j) is an existing mesh edge.
@@ -93,12 +118,6 @@ struct No_triangle_deviation
   min(angle_floor_rad, the best), the one that deviates least (see `triangulate_tube_mesh()`).
   Returns k - 2 triangles of local indices, each in the polygon's orientation.
 */
-/// Whether T models `TriangleDeviation` (tells the overloads that take one from those that do not).
-template <typename T, typename = void>
-struct is_triangle_deviation : std::false_type {};
-template <typename T>
-struct is_triangle_deviation<T, std::void_t<decltype(T::active)>> : std::true_type {};
-
 template <typename Forbidden, typename Deviation = No_triangle_deviation>
 std::vector<std::array<std::size_t, 3>>
 triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& ids,
@@ -162,7 +181,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
       best[at(i, j)] = b;
       split[at(i, j)] = bm;
     }
-  if constexpr(Deviation::active)
+  if constexpr(triangle_deviation_is_active<Deviation>::value)
   {
     // Second pass: among the triangulations whose worst triangle is no thinner than the floor (or
     // than the fattest possible worst triangle, if that is thinner), the one closest to the surface

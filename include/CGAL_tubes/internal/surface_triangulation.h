@@ -23,31 +23,60 @@
 namespace CGAL_tubes {
 namespace internal {
 
+using Local_triangles = std::vector<std::array<std::size_t, 3>>;
+
 /*
-  Triangulates every face (vertex indices into x, in orientation order) without new vertices.
-  Returns the triangles face after face; face_of[t] is the face of triangle t. Faces are solved
-  independently (in parallel when asked) with only the polygon edges forbidden as diagonals, then
-  conflicts (a diagonal two faces want) are settled in face order: the result does not depend on
-  the schedule.
+  The triangulation of a whole polygon mesh near a surface, in three steps: the floor (the
+  thinnest triangle of the shape-only triangulation of the whole mesh), each face solved alone
+  with only the polygon edges forbidden as diagonals (in parallel when asked), then the conflicts
+  (a diagonal two faces want) settled in face order, so that the result does not depend on the
+  schedule.
 */
 template <typename Deviation>
-std::vector<std::array<std::size_t, 3>>
-triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
-                               const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation,
-                               bool parallel, std::vector<std::size_t>& face_of)
+class Near_surface_triangulation
 {
-  const std::uint64_t n = x.size();
-  auto key = [n](std::size_t a, std::size_t b) {
-    return a < b ? std::uint64_t(a) * n + b : std::uint64_t(b) * n + a;
-  };
-  std::unordered_set<std::uint64_t> edges;
-  for(const auto& fv : faces)
-    for(std::size_t j = 0; j < fv.size(); ++j) edges.insert(key(fv[j], fv[(j + 1) % fv.size()]));
+public:
+  Near_surface_triangulation(const std::vector<std::array<double, 3>>& x,
+                             const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation)
+    : x_(x), faces_(faces), deviation_(deviation), n_(x.size())
+  {
+    for(const auto& fv : faces_)
+      for(std::size_t j = 0; j < fv.size(); ++j) edges_.insert(key(fv[j], fv[(j + 1) % fv.size()]));
+  }
 
-  auto gather = [&](const std::vector<std::size_t>& fv, std::vector<std::array<double, 3>>& pts,
-                    std::vector<std::size_t>& ids) {
+  /// The triangles face after face (global vertex indices); face_of[t] is the face of triangle t.
+  std::vector<std::array<std::size_t, 3>> run(bool parallel, std::vector<std::size_t>& face_of)
+  {
+    floor_rad_ = shape_only_floor(parallel);
+    solve_each_face(parallel);
+    settle_conflicts();
+    return collect(face_of);
+  }
+
+private:
+  static constexpr double deg = 3.14159265358979323846 / 180;
+
+  const std::vector<std::array<double, 3>>& x_;
+  const std::vector<std::vector<std::size_t>>& faces_;
+  const Deviation& deviation_;
+  const std::uint64_t n_;
+  std::unordered_set<std::uint64_t> edges_;               // the polygon edges
+  double floor_rad_ = std::numeric_limits<double>::infinity();
+  std::vector<Local_triangles> local_;                     // per face, local indices
+  std::unordered_map<std::uint64_t, std::size_t> diagonal_owner_;
+  std::vector<std::array<double, 3>> pts_;                 // scratch of the sequential steps
+  std::vector<std::size_t> ids_;
+
+  std::uint64_t key(std::size_t a, std::size_t b) const
+  {
+    return a < b ? std::uint64_t(a) * n_ + b : std::uint64_t(b) * n_ + a;
+  }
+
+  void gather(const std::vector<std::size_t>& fv, std::vector<std::array<double, 3>>& pts,
+              std::vector<std::size_t>& ids) const
+  {
     pts.clear(); ids.clear();
-    for(std::size_t v : fv) pts.push_back(x[v]);
+    for(std::size_t v : fv) pts.push_back(x_[v]);
     // Local ids detect repeated vertices within the face.
     for(std::size_t i = 0; i < fv.size(); ++i)
     {
@@ -55,129 +84,169 @@ triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
       for(std::size_t j = 0; j < i; ++j) if(fv[j] == fv[i]) { id = ids[j]; break; }
       ids.push_back(id);
     }
-  };
+  }
 
-  // The floor: the thinnest triangle of the shape-only triangulation of the whole mesh.
-  const double deg = 3.14159265358979323846 / 180;
-  std::vector<double> face_floor(faces.size(), std::numeric_limits<double>::infinity());
-  for_each_index(faces.size(), parallel, [&](std::size_t f) {
-    std::vector<std::array<double, 3>> pts;
-    std::vector<std::size_t> ids;
-    const auto& fv = faces[f];
-    gather(fv, pts, ids);
-    for(const auto& t : triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-          return edges.count(key(fv[i], fv[j])) > 0;
-        }))
-      face_floor[f] = std::min(face_floor[f], triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}) * deg);
-  });
-  double floor_rad = std::numeric_limits<double>::infinity();
-  for(double a : face_floor) floor_rad = std::min(floor_rad, a);
+  // Step 1, the floor: the thinnest triangle of the shape-only triangulation of the whole mesh.
+  double shape_only_floor(bool parallel) const
+  {
+    std::vector<double> face_floor(faces_.size(), std::numeric_limits<double>::infinity());
+    for_each_index(faces_.size(), parallel, [&](std::size_t f) {
+      std::vector<std::array<double, 3>> pts;
+      std::vector<std::size_t> ids;
+      const auto& fv = faces_[f];
+      gather(fv, pts, ids);
+      for(const auto& t : triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
+            return edges_.count(key(fv[i], fv[j])) > 0;
+          }))
+        face_floor[f] = std::min(face_floor[f], triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}) * deg);
+    });
+    double floor_rad = std::numeric_limits<double>::infinity();
+    for(double a : face_floor) floor_rad = std::min(floor_rad, a);
+    return floor_rad;
+  }
 
-  std::vector<std::vector<std::array<std::size_t, 3>>> local(faces.size());
-  for_each_index(faces.size(), parallel, [&](std::size_t f) {
-    std::vector<std::array<double, 3>> pts;
-    std::vector<std::size_t> ids;
-    const auto& fv = faces[f];
-    gather(fv, pts, ids);
-    local[f] = triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-      return edges.count(key(fv[i], fv[j])) > 0;
-    }, deviation, floor_rad);
-  });
+  // Step 2: every face near the surface, alone.
+  void solve_each_face(bool parallel)
+  {
+    local_.assign(faces_.size(), Local_triangles());
+    for_each_index(faces_.size(), parallel, [&](std::size_t f) {
+      std::vector<std::array<double, 3>> pts;
+      std::vector<std::size_t> ids;
+      const auto& fv = faces_[f];
+      gather(fv, pts, ids);
+      local_[f] = triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
+        return edges_.count(key(fv[i], fv[j])) > 0;
+      }, deviation_, floor_rad_);
+    });
+  }
 
-  // Diagonals, in face order. Two faces sharing two vertices that are not adjacent in either
-  // cannot both join them: the later face takes another triangulation, unless that one is below
-  // the floor, in which case the earlier faces give the diagonal up if they can stay above it.
-  std::unordered_map<std::uint64_t, std::size_t> diagonal_owner;
-  std::vector<std::array<double, 3>> pts;
-  std::vector<std::size_t> ids;
-  auto diagonals_of = [&](std::size_t f, const std::vector<std::array<std::size_t, 3>>& tris) {
+  // The diagonals (not polygon edges) of face f's triangles, sorted, once each.
+  std::vector<std::uint64_t> diagonals_of(std::size_t f, const Local_triangles& tris) const
+  {
     std::vector<std::uint64_t> d;
-    const auto& fv = faces[f];
+    const auto& fv = faces_[f];
     for(const auto& t : tris)
       for(int e = 0; e < 3; ++e)
       {
         const std::uint64_t k = key(fv[t[e]], fv[t[(e + 1) % 3]]);
-        if(edges.count(k) == 0) d.push_back(k);
+        if(edges_.count(k) == 0) d.push_back(k);
       }
     std::sort(d.begin(), d.end());
     d.erase(std::unique(d.begin(), d.end()), d.end());
     return d;
-  };
-  auto solve = [&](std::size_t f, const std::unordered_set<std::uint64_t>& also) {
-    const auto& fv = faces[f];
-    gather(fv, pts, ids);
-    return triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-      const std::uint64_t k = key(fv[i], fv[j]);
-      return edges.count(k) > 0 || diagonal_owner.count(k) > 0 || also.count(k) > 0;
-    }, deviation, floor_rad);
-  };
-  auto above_floor = [&](std::size_t f, const std::vector<std::array<std::size_t, 3>>& tris) {
-    const auto& fv = faces[f];
-    for(const auto& t : tris)
-      if(triangle_min_angle_deg({x[fv[t[0]]], x[fv[t[1]]], x[fv[t[2]]]}) * deg < floor_rad - 1e-9) return false;
-    return true;
-  };
-  const std::unordered_set<std::uint64_t> none;
-  for(std::size_t f = 0; f < faces.size(); ++f)
-  {
-    std::vector<std::size_t> owners;
-    for(std::uint64_t k : diagonals_of(f, local[f]))
-    {
-      const auto it = diagonal_owner.find(k);
-      if(it != diagonal_owner.end()) owners.push_back(it->second);
-    }
-    if(!owners.empty())
-    {
-      auto alternative = solve(f, none);
-      bool keep = false;
-      if(!above_floor(f, alternative))
-      {
-        // The earlier owners triangulate again without the diagonals f wants.
-        std::sort(owners.begin(), owners.end());
-        owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
-        const auto wanted = diagonals_of(f, local[f]);
-        const std::unordered_set<std::uint64_t> also(wanted.begin(), wanted.end());
-        std::vector<std::vector<std::array<std::size_t, 3>>> before;
-        for(std::size_t g : owners)
-        {
-          before.push_back(local[g]);
-          for(std::uint64_t k : diagonals_of(g, local[g])) diagonal_owner.erase(k);
-        }
-        keep = true;
-        for(std::size_t i = 0; i < owners.size() && keep; ++i)
-        {
-          const std::size_t g = owners[i];
-          local[g] = solve(g, also);
-          keep = above_floor(g, local[g]) && local[g].size() + 2 == faces[g].size();
-          for(std::uint64_t k : diagonals_of(g, local[g])) diagonal_owner[k] = g;
-        }
-        if(!keep)
-          for(std::size_t i = 0; i < owners.size(); ++i)
-          {
-            const std::size_t g = owners[i];
-            for(std::uint64_t k : diagonals_of(g, local[g]))
-            {
-              const auto it = diagonal_owner.find(k);
-              if(it != diagonal_owner.end() && it->second == g) diagonal_owner.erase(it);
-            }
-            local[g] = before[i];
-            for(std::uint64_t k : diagonals_of(g, local[g])) diagonal_owner[k] = g;
-          }
-      }
-      if(!keep) local[f] = std::move(alternative);
-    }
-    for(std::uint64_t k : diagonals_of(f, local[f])) diagonal_owner[k] = f;
   }
 
-  std::vector<std::array<std::size_t, 3>> out;
-  face_of.clear();
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    for(const auto& t : local[f])
+  // Face f triangulated again without the diagonals other faces own nor those in `also`.
+  Local_triangles solve(std::size_t f, const std::unordered_set<std::uint64_t>& also)
+  {
+    const auto& fv = faces_[f];
+    gather(fv, pts_, ids_);
+    return triangulate_polygon(pts_, ids_, [&](std::size_t i, std::size_t j) {
+      const std::uint64_t k = key(fv[i], fv[j]);
+      return edges_.count(k) > 0 || diagonal_owner_.count(k) > 0 || also.count(k) > 0;
+    }, deviation_, floor_rad_);
+  }
+
+  bool above_floor(std::size_t f, const Local_triangles& tris) const
+  {
+    const auto& fv = faces_[f];
+    for(const auto& t : tris)
+      if(triangle_min_angle_deg({x_[fv[t[0]]], x_[fv[t[1]]], x_[fv[t[2]]]}) * deg < floor_rad_ - 1e-9) return false;
+    return true;
+  }
+
+  void own_diagonals(std::size_t f)
+  {
+    for(std::uint64_t k : diagonals_of(f, local_[f])) diagonal_owner_[k] = f;
+  }
+
+  // Step 3: diagonals, in face order. Two faces sharing two vertices that are not adjacent in
+  // either cannot both join them: the later face takes another triangulation, unless that one is
+  // below the floor, in which case the earlier faces give the diagonal up if they can stay above it.
+  void settle_conflicts()
+  {
+    const std::unordered_set<std::uint64_t> none;
+    for(std::size_t f = 0; f < faces_.size(); ++f)
     {
-      out.push_back({faces[f][t[0]], faces[f][t[1]], faces[f][t[2]]});
-      face_of.push_back(f);
+      std::vector<std::size_t> owners;
+      for(std::uint64_t k : diagonals_of(f, local_[f]))
+      {
+        const auto it = diagonal_owner_.find(k);
+        if(it != diagonal_owner_.end()) owners.push_back(it->second);
+      }
+      if(!owners.empty())
+      {
+        auto alternative = solve(f, none);
+        const bool keep = !above_floor(f, alternative) && owners_give_up(f, owners);
+        if(!keep) local_[f] = std::move(alternative);
+      }
+      own_diagonals(f);
     }
-  return out;
+  }
+
+  // The earlier owners triangulate again without the diagonals f wants; true if they all stay
+  // complete and above the floor, else they get their triangles back.
+  bool owners_give_up(std::size_t f, std::vector<std::size_t> owners)
+  {
+    std::sort(owners.begin(), owners.end());
+    owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
+    const auto wanted = diagonals_of(f, local_[f]);
+    const std::unordered_set<std::uint64_t> also(wanted.begin(), wanted.end());
+    std::vector<Local_triangles> before;
+    for(std::size_t g : owners)
+    {
+      before.push_back(local_[g]);
+      for(std::uint64_t k : diagonals_of(g, local_[g])) diagonal_owner_.erase(k);
+    }
+    bool keep = true;
+    for(std::size_t i = 0; i < owners.size() && keep; ++i)
+    {
+      const std::size_t g = owners[i];
+      local_[g] = solve(g, also);
+      keep = above_floor(g, local_[g]) && local_[g].size() + 2 == faces_[g].size();
+      own_diagonals(g);
+    }
+    if(!keep)
+      for(std::size_t i = 0; i < owners.size(); ++i)
+      {
+        const std::size_t g = owners[i];
+        for(std::uint64_t k : diagonals_of(g, local_[g]))
+        {
+          const auto it = diagonal_owner_.find(k);
+          if(it != diagonal_owner_.end() && it->second == g) diagonal_owner_.erase(it);
+        }
+        local_[g] = before[i];
+        own_diagonals(g);
+      }
+    return keep;
+  }
+
+  std::vector<std::array<std::size_t, 3>> collect(std::vector<std::size_t>& face_of) const
+  {
+    std::vector<std::array<std::size_t, 3>> out;
+    face_of.clear();
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      for(const auto& t : local_[f])
+      {
+        out.push_back({faces_[f][t[0]], faces_[f][t[1]], faces_[f][t[2]]});
+        face_of.push_back(f);
+      }
+    return out;
+  }
+};
+
+/*
+  Triangulates every face (vertex indices into x, in orientation order) without new vertices.
+  Returns the triangles face after face; face_of[t] is the face of triangle t (see
+  `Near_surface_triangulation`).
+*/
+template <typename Deviation>
+std::vector<std::array<std::size_t, 3>>
+triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
+                               const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation,
+                               bool parallel, std::vector<std::size_t>& face_of)
+{
+  return Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
 }
 
 } // namespace internal

@@ -1,0 +1,180 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_SELF_INTERSECTION_H
+#define CGAL_TUBES_INTERNAL_SELF_INTERSECTION_H
+
+// The one self-intersection test of the package (DESIGN section 6: "no self-intersection" is
+// judged on the output triangulation): does this triangulation of this polygon mesh intersect
+// itself, and which triangle pairs. The kernel is chosen once, here: CGAL's self-intersection
+// predicates are only trustworthy when exact, so a kernel with inexact predicates
+// (`Simple_cartesian<double>`) is replaced by `Epick` (the same doubles, filtered exact predicates).
+
+#include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/polygon_triangulation.h>
+
+#include <CGAL/Algebraic_structure_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Kernel_23/internal/Has_boolean_tags.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <iterator>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+/*
+  Whether the predicates of kernel K decide exactly: a filtered kernel (`Epick`, `Epeck`) or an
+  exact number type (`Simple_cartesian<Gmpq>`).
+*/
+template <typename K>
+struct has_exact_predicates
+  : std::bool_constant<CGAL::internal::Has_filtered_predicates<K>::value ||
+                       bool(CGAL::Algebraic_structure_traits<typename K::FT>::Is_exact::value)>
+{};
+
+/*
+  The kernel the self-intersection test runs on for a mesh of kernel K: K itself when its
+  predicates are exact, else `Epick` (coordinates through `CGAL::to_double`). With `Epick`, the
+  package's usual kernel, nothing is converted.
+*/
+template <typename K, bool exact = has_exact_predicates<K>::value>
+struct Self_intersection_kernel
+{
+  using type = K;
+};
+template <typename K>
+struct Self_intersection_kernel<K, false>
+{
+  using type = CGAL::Exact_predicates_inexact_constructions_kernel;
+};
+
+/// The self-intersection kernel for the points of a vertex point map.
+template <typename VPM>
+using Self_intersection_kernel_of_map = typename Self_intersection_kernel<
+  typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel>::type;
+
+/// Triangle pairs, as indices of the triangles in `faces(tm)` order.
+using Triangle_pairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+/*
+  Whether the triangle mesh `tm` (a fresh Surface_mesh: face indices are creation order)
+  intersects itself, by `PMP::does_self_intersect`; when it does and `pairs` is not null, the
+  intersecting triangle pairs by `PMP::self_intersections`, in the order it reports them (a
+  degenerate triangle comes as (t, t)), at most `maximum_pairs` of them (0: all). The test runs on
+  `Self_intersection_kernel` of `gt`: on `tm` itself with `gt` when its predicates are exact, else
+  on a copy in `Epick`. Exceptions of PMP pass through.
+*/
+template <typename Point, typename GT>
+bool triangle_mesh_self_intersects(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs* pairs = nullptr,
+                                   std::size_t maximum_pairs = 0)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Mesh = CGAL::Surface_mesh<Point>;
+  if constexpr(!has_exact_predicates<GT>::value)
+  {
+    using EK = typename Self_intersection_kernel<GT>::type;
+    CGAL::Surface_mesh<typename EK::Point_3> copy;
+    for(auto v : vertices(tm))
+    {
+      const Point& p = tm.point(v);
+      copy.add_vertex(typename EK::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    }
+    for(auto f : faces(tm))
+    {
+      std::vector<typename CGAL::Surface_mesh<typename EK::Point_3>::Vertex_index> vs;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+        vs.emplace_back(typename CGAL::Surface_mesh<typename EK::Point_3>::size_type(std::size_t(v)));
+      copy.add_face(vs);
+    }
+    return triangle_mesh_self_intersects(copy, EK(), pairs, maximum_pairs);
+  }
+  else
+  {
+    if(pairs) pairs->clear();
+    if(num_faces(tm) == 0 || !PMP::does_self_intersect(tm, CGAL::parameters::geom_traits(gt))) return false;
+    if(!pairs) return true;
+    using face = typename boost::graph_traits<Mesh>::face_descriptor;
+    std::vector<std::pair<face, face>> found;
+    // The limit only when asked for: PMP takes another path when `maximum_number` is given.
+    if(maximum_pairs > 0)
+      PMP::self_intersections(tm, std::back_inserter(found),
+                              CGAL::parameters::maximum_number(unsigned(maximum_pairs)).geom_traits(gt));
+    else
+      PMP::self_intersections(tm, std::back_inserter(found), CGAL::parameters::geom_traits(gt));
+    for(const auto& fp : found) pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+    return true;
+  }
+}
+
+/// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
+inline std::vector<std::pair<std::size_t, std::size_t>>
+polygon_pairs(const Triangle_pairs& triangle_pairs, const std::vector<std::size_t>& triangle_to_polygon)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> ids;
+  for(const auto& p : triangle_pairs)
+  {
+    std::size_t a = triangle_to_polygon[p.first], b = triangle_to_polygon[p.second];
+    if(b < a) std::swap(a, b);
+    ids.emplace_back(a, b);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+/// What `output_self_intersections()` finds.
+struct Output_self_intersections
+{
+  bool triangulation_complete = false; ///< every k-gon gave k - 2 triangles
+  bool intersects = false;             ///< the triangles that could be added intersect
+  Triangle_pairs triangle_pairs;       ///< when asked for; indices of triangles of the output triangulation
+  std::vector<std::size_t> triangle_to_polygon; ///< polygon index (in `faces(pm)` order) of each triangle
+
+  /// What the refinement and the pipeline ask: a complete triangulation that does not intersect itself.
+  bool free_of_intersections() const { return triangulation_complete && !intersects; }
+
+  /// The polygons of the pairs, each pair (smaller, larger), sorted, once each.
+  std::vector<std::pair<std::size_t, std::size_t>> polygon_pairs() const
+  {
+    return internal::polygon_pairs(triangle_pairs, triangle_to_polygon);
+  }
+};
+
+/*
+  Does the output triangulation of the polygon mesh `pm` (`triangulate_output()`: near the surface
+  of `*deviation`, shape-only when it is null or omitted) intersect itself, and (when `list_pairs`)
+  which triangle pairs, at most `maximum_pairs` (0: all). The triangulation is built in
+  `Self_intersection_kernel_of_map<VPM>` points. The triangles are tested even when the
+  triangulation is incomplete (only for an invalid polygon mesh), so callers that count an
+  incomplete triangulation as intersecting look at `free_of_intersections()`. Exceptions of PMP
+  pass through.
+*/
+template <typename PolygonMesh, typename VPM, typename Deviation = No_triangle_deviation>
+Output_self_intersections output_self_intersections(const PolygonMesh& pm, const VPM& vpm, bool list_pairs,
+                                                    std::size_t maximum_pairs = 0,
+                                                    const Deviation* deviation = nullptr)
+{
+  using EK = Self_intersection_kernel_of_map<VPM>;
+  Output_self_intersections r;
+  CGAL::Surface_mesh<typename EK::Point_3> tm;
+  r.triangulation_complete = triangulate_output(pm, vpm, tm, &r.triangle_to_polygon, deviation);
+  r.intersects = triangle_mesh_self_intersects(tm, EK(), list_pairs ? &r.triangle_pairs : nullptr, maximum_pairs);
+  return r;
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_SELF_INTERSECTION_H
