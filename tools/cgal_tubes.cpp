@@ -174,7 +174,7 @@ Arguments parse(int argc, char** argv)
   if(a.command == "mesh")
   {
     // Refuse an unknown output extension now, not after minutes of meshing.
-    try { CGAL_tubes::internal::resolve_mesh_format(a.output, CGAL_tubes::IO::Write_options()); }
+    try { CGAL_tubes::IO::resolve_mesh_format(a.output); }
     catch(const CGAL_tubes::IO::Write_error& e) { throw Usage_error(e.what()); }
   }
   return a;
@@ -287,7 +287,7 @@ int mesh(const Arguments& a)
     CGAL_tubes::IO::Write_options wo;
     wo.binary = !a.ascii;
     wo.comment = "CGAL_tubes simplex mesh of " + a.input;
-    const std::string fmt = CGAL_tubes::internal::resolve_mesh_format(a.output, wo);
+    const std::string fmt = CGAL_tubes::IO::resolve_mesh_format(a.output, wo);
     if(a.triangulate || fmt == "stl") CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
     else CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
   }

@@ -9,26 +9,20 @@
 // simulation set-up can still pick inlets (root caps) and outlets (leaf caps).
 
 #include <CGAL_tubes/IO/Write_error.h>
+#include <CGAL_tubes/IO/internal/write_mesh_formats.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
-#include <CGAL_tubes/internal/write_mesh_formats.h>
 
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/boost/graph/helpers.h>
-#include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
-#include <boost/functional/hash.hpp>
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
-#include <cctype>
-#include <cmath>
 #include <filesystem>
-#include <limits>
+#include <ostream>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -66,26 +60,15 @@ inline std::vector<std::string> supported_mesh_formats()
   return {"off", "obj", "ply", "stl", "vtp"};
 }
 
-} // namespace IO
-
-namespace internal {
-
-inline std::string lower_case_format_name(std::string s)
-{
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return s;
-}
-
-inline std::string supported_mesh_format_list()
-{
-  std::string list;
-  for(const std::string& f : IO::supported_mesh_formats())
-    list += (list.empty() ? "" : ", ") + f;
-  return list;
-}
-
-/// The format name for `path` and `opt`, or Write_error naming the file and the supported formats.
-inline std::string resolve_mesh_format(const std::string& path, const IO::Write_options& opt)
+/*!
+  \brief Returns the name of the format `write_tube_mesh(path, mesh, opt)` would write: `opt.format`
+  when set (case-insensitive, a leading dot is allowed), else the extension of `path`, in lower
+  case, one of `supported_mesh_formats()`. Lets a program refuse a bad output name before it
+  meshes anything.
+  \throws Write_error naming the file and the supported formats, for an unknown format or
+          extension, or a path without extension when `opt.format` is empty.
+*/
+inline std::string resolve_mesh_format(const std::string& path, const Write_options& opt = Write_options())
 {
   std::string format = opt.format;
   const bool from_extension = format.empty();
@@ -93,100 +76,19 @@ inline std::string resolve_mesh_format(const std::string& path, const IO::Write_
     format = std::filesystem::path(path).extension().string();
   if(!format.empty() && format.front() == '.')
     format.erase(0, 1);
-  format = lower_case_format_name(format);
-  const std::vector<std::string> all = IO::supported_mesh_formats();
+  format = CGAL_tubes::internal::lower_case_format_name(format);
+  const std::vector<std::string> all = supported_mesh_formats();
   if(std::find(all.begin(), all.end(), format) != all.end())
     return format;
+  std::string list;
+  for(const std::string& f : all)
+    list += (list.empty() ? "" : ", ") + f;
   if(!from_extension)
-    throw IO::Write_error(path, "unknown mesh format '" + opt.format + "'; supported: " + supported_mesh_format_list());
+    throw Write_error(path, "unknown mesh format '" + opt.format + "'; supported: " + list);
   if(format.empty())
-    throw IO::Write_error(path, "no file extension to choose the mesh format from; supported: " + supported_mesh_format_list());
-  throw IO::Write_error(path, "unknown mesh file extension '." + format + "'; supported: " + supported_mesh_format_list());
+    throw Write_error(path, "no file extension to choose the mesh format from; supported: " + list);
+  throw Write_error(path, "unknown mesh file extension '." + format + "'; supported: " + list);
 }
-
-template <typename FaceLabelMap>
-struct Has_face_labels : std::true_type
-{};
-template <>
-struct Has_face_labels<IO::No_face_labels> : std::false_type
-{};
-
-/*
-  Copies `mesh` into a Write_soup, in the mesh's vertex and face order, and checks everything a
-  format will need, so that nothing at all is written when a check fails.
-*/
-template <typename PolygonMesh, typename VertexPointMap, typename FaceLabelMap>
-Write_soup make_write_soup(const std::string& path, const std::string& format,
-                                                 bool binary, const PolygonMesh& mesh, VertexPointMap vpm,
-                                                 const FaceLabelMap& labels)
-{
-  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
-
-  Write_soup soup;
-  soup.points.reserve(num_vertices(mesh));
-  soup.offsets.reserve(num_faces(mesh));
-  const bool float32 = (format == "stl" && binary);
-
-  // A hash map, not a dynamic property map: CGAL 5.5.1's dynamic map of a const Surface_mesh is a
-  // vector of num_vertices() entries indexed by idx(), which overflows when the mesh has removed
-  // (not yet collected) elements. Files need contiguous indices 0..n-1 in vertices() order.
-  std::unordered_map<vertex_descriptor, std::int64_t, boost::hash<vertex_descriptor>> index;
-  index.reserve(num_vertices(mesh));
-  std::int64_t n = 0;
-  for(vertex_descriptor v : vertices(mesh))
-  {
-    const auto& p = get(vpm, v);
-    const std::array<double, 3> xyz = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    for(double x : xyz)
-    {
-      if(!std::isfinite(x))
-        throw IO::Write_error(path, "vertex " + std::to_string(n) + " has a non-finite coordinate");
-      // Binary STL stores float32: a double beyond its range would silently become infinite.
-      if(float32 && std::abs(x) > double(std::numeric_limits<float>::max()))
-        throw IO::Write_error(path, "vertex " + std::to_string(n) +
-                                  " has a coordinate beyond the float range of binary STL; write ASCII STL");
-    }
-    soup.points.push_back(xyz);
-    index.emplace(v, n++);
-  }
-
-  std::size_t f_index = 0;
-  for(face_descriptor f : faces(mesh))
-  {
-    std::size_t size = 0;
-    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
-    {
-      soup.connectivity.push_back(index.at(v));
-      ++size;
-    }
-    if(size < 3)
-      throw IO::Write_error(path, "face " + std::to_string(f_index) + " has fewer than 3 vertices");
-    if(format == "stl" && size != 3)
-      throw IO::Write_error(path, "STL stores triangles only, but face " + std::to_string(f_index) + " has " +
-                                std::to_string(size) + " vertices; triangulate the mesh first");
-    soup.offsets.push_back(std::int64_t(soup.connectivity.size()));
-    soup.max_face_size = (std::max)(soup.max_face_size, size);
-
-    if constexpr(Has_face_labels<FaceLabelMap>::value)
-    {
-      const Tube_face_label label = get(labels, f);
-      const int kind = static_cast<int>(label.kind);
-      if(kind < 0 || kind > 3)
-        throw IO::Write_error(path, "face " + std::to_string(f_index) + " has an invalid kind " + std::to_string(kind));
-      soup.labels.push_back(label);
-    }
-    ++f_index;
-  }
-  if(format == "stl" && soup.offsets.size() > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
-    throw IO::Write_error(path, "too many triangles for binary STL");
-  (void)labels;
-  return soup;
-}
-
-} // namespace internal
-
-namespace IO {
 
 /*!
   \brief Writes a polygon mesh (any face size, e.g. a simplex mesh's hexagons) to `path`, in the
@@ -226,7 +128,8 @@ void write_tube_mesh(const std::string& path, const PolygonMesh& mesh, const Wri
                      FaceLabelMap labels = FaceLabelMap(),
                      const NamedParameters& np = CGAL::parameters::default_values())
 {
-  if constexpr(CGAL_tubes::internal::Has_face_labels<FaceLabelMap>::value)
+  constexpr bool with_labels = !std::is_same<FaceLabelMap, No_face_labels>::value;
+  if constexpr(with_labels)
   {
     using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
     using Value = typename boost::property_traits<FaceLabelMap>::value_type;
@@ -238,8 +141,9 @@ void write_tube_mesh(const std::string& path, const PolygonMesh& mesh, const Wri
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                       get_const_property_map(CGAL::vertex_point, mesh));
 
-  const std::string format = CGAL_tubes::internal::resolve_mesh_format(path, opt);
-  const CGAL_tubes::internal::Write_soup soup = CGAL_tubes::internal::make_write_soup(path, format, opt.binary, mesh, vpm, labels);
+  const std::string format = resolve_mesh_format(path, opt);
+  const CGAL_tubes::internal::Write_soup soup =
+    CGAL_tubes::internal::make_write_soup<with_labels>(path, format, opt.binary, mesh, vpm, labels);
 
   CGAL_tubes::internal::write_file_atomically(path, [&](std::ostream& os) {
     namespace w = CGAL_tubes::internal;

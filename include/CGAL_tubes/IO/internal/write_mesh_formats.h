@@ -1,17 +1,26 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef CGAL_TUBES_INTERNAL_WRITE_MESH_FORMATS_H
-#define CGAL_TUBES_INTERNAL_WRITE_MESH_FORMATS_H
+#ifndef CGAL_TUBES_IO_INTERNAL_WRITE_MESH_FORMATS_H
+#define CGAL_TUBES_IO_INTERNAL_WRITE_MESH_FORMATS_H
 
-// The format writers behind IO/write_tube_mesh.h. They work on a flat polygon soup that the public
-// function extracts from any FaceGraph and validates first, so that (1) every check happens before
-// a single byte is written and (2) this file has no templates on the mesh type: each writer is
-// compiled once, whatever the mesh.
+// The format writers behind IO/write_tube_mesh.h. They work on a flat polygon soup that
+// `make_write_soup()` extracts from any FaceGraph and validates first, so that (1) every check
+// happens before a single byte is written and (2) the writers have no templates on the mesh type:
+// each is compiled once, whatever the mesh.
 
 #include <CGAL_tubes/IO/Write_error.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <boost/functional/hash.hpp>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -27,6 +36,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 #include <vector>
 
 #if defined(_WIN32)
@@ -53,6 +63,89 @@ struct Write_soup
   std::int64_t face_end(std::size_t f) const { return offsets[f]; }
   bool has_labels() const { return !labels.empty(); }
 };
+
+/// The format name in lower case (format names are case-insensitive).
+inline std::string lower_case_format_name(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// From a mesh to the soup
+
+/*
+  Copies `mesh` into a Write_soup, in the mesh's vertex and face order, and checks everything a
+  format will need, so that nothing at all is written when a check fails. `labels` is read only
+  `with_labels`.
+*/
+template <bool with_labels, typename PolygonMesh, typename VertexPointMap, typename FaceLabelMap>
+Write_soup make_write_soup(const std::string& path, const std::string& format, bool binary, const PolygonMesh& mesh,
+                           VertexPointMap vpm, const FaceLabelMap& labels)
+{
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+
+  Write_soup soup;
+  soup.points.reserve(num_vertices(mesh));
+  soup.offsets.reserve(num_faces(mesh));
+  const bool float32 = (format == "stl" && binary);
+
+  // A hash map, not a dynamic property map: CGAL 5.5.1's dynamic map of a const Surface_mesh is a
+  // vector of num_vertices() entries indexed by idx(), which overflows when the mesh has removed
+  // (not yet collected) elements. Files need contiguous indices 0..n-1 in vertices() order.
+  std::unordered_map<vertex_descriptor, std::int64_t, boost::hash<vertex_descriptor>> index;
+  index.reserve(num_vertices(mesh));
+  std::int64_t n = 0;
+  for(vertex_descriptor v : vertices(mesh))
+  {
+    const auto& p = get(vpm, v);
+    const std::array<double, 3> xyz = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for(double x : xyz)
+    {
+      if(!std::isfinite(x))
+        throw IO::Write_error(path, "vertex " + std::to_string(n) + " has a non-finite coordinate");
+      // Binary STL stores float32: a double beyond its range would silently become infinite.
+      if(float32 && std::abs(x) > double(std::numeric_limits<float>::max()))
+        throw IO::Write_error(path, "vertex " + std::to_string(n) +
+                                  " has a coordinate beyond the float range of binary STL; write ASCII STL");
+    }
+    soup.points.push_back(xyz);
+    index.emplace(v, n++);
+  }
+
+  std::size_t f_index = 0;
+  for(face_descriptor f : faces(mesh))
+  {
+    std::size_t size = 0;
+    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
+    {
+      soup.connectivity.push_back(index.at(v));
+      ++size;
+    }
+    if(size < 3)
+      throw IO::Write_error(path, "face " + std::to_string(f_index) + " has fewer than 3 vertices");
+    if(format == "stl" && size != 3)
+      throw IO::Write_error(path, "STL stores triangles only, but face " + std::to_string(f_index) + " has " +
+                                std::to_string(size) + " vertices; triangulate the mesh first");
+    soup.offsets.push_back(std::int64_t(soup.connectivity.size()));
+    soup.max_face_size = (std::max)(soup.max_face_size, size);
+
+    if constexpr(with_labels)
+    {
+      const Tube_face_label label = get(labels, f);
+      const int kind = static_cast<int>(label.kind);
+      if(kind < 0 || kind > 3)
+        throw IO::Write_error(path, "face " + std::to_string(f_index) + " has an invalid kind " + std::to_string(kind));
+      soup.labels.push_back(label);
+    }
+    ++f_index;
+  }
+  if(format == "stl" && soup.offsets.size() > std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+    throw IO::Write_error(path, "too many triangles for binary STL");
+  (void)labels;
+  return soup;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Low-level output helpers
@@ -528,4 +621,4 @@ inline void write_file_atomically(const std::string& path, const std::function<v
 } // namespace internal
 } // namespace CGAL_tubes
 
-#endif // CGAL_TUBES_INTERNAL_WRITE_MESH_FORMATS_H
+#endif // CGAL_TUBES_IO_INTERNAL_WRITE_MESH_FORMATS_H
