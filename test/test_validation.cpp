@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -322,6 +323,7 @@ TEST_CASE("ideal surface query cost: 100k points against 10k cones", "[ideal]")
 
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 #include <CGAL_tubes/validation.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -941,6 +943,58 @@ TEMPLATE_TEST_CASE("validation of broken meshes: each check fails exactly when i
     CHECK(r.degenerate_faces.polygon_ids == std::vector<std::size_t>{0});
     CHECK_FALSE(r.valid());
   }
+}
+
+TEMPLATE_TEST_CASE("the one self-intersection test: kernel choice and triangle pairs", "[validation][self_intersection]",
+                   SM, SM_sc, PH)
+{
+  using Mesh = TestType;
+  using Point = Point_of<Mesh>;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using EK = CGAL_tubes::internal::Self_intersection_kernel<K>::type;
+  // Exact predicates are kept; inexact ones (Simple_cartesian<double>) become Epick.
+  static_assert(std::is_same<EK, Epick>::value, "Epick for both Epick and Simple_cartesian<double>");
+  static_assert(CGAL_tubes::internal::has_exact_predicates<Epick>::value, "");
+  static_assert(!CGAL_tubes::internal::has_exact_predicates<SC>::value, "");
+
+  Mesh one;
+  make_prism(one, 8);
+  const auto vpm1 = get_const_property_map(CGAL::vertex_point, one);
+  const auto clean = CGAL_tubes::internal::output_self_intersections(one, vpm1, true);
+  CHECK(clean.triangulation_complete);
+  CHECK_FALSE(clean.intersects);
+  CHECK(clean.free_of_intersections());
+  CHECK(clean.triangle_pairs.empty());
+  CHECK(clean.triangle_to_polygon.size() == 2 * 16 - 4);
+
+  Mesh two;
+  make_prism(two, 8);
+  make_prism(two, 8, 0.5);
+  const auto vpm2 = get_const_property_map(CGAL::vertex_point, two);
+  const auto crossed = CGAL_tubes::internal::output_self_intersections(two, vpm2, true);
+  CHECK(crossed.triangulation_complete);
+  CHECK(crossed.intersects);
+  CHECK_FALSE(crossed.free_of_intersections());
+  REQUIRE_FALSE(crossed.triangle_pairs.empty());
+  for(const auto& p : crossed.polygon_pairs())
+  {
+    CHECK(p.first < 10);
+    CHECK(p.second >= 10);
+  }
+  // Without the list, the same verdict; with a limit, at most that many pairs.
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, false).intersects);
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, false).triangle_pairs.empty());
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, true, 3).triangle_pairs.size() <= 3);
+  // Near a surface: the deviation's triangulation is the one tested.
+  const CGAL_tubes::internal::No_triangle_deviation none;
+  const auto near = CGAL_tubes::internal::output_self_intersections(two, vpm2, true, 0, &none);
+  CHECK(near.intersects);
+  // The validation reports the same polygon pairs (up to its listing limit).
+  const auto r = CGAL_tubes::validate_tube_mesh(two, 2);
+  auto expected = near.polygon_pairs();
+  if(expected.size() > CGAL_tubes::Tube_mesh_validation::max_listed)
+    expected.resize(CGAL_tubes::Tube_mesh_validation::max_listed);
+  CHECK(r.self_intersection.face_pairs == expected);
 }
 
 TEST_CASE("validation: non-manifold vertex", "[validation]")

@@ -620,6 +620,20 @@ TEST_CASE("format selection", "[write_tube_mesh]")
   {
     CHECK(CGAL_tubes::IO::supported_mesh_formats() == std::vector<std::string>{"off", "obj", "ply", "stl", "vtp"});
   }
+  SECTION("resolve_mesh_format: the writer's choice, before anything is written")
+  {
+    using CGAL_tubes::IO::resolve_mesh_format;
+    CHECK(resolve_mesh_format("a/b/CUBE.OFF") == "off");
+    CHECK(resolve_mesh_format("cube.Ply") == "ply");
+    Write_options opt;
+    opt.format = ".VTP";
+    CHECK(resolve_mesh_format("cube.off", opt) == "vtp");
+    CHECK_THROWS_WITH(resolve_mesh_format("cube.xyz"), Catch::Contains("off, obj, ply, stl, vtp"));
+    CHECK_THROWS_AS(resolve_mesh_format("noextension"), Write_error);
+    opt.format = "gltf";
+    CHECK_THROWS_WITH(resolve_mesh_format("cube.off", opt), Catch::Contains("unknown mesh format 'gltf'"));
+    CHECK(dir.listing().empty());
+  }
 }
 
 TEST_CASE("refused meshes and atomic replacement", "[write_tube_mesh]")
