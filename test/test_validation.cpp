@@ -951,7 +951,7 @@ TEMPLATE_TEST_CASE("the one self-intersection test: kernel choice and triangle p
   using Mesh = TestType;
   using Point = Point_of<Mesh>;
   using K = typename CGAL::Kernel_traits<Point>::Kernel;
-  using EK = CGAL_tubes::internal::Self_intersection_kernel<K>::type;
+  using EK = typename CGAL_tubes::internal::Self_intersection_kernel<K>::type;
   // Exact predicates are kept; inexact ones (Simple_cartesian<double>) become Epick.
   static_assert(std::is_same<EK, Epick>::value, "Epick for both Epick and Simple_cartesian<double>");
   static_assert(CGAL_tubes::internal::has_exact_predicates<Epick>::value, "");
