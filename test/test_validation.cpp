@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -322,6 +323,7 @@ TEST_CASE("ideal surface query cost: 100k points against 10k cones", "[ideal]")
 
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 #include <CGAL_tubes/validation.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -687,6 +689,59 @@ TEST_CASE("triangulation near a surface: flips judged against the surface's norm
   CHECK(out_without < 0.8);
 }
 
+namespace {
+// The minimal model of TriangleDeviation (doc/Concepts/TriangleDeviation.h): the three required
+// members and nothing else (no `active`, no state). The deviation of a point is its height |z|
+// above the plane z = 0; the normal is unknown (flips are judged against each face's own normal).
+struct Minimal_triangle_deviation
+{
+  double edge(const std::array<double, 3>& a, const std::array<double, 3>& b) const
+  {
+    return std::abs(0.5 * (a[2] + b[2]));
+  }
+  double interior(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) const
+  {
+    return std::abs((a[2] + b[2] + c[2]) / 3);
+  }
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {0, 0, 0}; }
+};
+} // namespace
+
+TEST_CASE("TriangleDeviation: a minimal model drives triangulate_tube_mesh and validate_tube_mesh", "[triangulate][concept]")
+{
+  static_assert(CGAL_tubes::internal::is_triangle_deviation<Minimal_triangle_deviation>::value,
+                "the three members make a TriangleDeviation");
+  static_assert(CGAL_tubes::internal::triangle_deviation_is_active<Minimal_triangle_deviation>::value,
+                "a model without `active` is used");
+  // A quad whose corners 0 and 2 lie in the plane z = 0 and 1, 3 above it: the diagonal 0-2 lies
+  // in the plane. Shape alone prefers 1-3 (see the valley test above); the model picks 0-2.
+  // A thin triangle sets the floor, so the near-plane diagonal is allowed.
+  SM m;
+  Mesh_builder<SM> b(m);
+  b.point(0, 0, 0); b.point(1, 0, 0.5); b.point(1.2, 1.2, 0); b.point(0, 1, 0.5);
+  b.point(5, 0, 0); b.point(7, 0, 0); b.point(5, 0.4, 0);
+  REQUIRE(b.face({0, 1, 2, 3}));
+  REQUIRE(b.face({4, 5, 6}));
+  SM near;
+  std::vector<std::size_t> t2p;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, Minimal_triangle_deviation(), &t2p));
+  CHECK(num_faces(near) == 3);
+  CHECK(t2p == std::vector<std::size_t>{0, 0, 1});
+  CHECK(halfedge(SM::Vertex_index(0), SM::Vertex_index(2), near).second);
+  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, Minimal_triangle_deviation());
+  CHECK(v.triangulation_faces == 3);
+  CHECK(v.triangulation_complete);
+  CHECK(v.self_intersection.passed);
+
+  // On a closed simplex mesh, every check runs and passes with the model as with the shape-only default.
+  SM prism;
+  make_prism(prism, 6);
+  const auto with = CGAL_tubes::validate_tube_mesh(prism, 1, Minimal_triangle_deviation());
+  INFO(with.summary());
+  CHECK(with.valid());
+  CHECK(with.triangulation_faces == CGAL_tubes::validate_tube_mesh(prism, 1).triangulation_faces);
+}
+
 TEST_CASE("the ideal surface's triangle deviation on a cylinder", "[triangulate][ideal]")
 {
   // Radius 1 along x: a chord between two surface points 90 degrees apart sags 1 - cos 45 at its
@@ -888,6 +943,58 @@ TEMPLATE_TEST_CASE("validation of broken meshes: each check fails exactly when i
     CHECK(r.degenerate_faces.polygon_ids == std::vector<std::size_t>{0});
     CHECK_FALSE(r.valid());
   }
+}
+
+TEMPLATE_TEST_CASE("the one self-intersection test: kernel choice and triangle pairs", "[validation][self_intersection]",
+                   SM, SM_sc, PH)
+{
+  using Mesh = TestType;
+  using Point = Point_of<Mesh>;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using EK = typename CGAL_tubes::internal::Self_intersection_kernel<K>::type;
+  // Exact predicates are kept; inexact ones (Simple_cartesian<double>) become Epick.
+  static_assert(std::is_same<EK, Epick>::value, "Epick for both Epick and Simple_cartesian<double>");
+  static_assert(CGAL_tubes::internal::has_exact_predicates<Epick>::value, "");
+  static_assert(!CGAL_tubes::internal::has_exact_predicates<SC>::value, "");
+
+  Mesh one;
+  make_prism(one, 8);
+  const auto vpm1 = get_const_property_map(CGAL::vertex_point, one);
+  const auto clean = CGAL_tubes::internal::output_self_intersections(one, vpm1, true);
+  CHECK(clean.triangulation_complete);
+  CHECK_FALSE(clean.intersects);
+  CHECK(clean.free_of_intersections());
+  CHECK(clean.triangle_pairs.empty());
+  CHECK(clean.triangle_to_polygon.size() == 2 * 16 - 4);
+
+  Mesh two;
+  make_prism(two, 8);
+  make_prism(two, 8, 0.5);
+  const auto vpm2 = get_const_property_map(CGAL::vertex_point, two);
+  const auto crossed = CGAL_tubes::internal::output_self_intersections(two, vpm2, true);
+  CHECK(crossed.triangulation_complete);
+  CHECK(crossed.intersects);
+  CHECK_FALSE(crossed.free_of_intersections());
+  REQUIRE_FALSE(crossed.triangle_pairs.empty());
+  for(const auto& p : crossed.polygon_pairs())
+  {
+    CHECK(p.first < 10);
+    CHECK(p.second >= 10);
+  }
+  // Without the list, the same verdict; with a limit, at most that many pairs.
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, false).intersects);
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, false).triangle_pairs.empty());
+  CHECK(CGAL_tubes::internal::output_self_intersections(two, vpm2, true, 3).triangle_pairs.size() <= 3);
+  // Near a surface: the deviation's triangulation is the one tested.
+  const CGAL_tubes::internal::No_triangle_deviation none;
+  const auto near = CGAL_tubes::internal::output_self_intersections(two, vpm2, true, 0, &none);
+  CHECK(near.intersects);
+  // The validation reports the same polygon pairs (up to its listing limit).
+  const auto r = CGAL_tubes::validate_tube_mesh(two, 2);
+  auto expected = near.polygon_pairs();
+  if(expected.size() > CGAL_tubes::Tube_mesh_validation::max_listed)
+    expected.resize(CGAL_tubes::Tube_mesh_validation::max_listed);
+  CHECK(r.self_intersection.face_pairs == expected);
 }
 
 TEST_CASE("validation: non-manifold vertex", "[validation]")
