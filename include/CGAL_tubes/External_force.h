@@ -3,37 +3,16 @@
 #ifndef CGAL_TUBES_EXTERNAL_FORCE_H
 #define CGAL_TUBES_EXTERNAL_FORCE_H
 
-// External forces of the deformable model of stage 2 (paper 3.3, DESIGN.md section 5).
-//
-// Concept `ExternalForce` (what `refine_tube_mesh()` calls), for a kernel K:
-//
-//     K::Vector_3 operator()(const K::Point_3& p, const K::Vector_3& n, std::size_t i) const;
-//
-//   p  the current position of the vertex,
-//   n  its unit normal (the outward normal of the plane of its three neighbours; the null vector
-//      when the neighbours are collinear),
-//   i  its index: the position of the vertex in `vertices(mesh)` (the index of the per-vertex
-//      parameter vectors of `Refinement_parameters`).
-//   Returns the force (a displacement towards the data, in mesh units: the model scales it by beta).
-//   It is called once per vertex and iteration, concurrently from several threads when TBB is used,
-//   so it must be const-callable without data races. Any lambda with this signature is a model.
-//
-// Optional member, for forces that judge the surface rather than the vertex alone:
-//
-//     void begin_iteration(const std::vector<K::Point_3>& x,
-//                          const std::vector<std::vector<std::size_t>>& faces, bool parallel) const;
-//
-//   x  the positions of every vertex (indexed as i above), faces the vertex indices of every face
-//   in orientation order, parallel whether the force may use threads. Called once per iteration,
-//   from one thread, before the per-vertex calls of that iteration; what it stores (in mutable
-//   members) the per-vertex calls may read concurrently.
+// External forces of the deformable model of stage 2 (paper 3.3, DESIGN.md section 5): models of
+// the concept `ExternalForce` (doc/Concepts/ExternalForce.h), what `refine_tube_mesh()` calls.
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/surface_triangulation.h>
-#include <CGAL_tubes/triangulate_tube_mesh.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <memory>
@@ -92,7 +71,7 @@ public:
 
   /*!
     \brief With the surface fit on, gathers what the steps of the iteration about to run need (the
-    optional member of the `ExternalForce` concept; `refine_tube_mesh()` calls it from one thread).
+    optional member `ExternalForce::begin_iteration()`; `refine_tube_mesh()` calls it from one thread).
 
     The fit pulls the surface, not the vertices, to the ideal surface: the vertices' own distances
     say little once they lie on it, since the flat facets between them cut inside a convex tube
@@ -128,21 +107,6 @@ public:
   }
 
   /*!
-    With the fit near the surface on, triangulates `polygons` as the pipeline's output will be
-    (`triangulate_tube_mesh()` with `Ideal_surface_triangle_deviation`), else for shape alone: the
-    optional member through which `refine_tube_mesh()` checks the triangles that will be output.
-  */
-  template <typename PolygonMesh, typename TriangleMesh>
-  bool triangulate_output(const PolygonMesh& polygons, TriangleMesh& triangles,
-                          std::vector<std::size_t>* triangle_to_polygon) const
-  {
-    if(surface_fit_ && near_surface_refresh_ > 0)
-      return triangulate_tube_mesh(polygons, triangles, Ideal_surface_triangle_deviation<Kernel>(*surface_),
-                                   triangle_to_polygon);
-    return triangulate_tube_mesh(polygons, triangles, triangle_to_polygon);
-  }
-
-  /*!
     \brief Makes the surface fit work on the triangles the output will have: each face's
     triangulation near the ideal surface (`triangulate_tube_mesh()` with
     `Ideal_surface_triangle_deviation`) instead of a fan from its centroid, rebuilt every `every`
@@ -153,7 +117,8 @@ public:
     triangles are frozen: a diagonal that flips between two near-equal choices changes the fit's
     target, and the run would not settle (with a rebuild at every iteration, 4 fixtures of the
     suite did not converge within 100 iterations; with rebuilds up to iteration 15, none fails).
-    `make_tube_mesh()` uses (5, 15). Also makes `triangulate_output()` use that triangulation.
+    `make_tube_mesh()` uses (5, 15). The refinement's checks are told separately which
+    triangulation will be output (`CGAL_tubes::parameters::output_triangle_deviation`).
   */
   void set_near_surface_fit(std::size_t every, std::size_t until)
   {

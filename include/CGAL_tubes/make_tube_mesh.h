@@ -395,7 +395,13 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
       if(parameters.progress) parameters.progress(s);
       return true;
     };
-    report.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
+    // The checks judge the triangles near the surface where the fit aims at them (as before the
+    // triangulation became an explicit parameter), else the shape-only ones.
+    if(near_surface && parameters.fit_surface)
+      report.refinement = refine_tube_mesh(mesh, force, parameters.refinement,
+                                           CGAL_tubes::parameters::output_triangle_deviation(deviation).visitor(visitor));
+    else
+      report.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
     report.initial_min_triangle_angle = report.refinement.initial_min_angle;
     report.refined = true;
   }

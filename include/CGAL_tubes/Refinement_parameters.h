@@ -1,0 +1,193 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_REFINEMENT_PARAMETERS_H
+#define CGAL_TUBES_REFINEMENT_PARAMETERS_H
+
+// The parameters and the report of stage 2 (paper 3.3, `refine_tube_mesh()`), apart from the
+// algorithm so that the pipeline's parameters and the internal model can use them alone.
+
+#include <CGAL_tubes/internal/json.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <array>
+#include <cstddef>
+#include <ostream>
+#include <vector>
+
+namespace CGAL_tubes {
+
+/*!
+  \brief Sets the deformable model of stage 2 (paper 3.3, DESIGN.md 5).
+
+  How the defaults were chosen (sweeps over alpha, beta, gamma, rigidity on a perturbed simplex
+  sphere of 320 vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the
+  ideal radius 1; see test/test_refinement.cpp): alpha = 0.5, beta = 0.2, gamma = 0.65, rigidity = 1
+  converge fastest on the sphere (about 25 iterations to a displacement below 1e-3 edge lengths),
+  bring the tube to radius 1 within 1e-4 in its middle, and stay clear of the stability limit.
+
+  Stability: on a honeycomb the stiffest mode of the shape force is the "checkerboard" (alternate
+  vertices up and down); for rigidity 1 its gain is about 3 alpha per iteration, so with the
+  inertia 1 - gamma the iteration is stable for alpha < 2 (2 - gamma) / 3 (0.9 at gamma = 0.65).
+  Larger rigidities are more forgiving (gain about 1.2 alpha for rigidity 2). Beyond the limit the
+  surface crumples; the safety checks still prevent folds and self-intersections.
+*/
+struct Refinement_parameters
+{
+  /// Weight alpha of the internal (regularising) force; see the stability note above.
+  double alpha = 0.5;
+  /// Weight beta of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
+  double beta = 0.2;
+  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as in Delingette.
+  double gamma = 0.65;
+  /*!
+    Neighbourhood size for the target simplex angle phi~: the unweighted mean of phi over every
+    vertex at graph distance <= `rigidity` from the vertex (0 = the vertex alone, so phi~ = phi and
+    the shape force only reacts to the metric change d -> d~; 1 = itself and its three neighbours;
+    2 = up to ten vertices; ...). Larger values smooth the curvature at a larger scale.
+  */
+  std::size_t rigidity = 1;
+  /// Target metric parameters eps~ (barycentric, summing to 1); (1/3,1/3,1/3) spaces vertices evenly.
+  std::array<double, 3> target_metric{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
+  /// Maximal number of iterations (the paper runs 10 to 40).
+  std::size_t iterations = 50;
+  /// Convergence: stop when the largest displacement of an iteration is below
+  /// `tolerance` times the mean edge length of the mesh.
+  double tolerance = 1e-3;
+  /// Each vertex moves at most this fraction of the mean length of its three edges per iteration.
+  double max_step_fraction = 0.2;
+  /*!
+    The output triangulation is tested for self-intersections every `check_every` iterations and
+    always at the end (0 = only at the end); folds are tested at every iteration. A full check costs
+    about 30 iterations (about 15 ms for 5000 vertices), hence 10: the checks then cost about as
+    much as the iterations, and a failed check loses at most 10 iterations.
+  */
+  std::size_t check_every = 10;
+  /*!
+    When a check fails, first put back only the vertices around the intersecting triangles (and
+    halve their later steps), keeping that state if it passes a second check; false: always put
+    back the whole mesh and halve every later step.
+  */
+  bool local_restores = true;
+  /// Optional per-vertex alpha / beta, indexed like `vertices(mesh)` (empty = the uniform value).
+  std::vector<double> alpha_per_vertex, beta_per_vertex;
+  /*!
+    Never lower the smallest angle of the output triangulation below the input's: at every
+    iteration, the vertices of a face whose fattest triangulation would get thinner than that (and
+    than it is) have their steps halved like those of a folding face; after the last iteration,
+    vertices of triangles still thinner (the whole mesh's triangulation may forbid a face's best
+    diagonal) are moved back towards their input positions. Off here, where the model is generic;
+    the pipeline, `Tube_meshing_parameters`, turns it on.
+  */
+  bool keep_min_angle = false;
+  /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
+  bool use_normal_internal_force = true;
+  /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.
+  bool parallel = true;
+};
+
+/*! \brief Records one iteration of the refinement, as the visitor receives it. */
+struct Refinement_iteration_stats
+{
+  std::size_t iteration = 0;      ///< 1-based
+  double max_displacement = 0;    ///< largest vertex displacement of the iteration (mesh units)
+  double mean_displacement = 0;   ///< mean vertex displacement of the iteration
+  double time_ms = 0;             ///< wall time of the iteration, checks included
+};
+
+/*! \brief Reports what `refine_tube_mesh()` did. */
+struct Refinement_report
+{
+  std::size_t iterations = 0;         ///< iterations run
+  bool converged = false;             ///< stopped because the displacement fell below the tolerance
+  double max_displacement = 0;        ///< largest displacement of the last iteration
+  double mean_edge_length = 0;        ///< of the returned mesh (the tolerance's unit)
+  std::size_t back_offs = 0;          ///< all back-offs: `fold_back_offs + angle_back_offs + restored_states`
+  std::size_t fold_back_offs = 0;     ///< rounds of local step halving (or freezing) because faces would fold
+  /// rounds of local step halving because faces would get thinner than the input's thinnest
+  /// triangle, and none would fold (`Refinement_parameters::keep_min_angle`)
+  std::size_t angle_back_offs = 0;
+  std::size_t restored_states = 0;    ///< returns to the last valid state after a self-intersection
+  /// of those, the returns of the vertices around the intersecting triangles alone (the others kept their progress)
+  std::size_t local_restores = 0;
+  std::size_t pinned_vertices = 0;    ///< vertices held back by the fold or angle test three iterations in a row, then kept still
+  std::size_t self_intersection_checks = 0;
+  bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
+  /// Smallest angle (degrees) of the output triangulation before and after.
+  double initial_min_angle = 0, min_angle = 0;
+  /// Vertices moved back towards the input after the last iteration so that no triangle got
+  /// thinner than the input's thinnest (what the per-iteration angle test could not prevent).
+  std::size_t angle_restored_vertices = 0;
+  /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
+  bool valid = true;
+  std::vector<Refinement_iteration_stats> stats;
+
+  /// Writes the report as one JSON object (non-finite numbers become `null`).
+  void write_json(std::ostream& os) const
+  {
+    using internal::write_json_number;
+    os << "{\"iterations\":" << iterations << ",\"converged\":" << (converged ? "true" : "false")
+       << ",\"max_displacement\":";
+    write_json_number(os, max_displacement);
+    os << ",\"mean_edge_length\":";
+    write_json_number(os, mean_edge_length);
+    os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
+       << ",\"angle_back_offs\":" << angle_back_offs
+       << ",\"restored_states\":" << restored_states << ",\"local_restores\":" << local_restores << ",\"pinned_vertices\":" << pinned_vertices
+       << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
+    write_json_number(os, initial_min_angle);
+    os << ",\"min_angle_deg\":";
+    write_json_number(os, min_angle);
+    os << ",\"angle_restored_vertices\":" << angle_restored_vertices
+       << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
+       << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
+    for(std::size_t i = 0; i < stats.size(); ++i)
+    {
+      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration << ",\"max_displacement\":";
+      write_json_number(os, stats[i].max_displacement);
+      os << ",\"mean_displacement\":";
+      write_json_number(os, stats[i].mean_displacement);
+      os << ",\"time_ms\":";
+      write_json_number(os, stats[i].time_ms);
+      os << "}";
+    }
+    os << "]}";
+  }
+};
+
+namespace internal_np {
+/// The tag of the named parameter `CGAL_tubes::parameters::output_triangle_deviation()`.
+enum output_triangle_deviation_t { output_triangle_deviation };
+} // namespace internal_np
+
+namespace parameters {
+
+/*!
+  \brief The named parameter of `refine_tube_mesh()` that says how the caller will triangulate the
+  refined mesh: `triangulate_tube_mesh(mesh, out, deviation)` (diagonals near a surface) instead of
+  the shape-only `triangulate_tube_mesh(mesh, out)`, the default.
+
+  The self-intersection checks of the refinement judge the triangles that will be output, so they
+  must know which these are: the diagonals of a triangulation near the surface depend on the
+  geometry (they follow the creases), and another choice of diagonals may intersect where these do
+  not, or the other way round. The smallest-angle figures stay those of the shape-only triangulation
+  (by construction the near-surface one has the same smallest angle).
+
+  \tparam TriangleDeviation a model of `TriangleDeviation` (see `triangulate_tube_mesh()`), e.g.
+          `Ideal_surface_triangle_deviation`; it is copied, so it should be cheap to copy.
+
+  Like every tube-specific named parameter it must start the chain (CGAL's chainable list is
+  closed): `CGAL_tubes::parameters::output_triangle_deviation(d).visitor(v)`.
+*/
+template <typename TriangleDeviation>
+CGAL::Named_function_parameters<TriangleDeviation, internal_np::output_triangle_deviation_t>
+output_triangle_deviation(const TriangleDeviation& deviation)
+{
+  return CGAL::Named_function_parameters<TriangleDeviation, internal_np::output_triangle_deviation_t>(deviation);
+}
+
+} // namespace parameters
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_REFINEMENT_PARAMETERS_H
