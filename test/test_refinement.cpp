@@ -15,6 +15,7 @@
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
@@ -35,6 +36,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <type_traits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -550,6 +552,103 @@ TEMPLATE_TEST_CASE("a perturbed simplex sphere converges to the sphere", "[refin
   CHECK(CGAL::is_closed(mesh));
   CHECK_FALSE(fan_self_intersects(mesh));
   CHECK_FALSE(output_self_intersects(mesh));
+}
+
+// ------------------------------ the concepts, with minimal models ------------------------------
+
+// A minimal model of ExternalForce (doc/Concepts/ExternalForce.h): the required call operator only,
+// pulling each vertex radially onto the unit sphere.
+template <typename K>
+struct Minimal_external_force
+{
+  typename K::Vector_3 operator()(const typename K::Point_3& p, const typename K::Vector_3&, std::size_t) const
+  {
+    const typename K::Vector_3 r = p - CGAL::ORIGIN;
+    const double l = std::sqrt(CGAL::to_double(r.squared_length()));
+    return l > 0 ? r * typename K::FT(1 / l - 1) : r;
+  }
+};
+
+// A model with the optional member too: begin_iteration() is called once per iteration, before
+// the per-vertex calls, with every position and face.
+template <typename K>
+struct Counting_external_force : Minimal_external_force<K>
+{
+  mutable std::size_t iterations = 0, vertices = 0, faces = 0;
+  void begin_iteration(const std::vector<typename K::Point_3>& x, const std::vector<std::vector<std::size_t>>& f,
+                       bool) const
+  {
+    ++iterations;
+    vertices = x.size();
+    faces = f.size();
+  }
+};
+
+// A minimal model of TriangleDeviation (triangulate_tube_mesh.h), as the named parameter
+// output_triangle_deviation of refine_tube_mesh() takes it: no surface is known.
+struct Minimal_triangle_deviation
+{
+  static constexpr bool active = true;
+  double edge(const std::array<double, 3>&, const std::array<double, 3>&) const { return 0; }
+  double interior(const std::array<double, 3>&, const std::array<double, 3>&, const std::array<double, 3>&) const
+  {
+    return 0;
+  }
+  std::array<double, 3> normal(const std::array<double, 3>&) const { return {{0, 0, 0}}; }
+};
+
+TEMPLATE_TEST_CASE("refine_tube_mesh runs with a minimal model of ExternalForce", "[refine][concepts]", Epick_SM, SC_SM)
+{
+  using K = Kernel_of<TestType>;
+  TestType mesh;
+  simplex_sphere(mesh, 1); // 80 vertices
+  perturb(mesh, 0.04, 5);
+  const double before = radius_error(mesh, 1).first;
+  CGAL_tubes::Refinement_parameters p;
+  p.iterations = 20;
+  const auto report = CGAL_tubes::refine_tube_mesh(mesh, Minimal_external_force<K>(), p);
+  CHECK(report.iterations > 0);
+  CHECK(report.valid);
+  CHECK(report.self_intersection_checks > 0);
+  CHECK(radius_error(mesh, 1).first < before);
+  CHECK(all_degree_3(mesh));
+  CHECK_FALSE(output_self_intersects(mesh));
+
+  Counting_external_force<K> counting;
+  TestType again;
+  simplex_sphere(again, 1);
+  perturb(again, 0.04, 5);
+  const auto counted = CGAL_tubes::refine_tube_mesh(again, counting, p);
+  CHECK(counting.iterations == counted.iterations);
+  CHECK(counting.vertices == num_vertices(again));
+  CHECK(counting.faces == num_faces(again));
+}
+
+TEST_CASE("the output triangulation is an explicit named parameter", "[refine][concepts]")
+{
+  Epick_SM mesh;
+  simplex_sphere(mesh, 1);
+  perturb(mesh, 0.04, 5);
+  CGAL_tubes::Refinement_parameters p;
+  p.iterations = 20;
+  std::size_t visited = 0;
+  const auto report = CGAL_tubes::refine_tube_mesh(
+    mesh, Minimal_external_force<Epick>(), p,
+    CGAL_tubes::parameters::output_triangle_deviation(Minimal_triangle_deviation())
+      .visitor([&](const CGAL_tubes::Refinement_iteration_stats&) { ++visited; }));
+  CHECK(report.valid);
+  CHECK(visited == report.iterations);
+  Epick_SM triangles;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, triangles, Minimal_triangle_deviation()));
+  CHECK_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(triangles));
+}
+
+TEST_CASE("the self-intersection checks use a kernel with exact predicates", "[refine][concepts]")
+{
+  using CGAL_tubes::internal::Self_intersection_kernel;
+  STATIC_REQUIRE(std::is_same<Self_intersection_kernel<Epick>::type, Epick>::value);
+  STATIC_REQUIRE(std::is_same<Self_intersection_kernel<SC>::type, Epick>::value);
+  STATIC_REQUIRE(std::is_same<Self_intersection_kernel<CGAL::Epeck>::type, CGAL::Epeck>::value);
 }
 
 TEST_CASE("regularisation evens out the vertices", "[refine]")
