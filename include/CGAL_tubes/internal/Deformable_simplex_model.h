@@ -123,11 +123,7 @@ public:
       const std::pair<FT, FT> d = displacements(r); // largest and sum
       const bool restored = p.check_every > 0 && it % p.check_every == 0 && check_and_restore(r, report);
 
-      const Refinement_iteration_stats st = iteration_stats(it, d.first, d.second, t0);
-      report.stats.push_back(st);
-      report.iterations = it;
-      report.max_displacement = st.max_displacement;
-      if(!notify(visitor, st)) break;
+      if(!notify(visitor, record_iteration(it, d.first, d.second, t0, report))) break;
       // Converged only on a full, unreduced step: a step cut by the safety checks says nothing.
       if(moved && !reduced && !restored && d.first < FT(p.tolerance) * mean_edge)
       {
@@ -159,7 +155,7 @@ private:
     Run(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
         const Refinement_parameters& p)
       : p(p), input(x), prev(x), next(x.size()), step(x.size()), geo(x.size()), local_edge(x.size()),
-        factor(x.size(), FT(1)), angle_guard(faces, p.keep_min_angle, 0), pinning(x.size()), restore(x)
+        factor(x.size(), FT(1)), angle_guard(faces, p.keep_min_angle), pinning(x.size()), restore(x)
     {}
 
     const Refinement_parameters& p;
@@ -193,9 +189,8 @@ private:
     check_.orientation(x_, r.reference); // updated with each accepted step
     std::vector<std::size_t> low;
     r.input_angle = check_.min_angle(x_, 0, low);
-    r.angle_guard = Min_angle_guard(faces_, r.p.keep_min_angle, r.input_angle);
     report.initial_min_angle = report.min_angle = r.input_angle;
-    r.angle_guard.restart(x_, r.p.parallel);
+    r.angle_guard.start(x_, r.input_angle, r.p.parallel);
     report.input_self_intersects = check_.self_intersects(x_);
     ++report.self_intersection_checks;
   }
@@ -326,15 +321,20 @@ private:
     return true;
   }
 
-  Refinement_iteration_stats iteration_stats(std::size_t it, FT dmax, FT dsum,
-                                             std::chrono::steady_clock::time_point t0) const
+  // The statistics of iteration `it` (begun at `t0`), added to the report and returned for the visitor.
+  const Refinement_iteration_stats& record_iteration(std::size_t it, FT dmax, FT dsum,
+                                                     std::chrono::steady_clock::time_point t0,
+                                                     Refinement_report& report) const
   {
     Refinement_iteration_stats st;
     st.iteration = it;
     st.max_displacement = CGAL::to_double(dmax);
     st.mean_displacement = x_.empty() ? 0. : CGAL::to_double(dsum) / double(x_.size());
     st.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return st;
+    report.stats.push_back(st);
+    report.iterations = it;
+    report.max_displacement = st.max_displacement;
+    return report.stats.back();
   }
 
   // The final check, always (never hand back a state that was not verified), then the final

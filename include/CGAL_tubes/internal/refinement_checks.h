@@ -38,13 +38,13 @@ namespace internal {
   - The smallest angle, on the shape-only triangulation (`Triangulations::shape_only`).
 
   \tparam CheckKernel the kernel of the triangle meshes the checks build
-  \tparam Triangulations provides, for `Mesh` the polygon mesh of the simplex mesh with
-          `CheckKernel` points and `T` a triangle mesh of the same type,
+  \tparam Triangulations provides, with `Mesh` the type below (the polygons of the simplex mesh, and
+          the triangles built from them),
           `bool output(const Mesh& polygons, Mesh& triangles, std::vector<std::size_t>* triangle_to_polygon) const`
-          (the triangles the caller will output) and `bool shape_only(...) const` with the same
-          parameters (the triangles of the best shapes), both with the contract of
-          `triangulate_tube_mesh()`. It is a parameter because internal code must not depend on
-          the public algorithm that implements it.
+          (the triangles the caller will output) and `shape_only` with the same signature (the
+          triangles of the best shapes), both with the contract of `triangulate_tube_mesh()`. It is
+          a parameter because internal code must not depend on the public algorithm that
+          implements it (refine_tube_mesh.h passes `Refinement_triangulations`).
 */
 template <typename CheckKernel, typename Triangulations>
 class Refinement_checks

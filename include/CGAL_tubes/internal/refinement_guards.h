@@ -99,12 +99,17 @@ void fattest_face_angles(const std::vector<std::vector<std::size_t>>& faces, con
 class Min_angle_guard
 {
 public:
-  /// `floor` is the smallest angle (degrees) of the input's triangulation.
-  Min_angle_guard(const std::vector<std::vector<std::size_t>>& faces, bool on, double floor)
-    : faces_(&faces), on_(on), floor_(floor)
-  {}
+  Min_angle_guard(const std::vector<std::vector<std::size_t>>& faces, bool on) : faces_(&faces), on_(on) {}
 
-  /// Takes `x` as the current state (at the start, and after a restore).
+  /// Starts from the input `x`, whose triangulation's smallest angle (degrees) is `floor`.
+  template <typename Point_3>
+  void start(const std::vector<Point_3>& x, double floor, bool parallel)
+  {
+    floor_ = floor;
+    restart(x, parallel);
+  }
+
+  /// Takes `x` as the current state (after a restore).
   template <typename Point_3>
   void restart(const std::vector<Point_3>& x, bool parallel)
   {
@@ -144,7 +149,7 @@ public:
 private:
   const std::vector<std::vector<std::size_t>>* faces_;
   bool on_;
-  double floor_;
+  double floor_ = 0;
   std::vector<double> now_, next_; // per face: the current state's figure and a step's
 };
 
