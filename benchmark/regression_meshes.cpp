@@ -1,6 +1,6 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Writes what the pipeline makes, with the command line's defaults, for a set of inputs, so that
+// Writes what the pipeline makes, with the library's defaults (the command line's), for a set of inputs, so that
 // two commits can be compared byte for byte (`scripts/compare_meshes.sh`): a refactoring that
 // claims "same results" must leave every file here unchanged.
 // Usage: regression_meshes OUT_DIR [--random=N] [--only=NAME] [files...]
@@ -67,12 +67,9 @@ void write_figures(const CGAL_tubes::Tube_meshing_report& r, const std::string& 
 void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in, const std::string& dir)
 {
   const auto start = std::chrono::steady_clock::now();
-  const auto topology = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
-                                                             CGAL_tubes::centerline_radius_map(in.graph), in.roots);
-  CGAL_tubes::Tube_meshing_parameters parameters;
-  parameters.refinement.iterations = 100; // the command line's default
   Mesh simplex, triangles;
-  const auto r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, parameters);
+  // The library's defaults, which are the command line's.
+  const auto r = CGAL_tubes::make_tube_mesh(in.graph, simplex, triangles, CGAL_tubes::parameters::roots(in.roots));
   write_off(simplex, dir + "/" + name + ".off");
   write_off(triangles, dir + "/" + name + ".tri.off");
   write_figures(r, dir + "/" + name + ".txt");

@@ -9,18 +9,17 @@
 // between two turns). Removing the cross-sections those faces came from and building again
 // trades a little accuracy, measured and reported, for a valid surface. Faces where the tubes
 // really overlap are left alone: they are named as crossing branches instead.
+// The repair itself is a step of the pipeline (`Tube_mesher::repair()`, internal/Tube_mesher.h);
+// here are what it reports and the classification it shares with the crossing-branch diagnosis.
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
-#include <CGAL_tubes/initial_tube_mesh.h>
-#include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
-#include <CGAL_tubes/triangulate_tube_mesh.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
+#include <CGAL/Distance_3/Point_3_Point_3.h>
+#include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <set>
@@ -117,117 +116,6 @@ struct Validity_repair_report
   std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
-
-/*
-  Builds the initial mesh of `built` (a copy of the thinned topology) into a scratch mesh, finds
-  the triangle pairs that intersect where `reference` (the thinned topology, before any repair)
-  has no overlap, and removes the interior cross-sections their vertices came from; then again,
-  at most `max_rounds` times. Where the faces belong to a link without cross-sections between two
-  junctions, or to a stub from a junction to a leaf, the junctions become one or the stub goes: in
-  both topologies alike, so their numbering stays the same and `reference` still tells what
-  overlaps. The final mesh is left to the caller, who builds it from `built`.
-*/
-template <typename K>
-Validity_repair_report repair_unexplained_self_intersections(Centerline_topology<K>& reference,
-                                                             Centerline_topology<K>& built,
-                                                             const Initial_mesh_parameters& parameters,
-                                                             std::size_t max_rounds)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  using Scratch = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
-  using face = Scratch::Face_index;
-  using vertex = Scratch::Vertex_index;
-  Validity_repair_report report;
-  std::map<std::pair<long, long>, bool> verdict;
-  for(std::size_t round = 0; round < max_rounds; ++round)
-  {
-    Scratch mesh;
-    auto labels = mesh.add_property_map<face, Tube_face_label>("f:tube_label").first;
-    auto origins = mesh.add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
-    ++report.rounds;
-    if(!make_initial_tube_mesh(built, mesh, parameters, labels, origins).ok()) return report;
-    Scratch tri;
-    std::vector<std::size_t> to_polygon;
-    triangulate_tube_mesh(mesh, tri, &to_polygon);
-    std::vector<std::pair<face, face>> pairs;
-    try
-    {
-      if(!PMP::does_self_intersect(tri)) { report.unexplained_pairs = 0; return report; }
-      PMP::self_intersections(tri, std::back_inserter(pairs));
-    }
-    catch(...) { return report; }
-    // Triangulation keeps the vertices, in order, and lists triangles polygon by polygon.
-    const std::vector<face> polygon(mesh.faces().begin(), mesh.faces().end());
-    const std::vector<vertex> vertex_of(mesh.vertices().begin(), mesh.vertices().end());
-    auto label_of = [&](face f) { return labels[polygon[to_polygon[std::size_t(f)]]]; };
-    const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
-    std::map<std::size_t, std::set<std::size_t>> doomed; // link -> chain indices to remove
-    std::set<std::size_t> contract;                       // sample-less links between junctions
-    auto branching = [&](std::size_t n) { return built.nodes[n].links.size() >= 2; };
-    // A link without cross-sections between two junctions, or from a junction to a leaf (a stub
-    // whose cap runs into the junction): the junctions become one, the stub goes.
-    auto bare_link = [&](std::size_t l) {
-      const auto& L = built.links[l];
-      return L.samples.empty() && !L.closes_cycle && branching(L.source) &&
-             (branching(L.target) || built.nodes[L.target].links.size() == 1);
-    };
-    report.unexplained_pairs = 0;
-    for(std::size_t i = 0; i < pairs.size(); ++i)
-    {
-      if(c.is_explained[i]) continue;
-      ++report.unexplained_pairs;
-      const Tube_face_label la = label_of(pairs[i].first), lb = label_of(pairs[i].second);
-      for(const Tube_face_label& x : {la, lb})
-        if(x.link >= 0 && bare_link(std::size_t(x.link))) contract.insert(std::size_t(x.link));
-      if(la.kind == Tube_face_kind::JUNCTION && lb.kind == Tube_face_kind::JUNCTION && la.node >= 0 && lb.node >= 0)
-        for(std::size_t l : built.nodes[std::size_t(la.node)].links)
-          if(bare_link(l) && (built.links[l].source == std::size_t(lb.node) || built.links[l].target == std::size_t(lb.node)))
-            contract.insert(l);
-      // A junction polyhedron meeting a link of its own: the link's nearest cross-section to
-      // the node goes, so the tube leaves the junction straighter and its ring stands further out.
-      for(const auto& xy : {std::make_pair(la, lb), std::make_pair(lb, la)})
-      {
-        if(xy.first.kind != Tube_face_kind::JUNCTION || xy.first.node < 0 || xy.second.link < 0) continue;
-        const auto& L = built.links[std::size_t(xy.second.link)];
-        if(L.samples.empty()) continue;
-        if(L.source == std::size_t(xy.first.node)) doomed[std::size_t(xy.second.link)].insert(1);
-        if(L.target == std::size_t(xy.first.node)) doomed[std::size_t(xy.second.link)].insert(L.samples.size());
-      }
-      for(face f : {pairs[i].first, pairs[i].second})
-        for(auto v : vertices_around_face(halfedge(f, tri), tri))
-        {
-          const Tube_vertex_origin& o = origins[vertex_of[std::size_t(v)]];
-          if(o.link == Tube_vertex_origin::none || o.sample == Tube_vertex_origin::none) continue;
-          // Interior cross-sections only: chain index 0 and size - 1 are the link's nodes; a face
-          // standing at a node gives up the cross-section next to it instead.
-          const std::size_t n = built.links[o.link].samples.size();
-          if(n == 0) continue;
-          doomed[o.link].insert(std::min(std::max<std::size_t>(o.sample, 1), n));
-        }
-    }
-    if(doomed.empty() && contract.empty()) return report;
-    for(const auto& d : doomed)
-    {
-      auto& samples = built.links[d.first].samples;
-      for(auto it = d.second.rbegin(); it != d.second.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
-      report.removed_samples += d.second.size();
-      report.links.insert(d.first);
-    }
-    if(!contract.empty())
-    {
-      // Link numbers change: what was said of links so far refers to the old numbering.
-      const std::vector<std::size_t> ls(contract.begin(), contract.end());
-      const Thinning_parameters unused;
-      Thinning_report ignored;
-      const std::size_t merged = Centerline_thinner<K>(built, unused, ignored).merge_link_targets(ls);
-      Centerline_thinner<K>(reference, unused, ignored).merge_link_targets(ls);
-      report.merged_nodes += merged;
-      report.links.clear();
-      verdict.clear();
-    }
-  }
-  return report;
-}
 
 } // namespace internal
 } // namespace CGAL_tubes

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_TUBE_MESHING_PARAMETERS_H
+#define CGAL_TUBES_TUBE_MESHING_PARAMETERS_H
+
+// Every knob of the pipeline, with its default, in one place: `make_tube_mesh()` without
+// parameters, the command line and the presets all start from `Tube_meshing_parameters()`.
+
+// @todo include the stages' parameter headers once they have their own (Thinning_parameters,
+// Initial_mesh_parameters, Refinement_parameters; coordinator switches at merge).
+#include <CGAL_tubes/initial_tube_mesh.h>
+#include <CGAL_tubes/refine_tube_mesh.h>
+#include <CGAL_tubes/thin_centerline.h>
+
+#include <cstddef>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL_tubes {
+
+/*!
+  \brief Every parameter of the pipeline, grouped by stage, at the values `make_tube_mesh()` and
+  the command line use by default.
+
+  Each named parameter of `make_tube_mesh()` overrides one member (see parameters.h);
+  `meshing_parameters(p)` seeds them all from `p`.
+*/
+struct Tube_meshing_parameters
+{
+  Thinning_parameters thinning;
+  Initial_mesh_parameters initial_mesh;
+  Refinement_parameters refinement;      ///< `refinement.iterations == 0` skips stage 2
+  /// Stage 2 pulls each vertex along its normal only (no tangential drift into creases).
+  bool external_force_normal_only = true;
+  /*!
+    Stage 2 fits the surface, not its vertices, to the ideal surface
+    (`Centerline_external_force::begin_iteration()`): on the furcation suite it lowers the mean
+    deviation by about a quarter where pinning the vertices on the surface gains almost nothing
+    (doc/benchmarks.md). false: each vertex is pulled to its closest point, lifted by
+    `initial_mesh.outward_offset`.
+  */
+  bool fit_surface = true;
+  /*!
+    The output's diagonals follow the ideal surface (`Ideal_surface_triangle_deviation`, see
+    `triangulate_tube_mesh()`) instead of the best shapes alone, and stage 2 fits those triangles
+    (`Centerline_external_force::set_near_surface_fit()`); the minimum angle stays that of the
+    shape-only triangulation. On the furcation suite, refined at the compact resolution, the mean
+    deviation halves and the largest drops from 0.42 to 0.25 radii: shape-only diagonals cross the
+    creases between neighbouring branches and bridge them (doc/benchmarks.md). Validity first:
+    where those triangles of the initial mesh intersect each other, or those of the result do and
+    the shape-only ones do not, the shape-only ones are used (`Tube_meshing_report::triangulation`).
+  */
+  bool triangulate_near_surface = true;
+  /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
+  bool compute_accuracy = true;
+  /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
+  /// itself although the input's tubes do not overlap there (0 turns the repair off).
+  std::size_t repair_rounds = 8;
+  std::size_t accuracy_samples = 20000;  ///< per direction
+  unsigned random_seed = 0;              ///< of the accuracy's surface samples
+  /// Called after each refinement iteration (progress display); may be empty.
+  std::function<void(const Refinement_iteration_stats&)> progress;
+
+  /// The pipeline's values where they differ from those of the stages used alone.
+  Tube_meshing_parameters()
+  {
+    // Compactness (paper 3.1): consecutive kept cross-sections at least one radius apart.
+    thinning.min_spacing_factor = 1.0;
+    // Furcations whose node spheres overlap become one junction (stage 1 needs a ring between two).
+    thinning.merge_close_furcations = 1.1;
+    // Stage 2 runs by default: at most 100 iterations, stopping at convergence (about 20 on the
+    // furcation suite; up to 81 on the random trees, where self-intersection checks restored a
+    // state and halved the steps).
+    refinement.iterations = 100;
+    // Measured on the furcation suite (doc/benchmarks.md): with the initial mesh already on the
+    // ideal surface, Delingette's internal force trades accuracy for smoothness at every weight
+    // tried (alpha 0.01 to 0.5), so the pipeline lets the data force lead; `alpha` adds it back.
+    refinement.alpha = 0.0;
+    // With the surface fit, whose step cannot overshoot on smooth modes: every fixture of the suite
+    // converges within 50 iterations at beta 0.5 and inertia 0.6 (gamma 0.4); at 0.3 / 0.65 three
+    // of them do not.
+    refinement.beta = 0.5;
+    refinement.gamma = 0.4;
+    // Triangle quality not worse than stage 1's (the refinement issue's acceptance).
+    refinement.keep_min_angle = true;
+  }
+};
+
+/*!
+  \brief Sets the resolution of `p` to a named preset, leaving every other member as it is:
+  "compact" (the default: 8-vertex rings, up to 12 on the thickest vessels, cross-sections at
+  least one radius apart; about the paper's polygon counts) or "fine" (24-vertex rings,
+  cross-sections at least half a radius apart: about 4 to 7 times the vertices; refined, a third
+  of the compact mean deviation on the furcation suite).
+  \throws std::invalid_argument for another name
+*/
+inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& name)
+{
+  const Tube_meshing_parameters defaults;
+  if(name == "compact")
+  {
+    p.initial_mesh.relative_chord_tolerance = defaults.initial_mesh.relative_chord_tolerance;
+    p.initial_mesh.absolute_chord_tolerance = defaults.initial_mesh.absolute_chord_tolerance;
+    p.thinning.min_spacing_factor = defaults.thinning.min_spacing_factor;
+    return;
+  }
+  if(name == "fine")
+  {
+    p.initial_mesh.relative_chord_tolerance = 0.0086; // m = ceil(pi / acos(1 - eps)) = 24
+    p.initial_mesh.absolute_chord_tolerance = 0;
+    p.thinning.min_spacing_factor = 0.5;
+    return;
+  }
+  throw std::invalid_argument("unknown resolution preset '" + name + "' (compact, fine)");
+}
+
+/*!
+  \brief Returns the default parameters at a named resolution preset (see `set_tube_resolution()`).
+  \throws std::invalid_argument for another name
+*/
+inline Tube_meshing_parameters tube_meshing_preset(const std::string& name)
+{
+  Tube_meshing_parameters p;
+  set_tube_resolution(p, name);
+  return p;
+}
+
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_TUBE_MESHING_PARAMETERS_H

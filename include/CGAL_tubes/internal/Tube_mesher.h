@@ -1,0 +1,587 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_TUBE_MESHER_H
+#define CGAL_TUBES_INTERNAL_TUBE_MESHER_H
+
+// The pipeline's worker (the façade is make_tube_mesh.h), one method per step, top-down:
+// thin (paper 3.1) -> repair and build the initial simplex mesh (3.2) -> refine (3.3) ->
+// validate with CGAL (DESIGN 6) -> triangulate the output -> measure against the ideal surface
+// (DESIGN 7) -> name crossing branches. It owns what several steps share: the one ideal surface
+// (built once, from the unthinned input), the one choice of the output triangulation, and the one
+// self-intersection result of the output.
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/External_force.h> // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/Tube_meshing_parameters.h>
+#include <CGAL_tubes/Tube_meshing_report.h>
+#include <CGAL_tubes/accuracy.h>              // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/initial_tube_mesh.h>     // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/internal/tube_kernels.h>
+#include <CGAL_tubes/internal/validity_repair.h>
+#include <CGAL_tubes/refine_tube_mesh.h>      // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/thin_centerline.h>       // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/triangulate_tube_mesh.h> // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/validation.h>            // @todo include the stage worker (coordinator switches at merge)
+
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/graph_traits.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+inline double elapsed_ms(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
+}
+
+/*
+  Meshes one centerline topology into `PolygonMesh` (the simplex mesh) and `TriangleMesh` (its
+  triangulation). `Kernel` is the computing kernel (a floating-point FT: `Computing_kernel`); the
+  façade converts other kernels before and after.
+*/
+template <typename Kernel, typename PolygonMesh, typename TriangleMesh>
+class Tube_mesher
+{
+public:
+  using Topology = Centerline_topology<Kernel>;
+  using clock = std::chrono::steady_clock;
+
+  Tube_mesher(const Topology& input, const Tube_meshing_parameters& parameters)
+    : input_(input), parameters(parameters)
+  {}
+
+  /// Runs every step; `face_labels` and `triangle_labels` are writable maps face -> `Tube_face_label`.
+  template <typename FaceLabelMap, typename TriangleLabelMap>
+  Tube_meshing_report run(PolygonMesh& mesh, TriangleMesh& triangles, FaceLabelMap face_labels,
+                          TriangleLabelMap triangle_labels)
+  {
+    start_ = clock::now();
+    describe_input();
+    if(report_.cycle_rank > 0) return refuse_cycles();
+    thin();
+    if(!build(mesh, face_labels)) return finish();
+    choose_output_triangulation(mesh);
+    refine(mesh);
+    auto t0 = clock::now();
+    validate(mesh);
+    triangulate(mesh, triangles, triangle_labels);
+    report_.timings_ms["validation"] = elapsed_ms(t0);
+    measure_accuracy(triangles);
+    conclude(mesh);
+    return finish();
+  }
+
+private:
+  using Check_kernel = typename Self_intersection_kernel<Kernel>::type;
+  /// The scratch meshes whose self-intersections are tested (filtered predicates, see the trait).
+  using Check_mesh = CGAL::Surface_mesh<typename Check_kernel::Point_3>;
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  using Label_map = typename boost::property_map<PolygonMesh, CGAL::dynamic_face_property_t<Tube_face_label>>::type;
+
+  // ---- the input --------------------------------------------------------------------------
+
+  void describe_input()
+  {
+    report_.trees = input_.trees.size();
+    report_.links = input_.links.size();
+    report_.samples = input_.number_of_samples();
+    report_.cycle_rank = input_.cycle_rank();
+  }
+
+  Tube_meshing_report refuse_cycles()
+  {
+    std::ostringstream os;
+    for(std::size_t l = 0; l < input_.links.size(); ++l)
+      if(input_.links[l].closes_cycle)
+      {
+        os << "the centerline graph has " << report_.cycle_rank << " independent cycle"
+           << (report_.cycle_rank > 1 ? "s" : "") << "; one closes at the link between samples "
+           << input_.nodes[input_.links[l].source].sample.vertex << " and "
+           << input_.nodes[input_.links[l].target].sample.vertex
+           << " (graph vertex indices); meshing graphs with cycles is not supported yet";
+        break;
+      }
+    report_.status = Tube_meshing_status::INVALID_INPUT;
+    report_.message = os.str();
+    return report_;
+  }
+
+  // ---- stage 0 (paper 3.1) ----------------------------------------------------------------
+
+  void thin()
+  {
+    const auto t0 = clock::now();
+    thinned_ = input_;
+    report_.thinning = thin_centerline(thinned_, parameters.thinning);
+    report_.timings_ms["thinning"] = elapsed_ms(t0);
+  }
+
+  // ---- stage 1 (paper 3.2) ----------------------------------------------------------------
+
+  template <typename FaceLabelMap>
+  bool build(PolygonMesh& mesh, FaceLabelMap face_labels)
+  {
+    const auto t0 = clock::now();
+    // Labels are kept internally too: crossing detection needs them whatever the caller passes.
+    // A reused mesh is cleared before they are attached (clearing drops a Surface_mesh's maps).
+    if(!is_empty(mesh)) clear(mesh);
+    labels_.emplace(get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh));
+    auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
+    build_ideal_surface();
+    const Topology& built = parameters.repair_rounds > 0 ? repair(t0) : thinned_;
+    report_.initial_mesh = make_initial_tube_mesh(built, mesh, initial_parameters_, *labels_, vertex_origins);
+    for(auto f : faces(mesh)) put(face_labels, f, get(*labels_, f));
+    report_.timings_ms["initial_mesh"] = elapsed_ms(t0);
+    if(report_.initial_mesh.ok()) return true;
+    report_construction_failure();
+    return false;
+  }
+
+  /// The ideal surface of the unthinned input: what junction creases are checked against, what
+  /// refinement pulls to and what accuracy is measured against.
+  void build_ideal_surface()
+  {
+    ideal_ = std::make_shared<const Ideal_tube_surface<Kernel>>(input_);
+    deviation_.emplace(*ideal_);
+    initial_parameters_ = parameters.initial_mesh;
+    if(!initial_parameters_.surface_reference)
+    {
+      auto ideal = ideal_;
+      initial_parameters_.surface_reference = [ideal](const std::array<double, 3>& p) {
+        const auto q = ideal->query(typename Kernel::Point_3(p[0], p[1], p[2]));
+        return CGAL::to_double(q.signed_distance) / std::max(1e-300, CGAL::to_double(q.local_radius));
+      };
+    }
+  }
+
+  void report_construction_failure()
+  {
+    report_.status = Tube_meshing_status::CONSTRUCTION_FAILED;
+    report_.message = "the initial mesh could not be built: " + report_.initial_mesh.error;
+    if(!report_.initial_mesh.overlapping_links.empty())
+    {
+      // Two branches leaving a node in exactly the same direction overlap: say so, by name.
+      report_.status = Tube_meshing_status::CROSSING_BRANCHES;
+      report_.crossing_links = report_.initial_mesh.overlapping_links;
+      report_.message = "branches of the input overlap in space: " + report_.initial_mesh.error;
+    }
+  }
+
+  // ---- validity repair (DESIGN 6), before the final build ---------------------------------
+
+  /*
+    Validity first: where the initial mesh of a tree intersects itself although the input's tubes
+    do not overlap there, remove the cross-sections those faces came from and build again. The
+    repair removes cross-sections from a copy only (`built_`): `thinned_` stays the reference for
+    what overlaps in the input (junction merges are applied to both, so their numbering agrees).
+    Returns the topology to build from.
+  */
+  const Topology& repair(clock::time_point t0)
+  {
+    // Kept only for the retry below (the repair edits both topologies).
+    Topology before_repair = initial_parameters_.snap_to_creases ? thinned_ : Topology();
+    built_ = thinned_;
+    report_.repair = repair_rounds(thinned_, built_, initial_parameters_);
+    // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
+    // repairs with them, the same repair without them is tried, and the one that intersects
+    // itself less (then removes fewer cross-sections) is kept.
+    if(initial_parameters_.snap_to_creases && (report_.repair.unexplained_pairs > 0 || repair_cost(report_.repair) > 0))
+      retry_without_creases(std::move(before_repair));
+    report_.timings_ms["repair"] = elapsed_ms(t0);
+    return built_;
+  }
+
+  static std::size_t repair_cost(const Validity_repair_report& r) { return r.removed_samples + r.merged_nodes; }
+
+  void retry_without_creases(Topology&& before_repair)
+  {
+    Initial_mesh_parameters off = initial_parameters_;
+    off.snap_to_creases = false;
+    Topology reference_off = before_repair, built_off = std::move(before_repair);
+    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, off);
+    if(r_off.unexplained_pairs < report_.repair.unexplained_pairs ||
+       (r_off.unexplained_pairs == report_.repair.unexplained_pairs && repair_cost(r_off) < repair_cost(report_.repair)))
+    {
+      thinned_ = std::move(reference_off);
+      built_ = std::move(built_off);
+      report_.repair = r_off;
+      initial_parameters_ = off;
+    }
+  }
+
+  /// What one round of the repair removes: cross-sections per link, and bare links to contract.
+  struct Repair_plan
+  {
+    std::map<std::size_t, std::set<std::size_t>> doomed; // link -> chain indices to remove
+    std::set<std::size_t> contract;                       // sample-less links between junctions
+    bool empty() const { return doomed.empty() && contract.empty(); }
+  };
+
+  /*
+    Builds the initial mesh of `built` into a scratch mesh, finds the triangle pairs that
+    intersect where `reference` has no overlap, and removes the interior cross-sections their
+    vertices came from; then again, at most `repair_rounds` times. Where the faces belong to a link
+    without cross-sections between two junctions, or to a stub from a junction to a leaf, the
+    junctions become one or the stub goes: in both topologies alike, so their numbering stays the
+    same and `reference` still tells what overlaps. The final mesh is built by `build()`.
+  */
+  Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p) const
+  {
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    using face = typename Check_mesh::Face_index;
+    using vertex = typename Check_mesh::Vertex_index;
+    Validity_repair_report report;
+    std::map<std::pair<long, long>, bool> verdict;
+    for(std::size_t round = 0; round < parameters.repair_rounds; ++round)
+    {
+      Check_mesh mesh;
+      auto labels = mesh.template add_property_map<face, Tube_face_label>("f:tube_label").first;
+      auto origins = mesh.template add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
+      ++report.rounds;
+      if(!make_initial_tube_mesh(built, mesh, p, labels, origins).ok()) return report;
+      Check_mesh tri;
+      std::vector<std::size_t> to_polygon;
+      triangulate_tube_mesh(mesh, tri, &to_polygon);
+      std::vector<std::pair<face, face>> pairs;
+      try
+      {
+        if(!PMP::does_self_intersect(tri)) { report.unexplained_pairs = 0; return report; }
+        PMP::self_intersections(tri, std::back_inserter(pairs));
+      }
+      catch(...) { return report; }
+      // Triangulation keeps the vertices, in order, and lists triangles polygon by polygon.
+      const std::vector<face> polygon(mesh.faces().begin(), mesh.faces().end());
+      const std::vector<vertex> vertex_of(mesh.vertices().begin(), mesh.vertices().end());
+      auto label_of = [&](face f) { return labels[polygon[to_polygon[std::size_t(f)]]]; };
+      auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
+      const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
+      const Repair_plan plan = plan_repair(built, tri, pairs, c, label_of, origin_of, report);
+      if(plan.empty()) return report;
+      apply_repair(plan, reference, built, report, verdict);
+    }
+    return report;
+  }
+
+  /// Which cross-sections and bare links the unexplained pairs of one round blame.
+  template <typename Pairs, typename LabelOf, typename OriginOf>
+  static Repair_plan plan_repair(const Topology& built, const Check_mesh& tri, const Pairs& pairs,
+                                 const Intersection_classification& c, LabelOf label_of, OriginOf origin_of,
+                                 Validity_repair_report& report)
+  {
+    Repair_plan plan;
+    auto branching = [&](std::size_t n) { return built.nodes[n].links.size() >= 2; };
+    // A link without cross-sections between two junctions, or from a junction to a leaf (a stub
+    // whose cap runs into the junction): the junctions become one, the stub goes.
+    auto bare_link = [&](std::size_t l) {
+      const auto& L = built.links[l];
+      return L.samples.empty() && !L.closes_cycle && branching(L.source) &&
+             (branching(L.target) || built.nodes[L.target].links.size() == 1);
+    };
+    report.unexplained_pairs = 0;
+    for(std::size_t i = 0; i < pairs.size(); ++i)
+    {
+      if(c.is_explained[i]) continue;
+      ++report.unexplained_pairs;
+      const Tube_face_label la = label_of(pairs[i].first), lb = label_of(pairs[i].second);
+      for(const Tube_face_label& x : {la, lb})
+        if(x.link >= 0 && bare_link(std::size_t(x.link))) plan.contract.insert(std::size_t(x.link));
+      if(la.kind == Tube_face_kind::JUNCTION && lb.kind == Tube_face_kind::JUNCTION && la.node >= 0 && lb.node >= 0)
+        for(std::size_t l : built.nodes[std::size_t(la.node)].links)
+          if(bare_link(l) && (built.links[l].source == std::size_t(lb.node) || built.links[l].target == std::size_t(lb.node)))
+            plan.contract.insert(l);
+      // A junction polyhedron meeting a link of its own: the link's nearest cross-section to
+      // the node goes, so the tube leaves the junction straighter and its ring stands further out.
+      for(const auto& xy : {std::make_pair(la, lb), std::make_pair(lb, la)})
+      {
+        if(xy.first.kind != Tube_face_kind::JUNCTION || xy.first.node < 0 || xy.second.link < 0) continue;
+        const auto& L = built.links[std::size_t(xy.second.link)];
+        if(L.samples.empty()) continue;
+        if(L.source == std::size_t(xy.first.node)) plan.doomed[std::size_t(xy.second.link)].insert(1);
+        if(L.target == std::size_t(xy.first.node)) plan.doomed[std::size_t(xy.second.link)].insert(L.samples.size());
+      }
+      for(auto f : {pairs[i].first, pairs[i].second})
+        for(auto v : vertices_around_face(halfedge(f, tri), tri))
+        {
+          const Tube_vertex_origin& o = origin_of(v);
+          if(o.link == Tube_vertex_origin::none || o.sample == Tube_vertex_origin::none) continue;
+          // Interior cross-sections only: chain index 0 and size - 1 are the link's nodes; a face
+          // standing at a node gives up the cross-section next to it instead.
+          const std::size_t n = built.links[o.link].samples.size();
+          if(n == 0) continue;
+          plan.doomed[o.link].insert(std::min(std::max<std::size_t>(o.sample, 1), n));
+        }
+    }
+    return plan;
+  }
+
+  static void apply_repair(const Repair_plan& plan, Topology& reference, Topology& built,
+                           Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict)
+  {
+    for(const auto& d : plan.doomed)
+    {
+      auto& samples = built.links[d.first].samples;
+      for(auto it = d.second.rbegin(); it != d.second.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
+      report.removed_samples += d.second.size();
+      report.links.insert(d.first);
+    }
+    if(plan.contract.empty()) return;
+    // Link numbers change: what was said of links so far refers to the old numbering.
+    const std::vector<std::size_t> ls(plan.contract.begin(), plan.contract.end());
+    const Thinning_parameters unused;
+    Thinning_report ignored;
+    const std::size_t merged = Centerline_thinner<Kernel>(built, unused, ignored).merge_link_targets(ls);
+    Centerline_thinner<Kernel>(reference, unused, ignored).merge_link_targets(ls);
+    report.merged_nodes += merged;
+    report.links.clear();
+    verdict.clear();
+  }
+
+  // ---- the output triangulation: one choice, three places decide it ----------------------
+
+  /// Triangulates as the output is triangulated: near the ideal surface or for the best shapes.
+  template <typename Out>
+  bool triangulate_as_output(const PolygonMesh& in, Out& out, std::vector<std::size_t>* t2p) const
+  {
+    return near_surface_ ? triangulate_tube_mesh(in, out, *deviation_, t2p) : triangulate_tube_mesh(in, out, t2p);
+  }
+
+  /*
+    Diagonals near the surface only where they keep the initial mesh free of self-intersections
+    (at junctions of the fine preset they can reach a neighbouring sheet): otherwise stage 2 would
+    refuse to move a mesh whose shape-only triangles are fine, and should not fit triangles that
+    will not be output.
+  */
+  void choose_output_triangulation(const PolygonMesh& mesh)
+  {
+    near_surface_ = parameters.triangulate_near_surface;
+    if(!near_surface_) return;
+    Check_mesh check;
+    near_surface_ = triangulate_tube_mesh(mesh, check, *deviation_) &&
+                    !CGAL::Polygon_mesh_processing::does_self_intersect(check);
+  }
+
+  // ---- stage 2 (paper 3.3) ----------------------------------------------------------------
+
+  void refine(PolygonMesh& mesh)
+  {
+    auto t0 = clock::now();
+    if(parameters.refinement.iterations > 0)
+    {
+      // What refinement is judged against (its minimum angle comes with the refinement's report).
+      if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
+      refine_with_centerline_force(mesh, t0);
+    }
+    report_.timings_ms["refinement"] = elapsed_ms(t0);
+  }
+
+  void measure_initial_accuracy(const PolygonMesh& mesh)
+  {
+    TriangleMesh tm;
+    triangulate_as_output(mesh, tm, nullptr);
+    report_.initial_accuracy = compute_tube_accuracy(tm, *ideal_, parameters.accuracy_samples, parameters.random_seed);
+    report_.has_initial_accuracy = true;
+  }
+
+  // The stage-2 block of the pipeline, kept as it was (the names it uses are bound to the
+  // worker's members): the stage-2 worker may change it.
+  void refine_with_centerline_force(PolygonMesh& mesh, clock::time_point& t0)
+  {
+    const std::shared_ptr<const Ideal_tube_surface<Kernel>>& ideal = ideal_;
+    const bool near_surface = near_surface_;
+    Tube_meshing_report& report = report_;
+    t0 = clock::now();
+    Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
+    force.set_offset(parameters.initial_mesh.outward_offset);
+    force.set_surface_fit(parameters.fit_surface);
+    if(near_surface) force.set_near_surface_fit(5, 15);
+    auto visitor = [&](const Refinement_iteration_stats& s) {
+      if(parameters.progress) parameters.progress(s);
+      return true;
+    };
+    report.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
+    report.initial_min_triangle_angle = report.refinement.initial_min_angle;
+    report.refined = true;
+  }
+
+  // ---- validation (DESIGN 6): CGAL's checks, on every output ------------------------------
+
+  /*
+    Validity first: the triangles that are output are the ones validated; where the diagonals
+    near the surface make them intersect and the shape-only ones do not, the latter are output.
+    @todo validate_tube_mesh() computes its own self-intersections; once it can take (or return)
+    the triangle pairs, `output_self_intersections()` would be computed once for both.
+  */
+  void validate(const PolygonMesh& mesh)
+  {
+    const std::size_t trees = input_.trees.size();
+    if(near_surface_)
+    {
+      report_.validation = validate_tube_mesh(mesh, trees, *deviation_);
+      if(!report_.validation.valid())
+      {
+        Tube_mesh_validation shape = validate_tube_mesh(mesh, trees);
+        if(shape.valid())
+        {
+          report_.validation = std::move(shape);
+          near_surface_ = false;
+        }
+      }
+    }
+    else
+      report_.validation = validate_tube_mesh(mesh, trees);
+    report_.triangulation = near_surface_ ? "near_surface" : "shape";
+  }
+
+  template <typename TriangleLabelMap>
+  void triangulate(const PolygonMesh& mesh, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    std::vector<std::size_t> triangle_to_polygon;
+    if(!is_empty(triangles)) clear(triangles); // clearing a Surface_mesh drops its property maps
+    triangulate_as_output(mesh, triangles, &triangle_to_polygon);
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    std::size_t i = 0;
+    for(auto f : faces(triangles)) put(triangle_labels, f, get(*labels_, polygon[triangle_to_polygon[i++]]));
+    report_.vertices = num_vertices(mesh);
+    report_.edges = num_edges(mesh);
+    report_.faces = num_faces(mesh);
+    report_.triangles = num_faces(triangles);
+  }
+
+  static std::vector<face_descriptor> polygons(const PolygonMesh& mesh)
+  {
+    std::vector<face_descriptor> polygon;
+    for(auto f : faces(mesh)) polygon.push_back(f);
+    return polygon;
+  }
+
+  // ---- accuracy against the ideal surface (DESIGN 7) --------------------------------------
+
+  void measure_accuracy(const TriangleMesh& triangles)
+  {
+    if(!parameters.compute_accuracy) return;
+    const auto t0 = clock::now();
+    report_.accuracy = compute_tube_accuracy(triangles, *ideal_, parameters.accuracy_samples, parameters.random_seed);
+    report_.has_accuracy = true;
+    report_.timings_ms["accuracy"] = elapsed_ms(t0);
+  }
+
+  // ---- the verdict, and crossing branches (DESIGN 6) --------------------------------------
+
+  void conclude(const PolygonMesh& mesh)
+  {
+    if(report_.validation.valid())
+    {
+      report_.status = Tube_meshing_status::SUCCESS;
+      report_.message = "valid: closed, manifold, genus 0 per tree, no self-intersection, outward";
+      if(report_.repair.removed_samples > 0 || report_.repair.merged_nodes > 0)
+        report_.message += " (after removing " + std::to_string(report_.repair.removed_samples) +
+                           " cross-sections and merging " + std::to_string(report_.repair.merged_nodes) +
+                           " nodes where the construction intersected itself)";
+      return;
+    }
+    report_.status = Tube_meshing_status::VALIDATION_FAILED;
+    report_.message = "validation failed";
+    if(!report_.validation.self_intersection.passed) classify_crossings(mesh);
+  }
+
+  /// Every intersecting pair of triangles of the output, with the polygon of each triangle.
+  struct Self_intersections
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> triangle_pairs;
+    std::vector<std::size_t> triangle_to_polygon;
+  };
+
+  /// The self-intersections of the output triangulation, computed once (on a scratch copy with
+  /// filtered predicates: `Self_intersection_kernel`).
+  const Self_intersections& output_self_intersections(const PolygonMesh& mesh)
+  {
+    if(self_intersections_) return *self_intersections_;
+    using tri_face = typename Check_mesh::Face_index;
+    Self_intersections out;
+    Check_mesh tri;
+    triangulate_as_output(mesh, tri, &out.triangle_to_polygon);
+    std::vector<std::pair<tri_face, tri_face>> pairs;
+    try
+    {
+      CGAL::Polygon_mesh_processing::self_intersections(tri, std::back_inserter(pairs));
+    }
+    catch(...) { pairs.clear(); }
+    for(const auto& p : pairs) out.triangle_pairs.emplace_back(std::size_t(p.first), std::size_t(p.second));
+    self_intersections_.emplace(std::move(out));
+    return *self_intersections_;
+  }
+
+  /*
+    Where the mesh self-intersects, look whether the input's own tubes overlap there (two branches
+    crossing, siblings running into each other beyond their junction, a branch folding back onto
+    itself). Such inputs have no intersection-free tube mesh without a union step; the report
+    names the branches instead of just failing.
+  */
+  void classify_crossings(const PolygonMesh& mesh)
+  {
+    const Self_intersections& si = output_self_intersections(mesh);
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
+    report_.crossing_links.assign(c.crossing.begin(), c.crossing.end());
+    if(report_.crossing_links.empty()) return;
+    const std::size_t pairs = si.triangle_pairs.size(), explained = c.explained;
+    report_.status = Tube_meshing_status::CROSSING_BRANCHES;
+    std::ostringstream os;
+    os << "branches of the input overlap in space (" << report_.crossing_links.size() << " pair"
+       << (report_.crossing_links.size() > 1 ? "s" : "") << " of links, first: " << report_.crossing_links[0].first
+       << " and " << report_.crossing_links[0].second << "); " << explained << " of the " << pairs
+       << " intersecting triangle pairs lie there. A tube mesh of such an input cannot be intersection-free"
+          " without a union of the overlapping parts";
+    if(explained < pairs)
+      os << "; the other " << pairs - explained
+         << " pairs are where the construction itself failed (see repair.unexplained_pairs)";
+    report_.message = os.str();
+  }
+
+  Tube_meshing_report finish()
+  {
+    report_.timings_ms["total"] = elapsed_ms(start_);
+    return report_;
+  }
+
+  const Topology& input_;
+  const Tube_meshing_parameters& parameters;
+  clock::time_point start_;
+  Tube_meshing_report report_;
+  Topology thinned_;                 ///< after stage 0; the reference for what overlaps in the input
+  Topology built_;                   ///< the repaired copy the mesh is built from (with the repair on)
+  Initial_mesh_parameters initial_parameters_;
+  std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
+  std::optional<Ideal_surface_triangle_deviation<Kernel>> deviation_;
+  bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
+  std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
+  std::optional<Self_intersections> self_intersections_;
+};
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_TUBE_MESHER_H

@@ -1,0 +1,40 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+// The named parameters of CGAL_tubes that CGAL does not have, as
+// CGAL_TUBES_add_named_parameter(tag type, tag value, function name), the way CGAL lists its own in
+// <CGAL/STL_Extension/internal/parameters_interface.h>. No include guard: parameters.h includes
+// this list several times with different definitions of the macro. Each parameter is documented,
+// with its default, in parameters.h (and, for the method's knobs, next to the member of
+// `Tube_meshing_parameters` it overrides).
+
+// The centerline graph.
+CGAL_TUBES_add_named_parameter(vertex_radius_map_t, vertex_radius_map, vertex_radius_map)
+CGAL_TUBES_add_named_parameter(roots_t, roots, roots)
+
+// The outputs.
+CGAL_TUBES_add_named_parameter(triangle_patch_t, triangle_patch, triangle_patch_map)
+
+// Every knob at once (what the command line and the presets use).
+CGAL_TUBES_add_named_parameter(meshing_parameters_t, meshing_parameters, meshing_parameters)
+CGAL_TUBES_add_named_parameter(resolution_t, resolution, resolution)
+
+// Stage 0 (paper 3.1).
+CGAL_TUBES_add_named_parameter(influence_factor_t, influence_factor, influence_factor)
+
+// Stage 1 (paper 3.2).
+CGAL_TUBES_add_named_parameter(ring_tolerance_t, ring_tolerance, ring_tolerance)
+CGAL_TUBES_add_named_parameter(snap_to_creases_t, snap_to_creases, snap_to_creases)
+CGAL_TUBES_add_named_parameter(repair_rounds_t, repair_rounds, repair_rounds)
+
+// Stage 2 (paper 3.3).
+CGAL_TUBES_add_named_parameter(alpha_t, alpha, alpha)
+CGAL_TUBES_add_named_parameter(beta_t, beta, beta)
+CGAL_TUBES_add_named_parameter(gamma_t, gamma, gamma)
+CGAL_TUBES_add_named_parameter(rigidity_t, rigidity, rigidity)
+CGAL_TUBES_add_named_parameter(fit_surface_t, fit_surface, fit_surface)
+
+// The output triangulation and the figures.
+CGAL_TUBES_add_named_parameter(triangulate_near_surface_t, triangulate_near_surface, triangulate_near_surface)
+CGAL_TUBES_add_named_parameter(compute_accuracy_t, compute_accuracy, compute_accuracy)
+CGAL_TUBES_add_named_parameter(accuracy_samples_t, accuracy_samples, accuracy_samples)
