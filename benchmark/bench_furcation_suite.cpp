@@ -5,7 +5,8 @@
 // command line. Prints one tab-separated line per input under a header line; lines starting with
 // '#' are comments. Usage: [--repeat=N] [--iterations=N] [--resolution=compact|fine] [files...]
 // Default parameters (`tube_meshing_preset`) with `--iterations` refinement iterations at most
-// (default 0: stage 1 only; the command line's default is 50). With refinement the line also
+// (default 0 here: stage 1 only, as the tables of doc/benchmarks.md; the library's and the command
+// line's default is 100). With refinement the line also
 // holds the accuracy before it, its iterations and convergence, and the minimum triangle angle
 // before and after it.
 // Each input is meshed N times (default 3) and every time is the minimum over the N runs, since
@@ -61,7 +62,7 @@ void run(const std::string& name, const CGAL_tubes::Centerline_input<K>& in, int
     for(int i = 0; i < repeat; ++i)
     {
       Mesh simplex, triangles;
-      r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, parameters);
+      r = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, CGAL_tubes::parameters::meshing_parameters(parameters));
       for(std::size_t k = 0; k < keys.size(); ++k) best[k] = std::min(best[k], timing(r, keys[k]));
     }
     const auto& a = r.accuracy;

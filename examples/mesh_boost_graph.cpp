@@ -45,13 +45,14 @@ int main(int argc, char** argv)
     }
   }
   const auto index = get(boost::vertex_index, g);
-  const auto points = boost::make_iterator_property_map(point.begin(), index);
-  const auto topology =
-    CGAL_tubes::make_centerline_topology(g, points, boost::make_iterator_property_map(radius.begin(), index));
+  namespace params = CGAL_tubes::parameters;
   // Any MutableFaceGraph works, e.g. CGAL::Surface_mesh<K::Point_3> for both meshes.
   CGAL::Polyhedron_3<K> simplex, triangles;
-  const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
-  std::cout << boost::num_vertices(g) << " samples, " << topology.links.size() << " links, "
+  const auto report = CGAL_tubes::make_tube_mesh(
+    g, simplex, triangles,
+    params::vertex_point_map(boost::make_iterator_property_map(point.begin(), index))
+      .vertex_radius_map(boost::make_iterator_property_map(radius.begin(), index)));
+  std::cout << boost::num_vertices(g) << " samples, " << report.links << " links, "
             << report.thinning.samples_after << " kept cross-sections\n"
             << "simplex mesh: " << report.vertices << " vertices, " << report.faces << " faces; "
             << report.triangles << " triangles; " << CGAL_tubes::to_string(report.status) << "\n";

@@ -38,10 +38,8 @@ int main(int argc, char** argv)
   {
     const auto in = CGAL_tubes::IO::read_centerline<K>(input);
     for(const auto& w : in.warnings) std::cerr << input << ": warning: " << w << "\n";
-    const auto topology = CGAL_tubes::make_centerline_topology(
-      in.graph, CGAL_tubes::centerline_point_map(in.graph), CGAL_tubes::centerline_radius_map(in.graph), in.roots);
-    Mesh simplex, triangles;
-    const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
+    Mesh simplex;
+    const auto report = CGAL_tubes::make_tube_mesh(in.graph, simplex, CGAL_tubes::parameters::roots(in.roots));
     std::cout << input << ": " << report.samples << " samples, " << report.links << " links\n"
               << report.validation.summary() << "status: " << CGAL_tubes::to_string(report.status) << "\n";
     if(!report.valid()) return 1;

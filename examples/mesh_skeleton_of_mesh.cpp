@@ -49,11 +49,11 @@ int main(int argc, char** argv)
         if(radii[target(e, skeleton)] > 0) { sum += radii[target(e, skeleton)]; ++n; }
       if(radii[s] == 0 && n > 0) radii[s] = sum / n;
     }
-  const auto topology =
-    CGAL_tubes::make_centerline_topology(skeleton, get(&Skeleton::vertex_property_type::point, skeleton), radii);
-  const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles);
+  const auto report = CGAL_tubes::make_tube_mesh(
+    skeleton, simplex, triangles,
+    CGAL_tubes::parameters::vertex_point_map(get(&Skeleton::vertex_property_type::point, skeleton)).vertex_radius_map(radii));
   std::cout << num_vertices(input) << " input vertices, skeleton: " << num_vertices(skeleton) << " vertices, "
-            << topology.links.size() << " links\n" << report.validation.summary()
+            << report.links << " links\n" << report.validation.summary()
             << "status: " << CGAL_tubes::to_string(report.status) << ": " << report.message << "\n";
   return report.valid() ? 0 : 1;
 }

@@ -23,7 +23,7 @@ for side in old new; do
   dir=$old; [ $side = new ] && dir=$new
   if [ -f "$dir/CMakeCache.txt" ]; then
     cmake --build "$dir" --target regression_meshes > /dev/null
-    "$dir/benchmark/regression_meshes" "$out/$side" "${args[@]}" > "$out/$side.log"
+    "$dir/bin/regression_meshes" "$out/$side" "${args[@]}" > "$out/$side.log"
   else
     ln -s "$(cd "$dir" && pwd)" "$out/$side"
   fi

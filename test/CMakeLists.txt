@@ -23,7 +23,7 @@ function(cgal_tubes_add_test name)
 endfunction()
 
 foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_thinning test_initial_mesh
-                 test_validation test_refinement test_writers test_cli)
+                 test_validation test_refinement test_writers test_cli test_pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     cgal_tubes_add_test(${t})
   endif()
@@ -36,4 +36,10 @@ add_test(NAME install_and_consume
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DCMAKE_COMMAND_PATH=${CMAKE_COMMAND}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+# The README's minimal example is run against the command line.
+if(TARGET test_pipeline AND TARGET example_minimal_tube_mesh)
+  target_compile_definitions(test_pipeline PRIVATE CGAL_TUBES_MINIMAL_EXAMPLE="$<TARGET_FILE:example_minimal_tube_mesh>")
+  add_dependencies(test_pipeline example_minimal_tube_mesh)
+endif()
+
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)

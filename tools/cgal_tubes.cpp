@@ -75,12 +75,8 @@ struct Arguments
 {
   std::string command, input, output, report;
   CGAL_tubes::IO::Read_options read;
-  CGAL_tubes::Tube_meshing_parameters mesh;
+  CGAL_tubes::Tube_meshing_parameters mesh; // the library's defaults, which the options override
   bool triangulate = false, keep_invalid = false, ascii = false, quiet = false;
-  // The command line runs both stages by default (the library leaves stage 2 opt-in): at most 100
-  // iterations, stopping at convergence (about 20 on the furcation suite; up to 81 on the random
-  // trees, where self-intersection checks restored a state and halved the steps).
-  Arguments() { mesh.refinement.iterations = 100; }
 };
 
 double number(const std::string& flag, const std::string& value)
@@ -249,8 +245,6 @@ int mesh(const Arguments& a)
   const double read_ms = ms(start);
   if(!a.quiet) for(const auto& w : in.warnings) std::cerr << a.input << ": warning: " << w << "\n";
   const auto& g = in.graph;
-  const auto topology = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
-                                                             CGAL_tubes::centerline_radius_map(g), in.roots);
   Mesh simplex, triangles;
   auto labels = simplex.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
   auto tri_labels = triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
@@ -261,12 +255,17 @@ int mesh(const Arguments& a)
         std::cerr << "refinement: iteration " << s.iteration << "/" << p.refinement.iterations
                   << ", max displacement " << s.max_displacement << "\n";
     };
-  CGAL_tubes::Tube_meshing_report report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p, labels, tri_labels);
+  namespace params = CGAL_tubes::parameters;
+  CGAL_tubes::Tube_meshing_report report = CGAL_tubes::make_tube_mesh(
+    g, simplex, triangles,
+    params::meshing_parameters(p).roots(in.roots).face_patch_map(labels).triangle_patch_map(tri_labels));
   report.timings_ms["read"] = read_ms;
 
   // For a graph with cycles, name the samples with the file's own ids.
   if(report.status == CGAL_tubes::Tube_meshing_status::INVALID_INPUT)
   {
+    const auto topology = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                               CGAL_tubes::centerline_radius_map(g), in.roots);
     for(std::size_t l = 0; l < topology.links.size(); ++l)
       if(topology.links[l].closes_cycle)
       {

@@ -89,11 +89,13 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   return p;
 }
 
+/// What a graph other than `Centerline_graph` has as its default point and radius maps: none.
+struct No_default_map {};
+
 /// The maps of our own `Centerline_graph`, the default `vertex_point_map` / `vertex_radius_map`.
 template <typename Graph>
 struct Default_centerline_maps
 {
-  struct No_default_map {}; // another graph must pass both maps
   static No_default_map points(const Graph&) { return {}; }
   static No_default_map radii(const Graph&) { return {}; }
 };
@@ -113,8 +115,8 @@ auto centerline_topology_from(const CenterlineGraph& g, const NP& np)
   using Defaults = Default_centerline_maps<CenterlineGraph>;
   const auto points = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), Defaults::points(g));
   const auto radii = choose_parameter(get_parameter(np, internal_np::vertex_radius_map), Defaults::radii(g));
-  static_assert(!std::is_same<std::decay_t<decltype(points)>, typename Defaults::No_default_map>::value &&
-                  !std::is_same<std::decay_t<decltype(radii)>, typename Defaults::No_default_map>::value,
+  static_assert(!std::is_same<std::decay_t<decltype(points)>, No_default_map>::value &&
+                  !std::is_same<std::decay_t<decltype(radii)>, No_default_map>::value,
                 "make_tube_mesh: pass vertex_point_map(...) and vertex_radius_map(...) for a graph other than "
                 "CGAL_tubes::Centerline_graph");
   using Point_3 = typename boost::property_traits<std::decay_t<decltype(points)>>::value_type;

@@ -1,0 +1,243 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// make_tube_mesh(): the named parameters (ours chained with CGAL's), the kernels and mesh types it
+// accepts, and the README's minimal example against the command line.
+
+#include "fixtures.h"
+
+#include <CGAL_tubes/make_tube_mesh.h>
+#include <CGAL_tubes/parameters.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace params = CGAL_tubes::parameters;
+namespace np = CGAL_tubes::internal_np;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using SC = CGAL::Simple_cartesian<double>;
+using Epick_SM = CGAL::Surface_mesh<Epick::Point_3>;
+
+} // namespace
+
+TEST_CASE("a chain mixes CGAL's named parameters and ours, and get_parameter finds each", "[parameters]")
+{
+  const auto chain = params::alpha(0.25).number_of_iterations(7).beta(0.5).random_seed(3u).geom_traits(Epick())
+                       .resolution(std::string("fine")).vertex_point_map(1);
+  CHECK(params::get_parameter(chain, np::alpha) == 0.25);
+  CHECK(params::get_parameter(chain, CGAL::internal_np::number_of_iterations) == 7);
+  CHECK(params::get_parameter(chain, np::beta) == 0.5);
+  CHECK(params::get_parameter(chain, CGAL::internal_np::random_seed) == 3u);
+  CHECK(params::get_parameter(chain, CGAL::internal_np::vertex_point) == 1);
+  CHECK(params::get_parameter(chain, np::resolution) == "fine");
+  STATIC_REQUIRE(params::is_default_parameter<decltype(chain), np::gamma_t>::value);
+  CHECK(params::choose_parameter(params::get_parameter(chain, np::gamma), 0.4) == 0.4);
+  // CGAL's own chains are read the same way.
+  CHECK(params::get_parameter(CGAL::parameters::number_of_iterations(3), CGAL::internal_np::number_of_iterations) == 3);
+}
+
+TEST_CASE("defaults are Tube_meshing_parameters(); meshing_parameters seeds, each knob overrides", "[parameters]")
+{
+  using CGAL_tubes::internal::tube_meshing_parameters_from;
+  const CGAL_tubes::Tube_meshing_parameters defaults;
+  CHECK(defaults.refinement.iterations == 100); // stage 2 runs by default, as on the command line
+  CHECK(defaults.refinement.alpha == 0.0);
+  CHECK(defaults.refinement.beta == 0.5);
+  CHECK(defaults.refinement.gamma == 0.4);
+  CHECK(defaults.refinement.keep_min_angle);
+  const auto d = tube_meshing_parameters_from(params::default_values());
+  CHECK(d.refinement.iterations == defaults.refinement.iterations);
+  CHECK(d.initial_mesh.relative_chord_tolerance == defaults.initial_mesh.relative_chord_tolerance);
+
+  CGAL_tubes::Tube_meshing_parameters seed;
+  seed.refinement.iterations = 12;
+  seed.repair_rounds = 2;
+  const auto p = tube_meshing_parameters_from(params::meshing_parameters(seed).alpha(0.3).resolution("fine"));
+  CHECK(p.refinement.iterations == 12);
+  CHECK(p.repair_rounds == 2);
+  CHECK(p.refinement.alpha == 0.3);
+  CHECK(p.initial_mesh.relative_chord_tolerance == CGAL_tubes::tube_meshing_preset("fine").initial_mesh.relative_chord_tolerance);
+  CHECK(tube_meshing_parameters_from(params::number_of_iterations(0)).refinement.iterations == 0);
+}
+
+TEST_CASE("every documented named parameter compiles once and is honoured", "[parameters][make_tube_mesh]")
+{
+  const auto in = fixtures::make<Epick>("y_symmetric");
+  Epick_SM mesh, triangles;
+  auto labels = mesh.add_property_map<Epick_SM::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  auto triangle_labels = triangles.add_property_map<Epick_SM::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  std::size_t visited = 0;
+  auto count = [&visited](const CGAL_tubes::Refinement_iteration_stats&) { ++visited; };
+  const auto report = CGAL_tubes::make_tube_mesh(
+    in.graph, mesh, triangles,
+    params::vertex_point_map(CGAL_tubes::centerline_point_map(in.graph))
+      .vertex_radius_map(CGAL_tubes::centerline_radius_map(in.graph))
+      .vertex_normal_map(CGAL_tubes::centerline_normal_map(in.graph))
+      .roots(in.roots)
+      .geom_traits(Epick())
+      .face_patch_map(labels)
+      .triangle_patch_map(triangle_labels)
+      .visitor(count)
+      .meshing_parameters(CGAL_tubes::Tube_meshing_parameters())
+      .resolution("compact")
+      .influence_factor(1.0)
+      .ring_tolerance(0.077)
+      .snap_to_creases(true)
+      .repair_rounds(8)
+      .number_of_iterations(3)
+      .alpha(0.0)
+      .beta(0.5)
+      .gamma(0.4)
+      .rigidity(1)
+      .fit_surface(true)
+      .triangulate_near_surface(true)
+      .compute_accuracy(true)
+      .accuracy_samples(500)
+      .random_seed(1u));
+  REQUIRE(report.valid());
+  CHECK(report.refined);
+  CHECK(report.refinement.iterations <= 3);
+  CHECK(visited == report.refinement.iterations);
+  CHECK(report.has_accuracy);
+  CHECK(report.accuracy.ideal_to_mesh_rel.samples == 500);
+  std::size_t junction_faces = 0, junction_triangles = 0;
+  for(auto f : faces(mesh)) junction_faces += labels[f].kind == CGAL_tubes::Tube_face_kind::JUNCTION;
+  for(auto f : faces(triangles)) junction_triangles += triangle_labels[f].kind == CGAL_tubes::Tube_face_kind::JUNCTION;
+  CHECK(junction_faces > 0);
+  CHECK(junction_triangles > 0);
+
+  SECTION("number_of_iterations(0) skips stage 2, compute_accuracy(false) the measurement")
+  {
+    Epick_SM m;
+    const auto r = CGAL_tubes::make_tube_mesh(in.graph, m, params::number_of_iterations(0).compute_accuracy(false));
+    CHECK(r.valid());
+    CHECK(!r.refined);
+    CHECK(!r.has_accuracy);
+  }
+}
+
+TEST_CASE("the library's defaults are those of Tube_meshing_parameters(), in every form", "[make_tube_mesh]")
+{
+  const auto in = fixtures::make<Epick>("t_junction");
+  const auto topology = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
+                                                             CGAL_tubes::centerline_radius_map(in.graph), in.roots);
+  Epick_SM a, b, ta, tb;
+  const auto ra = CGAL_tubes::make_tube_mesh(in.graph, a, ta, params::roots(in.roots));
+  const auto rb = CGAL_tubes::make_tube_mesh(topology, b, tb, CGAL_tubes::Tube_meshing_parameters());
+  CHECK(ra.refined);
+  CHECK(ra.refinement.iterations == rb.refinement.iterations);
+  REQUIRE(a.number_of_vertices() == b.number_of_vertices());
+  bool same = true;
+  for(std::size_t i = 0; i < a.number_of_vertices(); ++i)
+    same = same && a.point(Epick_SM::Vertex_index(i)) == b.point(Epick_SM::Vertex_index(i));
+  CHECK(same);
+}
+
+namespace {
+
+template <typename K, template <typename> class Mesh_of>
+struct Configuration
+{
+  using Kernel = K;
+  using Mesh = Mesh_of<K>;
+};
+template <typename K> using Surface_mesh_of = CGAL::Surface_mesh<typename K::Point_3>;
+template <typename K> using Polyhedron_of = CGAL::Polyhedron_3<K>;
+
+template <typename Mesh>
+long long euler_characteristic(const Mesh& m)
+{
+  return (long long)num_vertices(m) - (long long)num_edges(m) + (long long)num_faces(m);
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("make_tube_mesh works with Epick, Epeck, Simple_cartesian and Surface_mesh, Polyhedron_3",
+                   "[make_tube_mesh][kernels]", (Configuration<Epick, Surface_mesh_of>),
+                   (Configuration<Epick, Polyhedron_of>), (Configuration<Epeck, Surface_mesh_of>),
+                   (Configuration<Epeck, Polyhedron_of>), (Configuration<SC, Surface_mesh_of>),
+                   (Configuration<SC, Polyhedron_of>))
+{
+  using K = typename TestType::Kernel;
+  using Mesh = typename TestType::Mesh;
+  const auto in = fixtures::make<K>("y_symmetric");
+  Mesh mesh, triangles;
+  const auto report = CGAL_tubes::make_tube_mesh(in.graph, mesh, triangles,
+                                                 params::roots(in.roots).number_of_iterations(5).compute_accuracy(false));
+  INFO(report.message);
+  REQUIRE(report.valid());
+  CHECK(report.refined);
+  CHECK(CGAL::is_closed(mesh));
+  CHECK(CGAL::is_triangle_mesh(triangles));
+  CHECK(euler_characteristic(mesh) == 2 * (long long)report.trees);
+  CHECK(euler_characteristic(triangles) == 2 * (long long)report.trees);
+  CHECK(num_vertices(triangles) == num_vertices(mesh));
+  // Judged in Epick whatever the kernel (filtered predicates), on the very coordinates.
+  CGAL::Surface_mesh<Epick::Point_3> check;
+  CGAL_tubes::internal::copy_mesh_converting_points(triangles, check);
+  CHECK(!CGAL::Polygon_mesh_processing::does_self_intersect(check));
+}
+
+#ifdef CGAL_TUBES_MINIMAL_EXAMPLE // built with the examples (test/CMakeLists.txt)
+namespace {
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// Runs a command line, returns its standard output (its exit code in `code`).
+std::string run(const std::string& command, const std::string& out_file, int& code)
+{
+  const int status = std::system((command + " > '" + out_file + "' 2>/dev/null").c_str());
+  code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return slurp(out_file);
+}
+
+} // namespace
+
+TEST_CASE("the README's minimal example prints the figures of cgal_tubes mesh", "[make_tube_mesh][example][cli]")
+{
+  namespace fs = std::filesystem;
+  const std::string input = std::string(CGAL_TUBES_SOURCE_DIR) + "/data/ds1_artificial.swc";
+  const fs::path dir = fs::temp_directory_path() / ("cgal_tubes_pipeline_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  int example_code = -1, cli_code = -1;
+  const std::string example =
+    run(std::string("'") + CGAL_TUBES_MINIMAL_EXAMPLE + "' '" + input + "'", (dir / "example.txt").string(), example_code);
+  const std::string cli = run(std::string("'") + CGAL_TUBES_CLI + "' mesh '" + input + "' -o '" + (dir / "x.off").string() + "'",
+                              (dir / "cli.txt").string(), cli_code);
+  fs::remove_all(dir);
+  CHECK(example_code == 0);
+  CHECK(cli_code == 0);
+  // The example prints the validation and accuracy summaries; the CLI prints them in the same words.
+  REQUIRE(example.find("valid: all checks passed") != std::string::npos);
+  REQUIRE(example.find("ideal to mesh:") != std::string::npos);
+  CHECK(cli.find(example) != std::string::npos);
+}
+#endif // CGAL_TUBES_MINIMAL_EXAMPLE
