@@ -8,6 +8,11 @@
 // with its default, in parameters.h (and, for the method's knobs, next to the member of
 // `Tube_meshing_parameters` it overrides).
 
+#ifndef CGAL_TUBES_add_named_parameter // included on its own: the list expands to nothing
+#define CGAL_TUBES_add_named_parameter(X, Y, Z)
+#define CGAL_TUBES_PARAMETERS_INTERFACE_ALONE
+#endif
+
 // The centerline graph.
 CGAL_TUBES_add_named_parameter(vertex_radius_map_t, vertex_radius_map, vertex_radius_map)
 CGAL_TUBES_add_named_parameter(roots_t, roots, roots)
@@ -38,3 +43,8 @@ CGAL_TUBES_add_named_parameter(fit_surface_t, fit_surface, fit_surface)
 CGAL_TUBES_add_named_parameter(triangulate_near_surface_t, triangulate_near_surface, triangulate_near_surface)
 CGAL_TUBES_add_named_parameter(compute_accuracy_t, compute_accuracy, compute_accuracy)
 CGAL_TUBES_add_named_parameter(accuracy_samples_t, accuracy_samples, accuracy_samples)
+
+#ifdef CGAL_TUBES_PARAMETERS_INTERFACE_ALONE
+#undef CGAL_TUBES_add_named_parameter
+#undef CGAL_TUBES_PARAMETERS_INTERFACE_ALONE
+#endif
