@@ -149,6 +149,7 @@ private:
     labels_.emplace(get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh));
     auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
     build_ideal_surface();
+    set_initial_mesh_parameters();
     const Topology& built = parameters.repair_rounds > 0 ? repair(t0) : thinned_;
     report_.initial_mesh = make_initial_tube_mesh(built, mesh, initial_parameters_, *labels_, vertex_origins);
     for(auto f : faces(mesh)) put(face_labels, f, get(*labels_, f));
@@ -164,6 +165,11 @@ private:
   {
     ideal_ = std::make_shared<const Ideal_tube_surface<Kernel>>(input_);
     deviation_.emplace(*ideal_);
+  }
+
+  /// Stage 1's parameters, with the ideal surface as the reference of its crease snapping.
+  void set_initial_mesh_parameters()
+  {
     initial_parameters_ = parameters.initial_mesh;
     if(!initial_parameters_.surface_reference)
     {
@@ -390,7 +396,8 @@ private:
     {
       // What refinement is judged against (its minimum angle comes with the refinement's report).
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
-      refine_with_centerline_force(mesh, t0);
+      t0 = clock::now();
+      refine_with_centerline_force(mesh);
     }
     report_.timings_ms["refinement"] = elapsed_ms(t0);
   }
@@ -405,12 +412,11 @@ private:
 
   // The stage-2 block of the pipeline, kept as it was (the names it uses are bound to the
   // worker's members): the stage-2 worker may change it.
-  void refine_with_centerline_force(PolygonMesh& mesh, clock::time_point& t0)
+  void refine_with_centerline_force(PolygonMesh& mesh)
   {
     const std::shared_ptr<const Ideal_tube_surface<Kernel>>& ideal = ideal_;
     const bool near_surface = near_surface_;
     Tube_meshing_report& report = report_;
-    t0 = clock::now();
     Centerline_external_force<Kernel> force(ideal, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
