@@ -155,38 +155,6 @@ struct Refinement_report
   }
 };
 
-namespace internal_np {
-/// The tag of the named parameter `CGAL_tubes::parameters::output_triangle_deviation()`.
-enum output_triangle_deviation_t { output_triangle_deviation };
-} // namespace internal_np
-
-namespace parameters {
-
-/*!
-  \brief The named parameter of `refine_tube_mesh()` that says how the caller will triangulate the
-  refined mesh: `triangulate_tube_mesh(mesh, out, deviation)` (diagonals near a surface) instead of
-  the shape-only `triangulate_tube_mesh(mesh, out)`, the default.
-
-  The self-intersection checks of the refinement judge the triangles that will be output, so they
-  must know which these are: the diagonals of a triangulation near the surface depend on the
-  geometry (they follow the creases), and another choice of diagonals may intersect where these do
-  not, or the other way round. The smallest-angle figures stay those of the shape-only triangulation
-  (by construction the near-surface one has the same smallest angle).
-
-  \tparam TriangleDeviation a model of `TriangleDeviation` (see `triangulate_tube_mesh()`), e.g.
-          `Ideal_surface_triangle_deviation`; it is copied, so it should be cheap to copy.
-
-  Like every tube-specific named parameter it must start the chain (CGAL's chainable list is
-  closed): `CGAL_tubes::parameters::output_triangle_deviation(d).visitor(v)`.
-*/
-template <typename TriangleDeviation>
-CGAL::Named_function_parameters<TriangleDeviation, internal_np::output_triangle_deviation_t>
-output_triangle_deviation(const TriangleDeviation& deviation)
-{
-  return CGAL::Named_function_parameters<TriangleDeviation, internal_np::output_triangle_deviation_t>(deviation);
-}
-
-} // namespace parameters
 
 } // namespace CGAL_tubes
 

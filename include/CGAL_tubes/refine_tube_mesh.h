@@ -10,6 +10,7 @@
 // internal/simplex_law_of_motion.h, the guards in internal/refinement_guards.h).
 
 #include <CGAL_tubes/Refinement_parameters.h>
+#include <CGAL_tubes/parameters.h>
 #include <CGAL_tubes/internal/Deformable_simplex_model.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
 

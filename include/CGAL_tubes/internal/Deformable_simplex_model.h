@@ -14,7 +14,7 @@
 #include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/refinement_checks.h>
 #include <CGAL_tubes/internal/refinement_guards.h>
-#include <CGAL_tubes/internal/self_intersection_kernel.h>
+#include <CGAL_tubes/internal/robust_kernel.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/internal/simplex_law_of_motion.h>
 

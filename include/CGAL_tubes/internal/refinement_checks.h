@@ -7,7 +7,7 @@
 // triangulation, self-intersections of the output triangulation, smallest angles.
 
 #include <CGAL_tubes/internal/polygon_triangulation.h>
-#include <CGAL_tubes/internal/self_intersection_kernel.h>
+#include <CGAL_tubes/internal/robust_kernel.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>

@@ -11,6 +11,7 @@
 
 #include <CGAL_tubes/internal/output_triangulation.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
+#include <CGAL_tubes/internal/robust_kernel.h>
 
 #include <CGAL/Algebraic_structure_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -33,37 +34,6 @@
 
 namespace CGAL_tubes {
 namespace internal {
-
-/*
-  Whether the predicates of kernel K decide exactly: a filtered kernel (`Epick`, `Epeck`) or an
-  exact number type (`Simple_cartesian<Gmpq>`).
-*/
-template <typename K>
-struct has_exact_predicates
-  : std::bool_constant<CGAL::internal::Has_filtered_predicates<K>::value ||
-                       bool(CGAL::Algebraic_structure_traits<typename K::FT>::Is_exact::value)>
-{};
-
-/*
-  The kernel the self-intersection test runs on for a mesh of kernel K: K itself when its
-  predicates are exact, else `Epick` (coordinates through `CGAL::to_double`). With `Epick`, the
-  package's usual kernel, nothing is converted.
-*/
-template <typename K, bool exact = has_exact_predicates<K>::value>
-struct Self_intersection_kernel
-{
-  using type = K;
-};
-template <typename K>
-struct Self_intersection_kernel<K, false>
-{
-  using type = CGAL::Exact_predicates_inexact_constructions_kernel;
-};
-
-/// The self-intersection kernel for the points of a vertex point map.
-template <typename VPM>
-using Self_intersection_kernel_of_map = typename Self_intersection_kernel<
-  typename CGAL::Kernel_traits<typename boost::property_traits<VPM>::value_type>::Kernel>::type;
 
 /// Triangle pairs, as indices of the triangles in `faces(tm)` order.
 using Triangle_pairs = std::vector<std::pair<std::size_t, std::size_t>>;
