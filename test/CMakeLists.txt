@@ -43,3 +43,31 @@ if(TARGET test_pipeline AND TARGET example_minimal_tube_mesh)
 endif()
 
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
+
+# Every header compiles on its own: one translation unit per header (built with `all`, so a header
+# that does not include what it uses breaks the build, naming itself). Each is included twice to
+# check its include guard.
+file(GLOB_RECURSE cgal_tubes_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/include
+     ${PROJECT_SOURCE_DIR}/include/CGAL_tubes/*.h)
+set(header_check_sources)
+foreach(h IN LISTS cgal_tubes_headers)
+  string(MAKE_C_IDENTIFIER "${h}" id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${id}.cpp)
+  set(text "// Generated: ${h} alone.\n#include <${h}>\n#include <${h}>\n")
+  if(EXISTS ${src})
+    file(READ ${src} old)
+  else()
+    set(old "")
+  endif()
+  if(NOT old STREQUAL text)
+    file(WRITE ${src} "${text}")
+  endif()
+  list(APPEND header_check_sources ${src})
+endforeach()
+add_library(cgal_tubes_header_check OBJECT ${header_check_sources})
+target_link_libraries(cgal_tubes_header_check PRIVATE CGAL_tubes::CGAL_tubes)
+target_compile_options(cgal_tubes_header_check PRIVATE ${CGAL_TUBES_WARNINGS})
+
+# Dependency direction: nothing under internal/ includes a public algorithm header.
+add_test(NAME internal_headers_include_no_algorithm_header
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/check_header_dependencies.cmake)
