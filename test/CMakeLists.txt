@@ -71,3 +71,8 @@ target_compile_options(cgal_tubes_header_check PRIVATE ${CGAL_TUBES_WARNINGS})
 # Dependency direction: nothing under internal/ includes a public algorithm header.
 add_test(NAME internal_headers_include_no_algorithm_header
   COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/check_header_dependencies.cmake)
+
+# The README's library example is the example that is built and run (test_pipeline compares its
+# output with the command line's).
+add_test(NAME readme_example_is_the_example
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake)
