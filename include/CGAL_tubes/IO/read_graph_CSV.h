@@ -133,6 +133,215 @@ inline bool ends_with_ci(const std::string& s, const std::string& suffix)
 
 inline bool file_exists(const std::string& path) { return bool(std::ifstream(path)); }
 
+/// The node table's columns, found by name; refuses a table without x, y or z.
+struct CSV_node_columns
+{
+  int id = -1;  ///< -1: the 0-based row index is the id
+  int xyz[3] = {-1, -1, -1};
+  CSV_radius_column radius;
+};
+
+inline CSV_node_columns csv_node_columns(const CSV_table& nt, const std::string& vertex_file)
+{
+  static const std::vector<std::string> id_names = {"id", "node_id", "node", "vertex_id", "vertex", "index", "idx"};
+  std::vector<std::string> xyz_names[3];
+  const char* axes[3] = {"x", "y", "z"};
+  for(int a = 0; a < 3; ++a)
+    for(const char* pattern : {"%", "pos_%", "position_%", "coord_%", "%_coord", "%_pos", "p%", "center_%", "centre_%"})
+    {
+      std::string n(pattern);
+      n.replace(n.find('%'), 1, axes[a]);
+      xyz_names[a].push_back(n);
+    }
+  CSV_node_columns out;
+  out.id = csv_column(nt, id_names);
+  for(int a = 0; a < 3; ++a)
+    if((out.xyz[a] = csv_column(nt, xyz_names[a])) < 0)
+      throw Read_error(vertex_file, nt.header_line, std::string("no ") + axes[a] +
+                         " column in the header (looked for: " + csv_list(xyz_names[a]) + ")");
+  out.radius = csv_radius_column(nt);
+  return out;
+}
+
+/// The edge table's columns: the first pair of end names present; refuses a table without one.
+struct CSV_edge_columns
+{
+  int end[2] = {-1, -1};
+  CSV_radius_column radius;
+};
+
+inline CSV_edge_columns csv_edge_columns(const CSV_table& et, const std::string& edge_file)
+{
+  static const std::vector<std::pair<std::string, std::string>> end_names = {
+    {"node1id", "node2id"}, {"node1", "node2"}, {"source", "target"}, {"source_id", "target_id"},
+    {"from", "to"}, {"u", "v"}, {"start", "end"}, {"start_node", "end_node"}, {"n1", "n2"}, {"v1", "v2"}};
+  CSV_edge_columns out;
+  for(const auto& p : end_names)
+  {
+    const int a = csv_column(et, {p.first}), b = csv_column(et, {p.second});
+    if(a >= 0 && b >= 0) { out.end[0] = a; out.end[1] = b; break; }
+  }
+  if(out.end[0] < 0)
+  {
+    std::string looked;
+    for(const auto& p : end_names) looked += (looked.empty() ? "" : ", ") + p.first + "/" + p.second;
+    throw Read_error(edge_file, et.header_line, "no pair of edge end columns in the header (looked for: " + looked + ")");
+  }
+  out.radius = csv_radius_column(et);
+  return out;
+}
+
+/// Reads radius fields of both tables, applying the negative-radius option; counts the repairs
+/// across both tables so that one warning names the first.
+class CSV_radius_reader
+{
+public:
+  explicit CSV_radius_reader(const Read_options& options) : options_(options) {}
+
+  double operator()(const CSV_table& t, std::size_t row, const CSV_radius_column& column, const std::string& file)
+  {
+    const std::string& text = csv_field(t, row, column.column, file);
+    const std::string& name = t.header[std::size_t(column.column)];
+    const long line = t.lines[row];
+    double r = read_double(text, "field '" + name + "'", file, line) * column.scale;
+    if(r < 0)
+    {
+      if(!options_.repair_negative_radii)
+        throw Read_error(file, line, "negative radius " + text + " in column '" + name + "'");
+      if(negative_radii_++ == 0) first_negative_ = file + ":" + std::to_string(line);
+      r = -r;
+    }
+    return r;
+  }
+
+  void report(std::vector<std::string>& warnings) const
+  {
+    if(negative_radii_ > 0)
+      warnings.push_back(std::to_string(negative_radii_) + " negative radi" + (negative_radii_ > 1 ? "i" : "us") +
+                         " (first: " + first_negative_ + ") replaced by the absolute value");
+  }
+
+private:
+  const Read_options& options_;
+  std::size_t negative_radii_ = 0;
+  std::string first_negative_;
+};
+
+/// The node rows as read: ids, row of each id, and the node radius column's values (-1 without one).
+struct CSV_nodes
+{
+  std::unordered_map<long long, std::size_t> index_of;
+  std::vector<long long> ids;
+  std::vector<double> radius;
+};
+
+/// Adds one vertex per node row, in row order; refuses a duplicate id.
+template <typename K>
+CSV_nodes csv_add_nodes(const CSV_table& nt, const CSV_node_columns& columns, const std::string& vertex_file,
+                        CSV_radius_reader& radius_of, Centerline_graph<K>& g)
+{
+  const std::size_t n = nt.rows.size();
+  CSV_nodes nodes;
+  nodes.ids.resize(n);
+  nodes.radius.assign(n, -1);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const long line = nt.lines[i];
+    Centerline_sample<K> smp;
+    nodes.ids[i] = columns.id >= 0 ? read_integer(csv_field(nt, i, columns.id, vertex_file),
+                                                  "field '" + nt.header[std::size_t(columns.id)] + "'", vertex_file, line)
+                                   : (long long)i;
+    double c[3];
+    for(int a = 0; a < 3; ++a)
+      c[a] = read_double(csv_field(nt, i, columns.xyz[a], vertex_file),
+                         "field '" + nt.header[std::size_t(columns.xyz[a])] + "'", vertex_file, line);
+    if(columns.radius.column >= 0) nodes.radius[i] = radius_of(nt, i, columns.radius, vertex_file);
+    const auto ins = nodes.index_of.emplace(nodes.ids[i], i);
+    if(!ins.second)
+      throw Read_error(vertex_file, line, "duplicate node id " + std::to_string(nodes.ids[i]) + " (first on line " +
+                                            std::to_string(nt.lines[ins.first->second]) + ")");
+    smp.point = typename K::Point_3(c[0], c[1], c[2]);
+    smp.id = nodes.ids[i];
+    add_vertex(smp, g);
+  }
+  return nodes;
+}
+
+/// The vertex an edge row's end column names; refuses an id the node table does not have.
+inline std::size_t csv_edge_end(const CSV_table& et, std::size_t row, int column, const CSV_nodes& nodes,
+                                const std::string& edge_file, const std::string& vertex_file)
+{
+  const std::string& name = et.header[std::size_t(column)];
+  const long line = et.lines[row];
+  const long long id = read_integer(csv_field(et, row, column, edge_file), "field '" + name + "'", edge_file, line);
+  const auto it = nodes.index_of.find(id);
+  if(it == nodes.index_of.end())
+    throw Read_error(edge_file, line, "unknown node id " + std::to_string(id) + " in column '" + name + "' (not in " +
+                                        vertex_file + ")");
+  return it->second;
+}
+
+/// What the edge rows gave besides the edges: each node's largest incident edge radius (-1:
+/// none), and the skipped loops and duplicates with the line of the first of each.
+struct CSV_edge_summary
+{
+  std::vector<double> incident_max;
+  std::size_t loops = 0, duplicates = 0;
+  long first_loop = 0, first_duplicate = 0;
+};
+
+/// Adds one edge per edge row, skipping loops and repeated pairs. A repeated pair still gives its
+/// radius to its nodes, so the largest incident radius does not depend on which row comes first.
+template <typename K>
+CSV_edge_summary csv_add_edges(const CSV_table& et, const CSV_edge_columns& columns, const CSV_nodes& nodes,
+                               const std::string& edge_file, const std::string& vertex_file,
+                               CSV_radius_reader& radius_of, Centerline_graph<K>& g)
+{
+  CSV_edge_summary out;
+  out.incident_max.assign(nodes.ids.size(), -1);
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  for(std::size_t e = 0; e < et.rows.size(); ++e)
+  {
+    const long line = et.lines[e];
+    std::size_t end[2];
+    for(int k = 0; k < 2; ++k) end[k] = csv_edge_end(et, e, columns.end[k], nodes, edge_file, vertex_file);
+    const double r = columns.radius.column >= 0 ? radius_of(et, e, columns.radius, edge_file) : -1;
+    if(end[0] == end[1]) { if(out.loops++ == 0) out.first_loop = line; continue; }
+    for(int k = 0; k < 2; ++k) out.incident_max[end[k]] = std::max(out.incident_max[end[k]], r);
+    const auto key = std::minmax(end[0], end[1]);
+    if(!seen.insert(key).second) { if(out.duplicates++ == 0) out.first_duplicate = line; continue; }
+    add_edge(end[0], end[1], g);
+  }
+  return out;
+}
+
+/// The radius rule of read_graph_CSV(): the node column when there is one, else the largest
+/// incident edge radius; refuses a node left without either.
+template <typename K>
+void csv_assign_radii(const CSV_table& nt, bool node_column, const CSV_nodes& nodes,
+                      const std::vector<double>& incident_max, const std::string& vertex_file, Centerline_graph<K>& g)
+{
+  for(std::size_t i = 0; i < nodes.ids.size(); ++i)
+  {
+    if(node_column) { g[i].radius = nodes.radius[i]; continue; }
+    if(incident_max[i] < 0)
+      throw Read_error(vertex_file, nt.lines[i], "node " + std::to_string(nodes.ids[i]) +
+                         " has no radius: the node table has no radius column and no edge with a radius touches it");
+    g[i].radius = incident_max[i];
+  }
+}
+
+inline void csv_report_skipped_edges(const CSV_edge_summary& s, const std::string& edge_file,
+                                     std::vector<std::string>& warnings)
+{
+  if(s.loops > 0)
+    warnings.push_back(std::to_string(s.loops) + " edge" + (s.loops > 1 ? "s" : "") + " from a node to itself (first: " +
+                       edge_file + ":" + std::to_string(s.first_loop) + "); skipped");
+  if(s.duplicates > 0)
+    warnings.push_back(std::to_string(s.duplicates) + " edge" + (s.duplicates > 1 ? "s" : "") +
+                       " given twice (first: " + edge_file + ":" + std::to_string(s.first_duplicate) + "); kept once");
+}
+
 } // namespace internal
 
 /*!
@@ -172,147 +381,27 @@ template <typename K>
 Centerline_input<K> read_graph_CSV(std::istream& vertices, std::istream& edges, const std::string& vertex_file,
                                    const std::string& edge_file, const Read_options& options = {})
 {
-  using internal::CSV_table;
   Centerline_input<K> result;
   result.source = vertex_file;
   result.format = "csv";
-  const CSV_table nt = internal::read_csv_table(vertices, vertex_file);
-  const CSV_table et = internal::read_csv_table(edges, edge_file);
+  const internal::CSV_table nt = internal::read_csv_table(vertices, vertex_file);
+  const internal::CSV_table et = internal::read_csv_table(edges, edge_file);
   if(nt.rows.empty()) throw Read_error(vertex_file, 0, "no node row in the file");
-
-  static const std::vector<std::string> id_names = {"id", "node_id", "node", "vertex_id", "vertex", "index", "idx"};
-  std::vector<std::string> xyz_names[3];
-  const char* axes[3] = {"x", "y", "z"};
-  for(int a = 0; a < 3; ++a)
-    for(const char* pattern : {"%", "pos_%", "position_%", "coord_%", "%_coord", "%_pos", "p%", "center_%", "centre_%"})
-    {
-      std::string n(pattern);
-      n.replace(n.find('%'), 1, axes[a]);
-      xyz_names[a].push_back(n);
-    }
-  const int id_col = internal::csv_column(nt, id_names);
-  int xyz_col[3];
-  for(int a = 0; a < 3; ++a)
-    if((xyz_col[a] = internal::csv_column(nt, xyz_names[a])) < 0)
-      throw Read_error(vertex_file, nt.header_line, std::string("no ") + axes[a] +
-                         " column in the header (looked for: " + internal::csv_list(xyz_names[a]) + ")");
-  const internal::CSV_radius_column node_r = internal::csv_radius_column(nt);
-
-  static const std::vector<std::pair<std::string, std::string>> end_names = {
-    {"node1id", "node2id"}, {"node1", "node2"}, {"source", "target"}, {"source_id", "target_id"},
-    {"from", "to"}, {"u", "v"}, {"start", "end"}, {"start_node", "end_node"}, {"n1", "n2"}, {"v1", "v2"}};
-  int end_col[2] = {-1, -1};
-  for(const auto& p : end_names)
-  {
-    const int a = internal::csv_column(et, {p.first}), b = internal::csv_column(et, {p.second});
-    if(a >= 0 && b >= 0) { end_col[0] = a; end_col[1] = b; break; }
-  }
-  if(end_col[0] < 0)
-  {
-    std::string looked;
-    for(const auto& p : end_names) looked += (looked.empty() ? "" : ", ") + p.first + "/" + p.second;
-    throw Read_error(edge_file, et.header_line, "no pair of edge end columns in the header (looked for: " + looked + ")");
-  }
-  const internal::CSV_radius_column edge_r = internal::csv_radius_column(et);
-  if(node_r.column < 0 && edge_r.column < 0)
+  const internal::CSV_node_columns node_columns = internal::csv_node_columns(nt, vertex_file);
+  const internal::CSV_edge_columns edge_columns = internal::csv_edge_columns(et, edge_file);
+  if(node_columns.radius.column < 0 && edge_columns.radius.column < 0)
     throw Read_error(vertex_file, 0, "no radius column, neither here nor in " + edge_file +
                                        " (looked for: radius, r, avgRadiusAvg, avgRadius, meanRadius, "
                                        "radiusAvg, diameter, ... or any name holding 'radius')");
 
-  std::size_t negative_radii = 0;
-  std::string first_negative;
-  auto radius_value = [&](const std::string& text, const std::string& column, double scale, const std::string& file,
-                          long line) {
-    double r = internal::read_double(text, "field '" + column + "'", file, line) * scale;
-    if(r < 0)
-    {
-      if(!options.repair_negative_radii)
-        throw Read_error(file, line, "negative radius " + text + " in column '" + column + "'");
-      if(negative_radii++ == 0) first_negative = file + ":" + std::to_string(line);
-      r = -r;
-    }
-    return r;
-  };
-
-  // Nodes.
-  const std::size_t n = nt.rows.size();
-  std::unordered_map<long long, std::size_t> index_of;
-  std::vector<long long> ids(n);
-  std::vector<double> node_radius(n, -1);
-  auto& g = result.graph;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    const long line = nt.lines[i];
-    Centerline_sample<K> smp;
-    ids[i] = id_col >= 0 ? internal::read_integer(internal::csv_field(nt, i, id_col, vertex_file),
-                                                  "field '" + nt.header[std::size_t(id_col)] + "'", vertex_file, line)
-                         : (long long)i;
-    double c[3];
-    for(int a = 0; a < 3; ++a)
-      c[a] = internal::read_double(internal::csv_field(nt, i, xyz_col[a], vertex_file),
-                                   "field '" + nt.header[std::size_t(xyz_col[a])] + "'", vertex_file, line);
-    if(node_r.column >= 0)
-      node_radius[i] = radius_value(internal::csv_field(nt, i, node_r.column, vertex_file),
-                                    nt.header[std::size_t(node_r.column)], node_r.scale, vertex_file, line);
-    const auto ins = index_of.emplace(ids[i], i);
-    if(!ins.second)
-      throw Read_error(vertex_file, line, "duplicate node id " + std::to_string(ids[i]) + " (first on line " +
-                                            std::to_string(nt.lines[ins.first->second]) + ")");
-    smp.point = typename K::Point_3(c[0], c[1], c[2]);
-    smp.id = ids[i];
-    add_vertex(smp, g);
-  }
-
-  // Edges.
-  std::set<std::pair<std::size_t, std::size_t>> seen;
-  std::vector<double> incident_max(n, -1);
-  std::size_t loops = 0, duplicates = 0;
-  long first_loop = 0, first_duplicate = 0;
-  for(std::size_t e = 0; e < et.rows.size(); ++e)
-  {
-    const long line = et.lines[e];
-    std::size_t end[2];
-    for(int k = 0; k < 2; ++k)
-    {
-      const std::string& column = et.header[std::size_t(end_col[k])];
-      const long long id = internal::read_integer(internal::csv_field(et, e, end_col[k], edge_file),
-                                                  "field '" + column + "'", edge_file, line);
-      const auto it = index_of.find(id);
-      if(it == index_of.end())
-        throw Read_error(edge_file, line, "unknown node id " + std::to_string(id) + " in column '" + column +
-                                            "' (not in " + vertex_file + ")");
-      end[k] = it->second;
-    }
-    double r = -1;
-    if(edge_r.column >= 0)
-      r = radius_value(internal::csv_field(et, e, edge_r.column, edge_file), et.header[std::size_t(edge_r.column)],
-                       edge_r.scale, edge_file, line);
-    if(end[0] == end[1]) { if(loops++ == 0) first_loop = line; continue; }
-    for(int k = 0; k < 2; ++k) incident_max[end[k]] = std::max(incident_max[end[k]], r);
-    const auto key = std::minmax(end[0], end[1]);
-    if(!seen.insert(key).second) { if(duplicates++ == 0) first_duplicate = line; continue; }
-    add_edge(end[0], end[1], g);
-  }
-
-  // Radii.
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(node_r.column >= 0) { g[i].radius = node_radius[i]; continue; }
-    if(incident_max[i] < 0)
-      throw Read_error(vertex_file, nt.lines[i], "node " + std::to_string(ids[i]) +
-                         " has no radius: the node table has no radius column and no edge with a radius touches it");
-    g[i].radius = incident_max[i];
-  }
-  if(negative_radii > 0)
-    result.warnings.push_back(std::to_string(negative_radii) + " negative radi" + (negative_radii > 1 ? "i" : "us") +
-                              " (first: " + first_negative + ") replaced by the absolute value");
-  if(loops > 0)
-    result.warnings.push_back(std::to_string(loops) + " edge" + (loops > 1 ? "s" : "") + " from a node to itself (first: " +
-                              edge_file + ":" + std::to_string(first_loop) + "); skipped");
-  if(duplicates > 0)
-    result.warnings.push_back(std::to_string(duplicates) + " edge" + (duplicates > 1 ? "s" : "") +
-                              " given twice (first: " + edge_file + ":" + std::to_string(first_duplicate) +
-                              "); kept once");
+  internal::CSV_radius_reader radius_of(options);
+  const internal::CSV_nodes nodes = internal::csv_add_nodes(nt, node_columns, vertex_file, radius_of, result.graph);
+  const internal::CSV_edge_summary edge_summary =
+    internal::csv_add_edges(et, edge_columns, nodes, edge_file, vertex_file, radius_of, result.graph);
+  internal::csv_assign_radii(nt, node_columns.radius.column >= 0, nodes, edge_summary.incident_max, vertex_file,
+                             result.graph);
+  radius_of.report(result.warnings);
+  internal::csv_report_skipped_edges(edge_summary, edge_file, result.warnings);
   internal::finish_centerline_input(result, options);
   return result;
 }
