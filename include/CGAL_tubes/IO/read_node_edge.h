@@ -14,6 +14,7 @@
 #include <istream>
 #include <set>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -34,6 +35,155 @@ inline bool next_tokens(std::istream& in, std::string& line, long& line_number, 
     if(!f.empty()) return true;
   }
   return false;
+}
+
+/// The token lines of one file of the pair, with the current line's number.
+struct Token_lines
+{
+  explicit Token_lines(std::istream& stream) : in(stream) {}
+  bool next() { return next_tokens(in, line, number, fields); }
+
+  std::istream& in;
+  std::string line;
+  long number = 0;
+  std::vector<std::string_view> fields;
+};
+
+/// The `.node` header `N dim nattr nmarker`, validated.
+struct Node_header
+{
+  long long count = 0, dim = 3;
+  long line = 0;
+};
+
+inline Node_header read_node_header(Token_lines& t, const std::string& node_file)
+{
+  if(!t.next()) throw Read_error(node_file, 0, "empty file (no header line)");
+  const auto& f = t.fields;
+  Node_header h;
+  h.line = t.number;
+  h.count = read_integer(f[0], "the node count", node_file, t.number);
+  h.dim = f.size() > 1 ? read_integer(f[1], "the dimension", node_file, t.number) : 3;
+  const long long nattr = f.size() > 2 ? read_integer(f[2], "the attribute count", node_file, t.number) : 0;
+  const long long nmarker = f.size() > 3 ? read_integer(f[3], "the marker count", node_file, t.number) : 0;
+  if(h.count < 0) throw Read_error(node_file, t.number, "negative node count");
+  if(h.dim != 2 && h.dim != 3)
+    throw Read_error(node_file, t.number, "dimension " + std::to_string(h.dim) + " (2 or 3 expected)");
+  if(nattr < 1)
+    throw Read_error(node_file, t.number, "no node attribute, so no radius (the first attribute is the radius)");
+  if(nmarker < 0 || nmarker > 1) throw Read_error(node_file, t.number, "marker count must be 0 or 1");
+  return h;
+}
+
+/// The nodes as read: the vertex of each node index, the line of each vertex, the negative radii.
+struct Node_table
+{
+  std::unordered_map<long long, std::size_t> index_of;
+  std::vector<long> lines;
+  std::size_t negative_radii = 0;
+  long first_negative = 0;
+};
+
+/// The sample of the current node line `i x y [z] radius ...`.
+template <typename K>
+Centerline_sample<K> read_node_line(const Token_lines& t, long long dim, const std::string& node_file,
+                                    const Read_options& options, Node_table& table)
+{
+  const auto& f = t.fields;
+  const std::size_t needed = std::size_t(1 + dim + 1);  // index, coordinates, radius
+  if(f.size() < needed)
+    throw Read_error(node_file, t.number, "a node line needs at least " + std::to_string(needed) + " fields (index, " +
+                                            std::to_string(dim) + " coordinates, radius), found " +
+                                            std::to_string(f.size()));
+  Centerline_sample<K> smp;
+  smp.id = read_integer(f[0], "the node index", node_file, t.number);
+  double c[3] = {0, 0, 0};
+  const char* axes[3] = {"x", "y", "z"};
+  for(int a = 0; a < dim; ++a) c[a] = read_double(f[std::size_t(1 + a)], axes[a], node_file, t.number);
+  double r = read_double(f[std::size_t(1 + dim)], "the radius (first attribute)", node_file, t.number);
+  if(r < 0)
+  {
+    if(!options.repair_negative_radii)
+      throw Read_error(node_file, t.number, "negative radius " + std::string(f[std::size_t(1 + dim)]) + " of node " +
+                                              std::to_string(smp.id));
+    if(table.negative_radii++ == 0) table.first_negative = t.number;
+    r = -r;
+  }
+  smp.point = typename K::Point_3(c[0], c[1], c[2]);
+  smp.radius = r;
+  return smp;
+}
+
+/// Adds one vertex per node line; refuses a duplicate index and a count other than announced.
+template <typename K>
+Node_table read_nodes(Token_lines& t, const std::string& node_file, const Read_options& options,
+                      Centerline_graph<K>& g)
+{
+  const Node_header h = read_node_header(t, node_file);
+  Node_table table;
+  while(t.next())
+  {
+    if((long long)table.lines.size() == h.count)
+      throw Read_error(node_file, t.number, "more node lines than the " + std::to_string(h.count) +
+                                              " announced on line " + std::to_string(h.line));
+    const Centerline_sample<K> smp = read_node_line<K>(t, h.dim, node_file, options, table);
+    const auto ins = table.index_of.emplace(smp.id, table.lines.size());
+    if(!ins.second)
+      throw Read_error(node_file, t.number, "duplicate node index " + std::to_string(smp.id) + " (first on line " +
+                                              std::to_string(table.lines[ins.first->second]) + ")");
+    add_vertex(smp, g);
+    table.lines.push_back(t.number);
+  }
+  if((long long)table.lines.size() != h.count)
+    throw Read_error(node_file, h.line, "announces " + std::to_string(h.count) + " nodes but the file has " +
+                                          std::to_string(table.lines.size()));
+  return table;
+}
+
+struct Skipped_edges { std::size_t loops = 0, duplicates = 0; };
+
+/// The vertex the current edge line names in field `k` (1 or 2).
+inline std::size_t read_edge_end(const Token_lines& t, std::size_t k, const Node_table& nodes,
+                                 const std::string& edge_file, const std::string& node_file)
+{
+  const long long id = read_integer(t.fields[k], k == 1 ? "the first node" : "the second node", edge_file, t.number);
+  const auto it = nodes.index_of.find(id);
+  if(it == nodes.index_of.end())
+    throw Read_error(edge_file, t.number, "unknown node index " + std::to_string(id) + " (not in " + node_file + ")");
+  return it->second;
+}
+
+/// Adds one edge per edge line, skipping loops and repeated pairs; refuses a count other than announced.
+template <typename K>
+Skipped_edges read_edges(Token_lines& t, const std::string& edge_file, const std::string& node_file,
+                         const Node_table& nodes, Centerline_graph<K>& g)
+{
+  if(!t.next()) throw Read_error(edge_file, 0, "empty file (no header line)");
+  const long edge_header = t.number;
+  const long long edge_count = read_integer(t.fields[0], "the edge count", edge_file, t.number);
+  if(edge_count < 0) throw Read_error(edge_file, t.number, "negative edge count");
+  long long read = 0;
+  std::set<std::pair<std::size_t, std::size_t>> seen;
+  Skipped_edges skipped;
+  while(t.next())
+  {
+    if(read == edge_count)
+      throw Read_error(edge_file, t.number, "more edge lines than the " + std::to_string(edge_count) +
+                                              " announced on line " + std::to_string(edge_header));
+    ++read;
+    if(t.fields.size() < 3)
+      throw Read_error(edge_file, t.number, "an edge line needs 3 fields (index, two node indices), found " +
+                                              std::to_string(t.fields.size()));
+    const std::size_t a = read_edge_end(t, 1, nodes, edge_file, node_file);
+    const std::size_t b = read_edge_end(t, 2, nodes, edge_file, node_file);
+    if(a == b) { ++skipped.loops; continue; }
+    if(!seen.insert(std::minmax(a, b)).second) { ++skipped.duplicates; continue; }
+    add_edge(a, b, g);
+  }
+  if(read != edge_count)
+    throw Read_error(edge_file, edge_header, "announces " + std::to_string(edge_count) + " edges but the file has " +
+                                               std::to_string(read));
+  return skipped;
 }
 
 } // namespace internal
@@ -61,105 +211,16 @@ Centerline_input<K> read_node_edge(std::istream& nodes, std::istream& edges, con
   Centerline_input<K> result;
   result.source = node_file;
   result.format = "node";
-  std::string line;
-  long line_number = 0;
-  std::vector<std::string_view> f;
-
-  // .node
-  if(!internal::next_tokens(nodes, line, line_number, f)) throw Read_error(node_file, 0, "empty file (no header line)");
-  const long header_line = line_number;
-  const long long count = internal::read_integer(f[0], "the node count", node_file, line_number);
-  const long long dim = f.size() > 1 ? internal::read_integer(f[1], "the dimension", node_file, line_number) : 3;
-  const long long nattr = f.size() > 2 ? internal::read_integer(f[2], "the attribute count", node_file, line_number) : 0;
-  const long long nmarker = f.size() > 3 ? internal::read_integer(f[3], "the marker count", node_file, line_number) : 0;
-  if(count < 0) throw Read_error(node_file, line_number, "negative node count");
-  if(dim != 2 && dim != 3)
-    throw Read_error(node_file, line_number, "dimension " + std::to_string(dim) + " (2 or 3 expected)");
-  if(nattr < 1)
-    throw Read_error(node_file, line_number, "no node attribute, so no radius (the first attribute is the radius)");
-  if(nmarker < 0 || nmarker > 1) throw Read_error(node_file, line_number, "marker count must be 0 or 1");
-  const std::size_t needed = std::size_t(1 + dim + 1);  // index, coordinates, radius
-  std::unordered_map<long long, std::size_t> index_of;
-  std::vector<long> lines;
-  auto& g = result.graph;
-  std::size_t negative_radii = 0;
-  long first_negative = 0;
-  while(internal::next_tokens(nodes, line, line_number, f))
-  {
-    if((long long)lines.size() == count)
-      throw Read_error(node_file, line_number, "more node lines than the " + std::to_string(count) +
-                                                 " announced on line " + std::to_string(header_line));
-    if(f.size() < needed)
-      throw Read_error(node_file, line_number, "a node line needs at least " + std::to_string(needed) +
-                                                 " fields (index, " + std::to_string(dim) +
-                                                 " coordinates, radius), found " + std::to_string(f.size()));
-    Centerline_sample<K> smp;
-    smp.id = internal::read_integer(f[0], "the node index", node_file, line_number);
-    double c[3] = {0, 0, 0};
-    const char* axes[3] = {"x", "y", "z"};
-    for(int a = 0; a < dim; ++a) c[a] = internal::read_double(f[std::size_t(1 + a)], axes[a], node_file, line_number);
-    double r = internal::read_double(f[std::size_t(1 + dim)], "the radius (first attribute)", node_file, line_number);
-    if(r < 0)
-    {
-      if(!options.repair_negative_radii)
-        throw Read_error(node_file, line_number, "negative radius " + std::string(f[std::size_t(1 + dim)]) +
-                                                   " of node " + std::to_string(smp.id));
-      if(negative_radii++ == 0) first_negative = line_number;
-      r = -r;
-    }
-    const auto ins = index_of.emplace(smp.id, lines.size());
-    if(!ins.second)
-      throw Read_error(node_file, line_number, "duplicate node index " + std::to_string(smp.id) + " (first on line " +
-                                                 std::to_string(lines[ins.first->second]) + ")");
-    smp.point = typename K::Point_3(c[0], c[1], c[2]);
-    smp.radius = r;
-    add_vertex(smp, g);
-    lines.push_back(line_number);
-  }
-  if((long long)lines.size() != count)
-    throw Read_error(node_file, header_line, "announces " + std::to_string(count) + " nodes but the file has " +
-                                               std::to_string(lines.size()));
-
-  // .edge
-  line_number = 0;
-  if(!internal::next_tokens(edges, line, line_number, f)) throw Read_error(edge_file, 0, "empty file (no header line)");
-  const long edge_header = line_number;
-  const long long edge_count = internal::read_integer(f[0], "the edge count", edge_file, line_number);
-  if(edge_count < 0) throw Read_error(edge_file, line_number, "negative edge count");
-  long long read = 0;
-  std::set<std::pair<std::size_t, std::size_t>> seen;
-  std::size_t loops = 0, duplicates = 0;
-  while(internal::next_tokens(edges, line, line_number, f))
-  {
-    if(read == edge_count)
-      throw Read_error(edge_file, line_number, "more edge lines than the " + std::to_string(edge_count) +
-                                                 " announced on line " + std::to_string(edge_header));
-    ++read;
-    if(f.size() < 3)
-      throw Read_error(edge_file, line_number, "an edge line needs 3 fields (index, two node indices), found " +
-                                                 std::to_string(f.size()));
-    std::size_t end[2];
-    for(int k = 0; k < 2; ++k)
-    {
-      const long long id = internal::read_integer(f[std::size_t(1 + k)], k == 0 ? "the first node" : "the second node",
-                                                  edge_file, line_number);
-      const auto it = index_of.find(id);
-      if(it == index_of.end())
-        throw Read_error(edge_file, line_number, "unknown node index " + std::to_string(id) + " (not in " + node_file + ")");
-      end[k] = it->second;
-    }
-    if(end[0] == end[1]) { ++loops; continue; }
-    if(!seen.insert(std::minmax(end[0], end[1])).second) { ++duplicates; continue; }
-    add_edge(end[0], end[1], g);
-  }
-  if(read != edge_count)
-    throw Read_error(edge_file, edge_header, "announces " + std::to_string(edge_count) + " edges but the file has " +
-                                               std::to_string(read));
-  if(negative_radii > 0)
-    result.warnings.push_back(std::to_string(negative_radii) + " negative radi" + (negative_radii > 1 ? "i" : "us") +
-                              " (first: line " + std::to_string(first_negative) + ") replaced by the absolute value");
-  if(loops > 0) result.warnings.push_back(std::to_string(loops) + " edge(s) from a node to itself; skipped");
-  if(duplicates > 0) result.warnings.push_back(std::to_string(duplicates) + " edge(s) given twice; kept once");
+  internal::Token_lines node_lines(nodes), edge_lines(edges);
+  const internal::Node_table table = internal::read_nodes(node_lines, node_file, options, result.graph);
+  const internal::Skipped_edges skipped = internal::read_edges(edge_lines, edge_file, node_file, table, result.graph);
+  if(table.negative_radii > 0)
+    result.warnings.push_back(std::to_string(table.negative_radii) + " negative radi" +
+                              (table.negative_radii > 1 ? "i" : "us") + " (first: line " +
+                              std::to_string(table.first_negative) + ") replaced by the absolute value");
+  if(skipped.loops > 0) result.warnings.push_back(std::to_string(skipped.loops) + " edge(s) from a node to itself; skipped");
+  if(skipped.duplicates > 0)
+    result.warnings.push_back(std::to_string(skipped.duplicates) + " edge(s) given twice; kept once");
   internal::finish_centerline_input(result, options);
   return result;
 }
