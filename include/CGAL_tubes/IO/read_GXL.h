@@ -22,7 +22,9 @@ namespace IO {
 
 namespace internal {
 
-inline std::string trim(const std::string& s)
+/// Trims spaces, tabs and line ends (an XML value may span lines). Not named `trim`: with
+/// text_tokens.h included first, a call with a `const char*` would be ambiguous.
+inline std::string gxl_trim(const std::string& s)
 {
   const std::size_t b = s.find_first_not_of(" \t\r\n");
   if(b == std::string::npos) return "";
@@ -33,18 +35,166 @@ inline std::string trim(const std::string& s)
 inline pugi::xml_node gxl_attr(pugi::xml_node element, const std::string& name)
 {
   for(pugi::xml_node a = element.child("attr"); a; a = a.next_sibling("attr"))
-    if(trim(a.attribute("name").as_string()) == name) return a;
+    if(gxl_trim(a.attribute("name").as_string()) == name) return a;
   return pugi::xml_node();
 }
 
 /// Parses a whole trimmed number; false if it is not one.
 inline bool parse_number(const std::string& text, double& v)
 {
-  const std::string t = trim(text);
+  const std::string t = gxl_trim(text);
   if(t.empty()) return false;
   char* end = nullptr;
   v = std::strtod(t.c_str(), &end);
   return end == t.c_str() + t.size();
+}
+
+/// Parses a GXL file into `d` (kept for its text's line numbers); returns its `<graph>`.
+inline pugi::xml_node gxl_parse(const std::string& path, Vtk_xml_document& d)
+{
+  d.file = path;
+  d.text = read_file_bytes(path);
+  const pugi::xml_parse_result r = d.doc.load_buffer(d.text.data(), d.text.size(), pugi::parse_default);
+  if(!r) throw Read_error(path, line_of_offset(d.text, r.offset), std::string("malformed XML: ") + r.description());
+  pugi::xml_node graph = d.doc.child("gxl").child("graph");
+  if(!graph) throw Read_error(path, 0, "not a GXL file: no <gxl><graph> element");
+  return graph;
+}
+
+/// An element for messages: its name, its id when it has one, its line.
+inline std::string gxl_where(const Vtk_xml_document& d, pugi::xml_node n)
+{
+  const std::string id = n.attribute("id").as_string("");
+  return std::string(n.name()) + (id.empty() ? "" : " '" + id + "'") + " (line " +
+         std::to_string(line_of_offset(d.text, n.offset_debug())) + ")";
+}
+
+/// The position of a node, lifted to z = 0 when it has two coordinates.
+inline std::vector<double> gxl_position(const Vtk_xml_document& d, pugi::xml_node n)
+{
+  pugi::xml_node tup = gxl_attr(n, "position").child("tup");
+  if(!tup) throw Read_error(d.file, gxl_where(d, n), "node without a position (<attr name=\"position\"><tup>)");
+  std::vector<double> c;
+  for(pugi::xml_node f = tup.first_child(); f; f = f.next_sibling())
+  {
+    if(f.type() != pugi::node_element) continue;
+    double v = 0;
+    if(!parse_number(f.child_value(), v))
+      throw Read_error(d.file, gxl_where(d, n), "non-numeric position coordinate '" + gxl_trim(f.child_value()) + "'");
+    if(!std::isfinite(v)) throw Read_error(d.file, gxl_where(d, n), "position coordinate is not finite (NaN or Inf)");
+    c.push_back(v);
+  }
+  if(c.size() != 2 && c.size() != 3)
+    throw Read_error(d.file, gxl_where(d, n), "position has " + std::to_string(c.size()) + " coordinates (2 or 3 expected)");
+  if(c.size() == 2) c.push_back(0);
+  return c;
+}
+
+/// The vertex of each node id, and the vertices labelled "root node".
+struct Gxl_nodes
+{
+  std::unordered_map<std::string, std::size_t> index;
+  std::vector<std::size_t> labelled_roots;
+};
+
+/// Adds one vertex per `<node>`, in file order; refuses a node without id or with a repeated one.
+template <typename K>
+Gxl_nodes gxl_add_nodes(const Vtk_xml_document& d, pugi::xml_node graph, Centerline_graph<K>& g)
+{
+  Gxl_nodes nodes;
+  for(pugi::xml_node n = graph.child("node"); n; n = n.next_sibling("node"))
+  {
+    const std::string id = n.attribute("id").as_string("");
+    if(id.empty()) throw Read_error(d.file, gxl_where(d, n), "node without an id");
+    if(nodes.index.count(id)) throw Read_error(d.file, gxl_where(d, n), "duplicate node id '" + id + "'");
+    const std::vector<double> c = gxl_position(d, n);
+    Centerline_sample<K> s;
+    s.point = typename K::Point_3(c[0], c[1], c[2]);
+    s.id = (long long)nodes.index.size();
+    nodes.index[id] = add_vertex(s, g);
+    if(gxl_trim(gxl_attr(n, "nodeType").child("string").child_value()) == "root node")
+      nodes.labelled_roots.push_back(nodes.index[id]);
+  }
+  return nodes;
+}
+
+/// The vertex an edge's `from` (k = 0) or `to` (k = 1) attribute names.
+inline std::size_t gxl_edge_end(const Vtk_xml_document& d, pugi::xml_node e, int k, const Gxl_nodes& nodes)
+{
+  const char* names[2] = {"from", "to"};
+  const std::string id = e.attribute(names[k]).as_string("");
+  auto it = nodes.index.find(id);
+  if(it == nodes.index.end())
+    throw Read_error(d.file, gxl_where(d, e), std::string(id.empty() ? "missing '" : "unknown node '") +
+                                                (id.empty() ? std::string(names[k]) + "' attribute"
+                                                            : id + "' in '" + names[k] + "'"));
+  return it->second;
+}
+
+/// What the edges gave besides the edges: the incoming edges of each vertex (sized lazily: empty
+/// when no edge joins two nodes) and the repairs.
+struct Gxl_edge_summary
+{
+  std::vector<std::size_t> incoming;
+  std::size_t duplicates = 0, loops = 0, negative = 0;
+  std::string first_negative;
+};
+
+/// The radius of an edge; a negative one is refused or, with the option, made positive and counted.
+inline double gxl_edge_radius(const Vtk_xml_document& d, pugi::xml_node e, const Read_options& options,
+                              Gxl_edge_summary& summary)
+{
+  pugi::xml_node ra = gxl_attr(e, "radius");
+  pugi::xml_node value = ra.first_child();
+  while(value && value.type() != pugi::node_element) value = value.next_sibling();
+  double radius = 0;
+  if(!ra || !value) throw Read_error(d.file, gxl_where(d, e), "edge without a radius (<attr name=\"radius\">)");
+  if(!parse_number(value.child_value(), radius))
+    throw Read_error(d.file, gxl_where(d, e), "non-numeric radius '" + gxl_trim(value.child_value()) + "'");
+  if(!std::isfinite(radius)) throw Read_error(d.file, gxl_where(d, e), "radius is not finite (NaN or Inf)");
+  if(radius < 0)
+  {
+    if(!options.repair_negative_radii)
+      throw Read_error(d.file, gxl_where(d, e), "negative radius " + std::to_string(radius) +
+                                                  " (set repair_negative_radii to use its absolute value)");
+    if(summary.negative++ == 0) summary.first_negative = gxl_where(d, e);
+    radius = -radius;
+  }
+  return radius;
+}
+
+/// Adds one edge per `<edge>` (a repeated pair once) and gives each node the largest radius of
+/// its incident edges. A repeated edge still counts as incoming and gives its radius.
+template <typename K>
+Gxl_edge_summary gxl_add_edges(const Vtk_xml_document& d, pugi::xml_node graph, const Gxl_nodes& nodes,
+                               const Read_options& options, Centerline_graph<K>& g)
+{
+  Gxl_edge_summary summary;
+  for(pugi::xml_node e = graph.child("edge"); e; e = e.next_sibling("edge"))
+  {
+    const std::size_t ends[2] = {gxl_edge_end(d, e, 0, nodes), gxl_edge_end(d, e, 1, nodes)};
+    const double radius = gxl_edge_radius(d, e, options, summary);
+    if(ends[0] == ends[1]) { ++summary.loops; continue; }
+    if(summary.incoming.size() < num_vertices(g)) summary.incoming.resize(num_vertices(g), 0);
+    ++summary.incoming[ends[1]];
+    for(std::size_t v : ends)
+      if(radius > g[v].radius) g[v].radius = radius;
+    if(edge(ends[0], ends[1], g).second) ++summary.duplicates;
+    else add_edge(ends[0], ends[1], g);
+  }
+  return summary;
+}
+
+/// The roots rule of read_GXL(): by edge direction in a directed graph, by label otherwise.
+template <typename K>
+std::vector<std::size_t> gxl_roots(bool directed, const Gxl_nodes& nodes, const std::vector<std::size_t>& incoming,
+                                   const Centerline_graph<K>& g)
+{
+  if(!directed) return nodes.labelled_roots;
+  std::vector<std::size_t> roots;
+  for(std::size_t v = 0; v < incoming.size(); ++v)
+    if(incoming[v] == 0 && out_degree(v, g) > 0) roots.push_back(v);
+  return roots;
 }
 
 } // namespace internal
@@ -75,103 +225,19 @@ template <typename K>
 Centerline_input<K> read_GXL(const std::string& path, const Read_options& options = {})
 {
   internal::Vtk_xml_document d;  // only for the parsed text and its line numbers
-  d.file = path;
-  d.text = internal::read_file_bytes(path);
-  const pugi::xml_parse_result r = d.doc.load_buffer(d.text.data(), d.text.size(), pugi::parse_default);
-  if(!r) throw Read_error(path, internal::line_of_offset(d.text, r.offset), std::string("malformed XML: ") + r.description());
-  pugi::xml_node graph = d.doc.child("gxl").child("graph");
-  if(!graph) throw Read_error(path, 0, "not a GXL file: no <gxl><graph> element");
-
-  auto where = [&](pugi::xml_node n) {
-    const std::string id = n.attribute("id").as_string("");
-    return std::string(n.name()) + (id.empty() ? "" : " '" + id + "'") + " (line " +
-           std::to_string(internal::line_of_offset(d.text, n.offset_debug())) + ")";
-  };
-
+  const pugi::xml_node graph = internal::gxl_parse(path, d);
   Centerline_input<K> out;
   out.source = path;
   out.format = "gxl";
-  std::unordered_map<std::string, std::size_t> index;
-  std::vector<std::size_t> labelled_roots;
-  const bool directed = internal::trim(graph.attribute("edgemode").as_string("directed")) != "undirected";
-  for(pugi::xml_node n = graph.child("node"); n; n = n.next_sibling("node"))
-  {
-    const std::string id = n.attribute("id").as_string("");
-    if(id.empty()) throw Read_error(path, where(n), "node without an id");
-    if(index.count(id)) throw Read_error(path, where(n), "duplicate node id '" + id + "'");
-    pugi::xml_node tup = internal::gxl_attr(n, "position").child("tup");
-    if(!tup) throw Read_error(path, where(n), "node without a position (<attr name=\"position\"><tup>)");
-    std::vector<double> c;
-    for(pugi::xml_node f = tup.first_child(); f; f = f.next_sibling())
-    {
-      if(f.type() != pugi::node_element) continue;
-      double v = 0;
-      if(!internal::parse_number(f.child_value(), v))
-        throw Read_error(path, where(n), "non-numeric position coordinate '" + internal::trim(f.child_value()) + "'");
-      if(!std::isfinite(v)) throw Read_error(path, where(n), "position coordinate is not finite (NaN or Inf)");
-      c.push_back(v);
-    }
-    if(c.size() != 2 && c.size() != 3)
-      throw Read_error(path, where(n), "position has " + std::to_string(c.size()) + " coordinates (2 or 3 expected)");
-    if(c.size() == 2) c.push_back(0);
-    Centerline_sample<K> s;
-    s.point = typename K::Point_3(c[0], c[1], c[2]);
-    s.id = (long long)index.size();
-    index[id] = add_vertex(s, out.graph);
-    if(internal::trim(internal::gxl_attr(n, "nodeType").child("string").child_value()) == "root node")
-      labelled_roots.push_back(index[id]);
-  }
-  std::vector<std::size_t> incoming;
-  std::size_t duplicates = 0, loops = 0, negative = 0;
-  std::string first_negative;
-  for(pugi::xml_node e = graph.child("edge"); e; e = e.next_sibling("edge"))
-  {
-    std::size_t ends[2];
-    const char* names[2] = {"from", "to"};
-    for(int k = 0; k < 2; ++k)
-    {
-      const std::string id = e.attribute(names[k]).as_string("");
-      auto it = index.find(id);
-      if(it == index.end())
-        throw Read_error(path, where(e), std::string(id.empty() ? "missing '" : "unknown node '") +
-                                            (id.empty() ? std::string(names[k]) + "' attribute" : id + "' in '" + names[k] + "'"));
-      ends[k] = it->second;
-    }
-    pugi::xml_node ra = internal::gxl_attr(e, "radius");
-    pugi::xml_node value = ra.first_child();
-    while(value && value.type() != pugi::node_element) value = value.next_sibling();
-    double radius = 0;
-    if(!ra || !value) throw Read_error(path, where(e), "edge without a radius (<attr name=\"radius\">)");
-    if(!internal::parse_number(value.child_value(), radius))
-      throw Read_error(path, where(e), "non-numeric radius '" + internal::trim(value.child_value()) + "'");
-    if(!std::isfinite(radius)) throw Read_error(path, where(e), "radius is not finite (NaN or Inf)");
-    if(radius < 0)
-    {
-      if(!options.repair_negative_radii)
-        throw Read_error(path, where(e), "negative radius " + std::to_string(radius) +
-                                             " (set repair_negative_radii to use its absolute value)");
-      if(negative++ == 0) first_negative = where(e);
-      radius = -radius;
-    }
-    if(ends[0] == ends[1]) { ++loops; continue; }
-    if(incoming.size() < num_vertices(out.graph)) incoming.resize(num_vertices(out.graph), 0);
-    ++incoming[ends[1]];
-    for(std::size_t v : ends)
-      if(radius > out.graph[v].radius) out.graph[v].radius = radius;
-    if(edge(ends[0], ends[1], out.graph).second) ++duplicates;
-    else add_edge(ends[0], ends[1], out.graph);
-  }
-  if(directed)
-  {
-    for(std::size_t v = 0; v < incoming.size(); ++v)
-      if(incoming[v] == 0 && out_degree(v, out.graph) > 0) out.roots.push_back(v);
-  }
-  else out.roots = labelled_roots;
-  if(negative > 0)
-    out.warnings.push_back(std::to_string(negative) + " negative radi" + (negative > 1 ? "i" : "us") + " (first: " +
-                           first_negative + ") replaced by their absolute value");
-  if(duplicates > 0) out.warnings.push_back(std::to_string(duplicates) + " duplicate edges added once");
-  if(loops > 0) out.warnings.push_back(std::to_string(loops) + " edges from a node to itself ignored");
+  const bool directed = internal::gxl_trim(graph.attribute("edgemode").as_string("directed")) != "undirected";
+  const internal::Gxl_nodes nodes = internal::gxl_add_nodes(d, graph, out.graph);
+  const internal::Gxl_edge_summary edges = internal::gxl_add_edges(d, graph, nodes, options, out.graph);
+  out.roots = internal::gxl_roots(directed, nodes, edges.incoming, out.graph);
+  if(edges.negative > 0)
+    out.warnings.push_back(std::to_string(edges.negative) + " negative radi" + (edges.negative > 1 ? "i" : "us") +
+                           " (first: " + edges.first_negative + ") replaced by their absolute value");
+  if(edges.duplicates > 0) out.warnings.push_back(std::to_string(edges.duplicates) + " duplicate edges added once");
+  if(edges.loops > 0) out.warnings.push_back(std::to_string(edges.loops) + " edges from a node to itself ignored");
   internal::finish_centerline_input(out, options);
   return out;
 }
