@@ -18,6 +18,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -77,47 +78,33 @@ inline void swc_check_acyclic(const std::vector<SWC_record>& s, const std::vecto
   }
 }
 
-/// Collapses one soma (connected type-1 samples, `members` in file order, `top` the one whose
-/// parent is outside the group) into a sphere: see read_SWC() for the rule.
-template <typename K>
-Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std::vector<std::size_t>& members,
-                                     std::size_t top, const std::vector<std::size_t>& parent)
+/// Whether a three-sample soma is NeuroMorpho's three-point soma: a centre `top` with two
+/// children at +-r (along y in the standard, any direction accepted), 5% tolerance for the
+/// rounding of the writers.
+inline bool swc_is_three_point_soma(const std::vector<SWC_record>& s, const std::vector<std::size_t>& members,
+                                    std::size_t top, const std::vector<std::size_t>& parent)
 {
-  Centerline_sample<K> out;
-  out.type = 1;
-  out.id = s[top].id;
   const SWC_record& c = s[top];
-  if(members.size() == 1)
-  {
-    out.point = typename K::Point_3(c.x, c.y, c.z);
-    out.radius = c.r;
-    return out;
-  }
-  // NeuroMorpho's three-point soma: a centre with two children at +-r (along y in the
-  // standard, any direction accepted), 5% tolerance for the rounding of the writers.
-  if(members.size() == 3 && c.r > 0)
-  {
-    std::vector<std::size_t> kids;
-    for(std::size_t m : members)
-      if(m != top && parent[m] == top) kids.push_back(m);
-    if(kids.size() == 2)
-    {
-      const SWC_record& a = s[kids[0]];
-      const SWC_record& b = s[kids[1]];
-      auto dist = [&](const SWC_record& p) {
-        return std::sqrt((p.x - c.x) * (p.x - c.x) + (p.y - c.y) * (p.y - c.y) + (p.z - c.z) * (p.z - c.z));
-      };
-      const double mx = 0.5 * (a.x + b.x) - c.x, my = 0.5 * (a.y + b.y) - c.y, mz = 0.5 * (a.z + b.z) - c.z;
-      const double tol = 0.05 * c.r;
-      if(std::abs(dist(a) - c.r) <= tol && std::abs(dist(b) - c.r) <= tol &&
-         std::sqrt(mx * mx + my * my + mz * mz) <= tol)
-      {
-        out.point = typename K::Point_3(c.x, c.y, c.z);
-        out.radius = c.r;
-        return out;
-      }
-    }
-  }
+  if(members.size() != 3 || !(c.r > 0)) return false;
+  std::vector<std::size_t> kids;
+  for(std::size_t m : members)
+    if(m != top && parent[m] == top) kids.push_back(m);
+  if(kids.size() != 2) return false;
+  const SWC_record& a = s[kids[0]];
+  const SWC_record& b = s[kids[1]];
+  auto dist = [&](const SWC_record& p) {
+    return std::sqrt((p.x - c.x) * (p.x - c.x) + (p.y - c.y) * (p.y - c.y) + (p.z - c.z) * (p.z - c.z));
+  };
+  const double mx = 0.5 * (a.x + b.x) - c.x, my = 0.5 * (a.y + b.y) - c.y, mz = 0.5 * (a.z + b.z) - c.z;
+  const double tol = 0.05 * c.r;
+  return std::abs(dist(a) - c.r) <= tol && std::abs(dist(b) - c.r) <= tol && std::sqrt(mx * mx + my * my + mz * mz) <= tol;
+}
+
+/// The sphere of a soma group of any other shape: see read_SWC() for the contour/stack rule.
+template <typename K>
+void swc_group_soma_sphere(const std::vector<SWC_record>& s, const std::vector<std::size_t>& members,
+                           Centerline_sample<K>& out)
+{
   double cx = 0, cy = 0, cz = 0, max_r = 0;
   for(std::size_t m : members) { cx += s[m].x; cy += s[m].y; cz += s[m].z; max_r = std::max(max_r, s[m].r); }
   const double n = double(members.size());
@@ -146,7 +133,249 @@ Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std
   const bool contour = length > 0 && off_axis > 0.25 * length;
   out.point = typename K::Point_3(cx, cy, cz);
   out.radius = contour ? std::max(max_r, mean_d) : max_r;
+}
+
+/// Collapses one soma (connected type-1 samples, `members` in file order, `top` the one whose
+/// parent is outside the group) into a sphere: see read_SWC() for the rule.
+template <typename K>
+Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std::vector<std::size_t>& members,
+                                     std::size_t top, const std::vector<std::size_t>& parent)
+{
+  Centerline_sample<K> out;
+  out.type = 1;
+  out.id = s[top].id;
+  const SWC_record& c = s[top];
+  if(members.size() == 1 || swc_is_three_point_soma(s, members, top, parent))
+  {
+    out.point = typename K::Point_3(c.x, c.y, c.z);
+    out.radius = c.r;
+  }
+  else swc_group_soma_sphere(s, members, out);
   return out;
+}
+
+/// The record of one sample line; refuses missing fields, a non-number and a negative id.
+inline SWC_record swc_parse_record(const std::vector<std::string_view>& f, const std::string& file_name,
+                                   long line_number)
+{
+  static const char* const names[] = {"id", "type", "x", "y", "z", "radius", "parent"};
+  if(f.size() < 7)
+  {
+    std::ostringstream os;
+    os << "missing fields: expected 7 (id type x y z radius parent), found " << f.size()
+       << "; the first missing is '" << names[f.size()] << "'";
+    throw Read_error(file_name, line_number, os.str());
+  }
+  SWC_record r;
+  r.line = line_number;
+  r.id = read_integer(f[0], "field 'id'", file_name, line_number);
+  r.type = read_integer(f[1], "field 'type'", file_name, line_number);
+  r.x = read_double(f[2], "field 'x'", file_name, line_number);
+  r.y = read_double(f[3], "field 'y'", file_name, line_number);
+  r.z = read_double(f[4], "field 'z'", file_name, line_number);
+  r.r = read_double(f[5], "field 'radius'", file_name, line_number);
+  r.parent = read_integer(f[6], "field 'parent'", file_name, line_number);
+  if(r.id < 0) throw Read_error(file_name, line_number, "negative sample id " + std::to_string(r.id));
+  return r;
+}
+
+/// Reads the sample lines `id type x y z radius parent`; refuses a negative or repeated id.
+/// `index_of` gets the record of each id; the extra-column and negative-radius repairs are reported.
+inline std::vector<SWC_record> swc_read_records(std::istream& in, const std::string& file_name,
+                                                const Read_options& options,
+                                                std::unordered_map<long long, std::size_t>& index_of,
+                                                std::vector<std::string>& warnings)
+{
+  std::vector<SWC_record> s;
+  std::string line;
+  long line_number = 0;
+  std::vector<std::string_view> f;
+  std::size_t extra_columns = 0, negative_radii = 0;
+  long first_extra = 0, first_negative = 0;
+  while(next_line(in, line, line_number))
+  {
+    std::string_view text(line);
+    const std::size_t hash = text.find('#');
+    if(hash != std::string_view::npos) text = text.substr(0, hash);
+    split_blanks(text, f);
+    if(f.empty()) continue;
+    SWC_record r = swc_parse_record(f, file_name, line_number);
+    if(f.size() > 7 && extra_columns++ == 0) first_extra = line_number;
+    if(r.r < 0)
+    {
+      if(!options.repair_negative_radii)
+        throw Read_error(file_name, line_number,
+                         "negative radius " + std::string(f[5]) + " of sample " + std::to_string(r.id));
+      if(negative_radii++ == 0) first_negative = line_number;
+      r.r = -r.r;
+    }
+    const auto ins = index_of.emplace(r.id, s.size());
+    if(!ins.second)
+      throw Read_error(file_name, line_number,
+                       "duplicate sample id " + std::to_string(r.id) + " (first defined on line " +
+                         std::to_string(s[ins.first->second].line) + ")");
+    s.push_back(r);
+  }
+  if(s.empty()) throw Read_error(file_name, 0, "no SWC sample in the file");
+  if(extra_columns > 0)
+    warnings.push_back(std::to_string(extra_columns) + " sample line" + (extra_columns > 1 ? "s" : "") +
+                       " with more than 7 columns (first: line " + std::to_string(first_extra) +
+                       "); the extra columns were ignored");
+  if(negative_radii > 0)
+    warnings.push_back(std::to_string(negative_radii) + " negative radi" + (negative_radii > 1 ? "i" : "us") +
+                       " (first: line " + std::to_string(first_negative) + ") replaced by " +
+                       (negative_radii > 1 ? "their" : "its") + " absolute value");
+  return s;
+}
+
+constexpr std::size_t swc_none = std::numeric_limits<std::size_t>::max();
+
+/// The record index of each sample's parent (swc_none for a root); refuses a sample that is its
+/// own parent and a parent id that no sample has.
+inline std::vector<std::size_t> swc_parent_indices(const std::vector<SWC_record>& s,
+                                                   const std::unordered_map<long long, std::size_t>& index_of,
+                                                   const std::string& file_name)
+{
+  std::vector<std::size_t> parent(s.size(), swc_none);
+  for(std::size_t i = 0; i < s.size(); ++i)
+  {
+    if(s[i].parent < 0) continue;
+    if(s[i].parent == s[i].id)
+      throw Read_error(file_name, s[i].line, "sample " + std::to_string(s[i].id) + " is its own parent");
+    const auto it = index_of.find(s[i].parent);
+    if(it == index_of.end())
+      throw Read_error(file_name, s[i].line,
+                       "parent " + std::to_string(s[i].parent) + " of sample " + std::to_string(s[i].id) +
+                         " does not exist");
+    parent[i] = it->second;
+  }
+  return parent;
+}
+
+/// The soma groups: type-1 samples joined by parent links, as a union-find forest over records.
+class SWC_soma_groups
+{
+public:
+  SWC_soma_groups(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent) : s_(s), rep_(s.size())
+  {
+    std::iota(rep_.begin(), rep_.end(), std::size_t(0));
+    for(std::size_t i = 0; i < s.size(); ++i)
+      if(s[i].type == 1 && parent[i] != swc_none && s[parent[i]].type == 1)
+        rep_[swc_find(rep_, i)] = swc_find(rep_, parent[i]);
+  }
+  /// The group of a soma sample (a record index); swc_none for other samples.
+  std::size_t operator()(std::size_t i) { return s_[i].type == 1 ? swc_find(rep_, i) : swc_none; }
+
+private:
+  const std::vector<SWC_record>& s_;
+  std::vector<std::size_t> rep_;
+};
+
+/// Which records the type filter keeps (all without one): see read_SWC() for the soma rule.
+inline std::vector<char> swc_kept_samples(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
+                                          SWC_soma_groups& group, const Read_options& options,
+                                          const std::string& file_name)
+{
+  const std::size_t n = s.size();
+  std::vector<char> keep(n, 1);
+  if(options.swc_types.empty()) return keep;
+  auto listed = [&](long long t) {
+    return std::find(options.swc_types.begin(), options.swc_types.end(), int(t)) != options.swc_types.end();
+  };
+  std::vector<char> soma_needed(n, 0);
+  for(std::size_t i = 0; i < n; ++i)
+    if(s[i].type != 1 && listed(s[i].type) && parent[i] != swc_none && s[parent[i]].type == 1)
+      soma_needed[group(parent[i])] = 1;
+  for(std::size_t i = 0; i < n; ++i)
+    keep[i] = s[i].type == 1 ? char(listed(1) || soma_needed[group(i)]) : char(listed(s[i].type));
+  if(std::find(keep.begin(), keep.end(), char(1)) == keep.end())
+  {
+    std::ostringstream os;
+    os << "no sample of the requested types {";
+    for(std::size_t k = 0; k < options.swc_types.size(); ++k) os << (k ? "," : "") << options.swc_types[k];
+    os << "}";
+    throw Read_error(file_name, 0, os.str());
+  }
+  return keep;
+}
+
+/// The graph vertex of each kept record, and which vertices are soma nodes.
+struct SWC_vertices
+{
+  std::vector<std::size_t> of_record;
+  std::vector<char> is_soma;
+};
+
+/// Adds the vertices in file order; a soma group gets one vertex, at its first sample.
+template <typename K>
+SWC_vertices swc_add_vertices(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
+                              SWC_soma_groups& group, const std::vector<char>& keep, Centerline_graph<K>& g)
+{
+  const std::size_t n = s.size();
+  SWC_vertices out;
+  out.of_record.assign(n, swc_none);
+  std::vector<std::vector<std::size_t>> members(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(keep[i] && s[i].type == 1) members[group(i)].push_back(i);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    if(!keep[i] || out.of_record[i] != swc_none) continue;
+    if(s[i].type == 1)
+    {
+      const auto& m = members[group(i)];
+      std::size_t top = m.front();
+      for(std::size_t k : m)
+        if(parent[k] == swc_none || s[parent[k]].type != 1) { top = k; break; }
+      const std::size_t v = add_vertex(swc_soma_sample<K>(s, m, top, parent), g);
+      for(std::size_t k : m) out.of_record[k] = v;
+      out.is_soma.push_back(1);
+    }
+    else
+    {
+      Centerline_sample<K> smp;
+      smp.point = typename K::Point_3(s[i].x, s[i].y, s[i].z);
+      smp.radius = s[i].r;
+      smp.type = int(s[i].type);
+      smp.id = s[i].id;
+      out.of_record[i] = add_vertex(smp, g);
+      out.is_soma.push_back(0);
+    }
+  }
+  return out;
+}
+
+/// Adds the edges child -> parent and returns one root per component: the first soma node, else
+/// the first sample without a kept parent; sorted.
+template <typename K>
+std::vector<std::size_t> swc_add_edges_and_roots(const std::vector<std::size_t>& parent, const std::vector<char>& keep,
+                                                 const SWC_vertices& vertices, Centerline_graph<K>& g)
+{
+  std::vector<char> root_candidate(num_vertices(g), 0);
+  std::vector<std::size_t> comp(num_vertices(g));
+  std::iota(comp.begin(), comp.end(), std::size_t(0));
+  for(std::size_t i = 0; i < parent.size(); ++i)
+  {
+    if(!keep[i]) continue;
+    const std::size_t v = vertices.of_record[i];
+    if(parent[i] == swc_none || !keep[parent[i]]) { root_candidate[v] = 1; continue; }
+    const std::size_t w = vertices.of_record[parent[i]];
+    if(v == w) continue;  // inside one soma
+    add_edge(v, w, g);
+    comp[swc_find(comp, v)] = swc_find(comp, w);
+  }
+  std::vector<std::size_t> chosen(num_vertices(g), swc_none);
+  for(int pass = 0; pass < 2; ++pass)
+    for(std::size_t v = 0; v < num_vertices(g); ++v)
+    {
+      const bool wanted = pass == 0 ? bool(vertices.is_soma[v]) : bool(root_candidate[v]);
+      const std::size_t c = swc_find(comp, v);
+      if(wanted && chosen[c] == swc_none) chosen[c] = v;
+    }
+  std::vector<std::size_t> roots;
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    if(chosen[v] != swc_none) roots.push_back(chosen[v]);
+  std::sort(roots.begin(), roots.end());
+  return roots;
 }
 
 } // namespace internal
@@ -192,179 +421,18 @@ Centerline_sample<K> swc_soma_sample(const std::vector<SWC_record>& s, const std
 template <typename K>
 Centerline_input<K> read_SWC(std::istream& in, const std::string& file_name, const Read_options& options = {})
 {
-  using internal::SWC_record;
-  const std::size_t none = std::numeric_limits<std::size_t>::max();
   Centerline_input<K> result;
   result.source = file_name;
   result.format = "swc";
-
-  std::vector<SWC_record> s;
   std::unordered_map<long long, std::size_t> index_of;
-  std::string line;
-  long line_number = 0;
-  std::vector<std::string_view> f;
-  std::size_t extra_columns = 0, negative_radii = 0;
-  long first_extra = 0, first_negative = 0;
-  static const char* const names[] = {"id", "type", "x", "y", "z", "radius", "parent"};
-  while(internal::next_line(in, line, line_number))
-  {
-    std::string_view text(line);
-    const std::size_t hash = text.find('#');
-    if(hash != std::string_view::npos) text = text.substr(0, hash);
-    internal::split_blanks(text, f);
-    if(f.empty()) continue;
-    if(f.size() < 7)
-    {
-      std::ostringstream os;
-      os << "missing fields: expected 7 (id type x y z radius parent), found " << f.size()
-         << "; the first missing is '" << names[f.size()] << "'";
-      throw Read_error(file_name, line_number, os.str());
-    }
-    if(f.size() > 7 && extra_columns++ == 0) first_extra = line_number;
-    SWC_record r;
-    r.line = line_number;
-    r.id = internal::read_integer(f[0], "field 'id'", file_name, line_number);
-    r.type = internal::read_integer(f[1], "field 'type'", file_name, line_number);
-    r.x = internal::read_double(f[2], "field 'x'", file_name, line_number);
-    r.y = internal::read_double(f[3], "field 'y'", file_name, line_number);
-    r.z = internal::read_double(f[4], "field 'z'", file_name, line_number);
-    r.r = internal::read_double(f[5], "field 'radius'", file_name, line_number);
-    r.parent = internal::read_integer(f[6], "field 'parent'", file_name, line_number);
-    if(r.id < 0)
-      throw Read_error(file_name, line_number, "negative sample id " + std::to_string(r.id));
-    if(r.r < 0)
-    {
-      if(!options.repair_negative_radii)
-        throw Read_error(file_name, line_number,
-                         "negative radius " + std::string(f[5]) + " of sample " + std::to_string(r.id));
-      if(negative_radii++ == 0) first_negative = line_number;
-      r.r = -r.r;
-    }
-    const auto ins = index_of.emplace(r.id, s.size());
-    if(!ins.second)
-      throw Read_error(file_name, line_number,
-                       "duplicate sample id " + std::to_string(r.id) + " (first defined on line " +
-                         std::to_string(s[ins.first->second].line) + ")");
-    s.push_back(r);
-  }
-  if(s.empty()) throw Read_error(file_name, 0, "no SWC sample in the file");
-  if(extra_columns > 0)
-    result.warnings.push_back(std::to_string(extra_columns) + " sample line" + (extra_columns > 1 ? "s" : "") +
-                              " with more than 7 columns (first: line " + std::to_string(first_extra) +
-                              "); the extra columns were ignored");
-  if(negative_radii > 0)
-    result.warnings.push_back(std::to_string(negative_radii) + " negative radi" + (negative_radii > 1 ? "i" : "us") +
-                              " (first: line " + std::to_string(first_negative) +
-                              ") replaced by " + (negative_radii > 1 ? "their" : "its") + " absolute value");
-
-  // Parent indices.
-  const std::size_t n = s.size();
-  std::vector<std::size_t> parent(n, none);
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(s[i].parent < 0) continue;
-    if(s[i].parent == s[i].id)
-      throw Read_error(file_name, s[i].line, "sample " + std::to_string(s[i].id) + " is its own parent");
-    const auto it = index_of.find(s[i].parent);
-    if(it == index_of.end())
-      throw Read_error(file_name, s[i].line,
-                       "parent " + std::to_string(s[i].parent) + " of sample " + std::to_string(s[i].id) +
-                         " does not exist");
-    parent[i] = it->second;
-  }
+  const std::vector<internal::SWC_record> s =
+    internal::swc_read_records(in, file_name, options, index_of, result.warnings);
+  const std::vector<std::size_t> parent = internal::swc_parent_indices(s, index_of, file_name);
   internal::swc_check_acyclic(s, parent, file_name);
-
-  // Soma groups: type-1 samples joined by parent links.
-  std::vector<std::size_t> rep(n);
-  std::iota(rep.begin(), rep.end(), std::size_t(0));
-  for(std::size_t i = 0; i < n; ++i)
-    if(s[i].type == 1 && parent[i] != none && s[parent[i]].type == 1)
-      rep[internal::swc_find(rep, i)] = internal::swc_find(rep, parent[i]);
-  auto group = [&](std::size_t i) { return s[i].type == 1 ? internal::swc_find(rep, i) : none; };
-
-  // Type filter.
-  const bool filtered = !options.swc_types.empty();
-  auto listed = [&](long long t) {
-    return std::find(options.swc_types.begin(), options.swc_types.end(), int(t)) != options.swc_types.end();
-  };
-  std::vector<char> keep(n, 1);
-  if(filtered)
-  {
-    std::vector<char> soma_needed(n, 0);
-    for(std::size_t i = 0; i < n; ++i)
-      if(s[i].type != 1 && listed(s[i].type) && parent[i] != none && s[parent[i]].type == 1)
-        soma_needed[group(parent[i])] = 1;
-    for(std::size_t i = 0; i < n; ++i)
-      keep[i] = s[i].type == 1 ? char(listed(1) || soma_needed[group(i)]) : char(listed(s[i].type));
-    if(std::find(keep.begin(), keep.end(), char(1)) == keep.end())
-    {
-      std::ostringstream os;
-      os << "no sample of the requested types {";
-      for(std::size_t k = 0; k < options.swc_types.size(); ++k) os << (k ? "," : "") << options.swc_types[k];
-      os << "}";
-      throw Read_error(file_name, 0, os.str());
-    }
-  }
-
-  // Vertices in file order; a soma group gets its vertex at its first sample.
-  auto& g = result.graph;
-  std::vector<std::size_t> vertex(n, none);
-  std::vector<std::vector<std::size_t>> members(n);
-  for(std::size_t i = 0; i < n; ++i)
-    if(keep[i] && s[i].type == 1) members[group(i)].push_back(i);
-  std::vector<char> is_soma_vertex;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(!keep[i] || vertex[i] != none) continue;
-    if(s[i].type == 1)
-    {
-      const auto& m = members[group(i)];
-      std::size_t top = m.front();
-      for(std::size_t k : m)
-        if(parent[k] == none || s[parent[k]].type != 1) { top = k; break; }
-      const std::size_t v = add_vertex(internal::swc_soma_sample<K>(s, m, top, parent), g);
-      for(std::size_t k : m) vertex[k] = v;
-      is_soma_vertex.push_back(1);
-    }
-    else
-    {
-      Centerline_sample<K> smp;
-      smp.point = typename K::Point_3(s[i].x, s[i].y, s[i].z);
-      smp.radius = s[i].r;
-      smp.type = int(s[i].type);
-      smp.id = s[i].id;
-      vertex[i] = add_vertex(smp, g);
-      is_soma_vertex.push_back(0);
-    }
-  }
-
-  // Edges child -> parent; root candidates.
-  std::vector<char> root_candidate(num_vertices(g), 0);
-  std::vector<std::size_t> comp(num_vertices(g));
-  std::iota(comp.begin(), comp.end(), std::size_t(0));
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(!keep[i]) continue;
-    const std::size_t v = vertex[i];
-    if(parent[i] == none || !keep[parent[i]]) { root_candidate[v] = 1; continue; }
-    const std::size_t w = vertex[parent[i]];
-    if(v == w) continue;  // inside one soma
-    add_edge(v, w, g);
-    comp[internal::swc_find(comp, v)] = internal::swc_find(comp, w);
-  }
-  // One root per component: the first soma node, else the first root candidate.
-  std::vector<std::size_t> chosen(num_vertices(g), none);
-  for(int pass = 0; pass < 2; ++pass)
-    for(std::size_t v = 0; v < num_vertices(g); ++v)
-    {
-      const bool wanted = pass == 0 ? bool(is_soma_vertex[v]) : bool(root_candidate[v]);
-      const std::size_t c = internal::swc_find(comp, v);
-      if(wanted && chosen[c] == none) chosen[c] = v;
-    }
-  for(std::size_t v = 0; v < num_vertices(g); ++v)
-    if(chosen[v] != none) result.roots.push_back(chosen[v]);
-  std::sort(result.roots.begin(), result.roots.end());
-
+  internal::SWC_soma_groups group(s, parent);
+  const std::vector<char> keep = internal::swc_kept_samples(s, parent, group, options, file_name);
+  const internal::SWC_vertices vertices = internal::swc_add_vertices(s, parent, group, keep, result.graph);
+  result.roots = internal::swc_add_edges_and_roots(parent, keep, vertices, result.graph);
   internal::finish_centerline_input(result, options);
   return result;
 }
