@@ -161,32 +161,33 @@ private:
   long line_ = 1;
 };
 
-/// Reads the cells of LINES / VERTICES / POLYGONS / TRIANGLE_STRIPS / CELLS (both layouts).
-inline std::vector<std::vector<std::size_t>> read_legacy_cells(Legacy_vtk_cursor& c, const std::vector<std::string>& head,
-                                                               long head_line, bool binary, std::size_t np,
-                                                               const std::string& file)
+/// The cells of file version 5.1: `OFFSETS type` (with a leading 0), then `CONNECTIVITY type`.
+inline std::vector<std::vector<std::size_t>> read_legacy_offset_cells(Legacy_vtk_cursor& c, long long n, long long size,
+                                                                      bool binary, std::size_t np,
+                                                                      const std::string& file)
 {
-  if(head.size() < 3) throw Read_error(file, head_line, head[0] + " needs two counts");
-  const long long n = std::atoll(head[1].c_str()), size = std::atoll(head[2].c_str());
-  if(n < 0 || size < 0) throw Read_error(file, head_line, "bad counts in " + head[0]);
   std::vector<std::vector<std::size_t>> cells;
-  const Vtk_location where{"", head_line};
-  if(c.next_is("OFFSETS"))
-  {
-    long ol = 0;
-    const std::vector<std::string> oh = c.line_tokens(ol);
-    if(oh.size() < 2) throw Read_error(file, ol, "OFFSETS needs a data type");
-    std::vector<double> offsets = c.values(std::size_t(n), oh[1], binary, "OFFSETS", ol);
-    long cl = 0;
-    const std::vector<std::string> ch = c.line_tokens(cl);
-    if(ch.size() < 2 || ch[0] != "CONNECTIVITY") throw Read_error(file, cl, "CONNECTIVITY expected after OFFSETS");
-    const std::vector<double> conn = c.values(std::size_t(size), ch[1], binary, "CONNECTIVITY", cl);
-    if(offsets.empty()) return cells;
-    if(offsets.front() != 0) throw Read_error(file, ol, "offsets are not increasing: the first offset must be 0");
-    offsets.erase(offsets.begin());
-    split_cells(conn, offsets, 0, np, 0, file, {"", cl}, {"", ol}, cells);
-    return cells;
-  }
+  long ol = 0;
+  const std::vector<std::string> oh = c.line_tokens(ol);
+  if(oh.size() < 2) throw Read_error(file, ol, "OFFSETS needs a data type");
+  std::vector<double> offsets = c.values(std::size_t(n), oh[1], binary, "OFFSETS", ol);
+  long cl = 0;
+  const std::vector<std::string> ch = c.line_tokens(cl);
+  if(ch.size() < 2 || ch[0] != "CONNECTIVITY") throw Read_error(file, cl, "CONNECTIVITY expected after OFFSETS");
+  const std::vector<double> conn = c.values(std::size_t(size), ch[1], binary, "CONNECTIVITY", cl);
+  if(offsets.empty()) return cells;
+  if(offsets.front() != 0) throw Read_error(file, ol, "offsets are not increasing: the first offset must be 0");
+  offsets.erase(offsets.begin());
+  split_cells(conn, offsets, 0, np, 0, file, {"", cl}, {"", ol}, cells);
+  return cells;
+}
+
+/// The cells of the classic layout: `size` integers holding n lists "k i1 .. ik".
+inline std::vector<std::vector<std::size_t>> read_legacy_list_cells(Legacy_vtk_cursor& c, const std::vector<std::string>& head,
+                                                                    long head_line, long long n, long long size,
+                                                                    bool binary, std::size_t np, const std::string& file)
+{
+  std::vector<std::vector<std::size_t>> cells;
   const std::vector<double> v = c.values(std::size_t(size), "int", binary, head[0], head_line);
   std::size_t at = 0;
   for(long long k = 0; k < n; ++k)
@@ -213,156 +214,231 @@ inline std::vector<std::vector<std::size_t>> read_legacy_cells(Legacy_vtk_cursor
   return cells;
 }
 
+/// Reads the cells of LINES / VERTICES / POLYGONS / TRIANGLE_STRIPS / CELLS (both layouts).
+inline std::vector<std::vector<std::size_t>> read_legacy_cells(Legacy_vtk_cursor& c, const std::vector<std::string>& head,
+                                                               long head_line, bool binary, std::size_t np,
+                                                               const std::string& file)
+{
+  if(head.size() < 3) throw Read_error(file, head_line, head[0] + " needs two counts");
+  const long long n = std::atoll(head[1].c_str()), size = std::atoll(head[2].c_str());
+  if(n < 0 || size < 0) throw Read_error(file, head_line, "bad counts in " + head[0]);
+  if(c.next_is("OFFSETS")) return read_legacy_offset_cells(c, n, size, binary, np, file);
+  return read_legacy_list_cells(c, head, head_line, n, size, binary, np, file);
+}
+
+/// Reads the sections of a legacy file, one keyword line at a time, into points, line cells and
+/// the candidate radius arrays (the point arrays).
+class Legacy_vtk_reader
+{
+public:
+  Legacy_vtk_reader(const std::string& path, const std::string& text) : path_(path), c_(path, text) {}
+
+  Vtk_polylines read(const Read_options& options)
+  {
+    binary_ = read_header();
+    while(!c_.at_end())
+    {
+      long hl = 0;
+      const std::vector<std::string> h = c_.line_tokens(hl);
+      if(h.empty()) break;
+      section(h, hl);
+    }
+    return finish(options);
+  }
+
+private:
+  enum Attribute { NONE, POINT, CELL };
+
+  /// The three header lines; returns whether the data are binary.
+  bool read_header()
+  {
+    const std::string version = c_.raw_line();
+    if(version.compare(0, 14, "# vtk DataFile") != 0)
+      throw Read_error(path_, 1, "not a legacy VTK file: the first line must start with '# vtk DataFile'");
+    c_.raw_line();  // title
+    std::string mode = c_.raw_line();
+    mode.erase(mode.find_last_not_of(" \t") + 1);
+    if(mode != "ASCII" && mode != "BINARY") throw Read_error(path_, 3, "line 3 must be ASCII or BINARY, not '" + mode + "'");
+    return mode == "BINARY";
+  }
+
+  void section(const std::vector<std::string>& h, long hl)
+  {
+    const std::string& key = h[0];
+    if(key == "DATASET") dataset_section(h, hl);
+    else if(key == "POINTS") points_section(h, hl);
+    else if(key == "LINES" || key == "VERTICES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS" || key == "CELLS")
+      cells_section(h, hl);
+    else if(key == "CELL_TYPES")
+    {
+      need(h, hl, 2);
+      const std::vector<double> t = c_.values(count_arg(h, hl, 1), "int", binary_, "CELL_TYPES", hl);
+      ugrid_types_.assign(t.begin(), t.end());
+    }
+    else if(key == "POINT_DATA" || key == "CELL_DATA") attribute_section(h, hl);
+    else if(key == "SCALARS") scalars_section(h, hl);
+    else if(key == "LOOKUP_TABLE" || key == "COLOR_SCALARS" || key == "VECTORS" || key == "NORMALS" ||
+            key == "TENSORS" || key == "TEXTURE_COORDINATES")
+      skip_attribute_values(h, hl);
+    else if(key == "FIELD") field_section(h, hl);
+    else if(key == "METADATA") c_.skip_metadata();
+    else throw Read_error(path_, hl, "unexpected '" + key + "' (unknown keyword or too many values above)");
+  }
+
+  void need(const std::vector<std::string>& h, long hl, std::size_t k) const
+  {
+    if(h.size() < k) throw Read_error(path_, hl, h[0] + " needs " + std::to_string(k - 1) + " arguments");
+  }
+
+  std::size_t count_arg(const std::vector<std::string>& h, long hl, std::size_t i) const
+  {
+    const long long v = std::atoll(h[i].c_str());
+    if(v < 0 || h[i].find_first_not_of("0123456789") != std::string::npos)
+      throw Read_error(path_, hl, "bad count '" + h[i] + "' in " + h[0]);
+    return std::size_t(v);
+  }
+
+  void dataset_section(const std::vector<std::string>& h, long hl)
+  {
+    need(h, hl, 2);
+    dataset_ = h[1];
+    if(dataset_ != "POLYDATA" && dataset_ != "UNSTRUCTURED_GRID")
+      throw Read_error(path_, hl, "DATASET " + dataset_ + " has no line cells; expected POLYDATA or UNSTRUCTURED_GRID");
+  }
+
+  void points_section(const std::vector<std::string>& h, long hl)
+  {
+    need(h, hl, 3);
+    np_ = count_arg(h, hl, 1);
+    const std::vector<double> xyz = c_.values(3 * np_, h[2], binary_, "POINTS", hl);
+    for(std::size_t i = 0; i < np_; ++i) out_.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+    check_points(out_.points, 0, path_, {"", hl});
+    have_points_ = true;
+  }
+
+  // Only LINES are centerlines in POLYDATA; an unstructured grid's CELLS are sorted by CELL_TYPES
+  // at the end, as the types may come after the cells.
+  void cells_section(const std::vector<std::string>& h, long hl)
+  {
+    const std::string& key = h[0];
+    if(!have_points_) throw Read_error(path_, hl, key + " before POINTS (missing Points)");
+    auto cells = read_legacy_cells(c_, h, hl, binary_, np_, path_);
+    if(key == "LINES") out_.lines.insert(out_.lines.end(), cells.begin(), cells.end());
+    else if(key == "CELLS") ugrid_cells_ = std::move(cells);
+    else if(!cells.empty())
+      out_.warnings.push_back(std::to_string(cells.size()) + " " + key + " cells ignored: only LINES are centerlines");
+  }
+
+  void attribute_section(const std::vector<std::string>& h, long hl)
+  {
+    need(h, hl, 2);
+    attribute_ = h[0] == "POINT_DATA" ? POINT : CELL;
+    attribute_count_ = count_arg(h, hl, 1);
+    if(attribute_ == POINT) point_data_line_ = hl;
+    if(attribute_ == POINT && attribute_count_ != np_)
+      throw Read_error(path_, hl, "POINT_DATA " + std::to_string(attribute_count_) + " but the file has " +
+                                    std::to_string(np_) + " points");
+  }
+
+  void scalars_section(const std::vector<std::string>& h, long hl)
+  {
+    need(h, hl, 3);
+    const int comps = h.size() > 3 ? std::atoi(h[3].c_str()) : 1;
+    if(comps < 1) throw Read_error(path_, hl, "bad number of components in SCALARS");
+    if(c_.next_is("LOOKUP_TABLE")) { long l = 0; c_.line_tokens(l); }
+    else if(binary_) throw Read_error(path_, hl, "binary SCALARS need a LOOKUP_TABLE line");
+    std::vector<double> v = c_.values(attribute_count_ * std::size_t(comps), h[2], binary_, "SCALARS " + h[1], hl);
+    if(attribute_ == POINT) { arrays_.push_back({h[1], comps, {"", hl}}); array_values_.push_back(std::move(v)); }
+  }
+
+  /// Reads past the attribute sections that cannot hold a radius.
+  void skip_attribute_values(const std::vector<std::string>& h, long hl)
+  {
+    const std::string& key = h[0];
+    if(key == "LOOKUP_TABLE")
+    {
+      need(h, hl, 3);
+      c_.values(4 * count_arg(h, hl, 2), binary_ ? "unsigned_char" : "float", binary_, "LOOKUP_TABLE", hl);
+    }
+    else if(key == "COLOR_SCALARS")
+    {
+      need(h, hl, 3);
+      c_.values(attribute_count_ * count_arg(h, hl, 2), binary_ ? "unsigned_char" : "float", binary_, "COLOR_SCALARS", hl);
+    }
+    else if(key == "TEXTURE_COORDINATES")
+    {
+      need(h, hl, 4);
+      c_.values(attribute_count_ * count_arg(h, hl, 2), h[3], binary_, key, hl);
+    }
+    else  // VECTORS, NORMALS, TENSORS
+    {
+      need(h, hl, 3);
+      c_.values(attribute_count_ * (key == "TENSORS" ? 9 : 3), h[2], binary_, key, hl);
+    }
+  }
+
+  void field_section(const std::vector<std::string>& h, long hl)
+  {
+    need(h, hl, 3);
+    const std::size_t n = count_arg(h, hl, 2);
+    for(std::size_t a = 0; a < n; ++a)
+    {
+      long al = 0;
+      const std::vector<std::string> ah = c_.line_tokens(al);
+      if(ah.size() < 4) throw Read_error(path_, al, "FIELD array needs: name components tuples type");
+      const long long comps = std::atoll(ah[1].c_str()), tuples = std::atoll(ah[2].c_str());
+      if(comps < 1 || tuples < 0) throw Read_error(path_, al, "bad FIELD array counts");
+      std::vector<double> v = c_.values(std::size_t(comps * tuples), ah[3], binary_, "FIELD array " + ah[0], al);
+      if(c_.next_is("METADATA")) c_.skip_metadata();
+      if(attribute_ == POINT && std::size_t(tuples) == np_)
+      {
+        arrays_.push_back({ah[0], int(comps), {"", al}});
+        array_values_.push_back(std::move(v));
+      }
+    }
+  }
+
+  /// Checks what the whole file must have, keeps the grid's line cells, chooses the radius.
+  Vtk_polylines finish(const Read_options& options)
+  {
+    if(dataset_.empty()) throw Read_error(path_, 0, "no DATASET line");
+    if(!have_points_) throw Read_error(path_, 0, "missing Points (no POINTS section)");
+    if(dataset_ == "UNSTRUCTURED_GRID")
+    {
+      if(ugrid_types_.size() != ugrid_cells_.size())
+        throw Read_error(path_, 0, "CELL_TYPES has " + std::to_string(ugrid_types_.size()) + " values for " +
+                                     std::to_string(ugrid_cells_.size()) + " cells");
+      keep_line_cells(ugrid_cells_, ugrid_types_, 0, out_.warnings);
+      out_.lines = std::move(ugrid_cells_);
+    }
+    if(out_.lines.empty()) throw Read_error(path_, 0, "no line cells (no LINES section, or it is empty)");
+    const std::size_t chosen = select_radius_array(arrays_, options, path_, {"", point_data_line_}, &out_.warnings);
+    out_.radii = std::move(array_values_[chosen]);
+    check_radii(out_.radii, 0, arrays_[chosen].name, options, path_, arrays_[chosen].where, out_.warnings);
+    return std::move(out_);
+  }
+
+  const std::string& path_;
+  Legacy_vtk_cursor c_;
+  bool binary_ = false;
+  Vtk_polylines out_;
+  std::vector<Vtk_array_info> arrays_;
+  std::vector<std::vector<double>> array_values_;
+  std::string dataset_;
+  bool have_points_ = false;
+  std::size_t np_ = 0;
+  std::vector<std::vector<std::size_t>> ugrid_cells_;
+  std::vector<int> ugrid_types_;
+  Attribute attribute_ = NONE;
+  std::size_t attribute_count_ = 0;
+  long point_data_line_ = 0;
+};
+
 /// Reads the points, line cells and radius of a legacy .vtk file.
 inline Vtk_polylines read_vtk_legacy_polylines(const std::string& path, const Read_options& options)
 {
   const std::string text = read_file_bytes(path);
-  Legacy_vtk_cursor c(path, text);
-  const std::string version = c.raw_line();
-  if(version.compare(0, 14, "# vtk DataFile") != 0)
-    throw Read_error(path, 1, "not a legacy VTK file: the first line must start with '# vtk DataFile'");
-  c.raw_line();  // title
-  std::string mode = c.raw_line();
-  mode.erase(mode.find_last_not_of(" \t") + 1);
-  if(mode != "ASCII" && mode != "BINARY") throw Read_error(path, 3, "line 3 must be ASCII or BINARY, not '" + mode + "'");
-  const bool binary = mode == "BINARY";
-
-  Vtk_polylines out;
-  std::vector<Vtk_array_info> arrays;
-  std::vector<std::vector<double>> array_values;
-  std::string dataset;
-  bool have_points = false;
-  std::size_t np = 0;
-  std::vector<std::vector<std::size_t>> ugrid_cells;
-  std::vector<int> ugrid_types;
-  enum { NONE, POINT, CELL } attribute = NONE;
-  std::size_t attribute_count = 0;
-  long point_data_line = 0;
-
-  while(!c.at_end())
-  {
-    long hl = 0;
-    const std::vector<std::string> h = c.line_tokens(hl);
-    if(h.empty()) break;
-    const std::string& key = h[0];
-    auto need = [&](std::size_t k) {
-      if(h.size() < k) throw Read_error(path, hl, key + " needs " + std::to_string(k - 1) + " arguments");
-    };
-    auto count_arg = [&](std::size_t i) -> std::size_t {
-      const long long v = std::atoll(h[i].c_str());
-      if(v < 0 || h[i].find_first_not_of("0123456789") != std::string::npos)
-        throw Read_error(path, hl, "bad count '" + h[i] + "' in " + key);
-      return std::size_t(v);
-    };
-    if(key == "DATASET")
-    {
-      need(2);
-      dataset = h[1];
-      if(dataset != "POLYDATA" && dataset != "UNSTRUCTURED_GRID")
-        throw Read_error(path, hl, "DATASET " + dataset + " has no line cells; expected POLYDATA or UNSTRUCTURED_GRID");
-    }
-    else if(key == "POINTS")
-    {
-      need(3);
-      np = count_arg(1);
-      const std::vector<double> xyz = c.values(3 * np, h[2], binary, "POINTS", hl);
-      for(std::size_t i = 0; i < np; ++i) out.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
-      check_points(out.points, 0, path, {"", hl});
-      have_points = true;
-    }
-    else if(key == "LINES" || key == "VERTICES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS" || key == "CELLS")
-    {
-      if(!have_points) throw Read_error(path, hl, key + " before POINTS (missing Points)");
-      auto cells = read_legacy_cells(c, h, hl, binary, np, path);
-      if(key == "LINES") out.lines.insert(out.lines.end(), cells.begin(), cells.end());
-      else if(key == "CELLS") ugrid_cells = std::move(cells);
-      else if(!cells.empty())
-        out.warnings.push_back(std::to_string(cells.size()) + " " + key + " cells ignored: only LINES are centerlines");
-    }
-    else if(key == "CELL_TYPES")
-    {
-      need(2);
-      const std::vector<double> t = c.values(count_arg(1), "int", binary, "CELL_TYPES", hl);
-      ugrid_types.assign(t.begin(), t.end());
-    }
-    else if(key == "POINT_DATA" || key == "CELL_DATA")
-    {
-      need(2);
-      attribute = key == "POINT_DATA" ? POINT : CELL;
-      attribute_count = count_arg(1);
-      if(attribute == POINT) point_data_line = hl;
-      if(attribute == POINT && attribute_count != np)
-        throw Read_error(path, hl, "POINT_DATA " + std::to_string(attribute_count) + " but the file has " +
-                                       std::to_string(np) + " points");
-    }
-    else if(key == "SCALARS")
-    {
-      need(3);
-      const int comps = h.size() > 3 ? std::atoi(h[3].c_str()) : 1;
-      if(comps < 1) throw Read_error(path, hl, "bad number of components in SCALARS");
-      if(c.next_is("LOOKUP_TABLE")) { long l = 0; c.line_tokens(l); }
-      else if(binary) throw Read_error(path, hl, "binary SCALARS need a LOOKUP_TABLE line");
-      std::vector<double> v = c.values(attribute_count * std::size_t(comps), h[2], binary, "SCALARS " + h[1], hl);
-      if(attribute == POINT) { arrays.push_back({h[1], comps, {"", hl}}); array_values.push_back(std::move(v)); }
-    }
-    else if(key == "LOOKUP_TABLE")
-    {
-      need(3);
-      c.values(4 * count_arg(2), binary ? "unsigned_char" : "float", binary, "LOOKUP_TABLE", hl);
-    }
-    else if(key == "COLOR_SCALARS")
-    {
-      need(3);
-      c.values(attribute_count * count_arg(2), binary ? "unsigned_char" : "float", binary, "COLOR_SCALARS", hl);
-    }
-    else if(key == "VECTORS" || key == "NORMALS" || key == "TENSORS")
-    {
-      need(3);
-      c.values(attribute_count * (key == "TENSORS" ? 9 : 3), h[2], binary, key, hl);
-    }
-    else if(key == "TEXTURE_COORDINATES")
-    {
-      need(4);
-      c.values(attribute_count * count_arg(2), h[3], binary, key, hl);
-    }
-    else if(key == "FIELD")
-    {
-      need(3);
-      const std::size_t n = count_arg(2);
-      for(std::size_t a = 0; a < n; ++a)
-      {
-        long al = 0;
-        const std::vector<std::string> ah = c.line_tokens(al);
-        if(ah.size() < 4) throw Read_error(path, al, "FIELD array needs: name components tuples type");
-        const long long comps = std::atoll(ah[1].c_str()), tuples = std::atoll(ah[2].c_str());
-        if(comps < 1 || tuples < 0) throw Read_error(path, al, "bad FIELD array counts");
-        std::vector<double> v = c.values(std::size_t(comps * tuples), ah[3], binary, "FIELD array " + ah[0], al);
-        if(c.next_is("METADATA")) c.skip_metadata();
-        if(attribute == POINT && std::size_t(tuples) == np)
-        {
-          arrays.push_back({ah[0], int(comps), {"", al}});
-          array_values.push_back(std::move(v));
-        }
-      }
-    }
-    else if(key == "METADATA") c.skip_metadata();
-    else throw Read_error(path, hl, "unexpected '" + key + "' (unknown keyword or too many values above)");
-  }
-  if(dataset.empty()) throw Read_error(path, 0, "no DATASET line");
-  if(!have_points) throw Read_error(path, 0, "missing Points (no POINTS section)");
-  if(dataset == "UNSTRUCTURED_GRID")
-  {
-    if(ugrid_types.size() != ugrid_cells.size())
-      throw Read_error(path, 0, "CELL_TYPES has " + std::to_string(ugrid_types.size()) + " values for " +
-                                    std::to_string(ugrid_cells.size()) + " cells");
-    keep_line_cells(ugrid_cells, ugrid_types, 0, out.warnings);
-    out.lines = std::move(ugrid_cells);
-  }
-  if(out.lines.empty()) throw Read_error(path, 0, "no line cells (no LINES section, or it is empty)");
-  const std::size_t chosen = select_radius_array(arrays, options, path, {"", point_data_line}, &out.warnings);
-  out.radii = std::move(array_values[chosen]);
-  check_radii(out.radii, 0, arrays[chosen].name, options, path, arrays[chosen].where, out.warnings);
-  return out;
+  return Legacy_vtk_reader(path, text).read(options);
 }
 
 } // namespace internal
