@@ -375,6 +375,96 @@ inline void keep_line_cells(std::vector<std::vector<std::size_t>>& cells, const 
   cells.swap(kept);
 }
 
+/// Appends a piece's points; returns its NumberOfPoints.
+inline std::size_t read_piece_points(const Vtk_xml_document& d, pugi::xml_node piece, Vtk_polylines& out)
+{
+  const std::size_t np = piece_count(d, piece, "NumberOfPoints");
+  const std::size_t base = out.points.size();
+  pugi::xml_node points = piece.child("Points");
+  pugi::xml_node points_array = find_data_array(points, "");
+  if(!points || !points_array) throw vtk_error(d.file, xml_location(d, piece), "missing <Points> (with a DataArray)");
+  if(points_array.attribute("NumberOfComponents").as_int(1) != 3)
+    throw vtk_error(d.file, xml_location(d, points_array), "points must have 3 components");
+  const std::vector<double> xyz = read_data_array(d, points_array, 3 * np);
+  for(std::size_t i = 0; i < np; ++i) out.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
+  check_points(out.points, base, d.file, xml_location(d, points_array));
+  return np;
+}
+
+/// Appends a PolyData piece's Lines (its points start at `base`); reports the other cells as ignored.
+inline void read_piece_lines(const Vtk_xml_document& d, pugi::xml_node piece, std::size_t np, std::size_t base,
+                             Vtk_polylines& out)
+{
+  for(const char* other : {"Verts", "Strips", "Polys"})
+  {
+    const std::size_t n = piece_count(d, piece, (std::string("NumberOf") + other).c_str());
+    if(n > 0)
+      out.warnings.push_back(std::to_string(n) + " " + other + " cell" + (n > 1 ? "s" : "") +
+                             " ignored: only Lines are centerlines");
+  }
+  const std::size_t nl = piece_count(d, piece, "NumberOfLines");
+  pugi::xml_node lines = piece.child("Lines");
+  if(nl == 0) return;
+  if(!lines) throw vtk_error(d.file, xml_location(d, piece), "NumberOfLines is " + std::to_string(nl) + " but <Lines> is missing");
+  pugi::xml_node conn = find_data_array(lines, "connectivity"), offs = find_data_array(lines, "offsets");
+  if(!conn || !offs) throw vtk_error(d.file, xml_location(d, lines), "<Lines> needs DataArrays 'connectivity' and 'offsets'");
+  const std::vector<double> offsets = read_data_array(d, offs, nl);
+  const std::vector<double> connectivity = read_data_array(d, conn, std::size_t(-1));
+  split_cells(connectivity, offsets, 0, np, base, d.file, xml_location(d, conn), xml_location(d, offs), out.lines);
+}
+
+/// Appends an UnstructuredGrid piece's line cells (its points start at `base`).
+inline void read_piece_line_cells(const Vtk_xml_document& d, pugi::xml_node piece, std::size_t np, std::size_t base,
+                                  Vtk_polylines& out)
+{
+  const std::size_t first_cell = out.lines.size();
+  const std::size_t nc = piece_count(d, piece, "NumberOfCells");
+  pugi::xml_node cells = piece.child("Cells");
+  if(nc == 0) return;
+  if(!cells) throw vtk_error(d.file, xml_location(d, piece), "NumberOfCells is " + std::to_string(nc) + " but <Cells> is missing");
+  pugi::xml_node conn = find_data_array(cells, "connectivity"), offs = find_data_array(cells, "offsets"),
+                 types = find_data_array(cells, "types");
+  if(!conn || !offs || !types)
+    throw vtk_error(d.file, xml_location(d, cells), "<Cells> needs DataArrays 'connectivity', 'offsets' and 'types'");
+  const std::vector<double> offsets = read_data_array(d, offs, nc);
+  const std::vector<double> connectivity = read_data_array(d, conn, std::size_t(-1));
+  const std::vector<double> tv = read_data_array(d, types, nc);
+  split_cells(connectivity, offsets, 0, np, base, d.file, xml_location(d, conn), xml_location(d, offs), out.lines);
+  std::vector<int> t(tv.begin(), tv.end());
+  keep_line_cells(out.lines, t, first_cell, out.warnings);
+}
+
+/// Appends a piece's radii. The first piece chooses the array (`radius_name` empty), the later
+/// pieces must have the array of that name, so that every piece's radii mean the same.
+inline void read_piece_radii(const Vtk_xml_document& d, pugi::xml_node piece, std::size_t np, std::size_t base,
+                             const Read_options& options, std::string& radius_name, Vtk_polylines& out)
+{
+  pugi::xml_node point_data = piece.child("PointData");
+  std::vector<Vtk_array_info> arrays;
+  std::vector<pugi::xml_node> nodes;
+  for(pugi::xml_node a = point_data.child("DataArray"); a; a = a.next_sibling("DataArray"))
+  {
+    arrays.push_back({a.attribute("Name").as_string(""), a.attribute("NumberOfComponents").as_int(1), xml_location(d, a)});
+    nodes.push_back(a);
+  }
+  const Vtk_location where = point_data ? xml_location(d, point_data) : xml_location(d, piece);
+  std::size_t chosen = arrays.size();
+  if(radius_name.empty())
+  {
+    chosen = select_radius_array(arrays, options, d.file, where, &out.warnings);
+    radius_name = arrays[chosen].name;
+  }
+  else
+  {
+    Read_options by_name = options;
+    by_name.radius_array = radius_name;
+    chosen = select_radius_array(arrays, by_name, d.file, where);
+  }
+  const std::vector<double> r = read_data_array(d, nodes[chosen], np);
+  out.radii.insert(out.radii.end(), r.begin(), r.end());
+  check_radii(out.radii, base, radius_name, options, d.file, arrays[chosen].where, out.warnings);
+}
+
 /*!
   Reads the points, line cells and chosen radius array of a .vtp or .vtu file, every piece.
   `format` becomes "vtp" or "vtu" from the VTKFile type.
@@ -397,86 +487,11 @@ inline Vtk_polylines read_vtk_xml_polylines(const std::string& path, const Read_
   for(pugi::xml_node piece = dataset.child("Piece"); piece; piece = piece.next_sibling("Piece"))
   {
     ++pieces;
-    const Vtk_location piece_where = xml_location(d, piece);
-    const std::size_t np = piece_count(d, piece, "NumberOfPoints");
     const std::size_t base = out.points.size();
-    pugi::xml_node points = piece.child("Points");
-    pugi::xml_node points_array = find_data_array(points, "");
-    if(!points || !points_array) throw vtk_error(path, piece_where, "missing <Points> (with a DataArray)");
-    if(points_array.attribute("NumberOfComponents").as_int(1) != 3)
-      throw vtk_error(path, xml_location(d, points_array), "points must have 3 components");
-    const std::vector<double> xyz = read_data_array(d, points_array, 3 * np);
-    for(std::size_t i = 0; i < np; ++i) out.points.push_back({xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]});
-    check_points(out.points, base, path, xml_location(d, points_array));
-
-    // Cells.
-    const std::size_t first_cell = out.lines.size();
-    if(type == "PolyData")
-    {
-      for(const char* other : {"Verts", "Strips", "Polys"})
-      {
-        const std::size_t n = piece_count(d, piece, (std::string("NumberOf") + other).c_str());
-        if(n > 0)
-          out.warnings.push_back(std::to_string(n) + " " + other + " cell" + (n > 1 ? "s" : "") +
-                                 " ignored: only Lines are centerlines");
-      }
-      const std::size_t nl = piece_count(d, piece, "NumberOfLines");
-      pugi::xml_node lines = piece.child("Lines");
-      if(nl > 0)
-      {
-        if(!lines) throw vtk_error(path, piece_where, "NumberOfLines is " + std::to_string(nl) + " but <Lines> is missing");
-        pugi::xml_node conn = find_data_array(lines, "connectivity"), offs = find_data_array(lines, "offsets");
-        if(!conn || !offs) throw vtk_error(path, xml_location(d, lines), "<Lines> needs DataArrays 'connectivity' and 'offsets'");
-        const std::vector<double> offsets = read_data_array(d, offs, nl);
-        const std::vector<double> connectivity = read_data_array(d, conn, std::size_t(-1));
-        split_cells(connectivity, offsets, 0, np, base, path, xml_location(d, conn), xml_location(d, offs), out.lines);
-      }
-    }
-    else
-    {
-      const std::size_t nc = piece_count(d, piece, "NumberOfCells");
-      pugi::xml_node cells = piece.child("Cells");
-      if(nc > 0)
-      {
-        if(!cells) throw vtk_error(path, piece_where, "NumberOfCells is " + std::to_string(nc) + " but <Cells> is missing");
-        pugi::xml_node conn = find_data_array(cells, "connectivity"), offs = find_data_array(cells, "offsets"),
-                       types = find_data_array(cells, "types");
-        if(!conn || !offs || !types)
-          throw vtk_error(path, xml_location(d, cells), "<Cells> needs DataArrays 'connectivity', 'offsets' and 'types'");
-        const std::vector<double> offsets = read_data_array(d, offs, nc);
-        const std::vector<double> connectivity = read_data_array(d, conn, std::size_t(-1));
-        const std::vector<double> tv = read_data_array(d, types, nc);
-        split_cells(connectivity, offsets, 0, np, base, path, xml_location(d, conn), xml_location(d, offs), out.lines);
-        std::vector<int> t(tv.begin(), tv.end());
-        keep_line_cells(out.lines, t, first_cell, out.warnings);
-      }
-    }
-
-    // Radius.
-    pugi::xml_node point_data = piece.child("PointData");
-    std::vector<Vtk_array_info> arrays;
-    std::vector<pugi::xml_node> nodes;
-    for(pugi::xml_node a = point_data.child("DataArray"); a; a = a.next_sibling("DataArray"))
-    {
-      arrays.push_back({a.attribute("Name").as_string(""), a.attribute("NumberOfComponents").as_int(1), xml_location(d, a)});
-      nodes.push_back(a);
-    }
-    std::size_t chosen = arrays.size();
-    if(radius_name.empty())
-    {
-      chosen = select_radius_array(arrays, options, path, point_data ? xml_location(d, point_data) : piece_where,
-                                   &out.warnings);
-      radius_name = arrays[chosen].name;
-    }
-    else
-    {
-      Read_options by_name = options;
-      by_name.radius_array = radius_name;
-      chosen = select_radius_array(arrays, by_name, path, point_data ? xml_location(d, point_data) : piece_where);
-    }
-    const std::vector<double> r = read_data_array(d, nodes[chosen], np);
-    out.radii.insert(out.radii.end(), r.begin(), r.end());
-    check_radii(out.radii, base, radius_name, options, path, arrays[chosen].where, out.warnings);
+    const std::size_t np = read_piece_points(d, piece, out);
+    if(type == "PolyData") read_piece_lines(d, piece, np, base, out);
+    else read_piece_line_cells(d, piece, np, base, out);
+    read_piece_radii(d, piece, np, base, options, radius_name, out);
   }
   if(pieces == 0) throw Read_error(path, xml_path(d, dataset), "no <Piece> element");
   if(out.lines.empty())
