@@ -9,6 +9,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/internal/parallel_for.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/surface_triangulation.h>
 
 #include <algorithm>
@@ -138,7 +139,7 @@ private:
   {
     std::vector<std::array<double, 3>> xd(x.size());
     for(std::size_t i = 0; i < x.size(); ++i)
-      xd[i] = {CGAL::to_double(x[i].x()), CGAL::to_double(x[i].y()), CGAL::to_double(x[i].z())};
+      xd[i] = internal::to_array(x[i]);
     std::vector<std::size_t> face_of;
     const auto tris = internal::triangulate_faces_near_surface(xd, faces, Ideal_surface_triangle_deviation<Kernel>(*surface_),
                                                                parallel, face_of);
@@ -216,11 +217,10 @@ private:
         const double l = std::sqrt(CGAL::to_double((x[b] - x[a]).squared_length()));
         fit_edge_[a] += l; fit_edge_[b] += l;
         edge_count[a] += 1; edge_count[b] += 1;
-        const double ax = CGAL::to_double(x[a].x()), ay = CGAL::to_double(x[a].y()), az = CGAL::to_double(x[a].z());
-        const double bx = CGAL::to_double(x[b].x()), by = CGAL::to_double(x[b].y()), bz = CGAL::to_double(x[b].z());
-        nf[0] += (ay - by) * (az + bz);
-        nf[1] += (az - bz) * (ax + bx);
-        nf[2] += (ax - bx) * (ay + by);
+        const internal::Vec3d pa = internal::to_array(x[a]), pb = internal::to_array(x[b]);
+        nf[0] += (pa[1] - pb[1]) * (pa[2] + pb[2]);
+        nf[1] += (pa[2] - pb[2]) * (pa[0] + pb[0]);
+        nf[2] += (pa[0] - pb[0]) * (pa[1] + pb[1]);
       }
       for(std::size_t v : fv)
         for(int t = 0; t < 3; ++t) fit_n_[v][t] += nf[t];
@@ -284,8 +284,9 @@ private:
   {
     if(i >= fit_b_.size()) return Vector_3(0, 0, 0);
     const bool own = fit_n_[i][0] != 0 || fit_n_[i][1] != 0 || fit_n_[i][2] != 0;
-    const Vector_3 n = own ? Vector_3(FT(fit_n_[i][0]), FT(fit_n_[i][1]), FT(fit_n_[i][2])) : model_normal;
-    const double nx = CGAL::to_double(n.x()), ny = CGAL::to_double(n.y()), nz = CGAL::to_double(n.z());
+    const Vector_3 n = own ? internal::to_vector<Vector_3>(fit_n_[i]) : model_normal;
+    const internal::Vec3d nd = internal::to_array(n);
+    const double nx = nd[0], ny = nd[1], nz = nd[2];
     const auto& b = fit_b_[i];
     const auto& m = fit_m_[i];
     const double nb = nx * b[0] + ny * b[1] + nz * b[2];

@@ -6,11 +6,9 @@
 // Every knob of the pipeline, with its default, in one place: `make_tube_mesh()` without
 // parameters, the command line and the presets all start from `Tube_meshing_parameters()`.
 
-// @todo include the stages' parameter headers once they have their own (Thinning_parameters,
-// Initial_mesh_parameters, Refinement_parameters; coordinator switches at merge).
-#include <CGAL_tubes/initial_tube_mesh.h>
-#include <CGAL_tubes/refine_tube_mesh.h>
-#include <CGAL_tubes/thin_centerline.h>
+#include <CGAL_tubes/Initial_mesh_parameters.h>
+#include <CGAL_tubes/Refinement_parameters.h>
+#include <CGAL_tubes/Thinning_parameters.h>
 
 #include <cstddef>
 #include <functional>

@@ -5,17 +5,14 @@
 
 // What `make_tube_mesh()` returns: every figure, every check, where time went.
 
+#include <CGAL_tubes/Initial_mesh_parameters.h>
+#include <CGAL_tubes/Refinement_parameters.h>
+#include <CGAL_tubes/Thinning_parameters.h>
+#include <CGAL_tubes/Tube_accuracy.h>
+#include <CGAL_tubes/Tube_mesh_validation.h>
 #include <CGAL_tubes/Tube_meshing_status.h>
 #include <CGAL_tubes/internal/json.h>
 #include <CGAL_tubes/internal/validity_repair.h>
-// @todo include the stages' report headers once they have their own (Thinning_report,
-// Initial_mesh_report, Refinement_report, Tube_mesh_validation, Tube_accuracy; coordinator
-// switches at merge).
-#include <CGAL_tubes/accuracy.h>
-#include <CGAL_tubes/initial_tube_mesh.h>
-#include <CGAL_tubes/refine_tube_mesh.h>
-#include <CGAL_tubes/thin_centerline.h>
-#include <CGAL_tubes/validation.h>
 
 #include <cstddef>
 #include <limits>

@@ -43,14 +43,7 @@ Tube_accuracy compute_tube_accuracy(const TriangleMesh& tm, const Ideal_tube_sur
 {
   CGAL_precondition(CGAL::is_triangle_mesh(tm));
   const auto vpm = get(CGAL::vertex_point, tm);
-  internal::Distance_samples to_ideal = internal::mesh_to_ideal_distances(tm, vpm, ideal, samples_per_direction, seed);
-  internal::Distance_samples to_mesh = internal::ideal_to_mesh_distances(tm, vpm, ideal, samples_per_direction, seed + 1);
-  Tube_accuracy acc;
-  acc.mesh_to_ideal_abs = Distance_statistics::of(to_ideal.abs);
-  acc.mesh_to_ideal_rel = Distance_statistics::of(to_ideal.rel);
-  acc.ideal_to_mesh_abs = Distance_statistics::of(to_mesh.abs);
-  acc.ideal_to_mesh_rel = Distance_statistics::of(to_mesh.rel);
-  return acc;
+  return internal::tube_accuracy(tm, vpm, ideal, samples_per_direction, seed);
 }
 
 } // namespace CGAL_tubes

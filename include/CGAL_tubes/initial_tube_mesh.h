@@ -47,14 +47,7 @@ Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& to
   static_assert(!std::is_integral<typename Kernel::FT>::value, "a floating-point kernel is required");
   auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                 get_property_map(CGAL::vertex_point, mesh));
-  internal::Simplex_mesh_builder<Kernel> builder(topology, parameters);
-  Initial_mesh_report report = builder.build();
-  // Only a non-empty mesh is cleared: clearing a Surface_mesh also drops the property maps a
-  // caller attached for the labels.
-  if(!is_empty(mesh)) clear(mesh);
-  if(!report.ok()) return report;
-  builder.emit(mesh, vpm, face_labels, vertex_origins, report);
-  return report;
+  return internal::build_initial_tube_mesh(topology, mesh, parameters, vpm, face_labels, vertex_origins);
 }
 
 } // namespace CGAL_tubes

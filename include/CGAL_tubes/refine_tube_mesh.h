@@ -12,7 +12,7 @@
 #include <CGAL_tubes/Refinement_parameters.h>
 #include <CGAL_tubes/parameters.h>
 #include <CGAL_tubes/internal/Deformable_simplex_model.h>
-#include <CGAL_tubes/triangulate_tube_mesh.h>
+#include <CGAL_tubes/internal/refine_simplex_mesh.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -31,37 +31,6 @@
 
 namespace CGAL_tubes {
 
-namespace internal {
-
-/*!
-  \brief The triangulations the refinement's checks judge (the `Triangulations` parameter of
-  `Refinement_checks`): the output's, `triangulate_tube_mesh()` with the deviation given by the
-  named parameter `output_triangle_deviation` (shape-only when `Deviation` is
-  `CGAL::internal_np::Param_not_found`, i.e. none was given), and the shape-only one.
-*/
-template <typename Deviation>
-struct Refinement_triangulations
-{
-  Deviation deviation;
-
-  template <typename PolygonMesh, typename TriangleMesh>
-  bool output(const PolygonMesh& in, TriangleMesh& out, std::vector<std::size_t>* triangle_to_polygon) const
-  {
-    if constexpr(std::is_same<Deviation, CGAL::internal_np::Param_not_found>::value)
-      return triangulate_tube_mesh(in, out, triangle_to_polygon);
-    else
-      return triangulate_tube_mesh(in, out, deviation, triangle_to_polygon);
-  }
-
-  template <typename PolygonMesh, typename TriangleMesh>
-  bool shape_only(const PolygonMesh& in, TriangleMesh& out, std::vector<std::size_t>* triangle_to_polygon) const
-  {
-    return triangulate_tube_mesh(in, out, triangle_to_polygon);
-  }
-};
-
-} // namespace internal
-
 /*!
   \brief Returns the three neighbours of the vertex `v` of a 2-simplex mesh in orientation order:
   on an outward-oriented mesh, (P2 - P1) x (P3 - P1) points outward.
@@ -71,64 +40,8 @@ template <typename PolygonMesh>
 std::array<typename boost::graph_traits<PolygonMesh>::vertex_descriptor, 3>
 simplex_neighbors(typename boost::graph_traits<PolygonMesh>::vertex_descriptor v, const PolygonMesh& mesh)
 {
-  // halfedges_around_target visits the incoming halfedges clockwise seen from outside
-  // (h, opposite(next(h)), ...), so the second and third are swapped.
-  const auto h0 = halfedge(v, mesh);
-  const auto h1 = opposite(next(h0, mesh), mesh);
-  const auto h2 = opposite(next(h1, mesh), mesh);
-  return {{source(h0, mesh), source(h2, mesh), source(h1, mesh)}};
+  return internal::simplex_neighbors(v, mesh);
 }
-
-namespace internal {
-
-/// The simplex mesh as the model sees it: plain arrays indexed in the order of `vertices(mesh)`.
-template <typename Point_3>
-struct Simplex_mesh_arrays
-{
-  std::vector<Point_3> points;
-  std::vector<std::array<std::size_t, 3>> neighbors; // in orientation order (`simplex_neighbors()`)
-  std::vector<std::vector<std::size_t>> faces;       // in `faces(mesh)` order
-};
-
-/*!
-  \brief Reads `mesh` into arrays, and its vertices into `verts`, in the order of `vertices(mesh)`:
-  the index the force and the per-vertex parameter vectors see.
-  \throw std::invalid_argument if the mesh has a border or a vertex not of degree 3
-*/
-template <typename PolygonMesh, typename VertexPointMap>
-Simplex_mesh_arrays<typename boost::property_traits<VertexPointMap>::value_type>
-simplex_mesh_arrays(const PolygonMesh& mesh, VertexPointMap vpm,
-                    std::vector<typename boost::graph_traits<PolygonMesh>::vertex_descriptor>& verts)
-{
-  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-  Simplex_mesh_arrays<typename boost::property_traits<VertexPointMap>::value_type> a;
-  const auto vindex = CGAL::get_initialized_vertex_index_map(mesh);
-  verts.clear();
-  for(vertex_descriptor v : vertices(mesh)) { verts.push_back(v); a.points.push_back(get(vpm, v)); }
-  std::vector<std::size_t> pos(verts.size());
-  for(std::size_t i = 0; i < verts.size(); ++i) pos[get(vindex, verts[i])] = i;
-
-  for(auto h : halfedges(mesh))
-    if(is_border(h, mesh))
-      throw std::invalid_argument("refine_tube_mesh: the simplex mesh must be closed");
-  a.neighbors.resize(verts.size());
-  for(std::size_t i = 0; i < verts.size(); ++i)
-  {
-    if(CGAL::halfedges_around_target(verts[i], mesh).size() != 3)
-      throw std::invalid_argument("refine_tube_mesh: every vertex of a 2-simplex mesh has degree 3");
-    const auto q = simplex_neighbors(verts[i], mesh);
-    for(int j = 0; j < 3; ++j) a.neighbors[i][j] = pos[get(vindex, q[j])];
-  }
-  for(auto f : faces(mesh))
-  {
-    a.faces.emplace_back();
-    for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
-      a.faces.back().push_back(pos[get(vindex, v)]);
-  }
-  return a;
-}
-
-} // namespace internal
 
 /*!
   \brief Refines a closed 2-simplex mesh with the deformable model of paper 3.3 (DESIGN.md 5),
@@ -180,9 +93,6 @@ Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForc
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
-  using Point_3 = typename boost::property_traits<VPM>::value_type;
-  using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
-  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
 
   VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                              get_property_map(CGAL::vertex_point, simplex_mesh));
@@ -190,21 +100,7 @@ Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForc
                                   internal::Default_refinement_visitor());
   // Param_not_found when no deviation is given: the shape-only triangulation is the output.
   const auto deviation = get_parameter(np, internal_np::output_triangle_deviation);
-  using Triangulations = internal::Refinement_triangulations<std::decay_t<decltype(deviation)>>;
-
-  std::vector<vertex_descriptor> verts;
-  internal::Simplex_mesh_arrays<Point_3> a = internal::simplex_mesh_arrays(simplex_mesh, vpm, verts);
-  if(verts.empty())
-  {
-    Refinement_report empty;
-    empty.converged = true; // nothing to move
-    return empty;
-  }
-  internal::Deformable_simplex_model<K, Triangulations> model(std::move(a.points), std::move(a.neighbors),
-                                                              std::move(a.faces), Triangulations{deviation});
-  Refinement_report report = model.run(force, p, visitor);
-  for(std::size_t i = 0; i < verts.size(); ++i) put(vpm, verts[i], model.positions()[i]);
-  return report;
+  return internal::refine_simplex_mesh(simplex_mesh, vpm, force, p, visitor, deviation);
 }
 
 } // namespace CGAL_tubes

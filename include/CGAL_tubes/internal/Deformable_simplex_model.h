@@ -60,26 +60,26 @@ struct Default_refinement_visitor
   orientation order, and the faces (for the checks). `refine_tube_mesh()` fills it from a mesh.
 
   \tparam Kernel the kernel of the positions, with a floating-point `FT`
-  \tparam Triangulations the output and shape-only triangulations the checks judge (see
-          `Refinement_checks`)
+  \tparam Deviation the `TriangleDeviation` of the output triangulation the checks judge, or
+          `CGAL::internal_np::Param_not_found` for the shape-only one (see `Refinement_checks`)
 */
-template <typename Kernel, typename Triangulations>
+template <typename Kernel, typename Deviation>
 class Deformable_simplex_model
 {
 public:
   using FT = typename Kernel::FT;
   using Point_3 = typename Kernel::Point_3;
   using Vector_3 = typename Kernel::Vector_3;
-  using Checks = Refinement_checks<typename Self_intersection_kernel<Kernel>::type, Triangulations>;
+  using Checks = Refinement_checks<typename Self_intersection_kernel<Kernel>::type, Deviation>;
   static_assert(std::is_floating_point<FT>::value,
                 "refine_tube_mesh needs a kernel with a floating-point number type (e.g. Epick)");
 
   Deformable_simplex_model(std::vector<Point_3> positions,
                            std::vector<std::array<std::size_t, 3>> neighbors,
                            std::vector<std::vector<std::size_t>> faces,
-                           const Triangulations& triangulations = Triangulations())
+                           const Output_deviation<Deviation>& output = Output_deviation<Deviation>())
     : x_(std::move(positions)), nbr_(std::move(neighbors)), faces_(std::move(faces)),
-      check_(x_.size(), faces_, triangulations)
+      check_(x_.size(), faces_, output)
   {}
 
   const std::vector<Point_3>& positions() const { return x_; }

@@ -373,6 +373,25 @@ private:
   std::vector<bool> snapped_; // per dual vertex: placed on a junction crease
 };
 
+/*
+  Stage 1 (paper 3.2) from a topology into a mesh, the worker of `make_initial_tube_mesh()`: builds
+  the simplex mesh, clears `mesh` (only when not empty: clearing a Surface_mesh also drops the
+  property maps a caller attached for the labels) and, when the construction succeeded, emits it
+  with the points of `vpm` and the labels and origins of every face and vertex.
+*/
+template <typename Kernel, typename PolygonMesh, typename VPM, typename FaceLabelMap, typename VertexOriginMap>
+Initial_mesh_report build_initial_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                            const Initial_mesh_parameters& parameters, VPM vpm,
+                                            FaceLabelMap face_labels, VertexOriginMap vertex_origins)
+{
+  Simplex_mesh_builder<Kernel> builder(topology, parameters);
+  Initial_mesh_report report = builder.build();
+  if(!is_empty(mesh)) clear(mesh);
+  if(!report.ok()) return report;
+  builder.emit(mesh, vpm, face_labels, vertex_origins, report);
+  return report;
+}
+
 } // namespace internal
 } // namespace CGAL_tubes
 

@@ -11,23 +11,25 @@
 // self-intersection result of the output.
 
 #include <CGAL_tubes/Centerline_topology.h>
-#include <CGAL_tubes/External_force.h> // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/Tube_meshing_parameters.h>
 #include <CGAL_tubes/Tube_meshing_report.h>
-#include <CGAL_tubes/accuracy.h>              // @todo include the stage worker (coordinator switches at merge)
-#include <CGAL_tubes/initial_tube_mesh.h>     // @todo include the stage worker (coordinator switches at merge)
+#include <CGAL_tubes/internal/Simplex_mesh_builder.h>
+#include <CGAL_tubes/internal/accuracy_distances.h>
+#include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/refine_simplex_mesh.h>
+#include <CGAL_tubes/internal/self_intersection.h>
+#include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
+#include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/internal/validity_repair.h>
-#include <CGAL_tubes/refine_tube_mesh.h>      // @todo include the stage worker (coordinator switches at merge)
-#include <CGAL_tubes/thin_centerline.h>       // @todo include the stage worker (coordinator switches at merge)
-#include <CGAL_tubes/triangulate_tube_mesh.h> // @todo include the stage worker (coordinator switches at merge)
-#include <CGAL_tubes/validation.h>            // @todo include the stage worker (coordinator switches at merge)
 
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -133,7 +135,7 @@ private:
   {
     const auto t0 = clock::now();
     thinned_ = input_;
-    report_.thinning = thin_centerline(thinned_, parameters.thinning);
+    Centerline_thinner<Kernel>(thinned_, parameters.thinning, report_.thinning).run();
     report_.timings_ms["thinning"] = elapsed_ms(t0);
   }
 
@@ -151,7 +153,8 @@ private:
     build_ideal_surface();
     set_initial_mesh_parameters();
     const Topology& built = parameters.repair_rounds > 0 ? repair(t0) : thinned_;
-    report_.initial_mesh = make_initial_tube_mesh(built, mesh, initial_parameters_, *labels_, vertex_origins);
+    report_.initial_mesh = build_initial_tube_mesh(built, mesh, initial_parameters_,
+                                                   get_property_map(CGAL::vertex_point, mesh), *labels_, vertex_origins);
     for(auto f : faces(mesh)) put(face_labels, f, get(*labels_, f));
     report_.timings_ms["initial_mesh"] = elapsed_ms(t0);
     if(report_.initial_mesh.ok()) return true;
@@ -175,7 +178,7 @@ private:
     {
       auto ideal = ideal_;
       initial_parameters_.surface_reference = [ideal](const std::array<double, 3>& p) {
-        const auto q = ideal->query(typename Kernel::Point_3(p[0], p[1], p[2]));
+        const auto q = ideal->query(to_point<typename Kernel::Point_3>(p));
         return CGAL::to_double(q.signed_distance) / std::max(1e-300, CGAL::to_double(q.local_radius));
       };
     }
@@ -254,7 +257,6 @@ private:
   */
   Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p) const
   {
-    namespace PMP = CGAL::Polygon_mesh_processing;
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
     Validity_repair_report report;
@@ -265,21 +267,23 @@ private:
       auto labels = mesh.template add_property_map<face, Tube_face_label>("f:tube_label").first;
       auto origins = mesh.template add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
       ++report.rounds;
-      if(!make_initial_tube_mesh(built, mesh, p, labels, origins).ok()) return report;
+      if(!build_initial_tube_mesh(built, mesh, p, get_property_map(CGAL::vertex_point, mesh), labels, origins).ok())
+        return report;
+      // The shape-only triangulation (the output's is chosen after the repair), kept: the
+      // cross-sections to remove are found from its triangles' vertices.
       Check_mesh tri;
       std::vector<std::size_t> to_polygon;
-      triangulate_tube_mesh(mesh, tri, &to_polygon);
-      std::vector<std::pair<face, face>> pairs;
+      triangulate_output(mesh, get_const_property_map(CGAL::vertex_point, mesh), tri, &to_polygon);
+      Triangle_pairs pairs;
       try
       {
-        if(!PMP::does_self_intersect(tri)) { report.unexplained_pairs = 0; return report; }
-        PMP::self_intersections(tri, std::back_inserter(pairs));
+        if(!triangle_mesh_self_intersects(tri, Check_kernel(), &pairs)) { report.unexplained_pairs = 0; return report; }
       }
       catch(...) { return report; }
       // Triangulation keeps the vertices, in order, and lists triangles polygon by polygon.
       const std::vector<face> polygon(mesh.faces().begin(), mesh.faces().end());
       const std::vector<vertex> vertex_of(mesh.vertices().begin(), mesh.vertices().end());
-      auto label_of = [&](face f) { return labels[polygon[to_polygon[std::size_t(f)]]]; };
+      auto label_of = [&](std::size_t t) { return labels[polygon[to_polygon[t]]]; };
       auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan = plan_repair(built, tri, pairs, c, label_of, origin_of, report);
@@ -326,8 +330,8 @@ private:
         if(L.source == std::size_t(xy.first.node)) plan.doomed[std::size_t(xy.second.link)].insert(1);
         if(L.target == std::size_t(xy.first.node)) plan.doomed[std::size_t(xy.second.link)].insert(L.samples.size());
       }
-      for(auto f : {pairs[i].first, pairs[i].second})
-        for(auto v : vertices_around_face(halfedge(f, tri), tri))
+      for(std::size_t t : {pairs[i].first, pairs[i].second})
+        for(auto v : vertices_around_face(halfedge(typename Check_mesh::Face_index(typename Check_mesh::size_type(t)), tri), tri))
         {
           const Tube_vertex_origin& o = origin_of(v);
           if(o.link == Tube_vertex_origin::none || o.sample == Tube_vertex_origin::none) continue;
@@ -369,7 +373,13 @@ private:
   template <typename Out>
   bool triangulate_as_output(const PolygonMesh& in, Out& out, std::vector<std::size_t>* t2p) const
   {
-    return near_surface_ ? triangulate_tube_mesh(in, out, *deviation_, t2p) : triangulate_tube_mesh(in, out, t2p);
+    return triangulate_output(in, get_const_property_map(CGAL::vertex_point, in), out, t2p, output_deviation());
+  }
+
+  /// The deviation the output triangulation follows: the ideal surface's, or none (shape-only).
+  const Ideal_surface_triangle_deviation<Kernel>* output_deviation() const
+  {
+    return near_surface_ ? &*deviation_ : nullptr;
   }
 
   /*
@@ -382,9 +392,8 @@ private:
   {
     near_surface_ = parameters.triangulate_near_surface;
     if(!near_surface_) return;
-    Check_mesh check;
-    near_surface_ = triangulate_tube_mesh(mesh, check, *deviation_) &&
-                    !CGAL::Polygon_mesh_processing::does_self_intersect(check);
+    near_surface_ = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), false, 0,
+                                              &*deviation_).free_of_intersections();
   }
 
   // ---- stage 2 (paper 3.3) ----------------------------------------------------------------
@@ -406,7 +415,7 @@ private:
   {
     TriangleMesh tm;
     triangulate_as_output(mesh, tm, nullptr);
-    report_.initial_accuracy = compute_tube_accuracy(tm, *ideal_, parameters.accuracy_samples, parameters.random_seed);
+    report_.initial_accuracy = accuracy_of(tm);
     report_.has_initial_accuracy = true;
   }
 
@@ -423,11 +432,11 @@ private:
     };
     // The checks judge the triangles near the surface where the fit aims at them, else the
     // shape-only ones.
+    const auto vpm = get_property_map(CGAL::vertex_point, mesh);
     if(near_surface_ && parameters.fit_surface)
-      report_.refinement = refine_tube_mesh(mesh, force, parameters.refinement,
-                                            CGAL_tubes::parameters::output_triangle_deviation(*deviation_).visitor(visitor));
+      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, *deviation_);
     else
-      report_.refinement = refine_tube_mesh(mesh, force, parameters.refinement, CGAL::parameters::visitor(visitor));
+      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, Shape_only_output());
     report_.initial_min_triangle_angle = report_.refinement.initial_min_angle;
     report_.refined = true;
   }
@@ -437,28 +446,49 @@ private:
   /*
     Validity first: the triangles that are output are the ones validated; where the diagonals
     near the surface make them intersect and the shape-only ones do not, the latter are output.
-    @todo validate_tube_mesh() computes its own self-intersections; once it can take (or return)
-    the triangle pairs, `output_self_intersections()` would be computed once for both.
+    Near the surface, the validated triangulation is the output's: its self-intersections are
+    computed once, for the check and for the crossing diagnosis. The shape-only validation
+    triangulates as `validate_tube_mesh()` without a deviation always has (the near-surface
+    programme with no deviation), which may settle a diagonal two faces want differently from
+    the shape-only output triangulation: there the diagnosis computes its own.
   */
   void validate(const PolygonMesh& mesh)
   {
-    const std::size_t trees = input_.trees.size();
     if(near_surface_)
     {
-      report_.validation = validate_tube_mesh(mesh, trees, *deviation_);
+      report_.validation = validation(mesh, *deviation_, known_self_intersections(mesh));
       if(!report_.validation.valid())
       {
-        Tube_mesh_validation shape = validate_tube_mesh(mesh, trees);
+        Tube_mesh_validation shape = validation(mesh, No_triangle_deviation(), nullptr);
         if(shape.valid())
         {
           report_.validation = std::move(shape);
           near_surface_ = false;
+          self_intersections_.reset(); // of the triangulation no longer output
         }
       }
     }
     else
-      report_.validation = validate_tube_mesh(mesh, trees);
+      report_.validation = validation(mesh, No_triangle_deviation(), nullptr);
     report_.triangulation = near_surface_ ? "near_surface" : "shape";
+  }
+
+  /// CGAL's checks (DESIGN 6) on `mesh` and its triangulation near `deviation`.
+  template <typename Deviation>
+  Tube_mesh_validation validation(const PolygonMesh& mesh, const Deviation& deviation,
+                                  const Output_self_intersections* known) const
+  {
+    using GT = typename CGAL::GetGeomTraits<PolygonMesh>::type;
+    return run_validation_checks(mesh, input_.trees.size(), deviation, get_const_property_map(CGAL::vertex_point, mesh),
+                                 GT(), known);
+  }
+
+  /// The output's self-intersections for the validation, unless their search failed (the
+  /// validation then searches itself, and its exception passes on as before).
+  const Output_self_intersections* known_self_intersections(const PolygonMesh& mesh)
+  {
+    const Output_self_intersections& si = output_self_intersections(mesh);
+    return search_failed_ ? nullptr : &si;
   }
 
   template <typename TriangleLabelMap>
@@ -489,9 +519,14 @@ private:
   {
     if(!parameters.compute_accuracy) return;
     const auto t0 = clock::now();
-    report_.accuracy = compute_tube_accuracy(triangles, *ideal_, parameters.accuracy_samples, parameters.random_seed);
+    report_.accuracy = accuracy_of(triangles);
     report_.has_accuracy = true;
     report_.timings_ms["accuracy"] = elapsed_ms(t0);
+  }
+
+  Tube_accuracy accuracy_of(const TriangleMesh& tm) const
+  {
+    return tube_accuracy(tm, get(CGAL::vertex_point, tm), *ideal_, parameters.accuracy_samples, parameters.random_seed);
   }
 
   // ---- the verdict, and crossing branches (DESIGN 6) --------------------------------------
@@ -513,30 +548,25 @@ private:
     if(!report_.validation.self_intersection.passed) classify_crossings(mesh);
   }
 
-  /// Every intersecting pair of triangles of the output, with the polygon of each triangle.
-  struct Self_intersections
-  {
-    std::vector<std::pair<std::size_t, std::size_t>> triangle_pairs;
-    std::vector<std::size_t> triangle_to_polygon;
-  };
-
-  /// The self-intersections of the output triangulation, computed once (on a scratch copy with
-  /// filtered predicates: `Self_intersection_kernel`).
-  const Self_intersections& output_self_intersections(const PolygonMesh& mesh)
+  /// The self-intersections of the output triangulation, every pair, computed once (on a scratch
+  /// copy with filtered predicates: `Self_intersection_kernel`); none when the search throws.
+  const Output_self_intersections& output_self_intersections(const PolygonMesh& mesh)
   {
     if(self_intersections_) return *self_intersections_;
-    using tri_face = typename Check_mesh::Face_index;
-    Self_intersections out;
-    Check_mesh tri;
-    triangulate_as_output(mesh, tri, &out.triangle_to_polygon);
-    std::vector<std::pair<tri_face, tri_face>> pairs;
+    const auto vpm = get_const_property_map(CGAL::vertex_point, mesh);
     try
     {
-      CGAL::Polygon_mesh_processing::self_intersections(tri, std::back_inserter(pairs));
+      self_intersections_.emplace(internal::output_self_intersections(mesh, vpm, true, 0, output_deviation()));
+      search_failed_ = false;
     }
-    catch(...) { pairs.clear(); }
-    for(const auto& p : pairs) out.triangle_pairs.emplace_back(std::size_t(p.first), std::size_t(p.second));
-    self_intersections_.emplace(std::move(out));
+    catch(...)
+    {
+      Output_self_intersections none;
+      Check_mesh tri;
+      none.triangulation_complete = triangulate_as_output(mesh, tri, &none.triangle_to_polygon);
+      self_intersections_.emplace(std::move(none));
+      search_failed_ = true;
+    }
     return *self_intersections_;
   }
 
@@ -548,7 +578,7 @@ private:
   */
   void classify_crossings(const PolygonMesh& mesh)
   {
-    const Self_intersections& si = output_self_intersections(mesh);
+    const Output_self_intersections& si = output_self_intersections(mesh);
     const std::vector<face_descriptor> polygon = polygons(mesh);
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
@@ -586,7 +616,8 @@ private:
   std::optional<Ideal_surface_triangle_deviation<Kernel>> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
-  std::optional<Self_intersections> self_intersections_;
+  std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
+  bool search_failed_ = false;       ///< the search for `self_intersections_` threw
 };
 
 } // namespace internal

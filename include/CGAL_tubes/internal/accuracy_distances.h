@@ -8,6 +8,7 @@
 // Figures are doubles: they are statistics for reports, not geometry.
 
 #include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/Tube_accuracy.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -144,6 +145,24 @@ Distance_samples ideal_to_mesh_distances(const TriangleMesh& tm, const VPM& vpm,
     out.add(std::sqrt(CGAL::to_double(tree.squared_distance(q))), CGAL::to_double(r));
   }
   return out;
+}
+
+/*
+  The accuracy of the triangle mesh `tm` (points of `vpm`) against `ideal` in both directions, the
+  worker of `compute_tube_accuracy()`: mesh samples use `seed`, ideal samples `seed + 1`.
+*/
+template <typename TriangleMesh, typename VPM, typename Kernel>
+Tube_accuracy tube_accuracy(const TriangleMesh& tm, const VPM& vpm, const Ideal_tube_surface<Kernel>& ideal,
+                            std::size_t samples_per_direction, unsigned seed)
+{
+  Distance_samples to_ideal = mesh_to_ideal_distances(tm, vpm, ideal, samples_per_direction, seed);
+  Distance_samples to_mesh = ideal_to_mesh_distances(tm, vpm, ideal, samples_per_direction, seed + 1);
+  Tube_accuracy acc;
+  acc.mesh_to_ideal_abs = Distance_statistics::of(to_ideal.abs);
+  acc.mesh_to_ideal_rel = Distance_statistics::of(to_ideal.rel);
+  acc.ideal_to_mesh_abs = Distance_statistics::of(to_mesh.abs);
+  acc.ideal_to_mesh_rel = Distance_statistics::of(to_mesh.rel);
+  return acc;
 }
 
 } // namespace internal

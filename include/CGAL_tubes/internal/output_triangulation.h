@@ -15,6 +15,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Named_function_parameters.h>
 #include <CGAL/number_utils.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -166,6 +167,30 @@ bool triangulate_output(const PolygonMesh& in, const VPM& vpm, TriangleMesh& out
   return deviation ? triangulate_polygon_mesh_near_surface(in, vpm, out, *deviation, triangle_to_polygon)
                    : triangulate_polygon_mesh_for_shape(in, vpm, out, triangle_to_polygon);
 }
+
+/*
+  The deviation the output triangulation follows, in the form `triangulate_output()` takes it
+  (`get()`): a copy of a model of `TriangleDeviation`, or none (a null pointer: the shape-only
+  triangulation) for `CGAL::internal_np::Param_not_found`, what the named parameter
+  `output_triangle_deviation` reads as when it is not given.
+*/
+template <typename Deviation>
+struct Output_deviation
+{
+  Deviation deviation;
+  const Deviation* get() const { return &deviation; }
+};
+
+/// The marker of the shape-only output for `Output_deviation` and the stage-2 worker.
+using Shape_only_output = CGAL::internal_np::Param_not_found;
+
+template <>
+struct Output_deviation<Shape_only_output>
+{
+  Output_deviation() = default;
+  explicit Output_deviation(Shape_only_output) {}
+  const No_triangle_deviation* get() const { return nullptr; }
+};
 
 } // namespace internal
 } // namespace CGAL_tubes

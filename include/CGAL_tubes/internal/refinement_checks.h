@@ -6,20 +6,22 @@
 // The tests the guards of stage 2 act on (paper 3.3, DESIGN.md 5): folds of the fan
 // triangulation, self-intersections of the output triangulation, smallest angles.
 
+#include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -32,21 +34,17 @@ namespace internal {
   - Folds, at every iteration: on the fan triangulation (k - 2 triangles per k-gon, fanned from
     the face's first vertex), cheap and local.
   - Self-intersections, every `check_every` iterations and at the end: on the triangulation the
-    caller outputs (`Triangulations::output`, rebuilt for the current positions because its
-    diagonals depend on the geometry), with `does_self_intersect` on `CheckKernel`, a kernel with
-    exact predicates (`Self_intersection_kernel`), so the answer can be trusted.
-  - The smallest angle, on the shape-only triangulation (`Triangulations::shape_only`).
+    caller outputs (`triangulate_output()` near `Deviation`, rebuilt for the current positions
+    because its diagonals depend on the geometry), by the package's one self-intersection test
+    (`output_self_intersections()`) on `CheckKernel`, a kernel with exact predicates
+    (`Self_intersection_kernel`), so the answer can be trusted.
+  - The smallest angle, on the shape-only triangulation (`triangulate_output()` without a deviation).
 
   \tparam CheckKernel the kernel of the triangle meshes the checks build
-  \tparam Triangulations provides, with `Mesh` the type below (the polygons of the simplex mesh, and
-          the triangles built from them),
-          `bool output(const Mesh& polygons, Mesh& triangles, std::vector<std::size_t>* triangle_to_polygon) const`
-          (the triangles the caller will output) and `shape_only` with the same signature (the
-          triangles of the best shapes), both with the contract of `triangulate_tube_mesh()`. It is
-          a parameter because internal code must not depend on the public algorithm that
-          implements it (refine_tube_mesh.h passes `Refinement_triangulations`).
+  \tparam Deviation the `TriangleDeviation` the output triangulation follows, or
+          `CGAL::internal_np::Param_not_found` for the shape-only output (see `Output_deviation`)
 */
-template <typename CheckKernel, typename Triangulations>
+template <typename CheckKernel, typename Deviation>
 class Refinement_checks
 {
 public:
@@ -55,8 +53,8 @@ public:
   using Face_index = typename Mesh::Face_index;
 
   Refinement_checks(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces,
-                    const Triangulations& triangulations)
-    : triangulations_(triangulations)
+                    const Output_deviation<Deviation>& output)
+    : output_(output)
   {
     for(std::size_t i = 0; i < nv; ++i) vertex_.push_back(add_vertex(polygons_));
     face_first_.push_back(0);
@@ -149,9 +147,9 @@ public:
   template <typename Point_3>
   bool self_intersects(const std::vector<Point_3>& x)
   {
-    Mesh tm;
-    if(!triangulation(x, tm)) return true;
-    return CGAL::Polygon_mesh_processing::does_self_intersect(tm);
+    return !output_self_intersections(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), false, 0,
+                                      output_.get())
+              .free_of_intersections();
   }
 
   /*!
@@ -162,16 +160,14 @@ public:
   bool intersecting_faces(const std::vector<Point_3>& x, std::vector<std::size_t>& faces)
   {
     faces.clear();
-    Mesh tm;
-    std::vector<std::size_t> polygon_of;
-    if(!triangulation(x, tm, &polygon_of)) return true;
-    if(!CGAL::Polygon_mesh_processing::does_self_intersect(tm)) return false;
-    std::vector<std::pair<Face_index, Face_index>> pairs;
-    CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(pairs));
-    for(const auto& fp : pairs)
+    const Output_self_intersections si = output_self_intersections(
+      polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
+    if(!si.triangulation_complete) return true;
+    if(!si.intersects) return false;
+    for(const auto& tp : si.triangle_pairs)
     {
-      faces.push_back(polygon_of[std::size_t(fp.first)]);
-      faces.push_back(polygon_of[std::size_t(fp.second)]);
+      faces.push_back(si.triangle_to_polygon[tp.first]);
+      faces.push_back(si.triangle_to_polygon[tp.second]);
     }
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
@@ -192,7 +188,8 @@ public:
     // Shape-only, whatever the output uses: a triangulation near the surface has the same
     // smallest angle by construction, but its floor is that smallest angle, so one thin face
     // would let every face go down to it and be moved back.
-    if(!triangulation(x, tm, &polygon_of, true)) return -1;
+    if(!triangulate_output(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), tm, &polygon_of))
+      return -1;
     double best = 180;
     std::size_t triangle = 0;
     for(auto f : faces(tm))
@@ -203,8 +200,7 @@ public:
       for(auto w : CGAL::vertices_around_face(halfedge(f, tm), tm))
       {
         if(k == 3) break;
-        const auto& pt = tm.point(w);
-        q[k++] = {{CGAL::to_double(pt.x()), CGAL::to_double(pt.y()), CGAL::to_double(pt.z())}};
+        q[k++] = to_array(tm.point(w));
       }
       const double a = internal::triangle_min_angle_deg(q);
       best = (std::min)(best, a);
@@ -214,14 +210,13 @@ public:
   }
 
 private:
+  /// The simplex mesh of the checks with the positions `x` (in `CheckKernel`).
   template <typename Point_3>
-  bool triangulation(const std::vector<Point_3>& x, Mesh& tm, std::vector<std::size_t>* polygon_of = nullptr,
-                     bool shape_only = false)
+  const Mesh& polygons_at(const std::vector<Point_3>& x)
   {
     auto vpm = get(CGAL::vertex_point, polygons_);
     for(std::size_t i = 0; i < x.size(); ++i) put(vpm, vertex_[i], to_self_intersection_point<CheckKernel>(x[i]));
-    return shape_only ? triangulations_.shape_only(polygons_, tm, polygon_of)
-                      : triangulations_.output(polygons_, tm, polygon_of);
+    return polygons_;
   }
 
   static constexpr double guard_cosine = 0.17; // about 10 degrees from edge-on
@@ -237,10 +232,10 @@ private:
     const auto& tr = triangles_[t];
     const auto u = x[tr[1]] - x[tr[0]], v = x[tr[2]] - x[tr[0]];
     const auto n = CGAL::cross_product(u, v);
-    return {{CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z())}};
+    return to_array(n);
   }
 
-  Triangulations triangulations_;
+  Output_deviation<Deviation> output_;
   Mesh polygons_; // the simplex mesh itself, with points of CheckKernel
   std::vector<Vertex_index> vertex_;
   std::vector<std::array<std::size_t, 3>> triangles_;

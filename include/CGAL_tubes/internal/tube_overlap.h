@@ -9,7 +9,9 @@
 // (a sample sphere, or the ball of a round cone at an interpolated point) really overlap.
 
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/round_cone.h>
+#include <CGAL_tubes/internal/vec3d.h>
 
 #include <CGAL/number_utils.h>
 
@@ -90,14 +92,12 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, d
 template <typename K>
 bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
 {
-  auto v = [](const typename K::Point_3& p) {
-    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
   auto segments = [&](std::size_t l) {
     const auto c = t.chain(l);
     std::vector<Tube_segment> out;
     for(std::size_t i = 0; i + 1 < c.size(); ++i)
-      out.push_back({v(c[i].point), v(c[i + 1].point), CGAL::to_double(c[i].radius), CGAL::to_double(c[i + 1].radius)});
+      out.push_back({to_array(c[i].point), to_array(c[i + 1].point), CGAL::to_double(c[i].radius),
+                     CGAL::to_double(c[i + 1].radius)});
     return out;
   };
   const std::vector<Tube_segment> sa = segments(a), sb = a == b ? sa : segments(b);
@@ -113,7 +113,7 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
       {
         const double r = std::max({CGAL::to_double(t.nodes[na].sample.radius), next_radius(sa, a, na),
                                    next_radius(sb, b, na)});
-        zones.push_back({v(t.nodes[na].sample.point), 2.5 * r});
+        zones.push_back({to_array(t.nodes[na].sample.point), 2.5 * r});
       }
   // The parameter intervals of a segment outside every zone (at most two per zone crossing).
   auto outside = [&](const Tube_segment& x) {
@@ -161,22 +161,15 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
   return false;
 }
 
-/// Whether the sphere of node `n` meets the ideal tube of link `l`.
+/// Whether the sphere of node `n` meets the ideal tube of link `l` (its round cones, the one
+/// builder of internal/round_cone.h).
 template <typename K>
 bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size_t l)
 {
-  auto v = [](const typename K::Point_3& p) {
-    return Vec3d{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  };
-  const auto c = t.chain(l);
-  const Vec3d centre = v(t.nodes[n].sample.point);
+  const Vec3d centre = to_array(t.nodes[n].sample.point);
   const double R = CGAL::to_double(t.nodes[n].sample.radius);
-  for(std::size_t j = 0; j + 1 < c.size(); ++j)
-  {
-    Round_cone cone;
-    cone.set(v(c[j].point), CGAL::to_double(c[j].radius), v(c[j + 1].point), CGAL::to_double(c[j + 1].radius));
+  for(const Round_cone& cone : link_round_cones(t, l))
     if(cone.signed_distance(centre) < R) return true;
-  }
   return false;
 }
 

@@ -10,6 +10,7 @@
 
 #include <CGAL_tubes/Tube_mesh_validation.h>
 #include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 
@@ -356,8 +357,7 @@ double triangulation_min_angle(const CGAL::Surface_mesh<Point>& tm)
     int k = 0;
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
     {
-      const Point& q = tm.point(v);
-      p[k++] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+      p[k++] = to_array(tm.point(v));
     }
     min_angle = std::min(min_angle, triangle_min_angle_deg(p));
   }
@@ -367,16 +367,21 @@ double triangulation_min_angle(const CGAL::Surface_mesh<Point>& tm)
 /*
   Self-intersections of the triangulation (`triangle_mesh_self_intersects()`, at most `pair_limit`
   pairs), mapped back to polygon ids. An incomplete triangulation fails the check: the missing
-  triangles were not tested.
+  triangles were not tested. `known` (if not null) is the caller's `output_self_intersections()`
+  of this very triangulation with every pair: when it has fewer than `pair_limit` pairs, those are
+  all the pairs the limited search finds too, so they are used instead of a second search.
 */
 template <typename Point, typename GT>
 void check_self_intersections(const Checked_triangulation<Point>& tri, const GT& gt,
-                              Tube_mesh_validation::Self_intersection_check& check)
+                              Tube_mesh_validation::Self_intersection_check& check,
+                              const Output_self_intersections* known = nullptr)
 {
   using Check = Tube_mesh_validation::Self_intersection_check;
   check.evaluated = true;
   Triangle_pairs pairs;
-  const bool any = triangle_mesh_self_intersects(tri.mesh, gt, &pairs, Check::pair_limit);
+  const bool reuse = known && known->triangle_pairs.size() < Check::pair_limit;
+  if(reuse) pairs = known->triangle_pairs;
+  const bool any = reuse ? known->intersects : triangle_mesh_self_intersects(tri.mesh, gt, &pairs, Check::pair_limit);
   if(any)
   {
     check.intersecting_pairs = pairs.size();
@@ -434,8 +439,7 @@ double signed_volume(const CGAL::Surface_mesh<Point>& part)
     int k = 0;
     for(auto v : CGAL::vertices_around_face(halfedge(f, part), part))
     {
-      const Point& x = part.point(v);
-      q[k++] = {CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())};
+      q[k++] = to_array(part.point(v));
     }
     vol += (q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) - q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
             q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0])) / 6.;
@@ -478,11 +482,14 @@ void check_orientation(const Checked_triangulation<Point>& tri, const Face_compo
 /*
   Runs every check of `validate_tube_mesh()` in report order and fills the report: the
   combinatorial ones on `pm`, then the geometric ones on its output triangulation near `deviation`
-  (`triangulate_output()`), in the points of `vpm`.
+  (`triangulate_output()`), in the points of `vpm`. `known` (if not null): the self-intersections
+  of that triangulation with every pair, `output_self_intersections(pm, vpm, true, 0, &deviation)`,
+  which the pipeline computes once for this check and its crossing diagnosis.
 */
 template <typename PolygonMesh, typename Deviation, typename VPM, typename GT>
 Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t expected_components,
-                                           const Deviation& deviation, const VPM& vpm, const GT& gt)
+                                           const Deviation& deviation, const VPM& vpm, const GT& gt,
+                                           const Output_self_intersections* known = nullptr)
 {
   using Point = typename boost::property_traits<VPM>::value_type;
   Tube_mesh_validation r;
@@ -509,7 +516,7 @@ Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t ex
 
   check_degenerate_faces(pm, vpm, gt, ids.fid, tri, r.degenerate_faces);
   r.min_triangle_angle = triangulation_min_angle(tri.mesh);
-  check_self_intersections(tri, gt, r.self_intersection);
+  check_self_intersections(tri, gt, r.self_intersection, known);
   check_orientation(tri, comps, ids.face_of, gt, r);
   return r;
 }
