@@ -14,6 +14,7 @@
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
+#include <CGAL_tubes/validation.h>
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
