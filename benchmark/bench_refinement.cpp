@@ -3,10 +3,11 @@
 // Stage 2 (paper 3.3) cost and effect: for a few fixtures, two weight configurations and 10, 20,
 // 40 refinement iterations, prints one tab-separated line per run: wall time per iteration (and
 // normalised per 10k vertices), and the accuracy against the ideal surface before and after
-// refinement. Configurations: `pipeline` = Tube_meshing_parameters().refinement (data-led,
-// alpha 0, beta 0.5, gamma 0.4); `refinement_defaults` = Refinement_parameters() (alpha 0.5, beta 0.2,
-// gamma 0.65). Both use the pipeline's external force (the surface fit along the normal), as
-// make_tube_mesh.h sets it up.
+// refinement. Configurations: `pipeline` = Refinement_parameters(), the library's defaults (data-led,
+// alpha 0, beta 0.5, gamma 0.4, keep_min_angle); `delingette` = the generic model's weights (alpha
+// 0.5, beta 0.2, gamma 0.65, no keep_min_angle; called `refinement_defaults` before they stopped
+// being the defaults). Both use the pipeline's external force (the surface fit along the normal),
+// as make_tube_mesh.h sets it up.
 // Usage: [--repeat=N] [fixture names...] (default y_symmetric furcation8 ds1 random_3). Each
 // configuration runs N times (default 3); times are the minimum over the runs (shared machines),
 // the other figures are deterministic.
@@ -39,10 +40,16 @@ int main(int argc, char** argv)
   }
   if(names.empty()) names = {"y_symmetric", "furcation8", "ds1", "random_3"};
   const CGAL_tubes::Tube_meshing_parameters pipeline_defaults;
+  // Delingette's weights for a generic deformable model (Refinement_parameters documents them).
+  CGAL_tubes::Refinement_parameters delingette;
+  delingette.alpha = 0.5;
+  delingette.beta = 0.2;
+  delingette.gamma = 0.65;
+  delingette.keep_min_angle = false;
   std::cout << "# bench_refinement: default Tube_meshing_parameters except refinement.iterations (config pipeline: alpha "
             << pipeline_defaults.refinement.alpha << ", beta " << pipeline_defaults.refinement.beta
-            << ") or refinement = Refinement_parameters() (config refinement_defaults: alpha "
-            << CGAL_tubes::Refinement_parameters().alpha << ", beta " << CGAL_tubes::Refinement_parameters().beta
+            << ") or Delingette's weights (config delingette: alpha "
+            << delingette.alpha << ", beta " << delingette.beta
             << "); external force normal only = " << (pipeline_defaults.external_force_normal_only ? "yes" : "no")
             << ", surface fit = " << (pipeline_defaults.fit_surface ? "yes" : "no") << "; times in ms, best of " << repeat
             << "; "
@@ -55,11 +62,11 @@ int main(int argc, char** argv)
     const auto f = fixtures::make<K>(name);
     const auto topology = CGAL_tubes::make_centerline_topology(f.graph, CGAL_tubes::centerline_point_map(f.graph),
                                                                CGAL_tubes::centerline_radius_map(f.graph), f.roots);
-    for(const std::string config : {"pipeline", "refinement_defaults"})
+    for(const std::string config : {"pipeline", "delingette"})
     for(std::size_t iterations : {10, 20, 40})
     {
       CGAL_tubes::Tube_meshing_parameters p;
-      if(config == "refinement_defaults") p.refinement = CGAL_tubes::Refinement_parameters();
+      if(config == "delingette") p.refinement = delingette;
       p.refinement.iterations = iterations;
       CGAL_tubes::Tube_meshing_report r;
       double total = 1e300, initial = 1e300, median = 1e300;

@@ -31,12 +31,10 @@ int main(int argc, char** argv)
   for(int side = -1; side <= 1; side += 2)
     for(std::size_t i = 1, prev = node; i <= 20; ++i) prev = add(side * 0.4 * i * s, 0.4 * i * c, rc, prev);
 
-  CGAL_tubes::Tube_meshing_parameters p;
-  p.refinement.iterations = argc > 1 ? std::size_t(std::atoi(argv[1])) : 20;
-  const auto topology = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
-                                                             CGAL_tubes::centerline_radius_map(g));
+  const std::size_t iterations = argc > 1 ? std::size_t(std::atoi(argv[1])) : 20;
   Mesh simplex, triangles;
-  const auto report = CGAL_tubes::make_tube_mesh(topology, simplex, triangles, p);
+  const auto report =
+    CGAL_tubes::make_tube_mesh(g, simplex, triangles, CGAL_tubes::parameters::number_of_iterations(iterations));
   std::cout << report.vertices << " vertices, " << report.refinement.iterations << " iterations run"
             << (report.refinement.converged ? " (converged)" : "") << ", status "
             << CGAL_tubes::to_string(report.status) << "\n";

@@ -43,6 +43,7 @@
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SC = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+namespace params = CGAL_tubes::parameters;
 
 namespace {
 
@@ -148,11 +149,11 @@ bool is_end(const CGAL_tubes::Centerline_topology<Epick>& t, std::size_t n)
   return N.links.size() == 1 && t.links[N.links[0]].source != t.links[N.links[0]].target;
 }
 
-// The thinning make_tube_mesh() applies with its default parameters.
+// The thinning make_tube_mesh() applies with its default parameters (the library's).
 CGAL_tubes::Centerline_topology<Epick> thinned_like_pipeline(const CGAL_tubes::Centerline_topology<Epick>& t)
 {
   CGAL_tubes::Centerline_topology<Epick> out = t;
-  CGAL_tubes::thin_centerline(out, CGAL_tubes::Tube_meshing_parameters().thinning);
+  CGAL_tubes::thin_centerline(out);
   return out;
 }
 
@@ -172,6 +173,7 @@ Pipeline_run run_pipeline(const std::string& name, bool accuracy)
   Mesh triangles;
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = accuracy;
+  p.refinement.iterations = 0; // stages 0 and 1 only: what these tests check
   run.report = CGAL_tubes::make_tube_mesh(topo, run.mesh, triangles, p);
   return run;
 }
@@ -233,7 +235,7 @@ TEST_CASE("straight tube: exact counts of the initial mesh", "[initial_mesh][cou
       p.max_ring_size = c.hi;
       p.cap_rings = c.cap_rings;
       Mesh mesh;
-      const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh, p);
+      const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh, params::initial_mesh_parameters(p));
       REQUIRE(report.ok());
       const std::size_t m = c.m;
       const std::size_t Vp = K * m + 2 * (c.cap_rings * m + 1), Fp = 2 * Vp - 4;
@@ -270,7 +272,7 @@ TEST_CASE("straight tube: default parameters follow the absolute tolerance of th
   CHECK(num_vertices(mesh) == 168);
   // Same through the pipeline: samples 2 radii apart survive the thinning (min spacing 1 radius).
   Mesh pm, tri;
-  const auto pr = CGAL_tubes::make_tube_mesh(topo, pm, tri);
+  const auto pr = CGAL_tubes::make_tube_mesh(topo, pm, tri, params::number_of_iterations(0));
   CHECK(pr.valid());
   CHECK(pr.thinning.samples_after == 5);
   CHECK(pr.initial_mesh.rings == 5);
@@ -293,7 +295,7 @@ TEST_CASE("straight tube: face labels and vertex origins", "[initial_mesh][label
     Mesh mesh;
     auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
     auto origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
-    REQUIRE(make_initial_tube_mesh(topo, mesh, p, labels, origins).ok());
+    REQUIRE(make_initial_tube_mesh(topo, mesh, parameters::initial_mesh_parameters(p).face_patch_map(labels).vertex_origin_map(origins)).ok());
     std::map<Tube_face_kind, std::size_t> kinds;
     for(auto f : faces(mesh))
     {
@@ -409,7 +411,7 @@ TEST_CASE("Polyhedron_3 output and Simple_cartesian topology give the Surface_me
 
     // The same centerline in Simple_cartesian<double>.
     auto sct = topology_of(fixtures::make<SC>(name));
-    CGAL_tubes::thin_centerline(sct, CGAL_tubes::Tube_meshing_parameters().thinning);
+    CGAL_tubes::thin_centerline(sct);
     CHECK(sct.number_of_samples() == topo.number_of_samples());
     SC_mesh scm;
     const auto sr = CGAL_tubes::make_initial_tube_mesh(sct, scm);
@@ -446,7 +448,8 @@ TEST_CASE("face labels and vertex origins on the furcation suite", "[initial_mes
       Mesh mesh;
       auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
       auto origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
-      const auto report = make_initial_tube_mesh(topo, mesh, p, labels, origins);
+      const auto report =
+        make_initial_tube_mesh(topo, mesh, parameters::initial_mesh_parameters(p).face_patch_map(labels).vertex_origin_map(origins));
       REQUIRE(report.ok());
       // The default absolute tolerance: half the relative one times the largest radius.
       double r_max = 0;
@@ -608,6 +611,7 @@ TEST_CASE("junction vertices on creases: closer to the ideal surface, still vali
     const auto topo = topology_of(f);
     auto run = [&](bool snap) {
       CGAL_tubes::Tube_meshing_parameters p;
+      p.refinement.iterations = 0; // stage 1's creases, unrefined
       p.initial_mesh.snap_to_creases = snap;
       Mesh mesh, triangles;
       return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
@@ -661,12 +665,13 @@ TEST_CASE("make_tube_mesh face labels are those of stage 1 on the thinned topolo
     auto labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), mesh);
     Tube_meshing_parameters p;
     p.compute_accuracy = false;
+    p.refinement.iterations = 0; // stage 1 against stage 1
     const auto report = make_tube_mesh(topo, mesh, triangles, p, labels);
     REQUIRE(report.valid());
     const auto thinned = thinned_like_pipeline(topo);
     Mesh direct;
     auto direct_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), direct);
-    REQUIRE(make_initial_tube_mesh(thinned, direct, p.initial_mesh, direct_labels).ok());
+    REQUIRE(make_initial_tube_mesh(thinned, direct, params::initial_mesh_parameters(p.initial_mesh).face_patch_map(direct_labels)).ok());
     std::map<std::array<int, 3>, std::size_t> a, b;
     for(auto f : faces(mesh)) { const auto l = get(labels, f); ++a[{l.link, l.node, int(l.kind)}]; }
     for(auto f : faces(direct)) { const auto l = get(direct_labels, f); ++b[{l.link, l.node, int(l.kind)}]; }
@@ -698,6 +703,7 @@ TEST_CASE("sharp corners and hairpins: mitre rings keep the tube from entering i
                                                          CGAL_tubes::centerline_radius_map(g));
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = false;
+  p.refinement.iterations = 0; // stage 1's mitre rings
   Mesh mesh, triangles;
   const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   INFO(report.message);
@@ -754,6 +760,7 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   REQUIRE_FALSE(CGAL_tubes::internal::tubes_overlap(topo, 0, 0));
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = false;
+  p.refinement.iterations = 0; // the repair of stage 1
   p.repair_rounds = 0;
   Mesh mesh, triangles;
   const auto plain = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);

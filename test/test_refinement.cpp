@@ -48,6 +48,22 @@ using SC = CGAL::Simple_cartesian<double>;
 using Epick_SM = CGAL::Surface_mesh<Epick::Point_3>;
 using Epick_PH = CGAL::Polyhedron_3<Epick>;
 using SC_SM = CGAL::Surface_mesh<SC::Point_3>;
+namespace params = CGAL_tubes::parameters;
+
+// The deformable model on its own (Delingette's weights, 50 iterations, no minimum-angle guard):
+// what the sweeps on the sphere and the tube below found for a mesh far from its data
+// (`Refinement_parameters` documents them), not the pipeline's defaults, which the library's
+// are. The tests of the model assume these.
+CGAL_tubes::Refinement_parameters generic_model_parameters()
+{
+  CGAL_tubes::Refinement_parameters p;
+  p.alpha = 0.5;
+  p.beta = 0.2;
+  p.gamma = 0.65;
+  p.iterations = 50;
+  p.keep_min_angle = false;
+  return p;
+}
 const double pi = 3.14159265358979323846;
 
 template <typename Mesh>
@@ -528,11 +544,11 @@ TEMPLATE_TEST_CASE("a perturbed simplex sphere converges to the sphere", "[refin
   const std::size_t nv = num_vertices(mesh), ne = num_edges(mesh), nf = num_faces(mesh);
   perturb(mesh, 0.04, 3);
   const double before = radius_error(mesh, 1).first;
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   std::vector<CGAL_tubes::Refinement_iteration_stats> seen;
   const auto report = CGAL_tubes::refine_tube_mesh(
-    mesh, Sphere_force<K>{1.0}, p,
-    CGAL::parameters::visitor([&](const CGAL_tubes::Refinement_iteration_stats& s) { seen.push_back(s); }));
+    mesh, Sphere_force<K>{1.0},
+    params::refinement_parameters(p).visitor([&](const CGAL_tubes::Refinement_iteration_stats& s) { seen.push_back(s); }));
   INFO("iterations " << report.iterations << " max displacement " << report.max_displacement);
   CHECK(report.converged);
   CHECK(report.iterations <= p.iterations);
@@ -604,7 +620,7 @@ TEMPLATE_TEST_CASE("refine_tube_mesh runs with a minimal model of ExternalForce"
   simplex_sphere(mesh, 1); // 80 vertices
   perturb(mesh, 0.04, 5);
   const double before = radius_error(mesh, 1).first;
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   p.iterations = 20;
   const auto report = CGAL_tubes::refine_tube_mesh(mesh, Minimal_external_force<K>(), p);
   CHECK(report.iterations > 0);
@@ -629,7 +645,7 @@ TEST_CASE("the output triangulation is an explicit named parameter", "[refine][c
   Epick_SM mesh;
   simplex_sphere(mesh, 1);
   perturb(mesh, 0.04, 5);
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   p.iterations = 20;
   std::size_t visited = 0;
   const auto report = CGAL_tubes::refine_tube_mesh(
@@ -664,7 +680,7 @@ TEST_CASE("regularisation evens out the vertices", "[refine]")
     return s;
   };
   const double before = spread(mesh);
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   p.iterations = 30;
   CGAL_tubes::refine_tube_mesh(mesh, CGAL_tubes::Null_external_force<Epick>(), p);
   CHECK(spread(mesh) < before / 4);
@@ -678,7 +694,7 @@ TEST_CASE("alpha, beta and rigidity act in the expected direction", "[refine]")
   auto run = [&](double alpha, double beta, std::size_t rigidity) {
     Epick_SM mesh;
     simplex_sphere(mesh, 2);
-    CGAL_tubes::Refinement_parameters p;
+    CGAL_tubes::Refinement_parameters p = generic_model_parameters();
     p.alpha = alpha;
     p.beta = beta;
     p.rigidity = rigidity;
@@ -709,7 +725,7 @@ TEST_CASE("the normal internal force changes the result", "[refine]")
   auto run = [&](bool normal) {
     Epick_SM mesh;
     simplex_sphere(mesh, 2);
-    CGAL_tubes::Refinement_parameters p;
+    CGAL_tubes::Refinement_parameters p = generic_model_parameters();
     p.use_normal_internal_force = normal;
     p.iterations = 100;
     CGAL_tubes::refine_tube_mesh(mesh, data, p);
@@ -730,7 +746,7 @@ TEST_CASE("sequential and parallel runs are identical", "[refine]")
     Epick_SM mesh;
     simplex_sphere(mesh, 3); // 1280 vertices: several TBB chunks
     perturb(mesh, 0.01, 5);
-    CGAL_tubes::Refinement_parameters p;
+    CGAL_tubes::Refinement_parameters p = generic_model_parameters();
     p.parallel = parallel;
     p.iterations = 20;
     p.tolerance = 0;
@@ -753,7 +769,7 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   const auto flatten = [](const Epick::Point_3& p, const Epick::Vector_3&, std::size_t) {
     return Epick::Vector_3(0, 0, -4 * p.z());
   };
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   p.iterations = 200;
   p.alpha = 0.05;
   p.beta = 1;
@@ -797,7 +813,7 @@ TEST_CASE("per-vertex weights and input checks", "[refine]")
   simplex_sphere(mesh, 1);
   perturb(mesh, 0.05, 2);
   const auto start = positions(mesh);
-  CGAL_tubes::Refinement_parameters p;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
   p.alpha_per_vertex.assign(num_vertices(mesh), 0.0);
   p.beta_per_vertex.assign(num_vertices(mesh), 0.0);
   p.gamma = 1;
@@ -833,10 +849,9 @@ TEST_CASE("vertex_point_map is honoured and a visitor can stop", "[refine]")
   const auto internal_before = positions(mesh);
   std::size_t calls = 0;
   const auto r = CGAL_tubes::refine_tube_mesh(
-    mesh, Sphere_force<Epick>{1.0}, CGAL_tubes::Refinement_parameters(),
-    CGAL::parameters::vertex_point_map(other).visitor([&](const CGAL_tubes::Refinement_iteration_stats&) {
-      return ++calls < 3;
-    }));
+    mesh, Sphere_force<Epick>{1.0},
+    params::refinement_parameters(generic_model_parameters()).vertex_point_map(other).visitor(
+      [&](const CGAL_tubes::Refinement_iteration_stats&) { return ++calls < 3; }));
   CHECK(calls == 3);
   CHECK(r.iterations == 3);
   CHECK_FALSE(r.converged);
@@ -844,6 +859,34 @@ TEST_CASE("vertex_point_map is honoured and a visitor can stop", "[refine]")
   double mean = 0;
   for(auto v : vertices(mesh)) mean += std::sqrt((other[v] - CGAL::ORIGIN).squared_length());
   CHECK(mean / double(num_vertices(mesh)) < 2); // the radius-2 copy moved towards radius 1
+}
+
+TEST_CASE("each named knob of refine_tube_mesh overrides its member of the seed", "[refine]")
+{
+  Epick_SM a, b;
+  simplex_sphere(a, 1);
+  perturb(a, 0.04, 3);
+  b = a;
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
+  p.iterations = 7;
+  p.alpha = 0.3;
+  p.beta = 0.25;
+  p.gamma = 0.5;
+  p.rigidity = 2;
+  p.keep_min_angle = true;
+  const auto ra = CGAL_tubes::refine_tube_mesh(a, Sphere_force<Epick>{1.0}, params::refinement_parameters(p));
+  const auto rb = CGAL_tubes::refine_tube_mesh(
+    b, Sphere_force<Epick>{1.0},
+    params::number_of_iterations(7).alpha(0.3).beta(0.25).gamma(0.5).rigidity(std::size_t(2)).keep_min_angle(true)
+      .refinement_parameters(generic_model_parameters()));
+  CHECK(ra.iterations == rb.iterations);
+  CHECK(positions(a) == positions(b));
+  // Without parameters: the library's defaults, the pipeline's.
+  const CGAL_tubes::Refinement_parameters d;
+  const CGAL_tubes::Tube_meshing_parameters pipeline;
+  CHECK(d.iterations == pipeline.refinement.iterations);
+  CHECK(d.alpha == pipeline.refinement.alpha);
+  CHECK(d.keep_min_angle == pipeline.refinement.keep_min_angle);
 }
 
 TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 1", "[refine][centerline]",
@@ -864,7 +907,7 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   simplex_tube(mesh, 16, 17, length, 0.8);
   const std::size_t nv = num_vertices(mesh);
   const CGAL_tubes::Centerline_external_force<K> force(topo);
-  const auto report = CGAL_tubes::refine_tube_mesh(mesh, force, CGAL_tubes::Refinement_parameters());
+  const auto report = CGAL_tubes::refine_tube_mesh(mesh, force, generic_model_parameters());
   INFO("iterations " << report.iterations << " converged " << report.converged);
   double mean = 0, worst = 0;
   std::size_t n = 0;
@@ -889,7 +932,7 @@ TEMPLATE_TEST_CASE("a straight tube of radius 0.8 converges to the ideal radius 
   TestType mesh2;
   simplex_tube(mesh2, 16, 17, length, 0.8);
   CGAL_tubes::refine_tube_mesh(mesh2, CGAL_tubes::Centerline_external_force<K>(topo, true),
-                               CGAL_tubes::Refinement_parameters());
+                               generic_model_parameters());
   double mean2 = 0;
   std::size_t n2 = 0;
   for(const auto& p : positions(mesh2))
@@ -917,7 +960,7 @@ TEST_CASE("the surface fit lets a tube's facets straddle the ideal surface", "[r
     simplex_tube(mesh, 8, 13, length, 1.0);
     CGAL_tubes::Centerline_external_force<Epick> force(ideal, true);
     force.set_surface_fit(fit);
-    CGAL_tubes::Refinement_parameters p;
+    CGAL_tubes::Refinement_parameters p = generic_model_parameters();
     p.alpha = 0;
     p.beta = 0.5;
     p.gamma = 0.4;
@@ -952,13 +995,12 @@ TEST_CASE("the surface fit lets a tube's facets straddle the ideal surface", "[r
 }
 
 namespace {
-// A fixture through the pipeline with `p`, refined as the command line does it (100 iterations).
+// A fixture through the pipeline with `p` (by default refined as the command line does it).
 CGAL_tubes::Tube_meshing_report mesh_fixture(const std::string& name, CGAL_tubes::Tube_meshing_parameters p, Epick_SM& mesh)
 {
   const auto fx = fixtures::make<Epick>(name);
   const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                          CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
-  p.refinement.iterations = 100; // the command line's default
   Epick_SM triangles;
   return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
 }
@@ -1072,12 +1114,11 @@ TEST_CASE("diagonals near the surface: closer output, same minimum angle, schedu
 }
 
 namespace {
-// The pipeline as the command line runs it (at most 100 iterations), with `configure` applied.
+// The pipeline as the command line runs it (its defaults), with `configure` applied.
 template <typename Topology, typename Configure>
 CGAL_tubes::Tube_meshing_report run_command_line_pipeline(const Topology& topo, const Configure& configure)
 {
   CGAL_tubes::Tube_meshing_parameters p;
-  p.refinement.iterations = 100; // the command line's default
   configure(p);
   Epick_SM mesh, triangles;
   return CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
@@ -1190,12 +1231,16 @@ TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topo
   auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
                                                    CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
   const auto ideal = std::make_shared<const CGAL_tubes::Ideal_tube_surface<Epick>>(topo);
-  CGAL_tubes::thin_centerline(topo);
+  // The paper's thinning (intersecting cross-sections only), as this test was written for.
+  CGAL_tubes::Thinning_parameters paper_thinning;
+  paper_thinning.min_spacing_factor = 0;
+  paper_thinning.merge_close_furcations = 0;
+  CGAL_tubes::thin_centerline(topo, params::thinning_parameters(paper_thinning));
   Epick_SM mesh;
   REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh).ok());
   const std::size_t nv = num_vertices(mesh), nf = num_faces(mesh);
   const auto r = CGAL_tubes::refine_tube_mesh(mesh, CGAL_tubes::Centerline_external_force<Epick>(ideal),
-                                              CGAL_tubes::Refinement_parameters());
+                                              generic_model_parameters());
   CHECK(r.valid);
   CHECK(num_vertices(mesh) == nv);
   CHECK(num_faces(mesh) == nf);

@@ -27,6 +27,23 @@ using CGAL_tubes::internal::disk_meets_ball;
 using CGAL_tubes::internal::disk_of;
 using CGAL_tubes::internal::disks_intersect;
 using fixtures::detail::V3;
+namespace params = CGAL_tubes::parameters;
+
+// The paper's thinning (3.1): intersecting cross-sections only, without the library's minimum
+// spacing (1 radius) nor its merging of close furcations (1.1); the exact counts below assume it.
+CGAL_tubes::Thinning_parameters paper_thinning()
+{
+  CGAL_tubes::Thinning_parameters p;
+  p.min_spacing_factor = 0;
+  p.merge_close_furcations = 0;
+  return p;
+}
+
+template <typename K>
+CGAL_tubes::Thinning_report thin_as_paper(CGAL_tubes::Centerline_topology<K>& t)
+{
+  return CGAL_tubes::thin_centerline(t, params::thinning_parameters(paper_thinning()));
+}
 
 template <typename K>
 CGAL_tubes::Centerline_topology<K> topology_of(const fixtures::Fixture<K>& f)
@@ -91,7 +108,7 @@ void check_thinning(const fixtures::Fixture<K>& f, const CGAL_tubes::Thinning_pa
 {
   auto t = topology_of(f);
   const std::size_t before = t.number_of_samples();
-  const auto rep = CGAL_tubes::thin_centerline(t, p);
+  const auto rep = CGAL_tubes::thin_centerline(t, params::thinning_parameters(p));
   CHECK(rep.samples_before == before);
   CHECK(rep.samples_before == boost::num_vertices(f.graph));
   CHECK(rep.samples_after == t.number_of_samples());
@@ -336,13 +353,13 @@ TEST_CASE("straight tube sampled every 0.25 r: nothing to thin", "[thinning]")
   for(int i = 0; i <= 40; ++i) pts.push_back(V3{0, 0, 0.25 * i});
   const auto f = polyline(pts, 1.0);
   auto t = topology_of(f);
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   CHECK(rep.samples_before == 41);
   CHECK(rep.samples_after == 41);
   CHECK(rep.removed_total() == 0);
   // The fixture (spacing 0.5 r) too.
   auto s = topology_of(fixtures::make<Epick>("straight"));
-  CHECK(CGAL_tubes::thin_centerline(s).removed_total() == 0);
+  CHECK(thin_as_paper(s).removed_total() == 0);
 }
 
 TEST_CASE("y_symmetric: samples removed near the node only, exact counts", "[thinning]")
@@ -352,7 +369,7 @@ TEST_CASE("y_symmetric: samples removed near the node only, exact counts", "[thi
     // Trunk (r = 1, spacing 0.5): disks at distance 0.5 and 1.0 <= 1.05 go; each child (r = 0.794,
     // spacing 0.397, disks perpendicular to the child): distances 0.397, 0.794 go, 1.19 stays.
     auto t = topology_of(f);
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     CHECK(rep.removed_near_nodes == 6);
     CHECK(rep.removed_in_branches == 0);
     CHECK(rep.removed_child_branches + rep.removed_leaves == 0);
@@ -361,9 +378,8 @@ TEST_CASE("y_symmetric: samples removed near the node only, exact counts", "[thi
   {
     // Factor 2: trunk distances <= 2.1: 4; children 5 x 0.397 = 1.98 <= 2.1 < 2.38: 5 each.
     auto t = topology_of(f);
-    CGAL_tubes::Thinning_parameters p;
-    p.influence_factor = 2.0;
-    CHECK(CGAL_tubes::thin_centerline(t, p).removed_near_nodes == 14);
+    CHECK(CGAL_tubes::thin_centerline(t, params::thinning_parameters(paper_thinning()).influence_factor(2.0))
+            .removed_near_nodes == 14);
   }
 }
 
@@ -373,7 +389,7 @@ TEST_CASE("bends: 1.5 r bend keeps its samples, 0.6 r bend loses them", "[thinni
     // Exact tangent disks along a circular bend all contain the bend axis, 1.5 r away from their
     // centres: they cannot meet, however dense the sampling.
     auto t = topology_of(fixtures::make<Epick>("bend180"));
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     CHECK(rep.removed_in_branches == 0);
     std::string what;
     CHECK(guarantee_violations(t, 1.0, what) == 0);
@@ -392,7 +408,7 @@ TEST_CASE("bends: 1.5 r bend keeps its samples, 0.6 r bend loses them", "[thinni
     }
     for(int i = 1; i <= 12; ++i) pts.push_back(V3{2 * Rb, 0, 3 - 0.25 * i});
     auto t = topology_of(polyline(pts, 1.0));
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     CHECK(rep.removed_in_branches >= std::size_t(arc - 2));
     CHECK(rep.samples_before - rep.samples_after == rep.removed_in_branches);
     std::string what;
@@ -404,7 +420,7 @@ TEST_CASE("bends: 1.5 r bend keeps its samples, 0.6 r bend loses them", "[thinni
 TEST_CASE("child inside the sphere: a leaf disappears, the node stays a bifurcation", "[thinning]")
 {
   auto t = topology_of(fixtures::make<Epick>("child_inside_sphere"));
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   // The leaf link: 0.6 long, r = 0.3, spacing 0.15: 3 intermediate samples + the leaf node.
   CHECK(rep.removed_leaves == 4);
   CHECK(rep.removed_leaf_branches == 1);
@@ -419,7 +435,7 @@ TEST_CASE("child inside the sphere: a leaf disappears, the node stays a bifurcat
 TEST_CASE("close furcations: the inner node is merged and its children re-attached", "[thinning]")
 {
   auto t = topology_of(fixtures::make<Epick>("close_furcations"));
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   // B (z = 0.7, r = 0.9) lies in A's unit sphere; C (z = 1.4, disk at distance 1.4) does not.
   CHECK(rep.merged_nodes == 1);
   CHECK(rep.removed_child_branches == 2); // one intermediate sample of A->B, and B itself
@@ -448,7 +464,7 @@ TEST_CASE("a leaf removal leaves a degree-2 node: it becomes an intermediate sam
   b.straight(n, V3{0.5, 0, 0}, 0.2); // leaf 0.5 long, 5 intervals: 4 samples + leaf
   auto t = topology_of(b.done(1, 3, {2}));
   REQUIRE(t.links.size() == 3);
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   CHECK(rep.removed_leaves == 5);
   CHECK(rep.dissolved_nodes == 1);
   CHECK(t.links.size() == 1);
@@ -472,7 +488,7 @@ TEST_CASE("leaf stubs covered by a sibling stub's ball are dropped, the others k
   b.straight(n, V3{3, 1, 0}, 0.3, 1);   // D: 1 + 0.3 > 0.5, kept
   auto t = topology_of(b.done(1, 6, {5}));
   REQUIRE(t.links.size() == 6);
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   CHECK(rep.removed_leaf_branches == 2);
   CHECK(rep.removed_leaves == 2);
   CHECK(t.links.size() == 4);
@@ -494,7 +510,7 @@ TEST_CASE("a root leaf inside the sphere of the first furcation disappears", "[t
   b.straight(n, 6.0 * V3{-std::sin(0.6), 0, std::cos(0.6)}, 0.7);
   auto t = topology_of(b.done(1, 3, {2}));
   REQUIRE(t.links.size() == 3);
-  const auto rep = CGAL_tubes::thin_centerline(t);
+  const auto rep = thin_as_paper(t);
   CHECK(rep.removed_leaves == 2);
   CHECK(rep.removed_leaf_branches == 1);
   REQUIRE(t.trees.size() == 1);
@@ -529,7 +545,7 @@ TEST_CASE("cycles: samples thinned, no restructuring across the cycle link", "[t
     auto t = topology_of(b.f);
     REQUIRE(t.cycle_rank() == 1);
     REQUIRE(t.links.size() == 4);
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     CHECK(t.cycle_rank() == 1);
     CHECK(t.trees.size() == 1);
     CHECK(t.links.size() == 4);
@@ -558,7 +574,7 @@ TEST_CASE("cycles: samples thinned, no restructuring across the cycle link", "[t
     auto t = topology_of(b.f);
     REQUIRE(t.cycle_rank() == 1);
     const std::size_t before = t.number_of_samples();
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     CHECK(t.cycle_rank() == 1);
     CHECK(t.trees.size() == 1);
     CHECK(rep.samples_before == before);
@@ -593,7 +609,7 @@ TEST_CASE("thinning every fixture keeps the guarantees", "[thinning]")
     for(const std::string& name : fixtures::names())
     {
       INFO("fixture " << name << ", influence factor " << factor);
-      CGAL_tubes::Thinning_parameters p;
+      CGAL_tubes::Thinning_parameters p = paper_thinning();
       p.influence_factor = factor;
       check_thinning(fixtures::make<Epick>(name), p);
     }
@@ -606,9 +622,9 @@ TEST_CASE("thinning random trees (seeds 1..200) keeps the guarantees and the tre
   {
     INFO("seed " << seed);
     const auto f = fixtures::random_tree<Epick>(seed);
-    check_thinning(f, {});
+    check_thinning(f, paper_thinning());
     auto t = topology_of(f);
-    removed += CGAL_tubes::thin_centerline(t).removed_near_nodes;
+    removed += thin_as_paper(t).removed_near_nodes;
   }
   CHECK(removed > 0);
 }
@@ -619,15 +635,15 @@ TEST_CASE("high-order furcations keep their order; every child starts outside th
   {
     const auto f = fixtures::make<Epick>("furcation" + std::to_string(k));
     auto t = topology_of(f);
-    const auto rep = CGAL_tubes::thin_centerline(t);
+    const auto rep = thin_as_paper(t);
     INFO("furcation " << k);
     CHECK(furcation_orders(t) == std::vector<std::size_t>{k});
     CHECK(rep.removed_near_nodes >= 2 * k); // children spaced 0.5 r_c start in a unit sphere
   }
   auto soma = topology_of(fixtures::make<Epick>("soma10"));
-  CGAL_tubes::Thinning_parameters p;
+  CGAL_tubes::Thinning_parameters p = paper_thinning();
   p.safety_margin = 0.02;
-  const auto rep = CGAL_tubes::thin_centerline(soma, p);
+  const auto rep = CGAL_tubes::thin_centerline(soma, params::thinning_parameters(p));
   // Each neurite (r = 0.5, spacing 0.25, 48 intervals) loses the samples within 5 x 1.02 of the
   // centre: distances 0.25 .. 5.0 = 20 samples.
   CHECK(rep.removed_near_nodes == 200);
@@ -640,7 +656,7 @@ TEST_CASE("both kernels give the same report; the report prints as JSON", "[thin
   {
     auto a = topology_of(fixtures::make<Epick>(name));
     auto b = topology_of(fixtures::make<SC>(name));
-    const auto ra = CGAL_tubes::thin_centerline(a), rb = CGAL_tubes::thin_centerline(b);
+    const auto ra = thin_as_paper(a), rb = thin_as_paper(b);
     std::ostringstream ja, jb;
     ra.write_json(ja);
     rb.write_json(jb, 2);
@@ -652,9 +668,9 @@ TEST_CASE("both kernels give the same report; the report prints as JSON", "[thin
   }
   // Disabling restructuring leaves the graph's nodes alone.
   auto t = topology_of(fixtures::make<Epick>("child_inside_sphere"));
-  CGAL_tubes::Thinning_parameters p;
+  CGAL_tubes::Thinning_parameters p = paper_thinning();
   p.restructure = false;
-  const auto r = CGAL_tubes::thin_centerline(t, p);
+  const auto r = CGAL_tubes::thin_centerline(t, params::thinning_parameters(p));
   CHECK(r.removed_leaves == 0);
   CHECK(t.links.size() == 4);
 }
@@ -664,10 +680,26 @@ TEST_CASE("min_spacing_factor thins a densely sampled straight tube", "[thinning
   std::vector<V3> pts;
   for(int i = 0; i <= 40; ++i) pts.push_back(V3{0, 0, 0.25 * i});
   auto t = topology_of(polyline(pts, 1.0));
-  CGAL_tubes::Thinning_parameters p;
+  CGAL_tubes::Thinning_parameters p = paper_thinning();
   p.min_spacing_factor = 0.9; // keep every 4th sample (spacing 1.0 >= 0.9)
-  const auto rep = CGAL_tubes::thin_centerline(t, p);
+  const auto rep = CGAL_tubes::thin_centerline(t, params::thinning_parameters(p));
   // Of the 39 intermediate samples (z = 0.25 .. 9.75) those at z = 1, 2, ..., 9 are kept.
   CHECK(t.links[0].samples.size() == 9);
   CHECK(rep.removed_in_branches == 30);
+}
+
+TEST_CASE("the default thinning is the pipeline's: one radius of spacing, close furcations merged", "[thinning]")
+{
+  std::vector<V3> pts;
+  for(int i = 0; i <= 40; ++i) pts.push_back(V3{0, 0, 0.25 * i});
+  auto a = topology_of(polyline(pts, 1.0));
+  auto b = a;
+  const auto ra = CGAL_tubes::thin_centerline(a);
+  CGAL_tubes::Thinning_parameters p = paper_thinning();
+  p.min_spacing_factor = 1.0;
+  p.merge_close_furcations = 1.1;
+  const auto rb = CGAL_tubes::thin_centerline(b, params::thinning_parameters(p));
+  CHECK(ra.samples_after == rb.samples_after);
+  CHECK(ra.removed_in_branches == rb.removed_in_branches);
+  CHECK(ra.removed_in_branches > 0); // samples 0.25 r apart: three of every four go
 }

@@ -6,6 +6,7 @@
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
@@ -21,6 +22,7 @@
 
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SC = CGAL::Simple_cartesian<double>;
+namespace params = CGAL_tubes::parameters;
 
 namespace {
 
@@ -495,7 +497,7 @@ TEMPLATE_TEST_CASE("triangulation keeps the vertices and gives k - 2 triangles p
     REQUIRE(num_vertices(m) == 16);
     SM out;
     std::vector<std::size_t> t2p;
-    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, &t2p));
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, params::triangle_to_polygon(&t2p)));
     CHECK(num_vertices(out) == 16);
     CHECK(num_faces(out) == 28); // 2V - 4
     CHECK(num_edges(out) == 42);
@@ -540,7 +542,7 @@ TEMPLATE_TEST_CASE("triangulation keeps the vertices and gives k - 2 triangles p
     REQUIRE(num_vertices(m) == 320);
     Mesh out; // the same type as output too
     std::vector<std::size_t> t2p;
-    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, &t2p));
+    REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, out, params::triangle_to_polygon(&t2p)));
     CHECK(num_faces(out) == 2 * 320 - 4);
     CHECK(t2p.size() == 636);
     CHECK(CGAL::is_closed(out));
@@ -622,8 +624,8 @@ TEST_CASE("triangulation near a surface: the diagonal along the crease, never a 
   auto min_angle = [](const SM& t) { return CGAL_tubes::validate_tube_mesh(t, 2).min_triangle_angle; };
   SM shape, near;
   std::vector<std::size_t> t2p_shape, t2p_near;
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, shape, &t2p_shape));
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, Valley_deviation(), &t2p_near));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, shape, params::triangle_to_polygon(&t2p_shape)));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, params::triangle_deviation(Valley_deviation()).triangle_to_polygon(&t2p_near)));
   CHECK(has_edge(shape, 1, 3));
   CHECK_FALSE(has_edge(shape, 0, 2));
   CHECK(has_edge(near, 0, 2));
@@ -632,7 +634,7 @@ TEST_CASE("triangulation near a surface: the diagonal along the crease, never a 
   CHECK(t2p_near == t2p_shape);
   CHECK(min_angle(near) == Approx(min_angle(shape)));
   // The validation judges the triangles the deviation chooses (same counts, same minimum here).
-  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, Valley_deviation());
+  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, params::triangle_deviation(Valley_deviation()));
   CHECK(v.triangulation_faces == 3);
   CHECK(v.min_triangle_angle == Approx(min_angle(shape)));
 
@@ -642,7 +644,7 @@ TEST_CASE("triangulation near a surface: the diagonal along the crease, never a 
   Mesh_builder<SM> c(alone);
   c.point(0, 0, 0); c.point(1, 0, 0.5); c.point(1.2, 1.2, 0); c.point(0, 1, 0.5);
   REQUIRE(c.face({0, 1, 2, 3}));
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(alone, alone_near, Valley_deviation()));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(alone, alone_near, params::triangle_deviation(Valley_deviation())));
   CHECK(has_edge(alone_near, 1, 3));
 }
 
@@ -679,8 +681,8 @@ TEST_CASE("triangulation near a surface: flips judged against the surface's norm
     return w;
   };
   SM with, without;
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, with, d));
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, without, Without_normal<decltype(d)>{&d}));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, with, params::triangle_deviation(d)));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, without, params::triangle_deviation(Without_normal<decltype(d)>{&d})));
   double out_with, out_without;
   CHECK(worst(with, out_with) == Approx(1 - std::cos(35 * pi / 180)).epsilon(0.02));
   CHECK(out_with > 0.95);
@@ -724,11 +726,11 @@ TEST_CASE("TriangleDeviation: a minimal model drives triangulate_tube_mesh and v
   REQUIRE(b.face({4, 5, 6}));
   SM near;
   std::vector<std::size_t> t2p;
-  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, Minimal_triangle_deviation(), &t2p));
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, near, params::triangle_deviation(Minimal_triangle_deviation()).triangle_to_polygon(&t2p)));
   CHECK(num_faces(near) == 3);
   CHECK(t2p == std::vector<std::size_t>{0, 0, 1});
   CHECK(halfedge(SM::Vertex_index(0), SM::Vertex_index(2), near).second);
-  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, Minimal_triangle_deviation());
+  const auto v = CGAL_tubes::validate_tube_mesh(m, 2, params::triangle_deviation(Minimal_triangle_deviation()));
   CHECK(v.triangulation_faces == 3);
   CHECK(v.triangulation_complete);
   CHECK(v.self_intersection.passed);
@@ -736,7 +738,7 @@ TEST_CASE("TriangleDeviation: a minimal model drives triangulate_tube_mesh and v
   // On a closed simplex mesh, every check runs and passes with the model as with the shape-only default.
   SM prism;
   make_prism(prism, 6);
-  const auto with = CGAL_tubes::validate_tube_mesh(prism, 1, Minimal_triangle_deviation());
+  const auto with = CGAL_tubes::validate_tube_mesh(prism, 1, params::triangle_deviation(Minimal_triangle_deviation()));
   INFO(with.summary());
   CHECK(with.valid());
   CHECK(with.triangulation_faces == CGAL_tubes::validate_tube_mesh(prism, 1).triangulation_faces);
@@ -1170,7 +1172,7 @@ TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topol
     Mesh m;
     make_capsule(m, 1, 10, N, 32, 40);
     REQUIRE(CGAL::Polygon_mesh_processing::is_outward_oriented(m));
-    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, params::random_seed(1));
     CHECK(a.mesh_to_ideal_abs.samples == num_vertices(m) + 20000);
     CHECK(a.ideal_to_mesh_abs.samples == 20000);
     // Worst triangles are the caps' near-square ones: a quad (2 pi / N) by (pi / 2M) split on its
@@ -1187,7 +1189,7 @@ TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topol
   {
     Mesh m;
     make_capsule(m, 1.1, 10, N, 32, 40);
-    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, params::random_seed(1));
     CHECK(a.mesh_to_ideal_rel.mean == Approx(0.1).margin(1e-3));
     CHECK(a.mesh_to_ideal_rel.max == Approx(0.1).margin(1e-9));
     CHECK(a.mesh_to_ideal_rel.p95 <= a.mesh_to_ideal_rel.max);
@@ -1197,10 +1199,10 @@ TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topol
     CHECK(a.ideal_to_mesh_rel.max <= 0.1 + 1e-9);
     CHECK(a.max_rel() == Approx(0.1).margin(1e-9));
     // Deterministic for a seed.
-    const auto b = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1);
+    const auto b = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 1); // the deprecated positional form
     CHECK(b.mesh_to_ideal_rel.mean == a.mesh_to_ideal_rel.mean);
     CHECK(b.ideal_to_mesh_rel.p95 == a.ideal_to_mesh_rel.p95);
-    const auto c = CGAL_tubes::compute_tube_accuracy(m, ideal, 20000, 2);
+    const auto c = CGAL_tubes::compute_tube_accuracy(m, ideal, params::accuracy_samples(std::size_t(20000)).random_seed(2));
     CHECK(c.mesh_to_ideal_rel.mean != a.mesh_to_ideal_rel.mean);
     std::ostringstream os;
     a.write_json(os, 2);
@@ -1215,7 +1217,7 @@ TEST_CASE("accuracy: relative distances are divided by the local radius", "[accu
   const CGAL_tubes::Ideal_tube_surface<Epick> ideal(one_cone<Epick>(0, 0, 0, 2, 10, 0, 0, 2));
   SM m;
   make_capsule(m, 2.2, 10, 128, 32, 40);
-  const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, 5000, 3);
+  const auto a = CGAL_tubes::compute_tube_accuracy(m, ideal, params::accuracy_samples(std::size_t(5000)).random_seed(3));
   CHECK(a.mesh_to_ideal_abs.max == Approx(0.2).margin(1e-9));
   CHECK(a.mesh_to_ideal_rel.max == Approx(0.1).margin(1e-9));
   CHECK(a.mesh_to_ideal_abs.mean == Approx(0.2).margin(2e-3));

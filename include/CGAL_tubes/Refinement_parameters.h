@@ -20,11 +20,18 @@ namespace CGAL_tubes {
 /*!
   \brief Sets the deformable model of stage 2 (paper 3.3, DESIGN.md 5).
 
-  How the defaults were chosen (sweeps over alpha, beta, gamma, rigidity on a perturbed simplex
-  sphere of 320 vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the
-  ideal radius 1; see test/test_refinement.cpp): alpha = 0.5, beta = 0.2, gamma = 0.65, rigidity = 1
-  converge fastest on the sphere (about 25 iterations to a displacement below 1e-3 edge lengths),
-  bring the tube to radius 1 within 1e-4 in its middle, and stay clear of the stability limit.
+  The defaults are those of the pipeline (`make_tube_mesh()`, the command line), measured on the
+  furcation suite with the initial mesh already on the ideal surface (doc/benchmarks.md): the data
+  force leads (alpha 0, beta 0.5, gamma 0.4), at most 100 iterations, and no triangle gets thinner
+  than stage 1's (`keep_min_angle`). Each member says why.
+
+  A generic deformable model (a mesh far from its data, no ideal surface to fit) wants the internal
+  force instead: sweeps over alpha, beta, gamma, rigidity on a perturbed simplex sphere of 320
+  vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the ideal radius 1
+  (test/test_refinement.cpp, `generic_model_parameters()`) found alpha = 0.5, beta = 0.2,
+  gamma = 0.65, rigidity = 1 fastest on the sphere (about 25 iterations to a displacement below
+  1e-3 edge lengths), bringing the tube to radius 1 within 1e-4 in its middle, clear of the
+  stability limit.
 
   Stability: on a honeycomb the stiffest mode of the shape force is the "checkerboard" (alternate
   vertices up and down); for rigidity 1 its gain is about 3 alpha per iteration, so with the
@@ -34,12 +41,23 @@ namespace CGAL_tubes {
 */
 struct Refinement_parameters
 {
-  /// Weight alpha of the internal (regularising) force; see the stability note above.
-  double alpha = 0.5;
-  /// Weight beta of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
-  double beta = 0.2;
-  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as in Delingette.
-  double gamma = 0.65;
+  /*!
+    Weight alpha of the internal (regularising) force; see the stability note above. Default 0:
+    with the initial mesh already on the ideal surface, Delingette's internal force trades
+    accuracy for smoothness at every weight tried on the furcation suite (0.01 to 0.5), so the
+    data force leads (a generic model: 0.5).
+  */
+  double alpha = 0.0;
+  /*!
+    Weight beta of the external (data) force: the fraction of the way to the data a vertex moves
+    per step. Default 0.5 with inertia 0.6 (gamma 0.4): with the surface fit, whose step cannot
+    overshoot on smooth modes, every fixture of the furcation suite converges within 50
+    iterations; at 0.3 / 0.65 three of them do not (a generic model: 0.2).
+  */
+  double beta = 0.5;
+  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). Default 0.4, see
+  /// `beta` (Delingette's, for a generic model: 0.65).
+  double gamma = 0.4;
   /*!
     Neighbourhood size for the target simplex angle phi~: the unweighted mean of phi over every
     vertex at graph distance <= `rigidity` from the vertex (0 = the vertex alone, so phi~ = phi and
@@ -49,8 +67,12 @@ struct Refinement_parameters
   std::size_t rigidity = 1;
   /// Target metric parameters eps~ (barycentric, summing to 1); (1/3,1/3,1/3) spaces vertices evenly.
   std::array<double, 3> target_metric{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-  /// Maximal number of iterations (the paper runs 10 to 40).
-  std::size_t iterations = 50;
+  /*!
+    Maximal number of iterations (the paper runs 10 to 40; 0 skips stage 2). Default 100, stopping
+    at convergence: about 20 on the furcation suite, up to 81 on the random trees, where
+    self-intersection checks restored a state and halved the steps.
+  */
+  std::size_t iterations = 100;
   /// Convergence: stop when the largest displacement of an iteration is below
   /// `tolerance` times the mean edge length of the mesh.
   double tolerance = 1e-3;
@@ -76,10 +98,10 @@ struct Refinement_parameters
     iteration, the vertices of a face whose fattest triangulation would get thinner than that (and
     than it is) have their steps halved like those of a folding face; after the last iteration,
     vertices of triangles still thinner (the whole mesh's triangulation may forbid a face's best
-    diagonal) are moved back towards their input positions. Off here, where the model is generic;
-    the pipeline, `Tube_meshing_parameters`, turns it on.
+    diagonal) are moved back towards their input positions. Default true: triangle quality not
+    worse than stage 1's (the refinement issue's acceptance); false for a generic model.
   */
-  bool keep_min_angle = false;
+  bool keep_min_angle = true;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
   bool use_normal_internal_force = true;
   /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.

@@ -22,18 +22,21 @@ struct Thinning_parameters
   /// Relative safety margin of every intersection test: disk radii and sphere radii are scaled by
   /// (1 + margin), so kept cross-sections are separated by a little more than touching.
   double safety_margin = 0.05;
-  /// Optionally also drop a sample whose centre is closer than this factor x the larger of the two
-  /// radii to the last kept one (0 = off; the paper removes only intersecting cross-sections).
-  double min_spacing_factor = 0.0;
+  /*!
+    Also drop a sample whose centre is closer than this factor x the larger of the two radii to
+    the last kept one (0 = off: the paper removes only intersecting cross-sections). Default 1:
+    compactness (paper 3.1), consecutive kept cross-sections at least one radius apart (the
+    "compact" resolution; "fine" sets 0.5, see `set_tube_resolution()`).
+  */
+  double min_spacing_factor = 1.0;
   /// Merge child branches lying inside an influence sphere (paper Fig. 1a, arrows).
   bool restructure = true;
   /*!
     Also merge a branching child node into its branching parent when their distance is below this
-    factor times the sum of their radii (0 = off): two furcations that close have overlapping node
-    spheres, and stage 1 needs room for a cross-section between them. `Tube_meshing_parameters`
-    sets 1.1.
+    factor times the sum of their radii (0 = off). Default 1.1: furcations whose node spheres
+    overlap become one junction, since stage 1 needs room for a ring between two.
   */
-  double merge_close_furcations = 0.0;
+  double merge_close_furcations = 1.1;
 };
 
 /*!

@@ -21,7 +21,9 @@ namespace CGAL_tubes {
 
 /*!
   \brief Every parameter of the pipeline, grouped by stage, at the values `make_tube_mesh()` and
-  the command line use by default.
+  the command line use by default: each stage's defaults are those of its own parameters
+  (`Thinning_parameters`, `Initial_mesh_parameters`, `Refinement_parameters`, documented there),
+  so a stage function called alone and the pipeline run alike.
 
   Each named parameter of `make_tube_mesh()` overrides one member (see parameters.h);
   `meshing_parameters(p)` seeds them all from `p`.
@@ -61,30 +63,6 @@ struct Tube_meshing_parameters
   unsigned random_seed = 0;              ///< of the accuracy's surface samples
   /// Called after each refinement iteration (progress display); may be empty.
   std::function<void(const Refinement_iteration_stats&)> progress;
-
-  /// The pipeline's values where they differ from those of the stages used alone.
-  Tube_meshing_parameters()
-  {
-    // Compactness (paper 3.1): consecutive kept cross-sections at least one radius apart.
-    thinning.min_spacing_factor = 1.0;
-    // Furcations whose node spheres overlap become one junction (stage 1 needs a ring between two).
-    thinning.merge_close_furcations = 1.1;
-    // Stage 2 runs by default: at most 100 iterations, stopping at convergence (about 20 on the
-    // furcation suite; up to 81 on the random trees, where self-intersection checks restored a
-    // state and halved the steps).
-    refinement.iterations = 100;
-    // Measured on the furcation suite (doc/benchmarks.md): with the initial mesh already on the
-    // ideal surface, Delingette's internal force trades accuracy for smoothness at every weight
-    // tried (alpha 0.01 to 0.5), so the pipeline lets the data force lead; `alpha` adds it back.
-    refinement.alpha = 0.0;
-    // With the surface fit, whose step cannot overshoot on smooth modes: every fixture of the suite
-    // converges within 50 iterations at beta 0.5 and inertia 0.6 (gamma 0.4); at 0.3 / 0.65 three
-    // of them do not.
-    refinement.beta = 0.5;
-    refinement.gamma = 0.4;
-    // Triangle quality not worse than stage 1's (the refinement issue's acceptance).
-    refinement.keep_min_angle = true;
-  }
 };
 
 /*!

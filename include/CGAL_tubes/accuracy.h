@@ -13,44 +13,82 @@
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/Tube_accuracy.h>
 #include <CGAL_tubes/internal/accuracy_distances.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cstddef>
 
 namespace CGAL_tubes {
 
-/*!
-  \brief Measures the distances between a triangle mesh and the ideal tube surface in both directions.
+namespace internal {
 
-  - Mesh to ideal: the mesh's vertices plus `samples_per_direction` points sampled uniformly by
-    area on its triangles; distance = |signed distance| to the union of round cones
-    (`Ideal_tube_surface::query()`), relative = distance / local radius of the attaining cone.
-  - Ideal to mesh: `samples_per_direction` points of `ideal.sample_boundary()`; distance to the mesh
-    through a CGAL `AABB_tree` of its triangles, relative = distance / the sample's local radius.
-  Samples whose local radius is 0 (cone tips of zero radius) enter the absolute figures only.
-  Deterministic for a seed (mesh samples use `seed`, ideal samples `seed + 1`).
-
-  \tparam TriangleMesh a model of `FaceListGraph` whose faces are all triangles (triangulate a
-          simplex mesh with `triangulate_tube_mesh()` first), with an internal vertex point map
-  \pre `CGAL::is_triangle_mesh(tm)`
-*/
-template <typename TriangleMesh, typename Kernel>
-Tube_accuracy compute_tube_accuracy(const TriangleMesh& tm, const Ideal_tube_surface<Kernel>& ideal,
-                                    std::size_t samples_per_direction = 20000, unsigned seed = 0)
+/// Both directions with plain arguments: what every form of `compute_tube_accuracy()` calls.
+template <typename TriangleMesh, typename VertexPointMap, typename Kernel>
+Tube_accuracy tube_accuracy(const TriangleMesh& tm, VertexPointMap vpm, const Ideal_tube_surface<Kernel>& ideal,
+                            std::size_t samples_per_direction, unsigned seed)
 {
   CGAL_precondition(CGAL::is_triangle_mesh(tm));
-  const auto vpm = get(CGAL::vertex_point, tm);
-  internal::Distance_samples to_ideal = internal::mesh_to_ideal_distances(tm, vpm, ideal, samples_per_direction, seed);
-  internal::Distance_samples to_mesh = internal::ideal_to_mesh_distances(tm, vpm, ideal, samples_per_direction, seed + 1);
+  Distance_samples to_ideal = mesh_to_ideal_distances(tm, vpm, ideal, samples_per_direction, seed);
+  Distance_samples to_mesh = ideal_to_mesh_distances(tm, vpm, ideal, samples_per_direction, seed + 1);
   Tube_accuracy acc;
   acc.mesh_to_ideal_abs = Distance_statistics::of(to_ideal.abs);
   acc.mesh_to_ideal_rel = Distance_statistics::of(to_ideal.rel);
   acc.ideal_to_mesh_abs = Distance_statistics::of(to_mesh.abs);
   acc.ideal_to_mesh_rel = Distance_statistics::of(to_mesh.rel);
   return acc;
+}
+
+} // namespace internal
+
+/*!
+  \brief Measures the distances between a triangle mesh and the ideal tube surface in both directions.
+
+  - Mesh to ideal: the mesh's vertices plus `accuracy_samples` points sampled uniformly by
+    area on its triangles; distance = |signed distance| to the union of round cones
+    (`Ideal_tube_surface::query()`), relative = distance / local radius of the attaining cone.
+  - Ideal to mesh: `accuracy_samples` points of `ideal.sample_boundary()`; distance to the mesh
+    through a CGAL `AABB_tree` of its triangles, relative = distance / the sample's local radius.
+  Samples whose local radius is 0 (cone tips of zero radius) enter the absolute figures only.
+  Deterministic for a seed (mesh samples use `random_seed`, ideal samples `random_seed + 1`).
+
+  \tparam TriangleMesh a model of `FaceListGraph` whose faces are all triangles (triangulate a
+          simplex mesh with `triangulate_tube_mesh()` first)
+  \param tm the triangle mesh
+  \param ideal the ideal surface
+  \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
+    - `accuracy_samples` (`std::size_t`): points sampled per direction (default 20000, as
+      `Tube_meshing_parameters::accuracy_samples`);
+    - `random_seed` (unsigned): the seed of the samples (default 0);
+    - `vertex_point_map`: property map of `tm`'s points (default: the internal one).
+  \pre `CGAL::is_triangle_mesh(tm)`
+*/
+template <typename TriangleMesh, typename Kernel, typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+Tube_accuracy compute_tube_accuracy(const TriangleMesh& tm, const Ideal_tube_surface<Kernel>& ideal,
+                                    const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const std::size_t samples = choose_parameter(get_parameter(np, internal_np::accuracy_samples), std::size_t(20000));
+  const unsigned seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  return internal::tube_accuracy(tm, vpm, ideal, samples, seed);
+}
+
+/*!
+  \brief \deprecated The positional form:
+  `compute_tube_accuracy(tm, ideal, parameters::accuracy_samples(samples_per_direction).random_seed(seed))`.
+*/
+template <typename TriangleMesh, typename Kernel>
+Tube_accuracy compute_tube_accuracy(const TriangleMesh& tm, const Ideal_tube_surface<Kernel>& ideal,
+                                    std::size_t samples_per_direction, unsigned seed = 0)
+{
+  return internal::tube_accuracy(tm, get(CGAL::vertex_point, tm), ideal, samples_per_direction, seed);
 }
 
 } // namespace CGAL_tubes

@@ -12,6 +12,7 @@
 #include <CGAL_tubes/Initial_mesh_parameters.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/internal/Simplex_mesh_builder.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -23,30 +24,16 @@
 
 namespace CGAL_tubes {
 
-/*!
-  \brief Builds the initial simplex mesh of a (thinned) centerline topology into `mesh`.
+namespace internal {
 
-  \tparam Kernel a CGAL kernel with floating-point `FT`
-  \tparam PolygonMesh a model of `MutableFaceGraph`
-  \param topology the centerline, usually after `thin_centerline()`
-  \param mesh the output; cleared first when not empty (attach label maps to an empty mesh)
-  \param np optional named parameters: `vertex_point_map`;
-  \param face_labels writable property map face -> `Tube_face_label` (default: ignored)
-  \param vertex_origins writable property map vertex -> `Tube_vertex_origin` (default: ignored)
-  \return the construction report; on failure (`!ok()`) `mesh` holds nothing
-*/
-template <typename Kernel, typename PolygonMesh, typename FaceLabelMap = boost::dummy_property_map,
-          typename VertexOriginMap = boost::dummy_property_map,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
-                                           const Initial_mesh_parameters& parameters = {},
-                                           FaceLabelMap face_labels = FaceLabelMap(),
-                                           VertexOriginMap vertex_origins = VertexOriginMap(),
-                                           const NamedParameters& np = CGAL::parameters::default_values())
+/// Stage 1 with plain arguments: what every form of `make_initial_tube_mesh()` calls.
+template <typename Kernel, typename PolygonMesh, typename VertexPointMap, typename FaceLabelMap,
+          typename VertexOriginMap>
+Initial_mesh_report build_initial_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                            const Initial_mesh_parameters& parameters, VertexPointMap vpm,
+                                            FaceLabelMap face_labels, VertexOriginMap vertex_origins)
 {
   static_assert(!std::is_integral<typename Kernel::FT>::value, "a floating-point kernel is required");
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_property_map(CGAL::vertex_point, mesh));
   internal::Simplex_mesh_builder<Kernel> builder(topology, parameters);
   Initial_mesh_report report = builder.build();
   // Only a non-empty mesh is cleared: clearing a Surface_mesh also drops the property maps a
@@ -55,6 +42,61 @@ Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& to
   if(!report.ok()) return report;
   builder.emit(mesh, vpm, face_labels, vertex_origins, report);
   return report;
+}
+
+} // namespace internal
+
+/*!
+  \brief Builds the initial simplex mesh of a (thinned) centerline topology into `mesh`.
+
+  \tparam Kernel a CGAL kernel with floating-point `FT`
+  \tparam PolygonMesh a model of `MutableFaceGraph`
+  \param topology the centerline, usually after `thin_centerline()`
+  \param mesh the output; cleared first when not empty (attach label maps to an empty mesh)
+  \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's), with
+         `p` the resulting `Initial_mesh_parameters`:
+    - `initial_mesh_parameters(Initial_mesh_parameters)`: every option at once (default:
+      `Initial_mesh_parameters()`, whose members state each default; the pipeline uses the same);
+    - `ring_tolerance` (double): overrides `p.relative_chord_tolerance` (default: the seed's);
+    - `snap_to_creases` (bool): overrides `p.snap_to_creases` (default: the seed's);
+    - `vertex_point_map`: writable property map of `mesh`'s points (default: the internal one);
+    - `face_patch_map`: writable property map face -> `Tube_face_label` (default: none);
+    - `vertex_origin_map`: writable property map vertex -> `Tube_vertex_origin` (default: none).
+  \return the construction report; on failure (`!ok()`) `mesh` holds nothing
+*/
+template <typename Kernel, typename PolygonMesh, typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                           const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Initial_mesh_parameters p = internal::seed_parameters<Initial_mesh_parameters>(np, internal_np::initial_mesh_parameters);
+  internal::override_with(np, internal_np::ring_tolerance, p.relative_chord_tolerance);
+  internal::override_with(np, internal_np::snap_to_creases, p.snap_to_creases);
+  return internal::build_initial_tube_mesh(
+    topology, mesh, p,
+    choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_property_map(CGAL::vertex_point, mesh)),
+    choose_parameter(get_parameter(np, CGAL::internal_np::face_patch), boost::dummy_property_map()),
+    choose_parameter(get_parameter(np, internal_np::vertex_origin), boost::dummy_property_map()));
+}
+
+/*!
+  \brief \deprecated The form before named parameters: `make_initial_tube_mesh(topology, mesh,
+  parameters::initial_mesh_parameters(p).face_patch_map(face_labels).vertex_origin_map(vertex_origins))`.
+*/
+template <typename Kernel, typename PolygonMesh, typename FaceLabelMap = boost::dummy_property_map,
+          typename VertexOriginMap = boost::dummy_property_map,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Initial_mesh_report make_initial_tube_mesh(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                           const Initial_mesh_parameters& p,
+                                           FaceLabelMap face_labels = FaceLabelMap(),
+                                           VertexOriginMap vertex_origins = VertexOriginMap(),
+                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_property_map(CGAL::vertex_point, mesh));
+  return internal::build_initial_tube_mesh(topology, mesh, p, vpm, face_labels, vertex_origins);
 }
 
 } // namespace CGAL_tubes

@@ -34,27 +34,8 @@
 namespace CGAL_tubes {
 namespace internal {
 
-/// Whether `T` is a chain of named parameters (CGAL's or ours).
 template <typename T>
-struct is_named_function_parameters
-{
-  template <typename A, typename B, typename C>
-  static std::true_type test(const CGAL::Named_function_parameters<A, B, C>*);
-  static std::false_type test(...);
-  static constexpr bool value = decltype(test(std::declval<const T*>()))::value;
-};
-
-template <typename T>
-using enable_if_named_parameters = std::enable_if_t<is_named_function_parameters<T>::value>;
-template <typename T>
-using enable_if_mesh = std::enable_if_t<!is_named_function_parameters<T>::value>;
-
-/// `value` overridden by the named parameter `tag` when `np` has it.
-template <typename NP, typename Tag, typename T>
-void override_with(const NP& np, Tag tag, T& value)
-{
-  value = static_cast<T>(parameters::choose_parameter(parameters::get_parameter(np, tag), value));
-}
+using enable_if_mesh = enable_if_not_named_parameters<T>;
 
 /// The parameters of a call: `meshing_parameters` (default: `Tube_meshing_parameters()`), at the
 /// `resolution` preset if given, with each knob given individually overriding its member.
@@ -67,6 +48,9 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
     choose_parameter(get_parameter(np, internal_np::meshing_parameters), Tube_meshing_parameters());
   if constexpr(!parameters::is_default_parameter<NP, internal_np::resolution_t>::value)
     set_tube_resolution(p, std::string(parameters::get_parameter_reference(np, internal_np::resolution)));
+  override_with(np, internal_np::thinning_parameters, p.thinning);
+  override_with(np, internal_np::initial_mesh_parameters, p.initial_mesh);
+  override_with(np, internal_np::refinement_parameters, p.refinement);
   override_with(np, internal_np::influence_factor, p.thinning.influence_factor);
   override_with(np, internal_np::ring_tolerance, p.initial_mesh.relative_chord_tolerance);
   override_with(np, internal_np::snap_to_creases, p.initial_mesh.snap_to_creases);
@@ -76,6 +60,7 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   override_with(np, internal_np::beta, p.refinement.beta);
   override_with(np, internal_np::gamma, p.refinement.gamma);
   override_with(np, internal_np::rigidity, p.refinement.rigidity);
+  override_with(np, internal_np::keep_min_angle, p.refinement.keep_min_angle);
   override_with(np, internal_np::fit_surface, p.fit_surface);
   override_with(np, internal_np::triangulate_near_surface, p.triangulate_near_surface);
   override_with(np, internal_np::compute_accuracy, p.compute_accuracy);
@@ -202,11 +187,13 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
       iteration (progress display; its return value is ignored);
     - the method's knobs: `meshing_parameters(Tube_meshing_parameters)` seeds every one (default:
       `Tube_meshing_parameters()`, which documents each default), then `resolution` ("compact" or
-      "fine", `set_tube_resolution()`) and each knob given individually override it:
+      "fine", `set_tube_resolution()`), then a stage's whole struct `thinning_parameters`,
+      `initial_mesh_parameters`, `refinement_parameters` (replacing `thinning`, `initial_mesh`,
+      `refinement`), then each knob given individually:
       `influence_factor` (`thinning.influence_factor`), `ring_tolerance`
       (`initial_mesh.relative_chord_tolerance`), `snap_to_creases` (`initial_mesh.snap_to_creases`),
       `repair_rounds`, `number_of_iterations` (`refinement.iterations`; 0 skips stage 2), `alpha`,
-      `beta`, `gamma`, `rigidity` (`refinement.*`), `fit_surface`, `triangulate_near_surface`,
+      `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`, `triangulate_near_surface`,
       `compute_accuracy`, `accuracy_samples`, `random_seed`.
   \return the report: the status, every figure and check, the timings
 */

@@ -14,6 +14,9 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <type_traits>
+#include <utility>
+
 namespace CGAL_tubes {
 namespace internal_np {
 
@@ -87,6 +90,40 @@ using CGAL::parameters::get_parameter_reference;
 using CGAL::parameters::is_default_parameter;
 
 } // namespace parameters
+
+namespace internal {
+
+/// Whether `T` is a chain of named parameters (CGAL's or ours): what tells the named-parameter
+/// form of a function from its older positional forms.
+template <typename T>
+struct is_named_function_parameters
+{
+  template <typename A, typename B, typename C>
+  static std::true_type test(const CGAL::Named_function_parameters<A, B, C>*);
+  static std::false_type test(...);
+  static constexpr bool value = decltype(test(std::declval<const T*>()))::value;
+};
+
+template <typename T>
+using enable_if_named_parameters = std::enable_if_t<is_named_function_parameters<T>::value>;
+template <typename T>
+using enable_if_not_named_parameters = std::enable_if_t<!is_named_function_parameters<T>::value>;
+
+/// `value` overridden by the named parameter `tag` when `np` has it.
+template <typename NP, typename Tag, typename T>
+void override_with(const NP& np, Tag tag, T& value)
+{
+  value = static_cast<T>(parameters::choose_parameter(parameters::get_parameter(np, tag), value));
+}
+
+/// The struct given as the named parameter `tag` (a stage's seed), else `Struct()`.
+template <typename Struct, typename NP, typename Tag>
+Struct seed_parameters(const NP& np, Tag tag)
+{
+  return parameters::choose_parameter(parameters::get_parameter(np, tag), Struct());
+}
+
+} // namespace internal
 } // namespace CGAL_tubes
 
 #endif // CGAL_TUBES_PARAMETERS_H

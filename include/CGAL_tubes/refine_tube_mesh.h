@@ -130,6 +130,46 @@ simplex_mesh_arrays(const PolygonMesh& mesh, VertexPointMap vpm,
 
 } // namespace internal
 
+namespace internal {
+
+/// Stage 2 with the model's parameters resolved: what every form of `refine_tube_mesh()` calls;
+/// `np` gives the maps, the visitor and the output triangulation.
+template <typename PolygonMesh, typename ExternalForce, typename NamedParameters>
+Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const ExternalForce& force,
+                                        const Refinement_parameters& p, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
+  using Point_3 = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+
+  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                             get_property_map(CGAL::vertex_point, simplex_mesh));
+  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
+                                  Default_refinement_visitor());
+  // Param_not_found when no deviation is given: the shape-only triangulation is the output.
+  const auto deviation = get_parameter(np, internal_np::output_triangle_deviation);
+  using Triangulations = Refinement_triangulations<std::decay_t<decltype(deviation)>>;
+
+  std::vector<vertex_descriptor> verts;
+  Simplex_mesh_arrays<Point_3> a = simplex_mesh_arrays(simplex_mesh, vpm, verts);
+  if(verts.empty())
+  {
+    Refinement_report empty;
+    empty.converged = true; // nothing to move
+    return empty;
+  }
+  Deformable_simplex_model<K, Triangulations> model(std::move(a.points), std::move(a.neighbors),
+                                                    std::move(a.faces), Triangulations{deviation});
+  Refinement_report report = model.run(force, p, visitor);
+  for(std::size_t i = 0; i < verts.size(); ++i) put(vpm, verts[i], model.positions()[i]);
+  return report;
+}
+
+} // namespace internal
+
 /*!
   \brief Refines a closed 2-simplex mesh with the deformable model of paper 3.3 (DESIGN.md 5),
   moving its vertices only.
@@ -141,16 +181,21 @@ simplex_mesh_arrays(const PolygonMesh& mesh, VertexPointMap vpm,
           concurrently when TBB is on.
   \param simplex_mesh the mesh to refine, modified in place
   \param force the external force
-  \param p the parameters of the model
-  \param np optional named parameters among
-    - `vertex_point_map`: read/write property map of the points (default: the internal one)
+  \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's), with
+         `p` the resulting `Refinement_parameters`:
+    - `refinement_parameters(Refinement_parameters)`: every parameter of the model at once
+      (default: `Refinement_parameters()`, whose members state and explain each default; the
+      pipeline uses the same);
+    - `number_of_iterations` (`p.iterations`), `alpha`, `beta`, `gamma`, `rigidity`,
+      `keep_min_angle` (`p.*`): each overrides its member (default: the seed's);
+    - `vertex_point_map`: read/write property map of the points (default: the internal one);
     - `visitor`: a callable taking a `const Refinement_iteration_stats&` after each iteration;
-      when it returns `bool`, `false` stops the refinement.
-    - `CGAL_tubes::parameters::output_triangle_deviation(d)` (`Refinement_parameters.h`; it must
-      start the chain): the caller will output `triangulate_tube_mesh(mesh, out, d)`, whose
-      diagonals follow a surface, so the self-intersection checks judge those triangles
-      (default: the shape-only `triangulate_tube_mesh(mesh, out)`). `d` is a model of
-      `TriangleDeviation` and is copied.
+      when it returns `bool`, `false` stops the refinement (default: none);
+    - `output_triangle_deviation(d)`: the caller will output
+      `triangulate_tube_mesh(mesh, out, parameters::triangle_deviation(d))`, whose diagonals
+      follow a surface, so the self-intersection checks judge those triangles (default: the
+      shape-only `triangulate_tube_mesh(mesh, out)`). `d` is a model of `TriangleDeviation` and
+      is copied.
 
   Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the mean
   length of the vertex's edges; where a step would fold a face (its vector area turning by more
@@ -172,39 +217,33 @@ simplex_mesh_arrays(const PolygonMesh& mesh, VertexPointMap vpm,
          per-vertex parameter vector has the wrong size.
 */
 template <typename PolygonMesh, typename ExternalForce,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForce& force,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  Refinement_parameters p = internal::seed_parameters<Refinement_parameters>(np, internal_np::refinement_parameters);
+  internal::override_with(np, CGAL::internal_np::number_of_iterations, p.iterations);
+  internal::override_with(np, internal_np::alpha, p.alpha);
+  internal::override_with(np, internal_np::beta, p.beta);
+  internal::override_with(np, internal_np::gamma, p.gamma);
+  internal::override_with(np, internal_np::rigidity, p.rigidity);
+  internal::override_with(np, internal_np::keep_min_angle, p.keep_min_angle);
+  return internal::refine_tube_mesh_impl(simplex_mesh, force, p, np);
+}
+
+/*!
+  \brief \deprecated The form before named parameters for the model:
+  `refine_tube_mesh(mesh, force, parameters::refinement_parameters(p)...)`; `np` gives the maps,
+  the visitor and the output triangulation only.
+*/
+template <typename PolygonMesh, typename ExternalForce,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Refinement_report refine_tube_mesh(PolygonMesh& simplex_mesh, const ExternalForce& force,
-                                   const Refinement_parameters& p = Refinement_parameters(),
+                                   const Refinement_parameters& p,
                                    const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
-  using Point_3 = typename boost::property_traits<VPM>::value_type;
-  using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
-  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
-
-  VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                             get_property_map(CGAL::vertex_point, simplex_mesh));
-  auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor),
-                                  internal::Default_refinement_visitor());
-  // Param_not_found when no deviation is given: the shape-only triangulation is the output.
-  const auto deviation = get_parameter(np, internal_np::output_triangle_deviation);
-  using Triangulations = internal::Refinement_triangulations<std::decay_t<decltype(deviation)>>;
-
-  std::vector<vertex_descriptor> verts;
-  internal::Simplex_mesh_arrays<Point_3> a = internal::simplex_mesh_arrays(simplex_mesh, vpm, verts);
-  if(verts.empty())
-  {
-    Refinement_report empty;
-    empty.converged = true; // nothing to move
-    return empty;
-  }
-  internal::Deformable_simplex_model<K, Triangulations> model(std::move(a.points), std::move(a.neighbors),
-                                                              std::move(a.faces), Triangulations{deviation});
-  Refinement_report report = model.run(force, p, visitor);
-  for(std::size_t i = 0; i < verts.size(); ++i) put(vpm, verts[i], model.positions()[i]);
-  return report;
+  return internal::refine_tube_mesh_impl(simplex_mesh, force, p, np);
 }
 
 } // namespace CGAL_tubes

@@ -11,6 +11,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Thinning_parameters.h>
 #include <CGAL_tubes/internal/thinning.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <cstddef>
 
@@ -49,14 +50,34 @@ bool has_influence_sphere(const Centerline_topology<K>& topo, std::size_t node)
   that sphere, unless the child node carries a cycle link (not restructured).
 
   \pre `topo` comes from `make_centerline_topology()` (normals set, trees oriented)
+  \param topo the centerline, thinned in place
+  \param np optional named parameters (`CGAL_tubes::parameters::`), with `p` the resulting
+         `Thinning_parameters`:
+    - `thinning_parameters(Thinning_parameters)`: every option at once (default:
+      `Thinning_parameters()`, whose members state and explain each default; the pipeline uses
+      the same);
+    - `influence_factor` (double): overrides `p.influence_factor` (default: the seed's, 1).
   \return what was removed, in samples
 */
-template <typename K>
-Thinning_report thin_centerline(Centerline_topology<K>& topo, const Thinning_parameters& p = {})
+template <typename K, typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+Thinning_report thin_centerline(Centerline_topology<K>& topo, const NamedParameters& np = parameters::default_values())
 {
+  Thinning_parameters p = internal::seed_parameters<Thinning_parameters>(np, internal_np::thinning_parameters);
+  internal::override_with(np, internal_np::influence_factor, p.influence_factor);
   Thinning_report report;
   internal::Centerline_thinner<K>(topo, p, report).run();
   return report;
+}
+
+/*!
+  \brief \deprecated The form before named parameters:
+  `thin_centerline(topo, parameters::thinning_parameters(p))`.
+*/
+template <typename K>
+Thinning_report thin_centerline(Centerline_topology<K>& topo, const Thinning_parameters& p)
+{
+  return thin_centerline(topo, parameters::thinning_parameters(p));
 }
 
 } // namespace CGAL_tubes

@@ -11,6 +11,7 @@
 
 #include <CGAL_tubes/internal/output_triangulation.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -23,8 +24,7 @@ namespace CGAL_tubes {
 
 /*!
   \brief Triangulates every face of a polygon mesh without new vertices (DESIGN section 6), for
-  the best shapes (`triangulate_tube_mesh(in, out, triangle_to_polygon, np)`) or closest to a
-  surface (`triangulate_tube_mesh(in, out, deviation, triangle_to_polygon, np)`).
+  the best shapes or, given a `triangle_deviation`, closest to a surface.
 
   Vertex `i` of `out` is vertex `i` of `in` in `vertices(in)` order (vertices are added to `out`
   in that order, which Surface_mesh and Polyhedron_3 keep; `out` should be empty). A k-gon gives
@@ -40,7 +40,7 @@ namespace CGAL_tubes {
   `CGAL::Polygon_mesh_processing::triangulate_faces`: it works in place (vertex order and face
   provenance would have to be recovered) and may fall back to hole filling on non-planar faces.
 
-  With a `deviation` (a model of `TriangleDeviation`, e.g. `Ideal_surface_triangle_deviation`),
+  With a `triangle_deviation` (a model of `TriangleDeviation`, e.g. `Ideal_surface_triangle_deviation`),
   the diagonals follow the surface instead: per face, among the triangulations whose thinnest
   triangle is no thinner than the thinnest triangle of the shape-only triangulation of the whole
   mesh (or than the face's own best, if that is thinner), the one whose worst triangle deviates
@@ -52,13 +52,42 @@ namespace CGAL_tubes {
   \tparam PolygonMesh a model of `FaceListGraph`
   \tparam TriangleMesh a model of `MutableFaceGraph` with an internal vertex point map whose value
           type is constructible from the input's points
-  \param deviation (second form only) a model of `TriangleDeviation`
-  \param triangle_to_polygon if not null, receives for each face of `out` (in creation order, which
-         is `faces(out)` order for a fresh Surface_mesh or Polyhedron_3) the index of its polygon in
-         `faces(in)` order, so face labels can be carried over
-  \param np optional `vertex_point_map` of `in`
+  \param in the polygon mesh
+  \param out the triangulation
+  \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
+    - `triangle_deviation(d)`: a model of `TriangleDeviation`, the surface the diagonals follow
+      (default: none, the best shapes); it is copied;
+    - `triangle_to_polygon(std::vector<std::size_t>*)`: if not null, receives for each face of
+      `out` (in creation order, which is `faces(out)` order for a fresh Surface_mesh or
+      Polyhedron_3) the index of its polygon in `faces(in)` order, so face labels can be carried
+      over (default: null);
+    - `vertex_point_map`: property map of `in`'s points (default: the internal one).
   \return true if every triangle was added; false if some could not be (only for an input that is
           not a valid polygon mesh, e.g. a face with a repeated vertex); `out` then holds the others.
+*/
+template <typename PolygonMesh, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out,
+                           const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, in));
+  std::vector<std::size_t>* triangle_to_polygon =
+    choose_parameter(get_parameter(np, internal_np::triangle_to_polygon), static_cast<std::vector<std::size_t>*>(nullptr));
+  // A copy of the given deviation, or Param_not_found: then the best shapes.
+  const auto deviation = get_parameter(np, internal_np::triangle_deviation);
+  if constexpr(std::is_same<std::decay_t<decltype(deviation)>, CGAL::internal_np::Param_not_found>::value)
+    return internal::triangulate_output(in, vpm, out, triangle_to_polygon);
+  else
+    return internal::triangulate_output(in, vpm, out, triangle_to_polygon, &deviation);
+}
+
+/*!
+  \brief \deprecated The positional form near a surface:
+  `triangulate_tube_mesh(in, out, np.triangle_deviation(deviation).triangle_to_polygon(triangle_to_polygon))`.
 */
 template <typename PolygonMesh, typename TriangleMesh, typename Deviation,
           typename NamedParameters = CGAL::parameters::Default_named_parameters,
@@ -72,11 +101,14 @@ bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out, const Devia
   return internal::triangulate_output(in, vpm, out, triangle_to_polygon, &deviation);
 }
 
-/// The shape-only form of `triangulate_tube_mesh()` (documented above).
+/*!
+  \brief \deprecated The positional shape-only form:
+  `triangulate_tube_mesh(in, out, np.triangle_to_polygon(triangle_to_polygon))`.
+*/
 template <typename PolygonMesh, typename TriangleMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 bool triangulate_tube_mesh(const PolygonMesh& in, TriangleMesh& out,
-                           std::vector<std::size_t>* triangle_to_polygon = nullptr,
+                           std::vector<std::size_t>* triangle_to_polygon,
                            const NamedParameters& np = CGAL::parameters::default_values())
 {
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),

@@ -12,6 +12,7 @@
 #include <CGAL_tubes/Tube_mesh_validation.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/validation_checks.h>
+#include <CGAL_tubes/parameters.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -33,14 +34,41 @@ namespace CGAL_tubes {
   itself, so a degenerate face also fails the self-intersection check.
 
   \tparam PolygonMesh a model of `FaceListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`)
+  \param pm the simplex mesh
   \param expected_components the number of trees of the centerline (one closed surface each)
-  \param deviation (optional) the `TriangleDeviation` the triangulation follows, as given to
-         `triangulate_tube_mesh()`: the checks then see the very triangles that were output
-  \param np optional `vertex_point_map` and `geom_traits`.
+  \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
+    - `triangle_deviation(d)`: the `TriangleDeviation` the output triangulation follows, as given
+      to `triangulate_tube_mesh()`: the checks then see the very triangles that were output
+      (default: none, the shape-only triangulation); it is copied;
+    - `vertex_point_map`: property map of `pm`'s points (default: the internal one);
+    - `geom_traits`: the kernel of the checks (default: the points' kernel).
   \note `does_self_intersect` is only trustworthy with exact predicates: with a kernel whose
         predicates are inexact (`Simple_cartesian<double>`), the self-intersection check runs on a
         copy of the triangulation in `Exact_predicates_inexact_constructions_kernel` (the same
         doubles); the degeneracy and orientation checks use the given kernel.
+*/
+template <typename PolygonMesh, typename NamedParameters = parameters::Default_named_parameters,
+          typename = internal::enable_if_named_parameters<NamedParameters>>
+Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expected_components,
+                                        const NamedParameters& np = parameters::default_values())
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using GT = typename CGAL::GetGeomTraits<PolygonMesh, NamedParameters>::type;
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, pm));
+  // A copy of the given deviation, or Param_not_found: then the shape-only triangulation.
+  const auto deviation = get_parameter(np, internal_np::triangle_deviation);
+  if constexpr(std::is_same<std::decay_t<decltype(deviation)>, CGAL::internal_np::Param_not_found>::value)
+    return internal::run_validation_checks(pm, expected_components, internal::No_triangle_deviation(), vpm, gt);
+  else
+    return internal::run_validation_checks(pm, expected_components, deviation, vpm, gt);
+}
+
+/*!
+  \brief \deprecated The form before named parameters:
+  `validate_tube_mesh(pm, expected_components, np.triangle_deviation(deviation))`.
 */
 template <typename PolygonMesh, typename Deviation,
           typename NamedParameters = CGAL::parameters::Default_named_parameters,
@@ -56,15 +84,6 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, pm));
   return internal::run_validation_checks(pm, expected_components, deviation, vpm, gt);
-}
-
-/// Validates with the shape-only triangulation (the form above without a deviation).
-template <typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters,
-          typename = std::enable_if_t<!internal::is_triangle_deviation<NamedParameters>::value>>
-Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expected_components,
-                                        const NamedParameters& np = CGAL::parameters::default_values())
-{
-  return validate_tube_mesh(pm, expected_components, internal::No_triangle_deviation(), np);
 }
 
 } // namespace CGAL_tubes

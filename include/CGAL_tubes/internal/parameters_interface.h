@@ -5,8 +5,8 @@
 // CGAL_TUBES_add_named_parameter(tag type, tag value, function name), the way CGAL lists its own in
 // <CGAL/STL_Extension/internal/parameters_interface.h>. No include guard: parameters.h includes
 // this list several times with different definitions of the macro. Each parameter is documented,
-// with its default, in parameters.h (and, for the method's knobs, next to the member of
-// `Tube_meshing_parameters` it overrides).
+// with its default, at the functions that read it (and, for the method's knobs, next to the
+// member of the parameter struct it overrides, where the default is stated).
 
 #ifndef CGAL_TUBES_add_named_parameter // included on its own: the list expands to nothing
 #define CGAL_TUBES_add_named_parameter(X, Y, Z)
@@ -19,10 +19,17 @@ CGAL_TUBES_add_named_parameter(roots_t, roots, roots)
 
 // The outputs.
 CGAL_TUBES_add_named_parameter(triangle_patch_t, triangle_patch, triangle_patch_map)
+CGAL_TUBES_add_named_parameter(vertex_origin_t, vertex_origin, vertex_origin_map)
+CGAL_TUBES_add_named_parameter(triangle_to_polygon_t, triangle_to_polygon, triangle_to_polygon)
 
 // Every knob at once (what the command line and the presets use).
 CGAL_TUBES_add_named_parameter(meshing_parameters_t, meshing_parameters, meshing_parameters)
 CGAL_TUBES_add_named_parameter(resolution_t, resolution, resolution)
+
+// Every knob of one stage at once (the seed that the individual knobs override).
+CGAL_TUBES_add_named_parameter(thinning_parameters_t, thinning_parameters, thinning_parameters)
+CGAL_TUBES_add_named_parameter(initial_mesh_parameters_t, initial_mesh_parameters, initial_mesh_parameters)
+CGAL_TUBES_add_named_parameter(refinement_parameters_t, refinement_parameters, refinement_parameters)
 
 // Stage 0 (paper 3.1).
 CGAL_TUBES_add_named_parameter(influence_factor_t, influence_factor, influence_factor)
@@ -37,11 +44,14 @@ CGAL_TUBES_add_named_parameter(alpha_t, alpha, alpha)
 CGAL_TUBES_add_named_parameter(beta_t, beta, beta)
 CGAL_TUBES_add_named_parameter(gamma_t, gamma, gamma)
 CGAL_TUBES_add_named_parameter(rigidity_t, rigidity, rigidity)
+CGAL_TUBES_add_named_parameter(keep_min_angle_t, keep_min_angle, keep_min_angle)
 CGAL_TUBES_add_named_parameter(fit_surface_t, fit_surface, fit_surface)
 // Which triangles of the refined mesh will be output, so that its checks judge those.
 CGAL_TUBES_add_named_parameter(output_triangle_deviation_t, output_triangle_deviation, output_triangle_deviation)
 
 // The output triangulation and the figures.
+// The `TriangleDeviation` the diagonals follow (triangulate_tube_mesh(), validate_tube_mesh()).
+CGAL_TUBES_add_named_parameter(triangle_deviation_t, triangle_deviation, triangle_deviation)
 CGAL_TUBES_add_named_parameter(triangulate_near_surface_t, triangulate_near_surface, triangulate_near_surface)
 CGAL_TUBES_add_named_parameter(compute_accuracy_t, compute_accuracy, compute_accuracy)
 CGAL_TUBES_add_named_parameter(accuracy_samples_t, accuracy_samples, accuracy_samples)
