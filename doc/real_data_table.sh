@@ -12,26 +12,28 @@ for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/v
   [ -e "$f" ] || continue
   "$build/bin/cgal_tubes" mesh "$f" -o "$tmp/out.off" --report "$tmp/r.json" --quiet > "$tmp/log" 2>&1
   rc=$?
-  status=$(grep -o '"status": "[a-z_]*"' "$tmp/r.json" 2>/dev/null | head -1 | cut -d'"' -f4)
-  [ -n "$status" ] || status="$(tail -1 "$tmp/log" | sed "s|$data/||g" | cut -c1-60)"
-  verts=$(grep -o '"simplex_mesh": {"vertices": [0-9]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9]*$')
-  acc=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
+  # One row's figures from the report, read with a JSON parser (the report's layout may change):
+  # status | simplex vertices | stage-1 accuracy | refined accuracy | iterations | total ms.
+  row=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
 import json,sys
-try:
-  r=json.load(open(sys.argv[1]))
-  def f(a):  # the larger of the two directions
-    if not a: return ""
-    m=max(a["mesh_to_ideal_rel"]["mean"], a["ideal_to_mesh_rel"]["mean"])
-    p=max(a["mesh_to_ideal_rel"]["p95"], a["ideal_to_mesh_rel"]["p95"])
-    return "%.3f / %.3f" % (m, p)
-  ref=r.get("refinement") or {}
-  if ref.get("input_self_intersects"): it="not run (the mesh intersects itself)"
-  else: it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
-  print("%s | %s | %s" % (f(r.get("initial_accuracy")) or f(r.get("accuracy")), f(r.get("accuracy")) if r.get("initial_accuracy") else "", it))
-except Exception: print(" | | ")
+r=json.load(open(sys.argv[1]))
+def f(a):  # the larger of the two directions
+  if not a: return ""
+  m=max(a["mesh_to_ideal_rel"]["mean"], a["ideal_to_mesh_rel"]["mean"])
+  p=max(a["mesh_to_ideal_rel"]["p95"], a["ideal_to_mesh_rel"]["p95"])
+  return "%.3f / %.3f" % (m, p)
+ref=r.get("refinement") or {}
+if ref.get("input_self_intersects"): it="not run (the mesh intersects itself)"
+else: it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
+total=r.get("timings_ms", {}).get("total")
+print(" | ".join([r["status"], str(r["counts"]["simplex_mesh"]["vertices"]),
+                  f(r.get("initial_accuracy")) or f(r.get("accuracy")),
+                  f(r.get("accuracy")) if r.get("initial_accuracy") else "", it,
+                  "" if total is None else str(int(total))]))
 PY
 )
-  total=$(grep -o '"total": [0-9.]*' "$tmp/r.json" 2>/dev/null | grep -o '[0-9.]*$' | cut -d. -f1)
-  echo "| $(basename "$f") | $rc | $status | ${verts:-} | ${acc:- | | } | ${total:-} |"
+  # No report (the input was refused): the last line of the log says why.
+  [ -n "$row" ] || row="$(tail -1 "$tmp/log" | sed "s|$data/||g" | cut -c1-60) | | | | | "
+  echo "| $(basename "$f") | $rc | $row |"
   rm -f "$tmp/r.json"
 done

@@ -59,12 +59,34 @@ const std::string source_dir = CGAL_TUBES_SOURCE_DIR;
 /// A fresh directory, removed with its content at the end of the test.
 
 
-// What follows `"key": ` in a JSON report (the first occurrence), for reading one figure.
+// What follows `"key":` and the whitespace after it in a JSON report (the first occurrence), for
+// reading one figure whatever the layout.
 std::string json_after(const std::string& json, const std::string& key)
 {
-  const std::size_t at = json.find("\"" + key + "\": ");
+  const std::string k = "\"" + key + "\":";
+  const std::size_t at = json.find(k);
   REQUIRE(at != std::string::npos);
-  return json.substr(at + key.size() + 4);
+  return json.substr(json.find_first_not_of(" \n\t\r", at + k.size()));
+}
+
+// A JSON document without the whitespace outside its strings: what a report says, not its layout.
+std::string compact_json(const std::string& json)
+{
+  std::string out;
+  bool in_string = false, escaped = false;
+  for(const char ch : json)
+  {
+    if(in_string)
+    {
+      if(escaped) escaped = false;
+      else if(ch == '\\') escaped = true;
+      else if(ch == '"') in_string = false;
+    }
+    else if(ch == '"') in_string = true;
+    else if(ch == ' ' || ch == '\n' || ch == '\t' || ch == '\r') continue;
+    out += ch;
+  }
+  return out;
 }
 
 void spit(const std::string& path, const std::string& text)
@@ -591,7 +613,7 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
     CHECK(p != std::string::npos);
     if(p != std::string::npos) CHECK(std::strtod(timings.c_str() + p + k.size(), nullptr) >= 0);
   }
-  CHECK(json.find("\"simplex_mesh\": {\"vertices\": " + std::to_string(V)) != std::string::npos);
+  CHECK(compact_json(json).find("\"simplex_mesh\":{\"vertices\":" + std::to_string(V) + ",") != std::string::npos);
   CHECK(json.find("\"faces\": " + std::to_string(T)) != std::string::npos);
   // Balanced braces, ends with the closing brace: a complete JSON object.
   CHECK(std::count(json.begin(), json.end(), '{') == std::count(json.begin(), json.end(), '}'));
@@ -701,7 +723,7 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK(off.code == 3);
   CHECK(off.all().find("validation_failed") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "plain.off"));
-  CHECK(test_utilities::read_file(dir / "plain.json").find("\"repair\": {\"rounds\": 0, \"removed_samples\": 0") != std::string::npos);
+  CHECK(compact_json(test_utilities::read_file(dir / "plain.json")).find("\"repair\":{\"rounds\":0,\"removed_samples\":0,") != std::string::npos);
   const Result on = run({"mesh", dir / "corner.swc", "-o", dir / "repaired.off", "--no-accuracy",
                          "--report", dir / "repaired.json"}, dir);
   INFO(on.all());

@@ -770,6 +770,7 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
 
   p = CGAL_tubes::Tube_meshing_parameters();
   p.compute_accuracy = false;
+  p.refinement.iterations = 0;
   const auto repaired = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   INFO(repaired.message);
   CHECK(repaired.valid());
@@ -780,7 +781,9 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   CHECK(num_vertices(mesh) < plain.vertices);
   std::ostringstream json;
   repaired.write_json(json);
-  CHECK(json.str().find("\"repair\": {\"rounds\": ") != std::string::npos);
+  const std::size_t repair = json.str().find("\"repair\": {");
+  REQUIRE(repair != std::string::npos);
+  CHECK(json.str().find("\"rounds\": ", repair) == json.str().find('"', repair + 11));
 
 }
 

@@ -804,7 +804,7 @@ TEST_CASE("an adversarial force cannot fold or self-intersect the mesh", "[refin
   CHECK_FALSE(output_self_intersects(mesh2));
   std::ostringstream os;
   r2.write_json(os);
-  CHECK(os.str().find("\"back_offs\":" + std::to_string(r2.back_offs)) != std::string::npos);
+  CHECK(os.str().find("\"back_offs\": " + std::to_string(r2.back_offs) + ",") != std::string::npos);
 }
 
 TEST_CASE("per-vertex weights and input checks", "[refine]")

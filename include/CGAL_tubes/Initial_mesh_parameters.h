@@ -7,6 +7,8 @@
 // the worker (internal/Simplex_mesh_builder.h) and the pipeline can use them without the algorithm
 // header.
 
+#include <CGAL_tubes/internal/json.h>
+
 #include <array>
 #include <cstddef>
 #include <functional>
@@ -71,6 +73,21 @@ struct Initial_mesh_report
   /// Links found to leave a node in the same direction (the input overlaps itself there).
   std::vector<std::pair<std::size_t, std::size_t>> overlapping_links;
   bool ok() const { return error.empty(); }
+
+  /// Writes the figures and the error (not `overlapping_links`) as one JSON object at the
+  /// writer's position.
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("rings", rings);
+    w.member("junctions", junctions);
+    w.member("caps", caps);
+    w.member("shrunk_caps", shrunk_caps);
+    w.member("crease_vertices", crease_vertices);
+    w.member("max_furcation_order", max_furcation_order);
+    w.member("error", error);
+    w.end_object();
+  }
 };
 
 } // namespace CGAL_tubes

@@ -144,36 +144,45 @@ struct Refinement_report
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
 
-  /// Writes the report as one JSON object (non-finite numbers become `null`).
-  void write_json(std::ostream& os) const
+  /// Writes the report as one JSON object at the writer's position (non-finite numbers become `null`).
+  void write_json(internal::Json_writer& w) const
   {
-    using internal::write_json_number;
-    os << "{\"iterations\":" << iterations << ",\"converged\":" << (converged ? "true" : "false")
-       << ",\"max_displacement\":";
-    write_json_number(os, max_displacement);
-    os << ",\"mean_edge_length\":";
-    write_json_number(os, mean_edge_length);
-    os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
-       << ",\"angle_back_offs\":" << angle_back_offs
-       << ",\"restored_states\":" << restored_states << ",\"local_restores\":" << local_restores << ",\"pinned_vertices\":" << pinned_vertices
-       << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
-    write_json_number(os, initial_min_angle);
-    os << ",\"min_angle_deg\":";
-    write_json_number(os, min_angle);
-    os << ",\"angle_restored_vertices\":" << angle_restored_vertices
-       << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
-       << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
-    for(std::size_t i = 0; i < stats.size(); ++i)
+    w.begin_object();
+    w.member("iterations", iterations);
+    w.member("converged", converged);
+    w.member("max_displacement", max_displacement);
+    w.member("mean_edge_length", mean_edge_length);
+    w.member("back_offs", back_offs);
+    w.member("fold_back_offs", fold_back_offs);
+    w.member("angle_back_offs", angle_back_offs);
+    w.member("restored_states", restored_states);
+    w.member("local_restores", local_restores);
+    w.member("pinned_vertices", pinned_vertices);
+    w.member("self_intersection_checks", self_intersection_checks);
+    w.member("initial_min_angle_deg", initial_min_angle);
+    w.member("min_angle_deg", min_angle);
+    w.member("angle_restored_vertices", angle_restored_vertices);
+    w.member("input_self_intersects", input_self_intersects);
+    w.member("valid", valid);
+    w.key("stats");
+    w.begin_array();
+    for(const Refinement_iteration_stats& s : stats)
     {
-      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration << ",\"max_displacement\":";
-      write_json_number(os, stats[i].max_displacement);
-      os << ",\"mean_displacement\":";
-      write_json_number(os, stats[i].mean_displacement);
-      os << ",\"time_ms\":";
-      write_json_number(os, stats[i].time_ms);
-      os << "}";
+      w.begin_object();
+      w.member("iteration", s.iteration);
+      w.member("max_displacement", s.max_displacement);
+      w.member("mean_displacement", s.mean_displacement);
+      w.member("time_ms", s.time_ms);
+      w.end_object();
     }
-    os << "]}";
+    w.end_array();
+    w.end_object();
+  }
+  /// Writes the report as one JSON object; `indent` spaces before each line after the first.
+  void write_json(std::ostream& os, int indent = 0) const
+  {
+    internal::Json_writer w(os, indent);
+    write_json(w);
   }
 };
 

@@ -6,10 +6,10 @@
 // The options and the report of stage 0, thinning (paper 3.1): on their own, so the worker
 // (internal/thinning.h) and the pipeline can use them without the algorithm header.
 
-#include <algorithm>
+#include <CGAL_tubes/internal/json.h>
+
 #include <cstddef>
 #include <ostream>
-#include <string>
 
 namespace CGAL_tubes {
 
@@ -59,24 +59,26 @@ struct Thinning_report
   {
     return removed_near_nodes + removed_in_branches + removed_child_branches + removed_leaves;
   }
+  /// Writes the report as one JSON object at the writer's position.
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("samples_before", samples_before);
+    w.member("samples_after", samples_after);
+    w.member("removed_near_nodes", removed_near_nodes);
+    w.member("removed_in_branches", removed_in_branches);
+    w.member("removed_child_branches", removed_child_branches);
+    w.member("removed_leaves", removed_leaves);
+    w.member("merged_nodes", merged_nodes);
+    w.member("removed_leaf_branches", removed_leaf_branches);
+    w.member("dissolved_nodes", dissolved_nodes);
+    w.end_object();
+  }
   /// Writes the report as one JSON object; `indent` spaces before each line after the first.
   void write_json(std::ostream& os, int indent = 0) const
   {
-    const std::string pad(static_cast<std::size_t>(std::max(indent, 0)), ' ');
-    auto field = [&](const char* name, std::size_t v, bool last) {
-      os << pad << "  \"" << name << "\": " << v << (last ? "\n" : ",\n");
-    };
-    os << "{\n";
-    field("samples_before", samples_before, false);
-    field("samples_after", samples_after, false);
-    field("removed_near_nodes", removed_near_nodes, false);
-    field("removed_in_branches", removed_in_branches, false);
-    field("removed_child_branches", removed_child_branches, false);
-    field("removed_leaves", removed_leaves, false);
-    field("merged_nodes", merged_nodes, false);
-    field("removed_leaf_branches", removed_leaf_branches, false);
-    field("dissolved_nodes", dissolved_nodes, true);
-    os << pad << "}";
+    internal::Json_writer w(os, indent);
+    write_json(w);
   }
 };
 

@@ -66,6 +66,12 @@ struct Tube_accuracy
   void write_json(std::ostream& os, int indent = 0) const
   {
     internal::Json_writer w(os, indent);
+    write_json(w);
+  }
+
+  /// Writes the four statistics as one JSON object at the writer's position.
+  void write_json(internal::Json_writer& w) const
+  {
     auto stats = [&](const char* name, const Distance_statistics& s) {
       w.key(name);
       w.begin_object();

@@ -123,6 +123,12 @@ struct Tube_mesh_validation
   void write_json(std::ostream& os, int indent = 0) const
   {
     internal::Json_writer w(os, indent);
+    write_json(w);
+  }
+
+  /// Writes the report as one JSON object at the writer's position (see above).
+  void write_json(internal::Json_writer& w) const
+  {
     w.begin_object();
     w.member("valid", valid());
     w.key("counts");

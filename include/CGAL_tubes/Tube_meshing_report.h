@@ -55,62 +55,104 @@ struct Tube_meshing_report
 
   bool valid() const { return status == Tube_meshing_status::SUCCESS; }
 
+  /// Writes the whole report as one JSON object at the writer's position; the stages' reports
+  /// are nested objects, a stage that did not run (refinement, accuracy) is `null`.
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("status", to_string(status));
+    w.member("valid", valid());
+    w.member("message", message);
+    write_input(w);
+    write_counts(w);
+    w.key("thinning");
+    thinning.write_json(w);
+    w.key("initial_mesh");
+    initial_mesh.write_json(w);
+    write_repair(w);
+    w.key("refinement");
+    if(refined) refinement.write_json(w);
+    else w.null();
+    w.key("validation");
+    validation.write_json(w);
+    w.key("crossing_links");
+    write_pairs(w, crossing_links);
+    w.key("accuracy");
+    if(has_accuracy) accuracy.write_json(w);
+    else w.null();
+    w.member("initial_min_triangle_angle_deg", initial_min_triangle_angle);
+    w.key("initial_accuracy");
+    if(has_initial_accuracy) initial_accuracy.write_json(w);
+    else w.null();
+    w.key("timings_ms");
+    w.begin_object();
+    for(const auto& t : timings_ms) w.member(t.first, t.second);
+    w.end_object();
+    w.end_object();
+  }
+
+  /// Writes the whole report as one JSON document, ending with a newline.
   void write_json(std::ostream& os) const
   {
-    using internal::write_json_number;
-    using internal::write_json_string;
-    os << "{\n  \"status\": ";
-    write_json_string(os, to_string(status));
-    os << ",\n  \"valid\": " << (valid() ? "true" : "false") << ",\n  \"message\": ";
-    write_json_string(os, message);
-    os << ",\n  \"input\": {\"trees\": " << trees << ", \"links\": " << links << ", \"samples\": " << samples
-       << ", \"cycle_rank\": " << cycle_rank << "}";
-    os << ",\n  \"counts\": {\"simplex_mesh\": {\"vertices\": " << vertices << ", \"edges\": " << edges
-       << ", \"faces\": " << faces << "}, \"triangulation\": {\"vertices\": " << vertices
-       << ", \"faces\": " << triangles << ", \"diagonals\": ";
-    write_json_string(os, triangulation);
-    os << "}}";
-    os << ",\n  \"thinning\": ";
-    thinning.write_json(os, 2);
-    os << ",\n  \"initial_mesh\": {\"rings\": " << initial_mesh.rings << ", \"junctions\": " << initial_mesh.junctions
-       << ", \"caps\": " << initial_mesh.caps << ", \"shrunk_caps\": " << initial_mesh.shrunk_caps
-       << ", \"crease_vertices\": " << initial_mesh.crease_vertices
-       << ", \"max_furcation_order\": " << initial_mesh.max_furcation_order << ", \"error\": ";
-    write_json_string(os, initial_mesh.error);
-    os << "}";
-    os << ",\n  \"repair\": {\"rounds\": " << repair.rounds << ", \"removed_samples\": " << repair.removed_samples
-       << ", \"links\": [";
-    std::size_t k = 0;
-    for(std::size_t l : repair.links) os << (k++ ? ", " : "") << l;
-    os << "], \"merged_nodes\": " << repair.merged_nodes << ", \"unexplained_pairs\": " << repair.unexplained_pairs << "}";
-    os << ",\n  \"refinement\": ";
-    if(refined) refinement.write_json(os);
-    else os << "null";
-    os << ",\n  \"validation\": ";
-    validation.write_json(os, 2);
-    os << ",\n  \"crossing_links\": [";
-    for(std::size_t i = 0; i < crossing_links.size(); ++i)
-      os << (i ? ", " : "") << "[" << crossing_links[i].first << ", " << crossing_links[i].second << "]";
-    os << "]";
-    os << ",\n  \"accuracy\": ";
-    if(has_accuracy) accuracy.write_json(os, 2);
-    else os << "null";
-    os << ",\n  \"initial_min_triangle_angle_deg\": ";
-    write_json_number(os, initial_min_triangle_angle);
-    os << ",\n  \"initial_accuracy\": ";
-    if(has_initial_accuracy) initial_accuracy.write_json(os, 2);
-    else os << "null";
-    os << ",\n  \"timings_ms\": {";
-    bool first = true;
-    for(const auto& t : timings_ms)
+    internal::Json_writer w(os);
+    write_json(w);
+    os << '\n';
+  }
+
+private:
+  void write_input(internal::Json_writer& w) const
+  {
+    w.key("input");
+    w.begin_object();
+    w.member("trees", trees);
+    w.member("links", links);
+    w.member("samples", samples);
+    w.member("cycle_rank", cycle_rank);
+    w.end_object();
+  }
+  void write_counts(internal::Json_writer& w) const
+  {
+    w.key("counts");
+    w.begin_object();
+    w.key("simplex_mesh");
+    w.begin_object();
+    w.member("vertices", vertices);
+    w.member("edges", edges);
+    w.member("faces", faces);
+    w.end_object();
+    w.key("triangulation");
+    w.begin_object();
+    w.member("vertices", vertices);
+    w.member("faces", triangles);
+    w.member("diagonals", triangulation);
+    w.end_object();
+    w.end_object();
+  }
+  void write_repair(internal::Json_writer& w) const
+  {
+    w.key("repair");
+    w.begin_object();
+    w.member("rounds", repair.rounds);
+    w.member("removed_samples", repair.removed_samples);
+    w.key("links");
+    w.begin_array();
+    for(std::size_t l : repair.links) w.value(l);
+    w.end_array();
+    w.member("merged_nodes", repair.merged_nodes);
+    w.member("unexplained_pairs", repair.unexplained_pairs);
+    w.end_object();
+  }
+  static void write_pairs(internal::Json_writer& w, const std::vector<std::pair<std::size_t, std::size_t>>& pairs)
+  {
+    w.begin_array();
+    for(const auto& p : pairs)
     {
-      os << (first ? "" : ", ");
-      write_json_string(os, t.first);
-      os << ": ";
-      write_json_number(os, t.second);
-      first = false;
+      w.begin_array();
+      w.value(p.first);
+      w.value(p.second);
+      w.end_array();
     }
-    os << "}\n}\n";
+    w.end_array();
   }
 };
 
