@@ -20,11 +20,18 @@ namespace CGAL_tubes {
 /*!
   \brief Sets the deformable model of stage 2 (paper 3.3, DESIGN.md 5).
 
-  How the defaults were chosen (sweeps over alpha, beta, gamma, rigidity on a perturbed simplex
-  sphere of 320 vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the
-  ideal radius 1; see test/test_refinement.cpp): alpha = 0.5, beta = 0.2, gamma = 0.65, rigidity = 1
-  converge fastest on the sphere (about 25 iterations to a displacement below 1e-3 edge lengths),
-  bring the tube to radius 1 within 1e-4 in its middle, and stay clear of the stability limit.
+  The defaults are those of the pipeline (`make_tube_mesh()`, the command line), measured on the
+  furcation suite with the initial mesh already on the ideal surface (doc/benchmarks.md): the data
+  force leads (alpha 0, beta 0.5, gamma 0.4), at most 100 iterations, and no triangle gets thinner
+  than stage 1's (`keep_min_angle`). Each member says why.
+
+  A generic deformable model (a mesh far from its data, no ideal surface to fit) wants the internal
+  force instead: sweeps over alpha, beta, gamma, rigidity on a perturbed simplex sphere of 320
+  vertices, a bumpy sphere and a straight simplex tube of radius 0.8 pulled to the ideal radius 1
+  (test/test_refinement.cpp, `generic_model_parameters()`) found alpha = 0.5, beta = 0.2,
+  gamma = 0.65, rigidity = 1 fastest on the sphere (about 25 iterations to a displacement below
+  1e-3 edge lengths), bringing the tube to radius 1 within 1e-4 in its middle, clear of the
+  stability limit.
 
   Stability: on a honeycomb the stiffest mode of the shape force is the "checkerboard" (alternate
   vertices up and down); for rigidity 1 its gain is about 3 alpha per iteration, so with the
@@ -34,12 +41,23 @@ namespace CGAL_tubes {
 */
 struct Refinement_parameters
 {
-  /// Weight alpha of the internal (regularising) force; see the stability note above.
-  double alpha = 0.5;
-  /// Weight beta of the external (data) force; 0.2 moves a vertex a fifth of the way to the data per step.
-  double beta = 0.2;
-  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). 0.65 as in Delingette.
-  double gamma = 0.65;
+  /*!
+    Weight alpha of the internal (regularising) force; see the stability note above. Default 0:
+    with the initial mesh already on the ideal surface, Delingette's internal force trades
+    accuracy for smoothness at every weight tried on the furcation suite (0.01 to 0.5), so the
+    data force leads (a generic model: 0.5).
+  */
+  double alpha = 0.0;
+  /*!
+    Weight beta of the external (data) force: the fraction of the way to the data a vertex moves
+    per step. Default 0.5 with inertia 0.6 (gamma 0.4): with the surface fit, whose step cannot
+    overshoot on smooth modes, every fixture of the furcation suite converges within 50
+    iterations; at 0.3 / 0.65 three of them do not (a generic model: 0.2).
+  */
+  double beta = 0.5;
+  /// Damping gamma in [0, 1]: the inertia term is (1 - gamma)(P(t) - P(t-1)). Default 0.4, see
+  /// `beta` (Delingette's, for a generic model: 0.65).
+  double gamma = 0.4;
   /*!
     Neighbourhood size for the target simplex angle phi~: the unweighted mean of phi over every
     vertex at graph distance <= `rigidity` from the vertex (0 = the vertex alone, so phi~ = phi and
@@ -49,8 +67,12 @@ struct Refinement_parameters
   std::size_t rigidity = 1;
   /// Target metric parameters eps~ (barycentric, summing to 1); (1/3,1/3,1/3) spaces vertices evenly.
   std::array<double, 3> target_metric{{1.0 / 3, 1.0 / 3, 1.0 / 3}};
-  /// Maximal number of iterations (the paper runs 10 to 40).
-  std::size_t iterations = 50;
+  /*!
+    Maximal number of iterations (the paper runs 10 to 40; 0 skips stage 2). Default 100, stopping
+    at convergence: about 20 on the furcation suite, up to 81 on the random trees, where
+    self-intersection checks restored a state and halved the steps.
+  */
+  std::size_t iterations = 100;
   /// Convergence: stop when the largest displacement of an iteration is below
   /// `tolerance` times the mean edge length of the mesh.
   double tolerance = 1e-3;
@@ -76,10 +98,10 @@ struct Refinement_parameters
     iteration, the vertices of a face whose fattest triangulation would get thinner than that (and
     than it is) have their steps halved like those of a folding face; after the last iteration,
     vertices of triangles still thinner (the whole mesh's triangulation may forbid a face's best
-    diagonal) are moved back towards their input positions. Off here, where the model is generic;
-    the pipeline, `Tube_meshing_parameters`, turns it on.
+    diagonal) are moved back towards their input positions. Default true: triangle quality not
+    worse than stage 1's (the refinement issue's acceptance); false for a generic model.
   */
-  bool keep_min_angle = false;
+  bool keep_min_angle = true;
   /// When false the normal part of F_int is dropped (only the tangential, metric part acts).
   bool use_normal_internal_force = true;
   /// Compute forces with TBB when available (`CGAL_TUBES_HAS_TBB`); results are identical either way.
@@ -122,36 +144,45 @@ struct Refinement_report
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
 
-  /// Writes the report as one JSON object (non-finite numbers become `null`).
-  void write_json(std::ostream& os) const
+  /// Writes the report as one JSON object at the writer's position (non-finite numbers become `null`).
+  void write_json(internal::Json_writer& w) const
   {
-    using internal::write_json_number;
-    os << "{\"iterations\":" << iterations << ",\"converged\":" << (converged ? "true" : "false")
-       << ",\"max_displacement\":";
-    write_json_number(os, max_displacement);
-    os << ",\"mean_edge_length\":";
-    write_json_number(os, mean_edge_length);
-    os << ",\"back_offs\":" << back_offs << ",\"fold_back_offs\":" << fold_back_offs
-       << ",\"angle_back_offs\":" << angle_back_offs
-       << ",\"restored_states\":" << restored_states << ",\"local_restores\":" << local_restores << ",\"pinned_vertices\":" << pinned_vertices
-       << ",\"self_intersection_checks\":" << self_intersection_checks << ",\"initial_min_angle_deg\":";
-    write_json_number(os, initial_min_angle);
-    os << ",\"min_angle_deg\":";
-    write_json_number(os, min_angle);
-    os << ",\"angle_restored_vertices\":" << angle_restored_vertices
-       << ",\"input_self_intersects\":" << (input_self_intersects ? "true" : "false")
-       << ",\"valid\":" << (valid ? "true" : "false") << ",\"stats\":[";
-    for(std::size_t i = 0; i < stats.size(); ++i)
+    w.begin_object();
+    w.member("iterations", iterations);
+    w.member("converged", converged);
+    w.member("max_displacement", max_displacement);
+    w.member("mean_edge_length", mean_edge_length);
+    w.member("back_offs", back_offs);
+    w.member("fold_back_offs", fold_back_offs);
+    w.member("angle_back_offs", angle_back_offs);
+    w.member("restored_states", restored_states);
+    w.member("local_restores", local_restores);
+    w.member("pinned_vertices", pinned_vertices);
+    w.member("self_intersection_checks", self_intersection_checks);
+    w.member("initial_min_angle_deg", initial_min_angle);
+    w.member("min_angle_deg", min_angle);
+    w.member("angle_restored_vertices", angle_restored_vertices);
+    w.member("input_self_intersects", input_self_intersects);
+    w.member("valid", valid);
+    w.key("stats");
+    w.begin_array();
+    for(const Refinement_iteration_stats& s : stats)
     {
-      os << (i ? "," : "") << "{\"iteration\":" << stats[i].iteration << ",\"max_displacement\":";
-      write_json_number(os, stats[i].max_displacement);
-      os << ",\"mean_displacement\":";
-      write_json_number(os, stats[i].mean_displacement);
-      os << ",\"time_ms\":";
-      write_json_number(os, stats[i].time_ms);
-      os << "}";
+      w.begin_object();
+      w.member("iteration", s.iteration);
+      w.member("max_displacement", s.max_displacement);
+      w.member("mean_displacement", s.mean_displacement);
+      w.member("time_ms", s.time_ms);
+      w.end_object();
     }
-    os << "]}";
+    w.end_array();
+    w.end_object();
+  }
+  /// Writes the report as one JSON object; `indent` spaces before each line after the first.
+  void write_json(std::ostream& os, int indent = 0) const
+  {
+    internal::Json_writer w(os, indent);
+    write_json(w);
   }
 };
 

@@ -6,10 +6,10 @@
 // The options and the report of stage 0, thinning (paper 3.1): on their own, so the worker
 // (internal/thinning.h) and the pipeline can use them without the algorithm header.
 
-#include <algorithm>
+#include <CGAL_tubes/internal/json.h>
+
 #include <cstddef>
 #include <ostream>
-#include <string>
 
 namespace CGAL_tubes {
 
@@ -22,18 +22,21 @@ struct Thinning_parameters
   /// Relative safety margin of every intersection test: disk radii and sphere radii are scaled by
   /// (1 + margin), so kept cross-sections are separated by a little more than touching.
   double safety_margin = 0.05;
-  /// Optionally also drop a sample whose centre is closer than this factor x the larger of the two
-  /// radii to the last kept one (0 = off; the paper removes only intersecting cross-sections).
-  double min_spacing_factor = 0.0;
+  /*!
+    Also drop a sample whose centre is closer than this factor x the larger of the two radii to
+    the last kept one (0 = off: the paper removes only intersecting cross-sections). Default 1:
+    compactness (paper 3.1), consecutive kept cross-sections at least one radius apart (the
+    "compact" resolution; "fine" sets 0.5, see `set_tube_resolution()`).
+  */
+  double min_spacing_factor = 1.0;
   /// Merge child branches lying inside an influence sphere (paper Fig. 1a, arrows).
   bool restructure = true;
   /*!
     Also merge a branching child node into its branching parent when their distance is below this
-    factor times the sum of their radii (0 = off): two furcations that close have overlapping node
-    spheres, and stage 1 needs room for a cross-section between them. `Tube_meshing_parameters`
-    sets 1.1.
+    factor times the sum of their radii (0 = off). Default 1.1: furcations whose node spheres
+    overlap become one junction, since stage 1 needs room for a ring between two.
   */
-  double merge_close_furcations = 0.0;
+  double merge_close_furcations = 1.1;
 };
 
 /*!
@@ -56,24 +59,26 @@ struct Thinning_report
   {
     return removed_near_nodes + removed_in_branches + removed_child_branches + removed_leaves;
   }
+  /// Writes the report as one JSON object at the writer's position.
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("samples_before", samples_before);
+    w.member("samples_after", samples_after);
+    w.member("removed_near_nodes", removed_near_nodes);
+    w.member("removed_in_branches", removed_in_branches);
+    w.member("removed_child_branches", removed_child_branches);
+    w.member("removed_leaves", removed_leaves);
+    w.member("merged_nodes", merged_nodes);
+    w.member("removed_leaf_branches", removed_leaf_branches);
+    w.member("dissolved_nodes", dissolved_nodes);
+    w.end_object();
+  }
   /// Writes the report as one JSON object; `indent` spaces before each line after the first.
   void write_json(std::ostream& os, int indent = 0) const
   {
-    const std::string pad(static_cast<std::size_t>(std::max(indent, 0)), ' ');
-    auto field = [&](const char* name, std::size_t v, bool last) {
-      os << pad << "  \"" << name << "\": " << v << (last ? "\n" : ",\n");
-    };
-    os << "{\n";
-    field("samples_before", samples_before, false);
-    field("samples_after", samples_after, false);
-    field("removed_near_nodes", removed_near_nodes, false);
-    field("removed_in_branches", removed_in_branches, false);
-    field("removed_child_branches", removed_child_branches, false);
-    field("removed_leaves", removed_leaves, false);
-    field("merged_nodes", merged_nodes, false);
-    field("removed_leaf_branches", removed_leaf_branches, false);
-    field("dissolved_nodes", dissolved_nodes, true);
-    os << pad << "}";
+    internal::Json_writer w(os, indent);
+    write_json(w);
   }
 };
 
