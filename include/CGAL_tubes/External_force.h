@@ -149,16 +149,36 @@ private:
     return out;
   }
 
-  // What begin_iteration() does, on the given faces (the polygons, or the near-surface triangles).
+  // Quadrature points of a triangle (c, a, b) of a face fan: barycentrics (2/3, 1/6, 1/6) and permutations.
+  static constexpr double fit_bary_[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
+  // One quadrature point: its weight (a third of its triangle's area), signed distance and the
+  // distance's gradient.
+  struct Fit_sample { double w, d; std::array<double, 3> g; };
+
+  // What begin_iteration() does, on the given faces (the polygons, or the near-surface triangles):
+  // the least-squares fit of the facets to the surface, accumulated per vertex.
   void fit_polygons(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
                     bool parallel) const
   {
-    // Quadrature points of a triangle (c, a, b): barycentrics (2/3, 1/6, 1/6) and permutations.
-    static constexpr double bary[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
     std::vector<std::size_t> first(faces.size() + 1, 0);
     for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + 3 * faces[f].size();
-    struct Sample { double w, d; std::array<double, 3> g; };
-    std::vector<Sample> samples(first.back());
+    const std::vector<Fit_sample> samples = sample_facets(x, faces, first, parallel);
+    // Accumulation in face order, one thread: the sums do not depend on the schedule.
+    fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
+    fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    std::vector<double> edge_count(x.size(), 0.);
+    fit_normals_and_edge_sums(x, faces, edge_count);
+    fit_vertex_distances(x, edge_count, parallel);
+    accumulate_fit(faces, first, samples);
+  }
+
+  // The signed distance and its gradient at the three quadrature points of every triangle of
+  // every face's fan around its centroid; face f's samples start at first[f] (in parallel: each
+  // face writes its own slots).
+  std::vector<Fit_sample> sample_facets(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                                        const std::vector<std::size_t>& first, bool parallel) const
+  {
+    std::vector<Fit_sample> samples(first.back());
     const auto o = CGAL::ORIGIN;
     internal::for_each_index(faces.size(), parallel, [&](std::size_t f) {
       const auto& fv = faces[f];
@@ -177,33 +197,44 @@ private:
         const double twice_area = std::sqrt(tn[0] * tn[0] + tn[1] * tn[1] + tn[2] * tn[2]);
         for(int q = 0; q < 3; ++q)
         {
-          const Point_3 sp = o + (FT(bary[q][0]) * (c - o) + FT(bary[q][1]) * (a - o) + FT(bary[q][2]) * (b - o));
-          const auto r = surface_->query(sp);
-          Sample& out = samples[first[f] + 3 * j + std::size_t(q)];
-          const double sd = CGAL::to_double(r.signed_distance);
-          out = Sample{0, 0, {{0, 0, 0}}};
-          if(!std::isfinite(sd) || !(twice_area > 0)) continue;
-          // The gradient of the signed distance points away from the closest point, outward.
-          const Vector_3 e = sp - r.closest;
-          const double len = std::sqrt(CGAL::to_double(e.squared_length()));
-          const double sign = sd < 0 ? -1 : 1;
-          if(len > 1e-9 * (std::max)(CGAL::to_double(r.local_radius), std::abs(sd)))
-            out.g = {{sign * CGAL::to_double(e.x()) / len, sign * CGAL::to_double(e.y()) / len,
-                      sign * CGAL::to_double(e.z()) / len}};
-          else // on the surface: its normal there is (nearly) the facet's
-            out.g = {{tn[0] / twice_area, tn[1] / twice_area, tn[2] / twice_area}};
-          out.w = twice_area / 6;
-          out.d = sd;
+          const Point_3 sp =
+            o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
+          samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(sp, tn, twice_area);
         }
       }
     });
-    // Accumulation in face order, one thread: the sums do not depend on the schedule.
-    fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
-    fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    return samples;
+  }
+
+  // One quadrature point at `sp` of a triangle with vector area tn / 2; weight 0 where the
+  // distance is not finite or the triangle is degenerate.
+  Fit_sample surface_sample(const Point_3& sp, const std::array<double, 3>& tn, double twice_area) const
+  {
+    const auto r = surface_->query(sp);
+    const double sd = CGAL::to_double(r.signed_distance);
+    Fit_sample out{0, 0, {{0, 0, 0}}};
+    if(!std::isfinite(sd) || !(twice_area > 0)) return out;
+    // The gradient of the signed distance points away from the closest point, outward.
+    const Vector_3 e = sp - r.closest;
+    const double len = std::sqrt(CGAL::to_double(e.squared_length()));
+    const double sign = sd < 0 ? -1 : 1;
+    if(len > 1e-9 * (std::max)(CGAL::to_double(r.local_radius), std::abs(sd)))
+      out.g = {{sign * CGAL::to_double(e.x()) / len, sign * CGAL::to_double(e.y()) / len,
+                sign * CGAL::to_double(e.z()) / len}};
+    else // on the surface: its normal there is (nearly) the facet's
+      out.g = {{tn[0] / twice_area, tn[1] / twice_area, tn[2] / twice_area}};
+    out.w = twice_area / 6;
+    out.d = sd;
+    return out;
+  }
+
+  // Per vertex: the direction of motion and the sum (and count) of its face edges' lengths.
+  void fit_normals_and_edge_sums(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                                 std::vector<double>& edge_count) const
+  {
     // The vertex's own signed distance and the mean length of its face edges bound its target.
     fit_sd_.assign(x.size(), 0.);
     fit_edge_.assign(x.size(), 0.);
-    std::vector<double> edge_count(x.size(), 0.);
     // The direction of motion: the sum of the vector areas (Newell) of the vertex's faces. The
     // plane of the three neighbours, the model's normal, turns over where a vertex and its
     // neighbour nearly meet; two such vertices would be pushed apart and back forever.
@@ -230,12 +261,24 @@ private:
       const double l = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
       if(l > 0) for(int t = 0; t < 3; ++t) nv[t] /= l;
     }
+  }
+
+  // Per vertex: the mean length of its face edges and its own signed distance.
+  void fit_vertex_distances(const std::vector<Point_3>& x, const std::vector<double>& edge_count, bool parallel) const
+  {
     internal::for_each_index(x.size(), parallel, [&](std::size_t v) {
       if(edge_count[v] > 0) fit_edge_[v] /= edge_count[v];
       const double sd = CGAL::to_double(surface_->signed_distance(x[v]));
       fit_sd_[v] = std::isfinite(sd) ? sd : 0.;
     });
-    auto add = [&](std::size_t v, double wl, const Sample& sm) {
+  }
+
+  // The normal equations of the fit: each sample adds to the vertices its point depends on, with
+  // the barycentric weight of each (the centroid's share spread over the face's vertices).
+  void accumulate_fit(const std::vector<std::vector<std::size_t>>& faces, const std::vector<std::size_t>& first,
+                      const std::vector<Fit_sample>& samples) const
+  {
+    auto add = [&](std::size_t v, double wl, const Fit_sample& sm) {
       auto& b = fit_b_[v];
       auto& m = fit_m_[v];
       for(int t = 0; t < 3; ++t) b[t] += wl * sm.d * sm.g[t];
@@ -249,11 +292,11 @@ private:
       for(std::size_t j = 0; j < k; ++j)
         for(int q = 0; q < 3; ++q)
         {
-          const Sample& sm = samples[first[f] + 3 * j + std::size_t(q)];
+          const Fit_sample& sm = samples[first[f] + 3 * j + std::size_t(q)];
           if(sm.w == 0) continue;
-          for(std::size_t v : fv) add(v, sm.w * bary[q][0] / double(k), sm);
-          add(fv[j], sm.w * bary[q][1], sm);
-          add(fv[(j + 1) % k], sm.w * bary[q][2], sm);
+          for(std::size_t v : fv) add(v, sm.w * fit_bary_[q][0] / double(k), sm);
+          add(fv[j], sm.w * fit_bary_[q][1], sm);
+          add(fv[(j + 1) % k], sm.w * fit_bary_[q][2], sm);
         }
     }
   }
