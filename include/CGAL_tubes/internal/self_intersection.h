@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <iterator>
 #include <type_traits>
 #include <utility>
@@ -37,6 +38,10 @@ namespace internal {
 
 /// Triangle pairs, as indices of the triangles in `faces(tm)` order.
 using Triangle_pairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+/// Which intersecting polygon pairs (indices in `faces(mesh)` order) are expected, because the
+/// input's own tubes overlap there and the union step will resolve them (empty: none is).
+using Allowed_self_intersections = std::function<bool(std::size_t polygon_a, std::size_t polygon_b)>;
 
 /*
   Whether the triangle mesh `tm` (a fresh Surface_mesh: face indices are creation order)
