@@ -25,6 +25,11 @@ find_package(Boost 1.70 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(TBB QUIET)
+# Optional: HDF5 morphologies (MorphIO / NeuroM .h5) are read only when the HDF5 C library is found.
+option(CGAL_TUBES_WITH_HDF5 "Read HDF5 morphologies when the HDF5 C library is found" ON)
+if(CGAL_TUBES_WITH_HDF5)
+  find_package(HDF5 COMPONENTS C QUIET)
+endif()
 
 include(GNUInstallDirs) # before the target: its install include directory uses CMAKE_INSTALL_INCLUDEDIR
 add_library(CGAL_tubes INTERFACE)
@@ -37,6 +42,14 @@ target_link_libraries(CGAL_tubes INTERFACE CGAL::CGAL Eigen3::Eigen Boost::boost
 if(TBB_FOUND)
   target_link_libraries(CGAL_tubes INTERFACE TBB::tbb)
   target_compile_definitions(CGAL_tubes INTERFACE CGAL_TUBES_HAS_TBB)
+endif()
+if(HDF5_FOUND AND TARGET hdf5::hdf5)
+  target_link_libraries(CGAL_tubes INTERFACE hdf5::hdf5)
+  target_compile_definitions(CGAL_tubes INTERFACE CGAL_TUBES_HAS_HDF5)
+  message(STATUS "CGAL_tubes: HDF5 ${HDF5_VERSION} found, HDF5 morphologies can be read")
+else()
+  set(HDF5_FOUND FALSE)
+  message(STATUS "CGAL_tubes: no HDF5 C library, HDF5 morphologies cannot be read (apt install libhdf5-dev)")
 endif()
 
 # Warnings for our own targets only; they never leak to consumers through the INTERFACE target.

@@ -62,9 +62,10 @@ const char* usage_text =
   "  --ascii                  ASCII instead of binary for .ply .stl .vtp\n"
   "  --quiet                  print only errors\n"
   "reader options:\n"
-  "  --format F               swc vtp vtu vtk vmv gxl csv node (default: from the extension)\n"
+  "  --format F               swc asc h5 vtp vtu vtk vmv gxl csv node pajek (default: from the extension:\n"
+  "                           .asc Neurolucida, .h5 MorphIO/NeuroM HDF5, .net/.pajek Pajek)\n"
   "  --radius-array NAME      VTK: the point array holding the radius\n"
-  "  --types T1,T2,...        SWC: keep only these structure types (the soma is kept)\n"
+  "  --types T1,T2,...        SWC, ASC, HDF5: keep only these structure types (the soma is kept)\n"
   "  --edges FILE             CSV: the edge file of the pair\n"
   "  --repair-negative-radii  use |r| for negative radii instead of refusing the file\n"
   "  --strict                 refuse zero-length segments instead of merging them\n";

@@ -15,13 +15,14 @@ namespace IO {
 */
 struct Read_options
 {
-  /// Format name ("swc", "vtp", "vtu", "vtk", "vmv", "gxl", "csv", "node"); empty: chosen by extension.
+  /// Format name ("swc", "asc", "h5", "vtp", "vtu", "vtk", "vmv", "gxl", "csv", "node", "pajek");
+  /// empty: chosen by extension.
   std::string format;
   /// VTK: the point array holding the radius. Empty: `MaximumInscribedSphereRadius`, else the
   /// first point array whose name contains "radius" or "radii" (case-insensitive), else the only
   /// point array when there is exactly one (with a warning).
   std::string radius_array;
-  /// SWC: keep only samples of these structure types (1 soma, 2 axon, 3 basal dendrite, 4 apical
+  /// SWC, ASC, HDF5: keep only samples of these structure types (1 soma, 2 axon, 3 basal dendrite, 4 apical
   /// dendrite, ...). The soma is kept whenever a kept sample hangs from it; a kept sample whose
   /// parent is dropped becomes a root. Empty: keep all.
   std::vector<int> swc_types;

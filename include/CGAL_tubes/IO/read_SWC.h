@@ -378,6 +378,23 @@ std::vector<std::size_t> swc_add_edges_and_roots(const std::vector<std::size_t>&
   return roots;
 }
 
+/// The graph of parsed samples, by the rules of read_SWC() (soma, type filter, repairs). The
+/// other morphology readers (ASC, HDF5) convert their files to such records and call this, so that
+/// a neuron gets the same graph whatever the format it comes in.
+template <typename K>
+void swc_records_to_input(const std::vector<SWC_record>& s, const std::unordered_map<long long, std::size_t>& index_of,
+                          const Read_options& options, Centerline_input<K>& result)
+{
+  const std::string& file_name = result.source;
+  const std::vector<std::size_t> parent = swc_parent_indices(s, index_of, file_name);
+  swc_check_acyclic(s, parent, file_name);
+  SWC_soma_groups group(s, parent);
+  const std::vector<char> keep = swc_kept_samples(s, parent, group, options, file_name);
+  const SWC_vertices vertices = swc_add_vertices(s, parent, group, keep, result.graph);
+  result.roots = swc_add_edges_and_roots(parent, keep, vertices, result.graph);
+  finish_centerline_input(result, options);
+}
+
 } // namespace internal
 
 /*!
@@ -427,13 +444,7 @@ Centerline_input<K> read_SWC(std::istream& in, const std::string& file_name, con
   std::unordered_map<long long, std::size_t> index_of;
   const std::vector<internal::SWC_record> s =
     internal::swc_read_records(in, file_name, options, index_of, result.warnings);
-  const std::vector<std::size_t> parent = internal::swc_parent_indices(s, index_of, file_name);
-  internal::swc_check_acyclic(s, parent, file_name);
-  internal::SWC_soma_groups group(s, parent);
-  const std::vector<char> keep = internal::swc_kept_samples(s, parent, group, options, file_name);
-  const internal::SWC_vertices vertices = internal::swc_add_vertices(s, parent, group, keep, result.graph);
-  result.roots = internal::swc_add_edges_and_roots(parent, keep, vertices, result.graph);
-  internal::finish_centerline_input(result, options);
+  internal::swc_records_to_input(s, index_of, options, result);
   return result;
 }
 

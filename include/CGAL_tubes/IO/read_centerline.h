@@ -8,7 +8,10 @@
 
 #include <CGAL_tubes/IO/Read_error.h>
 #include <CGAL_tubes/IO/Read_options.h>
+#include <CGAL_tubes/IO/read_ASC.h>
 #include <CGAL_tubes/IO/read_GXL.h>
+#include <CGAL_tubes/IO/read_HDF5_morphology.h>
+#include <CGAL_tubes/IO/read_Pajek.h>
 #include <CGAL_tubes/IO/read_SWC.h>
 #include <CGAL_tubes/IO/read_VMV.h>
 #include <CGAL_tubes/IO/read_VTK_centerlines.h>
@@ -27,13 +30,17 @@ namespace IO {
 inline std::vector<std::pair<std::string, std::string>> centerline_formats()
 {
   return {{"swc", ".swc"},
+          {"asc", ".asc (Neurolucida)"},
+          {"h5", std::string(".h5 (MorphIO / NeuroM HDF5 morphology") +
+                   (hdf5_morphology_supported() ? ")" : "; not in this build: no HDF5)")},
           {"vtp", ".vtp (VTK XML PolyData)"},
           {"vtu", ".vtu (VTK XML UnstructuredGrid)"},
           {"vtk", ".vtk (legacy VTK POLYDATA, ASCII or binary)"},
           {"vmv", ".vmv (VessMorphoVis / Ultraliser)"},
           {"gxl", ".gxl, .gxl.xml, .xml (VascuSynth / OpenCCO)"},
           {"csv", ".csv (node/edge pair)"},
-          {"node", ".node, .edge (Triangle / TetGen pair)"}};
+          {"node", ".node, .edge (Triangle / TetGen pair)"},
+          {"pajek", ".net, .pajek (Pajek graph with positions and radii)"}};
 }
 
 /// The format name for a path: lower-cased extension, with `.gxl.xml` and `.xml` as GXL.
@@ -44,8 +51,9 @@ inline std::string centerline_format_of(const std::string& path)
   auto ends_with = [&](const std::string& e) {
     return lower.size() >= e.size() && lower.compare(lower.size() - e.size(), e.size(), e) == 0;
   };
-  for(const char* e : {"swc", "vtp", "vtu", "vtk", "vmv", "gxl", "csv", "node"})
+  for(const char* e : {"swc", "asc", "h5", "vtp", "vtu", "vtk", "vmv", "gxl", "csv", "node", "pajek"})
     if(ends_with(std::string(".") + e)) return e;
+  if(ends_with(".net")) return "pajek";
   if(ends_with(".xml")) return "gxl";
   if(ends_with(".edge")) return "node";
   return "";
@@ -63,6 +71,9 @@ Centerline_input<K> read_centerline(const std::string& path, const Read_options&
   std::transform(format.begin(), format.end(), format.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if(format.empty()) format = centerline_format_of(path);
   if(format == "swc") return read_SWC<K>(path, options);
+  if(format == "asc") return read_ASC<K>(path, options);
+  if(format == "h5") return read_HDF5_morphology<K>(path, options);
+  if(format == "pajek") return read_Pajek<K>(path, options);
   if(format == "vtp" || format == "vtu" || format == "vtk")
   {
     Read_options o = options;
