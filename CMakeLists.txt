@@ -28,6 +28,7 @@ find_package(TBB QUIET)
 # Optional: HDF5 morphologies (MorphIO / NeuroM .h5) are read only when the HDF5 C library is found.
 option(CGAL_TUBES_WITH_HDF5 "Read HDF5 morphologies when the HDF5 C library is found" ON)
 if(CGAL_TUBES_WITH_HDF5)
+  enable_language(C) # FindHDF5's C component test-compiles a C file
   find_package(HDF5 COMPONENTS C QUIET)
 endif()
 

@@ -1,9 +1,14 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // make_tube_mesh(): the named parameters (ours chained with CGAL's), the kernels and mesh types it
-// accepts, and the README's minimal example against the command line.
+// accepts, the README's minimal example against the command line, and the meshes of one neuron
+// read from the formats that describe neurons (ASC and SWC).
 
 #include "fixtures.h"
+#include "morphology_writers.h"
+
+#include <CGAL_tubes/IO/read_ASC.h>
+#include <CGAL_tubes/IO/read_SWC.h>
 
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
@@ -23,6 +28,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -198,6 +205,73 @@ TEMPLATE_TEST_CASE("make_tube_mesh works with Epick, Epeck, Simple_cartesian and
   CGAL::Surface_mesh<Epick::Point_3> check;
   CGAL_tubes::internal::copy_mesh_converting_points(triangles, check);
   CHECK(!CGAL::Polygon_mesh_processing::does_self_intersect(check));
+}
+
+namespace {
+
+/// The initial mesh (stage 1 only, cheap) of a read neuron, its status in `message`.
+Epick_SM initial_mesh(const CGAL_tubes::Centerline_input<Epick>& in, std::string& message)
+{
+  Epick_SM mesh;
+  const auto r = CGAL_tubes::make_tube_mesh(in.graph, mesh,
+                                            params::roots(in.roots).number_of_iterations(0).compute_accuracy(false));
+  message = r.message;
+  return mesh;
+}
+
+bool same_vertices(const Epick_SM& a, const Epick_SM& b)
+{
+  if(num_vertices(a) != num_vertices(b) || num_faces(a) != num_faces(b)) return false;
+  auto pb = b.points().begin();
+  for(const auto& p : a.points())
+    if(p != *pb++) return false;
+  return true;
+}
+
+} // namespace
+
+TEST_CASE("random trees written as ASC and as SWC give the same meshes", "[make_tube_mesh][read_ASC]")
+{
+  // 20 trees meshed (stage 1); test_readers compares the read graphs of 200, sample for sample.
+  for(unsigned seed = 1; seed <= 20; ++seed)
+  {
+    INFO("seed " << seed);
+    const auto tree = fixtures::random_tree<Epick>(seed);
+    morphology_writers::Tree_writer<Epick> w(tree, morphology_writers::soma_for_seed(seed));
+    std::istringstream asc_text(w.asc()), swc_text(w.swc());
+    std::string asc_message, swc_message;
+    const Epick_SM a = initial_mesh(CGAL_tubes::IO::read_ASC<Epick>(asc_text, "tree.asc"), asc_message);
+    const Epick_SM s = initial_mesh(CGAL_tubes::IO::read_SWC<Epick>(swc_text, "tree.swc"), swc_message);
+    INFO(asc_message);
+    CHECK(asc_message == swc_message);
+    CHECK(num_vertices(a) > 0);
+    CHECK(CGAL::is_closed(a));
+    CHECK(same_vertices(a, s));
+  }
+}
+
+TEST_CASE("shared data: morph-tool's circle contour meshes alike from ASC and from SWC", "[make_tube_mesh][read_ASC][data]")
+{
+  const std::string dir = std::string(CGAL_TUBES_SHARED_DATA) + "/swc/";
+  if(!std::ifstream(dir + "morphtool_circle_contour.asc"))
+  {
+    WARN("shared data absent; skipped");
+    return;
+  }
+  std::string asc_message, swc_message;
+  const Epick_SM a = initial_mesh(CGAL_tubes::IO::read_ASC<Epick>(dir + "morphtool_circle_contour.asc"), asc_message);
+  const Epick_SM s = initial_mesh(CGAL_tubes::IO::read_SWC<Epick>(dir + "morphtool_circle_contour.swc"), swc_message);
+  INFO(asc_message);
+  CHECK(asc_message == swc_message);
+  REQUIRE(num_vertices(a) == num_vertices(s));
+  CHECK(num_faces(a) == num_faces(s));
+  CHECK(CGAL::is_closed(a));
+  // The SWC's soma is morph-tool's 21-cylinder stack of the ASC's circle: centre 0.001 and
+  // radius 0.0003 away, so the vertices differ by that much and no more.
+  double largest = 0;
+  auto ps = s.points().begin();
+  for(const auto& p : a.points()) largest = std::max(largest, std::sqrt(CGAL::squared_distance(p, *ps++)));
+  CHECK(largest < 0.01);
 }
 
 #ifdef CGAL_TUBES_MINIMAL_EXAMPLE // built with the examples (test/CMakeLists.txt)

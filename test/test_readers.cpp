@@ -1,11 +1,17 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
-// Text-format centerline readers: SWC, VMV, node/edge CSV, Triangle .node/.edge.
+// Text-format centerline readers: SWC, VMV, node/edge CSV, Triangle .node/.edge, Neurolucida ASC,
+// Pajek; and the HDF5 morphologies (whose files the tests write with the HDF5 library).
 
+#include "morphology_writers.h"
 #include "test_utilities.h"
 
+#include <CGAL_tubes/IO/read_ASC.h>
+#include <CGAL_tubes/IO/read_HDF5_morphology.h>
+#include <CGAL_tubes/IO/read_Pajek.h>
 #include <CGAL_tubes/IO/read_SWC.h>
+#include <CGAL_tubes/IO/read_centerline.h>
 #include <CGAL_tubes/IO/read_VMV.h>
 #include <CGAL_tubes/IO/read_graph_CSV.h>
 #include <CGAL_tubes/IO/read_node_edge.h>
@@ -826,4 +832,577 @@ TEST_CASE("shared data: Chaste airway .node/.edge pair", "[read_node_edge][data]
     CHECK(tips == 16);  // degree-1 nodes (SOURCES.md: 16 tips, inlet included)
     CHECK(bifurcations == 14);
   }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Neurolucida ASC
+// ------------------------------------------------------------------------------------------------
+
+namespace {
+
+template <typename K = Epick>
+Centerline_input<K> asc(const std::string& text, const Read_options& o = {})
+{
+  std::istringstream in(text);
+  return CGAL_tubes::IO::read_ASC<K>(in, "mem.asc", o);
+}
+
+/// The message of the Read_error that reading `text` with `read` throws ("" when none is thrown).
+template <typename Read>
+std::string error_of(Read&& read, const std::string& text)
+{
+  try
+  {
+    read(text);
+  }
+  catch(const Read_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+std::string asc_error(const std::string& text) { return error_of([](const std::string& t) { asc(t); }, text); }
+
+/// Whether two inputs are the same graph: same samples (position, radius, type, id) in the same
+/// order, same edges, same roots.
+template <typename K>
+bool same_graph(const Centerline_input<K>& a, const Centerline_input<K>& b)
+{
+  const auto& g = a.graph;
+  const auto& h = b.graph;
+  if(num_vertices(g) != num_vertices(h) || num_edges(g) != num_edges(h) || a.roots != b.roots) return false;
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    if(g[v].point != h[v].point || g[v].radius != h[v].radius || g[v].type != h[v].type || g[v].id != h[v].id)
+      return false;
+  for(auto e : boost::make_iterator_range(edges(g)))
+    if(!edge(source(e, g), target(e, g), h).second) return false;
+  return true;
+}
+
+const char* const asc_grammar =
+  "; Neurolucida file, hand-written for the tests\n"                                         // 1
+  "(Description \"a test\"\n"                                                                 // 2
+  ")  ;  End of description\n"                                                                // 3
+  "(ImageCoords Filename \"C:\\data\\x.jpg\" Merge 65535 65535 65535 0 Coords 0.1 0.1 0 0 0)\n"  // 4
+  "(Sections S1 0 10 0 10 -1 1)\n"                                                            // 5
+  "(\"CellBody\"\n"                                                                           // 6
+  "  (Color Red)\n"                                                                           // 7
+  "  (CellBody)\n"                                                                            // 8
+  "  ( 1 0 0 1)\n"                                                                            // 9
+  "  ( 0 1 0 1)\n"                                                                            // 10
+  "  (-1 0 0 1)\n"                                                                            // 11
+  "  ( 0 -1 0 1)\n"                                                                           // 12
+  ")\n"                                                                                       // 13
+  "(Dot (Color Green) (Name \"Marker 1\") (5 5 5 1) (6 6 6 1))\n"                             // 14
+  "( (Color Cyan)\n"                                                                          // 15
+  "  (Name \"axon 1\")\n"                                                                     // 16
+  "  (Axon)\n"                                                                                // 17
+  "  (0 2 0 1 S1)\n"                                                                          // 18
+  "  (0 4 0 1)\n"                                                                             // 19
+  "  (\n"                                                                                     // 20
+  "    (1 5 0 0.8)\n"                                                                         // 21
+  "    (2 6 0 0.8)\n"                                                                         // 22
+  "    <(2.5 6.5 0 0.2)>\n"                                                                   // 23
+  "    Normal\n"                                                                              // 24
+  "  |\n"                                                                                     // 25
+  "    (-1 5 0 0.8)\n"                                                                        // 26
+  "    (FilledCircle (Color Red) (Name \"Marker 3\") (-1.5 5.5 0 0.5))\n"                     // 27
+  "    (-2 6 0 0.8)\n"                                                                        // 28
+  "    (\n"                                                                                   // 29
+  "      (-2 8 0 0.6)\n"                                                                      // 30
+  "      Incomplete\n"                                                                        // 31
+  "    |\n"                                                                                   // 32
+  "      (-4 6 0 0.6)\n"                                                                      // 33
+  "      High\n"                                                                              // 34
+  "    )\n"                                                                                   // 35
+  "  )\n"                                                                                     // 36
+  ")\n"                                                                                       // 37
+  "( (Dendrite)\n"                                                                            // 38
+  "  (Resolution 1)\n"                                                                        // 39
+  "  (0 -2 0 1) (0 -4 0 1) (0 -6 0 1)\n"                                                      // 40
+  "  Generated\n"                                                                             // 41
+  ")\n"                                                                                       // 42
+  "( (Apical) (2 0 0 2) (4 0 0 2) )\r\n"                                                      // 43
+  "(\"Pia\" (Closed) (MBFObjectType 5) (10 10 0 1) (20 10 0 1))\n";                           // 44
+
+} // namespace
+
+TEMPLATE_TEST_CASE("ASC: soma contour, trees, nested branches; markers, spines, properties ignored with a count",
+                   "[read_ASC]", Epick, SC)
+{
+  const auto in = asc<TestType>(asc_grammar);
+  const auto& g = in.graph;
+  CHECK(in.format == "asc");
+  // The soma's 4 contour points become one vertex; 8 axon, 3 dendrite and 2 apical samples.
+  REQUIRE(num_vertices(g) == 14);
+  CHECK(num_edges(g) == 13);
+  REQUIRE(in.roots.size() == 1);
+  const std::size_t soma = in.roots.front();
+  CHECK(g[soma].id == 1);
+  CHECK(g[soma].type == 1);
+  CHECK(g[soma].point == typename TestType::Point_3(0, 0, 0));
+  CHECK(g[soma].radius == 1.0);  // a contour: the mean distance of its points to the centroid
+  // Ids are the points' order in the file (contour points 1-4, axon 5-12, dendrite 13-15, apical 16-17).
+  for(long long id : {5, 13, 16}) CHECK(adjacent(g, soma, vertex_with_id(g, id)));
+  CHECK(g[vertex_with_id(g, 5)].point == typename TestType::Point_3(0, 2, 0));
+  CHECK(g[vertex_with_id(g, 5)].radius == 0.5);
+  const std::size_t fork = vertex_with_id(g, 6);  // (0 4 0): both sections of the branch start here
+  CHECK(adjacent(g, fork, vertex_with_id(g, 7)));
+  CHECK(adjacent(g, fork, vertex_with_id(g, 9)));
+  const std::size_t inner = vertex_with_id(g, 10);  // (-2 6 0): the nested branch
+  CHECK(adjacent(g, inner, vertex_with_id(g, 11)));
+  CHECK(adjacent(g, inner, vertex_with_id(g, 12)));
+  CHECK(g[vertex_with_id(g, 11)].radius == Approx(0.3));
+  CHECK(degree(inner, g) == 3);
+  for(long long id : {5, 8, 12}) CHECK(g[vertex_with_id(g, id)].type == 2);
+  for(long long id : {13, 15}) CHECK(g[vertex_with_id(g, id)].type == 3);
+  for(long long id : {16, 17}) CHECK(g[vertex_with_id(g, id)].type == 4);
+  CHECK(adjacent(g, vertex_with_id(g, 13), vertex_with_id(g, 14)));  // three points on one line
+  REQUIRE(in.warnings.size() == 1);
+  CHECK(in.warnings[0] ==
+        "ignored: 2 markers, 1 spine, 4 end-of-branch words (Normal, Incomplete, ...), 1 block of points without a "
+        "neurite type (a contour or marker set), 9 property lists (Closed, Color, Description, ImageCoords, "
+        "MBFObjectType, Name, ...)");
+}
+
+TEST_CASE("ASC: no soma, 'Cell Body', type filter, several contours", "[read_ASC]")
+{
+  SECTION("without a soma, each tree's first point is a root")
+  {
+    const auto in = asc("((Dendrite)(0 0 0 2)(0 5 0 2))\n((Axon)(0 0 1 2)(0 -5 1 2)(\n(1 -6 1 1)|(-1 -6 1 1)))");
+    CHECK(num_vertices(in.graph) == 6);
+    CHECK(in.roots.size() == 2);
+    CHECK(in.warnings.empty());
+  }
+  SECTION("a tree that starts with a branch: both sections are roots")
+  {
+    const auto in = asc("( (Dendrite) ( (0 0 0 2) (0 5 0 2) | (0 0 1 2) (0 -5 1 2) ) )");
+    CHECK(num_vertices(in.graph) == 4);
+    CHECK(num_edges(in.graph) == 2);
+    CHECK(in.roots.size() == 2);
+  }
+  SECTION("'Cell Body' in two words; --types keeps the soma of the kept trees")
+  {
+    const std::string text = "((Cell Body)(1 0 0 1)(0 1 0 1)(-1 0 0 1)(0 -1 0 1))\n"
+                             "((Dendrite)(0 3 0 1)(0 6 0 1))\n((Axon)(0 -3 0 1)(0 -6 0 1))\n";
+    CHECK(num_vertices(asc(text).graph) == 5);
+    Read_options o;
+    o.swc_types = {3};
+    const auto in = asc(text, o);
+    CHECK(num_vertices(in.graph) == 3);
+    CHECK(in.graph[in.roots.at(0)].type == 1);
+  }
+  SECTION("two contours: two soma spheres, each tree on the nearest")
+  {
+    const auto in = asc("(\"CellBody\"(1 0 0 1)(0 1 0 1)(-1 0 0 1))\n(\"CellBody\"(21 0 0 1)(20 1 0 1)(19 0 0 1))\n"
+                        "((Dendrite)(19 5 0 1)(19 8 0 1))\n((Dendrite)(1 5 0 1)(1 8 0 1))\n");
+    REQUIRE(in.roots.size() == 2);
+    CHECK(num_edges(in.graph) == 4);
+    CHECK(has_warning(in.warnings, "2 soma contours"));
+    const std::size_t first_tree = vertex_with_id(in.graph, 7);
+    CHECK(in.graph[*adjacent_vertices(first_tree, in.graph).first].point.x() == Approx(20));
+  }
+  SECTION("a negative diameter is repaired on request")
+  {
+    Read_options o;
+    o.repair_negative_radii = true;
+    const auto in = asc("((Axon)(0 0 0 -2)(0 5 0 2))", o);
+    CHECK(in.graph[0].radius == 1.0);
+    CHECK(has_warning(in.warnings, "1 negative diameter(s) (first: line 1)"));
+  }
+}
+
+TEST_CASE("ASC: errors name file, line, column and problem", "[read_ASC][errors]")
+{
+  CHECK(asc_error("( (Axon)\n (0 0 0 1)\n") == "mem.asc:1:1: the '(' opened here is never closed (end of file reached)");
+  CHECK(asc_error("( (Axon) (0 0 0 1) )\n)\n") == "mem.asc:2:1: ')' without a matching '('");
+  CHECK(asc_error("( (Axon)\n (0 0 1)\n)") == "mem.asc:2:2: a point needs 4 numbers (x y z diameter), found 3");
+  CHECK(asc_error("( (Axon)\n  (0 0 1 1 2)\n)") == "mem.asc:2:12: a point has 4 numbers (x y z diameter); this is a fifth");
+  CHECK(asc_error("( (Axon) (0 0 1.2.3 1) )") == "mem.asc:1:15: z is not a number: '1.2.3'");
+  CHECK(asc_error("( (Axon) (0 0 zz 1) )") == "mem.asc:1:15: 'zz' in a point: expected a number (x y z diameter)");
+  CHECK(asc_error("( (Axon) (0 0 0 -1) )") == "mem.asc:1:10: negative diameter -1");
+  CHECK(asc_error("( (Axon)\n (0 0 0 1)\n ( (1 1 0 1) | (-1 1 0 1) )\n (0 5 0 1)\n)") ==
+        "mem.asc:4:2: a point after the branches of its section (a section ends where it branches)");
+  CHECK(asc_error("(\"CellBody\"\n (0 0 0 1)\n ( (1 0 0 1) | (0 1 0 1) )\n)") ==
+        "mem.asc:3:2: a CellBody contour cannot branch");
+  CHECK(asc_error("( (Axon)\n (0 0 0 1)\n |\n (1 0 0 1)\n)") ==
+        "mem.asc:3:2: '|' outside a branch (siblings are separated by '|' inside '( ... )')");
+  CHECK(asc_error("( (Axon)\n (0 0 0 1)\n Incomplete\n (1 0 0 1)\n)") ==
+        "mem.asc:4:2: 'Incomplete' must end its branch (expected ')' or '|' after it)");
+  CHECK(asc_error("( (Axon)\n (0 0 0 1)\n Bogus\n)") ==
+        "mem.asc:3:2: unexpected word 'Bogus' (expected a point, a branch, a marker, a property list or an end of "
+        "branch such as Normal)");
+  CHECK(asc_error("( (Axon) (0 0 0 1) { )") == "mem.asc:1:20: unexpected character '{'");
+  CHECK(asc_error("(\"CellBody\n (0 0 0 1)\n)") == "mem.asc:1:2: the string opened here is never closed by '\"'");
+  CHECK(asc_error("( (Axon) (0 0 0 1) <(1 1 1 1) )") == "mem.asc:1:20: the spine '<(' opened here is never closed by ')>'");
+  CHECK(asc_error("( (0 0 0 1) (Axon) )") == "mem.asc:1:14: neurite type 'Axon' after the block's first point");
+  CHECK(asc_error("( (Axon) (0 0 0 1) ( (Dendrite) (1 1 1 1) | (2 2 2 2) ) )") ==
+        "mem.asc:1:23: neurite type 'Dendrite' inside a branch (it belongs at the start of a tree)");
+  CHECK(asc_error("( (Axon) 5 )") == "mem.asc:1:10: number '5' outside a point '( ... )'");
+  CHECK(asc_error("(1 2 3 4)") == "mem.asc:1:2: a point outside any tree or contour");
+  CHECK(asc_error("(Description \"x\")\n(\"Pia\" (1 1 1 1) (2 2 2 2))") ==
+        "mem.asc: no tree and no soma contour in the file (ignored: 1 block of points without a neurite type (a "
+        "contour or marker set), 1 property list (Description))");
+  CHECK(asc_error("") == "mem.asc: no tree and no soma contour in the file");
+  check_error([] { CGAL_tubes::IO::read_ASC<Epick>("no/such/file.asc"); }, "no/such/file.asc", 0, {"cannot open"});
+}
+
+TEST_CASE("ASC: 200 random trees written as ASC and as SWC read to the same graph", "[read_ASC][random]")
+{
+  for(unsigned seed = 1; seed <= 200; ++seed)
+  {
+    INFO("seed " << seed);
+    const auto tree = fixtures::random_tree<Epick>(seed);
+    morphology_writers::Tree_writer<Epick> w(tree, morphology_writers::soma_for_seed(seed));
+    const std::string a = w.asc(), s = w.swc();
+    const auto from_asc = asc(a);
+    const auto from_swc = swc(s);
+    CHECK(from_asc.warnings.size() == 1);  // the ImageCoords line and the Color lists
+    REQUIRE(same_graph(from_asc, from_swc));
+    // ... and the graph is the fixture's (plus the soma sphere and its edge).
+    const std::size_t soma = seed % 2 == 1 ? 1 : 0;
+    CHECK(num_vertices(from_asc.graph) == num_vertices(tree.graph) + soma);
+    CHECK(num_edges(from_asc.graph) == num_edges(tree.graph) + soma);
+  }
+}
+
+TEST_CASE("shared data: morph-tool's circle contour, ASC and its SWC twin, read to the same neuron", "[read_ASC][data]")
+{
+  const fs::path dir = fs::path(CGAL_TUBES_SHARED_DATA) / "swc";
+  if(!fs::exists(dir / "morphtool_circle_contour.asc"))
+  {
+    WARN("shared data absent; skipped");
+    return;
+  }
+  const auto a = CGAL_tubes::IO::read_ASC<Epick>((dir / "morphtool_circle_contour.asc").string());
+  const auto s = CGAL_tubes::IO::read_SWC<Epick>((dir / "morphtool_circle_contour.swc").string());
+  REQUIRE(num_vertices(a.graph) == 3);
+  REQUIRE(num_vertices(s.graph) == 3);
+  CHECK(num_edges(a.graph) == 2);
+  CHECK(num_edges(s.graph) == 2);
+  REQUIRE(a.roots.size() == 1);
+  REQUIRE(s.roots.size() == 1);
+  // The soma: a 200-point circle of radius 1 in the ASC, a 21-cylinder stack of it in the SWC
+  // (morph-tool's conversion): the same sphere within the stack's sampling.
+  const auto& sa = a.graph[a.roots[0]];
+  const auto& ss = s.graph[s.roots[0]];
+  CHECK(sa.type == 1);
+  CHECK(ss.type == 1);
+  CHECK(CGAL::squared_distance(sa.point, ss.point) < 1e-5);
+  CHECK(sa.radius == Approx(1.0).margin(1e-9));
+  CHECK(ss.radius == Approx(sa.radius).margin(1e-3));
+  for(std::size_t v = 0; v < 3; ++v)
+    if(v != a.roots[0])
+    {
+      CHECK(a.graph[v].type == 2);
+      CHECK(a.graph[v].radius == 2.0);
+      CHECK(a.graph[v].point == s.graph[v].point);
+      CHECK(degree(v, a.graph) == degree(v, s.graph));
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Pajek
+// ------------------------------------------------------------------------------------------------
+
+namespace {
+
+template <typename K = Epick>
+Centerline_input<K> pajek(const std::string& text, const Read_options& o = {})
+{
+  std::istringstream in(text);
+  return CGAL_tubes::IO::read_Pajek<K>(in, "mem.net", o);
+}
+
+std::string pajek_error(const std::string& text) { return error_of([](const std::string& t) { pajek(t); }, text); }
+
+} // namespace
+
+TEMPLATE_TEST_CASE("Pajek: positions and radii as VesselVio writes them, edges, arcs, edge lists, a cycle",
+                   "[read_Pajek]", Epick, SC)
+{
+  const std::string text =
+    "% a vessel network exported for the tests\n"  // 1
+    "*Network vessels\n"                            // 2
+    "*Vertices 5\n"                                 // 3
+    "1 \"a\" pos \"[0 0 0]\" r 1.0\n"               // 4
+    "2 \"b\" 10 0 0 r 0.8 ic Red\n"                 // 5
+    "3 c 10 10 0 radius 0.7 ellipse\n"              // 6
+    "4 \"d\" pos \"[0, 10, 0]\" diameter 1.2\n"     // 7
+    "5 \"e\" 5 5 8\n"                               // 8: its radius comes from its edges
+    "*Edges\n"                                      // 9
+    "1 2 1.5\n"                                     // 10
+    "2 3\n"                                         // 11
+    "% comment\n"                                   // 12
+    "3 4\n"                                         // 13
+    "4 1\n"                                         // 14
+    "*Arcs\n"                                       // 15
+    "5 1 1 r 0.5\n"                                 // 16
+    "1 5 1 r 0.4\n"                                 // 17: the same pair again
+    "5 5\n"                                         // 18: a loop
+    "*Edgeslist\n"                                  // 19
+    "5 3 2\n"                                       // 20
+    "*Partition parts\n"                            // 21
+    "5\n1\n1\n2\n2\n2\n";
+  const auto in = pajek<TestType>(text);
+  const auto& g = in.graph;
+  CHECK(in.format == "pajek");
+  REQUIRE(num_vertices(g) == 5);
+  CHECK(num_edges(g) == 7);  // the square 1-2-3-4, 5-1, 5-3, 5-2: three independent cycles
+  CHECK(in.roots.empty());
+  CHECK(g[0].point == typename TestType::Point_3(0, 0, 0));
+  CHECK(g[1].point == typename TestType::Point_3(10, 0, 0));
+  CHECK(g[2].point == typename TestType::Point_3(10, 10, 0));
+  CHECK(g[3].point == typename TestType::Point_3(0, 10, 0));
+  CHECK(g[4].point == typename TestType::Point_3(5, 5, 8));
+  CHECK(g[0].radius == 1.0);
+  CHECK(g[1].radius == 0.8);
+  CHECK(g[2].radius == 0.7);
+  CHECK(g[3].radius == 0.6);
+  CHECK(g[4].radius == 0.5);  // the largest radius of its edges
+  CHECK(g[4].id == 5);
+  CHECK(adjacent(g, 3, 0));
+  CHECK(adjacent(g, 4, 1));
+  CHECK(adjacent(g, 4, 2));
+  REQUIRE(in.warnings.size() == 4);
+  CHECK(in.warnings[0] == "the network ends at *Partition on line 21; the rest of the file was ignored");
+  CHECK(in.warnings[1] == "1 attribute(s) other than position and radius ignored");
+  CHECK(in.warnings[2] == "1 edge(s) from a vertex to itself; skipped");
+  CHECK(in.warnings[3] == "1 edge(s) given twice; kept once");
+}
+
+TEST_CASE("Pajek: errors name file, line and problem", "[read_Pajek][errors]")
+{
+  const std::string two = "*Vertices 2\n1 0 0 0 r 1\n2 1 0 0 r 1\n*Edges\n";
+  CHECK(pajek_error("1 2\n") == "mem.net:1: a data line outside any section (a Pajek network starts with '*Vertices n')");
+  CHECK(pajek_error("*Edges\n") == "mem.net:1: *Edges before the *Vertices line");
+  CHECK(pajek_error("*Vertices x\n") == "mem.net:1: the vertex count is not a number: 'x'");
+  CHECK(pajek_error("*Vertices 2\n3 0 0 0 r 1\n") == "mem.net:2: vertex id 3 outside 1..2 (the count of the *Vertices line)");
+  CHECK(pajek_error("*Vertices 2\n1 0 0 0 r 1\n1 1 0 0 r 1\n") == "mem.net:3: vertex 1 given twice (first on line 2)");
+  CHECK(pajek_error("*Vertices 1\n1 0 0 0 r big\n") == "mem.net:2: attribute 'r' is not a number: 'big'");
+  CHECK(pajek_error("*Vertices 1\n1 \"a\" pos \"[1 2 3 4]\" r 1\n") ==
+        "mem.net:2: attribute 'pos' needs 2 or 3 numbers, got '[1 2 3 4]'");
+  CHECK(pajek_error("*Vertices 1\n1 0 0 0 r\n") == "mem.net:2: attribute 'r' without a value");
+  CHECK(pajek_error("*Vertices 1\n1 \"a 0 0 0 r 1\n") == "mem.net:2: a '\"' that is not closed by '\"' on its line");
+  CHECK(pajek_error("*Vertices 1\n1 0 0 0 r -1\n") == "mem.net:2: negative radius -1");
+  CHECK(pajek_error("*Vertices 1\n1 \"a\" 5 r 1\n") == "mem.net:2: vertex 1 has one coordinate (2 or 3 expected)");
+  CHECK(pajek_error(two + "1 3\n") == "mem.net:5: edge names vertex 3, not in 1..2");
+  CHECK(pajek_error(two + "1\n") == "mem.net:5: an edge line needs two vertex ids, found 1 field");
+  CHECK(pajek_error("*Vertices 1\n1 0 0 0 r 1\n*Matrix\n") ==
+        "mem.net:3: *Matrix sections are not supported (write the edges as *Edges lines)");
+  CHECK(pajek_error("*Vertices 2\n1 0 0 0 r 1\n") == "mem.net:1: vertex 2 of the 2 announced has no line, so no position");
+  CHECK(pajek_error("*Vertices 1\n1 \"a\" r 1\n") ==
+        "mem.net:2: vertex 1 has no position (x y z after the label, or pos \"[x y z]\")");
+  CHECK(pajek_error("*Vertices 2\n1 0 0 0\n2 1 0 0\n*Edges\n1 2\n") ==
+        "mem.net:2: vertex 1 has no radius (an 'r' or 'radius' attribute on the vertex or on one of its edges)");
+  CHECK(pajek_error("% only a comment\n") == "mem.net: no *Vertices line (not a Pajek network)");
+  CHECK(pajek_error("*Vertices 1\n1 0 0 0 r 1\n*Vertices 1\n") == "mem.net:3: a second *Vertices line (the first is line 1)");
+}
+
+// ------------------------------------------------------------------------------------------------
+// HDF5 morphologies
+// ------------------------------------------------------------------------------------------------
+
+#ifdef CGAL_TUBES_HAS_HDF5
+
+namespace {
+
+/// What the test writes as a MorphIO HDF5 file; the defaults are a valid version 1.1 neuron: a
+/// 4-point soma contour, an axon that bifurcates (children repeat the fork point, MorphIO's
+/// convention) and a dendrite.
+struct H5_file
+{
+  std::vector<std::array<double, 4>> points = {
+    {1, 0, 0, 1},  {0, 1, 0, 1},    {-1, 0, 0, 1},    {0, -1, 0, 1},                // 0-3 soma
+    {0, 2, 0, 1},  {0, 4, 0, 1},                                                   // 4-5 axon
+    {0, 4, 0, 0.8}, {1, 5, 0, 0.8}, {2, 6, 0, 0.8},                                // 6-8 first child
+    {0, 4, 0, 0.8}, {-1, 5, 0, 0.8},                                               // 9-10 second child
+    {0, -2, 0, 1}, {0, -4, 0, 1}};                                                 // 11-12 dendrite
+  std::vector<std::array<int, 3>> structure = {{0, 1, -1}, {4, 2, 0}, {6, 2, 1}, {9, 2, 1}, {11, 3, 0}};
+  int point_columns = 4;
+  bool points_dataset = true, metadata = true, version_attribute = true, enum_family = false, v2_group = false;
+  std::array<unsigned, 2> version{1, 1};
+  int cell_family = 0;
+
+  void write(const std::string& path) const
+  {
+    const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    REQUIRE(f >= 0);
+    if(points_dataset)
+    {
+      std::vector<double> p;
+      for(const auto& r : points)
+        for(int c = 0; c < point_columns; ++c) p.push_back(r[std::size_t(c)]);
+      table(f, "points", H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, points.size(), hsize_t(point_columns), p.data());
+    }
+    std::vector<int> s;
+    for(const auto& r : structure) s.insert(s.end(), r.begin(), r.end());
+    table(f, "structure", H5T_STD_I32LE, H5T_NATIVE_INT, structure.size(), 3, s.data());
+    if(metadata) write_metadata(f);
+    if(v2_group) H5Gclose(H5Gcreate2(f, "neuron1", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    H5Fclose(f);
+  }
+
+private:
+  static void table(hid_t f, const char* name, hid_t file_type, hid_t memory_type, std::size_t rows, hsize_t columns,
+                    const void* data)
+  {
+    const hsize_t dims[2] = {hsize_t(rows), columns};
+    const hid_t space = H5Screate_simple(2, dims, nullptr);
+    const hid_t d = H5Dcreate2(f, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if(rows > 0) H5Dwrite(d, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(d);
+    H5Sclose(space);
+  }
+  void write_metadata(hid_t f) const
+  {
+    const hid_t g = H5Gcreate2(f, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if(version_attribute)
+    {
+      const hsize_t two = 2;
+      const hid_t space = H5Screate_simple(1, &two, nullptr);
+      const hid_t a = H5Acreate2(g, "version", H5T_STD_U32LE, space, H5P_DEFAULT, H5P_DEFAULT);
+      H5Awrite(a, H5T_NATIVE_UINT, version.data());
+      H5Aclose(a);
+      H5Sclose(space);
+    }
+    const hid_t scalar = H5Screate(H5S_SCALAR);
+    hid_t type = H5Tcopy(H5T_STD_U32LE);
+    hid_t memory = H5Tcopy(H5T_NATIVE_UINT);
+    if(enum_family)  // MorphIO writes cell_family as an enumeration
+    {
+      H5Tclose(type);
+      H5Tclose(memory);
+      type = H5Tenum_create(H5T_NATIVE_INT);
+      for(int v = 0; v < 3; ++v) H5Tenum_insert(type, v == 0 ? "NEURON" : v == 1 ? "GLIA" : "SPINE", &v);
+      memory = H5Tcopy(type);
+    }
+    const hid_t a = H5Acreate2(g, "cell_family", type, scalar, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, memory, &cell_family);
+    H5Aclose(a);
+    H5Tclose(type);
+    H5Tclose(memory);
+    H5Sclose(scalar);
+    H5Gclose(g);
+  }
+};
+
+std::string h5_error(const test_utilities::Temp_dir& dir, const H5_file& f)
+{
+  const std::string path = dir / "m.h5";
+  f.write(path);
+  return error_of([](const std::string& p) { CGAL_tubes::IO::read_HDF5_morphology<Epick>(p); }, path);
+}
+
+} // namespace
+
+TEST_CASE("HDF5: MorphIO layout 1.0 to 1.3, soma, sections, repeated fork points", "[read_HDF5]")
+{
+  test_utilities::Temp_dir dir("h5");
+  H5_file f;
+  for(int variant = 0; variant < 3; ++variant)
+  {
+    INFO("variant " << variant);
+    f.metadata = variant != 1;       // 1: version 1.0, no /metadata
+    f.enum_family = variant == 2;    // 2: cell_family as MorphIO's enumeration, version 1.3
+    if(variant == 2) f.version = {1, 3};
+    const std::string path = dir / ("m" + std::to_string(variant) + ".h5");
+    f.write(path);
+    const auto in = CGAL_tubes::IO::read_centerline<Epick>(path);
+    const auto& g = in.graph;
+    CHECK(in.format == "h5");
+    REQUIRE(num_vertices(g) == 8);  // the soma, 2 + 2 + 1 axon samples (repeats dropped), 2 dendrite
+    CHECK(num_edges(g) == 7);
+    REQUIRE(in.roots.size() == 1);
+    const std::size_t soma = in.roots[0];
+    CHECK(g[soma].id == 0);
+    CHECK(g[soma].radius == 1.0);
+    CHECK(g[soma].point == Epick::Point_3(0, 0, 0));
+    CHECK(adjacent(g, soma, vertex_with_id(g, 4)));
+    CHECK(adjacent(g, soma, vertex_with_id(g, 11)));
+    const std::size_t fork = vertex_with_id(g, 5);
+    CHECK(adjacent(g, fork, vertex_with_id(g, 7)));
+    CHECK(adjacent(g, fork, vertex_with_id(g, 10)));
+    CHECK(g[fork].radius == 0.5);  // the fork keeps the parent's radius
+    CHECK(g[vertex_with_id(g, 8)].radius == Approx(0.4));
+    CHECK(g[vertex_with_id(g, 12)].type == 3);
+    CHECK(in.warnings.empty());
+  }
+  // The same neuron as ASC gives the same graph but for the ids.
+  const auto a = asc("(\"CellBody\"(1 0 0 1)(0 1 0 1)(-1 0 0 1)(0 -1 0 1))\n"
+                     "((Axon)(0 2 0 1)(0 4 0 1)((1 5 0 0.8)(2 6 0 0.8)|(-1 5 0 0.8)))\n((Dendrite)(0 -2 0 1)(0 -4 0 1))");
+  const auto h = CGAL_tubes::IO::read_HDF5_morphology<Epick>(dir / "m0.h5");
+  REQUIRE(num_vertices(a.graph) == num_vertices(h.graph));
+  for(std::size_t v = 0; v < num_vertices(a.graph); ++v)
+  {
+    CHECK(a.graph[v].point == h.graph[v].point);
+    CHECK(a.graph[v].radius == Approx(h.graph[v].radius));  // the file stores float32
+    CHECK(degree(v, a.graph) == degree(v, h.graph));
+  }
+}
+
+TEST_CASE("HDF5: errors name file, dataset or row, and problem", "[read_HDF5][errors]")
+{
+  test_utilities::Temp_dir dir("h5");
+  const std::string m = dir / "m.h5";
+  H5_file f;
+  f.points_dataset = false;
+  CHECK(h5_error(dir, f) == m + ": /points: missing dataset (a MorphIO morphology has /points and /structure)");
+  f = H5_file();
+  f.point_columns = 3;
+  CHECK(h5_error(dir, f) == m + ": /points: shape 13 x 3, expected n x 4");
+  f = H5_file();
+  f.structure[2][2] = 5;
+  CHECK(h5_error(dir, f) == m + ": /structure row 2: parent section 5 of section 2 does not come before it");
+  f = H5_file();
+  f.structure[2][2] = -2;
+  CHECK(h5_error(dir, f) == m + ": /structure row 2: parent section -2 of section 2 (-1 or an earlier section expected)");
+  f = H5_file();
+  f.structure[3][1] = 1;
+  CHECK(h5_error(dir, f) == m + ": /structure row 3: a soma section (type 1) that is not the first section");
+  f = H5_file();
+  f.structure[2][0] = 9;
+  CHECK(h5_error(dir, f) == m + ": /structure row 2: section 2 has no point (points 9 to 8 of 13)");
+  f = H5_file();
+  f.structure[4][1] = 0;
+  CHECK(h5_error(dir, f) == m + ": /structure row 4: section type 0 (1 soma, 2 axon, 3 dendrite, ...)");
+  f = H5_file();
+  f.version = {2, 0};
+  CHECK(h5_error(dir, f) == m + ": /metadata: unsupported version 2.0 (1.0 to 1.3 are read)");
+  f = H5_file();
+  f.version_attribute = false;
+  CHECK(h5_error(dir, f) == m + ": /metadata: no 'version' attribute");
+  f = H5_file();
+  f.cell_family = 7;
+  CHECK(h5_error(dir, f) == m + ": /metadata: attribute 'cell_family' is not 0 (neuron), 1 (glia) or 2 (spine)");
+  f = H5_file();
+  f.points[5][3] = -1;
+  CHECK(h5_error(dir, f) == m + ": /points row 5: negative diameter -1");
+  f = H5_file();
+  f.points_dataset = false;
+  f.v2_group = true;
+  CHECK(h5_error(dir, f) == m + ": /neuron1: the old HDF5 v2 layout is not read (convert with `morph-tool convert`)");
+  const std::string text = dir.write("text.h5", "not hdf5\n");
+  CHECK(error_of([](const std::string& p) { CGAL_tubes::IO::read_HDF5_morphology<Epick>(p); }, text) ==
+        text + ": not an HDF5 file");
+}
+
+#else
+
+TEST_CASE("HDF5: a build without HDF5 names the converter", "[read_HDF5][errors]")
+{
+  check_error([] { CGAL_tubes::IO::read_centerline<Epick>("cell.h5"); }, "cell.h5", 0,
+              {"this build has no HDF5 support", "morph-tool convert cell.h5 file.swc"});
+}
+
+#endif
+
+TEST_CASE("read_centerline: .asc, .net and .pajek by extension", "[read_ASC][read_Pajek]")
+{
+  test_utilities::Temp_dir dir("formats");
+  CHECK(CGAL_tubes::IO::read_centerline<Epick>(dir.write("n.ASC", "((Axon)(0 0 0 1)(0 5 0 1))")).format == "asc");
+  const std::string net = "*Vertices 2\n1 0 0 0 r 1\n2 5 0 0 r 1\n*Edges\n1 2\n";
+  CHECK(CGAL_tubes::IO::read_centerline<Epick>(dir.write("g.net", net)).format == "pajek");
+  CHECK(CGAL_tubes::IO::read_centerline<Epick>(dir.write("g.pajek", net)).format == "pajek");
 }

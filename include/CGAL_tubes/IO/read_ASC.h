@@ -261,7 +261,7 @@ private:
     if(v[3] < 0)
     {
       if(!options_.repair_negative_radii)
-        lex_.fail(open, "negative diameter " + std::string(diameter) + " (use repair_negative_radii for |d|)");
+        lex_.fail(open, "negative diameter " + std::string(diameter));
       if(ignored.negative++ == 0) ignored.first_negative = open.line;
       v[3] = -v[3];
     }

@@ -7,10 +7,12 @@
 #include <CGAL_tubes/IO/Read_error.h>
 #include <CGAL_tubes/IO/Read_options.h>
 #include <CGAL_tubes/IO/internal/hdf5_handles.h>
+#include <CGAL_tubes/IO/internal/text_tokens.h>
 #include <CGAL_tubes/IO/read_SWC.h>
 
 #include <cstddef>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -99,6 +101,7 @@ inline std::string h5_read_version(hid_t file, const std::string& path)
 
 inline H5_morphology h5_read_morphology(const std::string& path)
 {
+  open_for_reading(path);  // a missing file is "cannot open", not "not an HDF5 file"
   H5_silence silence;
   if(H5Fis_hdf5(path.c_str()) <= 0) throw Read_error(path, 0, "not an HDF5 file");
   H5_handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -164,7 +167,11 @@ inline std::vector<SWC_record> h5_records(const H5_morphology& m, const Read_opt
       if(r.r < 0)
       {
         if(!options.repair_negative_radii)
-          throw Read_error(path, "/points row " + std::to_string(p), "negative diameter " + std::to_string(q[3]));
+        {
+          std::ostringstream os;
+          os << "negative diameter " << q[3];
+          throw Read_error(path, "/points row " + std::to_string(p), os.str());
+        }
         ++negative;
         r.r = -r.r;
       }
