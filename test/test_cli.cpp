@@ -481,6 +481,25 @@ TEST_CASE("info: small files written here, exact counts", "[cli][info]")
   CHECK(field(s.out, "samples:") == 4);
   CHECK(field(s.out, "branches:") == 1);
   CHECK(field(s.out, "nodes:") == 2);
+
+  // Neurolucida ASC: a contour soma (one sample) and a dendrite that bifurcates.
+  spit(dir / "n.asc", "(\"CellBody\" (1 0 0 1) (0 1 0 1) (-1 0 0 1))\n"
+                      "( (Dendrite) (0 3 0 1) (0 6 0 1) ( (1 7 0 1) | (-1 7 0 1) ) )\n");
+  const Result a = run({"info", dir / "n.asc"}, dir);
+  check_info_consistency(a, "n.asc");
+  CHECK(a.out.find("(asc)") != std::string::npos);
+  CHECK(field(a.out, "samples:") == 5);
+  CHECK(field(a.out, "branches:") == 3);
+  CHECK(field(a.out, "trees:") == 1);
+
+  // Pajek: a triangle of vessels, one cycle, read and reported (not refused).
+  spit(dir / "g.net", "*Vertices 3\n1 \"a\" pos \"[0 0 0]\" r 1\n2 \"b\" pos \"[10 0 0]\" r 1\n"
+                      "3 \"c\" pos \"[5 8 0]\" r 1\n*Edges\n1 2\n2 3\n3 1\n");
+  const Result p = run({"info", dir / "g.net"}, dir);
+  check_info_consistency(p, "g.net");
+  CHECK(p.out.find("(pajek)") != std::string::npos);
+  CHECK(field(p.out, "samples:") == 3);
+  CHECK(field(p.out, "cycles:") == 1);
 }
 
 // =============================================================================================
@@ -506,6 +525,9 @@ TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothin
     {"garbage.vtk", "not a vtk file at all\n", ""},
     {"unknown.xyz", ok1 + ok2, ""},
     {"no_extension", ok1 + ok2, ""},
+    {"three_numbers.asc", "( (Axon)\n(0 0 1) )\n", ":2:1:"},
+    {"unclosed.asc", "( (Axon)\n(0 0 0 1)\n", ":1:1:"},
+    {"radius.net", "*Vertices 1\n1 0 0 0 r x\n", ":2:"},
   };
   for(const auto& c : cases)
   {

@@ -1045,6 +1045,9 @@ TEST_CASE("ASC: errors name file, line, column and problem", "[read_ASC][errors]
         "mem.asc: no tree and no soma contour in the file (ignored: 1 block of points without a neurite type (a "
         "contour or marker set), 1 property list (Description))");
   CHECK(asc_error("") == "mem.asc: no tree and no soma contour in the file");
+  std::string deep = "((Axon)(0 0 0 1)";
+  for(int k = 0; k < 2100; ++k) deep += "((1 1 1 1)";
+  CHECK(asc_error(deep) == "mem.asc:1:" + std::to_string(16 + 2000 * 10 + 1) + ": branches nested deeper than 2000");
   check_error([] { CGAL_tubes::IO::read_ASC<Epick>("no/such/file.asc"); }, "no/such/file.asc", 0, {"cannot open"});
 }
 

@@ -105,7 +105,7 @@ public:
 
 private:
   static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
-  static constexpr int max_depth = 10000;
+  static constexpr int max_depth = 2000;  // far beyond any neuron's branch order; bounds the recursion
 
   /// Where a section's points go: its type (0: a block without neurite type, whose points are
   /// dropped), the record its first point hangs from, the last point so far.

@@ -184,6 +184,31 @@ inline void pajek_edge_line(const std::vector<Pajek_field>& f, bool list, long l
   pajek_add_edge(e, a, b, attributes.radius);
 }
 
+/// The graph of the read vertices and edges; refuses a vertex without a line, a position or a radius.
+template <typename K>
+void pajek_build_graph(std::vector<Pajek_vertex>& vertices, const Pajek_edges& edges, long count_line,
+                       const std::string& file, Centerline_graph<K>& g)
+{
+  for(std::size_t i = 0; i < vertices.size(); ++i)
+  {
+    Pajek_vertex& v = vertices[i];
+    const std::string name = "vertex " + std::to_string(i + 1);
+    if(v.line == 0)
+      throw Read_error(file, count_line, name + " of the " + std::to_string(vertices.size()) +
+                                           " announced has no line, so no position");
+    if(!v.has_position) throw Read_error(file, v.line, name + " has no position (x y z after the label, or pos \"[x y z]\")");
+    if(v.radius < 0) v.radius = edges.largest_radius[i];
+    if(v.radius < 0)
+      throw Read_error(file, v.line, name + " has no radius (an 'r' or 'radius' attribute on the vertex or on one of its edges)");
+    Centerline_sample<K> s;
+    s.point = typename K::Point_3(v.xyz[0], v.xyz[1], v.xyz[2]);
+    s.radius = v.radius;
+    s.id = (long long)i + 1;
+    add_vertex(s, g);
+  }
+  for(const auto& e : edges.pairs) add_edge(e.first, e.second, g);
+}
+
 enum class Pajek_section { none, vertices, edges, edge_list, other };
 
 /// The section a `*` line opens; refuses the ones that cannot describe a centerline.
@@ -276,22 +301,7 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
     else pajek_edge_line(f, section == Pajek_section::edge_list, count, edges, file, number);
   }
   if(count < 0) throw Read_error(file, 0, "no *Vertices line (not a Pajek network)");
-  for(std::size_t i = 0; i < vertices.size(); ++i)
-  {
-    Pajek_vertex& v = vertices[i];
-    const std::string name = "vertex " + std::to_string(i + 1);
-    if(v.line == 0) throw Read_error(file, count_line, name + " of the " + std::to_string(count) + " announced has no line, so no position");
-    if(!v.has_position) throw Read_error(file, v.line, name + " has no position (x y z after the label, or pos \"[x y z]\")");
-    if(v.radius < 0) v.radius = edges.largest_radius[i];
-    if(v.radius < 0)
-      throw Read_error(file, v.line, name + " has no radius (an 'r' or 'radius' attribute on the vertex or on one of its edges)");
-    Centerline_sample<K> s;
-    s.point = typename K::Point_3(v.xyz[0], v.xyz[1], v.xyz[2]);
-    s.radius = v.radius;
-    s.id = (long long)i + 1;
-    add_vertex(s, result.graph);
-  }
-  for(const auto& e : edges.pairs) add_edge(e.first, e.second, result.graph);
+  pajek_build_graph(vertices, edges, count_line, file, result.graph);
   if(!stopped_at.empty()) result.warnings.push_back("the network ends at " + stopped_at + "; the rest of the file was ignored");
   if(ignored + edges.ignored_attributes > 0)
     result.warnings.push_back(std::to_string(ignored + edges.ignored_attributes) +
