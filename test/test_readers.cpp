@@ -1224,6 +1224,7 @@ struct H5_file
     {0, -2, 0, 1}, {0, -4, 0, 1}};                                                 // 11-12 dendrite
   std::vector<std::array<int, 3>> structure = {{0, 1, -1}, {4, 2, 0}, {6, 2, 1}, {9, 2, 1}, {11, 3, 0}};
   int point_columns = 4;
+  bool float32 = true;  // MorphIO writes float32; float64 keeps a test's doubles exact
   bool points_dataset = true, metadata = true, version_attribute = true, enum_family = false, v2_group = false;
   std::array<unsigned, 2> version{1, 1};
   int cell_family = 0;
@@ -1237,7 +1238,7 @@ struct H5_file
       std::vector<double> p;
       for(const auto& r : points)
         for(int c = 0; c < point_columns; ++c) p.push_back(r[std::size_t(c)]);
-      table(f, "points", H5T_IEEE_F32LE, H5T_NATIVE_DOUBLE, points.size(), hsize_t(point_columns), p.data());
+      table(f, "points", float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, points.size(), hsize_t(point_columns), p.data());
     }
     std::vector<int> s;
     for(const auto& r : structure) s.insert(s.end(), r.begin(), r.end());
@@ -1342,6 +1343,76 @@ TEST_CASE("HDF5: MorphIO layout 1.0 to 1.3, soma, sections, repeated fork points
     CHECK(a.graph[v].point == h.graph[v].point);
     CHECK(a.graph[v].radius == Approx(h.graph[v].radius));  // the file stores float32
     CHECK(degree(v, a.graph) == degree(v, h.graph));
+  }
+}
+
+namespace {
+
+/// The fixture tree as MorphIO would write it: the soma contour as section 0, then one section per
+/// branch in depth-first order, each child's points led by its parent's last point.
+H5_file h5_of_tree(const fixtures::Fixture<Epick>& tree, const morphology_writers::Soma_contour& soma)
+{
+  morphology_writers::Tree_writer<Epick> w(tree, soma);
+  H5_file h;
+  h.points.clear();
+  h.structure.clear();
+  h.float32 = false;
+  if(soma.points > 0)
+  {
+    h.structure.push_back({0, 1, -1});
+    for(std::size_t k = 0; k < soma.points; ++k) h.points.push_back(w.contour_point(k));
+  }
+  auto sample = [&](std::size_t v) {
+    const auto& p = tree.graph[v].point;
+    return std::array<double, 4>{p.x(), p.y(), p.z(), 2 * tree.graph[v].radius};
+  };
+  struct Todo { std::size_t start; int parent; };
+  std::vector<Todo> stack{{0, soma.points > 0 ? 0 : -1}};
+  while(!stack.empty())
+  {
+    const Todo t = stack.back();
+    stack.pop_back();
+    const int section = int(h.structure.size());
+    h.structure.push_back({int(h.points.size()), 3, t.parent});
+    if(t.parent >= 0 && !(soma.points > 0 && t.parent == 0)) h.points.push_back(sample(tree.parents[t.start]));
+    std::size_t v = t.start;
+    for(;;)
+    {
+      h.points.push_back(sample(v));
+      if(w.children[v].size() != 1) break;
+      v = w.children[v].front();
+    }
+    for(auto c = w.children[v].rbegin(); c != w.children[v].rend(); ++c) stack.push_back({*c, section});
+  }
+  return h;
+}
+
+} // namespace
+
+TEST_CASE("HDF5: 50 random trees written as MorphIO would read to the SWC graph", "[read_HDF5][random]")
+{
+  test_utilities::Temp_dir dir("h5");
+  for(unsigned seed = 1; seed <= 50; ++seed)
+  {
+    INFO("seed " << seed);
+    const auto tree = fixtures::random_tree<Epick>(seed);
+    const auto soma = morphology_writers::soma_for_seed(seed);
+    const std::string path = dir / "tree.h5";
+    h5_of_tree(tree, soma).write(path);
+    const auto h = CGAL_tubes::IO::read_HDF5_morphology<Epick>(path);
+    morphology_writers::Tree_writer<Epick> w(tree, soma);
+    const auto s = swc(w.swc());
+    REQUIRE(num_vertices(h.graph) == num_vertices(s.graph));
+    REQUIRE(num_edges(h.graph) == num_edges(s.graph));
+    CHECK(h.roots == s.roots);
+    bool same = true;
+    for(std::size_t v = 0; v < num_vertices(s.graph); ++v)
+      same = same && h.graph[v].point == s.graph[v].point && h.graph[v].radius == s.graph[v].radius &&
+             h.graph[v].type == s.graph[v].type;
+    for(auto e : boost::make_iterator_range(edges(s.graph)))
+      same = same && edge(source(e, s.graph), target(e, s.graph), h.graph).second;
+    CHECK(same);
+    CHECK(h.warnings.empty());
   }
 }
 
