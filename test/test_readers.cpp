@@ -1013,6 +1013,23 @@ TEST_CASE("ASC: no soma, 'Cell Body', type filter, several contours", "[read_ASC
   }
 }
 
+TEST_CASE("ASC: what Neurolucida writes besides points: multi-line spines, text, RGB colours, Sections", "[read_ASC]")
+{
+  const auto in = asc(";\tV3 text file written for MicroBrightField products.\n"
+                      "(Sections S1 \"slice_01\" 3 100 0\n S2 \"slice_02\" 103 100 0\n) ; End of Sections\n"
+                      "( (Color White)\n  (Font \"MS Sans Serif\" 12)\n  (  7.5  -0.5  -4.0)\n  \"a note\"\n)  ;  End of text\n"
+                      "(\"layer 1\"\n  (Color RGB (255, 251, 255))\n  (GUID \"0123ABCD\")\n  (  9 4 0 0.1)\n  ( 12 4 0 0.1)\n)\n"
+                      "( (Color Magenta)\n  (Dendrite)\n  (  3.0  -1.0  150.0  1.0)  ; Root\n"
+                      "  (  5.0  -2.0  150.0  1.0)  ; 1, R\n    <  (Class 4 \"none\")\n  (Color MediumGray)\n"
+                      "  (Generated 0)\n(  5.5  -1.5  150.0  0.5)>  ; Spine\n  (  7.0  -3.0  150.0  1.0)  ; 2\n   Normal\n)\n");
+  CHECK(num_vertices(in.graph) == 3);
+  CHECK(num_edges(in.graph) == 2);
+  REQUIRE(in.warnings.size() == 1);
+  CHECK(in.warnings[0] ==
+        "ignored: 1 spine, 1 end-of-branch word (Normal, Incomplete, ...), 2 blocks of points without a neurite type "
+        "(contours or marker sets), 6 property lists (Color, Font, GUID, Sections)");
+}
+
 TEST_CASE("ASC: errors name file, line, column and problem", "[read_ASC][errors]")
 {
   CHECK(asc_error("( (Axon)\n (0 0 0 1)\n") == "mem.asc:1:1: the '(' opened here is never closed (end of file reached)");

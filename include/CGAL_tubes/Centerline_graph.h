@@ -86,7 +86,7 @@ struct Centerline_input
   std::vector<std::size_t> roots;
   std::vector<std::string> warnings;
   std::string source;  ///< file name
-  std::string format;  ///< "swc", "vtp", "vtu", "vtk", "vmv", "gxl", "csv"
+  std::string format;  ///< "swc", "asc", "h5", "vtp", "vtu", "vtk", "vmv", "gxl", "csv", "node", "pajek"
 };
 
 } // namespace CGAL_tubes
