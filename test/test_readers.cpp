@@ -1206,6 +1206,11 @@ TEST_CASE("Pajek: errors name file, line and problem", "[read_Pajek][errors]")
   CHECK(pajek_error("*Vertices 1\n1 0 0 0 r\n") == "mem.net:2: attribute 'r' without a value");
   CHECK(pajek_error("*Vertices 1\n1 \"a 0 0 0 r 1\n") == "mem.net:2: a '\"' that is not closed by '\"' on its line");
   CHECK(pajek_error("*Vertices 1\n1 0 0 0 r -1\n") == "mem.net:2: negative radius -1");
+  Read_options repair;
+  repair.repair_negative_radii = true;
+  const auto repaired = pajek("*Vertices 1\n1 0 0 0 d -3\n", repair);
+  CHECK(repaired.graph[0].radius == 1.5);
+  CHECK(has_warning(repaired.warnings, "1 negative radius (first: line 2) replaced by the absolute value"));
   CHECK(pajek_error("*Vertices 1\n1 \"a\" 5 r 1\n") == "mem.net:2: vertex 1 has one coordinate (2 or 3 expected)");
   CHECK(pajek_error(two + "1 3\n") == "mem.net:5: edge names vertex 3, not in 1..2");
   CHECK(pajek_error(two + "1\n") == "mem.net:5: an edge line needs two vertex ids, found 1 field");

@@ -78,19 +78,34 @@ inline bool pajek_parse_position(std::string_view text, double xyz[3])
   return true;
 }
 
+/// What the attribute parsing counts for the warnings: ignored attributes, repaired negative radii.
+struct Pajek_counts
+{
+  bool repair_negative = false;
+  std::size_t ignored = 0, negative = 0;
+  long first_negative = 0;
+};
+
 /// The radius an attribute gives (`r`, `radius`, or half of `d`, `diameter`), -1 for another key.
-inline double pajek_radius_attribute(const std::string& key, const Pajek_field& value, const std::string& file, long line)
+inline double pajek_radius_attribute(const std::string& key, const Pajek_field& value, Pajek_counts& counts,
+                                     const std::string& file, long line)
 {
   const bool radius = key == "r" || key == "radius" || key == "radii" || key == "rad";
   const bool diameter = key == "d" || key == "diameter" || key == "diam";
   if(!radius && !diameter) return -1;
-  const double v = read_double(value.text, "attribute '" + key + "'", file, line);
-  if(v < 0) throw Read_error(file, line, "negative " + std::string(radius ? "radius " : "diameter ") + std::string(value.text));
+  double v = read_double(value.text, "attribute '" + key + "'", file, line);
+  if(v < 0)
+  {
+    if(!counts.repair_negative)
+      throw Read_error(file, line, "negative " + std::string(radius ? "radius " : "diameter ") + std::string(value.text));
+    if(counts.negative++ == 0) counts.first_negative = line;
+    v = -v;
+  }
   return radius ? v : 0.5 * v;
 }
 
 /// Reads the key/value attributes from field `k` on: position and radius kept, others counted.
-inline void pajek_attributes(const std::vector<Pajek_field>& f, std::size_t k, Pajek_vertex& v, std::size_t& ignored,
+inline void pajek_attributes(const std::vector<Pajek_field>& f, std::size_t k, Pajek_vertex& v, Pajek_counts& counts,
                              const std::string& file, long line)
 {
   static const char* const shapes[] = {"ellipse", "box", "diamond", "triangle", "cross", "empty", "man", "woman"};
@@ -108,15 +123,15 @@ inline void pajek_attributes(const std::vector<Pajek_field>& f, std::size_t k, P
       v.has_position = true;
       continue;
     }
-    const double r = pajek_radius_attribute(key, value, file, line);
+    const double r = pajek_radius_attribute(key, value, counts, file, line);
     if(r >= 0) v.radius = r;
-    else ++ignored;
+    else ++counts.ignored;
   }
 }
 
 /// A vertex line `id [label] [x y [z]] [key value]...`; returns its id.
 inline long long pajek_vertex_line(const std::vector<Pajek_field>& f, long long count, Pajek_vertex& v,
-                                   std::size_t& ignored, const std::string& file, long line)
+                                   Pajek_counts& counts, const std::string& file, long line)
 {
   const long long id = read_integer(f[0].text, "the vertex id", file, line);
   if(id < 1 || id > count)
@@ -134,7 +149,7 @@ inline long long pajek_vertex_line(const std::vector<Pajek_field>& f, long long 
   if(coordinates == 1) throw Read_error(file, line, "vertex " + std::to_string(id) + " has one coordinate (2 or 3 expected)");
   v.has_position = coordinates >= 2;
   v.line = line;
-  pajek_attributes(f, k, v, ignored, file, line);
+  pajek_attributes(f, k, v, counts, file, line);
   return id;
 }
 
@@ -143,7 +158,7 @@ struct Pajek_edges
 {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   std::vector<double> largest_radius;
-  std::size_t loops = 0, duplicates = 0, ignored_attributes = 0;
+  std::size_t loops = 0, duplicates = 0;
   std::set<std::pair<std::size_t, std::size_t>> seen;
 };
 
@@ -166,7 +181,7 @@ inline void pajek_add_edge(Pajek_edges& e, std::size_t a, std::size_t b, double 
 
 /// An `*Edges`/`*Arcs` line `a b [weight] [key value]...` or an `*Edgeslist` line `a b c ...`.
 inline void pajek_edge_line(const std::vector<Pajek_field>& f, bool list, long long count, Pajek_edges& e,
-                            const std::string& file, long line)
+                            Pajek_counts& counts, const std::string& file, long line)
 {
   if(f.size() < 2) throw Read_error(file, line, "an edge line needs two vertex ids, found " + std::to_string(f.size()) + " field");
   const std::size_t a = pajek_edge_end(f[0], count, file, line);
@@ -180,7 +195,7 @@ inline void pajek_edge_line(const std::vector<Pajek_field>& f, bool list, long l
   double weight = 0;
   if(k < f.size() && !f[k].quoted && parse_double(f[k].text, weight) == Number_status::ok) ++k;
   Pajek_vertex attributes;
-  pajek_attributes(f, k, attributes, e.ignored_attributes, file, line);
+  pajek_attributes(f, k, attributes, counts, file, line);
   pajek_add_edge(e, a, b, attributes.radius);
 }
 
@@ -244,7 +259,8 @@ inline Pajek_section pajek_section(const std::vector<Pajek_field>& f, const std:
 
   \throws Read_error (file, line, reason) on: a line before `*Vertices`, a bad vertex count, a
   vertex id outside 1..n or given twice, a non-numeric value, a `pos` without 2 or 3 numbers, an
-  attribute without a value, a quote or bracket not closed on its line, a negative radius, an edge
+  attribute without a value, a quote or bracket not closed on its line, a negative radius (unless
+  `options.repair_negative_radii`: |r| with a warning), an edge
   with fewer than two ids or naming an unknown vertex, a `*Matrix` section, and a vertex without a
   position or without a radius (naming it).
 */
@@ -257,7 +273,8 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
   result.format = "pajek";
   std::vector<Pajek_vertex> vertices;
   Pajek_edges edges;
-  std::size_t ignored = 0;
+  Pajek_counts counts;
+  counts.repair_negative = options.repair_negative_radii;
   long long count = -1;
   long count_line = 0;
   Pajek_section section = Pajek_section::none;
@@ -292,20 +309,22 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
     if(section == Pajek_section::vertices)
     {
       Pajek_vertex v;
-      const long long id = pajek_vertex_line(f, count, v, ignored, file, number);
+      const long long id = pajek_vertex_line(f, count, v, counts, file, number);
       Pajek_vertex& slot = vertices[std::size_t(id - 1)];
       if(slot.line != 0)
         throw Read_error(file, number, "vertex " + std::to_string(id) + " given twice (first on line " + std::to_string(slot.line) + ")");
       slot = v;
     }
-    else pajek_edge_line(f, section == Pajek_section::edge_list, count, edges, file, number);
+    else pajek_edge_line(f, section == Pajek_section::edge_list, count, edges, counts, file, number);
   }
   if(count < 0) throw Read_error(file, 0, "no *Vertices line (not a Pajek network)");
   pajek_build_graph(vertices, edges, count_line, file, result.graph);
   if(!stopped_at.empty()) result.warnings.push_back("the network ends at " + stopped_at + "; the rest of the file was ignored");
-  if(ignored + edges.ignored_attributes > 0)
-    result.warnings.push_back(std::to_string(ignored + edges.ignored_attributes) +
-                              " attribute(s) other than position and radius ignored");
+  if(counts.ignored > 0)
+    result.warnings.push_back(std::to_string(counts.ignored) + " attribute(s) other than position and radius ignored");
+  if(counts.negative > 0)
+    result.warnings.push_back(std::to_string(counts.negative) + " negative radi" + (counts.negative > 1 ? "i" : "us") +
+                              " (first: line " + std::to_string(counts.first_negative) + ") replaced by the absolute value");
   if(edges.loops > 0) result.warnings.push_back(std::to_string(edges.loops) + " edge(s) from a vertex to itself; skipped");
   if(edges.duplicates > 0) result.warnings.push_back(std::to_string(edges.duplicates) + " edge(s) given twice; kept once");
   finish_centerline_input(result, options);
