@@ -543,27 +543,6 @@ TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothin
   CHECK(absent.err.find(dir / "does_not_exist.swc") != std::string::npos);
 }
 
-TEST_CASE("bad input: a graph with cycles is refused by mesh, naming samples", "[cli][bad]")
-{
-  test_utilities::Temp_dir dir;
-  // A square loop as a CSV pair (SWC cannot express cycles).
-  spit(dir / "loop_vertices.csv", "x,y,z,radius\n0,0,0,1\n10,0,0,1\n10,10,0,1\n0,10,0,1\n");
-  spit(dir / "loop_edges.csv", "source,target\n0,1\n1,2\n2,3\n3,0\n");
-  const Result i = run({"info", dir / "loop_vertices.csv"}, dir);
-  INFO(i.all());
-  if(i.code != 0)
-  {
-    WARN("the CSV reader refused the hand-written loop (format guess): " << i.err);
-    return;
-  }
-  CHECK(field(i.out, "cycles:") == 1);
-  const Result m = run({"mesh", dir / "loop_vertices.csv", "-o", dir / "loop.off"}, dir);
-  INFO(m.all());
-  CHECK(m.code == 2);
-  CHECK(m.err.find("cycle") != std::string::npos);
-  CHECK_FALSE(fs::exists(dir / "loop.off"));
-}
-
 // =============================================================================================
 // 3. mesh on the shipped sample
 

@@ -261,24 +261,6 @@ int mesh(const Arguments& a)
     params::meshing_parameters(p).roots(in.roots).face_patch_map(labels).triangle_patch_map(tri_labels));
   report.timings_ms["read"] = read_ms;
 
-  // For a graph with cycles, name the samples with the file's own ids.
-  if(report.status == CGAL_tubes::Tube_meshing_status::INVALID_INPUT)
-  {
-    const auto topology = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
-                                                               CGAL_tubes::centerline_radius_map(g), in.roots);
-    for(std::size_t l = 0; l < topology.links.size(); ++l)
-      if(topology.links[l].closes_cycle)
-      {
-        const auto& L = topology.links[l];
-        std::ostringstream os;
-        os << a.input << ": the centerline graph has " << report.cycle_rank << " independent cycle"
-           << (report.cycle_rank > 1 ? "s" : "") << "; one is closed by the branch from sample "
-           << g[topology.nodes[L.source].sample.vertex].id << " to sample " << g[topology.nodes[L.target].sample.vertex].id
-           << "; meshing graphs with cycles is not supported yet";
-        throw CGAL_tubes::IO::Read_error(a.input, 0, os.str().substr(a.input.size() + 2));
-      }
-  }
-
   const bool write = report.valid() || a.keep_invalid;
   const auto w0 = clock::now();
   if(write && report.initial_mesh.ok())

@@ -56,7 +56,15 @@ struct Tube_mesh_validation
     std::vector<std::size_t> vertex_ids, degrees; ///< parallel lists
   };
   struct Components_check : Check { std::size_t found = 0, expected = 0, isolated_vertices = 0; };
-  struct Euler_check : Check { long long euler_characteristic = 0; };
+  /// The genus of every component: as expected (`expected_genera`, one per tree of the
+  /// centerline: its cycle rank; all 0 for a forest), compared as multisets since components are
+  /// numbered by the mesh, trees by the graph.
+  struct Euler_check : Check
+  {
+    long long euler_characteristic = 0;
+    std::vector<long long> expected_genera; ///< sorted
+    long long genus = 0, expected_genus = 0; ///< sums over the components, over the trees
+  };
   struct Self_intersection_check : Check
   {
     std::size_t intersecting_pairs = 0; ///< triangle pairs found (at most `pair_limit`)
@@ -83,7 +91,7 @@ struct Tube_mesh_validation
   Manifold_check manifold;            ///< `PMP::non_manifold_vertices` finds none
   Degree_check vertex_degree;         ///< every vertex has degree 3 (simplex mesh)
   Components_check connected_components; ///< `PMP::connected_components` == expected
-  Euler_check euler;                  ///< V - E + F == 2 for every component
+  Euler_check euler;                  ///< V - E + F == 2 - 2 g, g the expected genus of each component
   Self_intersection_check self_intersection; ///< `PMP::does_self_intersect` false on the triangulation
   Orientation_check orientation;      ///< `PMP::is_outward_oriented` for every component's triangulation
   Degenerate_check degenerate_faces;  ///< no degenerate triangle nor polygon
@@ -173,7 +181,10 @@ struct Tube_mesh_validation
     w.end_object();
     head(euler, "euler_characteristic");
     w.member("euler_characteristic", euler.euler_characteristic);
-    w.member("expected", 2 * (long long)(components.size()));
+    w.member("expected", expected_euler_characteristic());
+    w.member("genus", euler.genus);
+    w.member("expected_genus", euler.expected_genus);
+    w.member("expected_genera", euler.expected_genera);
     w.end_object();
     head(self_intersection, "self_intersection");
     w.member("intersecting_pairs", self_intersection.intersecting_pairs);
@@ -214,6 +225,12 @@ struct Tube_mesh_validation
     w.end_object();
   }
 
+  /// V - E + F the expected genera give: the sum of 2 - 2 g over the trees.
+  long long expected_euler_characteristic() const
+  {
+    return 2 * (long long)euler.expected_genera.size() - 2 * euler.expected_genus;
+  }
+
   /// Returns a few human-readable lines: the counts, then one line per failed check.
   std::string summary() const
   {
@@ -222,6 +239,8 @@ struct Tube_mesh_validation
       << number_of_faces << " faces, " << components.size() << " component(s)\n";
     s << "triangulation: " << triangulation_faces << " triangles"
       << (triangulation_complete ? "" : " (incomplete)") << ", min angle " << min_triangle_angle << " deg\n";
+    if(euler.genus != 0 || euler.expected_genus != 0)
+      s << "genus: " << euler.genus << " (expected " << euler.expected_genus << ", the cycle rank of the graph)\n";
     if(valid()) { s << "valid: all checks passed\n"; return s.str(); }
     auto list = [&](const std::vector<std::size_t>& v) {
       std::ostringstream l;
@@ -243,11 +262,16 @@ struct Tube_mesh_validation
          std::to_string(connected_components.found) + " found, " +
            std::to_string(connected_components.expected) + " expected");
     {
-      std::vector<std::size_t> bad;
-      for(std::size_t c = 0; c < components.size() && bad.size() < max_listed; ++c)
-        if(components[c].euler_characteristic != 2) bad.push_back(c);
-      line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) +
-                                            ", components with chi != 2: " + list(bad));
+      std::ostringstream genera;
+      for(std::size_t c = 0; c < components.size() && c < max_listed; ++c) genera << (c ? " " : "") << components[c].genus;
+      std::ostringstream expected;
+      for(std::size_t c = 0; c < euler.expected_genera.size() && c < max_listed; ++c)
+        expected << (c ? " " : "") << euler.expected_genera[c];
+      line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) + " (expected " +
+                                            std::to_string(expected_euler_characteristic()) + "), genus " +
+                                            std::to_string(euler.genus) + " (expected " +
+                                            std::to_string(euler.expected_genus) + "); component genera: " +
+                                            genera.str() + "; expected: " + expected.str());
     }
     {
       std::ostringstream p;

@@ -117,6 +117,9 @@ private:
     w.member("edges", edges);
     w.member("faces", faces);
     w.end_object();
+    // The genus of the output (sum over its components) and the one the input's cycles predict.
+    w.member("genus", validation.euler.genus);
+    w.member("expected_genus", validation.euler.expected_genus);
     w.key("triangulation");
     w.begin_object();
     w.member("vertices", vertices);

@@ -9,7 +9,7 @@ namespace CGAL_tubes {
 enum class Tube_meshing_status
 {
   SUCCESS = 0,          ///< the mesh passed every validation check
-  INVALID_INPUT,        ///< e.g. a graph with cycles (their meshing is a separate feature)
+  INVALID_INPUT,        ///< the input cannot be meshed as given (not produced by the pipeline today)
   CONSTRUCTION_FAILED,  ///< stage 1 could not build a closed mesh (internal error, reported)
   CROSSING_BRANCHES,    ///< branches of the input overlap in space: no intersection-free genus-0 surface exists
   VALIDATION_FAILED     ///< a validation check failed (see the report)

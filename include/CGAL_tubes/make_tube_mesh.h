@@ -166,15 +166,16 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
   round cones of the input).
 
   \tparam CenterlineGraph a model of `VertexListGraph` and `AdjacencyGraph` with a vertex index map
-          (e.g. `Centerline_graph`, a `boost::adjacency_list`, CGAL's skeleton); cycles are refused
+          (e.g. `Centerline_graph`, a `boost::adjacency_list`, CGAL's skeleton); a connected
+          component with c independent cycles becomes one closed surface of genus c
   \tparam PolygonMesh, TriangleMesh models of `MutableFaceGraph` with an internal point map
           (e.g. `Surface_mesh`, `Polyhedron_3`), of any kernel: an exact one (Epeck) is converted
           to Epick for the computation and back
   \param centerline the samples and their segments
   \param mesh the simplex mesh (every vertex of degree 3); always filled when stage 1 succeeded,
          even when a check fails (the status says so: callers must not present such a mesh as valid)
-  \param triangles its triangulation without new vertices (2V - 4 triangles per genus-0
-         component; the three-argument form drops it)
+  \param triangles its triangulation without new vertices (2V - 4 + 4g triangles per
+         component of genus g; the three-argument form drops it)
   \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
     - the centerline: `vertex_point_map` and `vertex_radius_map` (defaults: the maps of a
       `Centerline_graph`; any other graph must pass both), `vertex_normal_map` (cross-section

@@ -4,7 +4,8 @@
 #define CGAL_TUBES_VALIDATION_H
 
 // Validation of every output (DESIGN section 6): the guarantees we sell -- closed, manifold, simplex
-// (degree 3), one genus-0 component per tree, no self-intersection, outward, no degenerate face --
+// (degree 3), one component per tree of the genus its cycles give (0 for a tree), no
+// self-intersection, outward, no degenerate face --
 // checked with CGAL's own predicates, unconditionally (not asserts), and reported figure by figure.
 // This header is the façade: the report is in Tube_mesh_validation.h, one function per check in
 // internal/validation_checks.h.
@@ -19,6 +20,7 @@
 
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 namespace CGAL_tubes {
 
@@ -35,13 +37,17 @@ namespace CGAL_tubes {
 
   \tparam PolygonMesh a model of `FaceListGraph` (e.g. `Surface_mesh`, `Polyhedron_3`)
   \param pm the simplex mesh
-  \param expected_components the number of trees of the centerline (one closed surface each)
+  \param expected_components the number of trees (connected components) of the centerline, one
+         closed surface each
   \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
     - `triangle_deviation(d)`: the `TriangleDeviation` the output triangulation follows, as given
       to `triangulate_tube_mesh()`: the checks then see the very triangles that were output
       (default: none, the shape-only triangulation); it is copied;
     - `vertex_point_map`: property map of `pm`'s points (default: the internal one);
-    - `geom_traits`: the kernel of the checks (default: the points' kernel).
+    - `geom_traits`: the kernel of the checks (default: the points' kernel);
+    - `expected_genera`: a `std::vector<long long>`, the genus of each closed surface, one per
+      tree (its cycle rank `Centerline_topology::Tree::cycle_rank`); compared as a multiset with
+      the components' genera (default: every component a sphere, genus 0).
   \note `does_self_intersect` is only trustworthy with exact predicates: with a kernel whose
         predicates are inexact (`Simple_cartesian<double>`), the self-intersection check runs on a
         copy of the triangulation in `Exact_predicates_inexact_constructions_kernel` (the same
@@ -58,12 +64,15 @@ Tube_mesh_validation validate_tube_mesh(const PolygonMesh& pm, std::size_t expec
   const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, pm));
+  const std::vector<long long> genera =
+    choose_parameter(get_parameter(np, internal_np::expected_genera), std::vector<long long>());
   // A copy of the given deviation, or Param_not_found: then the shape-only triangulation.
   const auto deviation = get_parameter(np, internal_np::triangle_deviation);
   if constexpr(std::is_same<std::decay_t<decltype(deviation)>, CGAL::internal_np::Param_not_found>::value)
-    return internal::run_validation_checks(pm, expected_components, internal::No_triangle_deviation(), vpm, gt);
+    return internal::run_validation_checks(pm, expected_components, internal::No_triangle_deviation(), vpm, gt, nullptr,
+                                           genera);
   else
-    return internal::run_validation_checks(pm, expected_components, deviation, vpm, gt);
+    return internal::run_validation_checks(pm, expected_components, deviation, vpm, gt, nullptr, genera);
 }
 
 /*!

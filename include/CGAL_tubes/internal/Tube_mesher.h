@@ -80,7 +80,6 @@ public:
   {
     start_ = clock::now();
     describe_input();
-    if(report_.cycle_rank > 0) return refuse_cycles();
     thin();
     if(!build(mesh, face_labels)) return finish();
     choose_output_triangulation(mesh);
@@ -109,24 +108,6 @@ private:
     report_.links = input_.links.size();
     report_.samples = input_.number_of_samples();
     report_.cycle_rank = input_.cycle_rank();
-  }
-
-  Tube_meshing_report refuse_cycles()
-  {
-    std::ostringstream os;
-    for(std::size_t l = 0; l < input_.links.size(); ++l)
-      if(input_.links[l].closes_cycle)
-      {
-        os << "the centerline graph has " << report_.cycle_rank << " independent cycle"
-           << (report_.cycle_rank > 1 ? "s" : "") << "; one closes at the link between samples "
-           << input_.nodes[input_.links[l].source].sample.vertex << " and "
-           << input_.nodes[input_.links[l].target].sample.vertex
-           << " (graph vertex indices); meshing graphs with cycles is not supported yet";
-        break;
-      }
-    report_.status = Tube_meshing_status::INVALID_INPUT;
-    report_.message = os.str();
-    return report_;
   }
 
   // ---- stage 0 (paper 3.1) ----------------------------------------------------------------
@@ -480,7 +461,16 @@ private:
   {
     using GT = typename CGAL::GetGeomTraits<PolygonMesh>::type;
     return run_validation_checks(mesh, input_.trees.size(), deviation, get_const_property_map(CGAL::vertex_point, mesh),
-                                 GT(), known);
+                                 GT(), known, expected_genera());
+  }
+
+  /// One closed surface per tree of the input, of its cycle rank as genus (a forest: all spheres):
+  /// thinning and repair must not change the topology, and the output is judged against the input's.
+  std::vector<long long> expected_genera() const
+  {
+    std::vector<long long> genera;
+    for(const auto& tree : input_.trees) genera.push_back((long long)tree.cycle_rank);
+    return genera;
   }
 
   /// The output's self-intersections for the validation, unless their search failed (the
@@ -536,7 +526,10 @@ private:
     if(report_.validation.valid())
     {
       report_.status = Tube_meshing_status::SUCCESS;
-      report_.message = "valid: closed, manifold, genus 0 per tree, no self-intersection, outward";
+      report_.message = report_.cycle_rank == 0
+                          ? "valid: closed, manifold, genus 0 per tree, no self-intersection, outward"
+                          : "valid: closed, manifold, genus " + std::to_string(report_.validation.euler.genus) +
+                              " (the cycle rank of the graph), no self-intersection, outward";
       if(report_.repair.removed_samples > 0 || report_.repair.merged_nodes > 0)
         report_.message += " (after removing " + std::to_string(report_.repair.removed_samples) +
                            " cross-sections and merging " + std::to_string(report_.repair.merged_nodes) +

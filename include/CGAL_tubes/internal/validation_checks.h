@@ -275,20 +275,41 @@ std::vector<Tube_mesh_validation::Component> count_component_elements(
   return components;
 }
 
-/// V - E + F == 2 for every component (each a sphere: genus 0), from the counts of the report.
-inline void check_euler_characteristic(Tube_mesh_validation& r)
+/*
+  V - E + F == 2 - 2 g for every component, g its genus: the components' genera, as a multiset,
+  are `expected_genera` (one per tree: its cycle rank, 0 for a tree). Components are numbered by
+  the mesh and trees by the graph, so a mesh whose genus moved from one component to another
+  would pass; the total and each count of genera must still agree.
+*/
+inline void check_euler_characteristic(Tube_mesh_validation& r, std::vector<long long> expected_genera)
 {
   r.euler.euler_characteristic = (long long)r.number_of_vertices - (long long)r.number_of_edges +
                                  (long long)r.number_of_faces;
-  bool all_spheres = true;
+  std::sort(expected_genera.begin(), expected_genera.end());
+  r.euler.expected_genera = expected_genera;
+  r.euler.expected_genus = 0;
+  for(long long g : expected_genera) r.euler.expected_genus += g;
+  std::vector<long long> genera;
+  bool closed = true;
+  r.euler.genus = 0;
   for(auto& c : r.components)
   {
     c.euler_characteristic = (long long)c.vertices - (long long)c.edges + (long long)c.faces;
     c.genus = (2 - c.euler_characteristic - (long long)c.border_cycles) / 2;
-    if(c.euler_characteristic != 2) all_spheres = false;
+    closed = closed && c.border_cycles == 0 && c.euler_characteristic % 2 == 0;
+    genera.push_back(c.genus);
+    r.euler.genus += c.genus;
   }
+  std::sort(genera.begin(), genera.end());
   r.euler.evaluated = true;
-  r.euler.passed = all_spheres && r.euler.euler_characteristic == 2 * (long long)r.components.size();
+  r.euler.passed = closed && genera == expected_genera &&
+                   r.euler.euler_characteristic == r.expected_euler_characteristic();
+}
+
+/// Every component a sphere (genus 0), however many there are: a forest's expectation.
+inline void check_euler_characteristic(Tube_mesh_validation& r)
+{
+  check_euler_characteristic(r, std::vector<long long>(r.components.size(), 0));
 }
 
 /// The output triangulation the geometric checks judge, with its polygon of each triangle.
@@ -489,7 +510,8 @@ void check_orientation(const Checked_triangulation<Point>& tri, const Face_compo
 template <typename PolygonMesh, typename Deviation, typename VPM, typename GT>
 Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t expected_components,
                                            const Deviation& deviation, const VPM& vpm, const GT& gt,
-                                           const Output_self_intersections* known = nullptr)
+                                           const Output_self_intersections* known = nullptr,
+                                           const std::vector<long long>& expected_genera = {})
 {
   using Point = typename boost::property_traits<VPM>::value_type;
   Tube_mesh_validation r;
@@ -504,7 +526,9 @@ Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t ex
   check_vertex_degree(pm, ids.vid, degree, r.vertex_degree);
   const Face_components<PolygonMesh> comps = check_components(pm, ids.fid, degree, r.connected_components);
   r.components = count_component_elements(pm, comps, border_cycle_starts);
-  check_euler_characteristic(r);
+  // Without genera given, every component is a sphere (a forest).
+  if(expected_genera.empty()) check_euler_characteristic(r);
+  else check_euler_characteristic(r, expected_genera);
 
   // The triangulation without new vertices: self-intersection, orientation and degeneracy live there.
   Checked_triangulation<Point> tri;
