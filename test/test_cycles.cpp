@@ -24,12 +24,10 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
-#include <map>
 #include <numeric>
 #include <random>
 #include <string>
@@ -328,31 +326,77 @@ TEST_CASE("the command line meshes a cyclic CSV pair and reports its genus", "[c
   CHECK(json.find("\"expected_genus\": 1") != std::string::npos);
 }
 
-TEST_CASE("the cyclic vessel networks of the shared data", "[cycles][data]")
+TEST_CASE("every reader that carries cycles feeds the cyclic path", "[cycles][readers]")
 {
-  struct Case { std::string file, edges; };
-  const Case c = GENERATE(Case{"vessels/microvesselchaste_tapmeier_network.vtp", ""},
-                          Case{"vessels/vesselvio_vesselgraph_vertices.csv", "vessels/vesselvio_vesselgraph_edges.csv"});
-  if(!std::filesystem::exists(shared(c.file)))
+  // One square loop with a tail at a corner, in each format that can hold a cycle: genus 1.
+  test_utilities::Temp_dir dir("cycle_readers");
+  const std::vector<std::string> files{
+    dir.write("loop.vtk", "# vtk DataFile Version 3.0\nloop\nASCII\nDATASET POLYDATA\nPOINTS 5 float\n"
+                          "0 0 0\n10 0 0\n10 10 0\n0 10 0\n-8 -8 0\nLINES 2 9\n5 0 1 2 3 0\n2 0 4\n"
+                          "POINT_DATA 5\nSCALARS Radius float 1\nLOOKUP_TABLE default\n1\n1\n1\n1\n1\n"),
+    dir.write("loop.vtp", "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">"
+                          "<PolyData><Piece NumberOfPoints=\"5\" NumberOfLines=\"2\"><PointData Scalars=\"Radius\">"
+                          "<DataArray type=\"Float32\" Name=\"Radius\" format=\"ascii\">1 1 1 1 1</DataArray></PointData>"
+                          "<Points><DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">"
+                          "0 0 0 10 0 0 10 10 0 0 10 0 -8 -8 0</DataArray></Points><Lines>"
+                          "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 0 0 4</DataArray>"
+                          "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">5 7</DataArray></Lines>"
+                          "</Piece></PolyData></VTKFile>\n"),
+    dir.write("loop.vmv", "$PARAM_BEGIN\n$NUM_VERTS 5\n$NUM_STRANDS 2\nNUM_ATTRIB_PER_VERT 4\n$PARAM_END\n"
+                          "$VERT_LIST_BEGIN\n1 0 0 0 1\n2 10 0 0 1\n3 10 10 0 1\n4 0 10 0 1\n5 -8 -8 0 1\n"
+                          "$VERT_LIST_END\n$STRANDS_LIST_BEGIN\n1 1 2 3 4 1\n2 1 5\n$STRANDS_LIST_END\n"),
+    dir.write("loop.gxl", "<gxl><graph id=\"loop\" edgemode=\"directed\">"
+                          "<node id=\"n0\"><attr name=\" position\"><tup><float>0</float><float>0</float><float>0</float></tup></attr></node>"
+                          "<node id=\"n1\"><attr name=\" position\"><tup><float>10</float><float>0</float><float>0</float></tup></attr></node>"
+                          "<node id=\"n2\"><attr name=\" position\"><tup><float>10</float><float>10</float><float>0</float></tup></attr></node>"
+                          "<node id=\"n3\"><attr name=\" position\"><tup><float>0</float><float>10</float><float>0</float></tup></attr></node>"
+                          "<node id=\"n4\"><attr name=\" position\"><tup><float>-8</float><float>-8</float><float>0</float></tup></attr></node>"
+                          "<edge id=\"e0\" from=\"n0\" to=\"n1\"><attr name=\" radius\"><float>1</float></attr></edge>"
+                          "<edge id=\"e1\" from=\"n1\" to=\"n2\"><attr name=\" radius\"><float>1</float></attr></edge>"
+                          "<edge id=\"e2\" from=\"n2\" to=\"n3\"><attr name=\" radius\"><float>1</float></attr></edge>"
+                          "<edge id=\"e3\" from=\"n3\" to=\"n0\"><attr name=\" radius\"><float>1</float></attr></edge>"
+                          "<edge id=\"e4\" from=\"n0\" to=\"n4\"><attr name=\" radius\"><float>1</float></attr></edge>"
+                          "</graph></gxl>\n"),
+    dir.write("loop.node", "5 3 1 0\n1 0 0 0 1\n2 10 0 0 1\n3 10 10 0 1\n4 0 10 0 1\n5 -8 -8 0 1\n")};
+  dir.write("loop.edge", "5 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 5\n");
+  dir.write("loop_vertices.csv", "x,y,z,radius\n0,0,0,1\n10,0,0,1\n10,10,0,1\n0,10,0,1\n-8,-8,0,1\n");
+  dir.write("loop_edges.csv", "source,target\n0,1\n1,2\n2,3\n3,0\n0,4\n");
+  std::vector<std::string> all = files;
+  all.push_back(dir / "loop_vertices.csv");
+  for(const std::string& file : all)
   {
-    WARN(shared(c.file) << " absent: skipped");
+    INFO(file);
+    const auto in = CGAL_tubes::IO::read_centerline<K>(file);
+    Outcome o;
+    o.report = CGAL_tubes::make_tube_mesh(in.graph, o.mesh, o.triangles,
+                                          params::roots(in.roots).number_of_iterations(0).compute_accuracy(false));
+    require_valid_of_genus(o, 1);
+  }
+}
+
+TEST_CASE("the cyclic vessel network of the shared data is meshed or its overlaps named", "[cycles][data]")
+{
+  // microvesselchaste_tapmeier_network (cycle rank 4): three vessels join two nodes whose balls
+  // overlap, so its tubes overlap and it needs the union of overlapping tubes; until then the
+  // overlap must be named, never an internal error or a refusal. (The vesselvio_vesselgraph pair,
+  // cycle rank 53, takes a minute: measured in the manual, not here.)
+  const std::string path = shared("vessels/microvesselchaste_tapmeier_network.vtp");
+  if(!std::filesystem::exists(path))
+  {
+    WARN(path << " absent: skipped");
     return;
   }
-  CGAL_tubes::IO::Read_options ro;
-  if(!c.edges.empty()) ro.edges_file = shared(c.edges);
-  const auto in = CGAL_tubes::IO::read_centerline<K>(shared(c.file), ro);
+  const auto in = CGAL_tubes::IO::read_centerline<K>(path);
   Mesh mesh, triangles;
-  const auto t0 = std::chrono::steady_clock::now();
   const auto r = CGAL_tubes::make_tube_mesh(in.graph, mesh, triangles,
                                             params::roots(in.roots).number_of_iterations(0).compute_accuracy(false));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  INFO(c.file << ": " << to_string(r.status) << " in " << s << " s, cycle rank " << r.cycle_rank << ", genus "
-               << r.validation.euler.genus << "; " << r.message);
-  CHECK(r.cycle_rank > 0);
-  // The network is meshed (no refusal); the verdict stands as CGAL's checks give it.
-  CHECK(r.status != CGAL_tubes::Tube_meshing_status::INVALID_INPUT);
-  if(r.valid()) CHECK(r.validation.euler.genus == (long long)r.cycle_rank);
-  WARN(c.file << ": " << to_string(r.status) << ", " << r.trees << " trees, cycle rank " << r.cycle_rank
-               << ", genus " << r.validation.euler.genus << " (expected " << r.validation.euler.expected_genus << "), "
-               << s << " s");
+  INFO(to_string(r.status) << ": " << r.message);
+  CHECK(r.cycle_rank == 4);
+  if(r.valid())
+  {
+    CHECK(r.validation.euler.genus == (long long)r.cycle_rank);
+    return;
+  }
+  CHECK(r.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
+  CHECK_FALSE(r.crossing_links.empty());
 }

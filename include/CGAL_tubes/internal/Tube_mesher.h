@@ -329,12 +329,18 @@ private:
   static void apply_repair(const Repair_plan& plan, Topology& reference, Topology& built,
                            Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict)
   {
-    for(const auto& d : plan.doomed)
+    for(const auto& entry : plan.doomed)
     {
-      auto& samples = built.links[d.first].samples;
-      for(auto it = d.second.rbegin(); it != d.second.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
-      report.removed_samples += d.second.size();
-      report.links.insert(d.first);
+      std::set<std::size_t> d = entry.second;
+      auto& samples = built.links[entry.first].samples;
+      // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
+      // cycle is never repaired away.
+      if(d.size() >= samples.size() && link_needs_interior_sample(built, entry.first))
+        d.erase(farthest_interior_sample(built, entry.first) + 1);
+      if(d.empty()) continue;
+      for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
+      report.removed_samples += d.size();
+      report.links.insert(entry.first);
     }
     if(plan.contract.empty()) return;
     // Link numbers change: what was said of links so far refers to the old numbering.

@@ -107,6 +107,45 @@ inline bool disks_intersect(Disk a, Disk b, double margin)
 }
 
 /*
+  Whether link `l` closes a cycle on its own between the same two nodes: a self-loop, or one of
+  several links joining the same pair of nodes. Straight from node to node it would be a point
+  or the very tube of its parallel link (beyond the paper, whose inputs are trees): the validity
+  repair never removes its last interior sample.
+*/
+template <typename K>
+bool link_needs_interior_sample(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  if(L.source == L.target) return true;
+  for(std::size_t m : topo.nodes[L.source].links)
+    if(m != l && ((topo.links[m].source == L.source && topo.links[m].target == L.target) ||
+                  (topo.links[m].source == L.target && topo.links[m].target == L.source)))
+      return true;
+  return false;
+}
+
+/// The index of the sample of link `l` farthest from the segment between its nodes (from the
+/// node of a self-loop): the one that gives the link its own course.
+template <typename K>
+std::size_t farthest_interior_sample(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  const Vec3d a = to_array(topo.nodes[L.source].sample.point), b = to_array(topo.nodes[L.target].sample.point);
+  const Vec3d ab = sub3(b, a);
+  const double len2 = dot3(ab, ab);
+  std::size_t best = 0;
+  double best_d = -1;
+  for(std::size_t i = 0; i < L.samples.size(); ++i)
+  {
+    const Vec3d p = to_array(L.samples[i].point);
+    const double t = len2 > 0 ? std::min(1., std::max(0., dot3(sub3(p, a), ab) / len2)) : 0.;
+    const Vec3d q = sub3(p, add3(a, mul3(ab, t)));
+    if(dot3(q, q) > best_d) { best_d = dot3(q, q); best = i; }
+  }
+  return best;
+}
+
+/*
   Whether a node owns an influence sphere (paper 3.1): every node of degree >= 3 (a furcation,
   counting cycle links, a self-loop twice) and a root with at least two links (a soma-like root).
   The public `has_influence_sphere()` answers with this.
@@ -399,11 +438,14 @@ private:
     const Disk end = disk_of(topo.nodes[T].sample);
     Disk last = disk_of(topo.nodes[S].sample);
     std::vector<typename Topo::Sample> kept;
-    for(const auto& s : L.samples)
+    std::vector<char> near_node(L.samples.size(), 0);
+    for(std::size_t i = 0; i < L.samples.size(); ++i)
     {
+      const auto& s = L.samples[i];
       if((sphere_s && meets_sphere(s, S)) || (sphere_t && meets_sphere(s, T)))
       {
         ++report.removed_near_nodes;
+        near_node[i] = 1;
         continue;
       }
       const Disk d = disk_of(s);
@@ -417,6 +459,15 @@ private:
       }
       kept.push_back(s);
       last = d;
+    }
+    // A self-loop keeps one sample, or it would be a link from its node to itself without a
+    // course. (That all its samples went means the loop is small against its radii: its tube
+    // overlaps itself, which stage 1 then reports, as it does for a parallel link left straight.)
+    if(kept.empty() && !L.samples.empty() && S == T)
+    {
+      const std::size_t i = farthest_interior_sample(topo, l);
+      kept.push_back(L.samples[i]);
+      --(near_node[i] ? report.removed_near_nodes : report.removed_in_branches);
     }
     L.samples = std::move(kept);
   }

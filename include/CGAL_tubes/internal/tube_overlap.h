@@ -150,8 +150,16 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
         const Vec3d P = x.at(g.s), Q = y.at(g.t);
         const Vec3d M = mul3(add3(P, Q), 0.5);
         const double limit = 2 * (x.radius(g.s) + y.radius(g.t));
-        for(std::size_t k = i + 1; k <= j; ++k)
-          if(norm3(sub3(sa[k].p0, M)) > limit) return true;
+        auto leaves = [&](std::size_t from, std::size_t to) {
+          for(std::size_t k = from; k <= to; ++k)
+            if(norm3(sub3(sa[k].p0, M)) > limit) return true;
+          return false;
+        };
+        // A self-loop closes at its node: its first and last segments are neighbours the other
+        // way round, and only a fold that leaves on both ways is an overlap.
+        const bool loop = t.links[a].source == t.links[a].target;
+        if(leaves(i + 1, j) && (!loop || (j + 1 < sa.size() && leaves(j + 1, sa.size() - 1)) || leaves(0, i)))
+          return true;
         continue;
       }
       for(const auto& px : outside(x))
