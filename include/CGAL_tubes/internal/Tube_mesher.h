@@ -240,8 +240,11 @@ private:
   {
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
-    Validity_repair_report report;
+    Validity_repair_report report, last_report;
     std::map<std::pair<long, long>, bool> verdict;
+    // The topologies before the last round's changes: where those made stage 1 fail (links
+    // leaving a merged junction side by side), the repair stops at the last one that built.
+    std::optional<std::pair<Topology, Topology>> last_built;
     for(std::size_t round = 0; round < parameters.repair_rounds; ++round)
     {
       Check_mesh mesh;
@@ -249,7 +252,17 @@ private:
       auto origins = mesh.template add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
       ++report.rounds;
       if(!build_initial_tube_mesh(built, mesh, p, get_property_map(CGAL::vertex_point, mesh), labels, origins).ok())
+      {
+        if(last_built)
+        {
+          reference = std::move(last_built->first);
+          built = std::move(last_built->second);
+          const std::size_t rounds = report.rounds;
+          report = last_report;
+          report.rounds = rounds;
+        }
         return report;
+      }
       // The shape-only triangulation (the output's is chosen after the repair), kept: the
       // cross-sections to remove are found from its triangles' vertices.
       Check_mesh tri;
@@ -269,6 +282,8 @@ private:
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan = plan_repair(built, tri, pairs, c, label_of, origin_of, report);
       if(plan.empty()) return report;
+      last_built.emplace(reference, built);
+      last_report = report;
       apply_repair(plan, reference, built, report, verdict);
     }
     return report;
@@ -286,7 +301,7 @@ private:
     // whose cap runs into the junction): the junctions become one, the stub goes.
     auto bare_link = [&](std::size_t l) {
       const auto& L = built.links[l];
-      return L.samples.empty() && !L.closes_cycle && branching(L.source) &&
+      return L.samples.empty() && !contraction_makes_parallel_links(built, l) && branching(L.source) &&
              (branching(L.target) || built.nodes[L.target].links.size() == 1);
     };
     report.unexplained_pairs = 0;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -124,6 +125,31 @@ bool link_needs_interior_sample(const Centerline_topology<K>& topo, std::size_t 
   return false;
 }
 
+/*
+  Whether contracting link `l` (its target merged into its source) would leave two links between
+  the same two nodes: another link joins them already, or they have a neighbour in common (a
+  triangle of the graph, whose two other links would become parallel). On a tree neither happens;
+  on a graph with cycles such links would leave the merged junction side by side.
+*/
+template <typename K>
+bool contraction_makes_parallel_links(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  auto neighbours = [&](std::size_t n, std::size_t skip) {
+    std::vector<std::size_t> out;
+    for(std::size_t m : topo.nodes[n].links)
+      if(m != l) out.push_back(topo.links[m].source == n ? topo.links[m].target : topo.links[m].source);
+    out.erase(std::remove(out.begin(), out.end(), skip), out.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  if(link_needs_interior_sample(topo, l)) return true;
+  const std::vector<std::size_t> a = neighbours(L.source, L.target), b = neighbours(L.target, L.source);
+  std::vector<std::size_t> common;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  return !common.empty();
+}
+
 /// The index of the sample of link `l` farthest from the segment between its nodes (from the
 /// node of a self-loop): the one that gives the link its own course.
 template <typename K>
@@ -185,7 +211,7 @@ public:
 
   // Validity repair (internal/validity_repair.h): the target node of each link is merged into its
   // source, the link dropped and the target's other links re-attached, as for close furcations
-  // (a leaf target simply disappears with its link).
+  // (a leaf target simply disappears with its link). Links of cycles too: the cycle rank stays.
   // Deterministic, so two topologies of the same structure get the same new numbering.
   std::size_t merge_link_targets(const std::vector<std::size_t>& ls)
   {
@@ -196,9 +222,11 @@ public:
     std::size_t merged = 0;
     for(std::size_t l : ls)
     {
-      if(l >= topo.links.size() || !link_alive[l] || topo.links[l].closes_cycle) continue;
+      if(l >= topo.links.size() || !link_alive[l]) continue;
       const std::size_t P = topo.links[l].source, T = topo.links[l].target;
-      if(P == T || !node_alive[P] || !node_alive[T] || has_cycle_link(T)) continue;
+      // Contracting a link keeps the cycle rank (one node and one link fewer); it is refused
+      // where it would leave a self-loop or parallel links at the merged junction.
+      if(P == T || !node_alive[P] || !node_alive[T] || contraction_makes_parallel_links(topo, l)) continue;
       reattach_links(T, P, l);
       drop_link_and_end(P, l, T);
       ++merged;
@@ -242,7 +270,9 @@ private:
     {
       if(m == l) continue;
       auto& M = topo.links[m];
-      if(M.source == T) M.source = P; else M.target = P;
+      // Both ends of a self-loop at T move.
+      if(M.source == T) M.source = P;
+      if(M.target == T) M.target = P;
       topo.nodes[P].links.push_back(m);
     }
   }
