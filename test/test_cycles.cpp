@@ -7,7 +7,9 @@
 #include "test_utilities.h"
 
 #include <CGAL_tubes/Centerline_graph.h>
+#include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
 #include <CGAL_tubes/validation.h>
@@ -289,6 +291,51 @@ TEST_CASE("random cyclic graphs (a spanning tree of a jittered grid plus random 
   const auto in = grid(3, seed, 0.35);
   INFO("cycle rank " << in.second);
   require_valid_of_genus(mesh_of(in.first), in.second);
+}
+
+TEST_CASE("the repair's contraction keeps the cycle rank and never makes parallel links", "[cycles][thinning]")
+{
+  // A polygon of n junctions (each with a tail), tube radius 1, sides 8: contract one side.
+  auto polygon = [](int n) {
+    Cyclic_graph c;
+    std::vector<std::size_t> corner;
+    for(int i = 0; i < n; ++i)
+    {
+      const double t = 2 * pi * i / n, R = 8 / (2 * std::sin(pi / n));
+      corner.push_back(c.node({R * std::cos(t), R * std::sin(t), 0}, 1));
+      c.edge(corner.back(), c.node({(R + 6) * std::cos(t), (R + 6) * std::sin(t), 0}, 1));
+    }
+    for(int i = 0; i < n; ++i) c.edge(corner[i], corner[(i + 1) % n]);
+    return std::make_pair(c.g, corner);
+  };
+  auto contract_side = [](const Graph& g, std::size_t a, std::size_t b) {
+    auto t = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g), CGAL_tubes::centerline_radius_map(g));
+    std::size_t side = t.links.size();
+    for(std::size_t l = 0; l < t.links.size(); ++l)
+    {
+      const std::size_t u = t.nodes[t.links[l].source].sample.vertex, v = t.nodes[t.links[l].target].sample.vertex;
+      if((u == a && v == b) || (u == b && v == a)) side = l;
+    }
+    REQUIRE(side < t.links.size());
+    const std::size_t nodes = t.nodes.size(), rank = t.cycle_rank();
+    CGAL_tubes::Thinning_report ignored;
+    const CGAL_tubes::Thinning_parameters unused;
+    const std::size_t merged = CGAL_tubes::internal::Centerline_thinner<K>(t, unused, ignored).merge_link_targets({side});
+    CHECK(t.cycle_rank() == rank);
+    CHECK(t.nodes.size() == nodes - merged);
+    return merged;
+  };
+  {
+    const auto square = polygon(4);
+    INFO("square");
+    CHECK(contract_side(square.first, square.second[0], square.second[1]) == 1);
+  }
+  {
+    // In a triangle the other two sides would become parallel tubes: refused.
+    const auto triangle = polygon(3);
+    INFO("triangle");
+    CHECK(contract_side(triangle.first, triangle.second[0], triangle.second[1]) == 0);
+  }
 }
 
 TEST_CASE("the validation expects the genera it is given", "[cycles][validation]")
