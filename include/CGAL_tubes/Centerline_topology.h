@@ -32,7 +32,8 @@ namespace CGAL_tubes {
   - A link is the chain of samples between two nodes; `samples` holds the intermediate ones only,
     ordered from `source` to `target`. In a tree, `source` is the node nearer the root.
   - A tree is a connected component; a component with cycles keeps every link, and the links that
-    close a cycle are marked `closes_cycle` (their meshing is a separate feature).
+    close a cycle are marked `closes_cycle` (outside the breadth-first spanning tree; it is meshed
+    as one surface of genus `cycle_rank`, the marks only decide which end of a link is its source).
   Every sample carries a unit cross-section normal: the input's where given, else the smoothed
   centerline tangent, oriented from the root outwards.
 */
