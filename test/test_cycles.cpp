@@ -114,6 +114,20 @@ Graph ring(double R, double r)
   return c.g;
 }
 
+/// Two circles of radius R in perpendicular planes through one node: two self-loops at a node of
+/// degree 4, genus 2.
+Graph figure_eight(double R, double r)
+{
+  Cyclic_graph c;
+  const std::size_t node = c.node({0, 0, 0}, r);
+  for(int plane = 0; plane < 2; ++plane)
+    c.curve(node, node, [&](double t) {
+      const double x = R - R * std::cos(2 * pi * t), y = R * std::sin(2 * pi * t);
+      return plane == 0 ? P3{x, y, 0} : P3{-x, 0, y};
+    });
+  return c.g;
+}
+
 /// Two rails joined by k + 1 rungs (k cells: genus k); the rails stick out beyond the end rungs,
 /// so that every rung end is a three-way junction.
 std::pair<Graph, long long> ladder(int k)
@@ -254,6 +268,11 @@ TEST_CASE("a ring is one closed simplex mesh of genus 1", "[cycles]")
 {
   const Outcome o = mesh_of(ring(8, 1));
   require_valid_of_genus(o, 1);
+}
+
+TEST_CASE("two self-loops at one node (a figure eight in two planes) have genus 2", "[cycles]")
+{
+  require_valid_of_genus(mesh_of(figure_eight(5, 1)), 2);
 }
 
 TEST_CASE("a ladder of k cells has genus k", "[cycles]")
