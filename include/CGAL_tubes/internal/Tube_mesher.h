@@ -80,7 +80,6 @@ public:
   {
     start_ = clock::now();
     describe_input();
-    if(report_.cycle_rank > 0) return refuse_cycles();
     thin();
     if(!build(mesh, face_labels)) return finish();
     choose_output_triangulation(mesh);
@@ -109,24 +108,6 @@ private:
     report_.links = input_.links.size();
     report_.samples = input_.number_of_samples();
     report_.cycle_rank = input_.cycle_rank();
-  }
-
-  Tube_meshing_report refuse_cycles()
-  {
-    std::ostringstream os;
-    for(std::size_t l = 0; l < input_.links.size(); ++l)
-      if(input_.links[l].closes_cycle)
-      {
-        os << "the centerline graph has " << report_.cycle_rank << " independent cycle"
-           << (report_.cycle_rank > 1 ? "s" : "") << "; one closes at the link between samples "
-           << input_.nodes[input_.links[l].source].sample.vertex << " and "
-           << input_.nodes[input_.links[l].target].sample.vertex
-           << " (graph vertex indices); meshing graphs with cycles is not supported yet";
-        break;
-      }
-    report_.status = Tube_meshing_status::INVALID_INPUT;
-    report_.message = os.str();
-    return report_;
   }
 
   // ---- stage 0 (paper 3.1) ----------------------------------------------------------------
@@ -259,8 +240,11 @@ private:
   {
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
-    Validity_repair_report report;
+    Validity_repair_report report, last_report;
     std::map<std::pair<long, long>, bool> verdict;
+    // The topologies before the last round's changes: where those made stage 1 fail (links
+    // leaving a merged junction side by side), the repair stops at the last one that built.
+    std::optional<std::pair<Topology, Topology>> last_built;
     for(std::size_t round = 0; round < parameters.repair_rounds; ++round)
     {
       Check_mesh mesh;
@@ -268,7 +252,17 @@ private:
       auto origins = mesh.template add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
       ++report.rounds;
       if(!build_initial_tube_mesh(built, mesh, p, get_property_map(CGAL::vertex_point, mesh), labels, origins).ok())
+      {
+        if(last_built)
+        {
+          reference = std::move(last_built->first);
+          built = std::move(last_built->second);
+          const std::size_t rounds = report.rounds;
+          report = last_report;
+          report.rounds = rounds;
+        }
         return report;
+      }
       // The shape-only triangulation (the output's is chosen after the repair), kept: the
       // cross-sections to remove are found from its triangles' vertices.
       Check_mesh tri;
@@ -288,6 +282,8 @@ private:
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan = plan_repair(built, tri, pairs, c, label_of, origin_of, report);
       if(plan.empty()) return report;
+      last_built.emplace(reference, built);
+      last_report = report;
       apply_repair(plan, reference, built, report, verdict);
     }
     return report;
@@ -305,7 +301,7 @@ private:
     // whose cap runs into the junction): the junctions become one, the stub goes.
     auto bare_link = [&](std::size_t l) {
       const auto& L = built.links[l];
-      return L.samples.empty() && !L.closes_cycle && branching(L.source) &&
+      return L.samples.empty() && !contraction_makes_parallel_links(built, l) && branching(L.source) &&
              (branching(L.target) || built.nodes[L.target].links.size() == 1);
     };
     report.unexplained_pairs = 0;
@@ -348,12 +344,18 @@ private:
   static void apply_repair(const Repair_plan& plan, Topology& reference, Topology& built,
                            Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict)
   {
-    for(const auto& d : plan.doomed)
+    for(const auto& entry : plan.doomed)
     {
-      auto& samples = built.links[d.first].samples;
-      for(auto it = d.second.rbegin(); it != d.second.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
-      report.removed_samples += d.second.size();
-      report.links.insert(d.first);
+      std::set<std::size_t> d = entry.second;
+      auto& samples = built.links[entry.first].samples;
+      // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
+      // cycle is never repaired away.
+      if(d.size() >= samples.size() && link_needs_interior_sample(built, entry.first))
+        d.erase(farthest_interior_sample(built, entry.first) + 1);
+      if(d.empty()) continue;
+      for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
+      report.removed_samples += d.size();
+      report.links.insert(entry.first);
     }
     if(plan.contract.empty()) return;
     // Link numbers change: what was said of links so far refers to the old numbering.
@@ -480,7 +482,16 @@ private:
   {
     using GT = typename CGAL::GetGeomTraits<PolygonMesh>::type;
     return run_validation_checks(mesh, input_.trees.size(), deviation, get_const_property_map(CGAL::vertex_point, mesh),
-                                 GT(), known);
+                                 GT(), known, expected_genera());
+  }
+
+  /// One closed surface per tree of the input, of its cycle rank as genus (a forest: all spheres):
+  /// thinning and repair must not change the topology, and the output is judged against the input's.
+  std::vector<long long> expected_genera() const
+  {
+    std::vector<long long> genera;
+    for(const auto& tree : input_.trees) genera.push_back((long long)tree.cycle_rank);
+    return genera;
   }
 
   /// The output's self-intersections for the validation, unless their search failed (the
@@ -536,7 +547,10 @@ private:
     if(report_.validation.valid())
     {
       report_.status = Tube_meshing_status::SUCCESS;
-      report_.message = "valid: closed, manifold, genus 0 per tree, no self-intersection, outward";
+      report_.message = report_.cycle_rank == 0
+                          ? "valid: closed, manifold, genus 0 per tree, no self-intersection, outward"
+                          : "valid: closed, manifold, genus " + std::to_string(report_.validation.euler.genus) +
+                              " (the cycle rank of the graph), no self-intersection, outward";
       if(report_.repair.removed_samples > 0 || report_.repair.merged_nodes > 0)
         report_.message += " (after removing " + std::to_string(report_.repair.removed_samples) +
                            " cross-sections and merging " + std::to_string(report_.repair.merged_nodes) +

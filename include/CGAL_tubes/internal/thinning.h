@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -107,6 +108,70 @@ inline bool disks_intersect(Disk a, Disk b, double margin)
 }
 
 /*
+  Whether link `l` closes a cycle on its own between the same two nodes: a self-loop, or one of
+  several links joining the same pair of nodes. Straight from node to node it would be a point
+  or the very tube of its parallel link (beyond the paper, whose inputs are trees): the validity
+  repair never removes its last interior sample.
+*/
+template <typename K>
+bool link_needs_interior_sample(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  if(L.source == L.target) return true;
+  for(std::size_t m : topo.nodes[L.source].links)
+    if(m != l && ((topo.links[m].source == L.source && topo.links[m].target == L.target) ||
+                  (topo.links[m].source == L.target && topo.links[m].target == L.source)))
+      return true;
+  return false;
+}
+
+/*
+  Whether contracting link `l` (its target merged into its source) would leave two links between
+  the same two nodes: another link joins them already, or they have a neighbour in common (a
+  triangle of the graph, whose two other links would become parallel). On a tree neither happens;
+  on a graph with cycles such links would leave the merged junction side by side.
+*/
+template <typename K>
+bool contraction_makes_parallel_links(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  auto neighbours = [&](std::size_t n, std::size_t skip) {
+    std::vector<std::size_t> out;
+    for(std::size_t m : topo.nodes[n].links)
+      if(m != l) out.push_back(topo.links[m].source == n ? topo.links[m].target : topo.links[m].source);
+    out.erase(std::remove(out.begin(), out.end(), skip), out.end());
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  if(link_needs_interior_sample(topo, l)) return true;
+  const std::vector<std::size_t> a = neighbours(L.source, L.target), b = neighbours(L.target, L.source);
+  std::vector<std::size_t> common;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  return !common.empty();
+}
+
+/// The index of the sample of link `l` farthest from the segment between its nodes (from the
+/// node of a self-loop): the one that gives the link its own course.
+template <typename K>
+std::size_t farthest_interior_sample(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  const Vec3d a = to_array(topo.nodes[L.source].sample.point), b = to_array(topo.nodes[L.target].sample.point);
+  const Vec3d ab = sub3(b, a);
+  const double len2 = dot3(ab, ab);
+  std::size_t best = 0;
+  double best_d = -1;
+  for(std::size_t i = 0; i < L.samples.size(); ++i)
+  {
+    const Vec3d p = to_array(L.samples[i].point);
+    const double t = len2 > 0 ? std::min(1., std::max(0., dot3(sub3(p, a), ab) / len2)) : 0.;
+    const Vec3d q = sub3(p, add3(a, mul3(ab, t)));
+    if(dot3(q, q) > best_d) { best_d = dot3(q, q); best = i; }
+  }
+  return best;
+}
+
+/*
   Whether a node owns an influence sphere (paper 3.1): every node of degree >= 3 (a furcation,
   counting cycle links, a self-loop twice) and a root with at least two links (a soma-like root).
   The public `has_influence_sphere()` answers with this.
@@ -146,7 +211,7 @@ public:
 
   // Validity repair (internal/validity_repair.h): the target node of each link is merged into its
   // source, the link dropped and the target's other links re-attached, as for close furcations
-  // (a leaf target simply disappears with its link).
+  // (a leaf target simply disappears with its link). Links of cycles too: the cycle rank stays.
   // Deterministic, so two topologies of the same structure get the same new numbering.
   std::size_t merge_link_targets(const std::vector<std::size_t>& ls)
   {
@@ -157,9 +222,11 @@ public:
     std::size_t merged = 0;
     for(std::size_t l : ls)
     {
-      if(l >= topo.links.size() || !link_alive[l] || topo.links[l].closes_cycle) continue;
+      if(l >= topo.links.size() || !link_alive[l]) continue;
       const std::size_t P = topo.links[l].source, T = topo.links[l].target;
-      if(P == T || !node_alive[P] || !node_alive[T] || has_cycle_link(T)) continue;
+      // Contracting a link keeps the cycle rank (one node and one link fewer); it is refused
+      // where it would leave a self-loop or parallel links at the merged junction.
+      if(P == T || !node_alive[P] || !node_alive[T] || contraction_makes_parallel_links(topo, l)) continue;
       reattach_links(T, P, l);
       drop_link_and_end(P, l, T);
       ++merged;
@@ -203,7 +270,9 @@ private:
     {
       if(m == l) continue;
       auto& M = topo.links[m];
-      if(M.source == T) M.source = P; else M.target = P;
+      // Both ends of a self-loop at T move.
+      if(M.source == T) M.source = P;
+      if(M.target == T) M.target = P;
       topo.nodes[P].links.push_back(m);
     }
   }
@@ -399,11 +468,14 @@ private:
     const Disk end = disk_of(topo.nodes[T].sample);
     Disk last = disk_of(topo.nodes[S].sample);
     std::vector<typename Topo::Sample> kept;
-    for(const auto& s : L.samples)
+    std::vector<char> near_node(L.samples.size(), 0);
+    for(std::size_t i = 0; i < L.samples.size(); ++i)
     {
+      const auto& s = L.samples[i];
       if((sphere_s && meets_sphere(s, S)) || (sphere_t && meets_sphere(s, T)))
       {
         ++report.removed_near_nodes;
+        near_node[i] = 1;
         continue;
       }
       const Disk d = disk_of(s);
@@ -417,6 +489,15 @@ private:
       }
       kept.push_back(s);
       last = d;
+    }
+    // A self-loop keeps one sample, or it would be a link from its node to itself without a
+    // course. (That all its samples went means the loop is small against its radii: its tube
+    // overlaps itself, which stage 1 then reports, as it does for a parallel link left straight.)
+    if(kept.empty() && !L.samples.empty() && S == T)
+    {
+      const std::size_t i = farthest_interior_sample(topo, l);
+      kept.push_back(L.samples[i]);
+      --(near_node[i] ? report.removed_near_nodes : report.removed_in_branches);
     }
     L.samples = std::move(kept);
   }
