@@ -264,6 +264,91 @@ TEST_CASE("SWC: a soma that branches and several somata", "[read_SWC][soma]")
   CHECK(in.roots == std::vector<std::size_t>{a, b});
 }
 
+namespace {
+// An all-type-1 neuron (TREES layout): a three-point soma of radius 8 at the origin and four
+// branches of 25 samples (radius 1, 3 apart, the first 13 from the centre) along +-x and +-z, the
+// +x one with a 10-sample side branch: 113 samples, all type 1.
+std::string all_type1_neuron()
+{
+  std::ostringstream os;
+  os << "1 1 0 0 0 8 -1\n2 1 0 8 0 8 1\n3 1 0 -8 0 8 1\n";
+  long id = 4;
+  const int dirs[4][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 0, -1}};
+  for(const auto& d : dirs)
+  {
+    long p = 1;
+    for(int k = 0; k < 25; ++k)
+    {
+      const double r = 13 + 3 * k;
+      os << id << " 1 " << d[0] * r << " " << 0.3 * k << " " << d[2] * r << " 1 " << p << "\n";
+      p = id++;
+      if(k == 12 && d[0] == 1)
+      {
+        long q = p;
+        for(int j = 0; j < 10; ++j, q = id++) os << id << " 1 " << r + 0.5 * j << " " << 3 * (j + 1) << " 0 0.8 " << q << "\n";
+      }
+    }
+  }
+  return os.str();
+}
+
+// Links of a forest: every maximal path between vertices of degree != 2.
+template <typename G>
+std::size_t number_of_links(const G& g)
+{
+  std::size_t sum = 0;
+  for(std::size_t v = 0; v < num_vertices(g); ++v)
+    if(out_degree(v, g) != 2) sum += out_degree(v, g);
+  return sum / 2;
+}
+} // namespace
+
+TEST_CASE("SWC: an all-type-1 neuron keeps its branches; only the compact soma collapses", "[read_SWC][soma]")
+{
+  const auto in = swc(all_type1_neuron());
+  const auto& g = in.graph;
+  REQUIRE(num_vertices(g) == 113 - 2);  // the three soma samples are one node
+  CHECK(num_edges(g) == 110);
+  CHECK(number_of_links(g) == 6);       // 4 branches, the +x one split by its side branch, the side branch
+  const std::size_t s = vertex_with_id(g, 1);
+  CHECK(g[s].point == Epick::Point_3(0, 0, 0));
+  CHECK(g[s].radius == 8);
+  CHECK(out_degree(s, g) == 4);
+  CHECK(in.roots == std::vector<std::size_t>{s});
+  CHECK(g[vertex_with_id(g, 4)].type == 1);  // a neurite sample keeps its type
+  CHECK(in.warnings.empty());
+  REQUIRE(in.notes.size() == 2);
+  CHECK_THAT(in.notes[0], Catch::Contains("113 connected type-1 samples from sample 1") &&
+                            Catch::Contains("3 of them") && Catch::Contains("the other 110 are neurite samples"));
+  CHECK_THAT(in.notes[1], Catch::Contains("3 type-1 samples collapsed into one node of radius 8") &&
+                            Catch::Contains("the farthest lay 8 from its centre"));
+  // With type 3 the same cell is an ordinary neuron: the same graph.
+  std::string typed = all_type1_neuron();
+  std::istringstream lines(typed);
+  std::ostringstream retyped;
+  for(std::string line; std::getline(lines, line);)
+  {
+    std::istringstream ls(line);
+    long long id;
+    std::string type, rest;
+    ls >> id >> type;
+    std::getline(ls, rest);
+    retyped << id << " " << (id <= 3 ? "1" : "3") << rest << "\n";
+  }
+  const auto ref = swc(retyped.str());
+  CHECK(num_vertices(ref.graph) == num_vertices(g));
+  CHECK(number_of_links(ref.graph) == 6);
+}
+
+TEST_CASE("SWC: every soma collapse is noted with its extent", "[read_SWC][soma]")
+{
+  const auto in = swc("1 1 0 0 0 40 -1\n2 1 1 0 0 40 1\n3 1 2 0 0 40 2\n4 1 3 0 0 40 3\n5 2 0 0 -50 5 1\n");
+  REQUIRE(in.notes.size() == 1);
+  CHECK_THAT(in.notes[0], Catch::Contains("soma of sample 1: 4 type-1 samples collapsed into one node of radius 40") &&
+                            Catch::Contains("the farthest lay 1.5 from its centre"));
+  CHECK(swc("1 1 0 0 0 3 -1\n2 3 0 0 4 1 1\n").notes.empty());
+}
+
 TEST_CASE("SWC: type filter", "[read_SWC][filter]")
 {
   // 1 soma; 2,3 axon; 4,5 basal; 6 apical hanging from basal 5; 20 a separate soma.

@@ -669,6 +669,100 @@ TEST_CASE("a path running along an earlier one with another sampling is snapped 
   CHECK(stats(raw.graph).vertices == 11 + 14);
 }
 
+// Issue 14, failure 2: merging points closer than the tolerance must never invent a cycle. The
+// cells share point indices (one connected tree, as an airway VTU); proximity alone must not
+// join two of its points, only an edge shorter than the tolerance may be contracted.
+TEST_CASE("a tree given by shared indices stays a tree whatever the merge tolerance", "[vtk][layout][topology]")
+{
+  SECTION("two branches passing within the tolerance of each other")
+  {
+    // Root 0 at the origin; branch A along +x then up, branch B along +y then across, B's
+    // point 8 lying 1e-4 from A's point 3 (tolerance 1e-3): two-point cells sharing indices.
+    Polydata pd;
+    pd.point_type = "Float64";
+    pd.points = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0},
+                 {0, 1, 0}, {0, 2, 0}, {1, 1.5, 0}, {2 - 1e-4, 1, 0}, {3, 1, 0}};
+    pd.lines = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {0, 5}, {5, 6}, {6, 7}, {7, 8}, {8, 9}};
+    pd.arrays = {{"Radius", 1, std::vector<double>(pd.points.size(), 0.05)}};
+    Read_options o;
+    o.merge_tolerance = 1e-3;
+    const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(temp().write("pass.vtu", vtu(pd, std::vector<int>(9, 3), Encoding{})), o);
+    const Stats s = stats(in.graph);
+    CHECK(s.vertices == 10);
+    CHECK(s.cycle_rank == 0);
+    CHECK(s.components == 1);
+    CHECK(s.ends == 3);
+  }
+  SECTION("chains of edges far shorter than the tolerance, at a junction and along a branch")
+  {
+    // A Y: stem 0-1-2, then a chain of three edges of 1e-5 (2-3-4-5) at the junction, children
+    // 5-6-7 and 5-8-9; a second chain 6-10-11 of 1e-5 inside a child (then 11-12). Tolerance 1e-3.
+    Polydata pd;
+    pd.point_type = "Float64";
+    pd.points = {{-2, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {1e-5, 0, 0}, {2e-5, 0, 0}, {2e-5, 1e-5, 0},
+                 {1, 1, 0}, {2, 2, 0}, {1, -1, 0}, {2, -2, 0}, {1, 1 + 1e-5, 0}, {1 + 1e-5, 1 + 1e-5, 0}, {1, 3, 0}};
+    pd.lines = {{0, 1, 2}, {2, 3, 4, 5}, {5, 6, 7}, {5, 8, 9}, {6, 10, 11, 12}};
+    pd.arrays = {{"Radius", 1, std::vector<double>(pd.points.size(), 0.1)}};
+    Read_options o;
+    o.merge_tolerance = 1e-3;
+    const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(temp().write("short.vtp", vtp(pd, Encoding{})), o);
+    INFO(join(in.warnings));
+    const Stats s = stats(in.graph);
+    CHECK(s.cycle_rank == 0);
+    CHECK(s.vertices == 13 - 5);  // the five short edges contracted
+    CHECK(s.ends == 4);           // 0, 7, 9, 12
+    CHECK(s.branching == 2);      // the junction and 6
+    CHECK(any_warning(in.warnings, "5 zero-length segments"));
+  }
+}
+
+TEST_CASE("a 12 000-point random tree with many very short edges stays a tree", "[vtk][layout][topology]")
+{
+  // As the airway tree of issue 14: two-point cells sharing indices; a quarter of the inner
+  // points 0.3 to 1.5 tolerances from their parent in a random direction, so that chains of them
+  // fold back within the tolerance of points they are not joined to (and meet at junctions).
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const std::size_t n = 12000;
+  const double tolerance = 1e-3;
+  std::vector<std::size_t> parent(n, 0);
+  std::vector<int> children(n, 0);
+  for(std::size_t i = 1; i < n; ++i)
+  {
+    parent[i] = i <= 2 ? 0 : std::uniform_int_distribution<std::size_t>(i > 200 ? i - 200 : 1, i - 1)(rng);
+    ++children[parent[i]];
+  }
+  Polydata pd;
+  pd.point_type = "Float64";
+  pd.points.resize(n);
+  std::size_t short_edges = 0;
+  for(std::size_t i = 1; i < n; ++i)
+  {
+    const auto& q = pd.points[parent[i]];
+    const bool short_edge = i > 2 && children[i] > 0 && u(rng) < -0.5;
+    std::array<double, 3> d{u(rng), u(rng), u(rng)};
+    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + 1e-12;
+    const double step = short_edge ? tolerance * (0.9 + 0.6 * u(rng)) : 1.0;
+    short_edges += short_edge;
+    pd.points[i] = {q[0] + step * d[0] / len, q[1] + step * d[1] / len, q[2] + step * d[2] / len};
+    pd.lines.push_back({parent[i], i});
+  }
+  std::size_t leaves = 0;
+  for(std::size_t i = 1; i < n; ++i) leaves += children[i] == 0;
+  pd.arrays = {{"Radius", 1, std::vector<double>(n, 0.1)}};
+  Read_options o;
+  o.merge_tolerance = tolerance;
+  const auto in = CGAL_tubes::IO::read_VTK_centerlines<Epick>(
+    temp().write("random_tree.vtu", vtu(pd, std::vector<int>(n - 1, 3), Encoding{})), o);
+  const Stats s = stats(in.graph);
+  CHECK(short_edges > 1500);
+  CHECK(s.cycle_rank == 0);
+  CHECK(s.components == 1);
+  CHECK(s.vertices < n);
+  CHECK(s.vertices >= n - short_edges);
+  CHECK(s.ends == leaves);
+}
+
 TEST_CASE("radius array choice", "[vtk][radius]")
 {
   Polydata pd = vmtk_y();

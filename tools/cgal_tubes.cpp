@@ -233,6 +233,7 @@ int info(const Arguments& a)
             << "cycles:      " << t.cycle_rank() << (t.cycle_rank() ? " (the graph is not a tree)" : "") << "\n";
   std::cout << "problems:    " << (in.warnings.empty() ? "none" : std::to_string(in.warnings.size())) << "\n";
   for(const auto& w : in.warnings) std::cout << "  warning: " << w << "\n";
+  for(const auto& w : in.notes) std::cout << "note:        " << w << "\n";
   return 0;
 }
 
@@ -244,6 +245,7 @@ int mesh(const Arguments& a)
   const auto in = CGAL_tubes::IO::read_centerline<K>(a.input, a.read);
   const double read_ms = ms(start);
   if(!a.quiet) for(const auto& w : in.warnings) std::cerr << a.input << ": warning: " << w << "\n";
+  if(!a.quiet) for(const auto& w : in.notes) std::cerr << a.input << ": note: " << w << "\n";
   const auto& g = in.graph;
   Mesh simplex, triangles;
   auto labels = simplex.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;

@@ -74,8 +74,9 @@ auto centerline_normal_map(const Centerline_graph<Kernel>& g)
 }
 
 /*!
-  \brief What a reader returns: the graph, the roots the format designates, and the warnings
-  (zero radii replaced, repairs) that the caller should show to the user.
+  \brief What a reader returns: the graph, the roots the format designates, the warnings
+  (zero radii replaced, repairs) that the caller should show to the user, and the notes (what the
+  reader condensed without a defect of the file, e.g. an SWC soma collapsed into one node).
 */
 template <typename Kernel>
 struct Centerline_input
@@ -85,6 +86,7 @@ struct Centerline_input
   /// At most one per connected component is used; components without one get a chosen root.
   std::vector<std::size_t> roots;
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;
   std::string source;  ///< file name
   std::string format;  ///< "swc", "vtp", "vtu", "vtk", "vmv", "gxl", "csv"
 };

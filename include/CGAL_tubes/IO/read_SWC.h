@@ -9,6 +9,8 @@
 #include <CGAL_tubes/IO/internal/centerline_repairs.h>
 #include <CGAL_tubes/IO/internal/text_tokens.h>
 
+#include <CGAL/number_utils.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -252,22 +254,128 @@ inline std::vector<std::size_t> swc_parent_indices(const std::vector<SWC_record>
   return parent;
 }
 
-/// The soma groups: type-1 samples joined by parent links, as a union-find forest over records.
+inline double swc_distance(const SWC_record& a, const SWC_record& b)
+{
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+}
+
+/// Whether a group of connected type-1 samples (`m`, more than one) is one soma as a whole: see
+/// read_SWC() for the rule.
+inline bool swc_group_is_compact(const std::vector<SWC_record>& s, const std::vector<std::size_t>& m,
+                                 double& extent, double& max_r)
+{
+  SWC_record c{0, 0, 0, 0, 0, 0, 0, 0};
+  max_r = 0;
+  for(std::size_t i : m) { c.x += s[i].x; c.y += s[i].y; c.z += s[i].z; max_r = std::max(max_r, s[i].r); }
+  c.x /= double(m.size()); c.y /= double(m.size()); c.z /= double(m.size());
+  extent = 0;
+  double mean = 0;
+  for(std::size_t i : m) { extent = std::max(extent, swc_distance(s[i], c)); mean += swc_distance(s[i], c); }
+  mean /= double(m.size());
+  // Three samples or fewer: a point, two-point (arbor) or three-point (NeuroMorpho) soma, a frustum.
+  if(m.size() <= 3 || extent <= 3 * max_r) return true;  // a cluster, or a stack of cylinders
+  // A contour: the samples trace the soma's outline, all about as far from its centre.
+  for(std::size_t i : m)
+    if(swc_distance(s[i], c) < 0.5 * mean || swc_distance(s[i], c) > 1.5 * mean) return false;
+  return true;
+}
+
+/*
+  The soma part of a group that is not compact (a whole cell written with type 1, as the TREES
+  toolbox does): the samples connected to `top` through samples within 1.5 R of it, R the largest
+  radius among them. R only grows from `top`'s radius, so the search stops; a sample farther out
+  is beyond the soma sphere enlarged by half: a neurite sample.
+*/
+inline std::vector<std::size_t> swc_soma_core(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
+                                              const std::vector<std::vector<std::size_t>>& type1_children,
+                                              std::size_t top)
+{
+  double R = s[top].r;
+  std::vector<std::size_t> core;
+  std::vector<char> seen(s.size(), 0);  // @speed O(n) per non-compact group: there is one per cell
+  for(;;)
+  {
+    for(std::size_t i : core) seen[i] = 0;
+    core.assign(1, top);
+    seen[top] = 1;
+    for(std::size_t k = 0; k < core.size(); ++k)
+    {
+      std::vector<std::size_t> next = type1_children[core[k]];
+      if(parent[core[k]] != swc_none && s[parent[core[k]]].type == 1) next.push_back(parent[core[k]]);
+      for(std::size_t w : next)
+        if(!seen[w] && swc_distance(s[w], s[top]) <= 1.5 * R) { seen[w] = 1; core.push_back(w); }
+    }
+    double grown = R;
+    for(std::size_t i : core) grown = std::max(grown, s[i].r);
+    if(!(grown > R)) break;
+    R = grown;
+  }
+  std::sort(core.begin(), core.end());
+  return core;
+}
+
+/// Which type-1 samples are soma samples (see read_SWC()); notes each group split into a soma
+/// and type-1 neurite samples.
+inline std::vector<char> swc_soma_samples(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
+                                          std::vector<std::string>& notes)
+{
+  const std::size_t n = s.size();
+  std::vector<std::size_t> rep(n);
+  std::iota(rep.begin(), rep.end(), std::size_t(0));
+  std::vector<std::vector<std::size_t>> type1_children(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(s[i].type == 1 && parent[i] != swc_none && s[parent[i]].type == 1)
+    {
+      rep[swc_find(rep, i)] = swc_find(rep, parent[i]);
+      type1_children[parent[i]].push_back(i);
+    }
+  std::vector<std::vector<std::size_t>> members(n);
+  for(std::size_t i = 0; i < n; ++i)
+    if(s[i].type == 1) members[swc_find(rep, i)].push_back(i);
+  std::vector<char> soma(n, 0);
+  for(std::size_t g = 0; g < n; ++g)
+  {
+    const std::vector<std::size_t>& m = members[g];
+    if(m.empty()) continue;
+    double extent = 0, max_r = 0;
+    if(m.size() == 1 || swc_group_is_compact(s, m, extent, max_r))
+    {
+      for(std::size_t i : m) soma[i] = 1;
+      continue;
+    }
+    std::size_t top = m.front();
+    for(std::size_t i : m)
+      if(parent[i] == swc_none || s[parent[i]].type != 1) { top = i; break; }
+    const std::vector<std::size_t> core = swc_soma_core(s, parent, type1_children, top);
+    for(std::size_t i : core) soma[i] = 1;
+    std::ostringstream os;
+    os << m.size() << " connected type-1 samples from sample " << s[top].id << " (line " << s[top].line
+       << ") spread over " << extent << ", more than 3 x their largest radius " << max_r
+       << " and not a contour: " << core.size() << " of them (within 1.5 x the soma radius of sample "
+       << s[top].id << ") form the soma, the other " << m.size() - core.size() << " are neurite samples";
+    notes.push_back(os.str());
+  }
+  return soma;
+}
+
+/// The soma groups: soma samples joined by parent links, as a union-find forest over records.
 class SWC_soma_groups
 {
 public:
-  SWC_soma_groups(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent) : s_(s), rep_(s.size())
+  SWC_soma_groups(const std::vector<char>& soma, const std::vector<std::size_t>& parent) : soma_(soma), rep_(soma.size())
   {
     std::iota(rep_.begin(), rep_.end(), std::size_t(0));
-    for(std::size_t i = 0; i < s.size(); ++i)
-      if(s[i].type == 1 && parent[i] != swc_none && s[parent[i]].type == 1)
+    for(std::size_t i = 0; i < soma.size(); ++i)
+      if(soma[i] && parent[i] != swc_none && soma[parent[i]])
         rep_[swc_find(rep_, i)] = swc_find(rep_, parent[i]);
   }
+  /// Whether record `i` is a soma sample.
+  bool is_soma(std::size_t i) const { return soma_[i] != 0; }
   /// The group of a soma sample (a record index); swc_none for other samples.
-  std::size_t operator()(std::size_t i) { return s_[i].type == 1 ? swc_find(rep_, i) : swc_none; }
+  std::size_t operator()(std::size_t i) { return soma_[i] ? swc_find(rep_, i) : swc_none; }
 
 private:
-  const std::vector<SWC_record>& s_;
+  const std::vector<char>& soma_;
   std::vector<std::size_t> rep_;
 };
 
@@ -284,10 +392,10 @@ inline std::vector<char> swc_kept_samples(const std::vector<SWC_record>& s, cons
   };
   std::vector<char> soma_needed(n, 0);
   for(std::size_t i = 0; i < n; ++i)
-    if(s[i].type != 1 && listed(s[i].type) && parent[i] != swc_none && s[parent[i]].type == 1)
+    if(!group.is_soma(i) && listed(s[i].type) && parent[i] != swc_none && group.is_soma(parent[i]))
       soma_needed[group(parent[i])] = 1;
   for(std::size_t i = 0; i < n; ++i)
-    keep[i] = s[i].type == 1 ? char(listed(1) || soma_needed[group(i)]) : char(listed(s[i].type));
+    keep[i] = group.is_soma(i) ? char(listed(1) || soma_needed[group(i)]) : char(listed(s[i].type));
   if(std::find(keep.begin(), keep.end(), char(1)) == keep.end())
   {
     std::ostringstream os;
@@ -306,27 +414,45 @@ struct SWC_vertices
   std::vector<char> is_soma;
 };
 
-/// Adds the vertices in file order; a soma group gets one vertex, at its first sample.
+/// The note of a soma collapsed into one node: how many samples, over what extent.
+template <typename K>
+std::string swc_soma_note(const std::vector<SWC_record>& s, const std::vector<std::size_t>& m,
+                          const Centerline_sample<K>& node)
+{
+  const SWC_record c{0, 0, 0, CGAL::to_double(node.point.x()), CGAL::to_double(node.point.y()),
+                     CGAL::to_double(node.point.z()), 0, 0};
+  double extent = 0;
+  for(std::size_t i : m) extent = std::max(extent, swc_distance(s[i], c));
+  std::ostringstream os;
+  os << "soma of sample " << node.id << ": " << m.size() << " type-1 samples collapsed into one node of radius "
+     << CGAL::to_double(node.radius) << " (the farthest lay " << extent << " from its centre)";
+  return os.str();
+}
+
+/// Adds the vertices in file order; a soma group gets one vertex, at its first sample, and a note.
 template <typename K>
 SWC_vertices swc_add_vertices(const std::vector<SWC_record>& s, const std::vector<std::size_t>& parent,
-                              SWC_soma_groups& group, const std::vector<char>& keep, Centerline_graph<K>& g)
+                              SWC_soma_groups& group, const std::vector<char>& keep, Centerline_graph<K>& g,
+                              std::vector<std::string>& notes)
 {
   const std::size_t n = s.size();
   SWC_vertices out;
   out.of_record.assign(n, swc_none);
   std::vector<std::vector<std::size_t>> members(n);
   for(std::size_t i = 0; i < n; ++i)
-    if(keep[i] && s[i].type == 1) members[group(i)].push_back(i);
+    if(keep[i] && group.is_soma(i)) members[group(i)].push_back(i);
   for(std::size_t i = 0; i < n; ++i)
   {
     if(!keep[i] || out.of_record[i] != swc_none) continue;
-    if(s[i].type == 1)
+    if(group.is_soma(i))
     {
       const auto& m = members[group(i)];
       std::size_t top = m.front();
       for(std::size_t k : m)
-        if(parent[k] == swc_none || s[parent[k]].type != 1) { top = k; break; }
-      const std::size_t v = add_vertex(swc_soma_sample<K>(s, m, top, parent), g);
+        if(parent[k] == swc_none || !group.is_soma(parent[k])) { top = k; break; }
+      const Centerline_sample<K> node = swc_soma_sample<K>(s, m, top, parent);
+      if(m.size() > 1) notes.push_back(swc_soma_note<K>(s, m, node));
+      const std::size_t v = add_vertex(node, g);
       for(std::size_t k : m) out.of_record[k] = v;
       out.is_soma.push_back(1);
     }
@@ -389,7 +515,16 @@ std::vector<std::size_t> swc_add_edges_and_roots(const std::vector<std::size_t>&
   (usually -1) marks a root; there may be several. Columns after the seventh (for example the
   extra columns of Vaa3D's eSWC) are ignored, with one warning giving the count and first line.
 
-  Soma (type 1): every set of type-1 samples connected by parent links becomes ONE node:
+  Soma (type 1): every soma, a set of type-1 samples connected by parent links, becomes ONE node.
+  Such a group is a soma as a whole when it is compact: it has at most three samples, or its
+  extent (the largest distance of a sample from the group's centroid) is at most 3 times its
+  largest sample radius (a cluster, a stack of cylinders), or it is a contour (every sample at
+  0.5 to 1.5 times the mean distance from the centroid). Otherwise the file writes neurites with
+  type 1 too (the TREES toolbox, some tracing tools): the soma is then the samples connected to
+  the group's top sample (the one whose parent is not of type 1) through samples within 1.5 R
+  of it, with R the largest radius among them (grown from the top sample's radius until it no
+  longer changes), and the other type-1 samples are ordinary (neurite) samples of type 1; a
+  note says how many samples went where. A soma node is made as follows:
   - a single sample keeps its position and radius;
   - NeuroMorpho's three-point soma (a centre with two type-1 children at distance r on opposite
     sides, 5% tolerance) becomes the centre with radius r;
@@ -402,7 +537,9 @@ std::vector<std::size_t> swc_add_edges_and_roots(const std::vector<std::size_t>&
       two-point soma, TREES' branching soma): the radius is the largest sample radius, the
       largest cross-section, so the node's sphere is never wider than the soma was.
   Every child of a soma sample hangs from that node, and the node is the root of its tree (in
-  `roots`; a component keeps one root, a soma node before a parent -1 sample).
+  `roots`; a component keeps one root, a soma node before a parent -1 sample). Each soma of more
+  than one sample adds a note (`notes`) with the number of samples collapsed and the largest
+  distance of one of them from the node's centre.
 
   Type filter (`options.swc_types` non-empty): only samples of those types are kept. A soma is
   kept when type 1 is listed or when a kept sample hangs directly from one of its samples. A kept
@@ -429,9 +566,11 @@ Centerline_input<K> read_SWC(std::istream& in, const std::string& file_name, con
     internal::swc_read_records(in, file_name, options, index_of, result.warnings);
   const std::vector<std::size_t> parent = internal::swc_parent_indices(s, index_of, file_name);
   internal::swc_check_acyclic(s, parent, file_name);
-  internal::SWC_soma_groups group(s, parent);
+  const std::vector<char> soma = internal::swc_soma_samples(s, parent, result.notes);
+  internal::SWC_soma_groups group(soma, parent);
   const std::vector<char> keep = internal::swc_kept_samples(s, parent, group, options, file_name);
-  const internal::SWC_vertices vertices = internal::swc_add_vertices(s, parent, group, keep, result.graph);
+  const internal::SWC_vertices vertices =
+    internal::swc_add_vertices(s, parent, group, keep, result.graph, result.notes);
   result.roots = internal::swc_add_edges_and_roots(parent, keep, vertices, result.graph);
   internal::finish_centerline_input(result, options);
   return result;

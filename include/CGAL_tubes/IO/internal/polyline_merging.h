@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <string>
@@ -33,7 +34,14 @@ namespace IO {
 /*!
   \brief Sets how the VTK readers merge polylines that share or follow each other.
 
-  1. Points closer than `merge_tolerance` are one point (a spatial hash grid, so linear time).
+  1. Points closer than `merge_tolerance` are one point (a spatial hash grid, so linear time),
+     with one exception that keeps the topology the file gives: the cells already join the points
+     they share by index, and within one such connected set two points merge only along a cell
+     edge (the edge is contracted: a tree stays a tree, however short and however many its edges
+     are). Points of different sets merge by proximity alone (separate polylines whose end points
+     or repeated trunks coincide), and so do points at identical coordinates (a point written
+     twice, e.g. to close a loop), so that two branches of one tree passing within the tolerance
+     of each other stay apart.
   2. Polylines are then added in file order. A point of a polyline that is not one of the points
      already placed is *near* the graph built from the earlier polylines when its distance to it is
      below `snap_fraction` times the smaller of its radius and the radius interpolated there.
@@ -41,7 +49,8 @@ namespace IO {
      near ones, runs along the earlier graph: its points are dropped and the polyline is joined to
      the graph where the run begins and ends (splitting the earlier segment at the projection).
      Shorter runs are kept as they are, so that the first samples of a branch leaving its parent
-     at a small angle, or one two-point cell, do not move the junction.
+     at a small angle, or one two-point cell, do not move the junction. A run is never snapped
+     onto a segment of its own connected set (the file already says how they connect).
 
   Why 0.02 and 3: resampling a smooth centerline moves its points off the old chords by about
   s^2 k / 8 (s the spacing, k the curvature), below 0.01 r even for s = r/2 in a bend of radius 5r,
@@ -140,8 +149,49 @@ private:
     return {(long long)std::floor(p[0] / h), (long long)std::floor(p[1] / h), (long long)std::floor(p[2] / h)};
   }
 
+  // The sets of points the cells join by shared indices, and each point's neighbours along them.
+  void index_cell_connectivity()
+  {
+    const std::size_t n = in_.points.size();
+    point_set_.resize(n);
+    std::iota(point_set_.begin(), point_set_.end(), std::size_t(0));
+    point_neighbours_.assign(n, {});
+    auto find_set = [&](std::size_t v) {
+      while(point_set_[v] != v) { point_set_[v] = point_set_[point_set_[v]]; v = point_set_[v]; }
+      return v;
+    };
+    for(const auto& line : in_.lines)
+      for(std::size_t i = 1; i < line.size(); ++i)
+      {
+        if(line[i - 1] == line[i]) continue;
+        point_neighbours_[line[i - 1]].push_back(line[i]);
+        point_neighbours_[line[i]].push_back(line[i - 1]);
+        point_set_[find_set(line[i - 1])] = find_set(line[i]);
+      }
+    for(std::size_t v = 0; v < n; ++v) point_set_[v] = find_set(v);
+  }
+
+  // Whether point `p` may merge into vertex `v` (see Polyline_merge_options, rule 1): along a cell
+  // edge, or when `v` holds no point of `p`'s connected set.
+  bool weldable(std::size_t p, std::size_t v) const
+  {
+    for(std::size_t q : point_neighbours_[p])
+      if(point_vertex_[q] == v) return true;
+    const auto& sets = vertex_sets_[v];
+    return std::find(sets.begin(), sets.end(), point_set_[p]) == sets.end();
+  }
+
+  // Whether vertices `a` and `b` hold points of one connected set of the file.
+  bool same_set(std::size_t a, std::size_t b) const
+  {
+    for(std::size_t s : vertex_sets_[a])
+      if(std::find(vertex_sets_[b].begin(), vertex_sets_[b].end(), s) != vertex_sets_[b].end()) return true;
+    return false;
+  }
+
   void weld()
   {
+    index_cell_connectivity();
     point_vertex_.assign(in_.points.size(), npos);
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
     for(const auto& line : in_.lines)
@@ -170,7 +220,7 @@ private:
               for(std::size_t v : it->second)
               {
                 const double d = dist2(q, vertices[v].p);
-                if(d <= t2 && d < best_d) best_d = d, best = v;
+                if(d <= t2 && d < best_d && (d == 0 || weldable(p, v))) best_d = d, best = v;
               }
             }
         if(best == npos)
@@ -180,6 +230,8 @@ private:
         }
         else
           vertices[best].r = std::max(vertices[best].r, in_.radii[p]);  // keep the larger, as merge_coincident_samples
+        auto& sets = vertex_sets_[best];
+        if(std::find(sets.begin(), sets.end(), point_set_[p]) == sets.end()) sets.push_back(point_set_[p]);
         point_vertex_[p] = best;
       }
     for(std::size_t p = 0; p < in_.points.size(); ++p) if(point_vertex_[p] == npos) ++unused_;
@@ -188,6 +240,7 @@ private:
   std::size_t add_vertex_(const Vec3& p, double r, long long point, long long line)
   {
     vertices.push_back({p, r, point, line});
+    vertex_sets_.emplace_back();
     parent.push_back(parent.size());
     component_.push_back(component_.size());
     return vertices.size() - 1;
@@ -277,7 +330,7 @@ private:
     if(!snapping_) return false;
     double t = 0, d = 0;
     const std::size_t e = nearest_segment(vertices[v].p, t, d);
-    if(e == npos) return false;
+    if(e == npos || same_set(v, edges[e][0]) || same_set(v, edges[e][1])) return false;
     const double r = (1 - t) * vertices[edges[e][0]].r + t * vertices[edges[e][1]].r;
     return d < opt_.snap_fraction * std::min(r, vertices[v].r);
   }
@@ -295,6 +348,7 @@ private:
     if(dist2(q, vertices[a].p) <= tol2) return a;
     if(dist2(q, vertices[b].p) <= tol2) return b;
     const std::size_t m = add_vertex_(q, (1 - t) * vertices[a].r + t * vertices[b].r, -1, -1);
+    vertex_sets_[m] = vertex_sets_[a];
     edge_alive[e] = 0;
     edge_keys_.erase(edge_key(a, b));
     if(add_edge_(a, m)) index_edge(edges.size() - 1);
@@ -400,6 +454,9 @@ private:
   const Vtk_polylines& in_;
   Polyline_merge_options opt_;
   std::vector<std::size_t> point_vertex_;
+  std::vector<std::size_t> point_set_;                       ///< per point: its connected set in the file
+  std::vector<std::vector<std::size_t>> point_neighbours_;   ///< per point: its neighbours along the cells
+  std::vector<std::vector<std::size_t>> vertex_sets_;        ///< per vertex: the sets of its points
   std::vector<std::size_t> component_;
   std::unordered_set<std::uint64_t> edge_keys_;
   Grid<std::size_t> segment_grid_;
