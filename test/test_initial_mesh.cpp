@@ -6,6 +6,7 @@
 
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/IO/read_SWC.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/initial_tube_mesh.h>
@@ -814,4 +815,89 @@ TEST_CASE("one round-cone builder, one point conversion, a robust kernel by trai
       ++k;
     }
   CHECK(k == cones.size());
+}
+
+// ------------------------------------------------------------------------------------------------
+// Issue 14: inputs the readers accept, as a new user has them.
+namespace {
+struct Swc_run
+{
+  Pipeline_run run;
+  std::size_t links = 0;
+};
+
+Swc_run run_swc(const std::string& text)
+{
+  std::istringstream in(text);
+  const auto input = CGAL_tubes::IO::read_SWC<Epick>(in, "mem.swc");
+  const auto topo = CGAL_tubes::make_centerline_topology(input.graph, CGAL_tubes::centerline_point_map(input.graph),
+                                                         CGAL_tubes::centerline_radius_map(input.graph), input.roots);
+  Swc_run r;
+  r.links = topo.links.size();
+  r.run.trees = topo.trees.size();
+  Mesh triangles;
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = false;
+  p.refinement.iterations = 0;
+  r.run.report = CGAL_tubes::make_tube_mesh(topo, r.run.mesh, triangles, p);
+  return r;
+}
+} // namespace
+
+// Failure 3: the caps of a junction whose children leave a few degrees apart, with zero radii
+// and zero-length segments clustered there and radii of 1 beside 5, overlapped until a ring of
+// radius 0 gave coinciding directions: "junction directions not in convex position". Reduced
+// from random files of that shape (the first one: the NeuroM-like case, 17 samples).
+TEST_CASE("junctions of clustered zero radii and zero-length segments are built", "[initial_mesh][junction][issue14]")
+{
+  const std::vector<std::string> inputs = {
+    "1 1 0 0 0 5 -1\n5 3 12 0 0 1 1\n9 3 18 -0.2 -0.2 1 5\n10 3 18 -0.2 -0.2 5 9\n11 3 18.5 -0.2 -0.2 0 10\n"
+    "16 3 21 -0.3 -0.3 0.2 11\n20 3 25 -0.2 -0.4 0 16\n27 3 25 -0.2 -0.2 0 16\n42 3 18.5 -0.2 -0.3 0 9\n"
+    "43 3 19 -0.3 -0.3 0 42\n75 3 18.4 -0.2 -0.2 5 9\n87 3 12.5 0 0 0 5\n112 3 18.5 -0 0.4 5 87\n"
+    "117 3 14.5 0 0 5 87\n126 3 12.5 0 -0 0 5\n140 3 15 0.2 -0.1 5 126\n162 3 37 0.3 -0.3 5 126\n",
+    // Two children at 3 degrees, radii 0.01, beside one of radius 5; zero radii at the junction.
+    "1 1 0 0 0 5 -1\n2 3 6 0 0 2 1\n3 3 12 0 0 2 2\n4 3 20 0 0 2 3\n5 3 20 0 0 0 4\n6 3 24 0 0 0 5\n"
+    "7 3 28 0 0 0.01 6\n8 3 32 0 0 0.01 7\n9 3 20 0 0 0 4\n10 3 23.995 0.209 0 0 9\n11 3 27.989 0.419 0 0.01 10\n"
+    "12 3 31.984 0.628 0 0.01 11\n13 3 20 0 0 0 4\n14 3 23.064 -2.571 0 0 13\n15 3 26.128 -5.142 0 5 14\n"
+    "16 3 29.193 -7.713 0 5 15\n",
+    // A zero-radius soma; 0.15 from it a junction of six children within 6 degrees; zero radii, 0.01 beside 5.
+    "1 1 0 0 0 0 -1\n11 3 0.149791 0.004245 0.004881 0 1\n25 3 8.420441 0.386473 1.152118 0 11\n"
+    "50 3 6.422659 -0.102107 0.558410 1 11\n90 3 14.352937 0.746326 1.421228 5 11\n"
+    "93 3 10.483492 0.718312 0.929762 0 11\n94 3 10.582620 0.729183 0.937201 1 93\n"
+    "96 3 12.372930 0.799158 1.115168 5 11\n98 3 10.394238 0.708991 0.922601 0 11\n"
+    "99 3 10.404114 0.710541 0.922879 0 98\n104 3 0.050000 0.000000 0.000000 5 1\n"
+    "142 3 20.041418 0.512489 0.920461 0.01 104\n144 3 27.985619 1.034485 1.706075 0 142\n"};
+  for(std::size_t k = 0; k < inputs.size(); ++k)
+  {
+    const Swc_run r = run_swc(inputs[k]);
+    const auto& report = r.run.report;
+    INFO("input " << k << ": " << CGAL_tubes::to_string(report.status) << " (" << report.message << ")");
+    REQUIRE(report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED);
+    if(report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES)
+      CHECK_FALSE(report.crossing_links.empty());  // the input's tubes overlap: the pair is named
+    else
+      check_valid_run("input " + std::to_string(k), r.run);
+  }
+  CHECK(run_swc(inputs[0]).run.report.initial_mesh.shrunk_caps > 0);
+}
+
+// Failure 1 through stage 1: an all-type-1 neuron meshes with every branch.
+TEST_CASE("an all-type-1 neuron meshes with every branch", "[initial_mesh][soma][issue14]")
+{
+  std::ostringstream os;
+  os << "1 1 0 0 0 8 -1\n2 1 0 8 0 8 1\n3 1 0 -8 0 8 1\n";
+  long id = 4;
+  for(int d = 0; d < 3; ++d)
+  {
+    long p = 1;
+    for(int k = 0; k < 12; ++k, p = id++)
+    {
+      const double r = 13 + 4 * k, a = 2 * pi * d / 3;
+      os << id << " 1 " << r * std::cos(a) << " " << r * std::sin(a) << " " << 0.5 * k << " 1 " << p << "\n";
+    }
+  }
+  const Swc_run r = run_swc(os.str());
+  CHECK(r.links == 3);
+  CHECK(r.run.report.links == 3);
+  check_valid_run("all type 1", r.run);
 }

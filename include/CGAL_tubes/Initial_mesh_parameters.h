@@ -67,6 +67,9 @@ struct Initial_mesh_report
   std::size_t junctions = 0;       ///< junction polyhedra (furcations, somata, isolated samples)
   std::size_t caps = 0;            ///< rounded end caps
   std::size_t shrunk_caps = 0;     ///< junction caps narrowed because links leave too close together
+  /// Junction caps whose circle of directions was rebuilt because it was degenerate: a ring too
+  /// small, or too close to the node, to give distinct directions in ring order.
+  std::size_t rebuilt_caps = 0;
   std::size_t crease_vertices = 0; ///< junction vertices placed on a crease (`snap_to_creases`)
   std::size_t max_furcation_order = 0;
   std::string error;               ///< empty on success
@@ -83,6 +86,7 @@ struct Initial_mesh_report
     w.member("junctions", junctions);
     w.member("caps", caps);
     w.member("shrunk_caps", shrunk_caps);
+    w.member("rebuilt_caps", rebuilt_caps);
     w.member("crease_vertices", crease_vertices);
     w.member("max_furcation_order", max_furcation_order);
     w.member("error", error);

@@ -296,6 +296,24 @@ private:
           ++report.shrunk_caps;
         }
       }
+    // A cap too narrow for its ring's directions to be told apart (a ring of almost no radius
+    // seen from the node): widen it to 1e-4 rad, at most 0.45 of its separation from each other
+    // cap, narrowing that one if needed so that the pair stays within 0.9 of their separation.
+    auto separation = [&](std::size_t i, std::size_t j) {
+      return std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
+    };
+    for(std::size_t i = 0; i < caps.size(); ++i)
+    {
+      if(caps[i].angle >= 1e-4) continue;
+      double wide = 1e-4;
+      for(std::size_t j = 0; j < caps.size(); ++j)
+        if(j != i) wide = std::min(wide, 0.45 * separation(i, j));
+      if(caps[i].angle >= wide) continue;
+      caps[i].angle = wide;
+      ++report.rebuilt_caps;
+      for(std::size_t j = 0; j < caps.size(); ++j)
+        if(j != i) caps[j].angle = std::min(caps[j].angle, 0.9 * separation(i, j) - wide);
+    }
   }
 
   // The node sphere closes the pieces; then the index of each group's first piece.
@@ -339,7 +357,7 @@ private:
     std::vector<std::size_t> padding;
     std::vector<std::array<std::size_t, 3>> tris;
     std::vector<Vec3d> dirs;
-    build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs);
+    report.rebuilt_caps += build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs);
     primal_.label.resize(primal_.pos.size(), Tube_face_label{-1, int(n), Tube_face_kind::JUNCTION});
     primal_.junctions.push_back(shape);
     Tube_vertex_origin o;

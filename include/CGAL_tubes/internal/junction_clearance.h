@@ -177,9 +177,14 @@ private:
   }
 
   // Two caps closer than their angular radii allow (with the clearance): the larger moves out,
-  // else the smaller, else both narrow.
+  // else the smaller, else both narrow, down to `min_shrink` of their radius. Narrowing does not
+  // separate every pair: a ring around the node centre (a link whose first segment is shorter than
+  // the ring is wide) keeps a cap of 90 degrees however narrow, and narrowing it without end
+  // would leave a ring of radius 0 and a cap whose directions coincide. Past the floor the
+  // builder narrows the caps on the sphere of directions only (separate_junction_caps).
   bool separate_caps(std::vector<End>& ends, const std::vector<Cap_geometry>& caps, Initial_mesh_report& report) const
   {
+    constexpr double min_shrink = 0.1;
     for(std::size_t i = 0; i < ends.size(); ++i)
       for(std::size_t j = i + 1; j < ends.size(); ++j)
       {
@@ -188,12 +193,13 @@ private:
         const std::size_t big = caps[i].angle >= caps[j].angle ? i : j, small = big == i ? j : i;
         if(can_advance(ends[big])) advance(ends[big]);
         else if(can_advance(ends[small])) advance(ends[small]);
-        else
+        else if(ends[i].shrink > min_shrink || ends[j].shrink > min_shrink)
         {
-          ends[i].shrink *= 0.9;
-          ends[j].shrink *= 0.9;
+          ends[i].shrink = std::max(min_shrink, 0.9 * ends[i].shrink);
+          ends[j].shrink = std::max(min_shrink, 0.9 * ends[j].shrink);
           ++report.shrunk_caps;
         }
+        else continue;
         return true;
       }
     return false;

@@ -92,23 +92,59 @@ struct Junction_padding
   }
 };
 
-// Cap ring directions are placed on their cap's circle at the angle their 3D point has around the
-// cap axis, so the ring order is kept.
-inline void add_cap_ring_directions(Junction_directions& dirs, const Vec3d& centre, const std::vector<Junction_cap>& caps)
+// The angle of each ring point around its cap's axis. A ring that stands (almost) around the node
+// centre, or is tiny, can give angles out of ring order or equal ones: then the ring's points are
+// spread evenly around the circle in ring order, from the first one's angle, turning the way the
+// ring turns (returns true: the cap's circle was rebuilt).
+inline bool cap_ring_angles(const Vec3d& centre, const Junction_cap& cap, const Vec3d& e1, const Vec3d& e2,
+                            std::vector<double>& t)
 {
+  const std::size_t m = cap.loop.size();
+  t.resize(m);
+  for(std::size_t j = 0; j < m; ++j)
+  {
+    const Vec3d v = sub3(cap.ring[j], centre);
+    t[j] = std::atan2(dot3(v, e2), dot3(v, e1));
+  }
+  double turn = 0;
+  bool ordered = m >= 3;
+  std::vector<double> step(m);
+  for(std::size_t j = 0; j < m; ++j)
+  {
+    double d = t[(j + 1) % m] - t[j];
+    while(d > pi_d) d -= 2 * pi_d;
+    while(d <= -pi_d) d += 2 * pi_d;
+    step[j] = d;
+    turn += d;
+  }
+  const double sense = turn < 0 ? -1. : 1.;
+  for(std::size_t j = 0; j < m && ordered; ++j) ordered = sense * step[j] > 1e-9;
+  ordered = ordered && std::abs(std::abs(turn) - 2 * pi_d) < 1e-6;
+  if(ordered) return false;
+  for(std::size_t j = 1; j < m; ++j) t[j] = t[0] + sense * 2 * pi_d * double(j) / double(m);
+  return true;
+}
+
+// Cap ring directions are placed on their cap's circle at the angle their 3D point has around the
+// cap axis, so the ring order is kept. Returns how many caps' circles had to be rebuilt.
+inline std::size_t add_cap_ring_directions(Junction_directions& dirs, const Vec3d& centre,
+                                           const std::vector<Junction_cap>& caps, bool even = false)
+{
+  std::size_t rebuilt = 0;
+  std::vector<double> t;
   for(std::size_t c = 0; c < caps.size(); ++c)
   {
     const Junction_cap& cap = caps[c];
     const Vec3d e1 = any_orthogonal(cap.axis), e2 = cross3(cap.axis, e1);
+    if(cap_ring_angles(centre, cap, e1, e2, t)) ++rebuilt;
+    else if(even)
+      for(std::size_t j = 1; j < t.size(); ++j) t[j] = t[0] + 2 * pi_d * double(j) / double(t.size());
+    const double ca = std::cos(cap.angle), sa = std::sin(cap.angle);
     for(std::size_t j = 0; j < cap.loop.size(); ++j)
-    {
-      const Vec3d v = sub3(cap.ring[j], centre);
-      const double t = std::atan2(dot3(v, e2), dot3(v, e1));
-      const double ca = std::cos(cap.angle), sa = std::sin(cap.angle);
-      dirs.add(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t)), mul3(e2, sa * std::sin(t)))), cap.loop[j],
-               int(c));
-    }
+      dirs.add(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t[j])), mul3(e2, sa * std::sin(t[j])))),
+               cap.loop[j], int(c));
   }
+  return rebuilt;
 }
 
 /*
@@ -176,7 +212,7 @@ inline void add_padding_directions(Junction_directions& dirs, const Junction_pad
   its smallest index and sorted: convex_hull_3 lists faces in an address-dependent order, and
   this makes the output (and every coordinate) the same on every run. The hull needs exact
   predicates (each cap ring is coplanar by construction): it runs on `Robust_kernel<Kernel>`, the
-  user's kernel when it has them (robust_kernel.h). Throws when a direction is not a hull vertex.
+  user's kernel when it has them (robust_kernel.h). Empty when a direction is not a hull vertex.
 */
 template <typename Kernel>
 std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec3d>& dir)
@@ -191,8 +227,7 @@ std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec
   }
   CGAL::Surface_mesh<P> hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
-  if(num_vertices(hull) != pts.size())
-    throw std::runtime_error("junction directions not in convex position (caps overlap)");
+  if(num_vertices(hull) != pts.size()) return {};
   std::vector<std::size_t> hull_to_input(num_vertices(hull));
   for(auto v : vertices(hull)) hull_to_input[std::size_t(v)] = index_of.at(to_array(hull.point(v)));
   std::vector<std::array<std::size_t, 3>> hull_tris;
@@ -213,27 +248,50 @@ std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec
   padding directions elsewhere, without the triangles inside the caps. Padding directions are
   appended to `pos` (at `centre + radius * direction`) as new primal vertices, their ids returned
   in `padding`. Triangles go to `tris` with, for each, the unit direction of its centre in `dirs`.
-  Throws std::runtime_error when a cap ring does not come out as a hole boundary (overlapping caps).
+  Returns how many caps' circles of directions were rebuilt (see cap_ring_angles). When a
+  direction is still not a hull vertex (caps so close that collar or padding directions fall
+  between them), the junction is built again without collars, the caps halved on the sphere of
+  directions and their rings spread evenly: fewer, well separated directions, in convex position
+  (the placement, by rays onto the real pieces, keeps the geometry). Throws std::runtime_error
+  only if that fails too.
 */
 template <typename Kernel>
-void build_junction(const Vec3d& centre, double radius, double spacing, const std::vector<Junction_cap>& caps,
-                    std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
-                    std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
+std::size_t build_junction(const Vec3d& centre, double radius, double spacing, const std::vector<Junction_cap>& caps,
+                           std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
+                           std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
 {
-  Junction_directions d;
-  const Junction_padding pad{centre, radius, pos, padding};
-  add_cap_ring_directions(d, centre, caps);
-  const std::vector<double> outer = add_graded_collars(d, pad, caps, spacing);
-  add_padding_directions(d, pad, caps, outer, spacing);
-  if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
-  for(const auto& t : hull_of_directions<Kernel>(d.dir))
+  const std::size_t first_padding = padding.size(), first_pos = pos.size();
+  for(int attempt = 0; attempt < 2; ++attempt)
   {
-    // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
-    if(d.cap_of[t[0]] >= 0 && d.cap_of[t[0]] == d.cap_of[t[1]] && d.cap_of[t[0]] == d.cap_of[t[2]]) continue;
-    tris.push_back({d.id[t[0]], d.id[t[1]], d.id[t[2]]});
-    const Vec3d sum = add3(add3(d.dir[t[0]], d.dir[t[1]]), d.dir[t[2]]);
-    dirs.push_back(mul3(sum, 1. / norm3(sum)));
+    Junction_directions d;
+    const Junction_padding pad{centre, radius, pos, padding};
+    std::vector<Junction_cap> narrowed = caps;
+    if(attempt == 1)
+      for(Junction_cap& c : narrowed) c.angle *= 0.5;
+    const std::size_t rebuilt = add_cap_ring_directions(d, centre, narrowed, attempt == 1);
+    std::vector<double> outer(caps.size());
+    if(attempt == 0) outer = add_graded_collars(d, pad, narrowed, spacing);
+    else for(std::size_t c = 0; c < caps.size(); ++c) outer[c] = narrowed[c].angle;
+    add_padding_directions(d, pad, narrowed, outer, spacing);
+    if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
+    const std::vector<std::array<std::size_t, 3>> hull = hull_of_directions<Kernel>(d.dir);
+    if(hull.empty())
+    {
+      pos.resize(first_pos);  // drop this attempt's padding vertices
+      padding.resize(first_padding);
+      continue;
+    }
+    for(const auto& t : hull)
+    {
+      // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
+      if(d.cap_of[t[0]] >= 0 && d.cap_of[t[0]] == d.cap_of[t[1]] && d.cap_of[t[0]] == d.cap_of[t[2]]) continue;
+      tris.push_back({d.id[t[0]], d.id[t[1]], d.id[t[2]]});
+      const Vec3d sum = add3(add3(d.dir[t[0]], d.dir[t[1]]), d.dir[t[2]]);
+      dirs.push_back(mul3(sum, 1. / norm3(sum)));
+    }
+    return attempt == 0 ? rebuilt : caps.size();
   }
+  throw std::runtime_error("junction directions not in convex position (caps overlap)");
 }
 
 } // namespace internal
