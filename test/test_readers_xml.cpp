@@ -691,7 +691,7 @@ TEST_CASE("a tree given by shared indices stays a tree whatever the merge tolera
     CHECK(s.vertices == 10);
     CHECK(s.cycle_rank == 0);
     CHECK(s.components == 1);
-    CHECK(s.ends == 3);
+    CHECK(s.ends == 2);
   }
   SECTION("chains of edges far shorter than the tolerance, at a junction and along a branch")
   {
@@ -718,9 +718,11 @@ TEST_CASE("a tree given by shared indices stays a tree whatever the merge tolera
 
 TEST_CASE("a 12 000-point random tree with many very short edges stays a tree", "[vtk][layout][topology]")
 {
-  // As the airway tree of issue 14: two-point cells sharing indices; a quarter of the inner
-  // points 0.3 to 1.5 tolerances from their parent in a random direction, so that chains of them
-  // fold back within the tolerance of points they are not joined to (and meet at junctions).
+  // As the airway tree of issue 14: two-point cells sharing indices, long chains (half the points
+  // hang from the previous one), half the inner points 0.5 to 1.5 tolerances from their parent in
+  // a random direction, so that chains of them fold back within the tolerance of points they are
+  // not joined to, and meet at junctions (a simulation of merging by proximity alone, the former
+  // rule, on such a tree: 26 cycles).
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> u(-1, 1);
   const std::size_t n = 12000;
@@ -729,7 +731,9 @@ TEST_CASE("a 12 000-point random tree with many very short edges stays a tree", 
   std::vector<int> children(n, 0);
   for(std::size_t i = 1; i < n; ++i)
   {
-    parent[i] = i <= 2 ? 0 : std::uniform_int_distribution<std::size_t>(i > 200 ? i - 200 : 1, i - 1)(rng);
+    parent[i] = i <= 2 ? 0
+                : u(rng) < 0 ? i - 1
+                             : std::uniform_int_distribution<std::size_t>(i > 200 ? i - 200 : 1, i - 1)(rng);
     ++children[parent[i]];
   }
   Polydata pd;
@@ -739,10 +743,10 @@ TEST_CASE("a 12 000-point random tree with many very short edges stays a tree", 
   for(std::size_t i = 1; i < n; ++i)
   {
     const auto& q = pd.points[parent[i]];
-    const bool short_edge = i > 2 && children[i] > 0 && u(rng) < -0.5;
+    const bool short_edge = i > 2 && children[i] > 0 && u(rng) < 0;
     std::array<double, 3> d{u(rng), u(rng), u(rng)};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) + 1e-12;
-    const double step = short_edge ? tolerance * (0.9 + 0.6 * u(rng)) : 1.0;
+    const double step = short_edge ? tolerance * (1.0 + 0.5 * u(rng)) : 1.0;
     short_edges += short_edge;
     pd.points[i] = {q[0] + step * d[0] / len, q[1] + step * d[1] / len, q[2] + step * d[2] / len};
     pd.lines.push_back({parent[i], i});

@@ -93,10 +93,10 @@ struct Junction_padding
 };
 
 // The angle of each ring point around its cap's axis. A ring that stands (almost) around the node
-// centre, or is tiny, can give angles out of ring order or equal ones: then the ring's points are
-// spread evenly around the circle in ring order, from the first one's angle, turning the way the
-// ring turns (returns true: the cap's circle was rebuilt).
-inline bool cap_ring_angles(const Vec3d& centre, const Junction_cap& cap, const Vec3d& e1, const Vec3d& e2,
+// centre, or is tiny, can give angles out of ring order or equal ones: then (and always with
+// `even`) the ring's points are spread evenly around the circle in ring order, from the first
+// one's angle, turning the way the ring turns. Returns whether the angles were not the ring's own.
+inline bool cap_ring_angles(const Vec3d& centre, const Junction_cap& cap, const Vec3d& e1, const Vec3d& e2, bool even,
                             std::vector<double>& t)
 {
   const std::size_t m = cap.loop.size();
@@ -107,7 +107,6 @@ inline bool cap_ring_angles(const Vec3d& centre, const Junction_cap& cap, const 
     t[j] = std::atan2(dot3(v, e2), dot3(v, e1));
   }
   double turn = 0;
-  bool ordered = m >= 3;
   std::vector<double> step(m);
   for(std::size_t j = 0; j < m; ++j)
   {
@@ -118,15 +117,16 @@ inline bool cap_ring_angles(const Vec3d& centre, const Junction_cap& cap, const 
     turn += d;
   }
   const double sense = turn < 0 ? -1. : 1.;
+  bool ordered = m >= 3 && std::abs(std::abs(turn) - 2 * pi_d) < 1e-6;
   for(std::size_t j = 0; j < m && ordered; ++j) ordered = sense * step[j] > 1e-9;
-  ordered = ordered && std::abs(std::abs(turn) - 2 * pi_d) < 1e-6;
-  if(ordered) return false;
+  if(ordered && !even) return false;
   for(std::size_t j = 1; j < m; ++j) t[j] = t[0] + sense * 2 * pi_d * double(j) / double(m);
-  return true;
+  return !ordered;
 }
 
 // Cap ring directions are placed on their cap's circle at the angle their 3D point has around the
-// cap axis, so the ring order is kept. Returns how many caps' circles had to be rebuilt.
+// cap axis, so the ring order is kept (see cap_ring_angles). Returns how many caps' circles had to
+// be rebuilt.
 inline std::size_t add_cap_ring_directions(Junction_directions& dirs, const Vec3d& centre,
                                            const std::vector<Junction_cap>& caps, bool even = false)
 {
@@ -136,9 +136,7 @@ inline std::size_t add_cap_ring_directions(Junction_directions& dirs, const Vec3
   {
     const Junction_cap& cap = caps[c];
     const Vec3d e1 = any_orthogonal(cap.axis), e2 = cross3(cap.axis, e1);
-    if(cap_ring_angles(centre, cap, e1, e2, t)) ++rebuilt;
-    else if(even)
-      for(std::size_t j = 1; j < t.size(); ++j) t[j] = t[0] + 2 * pi_d * double(j) / double(t.size());
+    if(cap_ring_angles(centre, cap, e1, e2, even, t)) ++rebuilt;
     const double ca = std::cos(cap.angle), sa = std::sin(cap.angle);
     for(std::size_t j = 0; j < cap.loop.size(); ++j)
       dirs.add(add3(mul3(cap.axis, ca), add3(mul3(e1, sa * std::cos(t[j])), mul3(e2, sa * std::sin(t[j])))),
@@ -243,6 +241,43 @@ std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec
   return hull_tris;
 }
 
+// One construction of the junction triangulation (see build_junction); `safe`: without collars,
+// caps halved, rings spread evenly. False, with `pos` and `padding` as they were, when a direction
+// is not a hull vertex; else the number of caps whose circle was rebuilt, in `rebuilt`.
+template <typename Kernel>
+bool try_build_junction(const Vec3d& centre, double radius, double spacing, std::vector<Junction_cap> caps, bool safe,
+                        std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
+                        std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs, std::size_t& rebuilt)
+{
+  const std::size_t first_padding = padding.size(), first_pos = pos.size();
+  Junction_directions d;
+  const Junction_padding pad{centre, radius, pos, padding};
+  if(safe)
+    for(Junction_cap& c : caps) c.angle *= 0.5;
+  rebuilt = add_cap_ring_directions(d, centre, caps, safe);
+  std::vector<double> outer(caps.size());
+  if(!safe) outer = add_graded_collars(d, pad, caps, spacing);
+  else for(std::size_t c = 0; c < caps.size(); ++c) outer[c] = caps[c].angle;
+  add_padding_directions(d, pad, caps, outer, spacing);
+  if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
+  const std::vector<std::array<std::size_t, 3>> hull = hull_of_directions<Kernel>(d.dir);
+  if(hull.empty())
+  {
+    pos.resize(first_pos);
+    padding.resize(first_padding);
+    return false;
+  }
+  for(const auto& t : hull)
+  {
+    // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
+    if(d.cap_of[t[0]] >= 0 && d.cap_of[t[0]] == d.cap_of[t[1]] && d.cap_of[t[0]] == d.cap_of[t[2]]) continue;
+    tris.push_back({d.id[t[0]], d.id[t[1]], d.id[t[2]]});
+    const Vec3d sum = add3(add3(d.dir[t[0]], d.dir[t[1]]), d.dir[t[2]]);
+    dirs.push_back(mul3(sum, 1. / norm3(sum)));
+  }
+  return true;
+}
+
 /*!
   Builds the junction triangulation: the hull of the cap ring directions, their collars and
   padding directions elsewhere, without the triangles inside the caps. Padding directions are
@@ -252,45 +287,17 @@ std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec
   direction is still not a hull vertex (caps so close that collar or padding directions fall
   between them), the junction is built again without collars, the caps halved on the sphere of
   directions and their rings spread evenly: fewer, well separated directions, in convex position
-  (the placement, by rays onto the real pieces, keeps the geometry). Throws std::runtime_error
-  only if that fails too.
+  (the placement, by rays onto the real pieces, keeps the geometry); every cap then counts as
+  rebuilt. Throws std::runtime_error only if that fails too.
 */
 template <typename Kernel>
 std::size_t build_junction(const Vec3d& centre, double radius, double spacing, const std::vector<Junction_cap>& caps,
                            std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
                            std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
 {
-  const std::size_t first_padding = padding.size(), first_pos = pos.size();
-  for(int attempt = 0; attempt < 2; ++attempt)
-  {
-    Junction_directions d;
-    const Junction_padding pad{centre, radius, pos, padding};
-    std::vector<Junction_cap> narrowed = caps;
-    if(attempt == 1)
-      for(Junction_cap& c : narrowed) c.angle *= 0.5;
-    const std::size_t rebuilt = add_cap_ring_directions(d, centre, narrowed, attempt == 1);
-    std::vector<double> outer(caps.size());
-    if(attempt == 0) outer = add_graded_collars(d, pad, narrowed, spacing);
-    else for(std::size_t c = 0; c < caps.size(); ++c) outer[c] = narrowed[c].angle;
-    add_padding_directions(d, pad, narrowed, outer, spacing);
-    if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
-    const std::vector<std::array<std::size_t, 3>> hull = hull_of_directions<Kernel>(d.dir);
-    if(hull.empty())
-    {
-      pos.resize(first_pos);  // drop this attempt's padding vertices
-      padding.resize(first_padding);
-      continue;
-    }
-    for(const auto& t : hull)
-    {
-      // A triangle with its three corners on one cap ring lies in the cap's plane: it is the cap.
-      if(d.cap_of[t[0]] >= 0 && d.cap_of[t[0]] == d.cap_of[t[1]] && d.cap_of[t[0]] == d.cap_of[t[2]]) continue;
-      tris.push_back({d.id[t[0]], d.id[t[1]], d.id[t[2]]});
-      const Vec3d sum = add3(add3(d.dir[t[0]], d.dir[t[1]]), d.dir[t[2]]);
-      dirs.push_back(mul3(sum, 1. / norm3(sum)));
-    }
-    return attempt == 0 ? rebuilt : caps.size();
-  }
+  std::size_t rebuilt = 0;
+  if(try_build_junction<Kernel>(centre, radius, spacing, caps, false, pos, padding, tris, dirs, rebuilt)) return rebuilt;
+  if(try_build_junction<Kernel>(centre, radius, spacing, caps, true, pos, padding, tris, dirs, rebuilt)) return caps.size();
   throw std::runtime_error("junction directions not in convex position (caps overlap)");
 }
 
