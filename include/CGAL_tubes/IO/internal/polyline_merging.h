@@ -181,14 +181,6 @@ private:
     return std::find(sets.begin(), sets.end(), point_set_[p]) == sets.end();
   }
 
-  // Whether vertices `a` and `b` hold points of one connected set of the file.
-  bool same_set(std::size_t a, std::size_t b) const
-  {
-    for(std::size_t s : vertex_sets_[a])
-      if(std::find(vertex_sets_[b].begin(), vertex_sets_[b].end(), s) != vertex_sets_[b].end()) return true;
-    return false;
-  }
-
   void weld()
   {
     index_cell_connectivity();
@@ -259,10 +251,11 @@ private:
   }
 
   /// Adds edge {a,b} unless it is a loop or exists; returns whether it was added.
-  bool add_edge_(std::size_t a, std::size_t b)
+  bool add_edge_(std::size_t a, std::size_t b, std::size_t set)
   {
     if(a == b || !edge_keys_.insert(edge_key(a, b)).second) return false;
     edges.push_back({a, b});
+    edge_set_.push_back(set);
     edge_alive.push_back(1);
     component_[component(a)] = component(b);
     return true;
@@ -330,7 +323,7 @@ private:
     if(!snapping_) return false;
     double t = 0, d = 0;
     const std::size_t e = nearest_segment(vertices[v].p, t, d);
-    if(e == npos || same_set(v, edges[e][0]) || same_set(v, edges[e][1])) return false;
+    if(e == npos || edge_set_[e] == point_set_[std::size_t(vertices[v].point)]) return false;
     const double r = (1 - t) * vertices[edges[e][0]].r + t * vertices[edges[e][1]].r;
     return d < opt_.snap_fraction * std::min(r, vertices[v].r);
   }
@@ -351,8 +344,8 @@ private:
     vertex_sets_[m] = vertex_sets_[a];
     edge_alive[e] = 0;
     edge_keys_.erase(edge_key(a, b));
-    if(add_edge_(a, m)) index_edge(edges.size() - 1);
-    if(add_edge_(m, b)) index_edge(edges.size() - 1);
+    if(add_edge_(a, m, edge_set_[e])) index_edge(edges.size() - 1);
+    if(add_edge_(m, b, edge_set_[e])) index_edge(edges.size() - 1);
     ++splits_;
     return m;
   }
@@ -423,7 +416,7 @@ private:
       // A snapped run's entry and exit are already joined along the earlier graph, unless the run
       // crossed from one component to another: then the run itself is the missing link.
       if(bridge[k] && component(a) == component(b)) continue;
-      add_edge_(a, b);
+      add_edge_(a, b, line.empty() ? 0 : point_set_[line.front()]);
     }
     if(overlapped) { overlapping_lines_.insert(l); }
     for(std::size_t e = first_edge; e < edges.size(); ++e)
@@ -457,6 +450,7 @@ private:
   std::vector<std::size_t> point_set_;                       ///< per point: its connected set in the file
   std::vector<std::vector<std::size_t>> point_neighbours_;   ///< per point: its neighbours along the cells
   std::vector<std::vector<std::size_t>> vertex_sets_;        ///< per vertex: the sets of its points
+  std::vector<std::size_t> edge_set_;                        ///< per edge: the set of the cell that made it
   std::vector<std::size_t> component_;
   std::unordered_set<std::uint64_t> edge_keys_;
   Grid<std::size_t> segment_grid_;
