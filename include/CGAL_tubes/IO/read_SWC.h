@@ -362,7 +362,8 @@ inline std::vector<char> swc_soma_samples(const std::vector<SWC_record>& s, cons
 class SWC_soma_groups
 {
 public:
-  SWC_soma_groups(const std::vector<char>& soma, const std::vector<std::size_t>& parent) : soma_(soma), rep_(soma.size())
+  SWC_soma_groups(const std::vector<char>& soma, const std::vector<std::size_t>& parent)
+    : soma_(soma), rep_(soma.size())
   {
     std::iota(rep_.begin(), rep_.end(), std::size_t(0));
     for(std::size_t i = 0; i < soma.size(); ++i)

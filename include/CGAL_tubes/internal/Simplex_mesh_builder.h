@@ -357,7 +357,8 @@ private:
     std::vector<std::size_t> padding;
     std::vector<std::array<std::size_t, 3>> tris;
     std::vector<Vec3d> dirs;
-    report.rebuilt_caps += build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs);
+    report.rebuilt_caps +=
+      build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs);
     primal_.label.resize(primal_.pos.size(), Tube_face_label{-1, int(n), Tube_face_kind::JUNCTION});
     primal_.junctions.push_back(shape);
     Tube_vertex_origin o;

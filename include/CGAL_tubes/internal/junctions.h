@@ -296,8 +296,9 @@ std::size_t build_junction(const Vec3d& centre, double radius, double spacing, c
                            std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
 {
   std::size_t rebuilt = 0;
-  if(try_build_junction<Kernel>(centre, radius, spacing, caps, false, pos, padding, tris, dirs, rebuilt)) return rebuilt;
-  if(try_build_junction<Kernel>(centre, radius, spacing, caps, true, pos, padding, tris, dirs, rebuilt)) return caps.size();
+  for(const bool safe : {false, true})
+    if(try_build_junction<Kernel>(centre, radius, spacing, caps, safe, pos, padding, tris, dirs, rebuilt))
+      return safe ? caps.size() : rebuilt;
   throw std::runtime_error("junction directions not in convex position (caps overlap)");
 }
 
