@@ -134,13 +134,19 @@ struct Refinement_report
   std::size_t local_restores = 0;
   std::size_t pinned_vertices = 0;    ///< vertices held back by the fold or angle test three iterations in a row, then kept still
   std::size_t self_intersection_checks = 0;
-  bool input_self_intersects = false; ///< the fan-triangulated input already self-intersected: nothing was moved
+  /// the input's output triangulation already self-intersected where that is not allowed
+  /// (`allowed_self_intersections`): nothing was moved
+  bool input_self_intersects = false;
+  /// Intersecting polygon pairs that are allowed (`allowed_self_intersections`), in the input and
+  /// in the returned mesh (0 when nothing is allowed).
+  std::size_t initial_allowed_intersections = 0, allowed_intersections = 0;
   /// Smallest angle (degrees) of the output triangulation before and after.
   double initial_min_angle = 0, min_angle = 0;
   /// Vertices moved back towards the input after the last iteration so that no triangle got
   /// thinner than the input's thinnest (what the per-iteration angle test could not prevent).
   std::size_t angle_restored_vertices = 0;
-  /// The returned mesh passed the final check (no fold, and no self-intersection unless the input had one).
+  /// The returned mesh passed the final check (no fold, and no self-intersection that is not
+  /// allowed unless the input had one).
   bool valid = true;
   std::vector<Refinement_iteration_stats> stats;
 
@@ -163,6 +169,8 @@ struct Refinement_report
     w.member("min_angle_deg", min_angle);
     w.member("angle_restored_vertices", angle_restored_vertices);
     w.member("input_self_intersects", input_self_intersects);
+    w.member("initial_allowed_intersections", initial_allowed_intersections);
+    w.member("allowed_intersections", allowed_intersections);
     w.member("valid", valid);
     w.key("stats");
     w.begin_array();

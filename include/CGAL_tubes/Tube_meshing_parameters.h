@@ -52,6 +52,15 @@ struct Tube_meshing_parameters
     the shape-only ones do not, the shape-only ones are used (`Tube_meshing_report::triangulation`).
   */
   bool triangulate_near_surface = true;
+  /*!
+    Stage 2 refines a mesh that intersects itself where the input's own tubes overlap (crossing
+    branches, siblings running into each other, a second soma): the intersections between faces
+    of overlapping parts (those the crossing diagnosis explains) are allowed, every other is
+    guarded against as strictly as on any mesh, so the union of the overlapping tubes that
+    follows starts from refined tubes. false: such a mesh is handed back unmoved
+    (`Refinement_report::input_self_intersects`).
+  */
+  bool refine_overlaps = true;
   /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
   bool compute_accuracy = true;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects

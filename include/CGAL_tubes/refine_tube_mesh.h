@@ -13,6 +13,7 @@
 #include <CGAL_tubes/parameters.h>
 #include <CGAL_tubes/internal/Deformable_simplex_model.h>
 #include <CGAL_tubes/internal/refine_simplex_mesh.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -60,7 +61,9 @@ Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const Externa
   auto visitor = choose_parameter(get_parameter(np, CGAL::internal_np::visitor), Default_refinement_visitor());
   // Param_not_found when no deviation is given: the shape-only triangulation is the output.
   const auto deviation = get_parameter(np, internal_np::output_triangle_deviation);
-  return refine_simplex_mesh(simplex_mesh, vpm, force, p, visitor, deviation);
+  const Allowed_self_intersections allowed(
+    choose_parameter(get_parameter(np, internal_np::allowed_self_intersections), Allowed_self_intersections()));
+  return refine_simplex_mesh(simplex_mesh, vpm, force, p, visitor, deviation, allowed);
 }
 
 } // namespace internal
@@ -90,7 +93,14 @@ Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const Externa
       `triangulate_tube_mesh(mesh, out, parameters::triangle_deviation(d))`, whose diagonals
       follow a surface, so the self-intersection checks judge those triangles (default: the
       shape-only `triangulate_tube_mesh(mesh, out)`). `d` is a model of `TriangleDeviation` and
-      is copied.
+      is copied;
+    - `allowed_self_intersections(f)`: `f(a, b)`, for two polygons `a` < `b` given by their
+      positions in `faces(simplex_mesh)`, says whether their triangles may intersect (where the
+      input's own tubes overlap, to be resolved by a union afterwards); the self-intersection
+      checks then count only the other pairs, so such a mesh is refined instead of handed back
+      unmoved. A callable convertible to `std::function<bool(std::size_t, std::size_t)>`, copied,
+      called from one thread, a few thousand times per check: make it a cheap lookup (default:
+      none, every intersection counts).
 
   Guarantees: the topology is unchanged; each step is bounded by `p.max_step_fraction` of the mean
   length of the vertex's edges; where a step would fold a face (its vector area turning by more
@@ -102,8 +112,12 @@ Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const Externa
   on a kernel with exact predicates (the points' own kernel when its predicates are exact, else
   Epick), and a failing state is replaced by the last state that passed (all later steps are then
   halved). So an input whose triangulation is free of self-intersections is returned free of them;
-  when the input already self-intersects, `report.input_self_intersects` is set, the
-  self-intersection guard is skipped and `report.valid` is false. All of it is counted in the report.
+  when the input already self-intersects, `report.input_self_intersects` is set, nothing moves and
+  `report.valid` is false. With `allowed_self_intersections`, "self-intersection" means everywhere
+  "intersection of a pair that is not allowed": an input whose only intersections are allowed is
+  refined, every returned state has no other, and `report.initial_allowed_intersections` /
+  `allowed_intersections` count the allowed polygon pairs before and after (a degenerate
+  triangle, or two triangles of one polygon, is never allowed). All of it is counted in the report.
 
   Determinism: every vertex's new position depends only on the previous state, so the TBB run
   (`CGAL_TUBES_HAS_TBB`, `p.parallel`) is bit-identical to the sequential one.

@@ -15,6 +15,7 @@
 #include <CGAL_tubes/internal/refinement_checks.h>
 #include <CGAL_tubes/internal/refinement_guards.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/internal/simplex_law_of_motion.h>
 
@@ -77,9 +78,10 @@ public:
   Deformable_simplex_model(std::vector<Point_3> positions,
                            std::vector<std::array<std::size_t, 3>> neighbors,
                            std::vector<std::vector<std::size_t>> faces,
-                           const Output_deviation<Deviation>& output = Output_deviation<Deviation>())
+                           const Output_deviation<Deviation>& output = Output_deviation<Deviation>(),
+                           const Allowed_self_intersections& allowed = Allowed_self_intersections())
     : x_(std::move(positions)), nbr_(std::move(neighbors)), faces_(std::move(faces)),
-      check_(x_.size(), faces_, output)
+      check_(x_.size(), faces_, output, allowed)
   {}
 
   const std::vector<Point_3>& positions() const { return x_; }
@@ -102,11 +104,13 @@ public:
     Run r(x_, faces_, p);
     Refinement_report report;
     start(r, report);
-    // An input that already intersects itself (branches that overlap in space) cannot be guarded
-    // against new intersections: it is handed back unmoved rather than refined unchecked.
+    // An input that already intersects itself (branches that overlap in space) where that is not
+    // allowed cannot be guarded against new intersections: it is handed back unmoved rather than
+    // refined unchecked.
     if(report.input_self_intersects)
     {
       report.valid = false;
+      report.allowed_intersections = report.initial_allowed_intersections;
       report.mean_edge_length = CGAL::to_double(mean_edge_length());
       return report;
     }
@@ -191,7 +195,7 @@ private:
     r.input_angle = check_.min_angle(x_, 0, low);
     report.initial_min_angle = report.min_angle = r.input_angle;
     r.angle_guard.start(x_, r.input_angle, r.p.parallel);
-    report.input_self_intersects = check_.self_intersects(x_);
+    report.input_self_intersects = check_.self_intersects(x_, &report.initial_allowed_intersections);
     ++report.self_intersection_checks;
   }
 
@@ -355,6 +359,12 @@ private:
     else report.min_angle = check_.min_angle(x_, 0, low);
     report.back_offs = report.fold_back_offs + report.angle_back_offs + report.restored_states;
     report.valid = true; // the input was free of self-intersections, and so is every state handed back
+    if(check_.allows_intersections())
+    {
+      // The allowed intersections that remain, counted (and the verdict checked once more).
+      ++report.self_intersection_checks;
+      report.valid = !check_.self_intersects(x_, &report.allowed_intersections);
+    }
     report.mean_edge_length = CGAL::to_double(mean_edge_length());
   }
 

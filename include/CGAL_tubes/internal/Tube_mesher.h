@@ -406,6 +406,7 @@ private:
       // What refinement is judged against (its minimum angle comes with the refinement's report).
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
       t0 = clock::now();
+      allow_input_overlaps(mesh);
       refine_with_centerline_force(mesh);
     }
     report_.timings_ms["refinement"] = elapsed_ms(t0);
@@ -433,12 +434,69 @@ private:
     // The checks judge the triangles near the surface where the fit aims at them, else the
     // shape-only ones.
     const auto vpm = get_property_map(CGAL::vertex_point, mesh);
-    if(near_surface_ && parameters.fit_surface)
-      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, *deviation_);
+    if(refinement_checks_near_surface())
+      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, *deviation_,
+                                               allowed_intersections_);
     else
-      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, Shape_only_output());
+      report_.refinement = refine_simplex_mesh(mesh, vpm, force, parameters.refinement, visitor, Shape_only_output(),
+                                               allowed_intersections_);
     report_.initial_min_triangle_angle = report_.refinement.initial_min_angle;
     report_.refined = true;
+  }
+
+  /// Whether stage 2's checks judge the triangles near the surface (else the shape-only ones).
+  bool refinement_checks_near_surface() const { return near_surface_ && parameters.fit_surface; }
+
+  // ---- the input's overlaps, allowed to intersect during stage 2 -------------------------
+
+  /// A face label as a value: (link, node, kind).
+  using Label_key = std::array<int, 3>;
+  static Label_key label_key(const Tube_face_label& l) { return {{l.link, l.node, int(l.kind)}}; }
+
+  /*
+    Lets stage 2 refine a mesh that intersects itself where the input's own tubes overlap
+    (`parameters.refine_overlaps`): finds the intersecting triangle pairs of the triangulation its
+    checks judge, keeps those `classify_self_intersections()` explains, and allows from then on
+    every pair of polygons whose labels are those of an explained pair. Allowed by label pair, not
+    by the polygon pairs found now: the refinement moves the overlap region (faces of the two
+    tubes enter and leave it as they move towards the ideal surface), so a list of polygon pairs
+    would go stale at the first step and the guard would restore what it should accept. The price
+    is coarseness: any intersection between faces of those two links (or that junction and that
+    link) is allowed, also away from where they overlap; the union step resolves any of them, and
+    the data force pulls both towards the ideal surface, which separates them there. Every other
+    intersection (another link pair, an unexplained pair, a degenerate triangle) stays refused.
+    Self-contained: it reads only the mesh, its labels and `thinned_` (the union step may call it).
+  */
+  void allow_input_overlaps(const PolygonMesh& mesh)
+  {
+    allowed_intersections_ = nullptr;
+    // The checks' triangles near the surface were chosen free of intersections.
+    if(!parameters.refine_overlaps || refinement_checks_near_surface()) return;
+    std::optional<Output_self_intersections> si;
+    try
+    {
+      si.emplace(internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), true));
+    }
+    catch(...) { return; } // the refinement's own check says what it can
+    if(!si->triangulation_complete || !si->intersects) return;
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    std::vector<Label_key> key_of;
+    for(face_descriptor f : polygon) key_of.push_back(label_key(get(*labels_, f)));
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si->triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    const Intersection_classification c = classify_self_intersections(thinned_, si->triangle_pairs, label_of, verdict);
+    std::set<std::pair<Label_key, Label_key>> explained;
+    for(std::size_t i = 0; i < si->triangle_pairs.size(); ++i)
+      if(c.is_explained[i])
+      {
+        const Label_key a = key_of[si->triangle_to_polygon[si->triangle_pairs[i].first]];
+        const Label_key b = key_of[si->triangle_to_polygon[si->triangle_pairs[i].second]];
+        explained.insert(std::minmax(a, b));
+      }
+    if(explained.empty()) return;
+    allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained)](std::size_t a, std::size_t b) {
+      return explained.count(std::minmax(key_of[a], key_of[b])) > 0;
+    };
   }
 
   // ---- validation (DESIGN 6): CGAL's checks, on every output ------------------------------
@@ -616,6 +674,8 @@ private:
   std::optional<Ideal_surface_triangle_deviation<Kernel>> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
+  /// Which intersecting polygon pairs stage 2 accepts (`allow_input_overlaps()`; empty: none).
+  Allowed_self_intersections allowed_intersections_;
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
   bool search_failed_ = false;       ///< the search for `self_intersections_` threw
 };

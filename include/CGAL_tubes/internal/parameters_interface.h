@@ -48,6 +48,8 @@ CGAL_TUBES_add_named_parameter(keep_min_angle_t, keep_min_angle, keep_min_angle)
 CGAL_TUBES_add_named_parameter(fit_surface_t, fit_surface, fit_surface)
 // Which triangles of the refined mesh will be output, so that its checks judge those.
 CGAL_TUBES_add_named_parameter(output_triangle_deviation_t, output_triangle_deviation, output_triangle_deviation)
+// Which intersecting polygon pairs of the simplex mesh its checks accept (the input's overlaps).
+CGAL_TUBES_add_named_parameter(allowed_self_intersections_t, allowed_self_intersections, allowed_self_intersections)
 
 // The output triangulation and the figures.
 // The `TriangleDeviation` the diagonals follow (triangulate_tube_mesh(), validate_tube_mesh()).

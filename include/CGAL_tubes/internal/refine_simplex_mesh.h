@@ -10,6 +10,7 @@
 #include <CGAL_tubes/Refinement_parameters.h>
 #include <CGAL_tubes/internal/Deformable_simplex_model.h>
 #include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -96,11 +97,13 @@ simplex_mesh_arrays(const PolygonMesh& mesh, VertexPointMap vpm,
   model (paper 3.3), the contract of `refine_tube_mesh()`: `visitor` is called after each
   iteration, and the self-intersection checks judge the output triangulation near
   `output_deviation` (a model of `TriangleDeviation`, or `CGAL::internal_np::Param_not_found` for
-  the shape-only one; see `Output_deviation`).
+  the shape-only one; see `Output_deviation`). The checks accept the intersections of the polygon
+  pairs (in `faces(mesh)` order) that `allowed` allows (empty: none, the checks of the input too).
 */
 template <typename PolygonMesh, typename VertexPointMap, typename ExternalForce, typename Visitor, typename Deviation>
 Refinement_report refine_simplex_mesh(PolygonMesh& mesh, VertexPointMap vpm, const ExternalForce& force,
-                                      const Refinement_parameters& p, Visitor visitor, const Deviation& output_deviation)
+                                      const Refinement_parameters& p, Visitor visitor, const Deviation& output_deviation,
+                                      const Allowed_self_intersections& allowed = Allowed_self_intersections())
 {
   using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
   using K = typename CGAL::Kernel_traits<Point_3>::Kernel;
@@ -115,7 +118,7 @@ Refinement_report refine_simplex_mesh(PolygonMesh& mesh, VertexPointMap vpm, con
     return empty;
   }
   Deformable_simplex_model<K, Deviation> model(std::move(a.points), std::move(a.neighbors), std::move(a.faces),
-                                               Output_deviation<Deviation>{output_deviation});
+                                               Output_deviation<Deviation>{output_deviation}, allowed);
   Refinement_report report = model.run(force, p, visitor);
   for(std::size_t i = 0; i < verts.size(); ++i) put(vpm, verts[i], model.positions()[i]);
   return report;

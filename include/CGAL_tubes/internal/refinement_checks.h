@@ -37,7 +37,10 @@ namespace internal {
     caller outputs (`triangulate_output()` near `Deviation`, rebuilt for the current positions
     because its diagonals depend on the geometry), by the package's one self-intersection test
     (`output_self_intersections()`) on `CheckKernel`, a kernel with exact predicates
-    (`Self_intersection_kernel`), so the answer can be trusted.
+    (`Self_intersection_kernel`), so the answer can be trusted. Where the input's own tubes
+    overlap, the caller may allow the intersections of some polygon pairs
+    (`Allowed_self_intersections`): the checks then fail only on the others, as strictly as
+    without, at the cost of listing every intersecting pair instead of stopping at the first.
   - The smallest angle, on the shape-only triangulation (`triangulate_output()` without a deviation).
 
   \tparam CheckKernel the kernel of the triangle meshes the checks build
@@ -52,9 +55,12 @@ public:
   using Vertex_index = typename Mesh::Vertex_index;
   using Face_index = typename Mesh::Face_index;
 
+  /// `allowed`: the intersecting polygon pairs the checks accept (empty: none, every
+  /// intersection fails them).
   Refinement_checks(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces,
-                    const Output_deviation<Deviation>& output)
-    : output_(output)
+                    const Output_deviation<Deviation>& output,
+                    const Allowed_self_intersections& allowed = Allowed_self_intersections())
+    : output_(output), allowed_(allowed)
   {
     for(std::size_t i = 0; i < nv; ++i) vertex_.push_back(add_vertex(polygons_));
     face_first_.push_back(0);
@@ -69,6 +75,9 @@ public:
       face_first_.push_back(triangles_.size());
     }
   }
+
+  /// Whether some intersections are allowed (the checks then list every intersecting pair).
+  bool allows_intersections() const { return bool(allowed_); }
 
   /*!
     Orientation of a state: the vector area of every face (the sum of its fan triangles' normals)
@@ -143,23 +152,32 @@ public:
     for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t) { fn(triangles_[t][1]); fn(triangles_[t][2]); }
   }
 
-  /// True when the output triangulation of `x` self-intersects (or cannot be built).
+  /*!
+    True when the output triangulation of `x` self-intersects (or cannot be built), counting only
+    the intersections that are not allowed (see the constructor); `allowed_pairs`, when given,
+    receives the number of intersecting polygon pairs that are (0 when nothing is allowed).
+  */
   template <typename Point_3>
-  bool self_intersects(const std::vector<Point_3>& x)
+  bool self_intersects(const std::vector<Point_3>& x, std::size_t* allowed_pairs = nullptr)
   {
-    return !output_self_intersections(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), false, 0,
-                                      output_.get())
-              .free_of_intersections();
+    if(allowed_pairs) *allowed_pairs = 0;
+    if(!allowed_)
+      return !output_self_intersections(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), false, 0,
+                                        output_.get())
+                .free_of_intersections();
+    return disallowed_intersections(x, nullptr, allowed_pairs);
   }
 
   /*!
     Like `self_intersects()`, and collects in `faces` (sorted, once each) the polygons holding an
-    intersecting triangle; `faces` stays empty when the triangulation cannot be built.
+    intersecting triangle of a pair that is not allowed; `faces` stays empty when the
+    triangulation cannot be built.
   */
   template <typename Point_3>
   bool intersecting_faces(const std::vector<Point_3>& x, std::vector<std::size_t>& faces)
   {
     faces.clear();
+    if(allowed_) return disallowed_intersections(x, &faces, nullptr);
     const Output_self_intersections si = output_self_intersections(
       polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
     if(!si.triangulation_complete) return true;
@@ -210,6 +228,39 @@ public:
   }
 
 private:
+  /*
+    With some intersections allowed: every intersecting triangle pair is listed (not just the
+    first found), and judged by its polygons. A degenerate triangle (a pair (t, t)) is never
+    allowed: no overlap of the input explains it. Collects in `faces` (when given) the polygons of
+    the pairs not allowed and in `allowed_pairs` (when given) the number of allowed polygon pairs.
+  */
+  template <typename Point_3>
+  bool disallowed_intersections(const std::vector<Point_3>& x, std::vector<std::size_t>* faces,
+                                std::size_t* allowed_pairs)
+  {
+    const Output_self_intersections si = output_self_intersections(
+      polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
+    if(!si.triangulation_complete) return true;
+    if(!si.intersects) return false;
+    bool disallowed = false;
+    std::size_t allowed = 0;
+    for(const auto& pp : internal::polygon_pairs(si.triangle_pairs, si.triangle_to_polygon))
+    {
+      if(pp.first != pp.second && allowed_(pp.first, pp.second)) { ++allowed; continue; }
+      disallowed = true;
+      if(!faces) continue;
+      faces->push_back(pp.first);
+      faces->push_back(pp.second);
+    }
+    if(faces)
+    {
+      std::sort(faces->begin(), faces->end());
+      faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
+    }
+    if(allowed_pairs) *allowed_pairs = allowed;
+    return disallowed;
+  }
+
   /// The simplex mesh of the checks with the positions `x` (in `CheckKernel`).
   template <typename Point_3>
   const Mesh& polygons_at(const std::vector<Point_3>& x)
@@ -236,6 +287,7 @@ private:
   }
 
   Output_deviation<Deviation> output_;
+  Allowed_self_intersections allowed_;
   Mesh polygons_; // the simplex mesh itself, with points of CheckKernel
   std::vector<Vertex_index> vertex_;
   std::vector<std::array<std::size_t, 3>> triangles_;
