@@ -11,6 +11,7 @@
 #include <CGAL_tubes/initial_tube_mesh.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/simplex_geometry.h>
 #include <CGAL_tubes/refine_tube_mesh.h>
 #include <CGAL_tubes/triangulate_tube_mesh.h>
@@ -31,10 +32,12 @@
 
 #include "fixtures.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 #include <type_traits>
@@ -1250,16 +1253,19 @@ TEST_CASE("Delingette's default weights keep stage-1 meshes valid and their topo
   CHECK_FALSE(output_self_intersects(mesh));
 }
 
-TEST_CASE("refinement leaves an already self-intersecting mesh unmoved", "[refinement][safety]")
+TEST_CASE("refinement leaves an already self-intersecting mesh unmoved unless its overlaps are allowed",
+          "[refinement][safety][overlap]")
 {
   // Two straight tubes crossing at the origin, as two trees: the initial mesh intersects itself
-  // where the input overlaps, so no step could be checked against new intersections.
+  // where the input overlaps. Without `refine_overlaps` no step could be checked against new
+  // intersections; with it (the default), the intersections across the crossing are allowed.
   const auto g = fixtures::polyline_graph<Epick>({{{-5, 0, 0, 1}, {0, 0, 0, 1}, {5, 0, 0, 1}},
                                                    {{0, -5, 0.2, 1}, {0, 0, 0.2, 1}, {0, 5, 0.2, 1}}});
   const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
                                                          CGAL_tubes::centerline_radius_map(g));
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = false;
+  p.refine_overlaps = false;
   Epick_SM initial, refined, triangles;
   CGAL_tubes::make_tube_mesh(topo, initial, triangles, p);
   p.refinement.iterations = 10;
@@ -1271,4 +1277,227 @@ TEST_CASE("refinement leaves an already self-intersecting mesh unmoved", "[refin
   REQUIRE(num_vertices(initial) == num_vertices(refined));
   auto a = initial.vertices().begin();
   for(auto v : refined.vertices()) CHECK(refined.point(v) == initial.point(*a++));
+
+  p.refine_overlaps = true;
+  const auto allowed = CGAL_tubes::make_tube_mesh(topo, refined, triangles, p);
+  CHECK(allowed.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES); // no union yet
+  CHECK_FALSE(allowed.refinement.input_self_intersects);
+  CHECK(allowed.refinement.valid);
+  CHECK(allowed.refinement.iterations == 10);
+  CHECK(allowed.refinement.initial_allowed_intersections > 0);
+  CHECK(allowed.refinement.allowed_intersections > 0);
+  CHECK(allowed.crossing_links == std::vector<std::pair<std::size_t, std::size_t>>{{0, 1}});
+}
+
+namespace {
+// A stage-1 mesh that intersects itself where the input's tubes overlap: the mesh, the label of
+// each polygon (in `faces(mesh)` order) and the ideal surface of the unthinned input.
+struct Crossing_tubes
+{
+  std::shared_ptr<const CGAL_tubes::Ideal_tube_surface<Epick>> ideal;
+  Epick_SM mesh;
+  std::vector<CGAL_tubes::Tube_face_label> label;
+  int last_link = -1;
+
+  // The bifurcation y_symmetric, one of whose branches a second tree (a straight tube of radius
+  // 0.6 along y) crosses at `crossing()`.
+  static Crossing_tubes crossed_y()
+  {
+    fixtures::detail::Builder<Epick> b("crossed_y");
+    fixtures::detail::add_y(b, {0, 0, -8});
+    b.straight(b.root({2.1, -6, 3.4}, 0.6), {2.1, 6, 3.4}, 0.6);
+    const auto fx = b.done(2, 4, {2});
+    return Crossing_tubes(fx.graph, fx.roots);
+  }
+  static Epick::Point_3 crossing() { return {2.1, 0, 3.4}; }
+
+  // Two straight tubes of radius 1 crossing at the origin, 0.2 apart in z, as two trees.
+  static Crossing_tubes x()
+  {
+    const auto g = fixtures::polyline_graph<Epick>({{{-6, 0, 0, 1}, {-3, 0, 0, 1}, {0, 0, 0, 1}, {3, 0, 0, 1}, {6, 0, 0, 1}},
+                                                     {{0, -6, 0.2, 1}, {0, -3, 0.2, 1}, {0, 0, 0.2, 1}, {0, 3, 0.2, 1}, {0, 6, 0.2, 1}}});
+    return Crossing_tubes(g, {});
+  }
+
+  template <typename Graph>
+  Crossing_tubes(const Graph& g, const std::vector<std::size_t>& roots)
+  {
+    auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                     CGAL_tubes::centerline_radius_map(g), roots);
+    ideal = std::make_shared<const CGAL_tubes::Ideal_tube_surface<Epick>>(topo);
+    CGAL_tubes::thin_centerline(topo);
+    last_link = int(topo.links.size()) - 1;
+    auto labels = get(CGAL::dynamic_face_property_t<CGAL_tubes::Tube_face_label>(), mesh);
+    REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh, params::face_patch_map(labels)).ok());
+    for(auto f : faces(mesh)) label.push_back(get(labels, f));
+  }
+
+  // The force of the pipeline: along the normal, fitting the surface to the ideal one.
+  CGAL_tubes::Centerline_external_force<Epick> force() const
+  {
+    CGAL_tubes::Centerline_external_force<Epick> f(ideal, true);
+    f.set_surface_fit(true);
+    return f;
+  }
+
+  // A face of the second tree (a single link: the last one) and a face of the first may intersect.
+  CGAL_tubes::internal::Allowed_self_intersections across_trees() const
+  {
+    return [this](std::size_t a, std::size_t b) { return (label[a].link == last_link) != (label[b].link == last_link); };
+  }
+};
+
+// The intersecting polygon pairs of the shape-only output triangulation.
+std::vector<std::pair<std::size_t, std::size_t>> intersecting_polygon_pairs(const Epick_SM& mesh)
+{
+  return CGAL_tubes::internal::output_self_intersections(mesh, get(CGAL::vertex_point, mesh), true).polygon_pairs();
+}
+
+// The accuracy of the output's triangles whose corners all pass `keep`, from mesh to ideal
+// surface (the other direction needs the whole mesh).
+template <typename Keep>
+CGAL_tubes::Tube_accuracy accuracy_where(const Epick_SM& mesh, const CGAL_tubes::Ideal_tube_surface<Epick>& ideal,
+                                         const Keep& keep)
+{
+  Epick_SM tm, part;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, tm));
+  std::map<Epick_SM::Vertex_index, Epick_SM::Vertex_index> copy;
+  for(auto f : faces(tm))
+  {
+    std::vector<Epick_SM::Vertex_index> corners;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) corners.push_back(v);
+    if(!std::all_of(corners.begin(), corners.end(), [&](Epick_SM::Vertex_index v) { return keep(tm.point(v)); }))
+      continue;
+    for(auto& v : corners)
+    {
+      auto it = copy.find(v);
+      if(it == copy.end()) it = copy.emplace(v, part.add_vertex(tm.point(v))).first;
+      v = it->second;
+    }
+    part.add_face(corners);
+  }
+  REQUIRE(num_faces(part) > 0);
+  return CGAL_tubes::compute_tube_accuracy(part, ideal);
+}
+
+CGAL_tubes::Tube_accuracy whole_accuracy(const Epick_SM& mesh, const CGAL_tubes::Ideal_tube_surface<Epick>& ideal)
+{
+  Epick_SM tm;
+  REQUIRE(CGAL_tubes::triangulate_tube_mesh(mesh, tm));
+  return CGAL_tubes::compute_tube_accuracy(tm, ideal);
+}
+} // namespace
+
+TEST_CASE("refinement of crossing tubes where their intersections are allowed", "[refine][overlap]")
+{
+  Crossing_tubes x = Crossing_tubes::crossed_y();
+  const std::vector<Epick::Point_3> initial = positions(x.mesh);
+  const auto away = [](const Epick::Point_3& p) {
+    return CGAL::squared_distance(p, Crossing_tubes::crossing()) > 2.5 * 2.5;
+  };
+  const auto before = accuracy_where(x.mesh, *x.ideal, away);
+  const auto whole_before = whole_accuracy(x.mesh, *x.ideal);
+
+  // Without a predicate, today's behaviour: the mesh intersects itself, nothing moves.
+  Epick_SM unmoved = x.mesh;
+  const auto r0 = CGAL_tubes::refine_tube_mesh(unmoved, x.force());
+  CHECK(r0.input_self_intersects);
+  CHECK(r0.iterations == 0);
+  CHECK(r0.initial_allowed_intersections == 0);
+  CHECK(positions(unmoved) == initial);
+
+  // Allowed across the trees: refined, and only allowed pairs intersect in the result. Away from
+  // the crossing it gets as close as the bifurcation alone (0.016 -> 0.013 when written); the
+  // ideal surface is as close everywhere, the crossing included (the other direction counts the
+  // walls inside the other tube, which the union removes).
+  const auto allowed = x.across_trees();
+  const auto r = CGAL_tubes::refine_tube_mesh(x.mesh, x.force(), params::allowed_self_intersections(allowed));
+  const auto after = accuracy_where(x.mesh, *x.ideal, away);
+  const auto whole_after = whole_accuracy(x.mesh, *x.ideal);
+  INFO("iterations " << r.iterations << ", allowed pairs " << r.initial_allowed_intersections << " -> "
+       << r.allowed_intersections << "; away from the crossing, mesh->ideal mean " << before.mesh_to_ideal_rel.mean
+       << " -> " << after.mesh_to_ideal_rel.mean << ", p95 " << before.mesh_to_ideal_rel.p95 << " -> "
+       << after.mesh_to_ideal_rel.p95 << "; ideal->mesh mean " << whole_before.ideal_to_mesh_rel.mean << " -> "
+       << whole_after.ideal_to_mesh_rel.mean << ", p95 " << whole_before.ideal_to_mesh_rel.p95 << " -> "
+       << whole_after.ideal_to_mesh_rel.p95);
+  CHECK_FALSE(r.input_self_intersects);
+  CHECK(r.valid);
+  CHECK(r.iterations > 0);
+  CHECK(r.converged);
+  CHECK(r.initial_allowed_intersections > 0);
+  const auto pairs = intersecting_polygon_pairs(x.mesh);
+  CHECK(pairs.size() == r.allowed_intersections);
+  for(const auto& pp : pairs) CHECK(allowed(pp.first, pp.second));
+  CHECK(after.mesh_to_ideal_rel.mean < 0.9 * before.mesh_to_ideal_rel.mean);
+  CHECK(after.mesh_to_ideal_rel.p95 < 0.9 * before.mesh_to_ideal_rel.p95);
+  CHECK(whole_after.ideal_to_mesh_rel.mean < 0.9 * whole_before.ideal_to_mesh_rel.mean);
+  CHECK(after.mesh_to_ideal_rel.mean <= 0.03);
+  CHECK(after.mesh_to_ideal_rel.p95 <= 0.10);
+  CHECK(whole_after.ideal_to_mesh_rel.mean <= 0.03);
+  CHECK(whole_after.ideal_to_mesh_rel.p95 <= 0.10);
+  CHECK(all_degree_3(x.mesh));
+  CHECK(CGAL::is_closed(x.mesh));
+  std::ostringstream os;
+  r.write_json(os);
+  CHECK(os.str().find("\"allowed_intersections\": " + std::to_string(r.allowed_intersections)) != std::string::npos);
+}
+
+TEST_CASE("a predicate that allows nothing guards as strictly as none", "[refine][overlap][safety]")
+{
+  // The adversarial flattening of a sphere needs restores; with every intersection refused by a
+  // predicate (the path that lists every pair), each decision and so each position is the same.
+  const auto flatten = [](const Epick::Point_3& p, const Epick::Vector_3&, std::size_t) {
+    return Epick::Vector_3(0, 0, -4 * p.z());
+  };
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
+  p.iterations = 60;
+  p.alpha = 0.05;
+  p.beta = 1;
+  p.max_step_fraction = 0.5;
+  p.check_every = 3;
+  Epick_SM none, nothing;
+  simplex_sphere(none, 2);
+  simplex_sphere(nothing, 2);
+  const auto r0 = CGAL_tubes::refine_tube_mesh(none, flatten, p);
+  const CGAL_tubes::internal::Allowed_self_intersections refuse_all = [](std::size_t, std::size_t) { return false; };
+  const auto r1 = CGAL_tubes::refine_tube_mesh(nothing, flatten, params::refinement_parameters(p).allowed_self_intersections(refuse_all));
+  CHECK(r0.restored_states > 0);
+  CHECK(r1.restored_states == r0.restored_states);
+  CHECK(r1.local_restores == r0.local_restores);
+  CHECK(r1.iterations == r0.iterations);
+  CHECK(r1.allowed_intersections == 0);
+  CHECK(r1.valid);
+  CHECK(positions(nothing) == positions(none));
+  CHECK_FALSE(output_self_intersects(nothing));
+}
+
+TEST_CASE("allowing one link pair still refuses the intersections a step creates elsewhere", "[refine][overlap][safety]")
+{
+  // Squashing both tubes towards z = 0.1 makes each tube's top meet its own bottom. Allowing
+  // every pair of distinct polygons lets those intersections in (the force does create them);
+  // allowing only the pairs across the two tubes refuses them, so the result keeps those alone.
+  const auto squash = [](const Epick::Point_3& p, const Epick::Vector_3&, std::size_t) {
+    return Epick::Vector_3(0, 0, -4 * (p.z() - 0.1));
+  };
+  CGAL_tubes::Refinement_parameters p = generic_model_parameters();
+  p.iterations = 30;
+  p.alpha = 0.05;
+  p.beta = 1;
+  p.max_step_fraction = 0.5;
+  p.check_every = 3;
+  Crossing_tubes loose = Crossing_tubes::x(), guarded = Crossing_tubes::x();
+  const CGAL_tubes::internal::Allowed_self_intersections all = [](std::size_t, std::size_t) { return true; };
+  const auto r_all = CGAL_tubes::refine_tube_mesh(loose.mesh, squash, params::refinement_parameters(p).allowed_self_intersections(all));
+  const auto across = guarded.across_trees();
+  const auto r = CGAL_tubes::refine_tube_mesh(guarded.mesh, squash, params::refinement_parameters(p).allowed_self_intersections(across));
+  std::size_t within_a_tube = 0;
+  for(const auto& pp : intersecting_polygon_pairs(loose.mesh)) within_a_tube += !across(pp.first, pp.second);
+  INFO("pairs within a tube when all are allowed: " << within_a_tube << "; restored states " << r.restored_states
+       << " (" << r.local_restores << " locally)");
+  CHECK(r_all.valid);
+  CHECK(within_a_tube > 0);
+  CHECK_FALSE(r.input_self_intersects);
+  CHECK(r.valid);
+  CHECK(r.restored_states > 0);
+  for(const auto& pp : intersecting_polygon_pairs(guarded.mesh)) CHECK(across(pp.first, pp.second));
 }
