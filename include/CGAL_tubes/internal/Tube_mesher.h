@@ -482,21 +482,28 @@ private:
     const std::vector<face_descriptor> polygon = polygons(mesh);
     std::vector<Label_key> key_of;
     for(face_descriptor f : polygon) key_of.push_back(label_key(get(*labels_, f)));
-    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si->triangle_to_polygon[t]]); };
-    std::map<std::pair<long, long>, bool> verdict;
-    const Intersection_classification c = classify_self_intersections(thinned_, si->triangle_pairs, label_of, verdict);
-    std::set<std::pair<Label_key, Label_key>> explained;
-    for(std::size_t i = 0; i < si->triangle_pairs.size(); ++i)
-      if(c.is_explained[i])
-      {
-        const Label_key a = key_of[si->triangle_to_polygon[si->triangle_pairs[i].first]];
-        const Label_key b = key_of[si->triangle_to_polygon[si->triangle_pairs[i].second]];
-        explained.insert(std::minmax(a, b));
-      }
+    std::set<std::pair<Label_key, Label_key>> explained = explained_label_pairs(*si, polygon, key_of);
     if(explained.empty()) return;
     allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained)](std::size_t a, std::size_t b) {
       return explained.count(std::minmax(key_of[a], key_of[b])) > 0;
     };
+  }
+
+  /// The label pairs (smaller, larger) of the intersecting triangle pairs of `si` that the
+  /// input's overlaps explain (`classify_self_intersections()`).
+  std::set<std::pair<Label_key, Label_key>> explained_label_pairs(const Output_self_intersections& si,
+                                                                  const std::vector<face_descriptor>& polygon,
+                                                                  const std::vector<Label_key>& key_of) const
+  {
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
+    std::set<std::pair<Label_key, Label_key>> explained;
+    for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
+      if(c.is_explained[i])
+        explained.insert(std::minmax(key_of[si.triangle_to_polygon[si.triangle_pairs[i].first]],
+                                     key_of[si.triangle_to_polygon[si.triangle_pairs[i].second]]));
+    return explained;
   }
 
   // ---- validation (DESIGN 6): CGAL's checks, on every output ------------------------------
