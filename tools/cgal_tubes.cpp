@@ -318,6 +318,9 @@ int mesh(const Arguments& a)
               << (r.converged ? "converged" : "not converged") << " (last max displacement "
               << r.max_displacement / r.mean_edge_length << " mean edge lengths), " << r.back_offs
               << " back-offs, " << r.pinned_vertices << " pinned vertices";
+          if(r.initial_allowed_intersections > 0)
+            out << ", " << r.initial_allowed_intersections << " -> " << r.allowed_intersections
+                << " intersecting polygon pairs allowed where the input overlaps";
           if(report.has_initial_accuracy && report.has_accuracy)
             out << "; mean deviation " << report.initial_accuracy.mean_rel() << " -> " << report.accuracy.mean_rel();
           out << "; min angle " << report.initial_min_triangle_angle << " -> " << report.validation.min_triangle_angle
