@@ -94,8 +94,9 @@ Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const Externa
       follow a surface, so the self-intersection checks judge those triangles (default: the
       shape-only `triangulate_tube_mesh(mesh, out)`). `d` is a model of `TriangleDeviation` and
       is copied;
-    - `allowed_self_intersections(f)`: `f(a, b)`, for two polygons `a` < `b` given by their
-      positions in `faces(simplex_mesh)`, says whether their triangles may intersect (where the
+    - `allowed_self_intersections(f)`: `f(a, b)`, for two polygons `a` <= `b` given by their
+      positions in `faces(simplex_mesh)` (`a == b`: two triangles of one polygon), says whether
+      their triangles may intersect (where the
       input's own tubes overlap, to be resolved by a union afterwards); the self-intersection
       checks then count only the other pairs, so such a mesh is refined instead of handed back
       unmoved. A callable convertible to `std::function<bool(std::size_t, std::size_t)>`, copied,
@@ -117,7 +118,7 @@ Refinement_report refine_tube_mesh_impl(PolygonMesh& simplex_mesh, const Externa
   "intersection of a pair that is not allowed": an input whose only intersections are allowed is
   refined, every returned state has no other, and `report.initial_allowed_intersections` /
   `allowed_intersections` count the allowed polygon pairs before and after (a degenerate
-  triangle, or two triangles of one polygon, is never allowed). All of it is counted in the report.
+  triangle is never allowed). All of it is counted in the report.
 
   Determinism: every vertex's new position depends only on the previous state, so the TBB run
   (`CGAL_TUBES_HAS_TBB`, `p.parallel`) is bit-identical to the sequential one.

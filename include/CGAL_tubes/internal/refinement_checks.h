@@ -230,9 +230,10 @@ public:
 private:
   /*
     With some intersections allowed: every intersecting triangle pair is listed (not just the
-    first found), and judged by its polygons. A degenerate triangle (a pair (t, t)) is never
-    allowed: no overlap of the input explains it. Collects in `faces` (when given) the polygons of
-    the pairs not allowed and in `allowed_pairs` (when given) the number of allowed polygon pairs.
+    first found), and judged by its polygons (two triangles of one polygon as the pair (p, p)). A
+    degenerate triangle (reported as (t, t)) is never allowed: no overlap of the input explains
+    it. Collects in `faces` (when given) the polygons of the pairs not allowed and in
+    `allowed_pairs` (when given) the number of allowed polygon pairs.
   */
   template <typename Point_3>
   bool disallowed_intersections(const std::vector<Point_3>& x, std::vector<std::size_t>* faces,
@@ -242,23 +243,26 @@ private:
       polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
     if(!si.triangulation_complete) return true;
     if(!si.intersects) return false;
-    bool disallowed = false;
-    std::size_t allowed = 0;
-    for(const auto& pp : internal::polygon_pairs(si.triangle_pairs, si.triangle_to_polygon))
+    Triangle_pairs refused, allowed;
+    for(const auto& tp : si.triangle_pairs)
     {
-      if(pp.first != pp.second && allowed_(pp.first, pp.second)) { ++allowed; continue; }
-      disallowed = true;
-      if(!faces) continue;
-      faces->push_back(pp.first);
-      faces->push_back(pp.second);
+      const bool ok = tp.first != tp.second &&
+                      allowed_((std::min)(si.triangle_to_polygon[tp.first], si.triangle_to_polygon[tp.second]),
+                               (std::max)(si.triangle_to_polygon[tp.first], si.triangle_to_polygon[tp.second]));
+      (ok ? allowed : refused).push_back(tp);
     }
     if(faces)
     {
+      for(const auto& pp : internal::polygon_pairs(refused, si.triangle_to_polygon))
+      {
+        faces->push_back(pp.first);
+        faces->push_back(pp.second);
+      }
       std::sort(faces->begin(), faces->end());
       faces->erase(std::unique(faces->begin(), faces->end()), faces->end());
     }
-    if(allowed_pairs) *allowed_pairs = allowed;
-    return disallowed;
+    if(allowed_pairs) *allowed_pairs = internal::polygon_pairs(allowed, si.triangle_to_polygon).size();
+    return !refused.empty();
   }
 
   /// The simplex mesh of the checks with the positions `x` (in `CheckKernel`).
