@@ -316,7 +316,7 @@ Mesh_check read_stl(const std::string& path, Mesh& m, bool* oriented_without_spl
 const std::string ds1 = source_dir + "/data/ds1_artificial.swc";
 
 /// Two straight tubes crossing at the origin, as two separate trees: no intersection-free surface
-/// exists, so `mesh` must end with exit code 3 (crossing branches / validation failed).
+/// exists without their union, so `mesh --no-union` must end with exit code 3 (crossing branches).
 const std::string crossing_swc = "1 2 -5 0 0 1 -1\n2 2 0 0 0 1 1\n3 2 5 0 0 1 2\n"
                                  "4 2 0 -5 0 1 -1\n5 2 0 0 0.5 1 4\n6 2 0 5 0 1 5\n";
 
@@ -827,7 +827,7 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
     CHECK(bad.code == 2);
     CHECK(test_utilities::read_file(out) == precious);
 
-    const Result invalid = run({"mesh", dir / "cross.swc", "-o", out, "--report", dir / "cross.json"}, dir);
+    const Result invalid = run({"mesh", dir / "cross.swc", "-o", out, "--report", dir / "cross.json", "--no-union"}, dir);
     INFO(invalid.all());
     CHECK(invalid.code == 3);
     CHECK(invalid.err.find("nothing written") != std::string::npos);
@@ -936,15 +936,16 @@ void mesh_files(const std::vector<std::string>& files)
   {
     const std::string name = fs::path(f).filename().string();
     const std::string off = dir / (name + ".off"), stl = dir / (name + ".stl");
-    // Stages 0 + 1 (the initial mesh is what must be valid on every tree); refinement is tested elsewhere.
-    const Result r = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0"}, dir);
+    // Stages 0 + 1 (the initial mesh is what must be valid on every tree); refinement is tested elsewhere,
+    // the union of overlapping tubes in test_union.
+    const Result r = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0", "--no-union"}, dir);
     Mesh_row row{name, r.code, status_line(r), false, false};
     INFO(f << "\n" << r.all());
     // Success, or the honest refusal of an input whose tubes overlap in space, naming the branches.
     CHECK((r.code == 0 || (r.code == 3 && row.status.rfind("crossing_branches: branches of the input overlap", 0) == 0)));
     if(r.code == 0)
     {
-      const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--quiet"}, dir);
+      const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--no-union", "--quiet"}, dir);
       INFO(rs.all());
       CHECK(rs.code == 0);
       read_back(off, stl, row);
@@ -954,8 +955,8 @@ void mesh_files(const std::vector<std::string>& files)
       CHECK_FALSE(fs::exists(off));
       // An overlapping input still has a closed manifold tube mesh, only not an intersection-free
       // one: --keep-invalid writes it (exit code still 3), and both formats read back closed.
-      const Result k = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0", "--keep-invalid", "--quiet"}, dir);
-      const Result ks = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--keep-invalid", "--quiet"}, dir);
+      const Result k = run({"mesh", f, "-o", off, "--no-accuracy", "--iterations", "0", "--no-union", "--keep-invalid", "--quiet"}, dir);
+      const Result ks = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--no-union", "--keep-invalid", "--quiet"}, dir);
       INFO(k.all() << ks.all());
       CHECK(k.code == 3);
       CHECK(ks.code == 3);

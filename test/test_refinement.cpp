@@ -1260,6 +1260,7 @@ TEST_CASE("refinement leaves an already self-intersecting mesh unmoved", "[refin
                                                          CGAL_tubes::centerline_radius_map(g));
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = false;
+  p.unite_overlaps = false; // the refusal: the union is tested in test_union
   Epick_SM initial, refined, triangles;
   CGAL_tubes::make_tube_mesh(topo, initial, triangles, p);
   p.refinement.iterations = 10;

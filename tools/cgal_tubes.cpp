@@ -53,6 +53,8 @@ const char* usage_text =
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
+  "  --no-union               refuse inputs whose tubes overlap (crossing_branches, exit 3) instead of\n"
+  "                           writing the union of the tubes (a triangle mesh)\n"
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
   "                           mesh intersects itself without an overlap of the input (default 8; 0: off)\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
@@ -146,6 +148,7 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
     else if(arg == "--repair-rounds") a.mesh.repair_rounds = count(arg, value());
     else if(arg == "--triangulate") a.triangulate = true;
+    else if(arg == "--no-union") a.mesh.unite_overlaps = false;
     else if(arg == "--keep-invalid") a.keep_invalid = true;
     else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;
     else if(arg == "--ascii") a.ascii = true;
@@ -287,7 +290,8 @@ int mesh(const Arguments& a)
     wo.binary = !a.ascii;
     wo.comment = "CGAL_tubes simplex mesh of " + a.input;
     const std::string fmt = CGAL_tubes::IO::resolve_mesh_format(a.output, wo);
-    if(a.triangulate || fmt == "stl") CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
+    // A union is valid as triangles only: the simplex mesh is the one before it.
+    if(a.triangulate || fmt == "stl" || report.output == "union") CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
     else CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
   }
   report.timings_ms["write"] = ms(w0);
@@ -323,6 +327,15 @@ int mesh(const Arguments& a)
           out << "; min angle " << report.initial_min_triangle_angle << " -> " << report.validation.min_triangle_angle
               << " deg\n";
         }
+      }
+      if(report.overlap_union.attempted)
+      {
+        const auto& u = report.overlap_union;
+        out << "union: " << (u.united ? "" : "FAILED, ") << u.united_link_pairs << " overlapping link pair(s), "
+            << report.validation.components.size() << " component(s), genus";
+        for(long long g : u.genus) out << ' ' << g;
+        out << ", " << u.cavities_removed << " cavit" << (u.cavities_removed == 1 ? "y" : "ies") << " removed, "
+            << u.triangles << " triangles (written as triangles)\n";
       }
       out << report.validation.summary();
       if(report.has_accuracy) out << report.accuracy.summary();

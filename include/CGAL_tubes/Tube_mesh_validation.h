@@ -26,7 +26,9 @@ namespace CGAL_tubes {
   Vertex ids are indices in `vertices(mesh)` order, face ids indices in `faces(mesh)` order.
   Lists of offending elements hold at most `max_listed` entries; the counts are complete.
   A check that could not be evaluated (e.g. orientation of an open mesh) has `evaluated == false`
-  and `passed == false`, with the reason in `note`.
+  and `passed == false`, with the reason in `note`. A check that does not apply to the mesh
+  validated (degree 3 on a triangle mesh: the union of overlapping tubes) has
+  `applicable == false`, `evaluated == false` and `passed == true`, with the reason in `note`.
 */
 struct Tube_mesh_validation
 {
@@ -37,6 +39,7 @@ struct Tube_mesh_validation
   {
     bool passed = false;
     bool evaluated = false;
+    bool applicable = true;
     std::string note;
   };
   /// Figures of one connected component (components numbered as by `PMP::connected_components`).
@@ -56,7 +59,9 @@ struct Tube_mesh_validation
     std::vector<std::size_t> vertex_ids, degrees; ///< parallel lists
   };
   struct Components_check : Check { std::size_t found = 0, expected = 0, isolated_vertices = 0; };
-  struct Euler_check : Check { long long euler_characteristic = 0; };
+  /// V - E + F == 2 per component (one sphere per tree); for a union, whose genus is not predicted
+  /// (`genus_predicted == false`), each component a closed orientable surface (even chi <= 2).
+  struct Euler_check : Check { long long euler_characteristic = 0; bool genus_predicted = true; };
   struct Self_intersection_check : Check
   {
     std::size_t intersecting_pairs = 0; ///< triangle pairs found (at most `pair_limit`)
@@ -149,6 +154,7 @@ struct Tube_mesh_validation
       w.member("name", name);
       w.member("passed", c.passed);
       w.member("evaluated", c.evaluated);
+      if(!c.applicable) w.member("applicable", false);
       if(!c.note.empty()) w.member("note", c.note);
     };
     head(valid_polygon_mesh, "valid_polygon_mesh");
@@ -173,7 +179,8 @@ struct Tube_mesh_validation
     w.end_object();
     head(euler, "euler_characteristic");
     w.member("euler_characteristic", euler.euler_characteristic);
-    w.member("expected", 2 * (long long)(components.size()));
+    if(euler.genus_predicted) w.member("expected", 2 * (long long)(components.size()));
+    else w.member("genus_predicted", false);
     w.end_object();
     head(self_intersection, "self_intersection");
     w.member("intersecting_pairs", self_intersection.intersecting_pairs);
@@ -218,8 +225,14 @@ struct Tube_mesh_validation
   std::string summary() const
   {
     std::ostringstream s;
-    s << "simplex mesh: " << number_of_vertices << " vertices, " << number_of_edges << " edges, "
-      << number_of_faces << " faces, " << components.size() << " component(s)\n";
+    s << (vertex_degree.applicable ? "simplex mesh: " : "triangle mesh: ") << number_of_vertices << " vertices, "
+      << number_of_edges << " edges, " << number_of_faces << " faces, " << components.size() << " component(s)";
+    if(!euler.genus_predicted)
+    {
+      s << ", genus";
+      for(const Component& c : components) s << ' ' << c.genus;
+    }
+    s << '\n';
     s << "triangulation: " << triangulation_faces << " triangles"
       << (triangulation_complete ? "" : " (incomplete)") << ", min angle " << min_triangle_angle << " deg\n";
     if(valid()) { s << "valid: all checks passed\n"; return s.str(); }
@@ -245,9 +258,13 @@ struct Tube_mesh_validation
     {
       std::vector<std::size_t> bad;
       for(std::size_t c = 0; c < components.size() && bad.size() < max_listed; ++c)
-        if(components[c].euler_characteristic != 2) bad.push_back(c);
+        if(euler.genus_predicted ? components[c].euler_characteristic != 2
+                                 : components[c].euler_characteristic % 2 != 0 || components[c].euler_characteristic > 2)
+          bad.push_back(c);
       line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) +
-                                            ", components with chi != 2: " + list(bad));
+                                            (euler.genus_predicted ? ", components with chi != 2: "
+                                                                   : ", components not closed orientable surfaces: ") +
+                                            list(bad));
     }
     {
       std::ostringstream p;

@@ -52,6 +52,15 @@ struct Tube_meshing_parameters
     the shape-only ones do not, the shape-only ones are used (`Tube_meshing_report::triangulation`).
   */
   bool triangulate_near_surface = true;
+  /*!
+    Where the input's own tubes overlap (branches crossing, siblings running into each other, a
+    branch folding back, a second tree inside the first) and the output triangulation intersects
+    itself there, output the union of the tubes instead: CGAL's exact autorefinement of the
+    triangles, enclosed cavities removed, labels kept (`Tube_meshing_report::overlap_union`; the
+    report's `output` becomes "union": only the triangles are valid then). false: such inputs end
+    in `Tube_meshing_status::CROSSING_BRANCHES`, the link pairs named.
+  */
+  bool unite_overlaps = true;
   /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
   bool compute_accuracy = true;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects

@@ -24,6 +24,47 @@
 
 namespace CGAL_tubes {
 
+/*!
+  \brief What the union of overlapping tubes did (`Tube_meshing_parameters::unite_overlaps`;
+  manual, section "Union of overlapping tubes").
+*/
+struct Tube_union_report
+{
+  bool attempted = false;                ///< the output triangulation intersected itself where the input overlaps
+  bool united = false;                   ///< CGAL found a union whose doubles pass its checks
+  std::size_t united_link_pairs = 0;     ///< pairs of links whose overlapping tubes were united
+  std::size_t intersecting_pairs = 0;    ///< intersecting triangle pairs before the union
+  std::size_t unexplained_pairs = 0;     ///< of those, pairs no overlap of the input explains (construction failures)
+  std::size_t cavities_removed = 0;      ///< inward components (voids enclosed between tubes) removed
+  double cavity_volume = 0;              ///< their total volume
+  std::size_t perturbation_attempts = 0; ///< unions recomputed from vertices moved by 1e-7 local radii
+  std::size_t expected_components = 0;   ///< connected groups of trees (trees whose tubes overlap are one)
+  std::size_t triangles_before = 0, vertices = 0, triangles = 0;
+  std::vector<long long> genus, euler_characteristic; ///< per component of the union (as `validation.components`)
+  std::string failure;                   ///< why no union was found (empty when `united`)
+
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("attempted", attempted);
+    w.member("united", united);
+    w.member("united_link_pairs", united_link_pairs);
+    w.member("intersecting_pairs", intersecting_pairs);
+    w.member("unexplained_pairs", unexplained_pairs);
+    w.member("cavities_removed", cavities_removed);
+    w.member("cavity_volume", cavity_volume);
+    w.member("perturbation_attempts", perturbation_attempts);
+    w.member("expected_components", expected_components);
+    w.member("triangles_before", triangles_before);
+    w.member("vertices", vertices);
+    w.member("triangles", triangles);
+    w.member("genus", genus);
+    w.member("euler_characteristic", euler_characteristic);
+    if(!failure.empty()) w.member("failure", failure);
+    w.end_object();
+  }
+};
+
 /*! \brief What the pipeline did: every figure, every check, where time went. */
 struct Tube_meshing_report
 {
@@ -47,6 +88,11 @@ struct Tube_meshing_report
   Tube_accuracy accuracy, initial_accuracy;
   /// Pairs of links whose ideal tubes overlap in space although they share no node.
   std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
+  /// Which output the status and `validation` speak of: "simplex" (the simplex mesh and its
+  /// triangulation) or "union" (only the triangles are valid: the union of overlapping tubes; the
+  /// simplex mesh is the self-intersecting one before the union).
+  std::string output = "simplex";
+  Tube_union_report overlap_union;
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
   std::map<std::string, double> timings_ms;
 
@@ -74,6 +120,9 @@ struct Tube_meshing_report
     validation.write_json(w);
     w.key("crossing_links");
     write_pairs(w, crossing_links);
+    w.member("output", output);
+    w.key("union");
+    write_union(w);
     w.key("accuracy");
     if(has_accuracy) accuracy.write_json(w);
     else w.null();
@@ -138,6 +187,12 @@ private:
     w.member("merged_nodes", repair.merged_nodes);
     w.member("unexplained_pairs", repair.unexplained_pairs);
     w.end_object();
+  }
+  /// The union's report, with the genus and Euler characteristic of each component of the output.
+  void write_union(internal::Json_writer& w) const
+  {
+    if(!overlap_union.attempted) { w.null(); return; }
+    overlap_union.write_json(w);
   }
   static void write_pairs(internal::Json_writer& w, const std::vector<std::pair<std::size_t, std::size_t>>& pairs)
   {

@@ -63,6 +63,7 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   override_with(np, internal_np::keep_min_angle, p.refinement.keep_min_angle);
   override_with(np, internal_np::fit_surface, p.fit_surface);
   override_with(np, internal_np::triangulate_near_surface, p.triangulate_near_surface);
+  override_with(np, internal_np::unite_overlaps, p.unite_overlaps);
   override_with(np, internal_np::compute_accuracy, p.compute_accuracy);
   override_with(np, internal_np::accuracy_samples, p.accuracy_samples);
   override_with(np, CGAL::internal_np::random_seed, p.random_seed);
@@ -174,7 +175,7 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
   \param mesh the simplex mesh (every vertex of degree 3); always filled when stage 1 succeeded,
          even when a check fails (the status says so: callers must not present such a mesh as valid)
   \param triangles its triangulation without new vertices (2V - 4 triangles per genus-0
-         component; the three-argument form drops it)
+         component; the three-argument form drops it), or the union of overlapping tubes (below)
   \param np optional named parameters (`CGAL_tubes::parameters::`, chainable with CGAL's):
     - the centerline: `vertex_point_map` and `vertex_radius_map` (defaults: the maps of a
       `Centerline_graph`; any other graph must pass both), `vertex_normal_map` (cross-section
@@ -194,7 +195,12 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
       (`initial_mesh.relative_chord_tolerance`), `snap_to_creases` (`initial_mesh.snap_to_creases`),
       `repair_rounds`, `number_of_iterations` (`refinement.iterations`; 0 skips stage 2), `alpha`,
       `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`, `triangulate_near_surface`,
-      `compute_accuracy`, `accuracy_samples`, `random_seed`.
+      `unite_overlaps`, `compute_accuracy`, `accuracy_samples`, `random_seed`.
+
+  Where the input's own tubes overlap and `unite_overlaps` is on (the default), `triangles` is the
+  union of the tubes (CGAL's exact autorefinement, labels kept, enclosed cavities removed) and the
+  report's `output` is "union": the status and `validation` speak of `triangles` only, and `mesh`
+  is the simplex mesh before the union, which intersects itself where the tubes overlap.
   \return the report: the status, every figure and check, the timings
 */
 template <typename CenterlineGraph, typename PolygonMesh, typename TriangleMesh,

@@ -6,7 +6,8 @@
 // The pipeline's worker (the façade is make_tube_mesh.h), one method per step, top-down:
 // thin (paper 3.1) -> repair and build the initial simplex mesh (3.2) -> refine (3.3) ->
 // validate with CGAL (DESIGN 6) -> triangulate the output -> measure against the ideal surface
-// (DESIGN 7) -> name crossing branches. It owns what several steps share: the one ideal surface
+// (DESIGN 7) -> name crossing branches, and unite their tubes where the input overlaps
+// (internal/tube_union.h). It owns what several steps share: the one ideal surface
 // (built once, from the unthinned input), the one choice of the output triangulation, and the one
 // self-intersection result of the output.
 
@@ -24,10 +25,12 @@
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
+#include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/internal/validity_repair.h>
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
@@ -39,6 +42,8 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <initializer_list>
+#include <numeric>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -84,11 +89,13 @@ public:
     thin();
     if(!build(mesh, face_labels)) return finish();
     choose_output_triangulation(mesh);
+    allow_input_overlaps(mesh);
     refine(mesh);
     auto t0 = clock::now();
     validate(mesh);
     triangulate(mesh, triangles, triangle_labels);
     report_.timings_ms["validation"] = elapsed_ms(t0);
+    if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
     return finish();
@@ -396,6 +403,46 @@ private:
                                               &*deviation_).free_of_intersections();
   }
 
+  // ---- overlaps of the input, which the union will resolve --------------------------------
+
+  /*
+    Where the stage-1 mesh intersects itself because the input's own tubes overlap, the union
+    (`unite()`) resolves it after refinement: those polygon pairs are allowed
+    (`allowed_intersections_`, for stage 2, which may refine such meshes while refusing new,
+    unexplained intersections). Only with the union on: without it such inputs are refused.
+  */
+  void allow_input_overlaps(const PolygonMesh& mesh)
+  {
+    if(!parameters.unite_overlaps) return;
+    const auto t0 = clock::now();
+    Output_self_intersections si;
+    try
+    {
+      si = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), true, 0,
+                                               output_deviation());
+    }
+    catch(...) { return; }
+    report_.timings_ms["overlap_detection"] = elapsed_ms(t0);
+    if(!si.intersects) return;
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
+    auto allowed = std::make_shared<std::set<std::pair<std::size_t, std::size_t>>>();
+    for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
+      if(c.is_explained[i])
+      {
+        const std::size_t a = si.triangle_to_polygon[si.triangle_pairs[i].first];
+        const std::size_t b = si.triangle_to_polygon[si.triangle_pairs[i].second];
+        allowed->insert({std::min(a, b), std::max(a, b)});
+      }
+    report_.timings_ms["overlap_detection"] = elapsed_ms(t0);
+    if(allowed->empty()) return;
+    allowed_intersections_ = [allowed](std::size_t a, std::size_t b) {
+      return allowed->count({std::min(a, b), std::max(a, b)}) > 0;
+    };
+  }
+
   // ---- stage 2 (paper 3.3) ----------------------------------------------------------------
 
   void refine(PolygonMesh& mesh)
@@ -499,7 +546,12 @@ private:
     triangulate_as_output(mesh, triangles, &triangle_to_polygon);
     const std::vector<face_descriptor> polygon = polygons(mesh);
     std::size_t i = 0;
-    for(auto f : faces(triangles)) put(triangle_labels, f, get(*labels_, polygon[triangle_to_polygon[i++]]));
+    triangle_labels_.clear();
+    for(auto f : faces(triangles))
+    {
+      triangle_labels_.push_back(get(*labels_, polygon[triangle_to_polygon[i++]]));
+      put(triangle_labels, f, triangle_labels_.back());
+    }
     report_.vertices = num_vertices(mesh);
     report_.edges = num_edges(mesh);
     report_.faces = num_faces(mesh);
@@ -511,6 +563,168 @@ private:
     std::vector<face_descriptor> polygon;
     for(auto f : faces(mesh)) polygon.push_back(f);
     return polygon;
+  }
+
+  // ---- the union of overlapping tubes (internal/tube_union.h) -----------------------------
+
+  /// Whether the output fails only by intersecting itself, and the input's tubes overlap there
+  /// (named by `classify_crossings()`): what the union resolves.
+  bool overlaps_to_unite(const PolygonMesh& mesh)
+  {
+    const Tube_mesh_validation& v = report_.validation;
+    if(!parameters.unite_overlaps || v.self_intersection.passed || !v.triangulation_complete) return false;
+    using Check = const Tube_mesh_validation::Check*;
+    for(Check c : std::initializer_list<Check>{&v.valid_polygon_mesh, &v.closed, &v.manifold, &v.vertex_degree,
+                                                 &v.connected_components, &v.euler, &v.orientation, &v.degenerate_faces})
+      if(!c->passed) return false;
+    classify_crossings(mesh);
+    return !report_.crossing_links.empty();
+  }
+
+  /*
+    Replaces `triangles` by the union of the tubes they bound (CGAL's exact autorefinement, the
+    labels kept, enclosed cavities removed) and validates it as a triangle mesh. Where no union
+    passes, `triangles` stay as they were and the refusal stands.
+  */
+  template <typename TriangleLabelMap>
+  void unite(TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    const auto t0 = clock::now();
+    Tube_union_report& u = report_.overlap_union;
+    u.attempted = true;
+    u.united_link_pairs = report_.crossing_links.size();
+    u.intersecting_pairs = self_intersections_->triangle_pairs.size();
+    u.unexplained_pairs = u.intersecting_pairs - explained_pairs_;
+    u.expected_components = group_overlapping_trees();
+    u.triangles_before = num_faces(triangles);
+    Labelled_triangles united;
+    auto ideal = ideal_;
+    auto local_radius = [ideal](const std::array<double, 3>& p) {
+      return CGAL::to_double(ideal->query(to_point<typename Kernel::Point_3>(p)).local_radius);
+    };
+    const Tube_union_outcome o = unite_triangles(labelled_triangles(triangles), united, local_radius, parameters.random_seed);
+    u.united = o.united;
+    u.cavities_removed = o.cavities_removed;
+    u.cavity_volume = o.cavity_volume;
+    u.perturbation_attempts = o.perturbation_attempts;
+    u.failure = o.failure;
+    if(o.united)
+    {
+      replace_triangles(united, triangles, triangle_labels);
+      validate_union(triangles, united.labels);
+    }
+    report_.timings_ms["union"] = elapsed_ms(t0);
+  }
+
+  /// The output triangles as a soup, with their labels (`triangle_labels_`).
+  Labelled_triangles labelled_triangles(const TriangleMesh& triangles) const
+  {
+    Labelled_triangles soup;
+    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), triangles);
+    const auto vpm = get_const_property_map(CGAL::vertex_point, triangles);
+    for(auto v : vertices(triangles))
+    {
+      put(index, v, soup.points.size());
+      soup.points.push_back(to_array(get(vpm, v)));
+    }
+    for(auto f : faces(triangles))
+    {
+      std::array<std::size_t, 3> t{};
+      int k = 0;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, triangles), triangles))
+        if(k < 3) t[std::size_t(k++)] = get(index, v);
+      soup.triangles.push_back(t);
+    }
+    soup.labels = triangle_labels_;
+    return soup;
+  }
+
+  template <typename TriangleLabelMap>
+  void replace_triangles(const Labelled_triangles& united, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    using vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+    if(!is_empty(triangles)) clear(triangles);
+    auto vpm = get_property_map(CGAL::vertex_point, triangles);
+    std::vector<vertex> vs;
+    vs.reserve(united.points.size());
+    for(const auto& p : united.points)
+    {
+      vs.push_back(add_vertex(triangles));
+      put(vpm, vs.back(), typename Kernel::Point_3(p[0], p[1], p[2]));
+    }
+    for(std::size_t t = 0; t < united.triangles.size(); ++t)
+    {
+      const std::array<vertex, 3> tri{vs[united.triangles[t][0]], vs[united.triangles[t][1]], vs[united.triangles[t][2]]};
+      const auto f = CGAL::Euler::add_face(tri, triangles);
+      if(f != boost::graph_traits<TriangleMesh>::null_face()) put(triangle_labels, f, united.labels[t]);
+    }
+    triangle_labels_ = united.labels;
+    report_.output = "union";
+    report_.triangles = num_faces(triangles);
+    report_.overlap_union.vertices = united.points.size();
+    report_.overlap_union.triangles = united.triangles.size();
+  }
+
+  /*
+    The trees whose tubes overlap (a crossing link pair joins their trees) form one connected
+    union: `tree_group_[tree]` numbers these groups. Returns their count, the number of
+    components the union must have.
+  */
+  std::size_t group_overlapping_trees()
+  {
+    const std::size_t n = thinned_.trees.size();
+    std::vector<std::size_t> parent(n);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    auto find = [&](std::size_t x) {
+      while(parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    for(const auto& lp : report_.crossing_links)
+      parent[find(tree_of_link(lp.first))] = find(tree_of_link(lp.second));
+    tree_group_.assign(n, 0);
+    std::map<std::size_t, std::size_t> number;
+    for(std::size_t t = 0; t < n; ++t)
+      tree_group_[t] = number.emplace(find(t), number.size()).first->second;
+    return number.size();
+  }
+
+  std::size_t tree_of_link(std::size_t l) const { return thinned_.nodes[thinned_.links[l].source].tree; }
+
+  std::size_t tree_of(const Tube_face_label& x) const
+  {
+    if(x.link >= 0 && std::size_t(x.link) < thinned_.links.size()) return tree_of_link(std::size_t(x.link));
+    if(x.node >= 0 && std::size_t(x.node) < thinned_.nodes.size()) return thinned_.nodes[std::size_t(x.node)].tree;
+    return Topology::none;
+  }
+
+  /*
+    CGAL's checks on exactly the triangles output (`run_triangle_mesh_validation_checks()`), and
+    that the union represents the input: every group of overlapping trees has faces in it.
+  */
+  void validate_union(const TriangleMesh& triangles, const std::vector<Tube_face_label>& labels)
+  {
+    using GT = typename CGAL::GetGeomTraits<TriangleMesh>::type;
+    Tube_union_report& u = report_.overlap_union;
+    report_.validation = run_triangle_mesh_validation_checks(triangles, u.expected_components,
+                                                             get_const_property_map(CGAL::vertex_point, triangles), GT());
+    std::vector<bool> present(u.expected_components, false);
+    for(const Tube_face_label& x : labels)
+    {
+      const std::size_t t = tree_of(x);
+      if(t < tree_group_.size()) present[tree_group_[t]] = true;
+    }
+    const std::size_t absent = std::size_t(std::count(present.begin(), present.end(), false));
+    if(absent > 0)
+    {
+      report_.validation.connected_components.passed = false;
+      report_.validation.connected_components.note =
+        std::to_string(absent) + " group(s) of overlapping trees have no face in the union";
+    }
+    for(const auto& c : report_.validation.components)
+    {
+      u.genus.push_back(c.genus);
+      u.euler_characteristic.push_back(c.euler_characteristic);
+    }
   }
 
   // ---- accuracy against the ideal surface (DESIGN 7) --------------------------------------
@@ -533,6 +747,7 @@ private:
 
   void conclude(const PolygonMesh& mesh)
   {
+    if(report_.overlap_union.attempted) return conclude_union();
     if(report_.validation.valid())
     {
       report_.status = Tube_meshing_status::SUCCESS;
@@ -546,6 +761,37 @@ private:
     report_.status = Tube_meshing_status::VALIDATION_FAILED;
     report_.message = "validation failed";
     if(!report_.validation.self_intersection.passed) classify_crossings(mesh);
+  }
+
+  /// The verdict on the union: success when its triangles pass every check, else the refusal stands.
+  void conclude_union()
+  {
+    const Tube_union_report& u = report_.overlap_union;
+    if(u.united && report_.validation.valid())
+    {
+      long long genus = 0;
+      for(long long g : u.genus) genus += g;
+      std::ostringstream os;
+      os << "valid: union of " << u.united_link_pairs << " overlapping link pair" << (u.united_link_pairs == 1 ? "" : "s")
+         << ", " << report_.validation.components.size() << " component" << (report_.validation.components.size() == 1 ? "" : "s")
+         << ", genus " << genus << "; closed, manifold, no self-intersection, outward";
+      if(u.cavities_removed > 0) os << "; " << u.cavities_removed << " enclosed cavit" << (u.cavities_removed == 1 ? "y" : "ies") << " removed";
+      if(u.perturbation_attempts > 0) os << "; after " << u.perturbation_attempts << " perturbed attempt(s)";
+      if(u.unexplained_pairs > 0)
+        os << "; " << u.unexplained_pairs << " of the " << u.intersecting_pairs
+           << " intersecting triangle pairs were not explained by overlaps of the input (construction failures), united too";
+      os << ". Only the triangles are valid (output: union)";
+      report_.status = Tube_meshing_status::SUCCESS;
+      report_.message = os.str();
+      return;
+    }
+    std::string why = u.failure;
+    if(u.united)
+    {
+      why = "the union failed validation:";
+      for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
+    }
+    report_.message += "; the union of the overlapping tubes was tried and failed: " + why;
   }
 
   /// The self-intersections of the output triangulation, every pair, computed once (on a scratch
@@ -586,6 +832,7 @@ private:
     report_.crossing_links.assign(c.crossing.begin(), c.crossing.end());
     if(report_.crossing_links.empty()) return;
     const std::size_t pairs = si.triangle_pairs.size(), explained = c.explained;
+    explained_pairs_ = explained;
     report_.status = Tube_meshing_status::CROSSING_BRANCHES;
     std::ostringstream os;
     os << "branches of the input overlap in space (" << report_.crossing_links.size() << " pair"
@@ -618,6 +865,11 @@ private:
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
   bool search_failed_ = false;       ///< the search for `self_intersections_` threw
+  std::vector<Tube_face_label> triangle_labels_; ///< of the output triangles, in `faces(triangles)` order
+  /// The stage-1 polygon pairs that intersect where the input's tubes overlap (see `allow_input_overlaps()`).
+  Allowed_self_intersections allowed_intersections_;
+  std::size_t explained_pairs_ = 0;  ///< of `self_intersections_`, those the input's overlaps explain
+  std::vector<std::size_t> tree_group_; ///< per tree: its group of overlapping trees
 };
 
 } // namespace internal

@@ -53,6 +53,7 @@ CGAL_TUBES_add_named_parameter(output_triangle_deviation_t, output_triangle_devi
 // The `TriangleDeviation` the diagonals follow (triangulate_tube_mesh(), validate_tube_mesh()).
 CGAL_TUBES_add_named_parameter(triangle_deviation_t, triangle_deviation, triangle_deviation)
 CGAL_TUBES_add_named_parameter(triangulate_near_surface_t, triangulate_near_surface, triangulate_near_surface)
+CGAL_TUBES_add_named_parameter(unite_overlaps_t, unite_overlaps, unite_overlaps)
 CGAL_TUBES_add_named_parameter(compute_accuracy_t, compute_accuracy, compute_accuracy)
 CGAL_TUBES_add_named_parameter(accuracy_samples_t, accuracy_samples, accuracy_samples)
 

@@ -521,6 +521,87 @@ Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t ex
   return r;
 }
 
+/*
+  The Euler check of a mesh whose genus is not predicted (a union of overlapping tubes): every
+  component is a closed orientable surface, chi = 2 - 2g with g >= 0; the genus is reported.
+*/
+inline void check_closed_orientable_surfaces(Tube_mesh_validation& r)
+{
+  check_euler_characteristic(r);
+  r.euler.genus_predicted = false;
+  bool all = true;
+  for(const auto& c : r.components)
+    if(c.border_cycles != 0 || c.euler_characteristic > 2 || c.euler_characteristic % 2 != 0) all = false;
+  r.euler.passed = all && !r.components.empty();
+  r.euler.note = "genus not predicted (a union): reported per component";
+}
+
+/// The triangles of a triangle mesh as they are, each its own "polygon" (the ids agree).
+template <typename TriangleMesh, typename VPM, typename Vertex_ids>
+Checked_triangulation<typename boost::property_traits<VPM>::value_type>
+triangles_as_they_are(const TriangleMesh& tm, const VPM& vpm, const Vertex_ids& vid)
+{
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using Tri_mesh = CGAL::Surface_mesh<Point>;
+  Checked_triangulation<Point> tri;
+  for(auto v : vertices(tm)) tri.mesh.add_vertex(get(vpm, v));
+  tri.complete = true;
+  for(auto f : faces(tm))
+  {
+    std::vector<typename Tri_mesh::Vertex_index> vs;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+      vs.push_back(typename Tri_mesh::Vertex_index(typename Tri_mesh::size_type(get(vid, v))));
+    if(vs.size() != 3 || tri.mesh.add_face(vs) == Tri_mesh::null_face()) tri.complete = false;
+    else tri.triangle_to_polygon.push_back(tri.triangle_to_polygon.size());
+  }
+  return tri;
+}
+
+/*
+  The checks of `run_validation_checks()` on a triangle mesh judged as it is, for the union of
+  overlapping tubes (internal/tube_union.h): its own triangles are the ones tested for
+  self-intersection, orientation and degeneracy. "Every vertex of degree 3" is a property of
+  simplex meshes: not applicable here. The genus of a union depends on how the tubes overlap: the
+  Euler check asks for closed orientable components and reports their genus.
+*/
+template <typename TriangleMesh, typename VPM, typename GT>
+Tube_mesh_validation run_triangle_mesh_validation_checks(const TriangleMesh& tm, std::size_t expected_components,
+                                                         const VPM& vpm, const GT& gt)
+{
+  using Point = typename boost::property_traits<VPM>::value_type;
+  Tube_mesh_validation r;
+  r.connected_components.expected = expected_components;
+  r.vertex_degree.applicable = false;
+  r.vertex_degree.passed = true;
+  r.vertex_degree.note = "not applicable: a triangle mesh (degree 3 is a simplex-mesh property)";
+  count_elements(tm, r);
+  if(!check_halfedge_structure(tm, r)) return r;
+
+  const Validation_ids<TriangleMesh> ids(tm);
+  const auto border_cycle_starts = check_closed(tm, r.closed);
+  check_manifold_vertices(tm, ids.vid, r.manifold);
+  const std::vector<std::size_t> degree = vertex_degrees(tm, ids.vid, r.number_of_vertices);
+  const Face_components<TriangleMesh> comps = check_components(tm, ids.fid, degree, r.connected_components);
+  r.components = count_component_elements(tm, comps, border_cycle_starts);
+  check_closed_orientable_surfaces(r);
+
+  const Checked_triangulation<Point> tri = triangles_as_they_are(tm, vpm, ids.vid);
+  r.triangulation_complete = tri.complete;
+  r.triangulation_vertices = range_size(vertices(tri.mesh));
+  r.triangulation_edges = range_size(edges(tri.mesh));
+  r.triangulation_faces = range_size(faces(tri.mesh));
+  if(!tri.complete)
+  {
+    r.self_intersection.note = r.orientation.note = "not evaluated: some face is not a triangle or cannot be added";
+    return r;
+  }
+  check_degenerate_faces(tm, vpm, gt, ids.fid, tri, r.degenerate_faces);
+  r.min_triangle_angle = triangulation_min_angle(tri.mesh);
+  check_self_intersections(tri, gt, r.self_intersection);
+  check_orientation(tri, comps, ids.face_of, gt, r);
+  return r;
+}
+
 } // namespace internal
 } // namespace CGAL_tubes
 

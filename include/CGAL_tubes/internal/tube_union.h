@@ -1,0 +1,271 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_TUBE_UNION_H
+#define CGAL_TUBES_INTERNAL_TUBE_UNION_H
+
+// The union of overlapping tubes (issue 13, item 1): where the input's own tubes overlap, the
+// triangulated tube mesh intersects itself, and no mesh of one tube per branch can be free of
+// intersections. CGAL resolves it exactly: `autorefine_and_remove_self_intersections` (CGAL 5.5,
+// corefinement.h) splits the triangles along their intersections in an exact-construction kernel
+// and keeps the faces on the boundary of the union. Closed components of that boundary that face
+// inward are the walls of voids enclosed between tubes: they are removed, the outer surface is
+// what users mesh volumes from. Rounding the exact points back to doubles can make triangles meet
+// again; then the union is computed once more from vertices moved by a tiny, seeded amount.
+
+#include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/internal/self_intersection.h>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_utils.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <iterator>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+/// A triangle soup with a label per triangle: what the union reads and returns, in doubles.
+struct Labelled_triangles
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<Tube_face_label> labels; ///< one per triangle
+};
+
+/// What the union did.
+struct Tube_union_outcome
+{
+  bool united = false;                  ///< a union was found whose doubles pass the checks below
+  std::size_t cavities_removed = 0;     ///< inward components removed (voids enclosed between tubes)
+  double cavity_volume = 0;             ///< their total volume (positive)
+  std::size_t perturbation_attempts = 0; ///< unions recomputed from perturbed vertices
+  std::string failure;                  ///< why the last attempt was refused, when not `united`
+};
+
+using Exact_union_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using Exact_union_mesh = CGAL::Surface_mesh<Exact_union_kernel::Point_3>;
+using Exact_face = Exact_union_mesh::Face_index;
+using Exact_label_map = Exact_union_mesh::Property_map<Exact_face, Tube_face_label>;
+
+/// Gives each sub-face the label of the face it was split from (corefinement visitor).
+struct Label_keeping_visitor : CGAL::Polygon_mesh_processing::Corefinement::Default_visitor<Exact_union_mesh>
+{
+  Exact_label_map labels;
+  std::shared_ptr<Tube_face_label> current = std::make_shared<Tube_face_label>(); // visitors are copied
+
+  explicit Label_keeping_visitor(Exact_label_map l) : labels(l) {}
+  void before_subface_creations(Exact_face split, Exact_union_mesh&) { *current = labels[split]; }
+  void after_subface_created(Exact_face created, Exact_union_mesh&) { labels[created] = *current; }
+};
+
+/// The soup as an exact mesh with its labels, each vertex moved by `offsets` (may be empty).
+inline Exact_union_mesh exact_mesh(const Labelled_triangles& in, const std::vector<std::array<double, 3>>& offsets,
+                                   Exact_label_map& labels)
+{
+  Exact_union_mesh m;
+  labels = m.add_property_map<Exact_face, Tube_face_label>("f:tube_label").first;
+  for(std::size_t i = 0; i < in.points.size(); ++i)
+  {
+    std::array<double, 3> p = in.points[i];
+    if(!offsets.empty())
+      for(int k = 0; k < 3; ++k) p[k] += offsets[i][k];
+    m.add_vertex(Exact_union_kernel::Point_3(p[0], p[1], p[2]));
+  }
+  for(std::size_t t = 0; t < in.triangles.size(); ++t)
+  {
+    const auto& tr = in.triangles[t];
+    const Exact_face f = m.add_face(Exact_union_mesh::Vertex_index(Exact_union_mesh::size_type(tr[0])),
+                                    Exact_union_mesh::Vertex_index(Exact_union_mesh::size_type(tr[1])),
+                                    Exact_union_mesh::Vertex_index(Exact_union_mesh::size_type(tr[2])));
+    if(f == Exact_union_mesh::null_face()) throw std::runtime_error("the triangulation is not a valid mesh");
+    labels[f] = in.labels[t];
+  }
+  return m;
+}
+
+/*
+  Removes the closed components whose volume is negative: on the boundary of a union, a component
+  facing inward bounds a void that other components enclose. Returns their count and volume.
+*/
+inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  auto component = m.add_property_map<Exact_face, std::size_t>("f:union_component").first;
+  const std::size_t n = PMP::connected_components(m, component);
+  // In doubles: a sum of lazy exact volumes over every face would build a DAG as deep as the
+  // mesh is large, and the sign of a component's volume is far from rounding.
+  std::vector<double> volume(n, 0.);
+  for(Exact_face f : m.faces())
+  {
+    std::array<std::array<double, 3>, 3> q;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
+      const auto& p = m.point(v);
+      q[std::size_t(k++)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+    volume[component[f]] += (q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+                             q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+                             q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0])) / 6.;
+  }
+  std::vector<std::size_t> cavities;
+  double removed = 0;
+  for(std::size_t c = 0; c < n; ++c)
+    if(volume[c] < 0)
+    {
+      cavities.push_back(c);
+      removed -= volume[c];
+    }
+  if(!cavities.empty())
+  {
+    PMP::remove_connected_components(m, cavities, component);
+    m.collect_garbage();
+  }
+  m.remove_property_map(component);
+  return {cavities.size(), removed};
+}
+
+/// The exact mesh rounded to doubles, with its labels.
+inline Labelled_triangles rounded(const Exact_union_mesh& m, const Exact_label_map& labels)
+{
+  Labelled_triangles out;
+  std::vector<std::size_t> index(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+  for(auto v : m.vertices())
+  {
+    index[std::size_t(v)] = out.points.size();
+    const auto& p = m.point(v);
+    out.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  }
+  for(Exact_face f : m.faces())
+  {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = index[std::size_t(v)];
+    out.triangles.push_back(t);
+    out.labels.push_back(labels[f]);
+  }
+  return out;
+}
+
+/// Why the rounded union cannot be output as it is (empty: it can): CGAL's checks in doubles.
+inline std::string rounding_defect(const Labelled_triangles& t)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  CGAL::Surface_mesh<K::Point_3> m;
+  for(const auto& p : t.points) m.add_vertex(K::Point_3(p[0], p[1], p[2]));
+  using V = CGAL::Surface_mesh<K::Point_3>::Vertex_index;
+  using S = CGAL::Surface_mesh<K::Point_3>::size_type;
+  for(const auto& tr : t.triangles)
+    if(m.add_face(V(S(tr[0])), V(S(tr[1])), V(S(tr[2]))) == CGAL::Surface_mesh<K::Point_3>::null_face())
+      return "the rounded union is not a valid mesh";
+  for(auto f : m.faces())
+    if(PMP::is_degenerate_triangle_face(f, m)) return "rounding to doubles made a triangle degenerate";
+  if(PMP::does_self_intersect(m)) return "rounding to doubles made triangles intersect";
+  return {};
+}
+
+/*
+  One attempt: the union of the soup with its vertices moved by `offsets`, cavities removed,
+  checked for non-manifold vertices in exact arithmetic and for intersections after rounding.
+*/
+inline bool unite_once(const Labelled_triangles& in, const std::vector<std::array<double, 3>>& offsets,
+                       Labelled_triangles& out, Tube_union_outcome& outcome)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Exact_label_map labels;
+  Exact_union_mesh m = exact_mesh(in, offsets, labels);
+  bool fixed = false;
+  try
+  {
+    fixed = PMP::experimental::autorefine_and_remove_self_intersections(
+      m, CGAL::parameters::visitor(Label_keeping_visitor(labels)));
+  }
+  catch(const std::exception& e)
+  {
+    outcome.failure = std::string("autorefinement threw: ") + e.what();
+    return false;
+  }
+  if(!fixed)
+  {
+    outcome.failure = "CGAL could not remove every self-intersection (non-manifold configuration)";
+    return false;
+  }
+  const std::pair<std::size_t, double> cavities = remove_cavities(m);
+  outcome.cavities_removed = cavities.first;
+  outcome.cavity_volume = cavities.second;
+  std::vector<Exact_union_mesh::Halfedge_index> pinched;
+  PMP::non_manifold_vertices(m, std::back_inserter(pinched));
+  if(!pinched.empty())
+  {
+    outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
+    return false;
+  }
+  out = rounded(m, labels);
+  outcome.failure = rounding_defect(out);
+  return outcome.failure.empty();
+}
+
+/// Offsets of `scale(p) * relative` in seeded random directions, one per point.
+inline std::vector<std::array<double, 3>> perturbation(const Labelled_triangles& in,
+                                                       const std::function<double(const std::array<double, 3>&)>& scale,
+                                                       double relative, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  std::vector<std::array<double, 3>> offsets;
+  offsets.reserve(in.points.size());
+  for(const auto& p : in.points)
+  {
+    std::array<double, 3> d{normal(random), normal(random), normal(random)};
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double s = n > 0 ? relative * scale(p) / n : 0;
+    for(double& x : d) x *= s;
+    offsets.push_back(d);
+  }
+  return offsets;
+}
+
+/*
+  The union of the volumes a closed, outward, self-intersecting triangle soup bounds, as a
+  triangle soup whose labels are those of the triangles each new one was split from: first from
+  the points as they are, then up to `attempts` times from points moved by `relative` times
+  `scale(p)` (the local tube radius) in directions drawn from `seed`. `out` holds the last
+  attempt's result; it is a union only when `united` (the pipeline validates it again anyway).
+*/
+inline Tube_union_outcome unite_triangles(const Labelled_triangles& in, Labelled_triangles& out,
+                                          const std::function<double(const std::array<double, 3>&)>& scale,
+                                          unsigned seed, std::size_t attempts = 3, double relative = 1e-7)
+{
+  Tube_union_outcome outcome;
+  outcome.united = unite_once(in, {}, out, outcome);
+  for(std::size_t a = 0; a < attempts && !outcome.united; ++a)
+  {
+    ++outcome.perturbation_attempts;
+    outcome.united = unite_once(in, perturbation(in, scale, relative, seed + unsigned(a)), out, outcome);
+  }
+  return outcome;
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_TUBE_UNION_H

@@ -1,0 +1,300 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The union of overlapping tubes (issue 13, item 1; internal/tube_union.h): inputs whose own tubes
+// overlap get one closed, manifold, outward, intersection-free triangle mesh of the union, of the
+// genus the overlaps give it, with every face labelled; `unite_overlaps(false)` keeps the refusal.
+
+#include "fixtures.h"
+
+#include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/make_tube_mesh.h>
+#include <CGAL_tubes/parameters.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <iterator>
+#include <random>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+namespace params = CGAL_tubes::parameters;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+using Graph = CGAL_tubes::Centerline_graph<Epick>;
+using Sample = std::array<double, 4>; // x, y, z, r
+
+/// Adds the samples of a polyline, joined in order, the first to `from` unless it is -1; returns them.
+std::vector<std::size_t> add_polyline(Graph& g, long from, const std::vector<Sample>& samples)
+{
+  std::vector<std::size_t> vs;
+  for(const Sample& s : samples)
+  {
+    const std::size_t v = add_vertex(g);
+    g[v].point = Epick::Point_3(s[0], s[1], s[2]);
+    g[v].radius = s[3];
+    if(!vs.empty()) add_edge(vs.back(), v, g);
+    else if(from >= 0) add_edge(std::size_t(from), v, g);
+    vs.push_back(v);
+  }
+  return vs;
+}
+
+/// Samples every `step` along the segments through `corners`, the radius lerped, the first corner excluded.
+std::vector<Sample> sampled(const std::vector<Sample>& corners, double step)
+{
+  std::vector<Sample> out;
+  for(std::size_t i = 0; i + 1 < corners.size(); ++i)
+  {
+    const Sample &a = corners[i], &b = corners[i + 1];
+    const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    const int n = std::max(1, int(std::ceil(len / step)));
+    for(int k = 1; k <= n; ++k)
+    {
+      const double t = double(k) / n;
+      out.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]), a[3] + t * (b[3] - a[3])});
+    }
+  }
+  return out;
+}
+
+/// What CGAL says of the triangles themselves, independently of the report.
+struct Cgal_verdict
+{
+  bool closed = false, manifold = false, self_intersects = true, outward = false;
+  std::size_t components = 0;
+  long long euler = 0;
+};
+
+Cgal_verdict cgal_verdict(const Mesh& tm)
+{
+  Cgal_verdict v;
+  v.closed = CGAL::is_closed(tm);
+  std::vector<Mesh::Halfedge_index> nm;
+  PMP::non_manifold_vertices(tm, std::back_inserter(nm));
+  v.manifold = nm.empty();
+  v.self_intersects = PMP::does_self_intersect(tm);
+  auto comp = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
+  v.components = PMP::connected_components(tm, comp);
+  v.euler = (long long)tm.number_of_vertices() - (long long)tm.number_of_edges() + (long long)tm.number_of_faces();
+  // Outward, component by component: each one's signed volume is positive.
+  std::vector<double> volume(v.components, 0.);
+  for(auto f : tm.faces())
+  {
+    std::array<Epick::Point_3, 3> p;
+    int k = 0;
+    for(auto x : CGAL::vertices_around_face(tm.halfedge(f), tm)) p[std::size_t(k++)] = tm.point(x);
+    volume[get(comp, f)] += CGAL::to_double(CGAL::volume(Epick::Point_3(0, 0, 0), p[0], p[1], p[2]));
+  }
+  v.outward = v.components > 0;
+  for(double x : volume) v.outward = v.outward && x > 0;
+  return v;
+}
+
+struct Result
+{
+  CGAL_tubes::Tube_meshing_report report;
+  Mesh mesh, triangles;
+  std::vector<CGAL_tubes::Tube_face_label> labels; ///< of `triangles`
+};
+
+Result mesh_it(const Graph& g, bool unite = true, std::size_t iterations = 0)
+{
+  Result r;
+  auto labels = r.triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  r.report = CGAL_tubes::make_tube_mesh(g, r.mesh, r.triangles,
+                                        params::number_of_iterations(iterations).compute_accuracy(true)
+                                          .accuracy_samples(3000).unite_overlaps(unite).triangle_patch_map(labels));
+  for(auto f : r.triangles.faces()) r.labels.push_back(labels[f]);
+  return r;
+}
+
+/// Every check the union must pass, asserted from the report and from CGAL directly.
+void require_valid_union(const Result& r, std::size_t components)
+{
+  INFO(r.report.message << "\n" << r.report.validation.summary());
+  REQUIRE(r.report.valid());
+  CHECK(r.report.output == "union");
+  CHECK(r.report.overlap_union.attempted);
+  CHECK(r.report.overlap_union.united);
+  CHECK(r.report.overlap_union.united_link_pairs >= 1);
+  CHECK(r.report.validation.vertex_degree.applicable == false);
+  CHECK(r.report.validation.components.size() == components);
+  CHECK(r.report.overlap_union.expected_components == components);
+  CHECK(r.report.timings_ms.count("union") == 1);
+  const Cgal_verdict v = cgal_verdict(r.triangles);
+  CHECK(v.closed);
+  CHECK(v.manifold);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.outward);
+  CHECK(v.components == components);
+  // Labels survive: every face comes from a link or a node of the input.
+  REQUIRE(r.labels.size() == r.triangles.number_of_faces());
+  for(const auto& x : r.labels) CHECK((x.link >= 0 || x.node >= 0));
+}
+
+long long genus_of_single_component(const Result& r)
+{
+  const Cgal_verdict v = cgal_verdict(r.triangles);
+  REQUIRE(v.components == 1);
+  REQUIRE(r.report.overlap_union.genus.size() == 1);
+  CHECK(r.report.overlap_union.genus[0] == (2 - v.euler) / 2);
+  return (2 - v.euler) / 2;
+}
+
+std::set<int> labelled_links(const Result& r)
+{
+  std::set<int> links;
+  for(const auto& x : r.labels)
+    if(x.link >= 0) links.insert(x.link);
+  return links;
+}
+
+/// Two straight tubes crossing at the origin, as two trees.
+Graph crossing_x()
+{
+  return fixtures::polyline_graph<Epick>({{{-5, 0, 0, 1}, {0, 0, 0, 1}, {5, 0, 0, 1}},
+                                          {{0, -5, 0.2, 1}, {0, 0, 0.2, 1}, {0, 5, 0.2, 1}}});
+}
+
+} // namespace
+
+TEST_CASE("two tubes crossing in an X: one component of genus 0, every link labelled", "[union]")
+{
+  const Result r = mesh_it(crossing_x());
+  require_valid_union(r, 1);
+  CHECK(genus_of_single_component(r) == 0);
+  CHECK(labelled_links(r) == std::set<int>{0, 1});
+  CHECK(r.report.overlap_union.united_link_pairs == 1);
+  CHECK(r.report.overlap_union.unexplained_pairs == 0);
+  REQUIRE(r.report.has_accuracy);
+  CHECK(r.report.accuracy.mean_rel() < 0.1);
+}
+
+TEST_CASE("unite_overlaps(false) keeps the refusal, the link pair named", "[union]")
+{
+  const Result r = mesh_it(crossing_x(), false);
+  CHECK(r.report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
+  CHECK(r.report.output == "simplex");
+  CHECK_FALSE(r.report.overlap_union.attempted);
+  REQUIRE(r.report.crossing_links.size() == 1);
+  CHECK(r.report.crossing_links[0] == std::make_pair(std::size_t(0), std::size_t(1)));
+  CHECK(r.report.message.find("overlap in space") != std::string::npos);
+  CHECK(r.report.timings_ms.count("union") == 0);
+}
+
+TEST_CASE("a branch that leaves its parent and re-enters it: genus 1", "[union]")
+{
+  Graph g;
+  const auto parent = add_polyline(g, -1, sampled({{-10, 0, 0, 1}, {10, 0, 0, 1}}, 0.5));
+  // The node at x = -4; the branch arcs up and ends inside the parent at x = 4.
+  const std::size_t node = parent[11];
+  REQUIRE(std::abs(g[node].point.x() + 4) < 1e-9);
+  std::vector<Sample> arc;
+  for(int k = 1; k <= 24; ++k)
+  {
+    const double t = 3.14159265358979 * k / 24;
+    arc.push_back({-4 * std::cos(t), 5 * std::sin(t) + (k == 24 ? 0.2 : 0), 0, 0.5});
+  }
+  add_polyline(g, long(node), arc);
+  const Result r = mesh_it(g);
+  require_valid_union(r, 1);
+  CHECK(genus_of_single_component(r) == 1);
+}
+
+TEST_CASE("two siblings running side by side and touching", "[union]")
+{
+  Graph g;
+  const auto trunk = add_polyline(g, -1, sampled({{-8, 0, 0, 1}, {0, 0, 0, 1}}, 0.5));
+  // Both leave the node apart, then run parallel 0.8 apart with radius 0.5: their tubes overlap
+  // from x = 5 on, and the gap between the node and there is a hole through the union.
+  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, 1.6, 0, 0.5}, {5, 0.4, 0, 0.5}, {12, 0.4, 0, 0.5}}, 0.3));
+  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, -1.6, 0, 0.5}, {5, -0.4, 0, 0.5}, {12, -0.4, 0, 0.5}}, 0.3));
+  const Result r = mesh_it(g);
+  require_valid_union(r, 1);
+  CHECK(genus_of_single_component(r) == 1);
+}
+
+TEST_CASE("a tube folding back onto itself: genus 0", "[union]")
+{
+  Graph g;
+  std::vector<Sample> hairpin = sampled({{0, 0, 0, 1}, {10, 0, 0, 1}}, 0.5);
+  for(int k = 1; k <= 8; ++k)
+  {
+    const double t = 3.14159265358979 * k / 8;
+    hairpin.push_back({10 + 0.9 * std::sin(t), 0.9 - 0.9 * std::cos(t), 0, 1});
+  }
+  const std::vector<Sample> back = sampled({{10, 1.8, 0, 1}, {0, 1.8, 0, 1}}, 0.5);
+  hairpin.insert(hairpin.end(), back.begin(), back.end());
+  hairpin.insert(hairpin.begin(), Sample{-0.5, 0, 0, 1});
+  add_polyline(g, -1, hairpin);
+  const Result r = mesh_it(g);
+  require_valid_union(r, 1);
+  CHECK(genus_of_single_component(r) == 0);
+}
+
+TEST_CASE("a neuron-like tree with several crossings (seeded): one loop per crossing", "[union]")
+{
+  for(unsigned seed : {1u, 2u})
+  {
+    std::mt19937 random(seed);
+    auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
+    Graph g;
+    const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
+    // Dendrite A along +x with four side branches up +y; dendrite B goes up, then along +x at
+    // y = 6, a little above the plane: it crosses every side branch once.
+    const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {20, 0, 0, 0.8}}, 0.4));
+    std::size_t crossings = 0;
+    for(std::size_t i = 1; i <= 4; ++i)
+    {
+      const std::size_t at = a[i * a.size() / 5];
+      const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
+      add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(1.0), 10, jitter(0.4), 0.4}}, 0.2));
+      ++crossings;
+    }
+    add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-2, 6, 0.1, 0.6}, {22, 6 + jitter(0.5), 0.1, 0.6}}, 0.3));
+    INFO("seed " << seed);
+    const Result r = mesh_it(g);
+    require_valid_union(r, 1);
+    CHECK(r.report.overlap_union.united_link_pairs >= crossings);
+    CHECK(genus_of_single_component(r) == (long long)crossings);
+    std::set<int> every;
+    for(int l = 0; l < int(r.report.links); ++l) every.insert(l);
+    CHECK(labelled_links(r) == every);
+  }
+}
+
+TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][shared]")
+{
+  const std::string file = std::string(CGAL_TUBES_SHARED_DATA) + "/swc/neurom_Neuron.swc";
+  if(!std::filesystem::exists(file))
+  {
+    WARN("skipped: " << file << " not found");
+    return;
+  }
+  const auto in = CGAL_tubes::IO::read_centerline<Epick>(file);
+  Result r;
+  auto labels = r.triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+  r.report = CGAL_tubes::make_tube_mesh(in.graph, r.mesh, r.triangles,
+                                        params::roots(in.roots).number_of_iterations(0).compute_accuracy(false)
+                                          .triangle_patch_map(labels));
+  for(auto f : r.triangles.faces()) r.labels.push_back(labels[f]);
+  require_valid_union(r, r.report.overlap_union.expected_components);
+  CHECK(r.report.overlap_union.united_link_pairs > 0);
+}
