@@ -57,6 +57,18 @@
 namespace CGAL_tubes {
 namespace internal {
 
+/// Empties a mesh; clearing a Surface_mesh would also drop its property maps (the caller's labels).
+template <typename Mesh>
+void remove_all_elements(Mesh& m)
+{
+  if(!is_empty(m)) clear(m);
+}
+template <typename Point>
+void remove_all_elements(CGAL::Surface_mesh<Point>& m)
+{
+  m.clear_without_removing_property_maps();
+}
+
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
@@ -643,7 +655,7 @@ private:
   void replace_triangles(const Labelled_triangles& united, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
   {
     using vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-    if(!is_empty(triangles)) clear(triangles);
+    remove_all_elements(triangles); // the caller's label map must survive
     auto vpm = get_property_map(CGAL::vertex_point, triangles);
     std::vector<vertex> vs;
     vs.reserve(united.points.size());
@@ -666,7 +678,8 @@ private:
   }
 
   /*
-    The trees whose tubes overlap (a crossing link pair joins their trees) form one connected
+    The trees whose tubes overlap (a crossing link pair, or an explained pair of intersecting faces,
+    joins their trees) form one connected
     union: `tree_group_[tree]` numbers these groups. Returns their count, the number of
     components the union must have.
   */
@@ -681,6 +694,8 @@ private:
     };
     for(const auto& lp : report_.crossing_links)
       parent[find(tree_of_link(lp.first))] = find(tree_of_link(lp.second));
+    for(const auto& tp : overlapping_trees_)
+      if(tp.first < n && tp.second < n) parent[find(tp.first)] = find(tp.second);
     tree_group_.assign(n, 0);
     std::map<std::size_t, std::size_t> number;
     for(std::size_t t = 0; t < n; ++t)
@@ -833,6 +848,11 @@ private:
     if(report_.crossing_links.empty()) return;
     const std::size_t pairs = si.triangle_pairs.size(), explained = c.explained;
     explained_pairs_ = explained;
+    // Which trees overlap, from the faces themselves: a lone soma has no link to name it by.
+    overlapping_trees_.clear();
+    for(std::size_t i = 0; i < pairs; ++i)
+      if(c.is_explained[i])
+        overlapping_trees_.insert({tree_of(label_of(si.triangle_pairs[i].first)), tree_of(label_of(si.triangle_pairs[i].second))});
     report_.status = Tube_meshing_status::CROSSING_BRANCHES;
     std::ostringstream os;
     os << "branches of the input overlap in space (" << report_.crossing_links.size() << " pair"
@@ -870,6 +890,7 @@ private:
   Allowed_self_intersections allowed_intersections_;
   std::size_t explained_pairs_ = 0;  ///< of `self_intersections_`, those the input's overlaps explain
   std::vector<std::size_t> tree_group_; ///< per tree: its group of overlapping trees
+  std::set<std::pair<std::size_t, std::size_t>> overlapping_trees_; ///< trees of the explained intersecting faces
 };
 
 } // namespace internal

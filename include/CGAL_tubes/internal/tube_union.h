@@ -15,6 +15,7 @@
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 
+#include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -102,10 +103,12 @@ inline Exact_union_mesh exact_mesh(const Labelled_triangles& in, const std::vect
 }
 
 /*
-  Removes the closed components whose volume is negative: on the boundary of a union, a component
-  facing inward bounds a void that other components enclose. Returns their count and volume.
+  Removes the closed components whose volume is negative and whose bounding box lies inside that
+  of a component of positive volume: on the boundary of a union, a component facing inward bounds
+  a void that the other encloses. An inward component enclosed by nothing is no cavity (the union
+  went wrong): it stays, counted in `unenclosed`. Returns the count and volume removed.
 */
-inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m)
+inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::size_t& unenclosed)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   auto component = m.add_property_map<Exact_face, std::size_t>("f:union_component").first;
@@ -113,6 +116,7 @@ inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m)
   // In doubles: a sum of lazy exact volumes over every face would build a DAG as deep as the
   // mesh is large, and the sign of a component's volume is far from rounding.
   std::vector<double> volume(n, 0.);
+  std::vector<CGAL::Bbox_3> box(n);
   for(Exact_face f : m.faces())
   {
     std::array<std::array<double, 3>, 3> q;
@@ -121,19 +125,32 @@ inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m)
     {
       const auto& p = m.point(v);
       q[std::size_t(k++)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      box[component[f]] += CGAL::Bbox_3(q[std::size_t(k - 1)][0], q[std::size_t(k - 1)][1], q[std::size_t(k - 1)][2],
+                                        q[std::size_t(k - 1)][0], q[std::size_t(k - 1)][1], q[std::size_t(k - 1)][2]);
     }
     volume[component[f]] += (q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
                              q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
                              q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0])) / 6.;
   }
+  auto inside = [](const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
+    return b.xmin() <= a.xmin() && a.xmax() <= b.xmax() && b.ymin() <= a.ymin() && a.ymax() <= b.ymax() &&
+           b.zmin() <= a.zmin() && a.zmax() <= b.zmax();
+  };
   std::vector<std::size_t> cavities;
   double removed = 0;
   for(std::size_t c = 0; c < n; ++c)
-    if(volume[c] < 0)
+  {
+    if(volume[c] >= 0) continue;
+    bool enclosed = false;
+    for(std::size_t d = 0; d < n && !enclosed; ++d) enclosed = volume[d] > -volume[c] && inside(box[c], box[d]);
+    if(!enclosed)
     {
-      cavities.push_back(c);
-      removed -= volume[c];
+      ++unenclosed;
+      continue;
     }
+    cavities.push_back(c);
+    removed -= volume[c];
+  }
   if(!cavities.empty())
   {
     PMP::remove_connected_components(m, cavities, component);
@@ -209,9 +226,15 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
     outcome.failure = "CGAL could not remove every self-intersection (non-manifold configuration)";
     return false;
   }
-  const std::pair<std::size_t, double> cavities = remove_cavities(m);
+  std::size_t unenclosed = 0;
+  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed);
   outcome.cavities_removed = cavities.first;
   outcome.cavity_volume = cavities.second;
+  if(unenclosed > 0)
+  {
+    outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
+    return false;
+  }
   std::vector<Exact_union_mesh::Halfedge_index> pinched;
   PMP::non_manifold_vertices(m, std::back_inserter(pinched));
   if(!pinched.empty())
