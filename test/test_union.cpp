@@ -298,3 +298,13 @@ TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][sh
   require_valid_union(r, r.report.overlap_union.expected_components);
   CHECK(r.report.overlap_union.united_link_pairs > 0);
 }
+
+TEST_CASE("the simplex-only form refuses overlapping inputs: a success always means its mesh", "[union]")
+{
+  Mesh mesh;
+  const auto report = CGAL_tubes::make_tube_mesh(crossing_x(), mesh,
+                                                 params::number_of_iterations(0).compute_accuracy(false).unite_overlaps(true));
+  CHECK(report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
+  CHECK(report.output == "simplex");
+  CHECK_FALSE(report.overlap_union.attempted);
+}

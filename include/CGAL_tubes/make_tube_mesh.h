@@ -232,7 +232,11 @@ Tube_meshing_report make_tube_mesh(const Centerline_topology<Kernel>& topology, 
   return internal::mesh_in_computing_kernel(topology, mesh, triangles, p, face_labels, triangle_labels);
 }
 
-/*! \brief Meshes a centerline into a simplex mesh only (see the four-argument form). */
+/*!
+  \brief Meshes a centerline into a simplex mesh only (see the four-argument form). The union of
+  overlapping tubes is a triangle mesh, which this form does not return: it refuses such inputs
+  (`crossing_branches`), as with `unite_overlaps(false)`, so that a success always means `mesh`.
+*/
 template <typename CenterlineGraph, typename PolygonMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = internal::enable_if_named_parameters<NamedParameters>>
@@ -240,7 +244,9 @@ Tube_meshing_report make_tube_mesh(const CenterlineGraph& centerline, PolygonMes
                                    const NamedParameters& np = parameters::default_values())
 {
   PolygonMesh triangles;
-  return make_tube_mesh(centerline, mesh, triangles, np);
+  // The first parameter of a chain wins: this one overrides any `unite_overlaps` given.
+  const Named_function_parameters<bool, internal_np::unite_overlaps_t, NamedParameters> no_union(false, np);
+  return make_tube_mesh(centerline, mesh, triangles, no_union);
 }
 
 /*!

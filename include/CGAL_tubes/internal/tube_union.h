@@ -59,6 +59,10 @@ struct Tube_union_outcome
   double cavity_volume = 0;             ///< their total volume (positive)
   std::size_t perturbation_attempts = 0; ///< unions recomputed from perturbed vertices
   std::string failure;                  ///< why the last attempt was refused, when not `united`
+  /// The failure is of the kinds tiny moves of the vertices can change: CGAL's refusal or
+  /// exception, a non-manifold vertex, intersections and degeneracies made by rounding to
+  /// doubles (not a union that faces inward).
+  bool perturbation_may_help = false;
 };
 
 using Exact_union_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -219,11 +223,13 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
   catch(const std::exception& e)
   {
     outcome.failure = std::string("autorefinement threw: ") + e.what();
+    outcome.perturbation_may_help = true;
     return false;
   }
   if(!fixed)
   {
     outcome.failure = "CGAL could not remove every self-intersection (non-manifold configuration)";
+    outcome.perturbation_may_help = true; // coincidences of the input can cause it
     return false;
   }
   std::size_t unenclosed = 0;
@@ -240,10 +246,12 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
   if(!pinched.empty())
   {
     outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
+    outcome.perturbation_may_help = true;
     return false;
   }
   out = rounded(m, labels);
   outcome.failure = rounding_defect(out);
+  outcome.perturbation_may_help = !outcome.failure.empty();
   return outcome.failure.empty();
 }
 
@@ -270,8 +278,10 @@ inline std::vector<std::array<double, 3>> perturbation(const Labelled_triangles&
 /*
   The union of the volumes a closed, outward, self-intersecting triangle soup bounds, as a
   triangle soup whose labels are those of the triangles each new one was split from: first from
-  the points as they are, then up to `attempts` times from points moved by `relative` times
-  `scale(p)` (the local tube radius) in directions drawn from `seed`. `out` holds the last
+  the points as they are, then, while the failure is of a kind tiny moves can change, up to
+  `attempts` times from points moved by `relative` times `scale(p)` (the local tube radius) in
+  directions drawn from `seed` (on snt_AA0002, where CGAL drops the outer surface, moving the
+  vertices by 1e-6 did not change the result: such failures are not retried). `out` holds the last
   attempt's result; it is a union only when `united` (the pipeline validates it again anyway).
 */
 inline Tube_union_outcome unite_triangles(const Labelled_triangles& in, Labelled_triangles& out,
@@ -280,9 +290,10 @@ inline Tube_union_outcome unite_triangles(const Labelled_triangles& in, Labelled
 {
   Tube_union_outcome outcome;
   outcome.united = unite_once(in, {}, out, outcome);
-  for(std::size_t a = 0; a < attempts && !outcome.united; ++a)
+  for(std::size_t a = 0; a < attempts && !outcome.united && outcome.perturbation_may_help; ++a)
   {
     ++outcome.perturbation_attempts;
+    outcome.perturbation_may_help = false;
     outcome.united = unite_once(in, perturbation(in, scale, relative, seed + unsigned(a)), out, outcome);
   }
   return outcome;
