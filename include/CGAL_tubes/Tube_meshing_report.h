@@ -166,9 +166,9 @@ private:
     w.member("edges", edges);
     w.member("faces", faces);
     w.end_object();
-    w.key("triangulation");
+    w.key("triangulation"); // the triangles output: the union's when there is one
     w.begin_object();
-    w.member("vertices", vertices);
+    w.member("vertices", output == "union" ? overlap_union.vertices : vertices);
     w.member("faces", triangles);
     w.member("diagonals", triangulation);
     w.end_object();
