@@ -110,9 +110,10 @@ inline Exact_union_mesh exact_mesh(const Labelled_triangles& in, const std::vect
   Removes the closed components whose volume is negative and whose bounding box lies inside that
   of a component of positive volume: on the boundary of a union, a component facing inward bounds
   a void that the other encloses. An inward component enclosed by nothing is no cavity (the union
-  went wrong): it stays, counted in `unenclosed`. Returns the count and volume removed.
+  went wrong): it stays, counted in `unenclosed`; `outward` counts the components of positive
+  volume. Returns the count and volume removed.
 */
-inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::size_t& unenclosed)
+inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::size_t& unenclosed, std::size_t& outward)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   auto component = m.add_property_map<Exact_face, std::size_t>("f:union_component").first;
@@ -144,7 +145,11 @@ inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::
   double removed = 0;
   for(std::size_t c = 0; c < n; ++c)
   {
-    if(volume[c] >= 0) continue;
+    if(volume[c] >= 0)
+    {
+      ++outward;
+      continue;
+    }
     bool enclosed = false;
     for(std::size_t d = 0; d < n && !enclosed; ++d) enclosed = volume[d] > -volume[c] && inside(box[c], box[d]);
     if(!enclosed)
@@ -232,13 +237,14 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
     outcome.perturbation_may_help = true; // coincidences of the input can cause it
     return false;
   }
-  std::size_t unenclosed = 0;
-  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed);
+  std::size_t unenclosed = 0, outward = 0;
+  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
   outcome.cavities_removed = cavities.first;
   outcome.cavity_volume = cavities.second;
   if(unenclosed > 0)
   {
     outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
+    if(outward == 0) outcome.failure += " (CGAL's autorefinement dropped the outer surface)";
     return false;
   }
   std::vector<Exact_union_mesh::Halfedge_index> pinched;
