@@ -26,7 +26,9 @@ namespace CGAL_tubes {
   Vertex ids are indices in `vertices(mesh)` order, face ids indices in `faces(mesh)` order.
   Lists of offending elements hold at most `max_listed` entries; the counts are complete.
   A check that could not be evaluated (e.g. orientation of an open mesh) has `evaluated == false`
-  and `passed == false`, with the reason in `note`.
+  and `passed == false`, with the reason in `note`. A check that does not apply to the mesh
+  validated (degree 3 on a triangle mesh: the union of overlapping tubes) has
+  `applicable == false`, `evaluated == false` and `passed == true`, with the reason in `note`.
 */
 struct Tube_mesh_validation
 {
@@ -37,6 +39,7 @@ struct Tube_mesh_validation
   {
     bool passed = false;
     bool evaluated = false;
+    bool applicable = true;
     std::string note;
   };
   /// Figures of one connected component (components numbered as by `PMP::connected_components`).
@@ -58,12 +61,14 @@ struct Tube_mesh_validation
   struct Components_check : Check { std::size_t found = 0, expected = 0, isolated_vertices = 0; };
   /// The genus of every component: as expected (`expected_genera`, one per tree of the
   /// centerline: its cycle rank; all 0 for a forest), compared as multisets since components are
-  /// numbered by the mesh, trees by the graph.
+  /// numbered by the mesh, trees by the graph. For a union, whose genus is not predicted
+  /// (`genus_predicted == false`), each component must be a closed orientable surface (even chi <= 2).
   struct Euler_check : Check
   {
     long long euler_characteristic = 0;
     std::vector<long long> expected_genera; ///< sorted
     long long genus = 0, expected_genus = 0; ///< sums over the components, over the trees
+    bool genus_predicted = true;
   };
   struct Self_intersection_check : Check
   {
@@ -157,6 +162,7 @@ struct Tube_mesh_validation
       w.member("name", name);
       w.member("passed", c.passed);
       w.member("evaluated", c.evaluated);
+      if(!c.applicable) w.member("applicable", false);
       if(!c.note.empty()) w.member("note", c.note);
     };
     head(valid_polygon_mesh, "valid_polygon_mesh");
@@ -181,10 +187,18 @@ struct Tube_mesh_validation
     w.end_object();
     head(euler, "euler_characteristic");
     w.member("euler_characteristic", euler.euler_characteristic);
-    w.member("expected", expected_euler_characteristic());
-    w.member("genus", euler.genus);
-    w.member("expected_genus", euler.expected_genus);
-    w.member("expected_genera", euler.expected_genera);
+    if(euler.genus_predicted)
+    {
+      w.member("expected", expected_euler_characteristic());
+      w.member("genus", euler.genus);
+      w.member("expected_genus", euler.expected_genus);
+      w.member("expected_genera", euler.expected_genera);
+    }
+    else
+    {
+      w.member("genus_predicted", false);
+      w.member("genus", euler.genus);
+    }
     w.end_object();
     head(self_intersection, "self_intersection");
     w.member("intersecting_pairs", self_intersection.intersecting_pairs);
@@ -235,8 +249,14 @@ struct Tube_mesh_validation
   std::string summary() const
   {
     std::ostringstream s;
-    s << "simplex mesh: " << number_of_vertices << " vertices, " << number_of_edges << " edges, "
-      << number_of_faces << " faces, " << components.size() << " component(s)\n";
+    s << (vertex_degree.applicable ? "simplex mesh: " : "triangle mesh: ") << number_of_vertices << " vertices, "
+      << number_of_edges << " edges, " << number_of_faces << " faces, " << components.size() << " component(s)";
+    if(!euler.genus_predicted)
+    {
+      s << ", genus";
+      for(const Component& c : components) s << ' ' << c.genus;
+    }
+    s << '\n';
     s << "triangulation: " << triangulation_faces << " triangles"
       << (triangulation_complete ? "" : " (incomplete)") << ", min angle " << min_triangle_angle << " deg\n";
     if(euler.genus != 0 || euler.expected_genus != 0)
@@ -262,16 +282,28 @@ struct Tube_mesh_validation
          std::to_string(connected_components.found) + " found, " +
            std::to_string(connected_components.expected) + " expected");
     {
-      std::ostringstream genera;
-      for(std::size_t c = 0; c < components.size() && c < max_listed; ++c) genera << (c ? " " : "") << components[c].genus;
-      std::ostringstream expected;
-      for(std::size_t c = 0; c < euler.expected_genera.size() && c < max_listed; ++c)
-        expected << (c ? " " : "") << euler.expected_genera[c];
-      line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) + " (expected " +
-                                            std::to_string(expected_euler_characteristic()) + "), genus " +
-                                            std::to_string(euler.genus) + " (expected " +
-                                            std::to_string(euler.expected_genus) + "); component genera: " +
-                                            genera.str() + "; expected: " + expected.str());
+      if(euler.genus_predicted)
+      {
+        std::ostringstream genera;
+        for(std::size_t c = 0; c < components.size() && c < max_listed; ++c) genera << (c ? " " : "") << components[c].genus;
+        std::ostringstream expected;
+        for(std::size_t c = 0; c < euler.expected_genera.size() && c < max_listed; ++c)
+          expected << (c ? " " : "") << euler.expected_genera[c];
+        line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) + " (expected " +
+                                              std::to_string(expected_euler_characteristic()) + "), genus " +
+                                              std::to_string(euler.genus) + " (expected " +
+                                              std::to_string(euler.expected_genus) + "); component genera: " +
+                                              genera.str() + "; expected: " + expected.str());
+      }
+      else
+      {
+        std::vector<std::size_t> bad; // not a closed orientable surface: odd chi or chi > 2
+        for(std::size_t c = 0; c < components.size() && bad.size() < max_listed; ++c)
+          if(components[c].euler_characteristic % 2 != 0 || components[c].euler_characteristic > 2) bad.push_back(c);
+        line(euler, "euler_characteristic", "V - E + F = " + std::to_string(euler.euler_characteristic) + ", genus " +
+                                              std::to_string(euler.genus) + " (not predicted: a union)" +
+                                              (bad.empty() ? "" : "; components not closed orientable surfaces: " + list(bad)));
+      }
     }
     {
       std::ostringstream p;
