@@ -10,10 +10,16 @@
 // Exit codes under test (tools/cgal_tubes.cpp): 0 ok, 1 usage, 2 bad input, 3 validation failed,
 // 4 write error; anything >= 5 (internal error) or >= 128 (signal) is a defect.
 
+// PMP::triangulate_faces builds a constrained Delaunay triangulation per polygon; without this its
+// CDT prints a performance hint on every non-planar hexagon it cannot triangulate.
+#define CGAL_NO_CDT_2_WARNING
+
+#include "fixtures.h"
 #include "test_utilities.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -21,6 +27,8 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <catch2/catch.hpp>
 #include <pugixml.hpp>
@@ -37,9 +45,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <locale>
 #include <map>
 #include <numeric>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -311,6 +321,106 @@ Mesh_check read_stl(const std::string& path, Mesh& m, bool* oriented_without_spl
   Mesh_check c = check_mesh(m);
   if(read_triangles != c.faces) c.valid = false;  // the repair dropped degenerate or duplicate triangles
   return c;
+}
+
+/// The kinds found in a PLY's face property `kind` (CGAL's Surface_mesh PLY reader keeps unknown
+/// face properties as maps "f:<name>"); every face must also carry `link` and `node`.
+std::set<int> ply_face_kinds(const std::string& path, std::size_t expected_faces)
+{
+  Mesh m;
+  std::ifstream is(path, std::ios::binary);
+  std::string comments;
+  REQUIRE(CGAL::IO::read_PLY(is, m, comments, false));
+  CHECK(num_faces(m) == expected_faces);
+  CHECK(m.property_map<Mesh::Face_index, std::int32_t>("f:link").second);
+  CHECK(m.property_map<Mesh::Face_index, std::int32_t>("f:node").second);
+  const auto kind = m.property_map<Mesh::Face_index, std::uint8_t>("f:kind");
+  REQUIRE(kind.second);
+  std::set<int> kinds;
+  for(const auto f : faces(m)) kinds.insert(int(kind.first[f]));
+  return kinds;
+}
+
+/// The label kinds of an OBJ's groups `g <kind>_<index>`; every face must follow a group line.
+std::set<std::string> obj_group_kinds(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::set<std::string> kinds;
+  bool grouped = false, face_outside_group = false;
+  while(std::getline(in, line))
+  {
+    if(line.rfind("g ", 0) == 0)
+    {
+      grouped = true;
+      kinds.insert(line.substr(2, line.rfind('_') - 2));
+    }
+    else if(line.rfind("f ", 0) == 0 && !grouped) face_outside_group = true;
+  }
+  CHECK_FALSE(face_outside_group);
+  return kinds;
+}
+
+/// What a tool that triangulates polygons its own way gets from a written mesh: CGAL's reader, then
+/// PMP::triangulate_faces (a no-op on triangles), then CGAL's checks on that triangulation. This is
+/// the acceptance's independent check of issue 14: it shares no code with our validation.
+struct Foreign_check
+{
+  bool read = false, all_triangles = false, triangulated = false, closed = false, manifold = false;
+  bool self_intersects = true;
+  std::size_t faces = 0, triangles = 0;
+  bool ok() const { return read && triangulated && closed && manifold && !self_intersects; }
+};
+
+Foreign_check triangulate_like_another_tool(const std::string& path)
+{
+  Foreign_check c;
+  Mesh m;
+  if(!CGAL::IO::read_polygon_mesh(path, m, CGAL::parameters::verbose(false))) return c;
+  c.read = true;
+  c.faces = num_faces(m);
+  c.all_triangles = CGAL::is_triangle_mesh(m);
+  // triangulate_faces returns false, leaving the polygon as it is, when the polygon's projection
+  // cannot be triangulated without crossing itself.
+  c.triangulated = PMP::triangulate_faces(m) && CGAL::is_triangle_mesh(m);
+  c.triangles = num_faces(m);
+  c.closed = CGAL::is_closed(m);
+  std::vector<Mesh::Halfedge_index> umbrellas;
+  PMP::non_manifold_vertices(m, std::back_inserter(umbrellas));
+  c.manifold = umbrellas.empty();
+  if(c.triangulated) c.self_intersects = PMP::does_self_intersect(m);
+  return c;
+}
+
+/// The checks of `triangulate_like_another_tool` on the file, each named in the failure message.
+Foreign_check check_foreign_triangulation(const std::string& path, bool expect_intersection_free = true)
+{
+  const Foreign_check c = triangulate_like_another_tool(path);
+  INFO(path << ": " << c.faces << " faces read, " << c.triangles << " after PMP::triangulate_faces");
+  REQUIRE(c.read);
+  CHECK(c.all_triangles);  // the default output: nothing left for another tool to choose
+  CHECK(c.triangulated);
+  CHECK(c.closed);
+  CHECK(c.manifold);
+  if(expect_intersection_free) CHECK_FALSE(c.self_intersects);
+  return c;
+}
+
+/// A fixture of test/fixtures.h as an SWC file (every sample of type 3, so no soma rule applies;
+/// 17 significant digits, so the CLI reads the fixture's own coordinates).
+std::string fixture_swc(const fixtures::Fixture<K>& f)
+{
+  std::ostringstream os;
+  os.imbue(std::locale::classic());
+  os << std::setprecision(17) << "# fixture " << f.source << "\n";
+  for(std::size_t v = 0; v < f.parents.size(); ++v)
+  {
+    const auto& s = f.graph[v];
+    const long long parent = f.parents[v] == fixtures::Fixture<K>::none ? -1 : static_cast<long long>(f.parents[v] + 1);
+    os << v + 1 << " 3 " << s.point.x() << " " << s.point.y() << " " << s.point.z() << " " << s.radius << " "
+       << parent << "\n";
+  }
+  return os.str();
 }
 
 const std::string ds1 = source_dir + "/data/ds1_artificial.swc";
@@ -586,16 +696,35 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(V - E + F == 2);       // ds1 is one tree: a sphere
   CHECK(T == 2 * V - 4);       // its dual-free triangulation keeps the V vertices of a sphere
 
+  // The default output: the validated triangles (2V - 4 of them: no vertex added), which leave
+  // nothing for another tool to triangulate.
   Mesh mesh;
   const Mesh_check off = read_indexed(dir / "ds1.off", mesh);
   REQUIRE(off.read);
   CHECK(off.valid);
   CHECK(off.closed);
   CHECK(off.manifold);
+  CHECK(CGAL::is_triangle_mesh(mesh));
   CHECK(off.vertices == V);
-  CHECK(off.faces == F);
-  CHECK(off.min_degree == 3);
-  CHECK(off.max_degree == 3);
+  CHECK(off.faces == T);
+  CHECK(r.out.find("wrote " + dir / "ds1.off" + " (" + std::to_string(T) + " triangles)") != std::string::npos);
+  check_foreign_triangulation(dir / "ds1.off");
+
+  // --simplex-polygons: the simplex mesh itself, every vertex of degree 3.
+  const Result rp = run({"mesh", ds1, "-o", dir / "ds1_poly.off", "--simplex-polygons"}, dir);
+  INFO(rp.all());
+  REQUIRE(rp.code == 0);
+  CHECK(rp.out.find(" (" + std::to_string(F) + " simplex polygons)") != std::string::npos);
+  Mesh poly;
+  const Mesh_check poff = read_indexed(dir / "ds1_poly.off", poly);
+  REQUIRE(poff.read);
+  CHECK(poff.valid);
+  CHECK(poff.closed);
+  CHECK(poff.manifold);
+  CHECK(poff.vertices == V);
+  CHECK(poff.faces == F);
+  CHECK(poff.min_degree == 3);
+  CHECK(poff.max_degree == 3);
 
   // The report.
   const std::string json = test_utilities::read_file(dir / "ds1.json");
@@ -619,21 +748,14 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(std::count(json.begin(), json.end(), '{') == std::count(json.begin(), json.end(), '}'));
   CHECK(json.find_last_not_of(" \n") == json.rfind('}'));
 
-  // --triangulate: a sphere's triangulation has 2V - 4 triangles.
+  // --triangulate, deprecated, is accepted and changes nothing: the same file byte for byte.
   const Result rt = run({"mesh", ds1, "-o", dir / "ds1_tri.off", "--triangulate", "--quiet"}, dir);
   INFO(rt.all());
   REQUIRE(rt.code == 0);
   CHECK(rt.out.empty());  // --quiet
-  Mesh tri;
-  const Mesh_check toff = read_indexed(dir / "ds1_tri.off", tri);
-  REQUIRE(toff.read);
-  CHECK(toff.valid);
-  CHECK(toff.closed);
-  CHECK(toff.manifold);
-  CHECK(CGAL::is_triangle_mesh(tri));
-  CHECK(toff.vertices == V);
-  CHECK(toff.faces == 2 * toff.vertices - 4);
-  CHECK(toff.faces == T);
+  const std::string default_off = test_utilities::read_file(dir / "ds1.off");
+  CHECK(default_off.find("validated triangle mesh") != std::string::npos);  // the comment says which mesh
+  CHECK(test_utilities::read_file(dir / "ds1_tri.off") == default_off);
 
   // STL: triangles always.
   const Result rs = run({"mesh", ds1, "-o", dir / "ds1.stl"}, dir);
@@ -660,32 +782,57 @@ TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli
   CHECK(s3.closed);
   CHECK(s3.faces == T);
 
-  // PLY and OBJ: polygons of the simplex mesh, readable by CGAL.
+  // PLY and OBJ: the triangles, readable by CGAL, and their labels (face properties, groups).
   for(const char* ext : {"ply", "obj"})
   {
     const std::string out = dir / (std::string("ds1.") + ext);
-    const Result rp = run({"mesh", ds1, "-o", out}, dir);
-    INFO(ext << "\n" << rp.all());
-    REQUIRE(rp.code == 0);
+    const Result rf = run({"mesh", ds1, "-o", out}, dir);
+    INFO(ext << "\n" << rf.all());
+    REQUIRE(rf.code == 0);
     Mesh pm;
     const Mesh_check c = read_indexed(out, pm);
     REQUIRE(c.read);
     CHECK(c.valid);
     CHECK(c.closed);
+    CHECK(CGAL::is_triangle_mesh(pm));
     CHECK(c.vertices == V);
-    CHECK(c.faces == F);
-    CHECK(c.max_degree == 3);
+    CHECK(c.faces == T);
+    check_foreign_triangulation(out);
   }
-  // VTP (CGAL's VTP reader needs VTK): parse the XML and compare the counts.
-  const Result rv = run({"mesh", ds1, "-o", dir / "ds1.vtp"}, dir);
-  INFO(rv.all());
-  REQUIRE(rv.code == 0);
-  pugi::xml_document doc;
-  REQUIRE(doc.load_file((dir / "ds1.vtp").c_str()));
-  const pugi::xml_node piece = doc.child("VTKFile").child("PolyData").child("Piece");
-  REQUIRE(piece);
-  CHECK(piece.attribute("NumberOfPoints").as_ullong() == V);
-  CHECK(piece.attribute("NumberOfPolys").as_ullong() == F);
+  CHECK(ply_face_kinds(dir / "ds1.ply", T) == std::set<int>{0, 1, 2, 3});
+  CHECK(obj_group_kinds(dir / "ds1.obj") == std::set<std::string>{"branch", "junction", "root_cap", "leaf_cap"});
+  // The polygons keep their labels too.
+  REQUIRE(run({"mesh", ds1, "-o", dir / "ds1_poly.ply", "--simplex-polygons"}, dir).code == 0);
+  CHECK(ply_face_kinds(dir / "ds1_poly.ply", F) == std::set<int>{0, 1, 2, 3});
+  REQUIRE(run({"mesh", ds1, "-o", dir / "ds1_poly.obj", "--simplex-polygons", "--quiet"}, dir).code == 0);
+  CHECK(obj_group_kinds(dir / "ds1_poly.obj") == std::set<std::string>{"branch", "junction", "root_cap", "leaf_cap"});
+
+  // VTP (CGAL's VTP reader needs VTK): parse the XML and compare the counts, cell labels included.
+  for(const bool polygons : {false, true})
+  {
+    const std::string out = dir / (polygons ? "ds1_poly.vtp" : "ds1.vtp");
+    std::vector<std::string> args{"mesh", ds1, "-o", out};
+    if(polygons) args.push_back("--simplex-polygons");
+    const Result rv = run(args, dir);
+    INFO(rv.all());
+    REQUIRE(rv.code == 0);
+    pugi::xml_document doc;
+    REQUIRE(doc.load_file(out.c_str()));
+    const pugi::xml_node piece = doc.child("VTKFile").child("PolyData").child("Piece");
+    REQUIRE(piece);
+    CHECK(piece.attribute("NumberOfPoints").as_ullong() == V);
+    CHECK(piece.attribute("NumberOfPolys").as_ullong() == (polygons ? F : T));
+    std::set<std::string> arrays;
+    for(const pugi::xml_node a : piece.child("CellData").children("DataArray")) arrays.insert(a.attribute("Name").value());
+    CHECK(arrays == std::set<std::string>{"link", "node", "kind"});
+  }
+
+  // STL holds triangles only: asking it for polygons is a usage error, before any meshing.
+  const Result bad = run({"mesh", ds1, "-o", dir / "poly.stl", "--simplex-polygons"}, dir);
+  INFO(bad.all());
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("STL") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "poly.stl"));
 
   CHECK_FALSE(has_tmp_file(dir));
 }
@@ -694,7 +841,7 @@ TEST_CASE("mesh: refinement iterations still give a closed simplex mesh", "[cli]
 {
   test_utilities::Temp_dir dir;
   const Result r = run({"mesh", ds1, "-o", dir / "ds1.off", "--iterations", "5", "--no-accuracy",
-                        "--report", dir / "r.json"}, dir);
+                        "--simplex-polygons", "--report", dir / "r.json"}, dir);
   INFO(r.all());
   REQUIRE(r.code == 0);
   Mesh mesh;
@@ -725,7 +872,7 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK_FALSE(fs::exists(dir / "plain.off"));
   CHECK(compact_json(test_utilities::read_file(dir / "plain.json")).find("\"repair\":{\"rounds\":0,\"removed_samples\":0,") != std::string::npos);
   const Result on = run({"mesh", dir / "corner.swc", "-o", dir / "repaired.off", "--no-accuracy",
-                         "--report", dir / "repaired.json"}, dir);
+                         "--simplex-polygons", "--report", dir / "repaired.json"}, dir);
   INFO(on.all());
   CHECK(on.code == 0);
   CHECK(on.all().find("after removing") != std::string::npos);
@@ -847,6 +994,18 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
   const Mesh_check c = read_indexed(dir / "user.off", m);
   CHECK(c.read);
   CHECK(c.faces > 0);
+  CHECK(CGAL::is_triangle_mesh(m));
+  // ... and so does it with --simplex-polygons: the polygons, every vertex of degree 3.
+  const Result kept_polygons = run({"mesh", dir / "cross.swc", "-o", dir / "user.ply", "--keep-invalid",
+                                    "--simplex-polygons"}, dir);
+  INFO(kept_polygons.all());
+  CHECK(kept_polygons.code == 3);
+  CHECK(kept_polygons.err.find("simplex polygons; INVALID, kept by --keep-invalid") != std::string::npos);
+  const Mesh_check p = read_indexed(dir / "user.ply", m);
+  CHECK(p.read);
+  CHECK(p.closed);
+  CHECK(p.min_degree == 3);
+  CHECK(p.max_degree == 3);
   CHECK_FALSE(has_tmp_file(dir));
 }
 
@@ -904,9 +1063,11 @@ std::string status_line(const Result& r)
   return r.err.substr(0, std::min<std::size_t>(nl, 110));
 }
 
-// An independent reader (CGAL's) loads the OFF as a closed manifold simplex mesh (every vertex of
-// degree 3) and the STL soup as a closed manifold that orients without splitting.
-void read_back(const std::string& off, const std::string& stl, Mesh_row& row)
+// An independent reader (CGAL's) loads the OFF (the default output: triangles) as a closed manifold
+// triangle mesh, free of self-intersections after PMP::triangulate_faces when the run succeeded
+// (a kept invalid mesh of crossing branches does intersect), and the STL soup as a closed manifold
+// that orients without splitting.
+void read_back(const std::string& off, const std::string& stl, bool valid_run, Mesh_row& row)
 {
   Mesh m, sm;
   const Mesh_check c = read_indexed(off, m);
@@ -914,9 +1075,9 @@ void read_back(const std::string& off, const std::string& stl, Mesh_row& row)
   CHECK(c.valid);
   CHECK(c.closed);
   CHECK(c.manifold);
-  CHECK(c.min_degree == 3);
-  CHECK(c.max_degree == 3);
-  row.off_ok = c.read && c.valid && c.closed && c.manifold;
+  CHECK(CGAL::is_triangle_mesh(m));
+  const Foreign_check f = check_foreign_triangulation(off, valid_run);
+  row.off_ok = c.read && c.valid && c.closed && c.manifold && (valid_run ? f.ok() : f.closed && f.manifold);
   bool no_split = false;
   const Mesh_check s = read_stl(stl, sm, &no_split);
   CHECK(s.read);
@@ -947,7 +1108,7 @@ void mesh_files(const std::vector<std::string>& files)
       const Result rs = run({"mesh", f, "-o", stl, "--no-accuracy", "--iterations", "0", "--quiet"}, dir);
       INFO(rs.all());
       CHECK(rs.code == 0);
-      read_back(off, stl, row);
+      read_back(off, stl, true, row);
     }
     else
     {
@@ -968,7 +1129,7 @@ void mesh_files(const std::vector<std::string>& files)
         rows.push_back(row);
         continue;
       }
-      read_back(off, stl, row);
+      read_back(off, stl, false, row);
     }
     fs::remove(off);
     fs::remove(stl);
@@ -1015,7 +1176,96 @@ TEST_CASE("mesh: every shared SWC file is meshed validly or refused as overlappi
 }
 
 // =============================================================================================
-// 6. usage errors
+// 6. the independent check of issue 14: what another tool gets from the written files
+
+namespace {
+
+/// The triangle count of a JSON report (counts.triangulation.faces).
+std::size_t reported_triangles(const std::string& json)
+{
+  return std::stoul(json_after(json_after(compact_json(json), "triangulation"), "faces"));
+}
+
+/// A thin neurite (radius 0.5) from a soma-sized root (3) to a fat end (13): after refinement, some
+/// simplex polygons at the fat end are so far from planar that PMP::triangulate_faces gives up on
+/// them (the shape of neurom_fat_end.swc, morphio_simple-windows-eol.swc and 4 other shared files).
+const std::string fat_end_swc = "# thin neurite with a fat end\n1 3 0 0 0 3 -1\n2 3 0 0 2 0.5 1\n3 3 0 0 3 0.5 2\n"
+                                "4 3 0 0 4 0.5 3\n5 3 0 0 5 0.5 4\n6 3 0 0 6 0.5 5\n7 3 0 0 7 0.5 6\n"
+                                "8 3 0 0 8 0.5 7\n9 3 0 0 9 13 8\n";
+
+} // namespace
+
+TEST_CASE("mesh: every furcation fixture's default output passes the independent check", "[cli][mesh][independent]")
+{
+  // Default settings (refinement included); --no-accuracy only skips a measurement, not a step.
+  test_utilities::Temp_dir dir;
+  for(const std::string& name : fixtures::names())
+  {
+    const std::string swc = dir.write(name + ".swc", fixture_swc(fixtures::make<K>(name)));
+    const std::string off = dir / (name + ".off"), json = dir / (name + ".json");
+    const Result r = run({"mesh", swc, "-o", off, "--no-accuracy", "--quiet", "--report", json}, dir);
+    INFO(name << "\n" << r.all());
+    REQUIRE(r.code == 0);
+    const Foreign_check c = check_foreign_triangulation(off);
+    CHECK(c.faces == reported_triangles(test_utilities::read_file(json)));
+    fs::remove(off);
+  }
+}
+
+TEST_CASE("mesh: small shared files, default settings, pass the independent check", "[cli][mesh][real][independent]")
+{
+  // The files under 2 kB of the shared SWC folder (a dozen small neurons, about 1 s each); the
+  // whole folder is checked at stage 1 by "every shared SWC file is meshed validly".
+  std::vector<std::string> files;
+  for(const std::string& f : files_in(shared_data + "/swc", {".swc"}))
+    if(fs::file_size(f) < 2000) files.push_back(f);
+  if(files.empty())
+  {
+    WARN("shared data folder " << shared_data << " absent: skipped");
+    return;
+  }
+  test_utilities::Temp_dir dir;
+  for(const std::string& f : files)
+  {
+    const std::string off = dir / (fs::path(f).filename().string() + ".off");
+    const Result r = run({"mesh", f, "-o", off, "--no-accuracy", "--quiet"}, dir);
+    INFO(f << "\n" << r.all());
+    CHECK((r.code == 0 || (r.code == 3 && status_line(r).rfind("crossing_branches", 0) == 0)));
+    if(r.code == 0) check_foreign_triangulation(off);
+  }
+}
+
+TEST_CASE("mesh: why triangles are the default: a fat end whose polygons another tool cannot triangulate",
+          "[cli][mesh][independent]")
+{
+  test_utilities::Temp_dir dir;
+  const std::string swc = dir.write("fat_end.swc", fat_end_swc);
+  // Our triangles: what validation checked, and CGAL agrees from the file.
+  const Result r = run({"mesh", swc, "-o", dir / "fat_end.off", "--no-accuracy"}, dir);
+  INFO(r.all());
+  REQUIRE(r.code == 0);
+  check_foreign_triangulation(dir / "fat_end.off");
+  // The same run's simplex polygons: a valid 2-simplex mesh ...
+  const Result rp = run({"mesh", swc, "-o", dir / "fat_end_poly.off", "--no-accuracy", "--simplex-polygons"}, dir);
+  INFO(rp.all());
+  REQUIRE(rp.code == 0);
+  Mesh poly;
+  const Mesh_check p = read_indexed(dir / "fat_end_poly.off", poly);
+  CHECK(p.closed);
+  CHECK(p.manifold);
+  CHECK(p.min_degree == 3);
+  CHECK(p.max_degree == 3);
+  // ... whose triangulation by PMP::triangulate_faces is not a valid closed surface: it leaves
+  // polygons it could not triangulate without crossings (CGAL 5.5; deterministic here).
+  const Foreign_check f = triangulate_like_another_tool(dir / "fat_end_poly.off");
+  INFO(f.faces << " polygons, " << f.triangles << " faces after PMP::triangulate_faces");
+  CHECK(f.read);
+  CHECK_FALSE(f.ok());
+  CHECK_FALSE(f.triangulated);
+}
+
+// =============================================================================================
+// 7. usage errors
 
 TEST_CASE("usage: exit 1 with the usage text, --help exits 0", "[cli][usage]")
 {
@@ -1066,6 +1316,8 @@ TEST_CASE("usage: exit 1 with the usage text, --help exits 0", "[cli][usage]")
     CHECK(help.code == 0);
     CHECK(help.out.find("usage:") != std::string::npos);
     CHECK(help.out.find("cgal_tubes mesh INPUT -o OUTPUT") != std::string::npos);
+    CHECK(help.out.find("--simplex-polygons") != std::string::npos);
+    CHECK(help.out.find("--triangulate            deprecated") != std::string::npos);
     CHECK(help.err.empty());
   }
   const Result version = run({"--version"}, dir);

@@ -110,6 +110,22 @@ Soup hexagonal_prism_with_labels()
   return s;
 }
 
+// `s` with every face cut into a fan of triangles that keep its label: the shape of the CLI's
+// default output (the validated triangulation, labelled like the simplex faces it came from).
+Soup fan_triangulated(const Soup& s)
+{
+  Soup t;
+  t.points = s.points;
+  for(std::size_t f = 0; f < s.faces.size(); ++f)
+    for(std::size_t k = 1; k + 1 < s.faces[f].size(); ++k)
+    {
+      t.faces.push_back({s.faces[f][0], s.faces[f][k], s.faces[f][k + 1]});
+      if(!s.labels.empty())
+        t.labels.push_back(s.labels[f]);
+    }
+  return t;
+}
+
 // Builds `mesh` from `s` with BGL free functions; returns the labels as a face property map.
 template <typename Mesh>
 auto build_mesh(const Soup& s, Mesh& mesh)
@@ -426,6 +442,10 @@ TEMPLATE_TEST_CASE("every format round-trips through CGAL's readers", "[write_tu
   SECTION("cube of 6 quads") { round_trip_all_formats<TestType>(cube_quads(), false); }
   SECTION("triangulated cube") { round_trip_all_formats<TestType>(cube_triangles(), false); }
   SECTION("hexagonal prism simplex mesh with labels") { round_trip_all_formats<TestType>(hexagonal_prism_with_labels(), true); }
+  SECTION("triangulated hexagonal prism with labels (all formats, STL included)")
+  {
+    round_trip_all_formats<TestType>(fan_triangulated(hexagonal_prism_with_labels()), true);
+  }
   SECTION("hexagonal prism simplex mesh without labels")
   {
     Soup s = hexagonal_prism_with_labels();
@@ -507,6 +527,25 @@ TEST_CASE("file contents: headers, comments, groups", "[write_tube_mesh]")
     CHECK(faces_seen == 8);
     CHECK(groups == std::vector<std::string>{"root_cap_0", "leaf_cap_1", "branch_0", "junction_2", "branch_1"});
     CHECK(test_utilities::read_file(dir.file("a.obj")).rfind("# tube 1 -- test\n", 0) == 0);
+  }
+  SECTION("OBJ groups a labelled triangle mesh like its polygons")
+  {
+    SM tri;
+    const auto tri_labels = build_mesh(fan_triangulated(s), tri);
+    write_tube_mesh(dir.file("t.obj"), tri, opt, tri_labels);
+    std::istringstream is(test_utilities::read_file(dir.file("t.obj")));
+    std::vector<std::string> groups;
+    std::string line;
+    std::size_t faces_seen = 0;
+    while(std::getline(is, line))
+    {
+      if(line.rfind("g ", 0) == 0)
+        groups.push_back(line.substr(2));
+      else if(line.rfind("f ", 0) == 0)
+        ++faces_seen;
+    }
+    CHECK(faces_seen == 2 * 4 + 6 * 2);  // hexagons: 4 triangles each, quads: 2
+    CHECK(groups == std::vector<std::string>{"root_cap_0", "leaf_cap_1", "branch_0", "junction_2", "branch_1"});
   }
   SECTION("OFF keeps comments as # lines after the keyword")
   {

@@ -39,7 +39,8 @@ const char* usage_text =
   "  cgal_tubes mesh INPUT -o OUTPUT [options] [reader options]\n"
   "\n"
   "mesh options:\n"
-  "  -o, --output FILE        .off .obj .ply (polygons; triangles with --triangulate), .stl (triangles), .vtp\n"
+  "  -o, --output FILE        .off .obj .ply .stl .vtp: the validated triangle mesh, with face labels\n"
+  "                           (.obj groups, .ply and .vtp face arrays link, node, kind)\n"
   "  --iterations N           refinement iterations at most (stage 2; default 100, stops when converged;\n"
   "                           0: the initial mesh of stage 1 only)\n"
   "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.5, 0.4, 1;\n"
@@ -56,7 +57,10 @@ const char* usage_text =
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
   "                           mesh intersects itself without an overlap of the input (default 8; 0: off)\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
-  "  --triangulate            write the triangulation instead of the simplex mesh (.off .obj .ply .vtp)\n"
+  "  --simplex-polygons       write the simplex mesh (degree-3 polygons, labelled) instead of its validated\n"
+  "                           triangulation (.off .obj .ply .vtp); another tool's triangulation of these\n"
+  "                           non-planar polygons is not checked and may intersect itself\n"
+  "  --triangulate            deprecated, does nothing: triangles are the default output\n"
   "  --keep-invalid           write the mesh even when a validation check fails (exit code stays 3)\n"
   "  --no-accuracy            skip the accuracy measurement against the ideal surface\n"
   "  --ascii                  ASCII instead of binary for .ply .stl .vtp\n"
@@ -76,7 +80,7 @@ struct Arguments
   std::string command, input, output, report;
   CGAL_tubes::IO::Read_options read;
   CGAL_tubes::Tube_meshing_parameters mesh; // the library's defaults, which the options override
-  bool triangulate = false, keep_invalid = false, ascii = false, quiet = false;
+  bool simplex_polygons = false, keep_invalid = false, ascii = false, quiet = false;
 };
 
 double number(const std::string& flag, const std::string& value)
@@ -145,7 +149,8 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
     else if(arg == "--repair-rounds") a.mesh.repair_rounds = count(arg, value());
-    else if(arg == "--triangulate") a.triangulate = true;
+    else if(arg == "--simplex-polygons") a.simplex_polygons = true;
+    else if(arg == "--triangulate") {} // deprecated: the triangles it asked for are now the default
     else if(arg == "--keep-invalid") a.keep_invalid = true;
     else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;
     else if(arg == "--ascii") a.ascii = true;
@@ -170,7 +175,11 @@ Arguments parse(int argc, char** argv)
   if(a.command == "mesh")
   {
     // Refuse an unknown output extension now, not after minutes of meshing.
-    try { CGAL_tubes::IO::resolve_mesh_format(a.output); }
+    try
+    {
+      if(a.simplex_polygons && CGAL_tubes::IO::resolve_mesh_format(a.output) == "stl")
+        throw Usage_error("--simplex-polygons: STL stores triangles only; write .off .obj .ply or .vtp");
+    }
     catch(const CGAL_tubes::IO::Write_error& e) { throw Usage_error(e.what()); }
   }
   return a;
@@ -283,12 +292,14 @@ int mesh(const Arguments& a)
   const auto w0 = clock::now();
   if(write && report.initial_mesh.ok())
   {
+    // The triangles are what validation checked; the polygons are only as good as the
+    // triangulation a reader chooses for them (non-planar hexagons), hence opt-in.
     CGAL_tubes::IO::Write_options wo;
     wo.binary = !a.ascii;
-    wo.comment = "CGAL_tubes simplex mesh of " + a.input;
-    const std::string fmt = CGAL_tubes::IO::resolve_mesh_format(a.output, wo);
-    if(a.triangulate || fmt == "stl") CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
-    else CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
+    wo.comment = std::string(a.simplex_polygons ? "CGAL_tubes simplex mesh (polygons) of "
+                                                : "CGAL_tubes validated triangle mesh of ") + a.input;
+    if(a.simplex_polygons) CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
+    else CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
   }
   report.timings_ms["write"] = ms(w0);
   report.timings_ms["total"] = ms(start);
@@ -329,7 +340,9 @@ int mesh(const Arguments& a)
     }
     out << to_string(report.status) << ": " << report.message << "\n";
     if(write && report.initial_mesh.ok())
-      out << "wrote " << a.output << (report.valid() ? "" : " (INVALID, kept by --keep-invalid)") << "\n";
+      out << "wrote " << a.output << " (" << (a.simplex_polygons ? num_faces(simplex) : num_faces(triangles))
+          << (a.simplex_polygons ? " simplex polygons" : " triangles")
+          << (report.valid() ? "" : "; INVALID, kept by --keep-invalid") << ")\n";
     else if(!report.initial_mesh.ok())
       out << "nothing written (no mesh was built)\n";
     else if(!report.valid()) out << "nothing written (use --keep-invalid to write it anyway)\n";
