@@ -1195,11 +1195,16 @@ const std::string fat_end_swc = "# thin neurite with a fat end\n1 3 0 0 0 3 -1\n
 
 } // namespace
 
-TEST_CASE("mesh: every furcation fixture's default output passes the independent check", "[cli][mesh][independent]")
+namespace {
+
+/// The acceptance's independent check on fixtures of the furcation suite, each written as SWC and
+/// meshed by the CLI with default settings (refinement included; --no-accuracy only skips a
+/// measurement): the file read back is a closed, manifold triangle mesh free of self-intersections,
+/// with the report's triangle count.
+void check_fixtures_independently(const std::vector<std::string>& names)
 {
-  // Default settings (refinement included); --no-accuracy only skips a measurement, not a step.
   test_utilities::Temp_dir dir;
-  for(const std::string& name : fixtures::names())
+  for(const std::string& name : names)
   {
     const std::string swc = dir.write(name + ".swc", fixture_swc(fixtures::make<K>(name)));
     const std::string off = dir / (name + ".off"), json = dir / (name + ".json");
@@ -1210,6 +1215,28 @@ TEST_CASE("mesh: every furcation fixture's default output passes the independent
     CHECK(c.faces == reported_triangles(test_utilities::read_file(json)));
     fs::remove(off);
   }
+}
+
+// The suite's many-fold junctions and the soma with ten neurites (about 6 s of refinement alone).
+const std::vector<std::string> heavy_fixtures = {"fan8_coplanar", "furcation8", "furcation12", "furcation16", "soma10"};
+
+} // namespace
+
+// The suite in two test cases of about 6 s each (one would exceed the 10 s a test case may take).
+TEST_CASE("mesh: the furcation suite's default output passes the independent check (up to 6 branches)",
+          "[cli][mesh][independent]")
+{
+  std::vector<std::string> names;
+  for(const std::string& name : fixtures::names())
+    if(std::find(heavy_fixtures.begin(), heavy_fixtures.end(), name) == heavy_fixtures.end()) names.push_back(name);
+  REQUIRE(names.size() + heavy_fixtures.size() == fixtures::names().size());
+  check_fixtures_independently(names);
+}
+
+TEST_CASE("mesh: the furcation suite's default output passes the independent check (many-fold junctions)",
+          "[cli][mesh][independent]")
+{
+  check_fixtures_independently(heavy_fixtures);
 }
 
 TEST_CASE("mesh: small shared files, default settings, pass the independent check", "[cli][mesh][real][independent]")
