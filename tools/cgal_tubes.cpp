@@ -175,12 +175,11 @@ Arguments parse(int argc, char** argv)
   if(a.command == "mesh")
   {
     // Refuse an unknown output extension now, not after minutes of meshing.
-    try
-    {
-      if(a.simplex_polygons && CGAL_tubes::IO::resolve_mesh_format(a.output) == "stl")
-        throw Usage_error("--simplex-polygons: STL stores triangles only; write .off .obj .ply or .vtp");
-    }
+    std::string format;
+    try { format = CGAL_tubes::IO::resolve_mesh_format(a.output); }
     catch(const CGAL_tubes::IO::Write_error& e) { throw Usage_error(e.what()); }
+    if(a.simplex_polygons && format == "stl")
+      throw Usage_error("--simplex-polygons: STL stores triangles only; write .off .obj .ply or .vtp");
   }
   return a;
 }
