@@ -1,7 +1,8 @@
 // Copyright (c) 2026 CGAL_tubes developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Reads a centerline file of any supported format (SWC, VTK, VMV, GXL, CSV, .node/.edge), meshes
-// it, prints the validation summary and writes the simplex mesh. Usage: [input] [output.off]
+// it, prints the validation summary and writes the validated triangle mesh with its face labels,
+// as `cgal_tubes mesh` does. Usage: [input] [output.off]
 // Without an input, a small Y-shaped SWC centerline is written to the temp folder and read back.
 
 #include <CGAL_tubes/IO/read_centerline.h>
@@ -38,12 +39,16 @@ int main(int argc, char** argv)
   {
     const auto in = CGAL_tubes::IO::read_centerline<K>(input);
     for(const auto& w : in.warnings) std::cerr << input << ": warning: " << w << "\n";
-    Mesh simplex;
-    const auto report = CGAL_tubes::make_tube_mesh(in.graph, simplex, CGAL_tubes::parameters::roots(in.roots));
+    Mesh simplex, triangles;
+    auto labels = triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
+    const auto report = CGAL_tubes::make_tube_mesh(in.graph, simplex, triangles,
+                                                   CGAL_tubes::parameters::roots(in.roots).triangle_patch_map(labels));
     std::cout << input << ": " << report.samples << " samples, " << report.links << " links\n"
               << report.validation.summary() << "status: " << CGAL_tubes::to_string(report.status) << "\n";
     if(!report.valid()) return 1;
-    CGAL_tubes::IO::write_tube_mesh(output, simplex);
+    // The triangles, not the simplex polygons: they are what validation checked, whereas another
+    // tool's triangulation of the non-planar polygons may intersect itself.
+    CGAL_tubes::IO::write_tube_mesh(output, triangles, CGAL_tubes::IO::Write_options(), labels);
     std::cout << "wrote " << output << "\n";
     return 0;
   }
