@@ -295,8 +295,10 @@ int mesh(const Arguments& a)
     // triangulation a reader chooses for them (non-planar hexagons), hence opt-in.
     CGAL_tubes::IO::Write_options wo;
     wo.binary = !a.ascii;
-    wo.comment = std::string(a.simplex_polygons ? "CGAL_tubes simplex mesh (polygons) of "
-                                                : "CGAL_tubes validated triangle mesh of ") + a.input;
+    wo.comment = std::string("CGAL_tubes ") +
+                 (a.simplex_polygons ? "simplex mesh (polygons)"
+                                     : report.valid() ? "validated triangle mesh" : "triangle mesh that FAILED validation") +
+                 " of " + a.input;
     if(a.simplex_polygons) CGAL_tubes::IO::write_tube_mesh(a.output, simplex, wo, labels);
     else CGAL_tubes::IO::write_tube_mesh(a.output, triangles, wo, tri_labels);
   }
