@@ -1188,14 +1188,10 @@ std::size_t reported_triangles(const std::string& json)
 
 /// A thin neurite (radius 0.5) from a soma-sized root (3) to a fat end (13): after refinement, some
 /// simplex polygons at the fat end are so far from planar that PMP::triangulate_faces gives up on
-/// them (the shape of neurom_fat_end.swc, morphio_simple-windows-eol.swc and 4 other shared files).
+/// them (as on neurom_fat_end.swc, morphio_simple-windows-eol.swc and 3 other shared files).
 const std::string fat_end_swc = "# thin neurite with a fat end\n1 3 0 0 0 3 -1\n2 3 0 0 2 0.5 1\n3 3 0 0 3 0.5 2\n"
                                 "4 3 0 0 4 0.5 3\n5 3 0 0 5 0.5 4\n6 3 0 0 6 0.5 5\n7 3 0 0 7 0.5 6\n"
                                 "8 3 0 0 8 0.5 7\n9 3 0 0 9 13 8\n";
-
-} // namespace
-
-namespace {
 
 /// The acceptance's independent check on fixtures of the furcation suite, each written as SWC and
 /// meshed by the CLI with default settings (refinement included; --no-accuracy only skips a
@@ -1241,7 +1237,7 @@ TEST_CASE("mesh: the furcation suite's default output passes the independent che
 
 TEST_CASE("mesh: small shared files, default settings, pass the independent check", "[cli][mesh][real][independent]")
 {
-  // The files under 2 kB of the shared SWC folder (a dozen small neurons, about 1 s each); the
+  // The files under 2 kB of the shared SWC folder (11 small neurons, well under 1 s each); the
   // whole folder is checked at stage 1 by "every shared SWC file is meshed validly".
   std::vector<std::string> files;
   for(const std::string& f : files_in(shared_data + "/swc", {".swc"}))
