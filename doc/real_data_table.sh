@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Meshes every supported file of the shared data set with the CLI and prints a markdown table
-# (file, exit code, status, vertices, time). Usage: doc/real_data_table.sh BUILD_DIR DATA_DIR
+# (file, exit code, status, output, genus, triangles, accuracy, iterations, time).
+# Usage: doc/real_data_table.sh BUILD_DIR DATA_DIR
 set -u
 build=${1:-build}; data=${2:-../shared/data}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-echo "| file | exit | status | simplex vertices | mean / p95 rel. deviation, stage 1 | after refinement | iterations | total ms |"
-echo "|---|---|---|---|---|---|---|---|"
-for f in "$data"/swc/*.swc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk "$data"/vessels/*.xml \
+echo "| file | exit | status | output | genus | triangles | mean / p95 rel. deviation, stage 1 | final | iterations | union ms | total ms |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
+for f in "$data"/swc/*.swc "$data"/swc/*.asc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk "$data"/vessels/*.xml \
          "$data"/vessels/*.node "$data"/vessels/*_edges.csv; do
   [ -e "$f" ] || continue
   "$build/bin/cgal_tubes" mesh "$f" -o "$tmp/out.off" --report "$tmp/r.json" --quiet > "$tmp/log" 2>&1
   rc=$?
   # One row's figures from the report, read with a JSON parser (the report's layout may change):
-  # status | simplex vertices | stage-1 accuracy | refined accuracy | iterations | total ms.
+  # status | output | genus | triangles | stage-1 accuracy | final accuracy | iterations | union ms | total ms.
   row=$(python3 - "$tmp/r.json" <<'PY' 2>/dev/null
 import json,sys
 r=json.load(open(sys.argv[1]))
@@ -25,15 +26,18 @@ def f(a):  # the larger of the two directions
 ref=r.get("refinement") or {}
 if ref.get("input_self_intersects"): it="not run (the mesh intersects itself)"
 else: it="%s%s" % (ref.get("iterations", ""), "" if ref.get("converged", True) else " (not converged)")
-total=r.get("timings_ms", {}).get("total")
-print(" | ".join([r["status"], str(r["counts"]["simplex_mesh"]["vertices"]),
+t=r.get("timings_ms", {})
+comps=(r.get("validation") or {}).get("components") or []
+genus=" ".join(str(c.get("genus", "")) for c in comps) if len(comps) <= 4 else "%d components" % len(comps)
+tri=(r.get("counts") or {}).get("triangulation", {}).get("faces", "")
+ms=lambda k: "" if k not in t else str(int(t[k]))
+print(" | ".join([r["status"], r.get("output", "simplex"), genus, str(tri),
                   f(r.get("initial_accuracy")) or f(r.get("accuracy")),
-                  f(r.get("accuracy")) if r.get("initial_accuracy") else "", it,
-                  "" if total is None else str(int(total))]))
+                  f(r.get("accuracy")) if r.get("initial_accuracy") else "", it, ms("union"), ms("total")]))
 PY
 )
   # No report (the input was refused): the last line of the log says why.
-  [ -n "$row" ] || row="$(tail -1 "$tmp/log" | sed "s|$data/||g" | cut -c1-60) | | | | | "
+  [ -n "$row" ] || row="$(tail -1 "$tmp/log" | sed "s|$data/||g" | cut -c1-60) | | | | | | | | "
   echo "| $(basename "$f") | $rc | $row |"
   rm -f "$tmp/r.json"
 done

@@ -987,7 +987,7 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
     CHECK_FALSE(has_tmp_file(dir));
   }
   // --keep-invalid writes the invalid mesh but still exits 3.
-  const Result kept = run({"mesh", dir / "cross.swc", "-o", dir / "user.off", "--keep-invalid"}, dir);
+  const Result kept = run({"mesh", dir / "cross.swc", "-o", dir / "user.off", "--keep-invalid", "--no-union"}, dir);
   INFO(kept.all());
   CHECK(kept.code == 3);
   CHECK(kept.err.find("INVALID, kept by --keep-invalid") != std::string::npos);
@@ -997,6 +997,14 @@ TEST_CASE("mesh: a failure leaves a pre-existing output byte-identical", "[cli][
   CHECK(c.faces > 0);
   CHECK(CGAL::is_triangle_mesh(m));
   // ... and so does it with --simplex-polygons: the polygons, every vertex of degree 3.
+  // The union is valid as triangles only: its simplex polygons (before the union) are not written...
+  spit(dir / "user.ply", precious);
+  const Result union_polygons = run({"mesh", dir / "cross.swc", "-o", dir / "user.ply", "--simplex-polygons"}, dir);
+  INFO(union_polygons.all());
+  CHECK(union_polygons.code == 3);
+  CHECK(union_polygons.err.find("nothing written: the input's tubes overlap") != std::string::npos);
+  CHECK(test_utilities::read_file(dir / "user.ply") == precious);
+  // ... unless --keep-invalid asks for them.
   const Result kept_polygons = run({"mesh", dir / "cross.swc", "-o", dir / "user.ply", "--keep-invalid",
                                     "--simplex-polygons"}, dir);
   INFO(kept_polygons.all());
