@@ -501,6 +501,34 @@ void check_orientation(const Checked_triangulation<Point>& tri, const Face_compo
 }
 
 /*
+  The combinatorial checks both entry points share: closed, manifold vertices, degree 3 (where
+  `degree_3` applies: simplex meshes), connected components and their element counts. Returns
+  the components, which the orientation check needs.
+*/
+template <typename Mesh>
+Face_components<Mesh> check_combinatorics(const Mesh& m, const Validation_ids<Mesh>& ids, bool degree_3,
+                                          Tube_mesh_validation& r)
+{
+  const auto border_cycle_starts = check_closed(m, r.closed);
+  check_manifold_vertices(m, ids.vid, r.manifold);
+  const std::vector<std::size_t> degree = vertex_degrees(m, ids.vid, r.number_of_vertices);
+  if(degree_3) check_vertex_degree(m, ids.vid, degree, r.vertex_degree);
+  Face_components<Mesh> comps = check_components(m, ids.fid, degree, r.connected_components);
+  r.components = count_component_elements(m, comps, border_cycle_starts);
+  return comps;
+}
+
+/// The counts of the triangulation the geometric checks judge.
+template <typename Point>
+void count_triangulation(const Checked_triangulation<Point>& tri, Tube_mesh_validation& r)
+{
+  r.triangulation_complete = tri.complete;
+  r.triangulation_vertices = range_size(vertices(tri.mesh));
+  r.triangulation_edges = range_size(edges(tri.mesh));
+  r.triangulation_faces = range_size(faces(tri.mesh));
+}
+
+/*
   Runs every check of `validate_tube_mesh()` in report order and fills the report: the
   combinatorial ones on `pm`, then the geometric ones on its output triangulation near `deviation`
   (`triangulate_output()`), in the points of `vpm`. `known` (if not null): the self-intersections
@@ -520,12 +548,7 @@ Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t ex
   if(!check_halfedge_structure(pm, r)) return r;
 
   const Validation_ids<PolygonMesh> ids(pm);
-  const auto border_cycle_starts = check_closed(pm, r.closed);
-  check_manifold_vertices(pm, ids.vid, r.manifold);
-  const std::vector<std::size_t> degree = vertex_degrees(pm, ids.vid, r.number_of_vertices);
-  check_vertex_degree(pm, ids.vid, degree, r.vertex_degree);
-  const Face_components<PolygonMesh> comps = check_components(pm, ids.fid, degree, r.connected_components);
-  r.components = count_component_elements(pm, comps, border_cycle_starts);
+  const Face_components<PolygonMesh> comps = check_combinatorics(pm, ids, true, r);
   // Without genera given, every component is a sphere (a forest).
   if(expected_genera.empty()) check_euler_characteristic(r);
   else check_euler_characteristic(r, expected_genera);
@@ -533,10 +556,7 @@ Tube_mesh_validation run_validation_checks(const PolygonMesh& pm, std::size_t ex
   // The triangulation without new vertices: self-intersection, orientation and degeneracy live there.
   Checked_triangulation<Point> tri;
   tri.complete = triangulate_output(pm, vpm, tri.mesh, &tri.triangle_to_polygon, &deviation);
-  r.triangulation_complete = tri.complete;
-  r.triangulation_vertices = range_size(vertices(tri.mesh));
-  r.triangulation_edges = range_size(edges(tri.mesh));
-  r.triangulation_faces = range_size(faces(tri.mesh));
+  count_triangulation(tri, r);
 
   check_degenerate_faces(pm, vpm, gt, ids.fid, tri, r.degenerate_faces);
   r.min_triangle_angle = triangulation_min_angle(tri.mesh);
@@ -602,18 +622,11 @@ Tube_mesh_validation run_triangle_mesh_validation_checks(const TriangleMesh& tm,
   if(!check_halfedge_structure(tm, r)) return r;
 
   const Validation_ids<TriangleMesh> ids(tm);
-  const auto border_cycle_starts = check_closed(tm, r.closed);
-  check_manifold_vertices(tm, ids.vid, r.manifold);
-  const std::vector<std::size_t> degree = vertex_degrees(tm, ids.vid, r.number_of_vertices);
-  const Face_components<TriangleMesh> comps = check_components(tm, ids.fid, degree, r.connected_components);
-  r.components = count_component_elements(tm, comps, border_cycle_starts);
+  const Face_components<TriangleMesh> comps = check_combinatorics(tm, ids, false, r);
   check_closed_orientable_surfaces(r);
 
   const Checked_triangulation<Point> tri = triangles_as_they_are(tm, vpm, ids.vid);
-  r.triangulation_complete = tri.complete;
-  r.triangulation_vertices = range_size(vertices(tri.mesh));
-  r.triangulation_edges = range_size(edges(tri.mesh));
-  r.triangulation_faces = range_size(faces(tri.mesh));
+  count_triangulation(tri, r);
   if(!tri.complete)
   {
     r.self_intersection.note = r.orientation.note = "not evaluated: some face is not a triangle or cannot be added";
