@@ -31,6 +31,20 @@ if(CGAL_TUBES_WITH_HDF5)
   enable_language(C) # FindHDF5's C component test-compiles a C file
   find_package(HDF5 COMPONENTS C QUIET)
 endif()
+# Optional volume formats (the segmentation of stage 2): NIfTI through nifti_clib and NRRD through
+# teem, each on when its library is found. Found by path: Debian's NIFTIConfig.cmake names files
+# outside the multiarch directory, and teem's config only wraps the one library.
+option(CGAL_TUBES_WITH_NIFTI "Read and write NIfTI volumes when nifti_clib (libnifti2-dev) is found" ON)
+option(CGAL_TUBES_WITH_NRRD "Read and write NRRD volumes when teem (libteem-dev) is found" ON)
+if(CGAL_TUBES_WITH_NIFTI)
+  find_path(NIFTI2_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti)
+  find_library(NIFTI2_LIBRARY nifti2)
+  find_library(ZNZ_LIBRARY znz)
+endif()
+if(CGAL_TUBES_WITH_NRRD)
+  find_path(TEEM_INCLUDE_DIR teem/nrrd.h)
+  find_library(TEEM_LIBRARY teem)
+endif()
 
 include(GNUInstallDirs) # before the target: its install include directory uses CMAKE_INSTALL_INCLUDEDIR
 add_library(CGAL_tubes INTERFACE)
@@ -52,6 +66,24 @@ else()
   set(HDF5_FOUND FALSE)
   message(STATUS "CGAL_tubes: no HDF5 C library, HDF5 morphologies cannot be read (apt install libhdf5-dev)")
 endif()
+if(CGAL_TUBES_WITH_NIFTI AND NIFTI2_INCLUDE_DIR AND NIFTI2_LIBRARY AND ZNZ_LIBRARY)
+  target_include_directories(CGAL_tubes SYSTEM INTERFACE ${NIFTI2_INCLUDE_DIR})
+  target_link_libraries(CGAL_tubes INTERFACE ${NIFTI2_LIBRARY} ${ZNZ_LIBRARY} ZLIB::ZLIB m)
+  target_compile_definitions(CGAL_tubes INTERFACE CGAL_TUBES_HAS_NIFTI)
+  message(STATUS "CGAL_tubes: nifti_clib found (${NIFTI2_LIBRARY}), NIfTI volumes can be read")
+else()
+  message(STATUS "CGAL_tubes: no nifti_clib, NIfTI volumes cannot be read (apt install libnifti2-dev)")
+endif()
+if(CGAL_TUBES_WITH_NRRD AND TEEM_INCLUDE_DIR AND TEEM_LIBRARY)
+  target_include_directories(CGAL_tubes SYSTEM INTERFACE ${TEEM_INCLUDE_DIR})
+  target_link_libraries(CGAL_tubes INTERFACE ${TEEM_LIBRARY})
+  target_compile_definitions(CGAL_tubes INTERFACE CGAL_TUBES_HAS_NRRD)
+  message(STATUS "CGAL_tubes: teem found (${TEEM_LIBRARY}), NRRD volumes can be read")
+else()
+  message(STATUS "CGAL_tubes: no teem, NRRD volumes cannot be read (apt install libteem-dev)")
+endif()
+# INR volumes through CGAL's header-only ImageIO, with gzip (.inr.gz) through zlib.
+target_compile_definitions(CGAL_tubes INTERFACE CGAL_USE_ZLIB=1)
 
 # Warnings for our own targets only; they never leak to consumers through the INTERFACE target.
 set(CGAL_TUBES_WARNINGS -Wall -Wextra)

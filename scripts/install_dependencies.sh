@@ -4,7 +4,8 @@
 # Idempotent: when everything is present it only runs dpkg-query and exits.
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev catch2 libgmp-dev libmpfr-dev
-          libpugixml-dev zlib1g-dev libtbb-dev libhdf5-dev)
+          libpugixml-dev zlib1g-dev libtbb-dev libhdf5-dev
+          libnifti2-dev libteem-dev)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

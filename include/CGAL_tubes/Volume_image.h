@@ -37,6 +37,12 @@ struct Volume_image
   std::array<std::array<double, 3>, 3> direction{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
   /// What the file stored: "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64", ...
   std::string pixel_type;
+  /// The world frame the file defines its coordinates in: "LPS" (ITK, MetaImage, DICOM; NRRD's
+  /// `left-posterior-superior`), "RAS" (NIfTI's qform/sform; NRRD's `right-anterior-superior`), or
+  /// "" when the file names none (INR, NIfTI without qform/sform, NRRD without `space`). Readers keep
+  /// the coordinates as the file defines them (no conversion), so that a centerline made from that
+  /// file by another tool is in the same frame; writers convert only where the format has a fixed frame.
+  std::string space;
   /// The file it was read from (for messages); empty for a volume made in memory.
   std::string source;
   std::vector<float> values;

@@ -1,0 +1,233 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_IO_NRRD_VOLUME_H
+#define CGAL_TUBES_IO_NRRD_VOLUME_H
+
+// NRRD volumes (.nrrd, .nhdr, .seg.nrrd; raw or gzip, attached or detached samples) through
+// teem's nrrd library (Debian libteem-dev), the format's reference implementation.
+
+#include <CGAL_tubes/IO/Read_error.h>
+#include <CGAL_tubes/IO/Volume_write_options.h>
+#include <CGAL_tubes/IO/Write_error.h>
+#include <CGAL_tubes/IO/internal/volume_common.h>
+#include <CGAL_tubes/Volume_image.h>
+
+#if defined(CGAL_TUBES_HAS_NRRD)
+#include <teem/nrrd.h>
+#endif
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace IO {
+
+/// Whether this build reads and writes NRRD (teem found at configure time).
+inline bool nrrd_supported()
+{
+#if defined(CGAL_TUBES_HAS_NRRD)
+  return true;
+#else
+  return false;
+#endif
+}
+
+#if defined(CGAL_TUBES_HAS_NRRD)
+namespace internal {
+
+inline std::string trim_spaces(const std::string& s)
+{
+  const auto b = s.find_first_not_of(" \t");
+  return b == std::string::npos ? std::string() : s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+/// teem's accumulated error text (biff), on one line.
+inline std::string teem_error()
+{
+  char* err = biffGetDone(NRRD);
+  std::string s = err ? err : "";
+  std::free(err);
+  for(char& c : s)
+    if(c == '\n') c = ' ';
+  return trim_spaces(s);
+}
+
+struct Nrrd_deleter
+{
+  void operator()(Nrrd* n) const { nrrdNuke(n); }
+};
+
+inline std::string pixel_type_of_nrrd(int type)
+{
+  switch(type)
+  {
+  case nrrdTypeChar: return "int8";
+  case nrrdTypeUChar: return "uint8";
+  case nrrdTypeShort: return "int16";
+  case nrrdTypeUShort: return "uint16";
+  case nrrdTypeInt: return "int32";
+  case nrrdTypeUInt: return "uint32";
+  case nrrdTypeLLong: return "int64";
+  case nrrdTypeULLong: return "uint64";
+  case nrrdTypeFloat: return "float32";
+  case nrrdTypeDouble: return "float64";
+  default: return "";
+  }
+}
+
+inline int nrrd_type_of(const std::string& t)
+{
+  if(t == "int8") return nrrdTypeChar;
+  if(t == "uint8") return nrrdTypeUChar;
+  if(t == "int16") return nrrdTypeShort;
+  if(t == "uint16") return nrrdTypeUShort;
+  if(t == "int32") return nrrdTypeInt;
+  if(t == "uint32") return nrrdTypeUInt;
+  if(t == "float32") return nrrdTypeFloat;
+  if(t == "float64") return nrrdTypeDouble;
+  return nrrdTypeUnknown;
+}
+
+inline std::string space_name_of_nrrd(int space)
+{
+  if(space == nrrdSpaceRightAnteriorSuperior) return "RAS";
+  if(space == nrrdSpaceLeftPosteriorSuperior) return "LPS";
+  if(space == nrrdSpaceUnknown) return "";
+  return airEnumStr(nrrdSpace, space);
+}
+
+/// Size, spacing, origin and direction from `space directions` and `space origin`, or from the
+/// per-axis `spacings` when the file defines no space.
+inline void nrrd_geometry(const std::string& path, const Nrrd& n, Volume_image& v)
+{
+  for(unsigned a = 0; a < 3; ++a) v.size[a] = a < n.dim ? n.axis[a].size : 1;
+  if(n.spaceDim == 0)
+  {
+    for(unsigned a = 0; a < n.dim; ++a)
+      v.spacing[a] = std::isfinite(n.axis[a].spacing) && n.axis[a].spacing > 0 ? n.axis[a].spacing : 1.0;
+    v.space = "";
+    return;
+  }
+  if(n.spaceDim != 3)
+    throw Read_error(path, "header field space dimension", std::to_string(n.spaceDim) + " (3 expected)");
+  std::array<std::array<double, 3>, 3> columns{};
+  for(unsigned a = 0; a < 3; ++a)
+    for(int r = 0; r < 3; ++r)
+    {
+      const double d = a < n.dim ? n.axis[a].spaceDirection[r] : (int(a) == r ? 1.0 : 0.0);
+      if(!std::isfinite(d))
+        throw Read_error(path, "header field space directions", "axis " + std::to_string(a) + " has no direction (none)");
+      columns[r][a] = d;
+    }
+  set_axes_from_columns(columns, v);
+  for(int r = 0; r < 3; ++r) v.origin[r] = std::isfinite(n.spaceOrigin[r]) ? n.spaceOrigin[r] : 0.0;
+  v.space = space_name_of_nrrd(n.space);
+}
+
+} // namespace internal
+#endif
+
+/*!
+  \brief Reads a NRRD volume (`.nrrd`, `.nhdr` with its detached data, `.seg.nrrd`) with teem.
+
+  The geometry is `space directions` and `space origin` (`space` = "LPS" for
+  left-posterior-superior, "RAS" for right-anterior-superior, teem's name for other spaces); a
+  file without a space gives its `spacings` and the origin 0 (`space` = ""). A 3D Slicer
+  `.seg.nrrd` is read when it is one layer (a 3-D label map); a 4-D file (several layers, or any
+  non-spatial axis of more than one sample) is refused with the number of layers.
+  \throws Read_error for a missing, empty or unreadable file (with teem's message), a 4-D volume,
+          an unsupported pixel type, truncated data, or a build without NRRD support.
+*/
+inline Volume_image read_NRRD(const std::string& path)
+{
+  internal::check_volume_file(path);
+#if !defined(CGAL_TUBES_HAS_NRRD)
+  throw Read_error(path, 0, "NRRD support is not compiled in (install teem: apt install libteem-dev, and reconfigure)");
+#else
+  std::unique_ptr<Nrrd, internal::Nrrd_deleter> n(nrrdNew());
+  if(nrrdLoad(n.get(), path.c_str(), nullptr)) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
+  if(n->dim < 2 || n->dim > 3)
+  {
+    std::string axes;
+    for(unsigned a = 0; a < n->dim; ++a) axes += (a ? "x" : "") + std::to_string(n->axis[a].size);
+    throw Read_error(path, "header field dimension",
+                     std::to_string(n->dim) + " (sizes " + axes + "): only 2-D and 3-D scalar volumes are read" +
+                       (n->dim == 4 ? "; a .seg.nrrd with several layers: export one segment as a label map" : ""));
+  }
+  Volume_image v;
+  v.source = path;
+  v.pixel_type = internal::pixel_type_of_nrrd(n->type);
+  if(v.pixel_type.empty())
+    throw Read_error(path, "header field type",
+                     std::string("unsupported pixel type ") + airEnumStr(nrrdType, n->type) + " (scalar integer or float volumes are read)");
+  internal::nrrd_geometry(path, *n, v);
+  // teem has swapped the samples to this machine's byte order.
+  internal::samples_to_float(v.pixel_type, n->data, v.voxel_count(), false, v.values);
+  return v;
+#endif
+}
+
+/*!
+  \brief Writes `volume` as NRRD with teem: `.nrrd` and `.seg.nrrd` attached, `.nhdr` with the
+  samples in a detached `<name>.raw` (`.raw.gz` when compressed); gzip when `options.compress`.
+  The `space` is written as the volume's (left-posterior-superior, right-anterior-superior, or
+  a space dimension of 3 when it has none).
+  \throws Write_error when the file cannot be written, a value does not fit the pixel type, or
+          the build has no NRRD support.
+*/
+inline void write_NRRD(const std::string& path, const Volume_image& volume, const Volume_write_options& options = {})
+{
+  internal::check_writable(volume, path);
+#if !defined(CGAL_TUBES_HAS_NRRD)
+  (void)options;
+  throw Write_error(path, "NRRD support is not compiled in (install teem: apt install libteem-dev, and reconfigure)");
+#else
+  const Volume_image& v = volume;
+  const std::string type = internal::pixel_type_to_write(v);
+  const int nrrd_type = internal::nrrd_type_of(type);
+  if(nrrd_type == nrrdTypeUnknown) throw Write_error(path, "NRRD: cannot write pixel type " + type);
+  std::vector<unsigned char> samples = internal::samples_of(v, type, path);
+  struct Nix
+  {
+    void operator()(Nrrd* n) const { nrrdNix(n); } // the samples stay ours
+  };
+  std::unique_ptr<Nrrd, Nix> n(nrrdNew());
+  const std::size_t sizes[3] = {v.size[0], v.size[1], v.size[2]};
+  bool failed = nrrdWrap_nva(n.get(), samples.data(), nrrd_type, 3, sizes) != 0;
+  if(v.space == "LPS") failed = failed || nrrdSpaceSet(n.get(), nrrdSpaceLeftPosteriorSuperior) != 0;
+  else if(v.space == "RAS") failed = failed || nrrdSpaceSet(n.get(), nrrdSpaceRightAnteriorSuperior) != 0;
+  else failed = failed || nrrdSpaceDimensionSet(n.get(), 3) != 0;
+  failed = failed || nrrdSpaceOriginSet(n.get(), v.origin.data()) != 0;
+  if(failed) throw Write_error(path, "NRRD: " + internal::teem_error());
+  double directions[NRRD_DIM_MAX][NRRD_SPACE_DIM_MAX];
+  int kinds[NRRD_DIM_MAX];
+  for(int c = 0; c < 3; ++c)
+  {
+    for(int r = 0; r < NRRD_SPACE_DIM_MAX; ++r) directions[c][r] = r < 3 ? v.direction[r][c] * v.spacing[c] : AIR_NAN;
+    kinds[c] = nrrdKindSpace;
+  }
+  nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoSpaceDirection, directions);
+  nrrdAxisInfoSet_nva(n.get(), nrrdAxisInfoKind, kinds);
+
+  struct Io_nix
+  {
+    void operator()(NrrdIoState* s) const { nrrdIoStateNix(s); }
+  };
+  std::unique_ptr<NrrdIoState, Io_nix> io(nrrdIoStateNew());
+  io->encoding = options.compress ? nrrdEncodingGzip : nrrdEncodingRaw;
+  internal::Staged_write staging(path);
+  if(nrrdSave(staging.staged_target().c_str(), n.get(), io.get()))
+    throw Write_error(path, "NRRD: " + internal::teem_error());
+  staging.commit(std::filesystem::path(path).filename().string());
+#endif
+}
+
+} // namespace IO
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_IO_NRRD_VOLUME_H
