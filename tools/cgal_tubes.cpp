@@ -10,11 +10,14 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/Write_error.h>
 #include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/IO/read_volume.h>
 #include <CGAL_tubes/IO/write_tube_mesh.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +26,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -36,6 +40,8 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 const char* usage_text =
   "usage:\n"
   "  cgal_tubes info INPUT [reader options]\n"
+  "  cgal_tubes info VOLUME   (.nii .nii.gz .nrrd .nhdr .seg.nrrd .mha .mhd .inr .inr.gz: size, geometry,\n"
+  "                           pixel type, value range, foreground count, world bounding box)\n"
   "  cgal_tubes mesh INPUT -o OUTPUT [options] [reader options]\n"
   "\n"
   "mesh options:\n"
@@ -214,8 +220,54 @@ void write_text_atomically(const std::string& path, const std::string& text)
   }
 }
 
+/// `info` on a volume: what a user checks before handing it to the segmentation force (does the
+/// world box cover the centerline, is it a label map or a level set).
+int info_volume(const Arguments& a)
+{
+  const CGAL_tubes::Volume_image v = CGAL_tubes::IO::read_volume(a.input);
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  std::size_t nonzero = 0, negative = 0;
+  for(float x : v.values)
+  {
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+    nonzero += x != 0;
+    negative += x < 0;
+  }
+  std::array<double, 3> bmin, bmax;
+  bmin.fill(std::numeric_limits<double>::infinity());
+  bmax.fill(-std::numeric_limits<double>::infinity());
+  for(int c = 0; c < 8; ++c)
+  {
+    const std::array<double, 3> ijk{{(c & 1) ? double(v.size[0] - 1) : 0.0, (c & 2) ? double(v.size[1] - 1) : 0.0,
+                                     (c & 4) ? double(v.size[2] - 1) : 0.0}};
+    const auto w = v.world_of_index(ijk);
+    for(int r = 0; r < 3; ++r) { bmin[r] = std::min(bmin[r], w[r]); bmax[r] = std::max(bmax[r], w[r]); }
+  }
+  const double total = double(v.voxel_count());
+  std::cout << "file:        " << a.input << " (" << CGAL_tubes::IO::volume_format_of(a.input) << " volume)\n"
+            << "size:        " << v.size[0] << " x " << v.size[1] << " x " << v.size[2] << " (" << v.voxel_count()
+            << " voxels)\n"
+            << "spacing:     " << v.spacing[0] << " " << v.spacing[1] << " " << v.spacing[2] << "\n"
+            << "origin:      " << v.origin[0] << " " << v.origin[1] << " " << v.origin[2] << " (centre of voxel 0)\n"
+            << "direction:  ";
+  for(int c = 0; c < 3; ++c)
+    std::cout << " " << "ijk"[c] << " (" << v.direction[0][c] << ", " << v.direction[1][c] << ", " << v.direction[2][c] << ")";
+  std::cout << "\nworld frame: " << (v.space.empty() ? "none given by the file" : v.space) << "\n"
+            << "pixel type:  " << v.pixel_type << "\n"
+            << "values:      " << lo << " .. " << hi << "\n"
+            << "foreground:  " << nonzero << " non-zero voxels (" << std::setprecision(3) << 100.0 * double(nonzero) / total
+            << "%)" << std::setprecision(6) << "\n";
+  if(v.pixel_type.compare(0, 5, "float") == 0)
+    std::cout << "negative:    " << negative << " voxels (the inside of a level set)\n";
+  std::cout << "world box:   [" << bmin[0] << ", " << bmax[0] << "] x [" << bmin[1] << ", " << bmax[1] << "] x ["
+            << bmin[2] << ", " << bmax[2] << "] (voxel centres)\n";
+  return 0;
+}
+
 int info(const Arguments& a)
 {
+  if(!CGAL_tubes::IO::volume_format_of(a.input).empty()) return info_volume(a);
   const auto in = CGAL_tubes::IO::read_centerline<K>(a.input, a.read);
   const auto& g = in.graph;
   const auto t = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
