@@ -46,16 +46,18 @@ inline std::string pixel_type_of_image(const _image& im)
 
   INR stores voxel sizes (`VX`, `VY`, `VZ`) and an offset (`TX`, `TY`, `TZ`, the origin), no
   orientation and no world frame (`space` = "").
-  \throws Read_error for a missing, empty or unreadable file (truncated data included: ImageIO
-          then refuses the file), a vector image (VDIM > 1), a rotation (RX, RY, RZ), or an
-          unsupported pixel type.
+  \throws Read_error for a missing, empty or unreadable file, truncated data, corrupt gzip, a
+          vector image (VDIM > 1), a rotation (RX, RY, RZ), or an unsupported pixel type.
 */
 inline Volume_image read_INR(const std::string& path)
 {
   internal::check_volume_file(path);
-  internal::Image_ptr im(::_readImage(path.c_str()));
-  if(!im || im->data == nullptr)
-    throw Read_error(path, 0, "not a readable INR image (CGAL ImageIO refused the header or the data: bad header or truncated data)");
+  // ImageIO reads short data without complaint when gzipped: compare the (gunzipped) length with
+  // the header's promise first; the header is the text up to "##}\n", a multiple of 256 bytes.
+  std::string head;
+  const std::uintmax_t length = internal::inflated_length(path, &head, 1 << 16);
+  internal::Image_ptr im(::_readImageHeader(path.c_str()));
+  if(!im || im->openMode == OM_CLOSE) throw Read_error(path, 0, "not a readable INR header (CGAL ImageIO refused it)");
   Volume_image v;
   v.source = path;
   if(im->vdim != 1)
@@ -65,6 +67,13 @@ inline Volume_image read_INR(const std::string& path)
   v.pixel_type = internal::pixel_type_of_image(*im);
   if(v.pixel_type.empty())
     throw Read_error(path, "header key TYPE", "unsupported pixel type (" + std::to_string(im->wdim * 8) + "-bit words)");
+  const std::size_t end = head.find("##}\n");
+  const std::uintmax_t header_bytes = end == std::string::npos ? 256 : end + 4;
+  internal::check_data_length(path, length > header_bytes ? length - header_bytes : 0,
+                              std::uintmax_t(im->xdim * im->ydim * im->zdim * im->wdim));
+  if(::_readImageData(im.get()) < 0 || im->data == nullptr)
+    throw Read_error(path, 0, "unreadable data (CGAL ImageIO refused them)");
+  ::ImageIO_close(im.get());
   v.size = {{im->xdim, im->ydim, im->zdim}};
   v.spacing = {{im->vx, im->vy, im->vz}};
   v.origin = {{im->tx, im->ty, im->tz}};
@@ -103,8 +112,16 @@ inline void write_INR(const std::string& path, const Volume_image& volume, const
   im->ty = float(volume.origin[1]);
   im->tz = float(volume.origin[2]);
   internal::Staged_write staging(path);
-  if(::_writeImage(im.get(), staging.staged_target().c_str()) != ImageIO_NO_ERROR)
+  // Built with zlib, ImageIO gzips even a file named .inr: write .inr.gz, then gunzip for .inr.
+  const bool gz = internal::ends_with(internal::lower_case(path), ".gz");
+  const std::string written = gz ? staging.staged_target() : staging.staged_target() + ".gz";
+  if(::_writeImage(im.get(), written.c_str()) != ImageIO_NO_ERROR)
     throw Write_error(path, "CGAL ImageIO could not write the file");
+  if(!gz)
+  {
+    internal::gunzip_file(written, staging.staged_target(), path);
+    std::filesystem::remove(written);
+  }
   staging.commit(std::filesystem::path(path).filename().string());
 }
 

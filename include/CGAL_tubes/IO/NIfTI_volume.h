@@ -129,6 +129,9 @@ inline Volume_image read_NIfTI(const std::string& path)
 #if !defined(CGAL_TUBES_HAS_NIFTI)
   throw Read_error(path, 0, "NIfTI support is not compiled in (install nifti_clib: apt install libnifti2-dev, and reconfigure)");
 #else
+  // First the whole (gunzipped) length: a corrupt gzip stream gets zlib's word, and short data are
+  // caught (nifti_clib would fill the missing samples with zeros).
+  const std::uintmax_t length = internal::content_length(path);
   internal::Nifti_ptr n(nifti_image_read(path.c_str(), 0));
   if(!n) throw Read_error(path, 0, "not a readable NIfTI-1/NIfTI-2 header (nifti_clib refused it)");
   for(int d = 4; d <= 7; ++d)
@@ -146,6 +149,8 @@ inline Volume_image read_NIfTI(const std::string& path)
   v.size = {{std::size_t(std::max<int64_t>(n->nx, 1)), std::size_t(std::max<int64_t>(n->ny, 1)),
              std::size_t(std::max<int64_t>(n->nz, 1))}};
   internal::nifti_geometry(*n, v);
+  const std::uintmax_t bytes = std::uintmax_t(v.voxel_count()) * std::uintmax_t(n->nbyper);
+  internal::check_data_length(path, length > std::uintmax_t(n->iname_offset) ? length - std::uintmax_t(n->iname_offset) : 0, bytes);
   if(nifti_image_load(n.get()) < 0 || n->data == nullptr)
     throw Read_error(path, 0, "truncated or unreadable data: " + std::to_string(v.voxel_count()) + " voxels of " +
                                 std::to_string(n->nbyper) + " bytes expected (nifti_clib could not read them)");
@@ -182,7 +187,6 @@ inline void write_NIfTI(const std::string& path, const Volume_image& volume, con
   internal::Nifti_ptr n(nifti_make_new_nim(dims, datatype, 1));
   if(!n) throw Write_error(path, "nifti_clib: cannot make the image");
   std::memcpy(n->data, samples.data(), samples.size());
-  n->nifti_type = options.nifti_version == 2 ? NIFTI_FTYPE_NIFTI2_1 : NIFTI_FTYPE_NIFTI1_1;
   n->dx = n->pixdim[1] = v.spacing[0];
   n->dy = n->pixdim[2] = v.spacing[1];
   n->dz = n->pixdim[3] = v.spacing[2];
@@ -211,6 +215,8 @@ inline void write_NIfTI(const std::string& path, const Volume_image& volume, con
   internal::Staged_write staging(path);
   if(nifti_set_filenames(n.get(), staging.staged_target().c_str(), 0, 1) != 0)
     throw Write_error(path, "nifti_clib refuses the file name (extension .nii or .nii.gz expected)");
+  // After the names: nifti_set_filenames() sets the type from the extension, always NIfTI-1 for .nii.
+  n->nifti_type = options.nifti_version == 2 ? NIFTI_FTYPE_NIFTI2_1 : NIFTI_FTYPE_NIFTI1_1;
   nifti_image_write(n.get());
   std::error_code ec;
   if(!std::filesystem::exists(staging.staged_target(), ec)) throw Write_error(path, "nifti_clib could not write the file");

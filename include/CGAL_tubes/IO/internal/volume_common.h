@@ -12,11 +12,14 @@
 #include <CGAL_tubes/IO/Write_error.h>
 #include <CGAL_tubes/Volume_image.h>
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -50,6 +53,73 @@ inline void check_volume_file(const std::string& path)
   if(fs::is_directory(st)) throw Read_error(path, 0, "cannot open the file: is a directory");
   const auto bytes = fs::file_size(path, ec);
   if(!ec && bytes == 0) throw Read_error(path, 0, "empty file (0 bytes)");
+}
+
+/*
+  The length of a file's content after gunzip (of the file itself when it is not gzipped: zlib
+  reads it through), and its first `prefix_bytes` bytes. The libraries we call do not all notice
+  short data (nifti_clib fills the missing samples with zeros, ImageIO reads what there is), so the
+  readers compare this length with what the header promises.
+*/
+inline std::uintmax_t inflated_length(const std::string& path, std::string* prefix = nullptr, std::size_t prefix_bytes = 0)
+{
+  gzFile f = gzopen(path.c_str(), "rb");
+  if(f == nullptr) throw Read_error(path, 0, "cannot open the file");
+  std::uintmax_t total = 0;
+  std::vector<char> buffer(1 << 16);
+  for(;;)
+  {
+    const int n = gzread(f, buffer.data(), unsigned(buffer.size()));
+    if(n < 0)
+    {
+      int code = 0;
+      const std::string message = gzerror(f, &code);
+      gzclose(f);
+      throw Read_error(path, 0, "corrupt compressed data (zlib: " + message + ")");
+    }
+    if(n == 0) break;
+    if(prefix && prefix->size() < prefix_bytes)
+      prefix->append(buffer.data(), std::min<std::size_t>(std::size_t(n), prefix_bytes - prefix->size()));
+    total += std::uintmax_t(n);
+  }
+  gzclose(f);
+  return total;
+}
+
+/// The length of a file's content: gunzipped for a `.gz` file (which also checks the stream).
+inline std::uintmax_t content_length(const std::string& path)
+{
+  if(ends_with(lower_case(path), ".gz")) return inflated_length(path);
+  std::error_code ec;
+  const std::uintmax_t n = std::filesystem::file_size(path, ec);
+  if(ec) throw Read_error(path, 0, "cannot open the file: " + ec.message());
+  return n;
+}
+
+/// Copies the gunzipped content of `from` to `to` (for ImageIO, which gzips every file it writes
+/// when built with zlib).
+inline void gunzip_file(const std::string& from, const std::string& to, const std::string& path)
+{
+  gzFile in = gzopen(from.c_str(), "rb");
+  std::FILE* out = std::fopen(to.c_str(), "wb");
+  bool ok = in != nullptr && out != nullptr;
+  std::vector<char> buffer(1 << 16);
+  while(ok)
+  {
+    const int n = gzread(in, buffer.data(), unsigned(buffer.size()));
+    if(n <= 0) { ok = n == 0; break; }
+    ok = std::fwrite(buffer.data(), 1, std::size_t(n), out) == std::size_t(n);
+  }
+  if(in) gzclose(in);
+  if(out && std::fclose(out) != 0) ok = false;
+  if(!ok) throw Write_error(path, "cannot write the uncompressed file");
+}
+
+inline void check_data_length(const std::string& path, std::uintmax_t present, std::uintmax_t expected)
+{
+  if(present < expected)
+    throw Read_error(path, 0, "truncated data: " + std::to_string(present) + " bytes of samples, " +
+                                std::to_string(expected) + " expected");
 }
 
 /// The size in bytes of a pixel type name of Volume_image::pixel_type, 0 when unknown.
