@@ -110,6 +110,29 @@ inline void apply_nifti_scaling(const nifti_image& n, Volume_image& v)
   for(float& x : v.values) x = float(n.scl_slope * double(x) + n.scl_inter);
 }
 
+/*
+  NIfTI-2 single file: nifti_clib 3.0.1 (Debian 12) computes a zero vox_offset for NIfTI-2 and
+  writes the samples without the header, so the library makes the 540-byte header
+  (nifti_convert_nim2n2hdr) and we write it, the 4-byte extension flag and the samples (gzipped for
+  .nii.gz), as nifti_image_write would.
+*/
+inline void write_nifti2(nifti_image& n, const std::vector<unsigned char>& samples, const std::string& file,
+                         const std::string& path)
+{
+  n.nifti_type = NIFTI_FTYPE_NIFTI2_1;
+  nifti_2_header h;
+  if(nifti_convert_nim2n2hdr(&n, &h) != 0) throw Write_error(path, "nifti_clib cannot make the NIfTI-2 header");
+  const char extension[4] = {0, 0, 0, 0};
+  h.vox_offset = int64_t(sizeof h + sizeof extension);
+  std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
+  bytes.append(extension, sizeof extension);
+  bytes.append(samples.begin(), samples.end());
+  const bool gz = ends_with(lower_case(file), ".gz");
+  gzFile f = gzopen(file.c_str(), gz ? "wb" : "wbT"); // "T": zlib writes it as it is
+  const bool ok = f != nullptr && gzwrite(f, bytes.data(), unsigned(bytes.size())) == int(bytes.size());
+  if(f == nullptr || gzclose(f) != Z_OK || !ok) throw Write_error(path, "cannot write the NIfTI-2 file");
+}
+
 } // namespace internal
 #endif
 
@@ -215,9 +238,8 @@ inline void write_NIfTI(const std::string& path, const Volume_image& volume, con
   internal::Staged_write staging(path);
   if(nifti_set_filenames(n.get(), staging.staged_target().c_str(), 0, 1) != 0)
     throw Write_error(path, "nifti_clib refuses the file name (extension .nii or .nii.gz expected)");
-  // After the names: nifti_set_filenames() sets the type from the extension, always NIfTI-1 for .nii.
-  n->nifti_type = options.nifti_version == 2 ? NIFTI_FTYPE_NIFTI2_1 : NIFTI_FTYPE_NIFTI1_1;
-  nifti_image_write(n.get());
+  if(options.nifti_version == 2) internal::write_nifti2(*n, samples, staging.staged_target(), path);
+  else nifti_image_write(n.get());
   std::error_code ec;
   if(!std::filesystem::exists(staging.staged_target(), ec)) throw Write_error(path, "nifti_clib could not write the file");
   staging.commit(std::filesystem::path(path).filename().string());

@@ -17,7 +17,8 @@ struct Volume_write_options
 {
   /// NRRD and MetaImage: gzip (NRRD) or zlib (MetaImage `CompressedData`) the samples.
   bool compress = false;
-  /// NIfTI: 1 (348-byte header, what most tools write) or 2 (540-byte header, 64-bit sizes).
+  /// NIfTI: 1 (348-byte header, what most tools write) or 2 (540-byte header, 64-bit sizes and
+  /// double transforms; the header made by nifti_clib, written by us: see NIfTI_volume.h).
   int nifti_version = 1;
   /// NIfTI: which transforms to store: "both" (sform and qform, codes 2 and 1), "sform" or "qform".
   /// A qform can only hold a rotation (with a reflection of the third axis), not a shear.
