@@ -39,7 +39,8 @@ struct Volume_image
   std::string pixel_type;
   /// The world frame the file defines its coordinates in: "LPS" (ITK, MetaImage, DICOM; NRRD's
   /// `left-posterior-superior`), "RAS" (NIfTI's qform/sform; NRRD's `right-anterior-superior`), or
-  /// "" when the file names none (INR, NIfTI without qform/sform, NRRD without `space`). Readers keep
+  /// "" when the file names none (INR, NIfTI without qform/sform, NRRD without `space`); teem's name
+  /// for NRRD's other spaces (e.g. "scanner-xyz", "left-anterior-superior"). Readers keep
   /// the coordinates as the file defines them (no conversion), so that a centerline made from that
   /// file by another tool is in the same frame; writers convert only where the format has a fixed frame.
   std::string space;
