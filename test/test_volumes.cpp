@@ -348,6 +348,18 @@ TEST_CASE("the shared real volumes are read with their documented sizes and coun
     CHECK(nonzero == e.nonzero);
     CHECK(negative == e.negative);
   }
+  // Every volume of the folder, also those added after this test was written, is read.
+  if(!fs::is_directory(data)) return;
+  for(const auto& entry : fs::directory_iterator(data))
+  {
+    const std::string f = entry.path().string();
+    if(CGAL_tubes::IO::volume_format_of(f).empty() || !format_available(f)) continue;
+    INFO(f);
+    Volume_image v;
+    CHECK_NOTHROW(v = CGAL_tubes::IO::read_volume(f));
+    CHECK(v.values.size() == v.voxel_count());
+    CHECK(v.voxel_count() > 0);
+  }
 }
 
 TEST_CASE("cgal_tubes info describes a volume, and exits 2 on a bad one", "[volumes][cli]")
