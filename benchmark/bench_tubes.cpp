@@ -10,6 +10,7 @@
 //       N furcation cases by Latin hypercube over order 2-16, angle 5-175 degrees, child/parent
 //       radius ratio 0.05-1, distance between the two furcations 0.2-5 parent radii (bench_trees.h),
 //       each meshed with the defaults; invalid outputs are printed loudly; a summary at the end.
+//       --only=I runs case I alone, --swc=FILE also writes its input (to rerun it with the CLI).
 //   scaling --branches=N [--samples-per-branch=4] [--iterations=0] [--seed=1] --csv=FILE
 //       One random Murray tree in this process (run one size per process: the peak RSS is the
 //       process's, getrusage ru_maxrss); appends one row to FILE (the header when FILE is new).
@@ -201,11 +202,18 @@ int furcations(int argc, char** argv)
       << accuracy_header << ",mean_rel,p95_rel,max_rel,min_angle,iterations,converged,total_ms\n";
   Furcation_totals s;
   const auto cases = bench::furcation_cases(n, seed);
+  const std::string only = option(argc, argv, "only", "");
   for(std::size_t i = 0; i < cases.size(); ++i)
   {
+    if(!only.empty() && std::to_string(i) != only) continue;
     const auto& c = cases[i];
     bool overlapping = false;
     const auto f = bench::furcation_case<K>(c, &overlapping);
+    if(!option(argc, argv, "swc", "").empty())
+    {
+      std::ofstream os(option(argc, argv, "swc", ""));
+      write_swc(os, f);
+    }
     Mesh simplex, triangles;
     CGAL_tubes::Tube_meshing_report r;
     std::string failure;
