@@ -13,8 +13,10 @@ import csv
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 PAPER = {"DS1": dict(vtx=950, pol=477, t_i=28, t_r=25, n=40), "DS2": dict(vtx=24199, pol=48394, t_i=527, t_r=1738, n=10)}
 
@@ -357,8 +359,7 @@ def section_plots(meta):
 def plots(results, doc_dir, meta, baselines, scaling):
     stamp = "commit %s, %s, %s" % (meta.get("commit", "?"), meta.get("date", "?"), meta.get("machine", "?"))
     stamp = stamp.replace('"', "'")
-    data = os.path.join(results, "plot")
-    os.makedirs(data, exist_ok=True)
+    data = tempfile.mkdtemp(prefix="cgal_tubes_plots_")
     series = []
     for fx in sorted(set(r["fixture"] for r in baselines)):
         for m in ("ours_compact+ours_fine", "mesh_3", "alpha_wrap"):
@@ -371,7 +372,7 @@ def plots(results, doc_dir, meta, baselines, scaling):
                     f.write("%s %s\n" % (r["triangles"], r["mean_rel"]))
             series.append((os.path.join(data, name), "%s, %s" % (m.split("+")[0].replace("ours_compact", "ours"), fx)))
     gp = ['set terminal pngcairo size 1000,700 noenhanced', 'set logscale xy', 'set grid',
-          'set key outside right', 'set label 1 "%s" at screen 0.01,0.015 font ",8"' % stamp]
+          'set key outside right', 'set bmargin 5', 'set label 1 "%s" at screen 0.01,0.012 font ",8"' % stamp]
     if series:
         gp += ['set output "%s"' % os.path.join(doc_dir, "benchmark-accuracy.png"),
                'set title "Mean deviation / local radius against triangles (lower left is better)"',
@@ -391,7 +392,10 @@ def plots(results, doc_dir, meta, baselines, scaling):
                'plot "%s" using 1:2 w lp title "initial mesh", "%s" using 1:3 w lp title "validation", '
                '"%s" using 1:4 w lp title "total", "%s" using 1:5 axes x1y2 w lp dt 2 title "peak RSS (right)"'
                % (path, path, path, path)]
-    subprocess.run(["gnuplot"], input="\n".join(gp) + "\n", text=True, check=True)
+    try:
+        subprocess.run(["gnuplot"], input="\n".join(gp) + "\n", text=True, check=True)
+    finally:
+        shutil.rmtree(data, ignore_errors=True)
 
 
 # ---- the markdown file ------------------------------------------------------------------------

@@ -41,12 +41,12 @@ meta="$results/meta.txt"
   echo "load_before=$(uptime | sed 's/.*load average: //')"
 } >"$meta"
 
-# run_capped SECONDS COMMAND...: the command under a time cap and an 8 GiB address-space limit;
-# prints "finished", "time_cap_SECONDSs" or "failed_rc_N".
+# run_capped SECONDS COMMAND...: the command under a time cap and an 8 GiB address-space limit, its
+# output on stderr; prints "finished", "time_cap_SECONDSs" or "failed_rc_N" on stdout.
 run_capped() {
   cap=$1; shift
   set +e
-  (ulimit -v 8388608; exec timeout "$cap" "$@")
+  (ulimit -v 8388608; exec timeout "$cap" "$@" >&2)
   rc=$?
   set -e
   if [ $rc -eq 0 ]; then echo finished; elif [ $rc -eq 124 ]; then echo "time_cap_${cap}s"; else echo "failed_rc_$rc"; fi
@@ -68,12 +68,12 @@ if [ "$quick" = yes ]; then sizes="100:60 1000:120 10000:150"; else sizes="100:3
 unfinished=""
 for s in $sizes; do
   n=${s%%:*}; cap=${s#*:}
-  outcome=$(run_capped "$cap" "$bin/bench_tubes" scaling --branches="$n" --csv="$results/scaling.csv" | tee /dev/stderr | tail -1)
+  outcome=$(run_capped "$cap" "$bin/bench_tubes" scaling --branches="$n" --csv="$results/scaling.csv")
   [ "$outcome" = finished ] || { unfinished="$unfinished $n:$outcome"; echo "!!!!! scaling $n branches did not finish: $outcome"; }
 done
 echo "scaling_unfinished=${unfinished# }" >>"$meta"
 if [ "$quick" = no ]; then
-  outcome=$(run_capped 1800 "$bin/bench_tubes" scaling --branches=20000 --iterations=100 --csv="$results/scaling_20k.csv" | tail -1)
+  outcome=$(run_capped 1800 "$bin/bench_tubes" scaling --branches=20000 --iterations=100 --csv="$results/scaling_20k.csv")
   if [ "$outcome" = finished ]; then
     echo "scaling_20k_total_ms=$(awk -F, 'NR == 2 { print $15 }' "$results/scaling_20k.csv")" >>"$meta"
     echo "scaling_20k_note=in process, defaults (at most 100 iterations), no file I/O" >>"$meta"
