@@ -324,14 +324,17 @@ def section_targets(t2, scaling, meta):
                      "over %s branches%s" % (span, "" if full else " only (10^5 not finished)")])
     else:
         rows.append(["time exponent <= 1.15 from 10^3 to 10^5", "-", "not measured", ""])
-    v = num(ds2[0]["vertices"]) if ds2 else None
-    if ds2:
-        mean = max(num(ds2[0]["m2i_mean_rel"]), num(ds2[0]["i2m_mean_rel"]))
-        p95 = max(num(ds2[0]["m2i_p95_rel"]), num(ds2[0]["i2m_p95_rel"]))
+    # The accuracy of the run with the command line's defaults when there is one (refined to convergence).
+    acc_row = cli or ds2
+    v = num(acc_row[0]["vertices"]) if acc_row else None
+    if acc_row:
+        mean = max(num(acc_row[0]["m2i_mean_rel"]), num(acc_row[0]["i2m_mean_rel"]))
+        p95 = max(num(acc_row[0]["m2i_p95_rel"]), num(acc_row[0]["i2m_p95_rel"]))
         ok = v <= 1.5 * 24199 and mean <= 0.03 and p95 <= 0.10
         rows.append(["DS2 <= 1.5 x 24 199 vertices (compact), within mean 0.03 / p95 0.10",
                      "%d vertices (%.2fx the paper's), mean %s, p95 %s" % (v, v / 24199, fmt(mean), fmt(p95)),
-                     ("**met**" if ok else "**missed**") + " (%.2fx the 36 299 allowed)" % (v / 36298.5), ""])
+                     ("**met**" if ok else "**missed**") + " (%.2fx the 36 299 allowed)" % (v / 36298.5),
+                     "CLI defaults run" if cli else "after the paper's 10 iterations"])
     rows.append(["every file of ../shared/data that meshes today <= 15 s", "-", "not measured by this suite",
                  "see real-data.md (`doc/real_data_table.sh`)"])
     rows.append([".ci/run from a clean clone <= 20 min", "-", "not measured by this suite", "the coordinator's CI run"])
