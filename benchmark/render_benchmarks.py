@@ -115,7 +115,8 @@ def section_table2(rows):
   branches and 2680 samples (`bench_trees.h`, seed 1): same sizes as the paper's, **not the same
   geometry** (the paper's data are not available).
 - `end to end` (full mode only): SWC written, read back with `read_centerline`, meshed with the
-  command line's defaults (at most 100 iterations), OFF written, in one process.""")
+  command line's defaults (at most 100 iterations), OFF written, in one process; a separate run
+  from the row's other figures, so on a loaded machine it can even be below the row's `total ms`.""")
     return "\n".join(out)
 
 
