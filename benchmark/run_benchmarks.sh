@@ -25,11 +25,12 @@ cmake -S "$source_dir" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
 if [ "$quick" = yes ]; then targets="bench_tubes bench_baselines"; else targets="benchmarks"; fi
 for t in $targets; do cmake --build "$build_dir" --target "$t" -j"${JOBS:-1}"; done
 
+commit=$(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown)
+git -C "$source_dir" diff --quiet HEAD -- include benchmark ':!benchmark/results' 2>/dev/null ||
+  commit="$commit + uncommitted changes"
 mkdir -p "$results"
 rm -f "$results"/*.csv "$results/meta.txt"
 start=$(date +%s)
-commit=$(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown)
-git -C "$source_dir" diff --quiet HEAD -- include benchmark 2>/dev/null || commit="$commit + uncommitted changes"
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 mem=$(awk '/MemTotal/ { printf "%.0f GiB RAM", $2 / 1048576 }' /proc/meminfo)
 meta="$results/meta.txt"
