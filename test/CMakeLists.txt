@@ -24,7 +24,7 @@ endfunction()
 
 foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_thinning test_initial_mesh
                  test_validation test_refinement test_writers test_cli test_pipeline test_cycles
-                 test_union)
+                 test_union test_segmentation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     cgal_tubes_add_test(${t})
   endif()

@@ -8,6 +8,7 @@
 
 #include <CGAL_tubes/Initial_mesh_parameters.h>
 #include <CGAL_tubes/Refinement_parameters.h>
+#include <CGAL_tubes/Segmentation_parameters.h>
 #include <CGAL_tubes/Thinning_parameters.h>
 
 #include <cstddef>
@@ -61,6 +62,12 @@ struct Tube_meshing_parameters
     (`Refinement_report::input_self_intersects`).
   */
   bool refine_overlaps = true;
+  /*!
+    Stage 2 pulls to a segmentation volume where one is given (`segmentation.volume`;
+    `Segmentation_external_force`, the centerline force where its search finds nothing), and the
+    report measures the distance to its surface before and after (`Tube_meshing_report::segmentation`).
+  */
+  Segmentation_parameters segmentation;
 
   /*!
     Where the input's own tubes overlap (branches crossing, siblings running into each other, a

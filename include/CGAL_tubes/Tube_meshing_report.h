@@ -7,6 +7,7 @@
 
 #include <CGAL_tubes/Initial_mesh_parameters.h>
 #include <CGAL_tubes/Refinement_parameters.h>
+#include <CGAL_tubes/Segmentation_distance.h>
 #include <CGAL_tubes/Thinning_parameters.h>
 #include <CGAL_tubes/Tube_accuracy.h>
 #include <CGAL_tubes/Tube_mesh_validation.h>
@@ -93,6 +94,9 @@ struct Tube_meshing_report
   /// simplex mesh is the self-intersecting one before the union).
   std::string output = "simplex";
   Tube_union_report overlap_union;
+  /// What the segmentation force did and the distances to the segmentation's surface (with a segmentation).
+  bool has_segmentation = false;
+  Segmentation_report segmentation;
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
   std::map<std::string, double> timings_ms;
 
@@ -129,6 +133,9 @@ struct Tube_meshing_report
     w.member("initial_min_triangle_angle_deg", initial_min_triangle_angle);
     w.key("initial_accuracy");
     if(has_initial_accuracy) initial_accuracy.write_json(w);
+    else w.null();
+    w.key("segmentation");
+    if(has_segmentation) segmentation.write_json(w);
     else w.null();
     w.key("timings_ms");
     w.begin_object();

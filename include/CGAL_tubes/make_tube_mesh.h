@@ -26,6 +26,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -62,6 +63,10 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   override_with(np, internal_np::rigidity, p.refinement.rigidity);
   override_with(np, internal_np::keep_min_angle, p.refinement.keep_min_angle);
   override_with(np, internal_np::fit_surface, p.fit_surface);
+  override_with(np, internal_np::segmentation_parameters, p.segmentation);
+  if constexpr(!parameters::is_default_parameter<NP, internal_np::segmentation_t>::value)
+    p.segmentation.volume =
+      std::make_shared<const Volume_image>(parameters::get_parameter_reference(np, internal_np::segmentation));
   override_with(np, internal_np::triangulate_near_surface, p.triangulate_near_surface);
   override_with(np, internal_np::unite_overlaps, p.unite_overlaps);
   override_with(np, internal_np::compute_accuracy, p.compute_accuracy);
@@ -196,7 +201,9 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
       `influence_factor` (`thinning.influence_factor`), `ring_tolerance`
       (`initial_mesh.relative_chord_tolerance`), `snap_to_creases` (`initial_mesh.snap_to_creases`),
       `repair_rounds`, `number_of_iterations` (`refinement.iterations`; 0 skips stage 2), `alpha`,
-      `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`, `triangulate_near_surface`,
+      `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`,
+      `segmentation_parameters` (`segmentation`), `segmentation` (a `Volume_image`, copied into
+      `segmentation.volume`: stage 2 pulls to it, `Segmentation_external_force`), `triangulate_near_surface`,
       `unite_overlaps`, `compute_accuracy`, `accuracy_samples`, `random_seed`.
 
   Where the input's own tubes overlap and `unite_overlaps` is on (the default), `triangles` is the

@@ -14,6 +14,9 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/External_force.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/Segmentation_external_force.h>
+#include <CGAL_tubes/Segmentation_inside.h>
+#include <CGAL_tubes/Segmentation_placement.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/Tube_meshing_parameters.h>
 #include <CGAL_tubes/Tube_meshing_report.h>
@@ -22,6 +25,7 @@
 #include <CGAL_tubes/internal/output_triangulation.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/refine_simplex_mesh.h>
+#include <CGAL_tubes/internal/segmentation_distances.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
@@ -45,11 +49,13 @@
 #include <initializer_list>
 #include <numeric>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,6 +103,7 @@ public:
   {
     start_ = clock::now();
     describe_input();
+    if(!place_segmentation()) return finish();
     thin();
     if(!build(mesh, face_labels)) return finish();
     choose_output_triangulation(mesh);
@@ -427,9 +434,81 @@ private:
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
       t0 = clock::now();
       allow_input_overlaps(mesh);
-      refine_with_centerline_force(mesh);
+      if(inside_) refine_with_segmentation_force(mesh);
+      else refine_with_centerline_force(mesh);
     }
     report_.timings_ms["refinement"] = elapsed_ms(t0);
+  }
+
+  // ---- the segmentation force (paper 3.3, DESIGN 5) ---------------------------------------
+
+  /// With a segmentation: is it where the centerline is, what is inside (false: INVALID_INPUT, said why).
+  bool place_segmentation()
+  {
+    const Segmentation_parameters& sp = parameters.segmentation;
+    if(!sp.volume) return true;
+    std::vector<std::array<double, 3>> points;
+    for(const auto& node : input_.nodes) points.push_back(to_array(node.sample.point));
+    for(const auto& link : input_.links)
+      for(const auto& s : link.samples) points.push_back(to_array(s.point));
+    const Segmentation_placement placement = check_segmentation_placement(*sp.volume, points, sp.direction);
+    Segmentation_report& r = report_.segmentation;
+    report_.has_segmentation = true;
+    r.source = sp.volume->source;
+    r.direction_ignored = placement.ignore_direction;
+    r.placement_note = placement.note;
+    r.fraction_in_volume = placement.fraction_in_volume;
+    if(!placement.ok) return refuse_segmentation(placement.message);
+    try
+    {
+      inside_ = std::make_shared<const Segmentation_inside>(*sp.volume, sp, placement.ignore_direction);
+    }
+    catch(const std::invalid_argument& e)
+    {
+      return refuse_segmentation(e.what());
+    }
+    r.mode = to_string(inside_->mode());
+    r.mode_detected = inside_->detected();
+    r.mode_reason = inside_->reason();
+    return true;
+  }
+
+  bool refuse_segmentation(const std::string& why)
+  {
+    report_.status = Tube_meshing_status::INVALID_INPUT;
+    report_.message = why;
+    return false;
+  }
+
+  // Stage 2 (paper 3.3) pulled to the segmentation, the centerline force where it finds nothing.
+  void refine_with_segmentation_force(PolygonMesh& mesh)
+  {
+    Segmentation_external_force<Kernel> force(inside_, centerline_force(), parameters.segmentation.search_radii,
+                                              parameters.segmentation.search_voxels);
+    run_refinement(mesh, force);
+    report_.segmentation.vertices_on_segmentation = force.vertices_on_segmentation();
+    report_.segmentation.vertices = force.vertices();
+  }
+
+  /// The distances of `tm` to the segmentation's surface (its points near the stage-1 mesh, found once).
+  Segmentation_distance segmentation_distance_of(const TriangleMesh& tm)
+  {
+    const double voxel = inside_->voxel_size();
+    const double reach = (parameters.segmentation.search_voxels + 2) * voxel;
+    if(!segmentation_points_)
+    {
+      World_box box;
+      box.lo.fill(std::numeric_limits<double>::infinity());
+      box.hi.fill(-std::numeric_limits<double>::infinity());
+      for(auto v : vertices(tm))
+      {
+        const auto p = to_array(get(CGAL::vertex_point, tm, v));
+        for(int a = 0; a < 3; ++a) { box.lo[a] = (std::min)(box.lo[a], p[a] - reach); box.hi[a] = (std::max)(box.hi[a], p[a] + reach); }
+      }
+      segmentation_points_ = segmentation_surface_points(inside_->field(), box, parameters.segmentation.distance_samples);
+    }
+    return segmentation_distance(tm, get(CGAL::vertex_point, tm), *inside_, *segmentation_points_, voxel, reach,
+                                 parameters.segmentation.distance_samples, parameters.random_seed);
   }
 
   void measure_initial_accuracy(const PolygonMesh& mesh)
@@ -438,15 +517,28 @@ private:
     triangulate_as_output(mesh, tm, nullptr);
     report_.initial_accuracy = accuracy_of(tm);
     report_.has_initial_accuracy = true;
+    if(inside_)
+    {
+      report_.segmentation.before = segmentation_distance_of(tm);
+      report_.segmentation.has_before = true;
+    }
   }
 
   // Stage 2 (paper 3.3) pulled to the ideal surface.
-  void refine_with_centerline_force(PolygonMesh& mesh)
+  void refine_with_centerline_force(PolygonMesh& mesh) { run_refinement(mesh, centerline_force()); }
+
+  Centerline_external_force<Kernel> centerline_force() const
   {
     Centerline_external_force<Kernel> force(ideal_, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
     if(near_surface_) force.set_near_surface_fit(5, 15);
+    return force;
+  }
+
+  template <typename Force>
+  void run_refinement(PolygonMesh& mesh, const Force& force)
+  {
     auto visitor = [&](const Refinement_iteration_stats& s) {
       if(parameters.progress) parameters.progress(s);
       return true;
@@ -785,6 +877,11 @@ private:
     const auto t0 = clock::now();
     report_.accuracy = accuracy_of(triangles);
     report_.has_accuracy = true;
+    if(inside_)
+    {
+      report_.segmentation.after = segmentation_distance_of(triangles);
+      report_.segmentation.has_after = true;
+    }
     report_.timings_ms["accuracy"] = elapsed_ms(t0);
   }
 
@@ -921,6 +1018,8 @@ private:
   std::optional<Ideal_surface_triangle_deviation<Kernel>> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
+  std::shared_ptr<const Segmentation_inside> inside_; ///< the segmentation force's function (with a segmentation)
+  std::optional<std::vector<std::array<double, 3>>> segmentation_points_; ///< its surface near the mesh
   /// Which intersecting polygon pairs stage 2 accepts (`allow_input_overlaps()`; empty: none).
   Allowed_self_intersections allowed_intersections_;
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation

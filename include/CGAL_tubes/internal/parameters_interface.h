@@ -46,6 +46,9 @@ CGAL_TUBES_add_named_parameter(gamma_t, gamma, gamma)
 CGAL_TUBES_add_named_parameter(rigidity_t, rigidity, rigidity)
 CGAL_TUBES_add_named_parameter(keep_min_angle_t, keep_min_angle, keep_min_angle)
 CGAL_TUBES_add_named_parameter(fit_surface_t, fit_surface, fit_surface)
+// The segmentation force: the volume (a `Volume_image`), then its whole parameter struct.
+CGAL_TUBES_add_named_parameter(segmentation_t, segmentation, segmentation)
+CGAL_TUBES_add_named_parameter(segmentation_parameters_t, segmentation_parameters, segmentation_parameters)
 // Which triangles of the refined mesh will be output, so that its checks judge those.
 CGAL_TUBES_add_named_parameter(output_triangle_deviation_t, output_triangle_deviation, output_triangle_deviation)
 // Which intersecting polygon pairs of the simplex mesh its checks accept (the input's overlaps).
