@@ -126,6 +126,7 @@ Shape bent_elliptic_tube()
     const V3 tangent{{-std::sin(phi) * outward, std::cos(phi) * outward, 0}};
     return [=](const V3& p) {
       const V3 q = sub(p, e);
+      if(dot(q, tangent) < 0) return 1e9; // the half-ellipsoid beyond the end only
       const double x = dot(q, radial) / minor, y = q[2] / major, z = std::max(0.0, dot(q, tangent)) / round;
       return (std::sqrt(x * x + y * y + z * z) - 1) * minor;
     };

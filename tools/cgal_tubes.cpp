@@ -28,6 +28,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -66,6 +67,14 @@ const char* usage_text =
   "                           the stage-1 tubes; faster on large crossing inputs)\n"
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
   "                           mesh intersects itself without an overlap of the input (default 8; 0: off)\n"
+  "  --segmentation VOLUME    stage 2 pulls to this segmentation (.nii .nii.gz .nrrd .mha .mhd .inr): each\n"
+  "                           vertex to the closest inside->outside transition along its normal, within\n"
+  "                           max(1 local radius, 3 voxels); the centerline force where none; the report\n"
+  "                           gives the distance to its surface before and after (mm and voxels)\n"
+  "  --label L | --threshold T | --level-set | --nonzero   what is inside the segmentation (default:\n"
+  "                           detected: negative reals a level set, whole numbers non-zero, [0,1] T=0.5)\n"
+  "  --volume-direction D     auto (default): the volume's direction matrix is ignored, with a note, when\n"
+  "                           the centerline lies in the volume only without it (VMTK); honour; ignore\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
   "  --simplex-polygons       write the simplex mesh (degree-3 polygons, labelled) instead of its validated\n"
   "                           triangulation (.off .obj .ply .vtp); another tool's triangulation of these\n"
@@ -88,7 +97,7 @@ struct Usage_error : std::runtime_error { using std::runtime_error::runtime_erro
 
 struct Arguments
 {
-  std::string command, input, output, report;
+  std::string command, input, output, report, segmentation;
   CGAL_tubes::IO::Read_options read;
   CGAL_tubes::Tube_meshing_parameters mesh; // the library's defaults, which the options override
   bool simplex_polygons = false, keep_invalid = false, ascii = false, quiet = false;
@@ -126,6 +135,28 @@ Arguments parse(int argc, char** argv)
     };
     if(arg == "-o" || arg == "--output") a.output = value();
     else if(arg == "--report") a.report = value();
+    else if(arg == "--segmentation") a.segmentation = value();
+    else if(arg == "--label")
+    {
+      a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::label;
+      a.mesh.segmentation.label = number(arg, value());
+    }
+    else if(arg == "--threshold")
+    {
+      a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::threshold;
+      a.mesh.segmentation.threshold = number(arg, value());
+    }
+    else if(arg == "--level-set") a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::level_set;
+    else if(arg == "--nonzero") a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::nonzero;
+    else if(arg == "--volume-direction")
+    {
+      const std::string how = value();
+      using D = CGAL_tubes::Volume_direction_policy;
+      if(how == "auto") a.mesh.segmentation.direction = D::automatic;
+      else if(how == "honour") a.mesh.segmentation.direction = D::honour;
+      else if(how == "ignore") a.mesh.segmentation.direction = D::ignore;
+      else throw Usage_error("--volume-direction takes auto, honour or ignore, got '" + how + "'");
+    }
     else if(arg == "--iterations") a.mesh.refinement.iterations = count(arg, value());
     else if(arg == "--alpha") a.mesh.refinement.alpha = number(arg, value());
     else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
@@ -304,6 +335,16 @@ int info(const Arguments& a)
   return 0;
 }
 
+/// What the segmentation force did: the mode and why, the placement decision, the distances.
+void print_segmentation(std::ostream& out, const CGAL_tubes::Segmentation_report& s)
+{
+  out << "segmentation " << s.source << ": " << s.mode << (s.mode_detected ? " (detected: " + s.mode_reason + ")" : "")
+      << "; " << s.vertices_on_segmentation << " of " << s.vertices << " vertices pulled to it in the last iteration\n";
+  if(!s.placement_note.empty()) out << "note: " << s.placement_note << "\n";
+  if(s.has_before) out << "  before refinement: " << s.before.summary() << "\n";
+  if(s.has_after) out << "  after:             " << s.after.summary() << "\n";
+}
+
 int mesh(const Arguments& a)
 {
   using clock = std::chrono::steady_clock;
@@ -318,6 +359,8 @@ int mesh(const Arguments& a)
   auto labels = simplex.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
   auto tri_labels = triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
   CGAL_tubes::Tube_meshing_parameters p = a.mesh;
+  if(!a.segmentation.empty())
+    p.segmentation.volume = std::make_shared<const CGAL_tubes::Volume_image>(CGAL_tubes::IO::read_volume(a.segmentation));
   if(!a.quiet && p.refinement.iterations >= 20)
     p.progress = [&](const CGAL_tubes::Refinement_iteration_stats& s) {
       if(s.iteration % 10 == 0 || s.iteration == p.refinement.iterations)
@@ -329,6 +372,11 @@ int mesh(const Arguments& a)
     g, simplex, triangles,
     params::meshing_parameters(p).roots(in.roots).face_patch_map(labels).triangle_patch_map(tri_labels));
   report.timings_ms["read"] = read_ms;
+  if(report.status == CGAL_tubes::Tube_meshing_status::INVALID_INPUT)
+  {
+    std::cerr << report.message << "\n";
+    return 2; // bad input (the segmentation's placement or contents): nothing was built
+  }
 
   // A union is valid as triangles only: the simplex mesh is the one before it, which intersects
   // itself where the input's tubes overlap.
@@ -398,6 +446,7 @@ int mesh(const Arguments& a)
       }
       out << report.validation.summary();
       if(report.has_accuracy) out << report.accuracy.summary();
+      if(report.has_segmentation) print_segmentation(out, report.segmentation);
     }
     out << to_string(report.status) << ": " << report.message << "\n";
     if(write && report.initial_mesh.ok())

@@ -485,6 +485,7 @@ private:
   {
     Segmentation_external_force<Kernel> force(inside_, centerline_force(), parameters.segmentation.search_radii,
                                               parameters.segmentation.search_voxels);
+    force.set_surface_fit(parameters.fit_surface);
     run_refinement(mesh, force);
     report_.segmentation.vertices_on_segmentation = force.vertices_on_segmentation();
     report_.segmentation.vertices = force.vertices();
