@@ -73,6 +73,7 @@ const char* usage_text =
   "                           gives the distance to its surface before and after (mm and voxels)\n"
   "  --label L | --threshold T | --level-set | --nonzero   what is inside the segmentation (default:\n"
   "                           detected: negative reals a level set, whole numbers non-zero, [0,1] T=0.5)\n"
+  "  --segmentation-measure-only   stage 2 pulls to the centerline alone; the segmentation is only measured\n"
   "  --volume-direction D     auto (default): the volume's direction matrix is ignored, with a note, when\n"
   "                           the centerline lies in the volume only without it (VMTK); honour; ignore\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
@@ -148,6 +149,7 @@ Arguments parse(int argc, char** argv)
     }
     else if(arg == "--level-set") a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::level_set;
     else if(arg == "--nonzero") a.mesh.segmentation.mode = CGAL_tubes::Segmentation_mode::nonzero;
+    else if(arg == "--segmentation-measure-only") a.mesh.segmentation.pull = false;
     else if(arg == "--volume-direction")
     {
       const std::string how = value();

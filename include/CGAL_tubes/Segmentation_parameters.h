@@ -66,6 +66,9 @@ struct Segmentation_parameters
   double search_radii = 1.0;
   double search_voxels = 3.0;
   Volume_direction_policy direction = Volume_direction_policy::automatic;
+  /// false: stage 2 pulls to the centerline alone and the segmentation is only measured against
+  /// (the centerline-only figures of the same input; CLI `--segmentation-measure-only`).
+  bool pull = true;
   /// Points per direction of the distance to the segmentation's surface (the report's `segmentation`).
   std::size_t distance_samples = 20000;
 };

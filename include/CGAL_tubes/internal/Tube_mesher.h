@@ -434,7 +434,7 @@ private:
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
       t0 = clock::now();
       allow_input_overlaps(mesh);
-      if(inside_) refine_with_segmentation_force(mesh);
+      if(inside_ && parameters.segmentation.pull) refine_with_segmentation_force(mesh);
       else refine_with_centerline_force(mesh);
     }
     report_.timings_ms["refinement"] = elapsed_ms(t0);
