@@ -445,7 +445,7 @@ TEST_CASE("segmentation placement: a volume beside the centerline, voxel indices
   using CGAL_tubes::Volume_direction_policy;
   const auto fine = CGAL_tubes::check_segmentation_placement(v, points, Volume_direction_policy::automatic);
   CHECK(fine.ok);
-  CHECK(!fine.ignore_direction);
+  CHECK(fine.frame == Volume_direction_policy::honour);
   CHECK(fine.fraction_in_volume == 1.0);
 
   // Moved 100 mm along world y: refused, naming the file, the axis and the gap.
@@ -465,17 +465,27 @@ TEST_CASE("segmentation placement: a volume beside the centerline, voxel indices
   CHECK(!idx.ok);
   CHECK_THAT(idx.message, Catch::Contains("voxel indices"));
 
-  // VMTK: the centerline in origin + spacing * index, the direction ignored with a note.
+  // VTK image coordinates: the centerline in origin + spacing * index, the direction ignored with a note.
   Volume_image flipped = v;
   flipped.direction = {{{{-1, 0, 0}}, {{0, -1, 0}}, {{0, 0, 1}}}};
   flipped.origin = {{-5, -5, -15}};
   const auto vmtk = CGAL_tubes::check_segmentation_placement(flipped, points, Volume_direction_policy::automatic);
   CHECK(vmtk.ok);
-  CHECK(vmtk.ignore_direction);
-  CHECK_THAT(vmtk.note, Catch::Contains("direction matrix was ignored") && Catch::Contains("VMTK"));
+  CHECK(vmtk.frame == Volume_direction_policy::ignore);
+  CHECK_THAT(vmtk.note, Catch::Contains("without its direction matrix") && Catch::Contains("seg.nrrd"));
   const auto strict = CGAL_tubes::check_segmentation_placement(flipped, points, Volume_direction_policy::honour);
   CHECK(!strict.ok);
   CHECK_THAT(strict.message, Catch::Contains("--volume-direction ignore"));
+
+  // RAS against LPS (the shared VMTK aorta): the centerline with world x and y negated.
+  std::vector<V3> ras;
+  for(const auto& p : points) ras.push_back(V3{{-p[0] + 40, -p[1] + 40, p[2]}});
+  Volume_image lps = v;
+  for(int r = 0; r < 2; ++r) lps.origin[r] -= 40; // so that no frame but the negated one fits
+  const auto negated = CGAL_tubes::check_segmentation_placement(lps, ras, Volume_direction_policy::automatic);
+  CHECK(negated.ok);
+  CHECK(negated.frame == Volume_direction_policy::negate_xy);
+  CHECK_THAT(negated.note, Catch::Contains("x and y negated"));
 
   // Through the pipeline: INVALID_INPUT with that message, nothing built.
   Mesh simplex, triangles;
@@ -514,7 +524,7 @@ TEST_CASE("segmentation force on the VMTK aorta and its level set", "[segmentati
   REQUIRE(with.valid());
   REQUIRE(without.valid());
   CHECK(with.segmentation.mode == "level_set");
-  CHECK(with.segmentation.direction_ignored); // VMTK's centerline ignores the MetaImage TransformMatrix
+  CHECK(with.segmentation.placement == "xy_negated"); // the centerline in RAS, the MetaImage in LPS
   CHECK(with.segmentation.after.mean_voxels() <= 0.5);
   CHECK(with.segmentation.after.mean_voxels() < without.segmentation.after.mean_voxels());
 }

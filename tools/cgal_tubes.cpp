@@ -74,8 +74,9 @@ const char* usage_text =
   "  --label L | --threshold T | --level-set | --nonzero   what is inside the segmentation (default:\n"
   "                           detected: negative reals a level set, whole numbers non-zero, [0,1] T=0.5)\n"
   "  --segmentation-measure-only   stage 2 pulls to the centerline alone; the segmentation is only measured\n"
-  "  --volume-direction D     auto (default): the volume's direction matrix is ignored, with a note, when\n"
-  "                           the centerline lies in the volume only without it (VMTK); honour; ignore\n"
+  "  --volume-direction D     auto (default): the volume as stored, unless the centerline lies in it only\n"
+  "                           without its direction matrix (ignore) or with world x, y negated (negate-xy:\n"
+  "                           RAS against LPS, VMTK's aorta); then that, with a note; honour: as stored\n"
   "  --report FILE.json       write the full report (counts, checks, accuracy, timings) as JSON\n"
   "  --simplex-polygons       write the simplex mesh (degree-3 polygons, labelled) instead of its validated\n"
   "                           triangulation (.off .obj .ply .vtp); another tool's triangulation of these\n"
@@ -157,7 +158,8 @@ Arguments parse(int argc, char** argv)
       if(how == "auto") a.mesh.segmentation.direction = D::automatic;
       else if(how == "honour") a.mesh.segmentation.direction = D::honour;
       else if(how == "ignore") a.mesh.segmentation.direction = D::ignore;
-      else throw Usage_error("--volume-direction takes auto, honour or ignore, got '" + how + "'");
+      else if(how == "negate-xy") a.mesh.segmentation.direction = D::negate_xy;
+      else throw Usage_error("--volume-direction takes auto, honour, ignore or negate-xy, got '" + how + "'");
     }
     else if(arg == "--iterations") a.mesh.refinement.iterations = count(arg, value());
     else if(arg == "--alpha") a.mesh.refinement.alpha = number(arg, value());
@@ -341,7 +343,9 @@ int info(const Arguments& a)
 void print_segmentation(std::ostream& out, const CGAL_tubes::Segmentation_report& s)
 {
   out << "segmentation " << s.source << ": " << s.mode << (s.mode_detected ? " (detected: " + s.mode_reason + ")" : "")
-      << "; " << s.vertices_on_segmentation << " of " << s.vertices << " vertices pulled to it in the last iteration\n";
+      << "; ";
+  if(s.vertices == 0) out << "measured only (stage 2 pulled to the centerline)\n";
+  else out << s.vertices_on_segmentation << " of " << s.vertices << " vertices pulled to it in the last iteration\n";
   if(!s.placement_note.empty()) out << "note: " << s.placement_note << "\n";
   if(s.has_before) out << "  before refinement: " << s.before.summary() << "\n";
   if(s.has_after) out << "  after:             " << s.after.summary() << "\n";

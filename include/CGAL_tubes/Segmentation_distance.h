@@ -84,7 +84,7 @@ struct Segmentation_report
   std::string mode;            ///< "nonzero", "label", "threshold", "level_set"
   bool mode_detected = false;  ///< detected from the values (else given)
   std::string mode_reason;     ///< why that mode was detected
-  bool direction_ignored = false; ///< the volume was placed without its direction matrix
+  std::string placement = "as_stored"; ///< the volume's frame: "as_stored", "direction_ignored" or "xy_negated"
   std::string placement_note;  ///< what was decided about the placement, and why (empty: nothing to say)
   double fraction_in_volume = 0; ///< of the centerline's samples, those inside the volume as placed
   std::size_t vertices_on_segmentation = 0; ///< in the last iteration, vertices the segmentation pulled
@@ -99,7 +99,7 @@ struct Segmentation_report
     w.member("mode", mode);
     w.member("mode_detected", mode_detected);
     w.member("mode_reason", mode_reason);
-    w.member("direction_ignored", direction_ignored);
+    w.member("placement", placement);
     w.member("placement_note", placement_note);
     w.member("fraction_in_volume", fraction_in_volume);
     w.member("vertices_on_segmentation", vertices_on_segmentation);

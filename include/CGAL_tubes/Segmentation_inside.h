@@ -88,11 +88,10 @@ public:
   /*!
     \param v the volume
     \param p the mode (`automatic`: detected), label and threshold
-    \param ignore_direction places the volume without its direction matrix (world = origin +
-           spacing * index; see `check_segmentation_placement()`)
+    (placed as the volume says; `placed_volume()` places it in another frame)
     \throws std::invalid_argument when the mode is `automatic` and cannot be detected
   */
-  Segmentation_inside(const Volume_image& v, const Segmentation_parameters& p, bool ignore_direction = false)
+  Segmentation_inside(const Volume_image& v, const Segmentation_parameters& p)
   {
     mode_ = p.mode;
     if(mode_ == Segmentation_mode::automatic)
@@ -108,7 +107,6 @@ public:
     field_.spacing = v.spacing;
     field_.origin = v.origin;
     field_.direction = v.direction;
-    if(ignore_direction) field_.direction = Volume_image().direction;
     field_.pixel_type = "float32";
     field_.source = v.source;
     field_.values.resize(v.values.size());
@@ -135,7 +133,7 @@ public:
   const std::string& reason() const { return reason_; }
   /// The voxel size the search steps and the report's voxel units use: the smallest spacing.
   double voxel_size() const { return voxel_; }
-  /// The mapped volume, as placed (its direction is the identity when the direction is ignored).
+  /// The mapped volume.
   const Volume_image& field() const { return field_; }
 
 private:

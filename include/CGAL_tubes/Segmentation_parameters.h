@@ -37,12 +37,13 @@ inline const char* to_string(Segmentation_mode m)
   return "?";
 }
 
-/// Whether the volume's direction matrix applies to the centerline (`check_segmentation_placement()`).
+/// In which frame the centerline sees the volume (`check_segmentation_placement()`).
 enum class Volume_direction_policy
 {
-  automatic, ///< honoured, unless the centerline lies in the volume only without it (then ignored, with a note)
-  honour,    ///< always honoured: world = origin + D * (spacing * index)
-  ignore     ///< always ignored: world = origin + spacing * index (VMTK's centerlines of a MetaImage)
+  automatic, ///< as stored, unless the centerline lies in the volume only in one of the frames below (then that one, with a note)
+  honour,    ///< as stored: world = origin + D * (spacing * index)
+  ignore,    ///< the direction matrix ignored: world = origin + spacing * index (VTK image coordinates)
+  negate_xy  ///< world x and y negated: the other anatomical frame (RAS against LPS), e.g. VMTK's centerlines of a MetaImage
 };
 
 /*!

@@ -455,13 +455,15 @@ private:
     Segmentation_report& r = report_.segmentation;
     report_.has_segmentation = true;
     r.source = sp.volume->source;
-    r.direction_ignored = placement.ignore_direction;
+    r.placement = placement_name(placement.frame);
     r.placement_note = placement.note;
     r.fraction_in_volume = placement.fraction_in_volume;
     if(!placement.ok) return refuse_segmentation(placement.message);
     try
     {
-      inside_ = std::make_shared<const Segmentation_inside>(*sp.volume, sp, placement.ignore_direction);
+      inside_ = placement.frame == Volume_direction_policy::honour
+                  ? std::make_shared<const Segmentation_inside>(*sp.volume, sp)
+                  : std::make_shared<const Segmentation_inside>(placed_volume(*sp.volume, placement.frame), sp);
     }
     catch(const std::invalid_argument& e)
     {
