@@ -22,6 +22,10 @@
 
 #include <catch2/catch.hpp>
 
+#include "test_utilities.h"
+
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -527,4 +531,36 @@ TEST_CASE("segmentation force on the VMTK aorta and its level set", "[segmentati
   CHECK(with.segmentation.placement == "xy_negated"); // the centerline in RAS, the MetaImage in LPS
   CHECK(with.segmentation.after.mean_voxels() <= 0.5);
   CHECK(with.segmentation.after.mean_voxels() < without.segmentation.after.mean_voxels());
+}
+
+TEST_CASE("cgal_tubes mesh --segmentation: errors exit 2 naming the file and the cause", "[segmentation][cli][errors]")
+{
+  test_utilities::Temp_dir dir("segmentation_cli");
+  // The stenosis' centerline as SWC (id type x y z r parent), its volume written beside it, then moved.
+  std::string swc;
+  for(int i = 0; i <= 20; ++i)
+    swc += std::to_string(i + 1) + " 3 0 0 " + std::to_string(i - 10) + " 2.5 " + (i == 0 ? "-1" : std::to_string(i)) + "\n";
+  const std::string centerline = dir.write("stenosis.swc", swc);
+  const Shape s = stenosis();
+  Volume_image v = segmentation_of(s, Kind::binary);
+  v.origin[1] += 100;
+  const std::string moved = dir / "moved.mha";
+  CGAL_tubes::IO::write_volume(moved, v);
+  auto run = [&](const std::vector<std::string>& args, std::string& err) {
+    std::string cmd = std::string("'") + CGAL_TUBES_CLI + "'";
+    for(const auto& a : args) cmd += " '" + a + "'";
+    const std::string err_file = dir / "stderr.txt";
+    cmd += " >'" + (dir / "stdout.txt") + "' 2>'" + err_file + "'";
+    const int status = std::system(cmd.c_str());
+    err = test_utilities::read_file(err_file);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  std::string err;
+  CHECK(run({"mesh", centerline, "--segmentation", moved, "-o", dir / "out.off"}, err) == 2);
+  CHECK_THAT(err, Catch::Contains("moved.mha") && Catch::Contains("does not overlap") && Catch::Contains("along world axis y"));
+  CHECK(!std::filesystem::exists(dir / "out.off"));
+  CHECK(run({"mesh", centerline, "--segmentation", dir / "missing.nii.gz", "-o", dir / "out.off"}, err) == 2);
+  CHECK_THAT(err, Catch::Contains("missing.nii.gz"));
+  CHECK(run({"mesh", centerline, "--segmentation", moved, "--volume-direction", "sideways", "-o", dir / "out.off"}, err) == 1);
+  CHECK_THAT(err, Catch::Contains("--volume-direction"));
 }
