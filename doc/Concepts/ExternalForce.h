@@ -22,6 +22,7 @@ point map), whose `FT` is a floating-point type.
 
 \cgalHasModel `CGAL_tubes::Centerline_external_force<Kernel>`
 \cgalHasModel `CGAL_tubes::Null_external_force<Kernel>`
+\cgalHasModel `CGAL_tubes::Segmentation_external_force<Kernel>` (with `begin_iteration()`)
 \cgalHasModel any function object (e.g. a lambda) with the call operator below
 
 \sa `CGAL_tubes::refine_tube_mesh()`

@@ -38,8 +38,9 @@ namespace CGAL_tubes {
 
   With `set_surface_fit(true)` (what the pipeline uses with `Tube_meshing_parameters::fit_surface`)
   the facets, not the vertices, are pulled to the surface, as `Centerline_external_force` does
-  with the ideal surface: on the elliptical tube of the tests, vertices on the surface leave the
-  flat facets inside it (a mean of 0.27 voxel on the stenosis case, against 0.1 with the fit).
+  with the ideal surface: vertices on the surface leave the flat facets inside it (test
+  test_segmentation.cpp: a mean distance of 0.25 voxel on the elliptical tube and 0.27 on the
+  stenosis, against 0.15 and 0.22 with the fit).
   \tparam Kernel a CGAL kernel with a floating-point `FT`
 */
 template <typename Kernel>

@@ -8,6 +8,7 @@
 
 #include <CGAL_tubes/Volume_image.h>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
