@@ -115,6 +115,30 @@ public:
     return false;
   }
 
+  /// Appends to `out` the cones whose signed distance at p is at most `bound`, in index order.
+  void cones_within(const std::vector<Round_cone>& cones, const Vec3d& p, double bound,
+                    std::vector<std::size_t>& out) const
+  {
+    const std::size_t first = out.size();
+    if(nodes_.empty()) return;
+    std::vector<std::size_t> stack{0};
+    while(!stack.empty())
+    {
+      const Node& node = nodes_[stack.back()];
+      stack.pop_back();
+      if(lower_bound(node, p) > bound) continue;
+      if(node.leaf)
+      {
+        for(std::size_t k = node.first; k < node.last; ++k)
+          if(cones[order_[k]].signed_distance(p) <= bound) out.push_back(order_[k]);
+        continue;
+      }
+      stack.push_back(node.first);
+      stack.push_back(node.last);
+    }
+    std::sort(out.begin() + long(first), out.end());
+  }
+
 private:
   // Median splits halve the count: depth <= log2(n) + 1, far below this for any feasible n.
   static constexpr std::size_t max_depth = 64;
@@ -261,6 +285,47 @@ public:
                  cones_[i].segment};
   }
 
+  /*
+    The cones that can be nearest (minimal signed distance) at some point of the box [lo, hi]: a
+    signed distance is 1-Lipschitz, so with h the box's half diagonal and S the minimum at its
+    centre, a cone nearest somewhere in the box is within S + 2h at the centre (with a margin for
+    rounding: a superset is harmless). For `query_among()`, which then costs a few cone
+    evaluations instead of a search of the hierarchy. Empty when there is no cone.
+  */
+  std::vector<std::size_t> candidates_in_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const
+  {
+    std::vector<std::size_t> out;
+    const internal::Vec3d centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+    const double h = 0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                     (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    const double S = tree_.nearest(cones_, centre).second;
+    if(!std::isfinite(S) || !std::isfinite(h)) return out;
+    const double scale = std::abs(S) + 2 * h + std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]);
+    tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, out);
+    return out;
+  }
+
+  /*
+    `query(p)` for a point where one of `candidates` (from `candidates_in_box()` of a box holding
+    p, in index order) is nearest: the same minimum, the lowest index among equal ones, as the
+    hierarchy's search gives.
+  */
+  Query query_among(const std::vector<std::size_t>& candidates, const Point_3& p) const
+  {
+    if(candidates.empty()) return query(p);
+    const internal::Vec3d q = internal::to_array(p);
+    std::size_t best_i = std::numeric_limits<std::size_t>::max();
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t i : candidates)
+    {
+      const double sd = cones_[i].signed_distance(q);
+      if(sd < best) { best = sd; best_i = i; }
+    }
+    const internal::Round_cone_eval e = cones_[best_i].evaluate(q);
+    return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[best_i].link,
+                 cones_[best_i].segment};
+  }
+
   /// Returns the signed distance of `p` to the union (negative inside).
   FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, internal::to_array(p)).second); }
 
@@ -363,7 +428,7 @@ public:
   /// The outward normal of the nearest cone at p ((0, 0, 0) on the surface itself or far from every cone).
   std::array<double, 3> normal(const std::array<double, 3>& p) const
   {
-    const auto q = surface_->query(internal::to_point<typename Kernel::Point_3>(p));
+    const auto q = query(p);
     const double sd = CGAL::to_double(q.signed_distance);
     const std::array<double, 3> d = internal::sub3(p, internal::to_array(q.closest));
     const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
@@ -373,15 +438,39 @@ public:
     return {d[0] * s, d[1] * s, d[2] * s};
   }
 
+  /*
+    The same deviation, for points in the bounding box of `pts` only (a polygon's corners: the
+    points a triangulation of it asks about are convex combinations of them): the cones that can
+    be nearest there are found once (`Ideal_tube_surface::candidates_in_box()`), so that each
+    query evaluates those instead of searching the whole hierarchy. Same values.
+  */
+  Ideal_surface_triangle_deviation restricted_to(const std::vector<std::array<double, 3>>& pts) const
+  {
+    Ideal_surface_triangle_deviation d(*surface_);
+    if(pts.empty()) return d;
+    std::array<double, 3> lo = pts[0], hi = pts[0];
+    for(const auto& p : pts)
+      for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+    d.candidates_ = surface_->candidates_in_box(lo, hi);
+    return d;
+  }
+
 private:
   const Ideal_tube_surface<Kernel>* surface_;
+  std::vector<std::size_t> candidates_; ///< empty: every cone (`restricted_to()`)
+
+  typename Ideal_tube_surface<Kernel>::Query query(const std::array<double, 3>& p) const
+  {
+    const auto q = internal::to_point<typename Kernel::Point_3>(p);
+    return candidates_.empty() ? surface_->query(q) : surface_->query_among(candidates_, q);
+  }
 
   double at(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
             double u, double v, double w) const
   {
     const internal::Vec3d x{u * a[0] + v * b[0] + w * c[0], u * a[1] + v * b[1] + w * c[1],
                             u * a[2] + v * b[2] + w * c[2]};
-    const auto q = surface_->query(internal::to_point<typename Kernel::Point_3>(x));
+    const auto q = query(x);
     const double sd = CGAL::to_double(q.signed_distance), r = CGAL::to_double(q.local_radius);
     return std::isfinite(sd) && r > 0 ? std::abs(sd) / r : 0.;
   }

@@ -113,6 +113,9 @@ public:
 
 private:
   using Check_kernel = typename Self_intersection_kernel<Kernel>::type;
+  // Memoized: the triangulations of one mesh near the surface (the output's choice, its
+  // self-intersections, the validation, the output, the accuracy) are computed once.
+  using Output_triangle_deviation = Memoized_triangle_deviation<Ideal_surface_triangle_deviation<Kernel>>;
   /// The scratch meshes whose self-intersections are tested (filtered predicates, see the trait).
   using Check_mesh = CGAL::Surface_mesh<typename Check_kernel::Point_3>;
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
@@ -166,7 +169,7 @@ private:
   void build_ideal_surface()
   {
     ideal_ = std::make_shared<const Ideal_tube_surface<Kernel>>(input_);
-    deviation_.emplace(*ideal_);
+    deviation_.emplace(Ideal_surface_triangle_deviation<Kernel>(*ideal_));
   }
 
   /// Stage 1's parameters, with the ideal surface as the reference of its crease snapping.
@@ -397,7 +400,7 @@ private:
   }
 
   /// The deviation the output triangulation follows: the ideal surface's, or none (shape-only).
-  const Ideal_surface_triangle_deviation<Kernel>* output_deviation() const
+  const Output_triangle_deviation* output_deviation() const
   {
     return near_surface_ ? &*deviation_ : nullptr;
   }
@@ -918,7 +921,7 @@ private:
   Topology built_;                   ///< the repaired copy the mesh is built from (with the repair on)
   Initial_mesh_parameters initial_parameters_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
-  std::optional<Ideal_surface_triangle_deviation<Kernel>> deviation_;
+  std::optional<Output_triangle_deviation> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
   /// Which intersecting polygon pairs stage 2 accepts (`allow_input_overlaps()`; empty: none).

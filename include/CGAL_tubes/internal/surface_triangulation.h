@@ -15,7 +15,12 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
+#include <type_traits>
+#include <utility>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -32,6 +37,13 @@ using Local_triangles = std::vector<std::array<std::size_t, 3>>;
   (a diagonal two faces want) settled in face order, so that the result does not depend on the
   schedule.
 */
+/// Whether the deviation offers `restricted_to(points)`: the same deviation near those points only, cheaper per query.
+template <typename T, typename = void>
+struct has_restricted_deviation : std::false_type {};
+template <typename T>
+struct has_restricted_deviation<T, std::void_t<decltype(std::declval<const T&>().restricted_to(
+                                       std::declval<const std::vector<std::array<double, 3>>&>()))>> : std::true_type {};
+
 template <typename Deviation>
 class Near_surface_triangulation
 {
@@ -72,6 +84,24 @@ private:
     return a < b ? std::uint64_t(a) * n_ + b : std::uint64_t(b) * n_ + a;
   }
 
+  // Which corner pairs (i, j) of face fv `taken(key)` forbids as diagonals, asked once per pair:
+  // the programme asks for the three sides of every candidate triangle, O(k^3) hash lookups
+  // that were a tenth of stage 1 (DS2-scale).
+  template <typename Taken>
+  std::vector<char> forbidden_pairs(const std::vector<std::size_t>& fv, const Taken& taken) const
+  {
+    const std::size_t k = fv.size();
+    std::vector<char> m(k * k, 0);
+    for(std::size_t i = 0; i < k; ++i)
+      for(std::size_t j = i + 1; j < k; ++j) m[i * k + j] = m[j * k + i] = taken(key(fv[i], fv[j])) ? 1 : 0;
+    return m;
+  }
+
+  std::vector<char> polygon_edge_pairs(const std::vector<std::size_t>& fv) const
+  {
+    return forbidden_pairs(fv, [&](std::uint64_t k) { return edges_.count(k) > 0; });
+  }
+
   void gather(const std::vector<std::size_t>& fv, std::vector<std::array<double, 3>>& pts,
               std::vector<std::size_t>& ids) const
   {
@@ -86,6 +116,17 @@ private:
     }
   }
 
+  // One face near the surface, with the deviation restricted to the face's box where it can be.
+  template <typename Forbidden>
+  Local_triangles near_surface(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& ids,
+                               const Forbidden& forbidden) const
+  {
+    if constexpr(has_restricted_deviation<Deviation>::value)
+      return triangulate_polygon(pts, ids, forbidden, deviation_.restricted_to(pts), floor_rad_);
+    else
+      return triangulate_polygon(pts, ids, forbidden, deviation_, floor_rad_);
+  }
+
   // Step 1, the floor: the thinnest triangle of the shape-only triangulation of the whole mesh.
   double shape_only_floor(bool parallel) const
   {
@@ -95,9 +136,9 @@ private:
       std::vector<std::size_t> ids;
       const auto& fv = faces_[f];
       gather(fv, pts, ids);
-      for(const auto& t : triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-            return edges_.count(key(fv[i], fv[j])) > 0;
-          }))
+      const std::vector<char> edge = polygon_edge_pairs(fv);
+      const std::size_t k = fv.size();
+      for(const auto& t : triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; }))
         face_floor[f] = std::min(face_floor[f], triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}) * deg);
     });
     double floor_rad = std::numeric_limits<double>::infinity();
@@ -114,9 +155,9 @@ private:
       std::vector<std::size_t> ids;
       const auto& fv = faces_[f];
       gather(fv, pts, ids);
-      local_[f] = triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) {
-        return edges_.count(key(fv[i], fv[j])) > 0;
-      }, deviation_, floor_rad_);
+      const std::vector<char> edge = polygon_edge_pairs(fv);
+      const std::size_t k = fv.size();
+      local_[f] = near_surface(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; });
     });
   }
 
@@ -141,10 +182,11 @@ private:
   {
     const auto& fv = faces_[f];
     gather(fv, pts_, ids_);
-    return triangulate_polygon(pts_, ids_, [&](std::size_t i, std::size_t j) {
-      const std::uint64_t k = key(fv[i], fv[j]);
+    const std::vector<char> taken = forbidden_pairs(fv, [&](std::uint64_t k) {
       return edges_.count(k) > 0 || diagonal_owner_.count(k) > 0 || also.count(k) > 0;
-    }, deviation_, floor_rad_);
+    });
+    const std::size_t k = fv.size();
+    return near_surface(pts_, ids_, [&](std::size_t i, std::size_t j) { return taken[i * k + j] != 0; });
   }
 
   bool above_floor(std::size_t f, const Local_triangles& tris) const
@@ -240,13 +282,82 @@ private:
   Returns the triangles face after face; face_of[t] is the face of triangle t (see
   `Near_surface_triangulation`).
 */
+/*
+  The last near-surface triangulation, for the next caller that asks for the same one: the
+  pipeline triangulates one mesh near the surface up to five times (the choice of the output's
+  diagonals, its self-intersections, the validation, the output, the accuracy; and the
+  refinement's last check before them), and those per-face programmes were half of stage 1.
+  Exact: a hit needs the same points, bit for bit, and the same faces, and the computation is
+  deterministic, so the triangles are those it would give again. Thread-safe.
+*/
+class Near_surface_triangulation_memo
+{
+public:
+  using Triangles = std::vector<std::array<std::size_t, 3>>;
+
+  bool find(const std::vector<std::array<double, 3>>& x, const std::vector<std::vector<std::size_t>>& faces,
+            Triangles& tris, std::vector<std::size_t>& face_of) const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if(!filled_ || x.size() != x_.size() || faces != faces_) return false;
+    // Bitwise: -0 and 0, or two NaNs, are not the same input to the programme.
+    if(!x.empty() && std::memcmp(x.data(), x_.data(), x.size() * sizeof(x[0])) != 0) return false;
+    tris = tris_;
+    face_of = face_of_;
+    return true;
+  }
+
+  void store(const std::vector<std::array<double, 3>>& x, const std::vector<std::vector<std::size_t>>& faces,
+             const Triangles& tris, const std::vector<std::size_t>& face_of)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    x_ = x; faces_ = faces; tris_ = tris; face_of_ = face_of;
+    filled_ = true;
+  }
+
+private:
+  mutable std::mutex mutex_;
+  bool filled_ = false;
+  std::vector<std::array<double, 3>> x_;
+  std::vector<std::vector<std::size_t>> faces_;
+  Triangles tris_;
+  std::vector<std::size_t> face_of_;
+};
+
+/*
+  A `TriangleDeviation` that is `Deviation` and remembers its last near-surface triangulation
+  (`Near_surface_triangulation_memo`), shared by its copies: what the pipeline hands to every
+  triangulation of its output.
+*/
+template <typename Deviation>
+struct Memoized_triangle_deviation : Deviation
+{
+  explicit Memoized_triangle_deviation(const Deviation& d)
+    : Deviation(d), memo(std::make_shared<Near_surface_triangulation_memo>())
+  {}
+  std::shared_ptr<Near_surface_triangulation_memo> memo;
+};
+
+template <typename Deviation>
+Near_surface_triangulation_memo* triangulation_memo_of(const Deviation&) { return nullptr; }
+template <typename Deviation>
+Near_surface_triangulation_memo* triangulation_memo_of(const Memoized_triangle_deviation<Deviation>& d)
+{
+  return d.memo.get();
+}
+
 template <typename Deviation>
 std::vector<std::array<std::size_t, 3>>
 triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
                                const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation,
                                bool parallel, std::vector<std::size_t>& face_of)
 {
-  return Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
+  Near_surface_triangulation_memo* memo = triangulation_memo_of(deviation);
+  std::vector<std::array<std::size_t, 3>> tris;
+  if(memo && memo->find(x, faces, tris, face_of)) return tris;
+  tris = Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
+  if(memo) memo->store(x, faces, tris, face_of);
+  return tris;
 }
 
 } // namespace internal
