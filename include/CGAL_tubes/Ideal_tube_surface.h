@@ -307,8 +307,9 @@ public:
 
   /*
     `query(p)` for a point where one of `candidates` (from `candidates_in_box()` of a box holding
-    p, in index order) is nearest: the same minimum, the lowest index among equal ones, as the
-    hierarchy's search gives.
+    p) is nearest: the same result. A unique minimum among them is the hierarchy's answer too
+    (every other cone is farther); where two cones tie exactly (symmetric inputs), which one the
+    hierarchy's search returns depends on its pruning, so the search itself answers.
   */
   Query query_among(const std::vector<std::size_t>& candidates, const Point_3& p) const
   {
@@ -316,11 +317,14 @@ public:
     const internal::Vec3d q = internal::to_array(p);
     std::size_t best_i = std::numeric_limits<std::size_t>::max();
     double best = std::numeric_limits<double>::infinity();
+    bool tie = false;
     for(std::size_t i : candidates)
     {
       const double sd = cones_[i].signed_distance(q);
-      if(sd < best) { best = sd; best_i = i; }
+      if(sd < best) { best = sd; best_i = i; tie = false; }
+      else if(sd == best) tie = true;
     }
+    if(tie || best_i >= cones_.size()) return query(p);
     const internal::Round_cone_eval e = cones_[best_i].evaluate(q);
     return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[best_i].link,
                  cones_[best_i].segment};
