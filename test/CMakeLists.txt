@@ -22,7 +22,7 @@ function(cgal_tubes_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_thinning test_initial_mesh
+foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_broken_files test_thinning test_initial_mesh
                  test_validation test_refinement test_writers test_cli test_pipeline test_cycles
                  test_union)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)

@@ -6,6 +6,7 @@
 #include "fixtures.h"
 
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/IO/read_SWC.h>
 #include <CGAL_tubes/thin_centerline.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,6 +15,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -702,4 +705,85 @@ TEST_CASE("the default thinning is the pipeline's: one radius of spacing, close 
   CHECK(ra.samples_after == rb.samples_after);
   CHECK(ra.removed_in_branches == rb.removed_in_branches);
   CHECK(ra.removed_in_branches > 0); // samples 0.25 r apart: three of every four go
+}
+
+// ------------------------------------------------------------------------------------------------
+// Deep trees: nothing on the path from the reader through stage 0 recurses (a recursion per
+// sample overflows the 8 MB stack at about 10^5 levels).
+
+namespace {
+/// The SWC text of a chain of `n` samples 0.5 apart (radius 1) along a slow helix, children first.
+std::string deep_chain_swc(int n)
+{
+  std::string s;
+  s.reserve(std::size_t(n) * 40);
+  char line[96];
+  for(int i = n; i >= 1; --i)
+  {
+    std::snprintf(line, sizeof line, "%d 3 %.4f %.4f %.1f 1 %d\n", i, 5 * std::cos(i * 1e-4), 5 * std::sin(i * 1e-4),
+                  0.5 * i, i > 1 ? i - 1 : -1);
+    s += line;
+  }
+  return s;
+}
+/// A path of `n` nodes 4 apart, each with a two-sample side branch turning by the golden angle.
+std::string deep_path_swc(int n)
+{
+  std::string s = "1 3 0 0 0 1 -1\n";
+  char line[96];
+  int id = 2, previous = 1;
+  for(int k = 1; k < n; ++k)
+  {
+    const double z = 4.0 * k, a = 2.399963 * k;
+    const int node = id++;
+    std::snprintf(line, sizeof line, "%d 3 0 0 %.1f 1 %d\n", node, z, previous);
+    s += line;
+    std::snprintf(line, sizeof line, "%d 3 %.4f %.4f %.1f 0.5 %d\n", id, 2.5 * std::cos(a), 2.5 * std::sin(a), z + 0.5, node);
+    s += line;
+    ++id;
+    std::snprintf(line, sizeof line, "%d 3 %.4f %.4f %.1f 0.5 %d\n", id, 4.5 * std::cos(a), 4.5 * std::sin(a), z + 1, id - 1);
+    s += line;
+    ++id;
+    previous = node;
+  }
+  return s;
+}
+} // namespace
+
+TEST_CASE("a 10^6-sample chain: reader, topology and thinning without recursion", "[thinning][deep]")
+{
+  std::istringstream in(deep_chain_swc(1000000));
+  const auto input = CGAL_tubes::IO::read_SWC<Epick>(in, "chain.swc");
+  REQUIRE(num_vertices(input.graph) == 1000000);
+  Topo t = CGAL_tubes::make_centerline_topology(input.graph, CGAL_tubes::centerline_point_map(input.graph),
+                                                CGAL_tubes::centerline_radius_map(input.graph), input.roots);
+  CHECK(t.nodes.size() == 2);
+  CHECK(t.links.size() == 1);
+  CHECK(t.number_of_samples() == 1000000);
+  const CGAL_tubes::Thinning_report r = CGAL_tubes::thin_centerline(t);
+  CHECK(t.links.size() == 1);
+  // Spacing 0.5, radius 1: thinning keeps about one sample per radius (the manual, section 3).
+  CHECK(t.number_of_samples() < 600000);
+  CHECK(t.number_of_samples() > 200000);
+  CHECK(r.samples_after == t.number_of_samples());
+}
+
+TEST_CASE("a 10^5-deep path with a side branch at every node: reader, topology and thinning", "[thinning][deep]")
+{
+  const int n = 100000;
+  std::istringstream in(deep_path_swc(n));
+  const auto input = CGAL_tubes::IO::read_SWC<Epick>(in, "path.swc");
+  REQUIRE(num_vertices(input.graph) == std::size_t(3 * n - 2));
+  Topo t = CGAL_tubes::make_centerline_topology(input.graph, CGAL_tubes::centerline_point_map(input.graph),
+                                                CGAL_tubes::centerline_radius_map(input.graph), input.roots);
+  REQUIRE(t.trees.size() == 1);
+  // Nodes: the root, n - 2 furcations, n - 1 branch ends (the last path sample has degree 2).
+  CHECK(t.nodes.size() == std::size_t(2 * n - 2));
+  CHECK(t.links.size() == std::size_t(2 * n - 3));
+  std::size_t furcations = 0;
+  for(std::size_t v = 0; v < t.nodes.size(); ++v) furcations += t.number_of_children(v) == 2;
+  CHECK(furcations == std::size_t(n - 2));
+  CGAL_tubes::thin_centerline(t);
+  CHECK(t.trees.size() == 1);
+  CHECK(t.links.size() <= std::size_t(2 * n - 3));
 }

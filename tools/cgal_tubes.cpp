@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The command-line program: `cgal_tubes info INPUT` and `cgal_tubes mesh INPUT -o OUTPUT`.
 // Exit codes: 0 success, 1 usage error, 2 bad input (message names file and line), 3 the mesh
-// failed validation (nothing written unless --keep-invalid), 4 an output could not be written.
+// failed validation (nothing written unless --keep-invalid) or the output would exceed
+// --max-triangles / --max-simplex-vertices, 4 an output could not be written. The input caps
+// (--max-input-bytes, --max-line-length, --max-samples) are bad input: exit 2.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -16,13 +18,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -76,7 +81,13 @@ const char* usage_text =
   "  --types T1,T2,...        SWC, ASC, HDF5: keep only these structure types (the soma is kept)\n"
   "  --edges FILE             CSV: the edge file of the pair\n"
   "  --repair-negative-radii  use |r| for negative radii instead of refusing the file\n"
-  "  --strict                 refuse zero-length segments instead of merging them\n";
+  "  --strict                 refuse zero-length segments instead of merging them\n"
+  "limits (0: none; a breached input cap is bad input, exit 2; an output cap exits 3):\n"
+  "  --max-input-bytes N      bytes read from one file at most (default 1073741824, 1 GiB)\n"
+  "  --max-line-length N      characters on one line of a text format at most (default 1048576)\n"
+  "  --max-samples N          centerline samples at most (default 10000000)\n"
+  "  --max-simplex-vertices N simplex mesh vertices at most, estimated before stage 1 (default 5000000)\n"
+  "  --max-triangles N        output triangles at most, estimated before stage 1 (default 10000000)\n";
 
 struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
@@ -104,6 +115,26 @@ std::size_t count(const std::string& flag, const std::string& value)
   if(v < 0 || v != std::floor(v) || v > 1e9)
     throw Usage_error(flag + " needs a whole number between 0 and 1e9, got '" + value + "'");
   return std::size_t(v);
+}
+
+/// A cap (bytes, samples, triangles): a whole number, 0 meaning no cap.
+std::uint64_t cap(const std::string& flag, const std::string& value)
+{
+  const double v = number(flag, value);
+  if(v < 0 || v != std::floor(v) || v > 1e18)
+    throw Usage_error(flag + " needs a whole number between 0 (no limit) and 1e18, got '" + value + "'");
+  return v == 0 ? std::numeric_limits<std::uint64_t>::max() : std::uint64_t(v);
+}
+std::size_t size_cap(const std::string& flag, const std::string& value)
+{
+  return std::size_t(std::min<std::uint64_t>(cap(flag, value), std::numeric_limits<std::size_t>::max()));
+}
+
+/// The output caps of Tube_meshing_parameters, where 0 itself means no cap.
+std::size_t output_cap(const std::string& flag, const std::string& value)
+{
+  const std::size_t v = size_cap(flag, value);
+  return v == std::numeric_limits<std::size_t>::max() ? 0 : v;
 }
 
 Arguments parse(int argc, char** argv)
@@ -167,6 +198,11 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--edges") a.read.edges_file = value();
     else if(arg == "--repair-negative-radii") a.read.repair_negative_radii = true;
     else if(arg == "--strict") a.read.strict = true;
+    else if(arg == "--max-input-bytes") a.read.max_input_bytes = cap(arg, value());
+    else if(arg == "--max-line-length") a.read.max_line_length = size_cap(arg, value());
+    else if(arg == "--max-samples") a.read.max_samples = size_cap(arg, value());
+    else if(arg == "--max-simplex-vertices") a.mesh.max_simplex_vertices = output_cap(arg, value());
+    else if(arg == "--max-triangles") a.mesh.max_triangles = output_cap(arg, value());
     else if(arg == "--types")
     {
       std::stringstream ss(value());

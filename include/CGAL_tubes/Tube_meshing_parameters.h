@@ -78,6 +78,17 @@ struct Tube_meshing_parameters
   std::size_t repair_rounds = 8;
   std::size_t accuracy_samples = 20000;  ///< per direction
   unsigned random_seed = 0;              ///< of the accuracy's surface samples
+  /*!
+    Output caps (0: none). Stage 1 does not start when its estimate (one ring per thinned sample,
+    the ring size of its radius, junctions counted once per incident link) exceeds
+    `max_simplex_vertices`, or twice that (a simplex mesh of V vertices triangulates into 2V - 4
+    triangles) exceeds `max_triangles`; the real counts are checked again after stage 1 and after
+    the triangulation. A breach ends with `Tube_meshing_status::OUTPUT_LIMIT_EXCEEDED` and empty
+    meshes. 5 million simplex vertices (~10 million triangles, a few GB with the validation) is
+    far above every public data set meshed so far.
+  */
+  std::size_t max_simplex_vertices = 5000000;
+  std::size_t max_triangles = 10000000;  ///< see `max_simplex_vertices`
   /// Called after each refinement iteration (progress display); may be empty.
   std::function<void(const Refinement_iteration_stats&)> progress;
 };

@@ -12,6 +12,7 @@
 #include <CGAL_tubes/Tube_mesh_validation.h>
 #include <CGAL_tubes/Tube_meshing_status.h>
 #include <CGAL_tubes/internal/json.h>
+#include <CGAL_tubes/internal/memory_usage.h>
 #include <CGAL_tubes/internal/validity_repair.h>
 
 #include <cstddef>
@@ -95,6 +96,8 @@ struct Tube_meshing_report
   Tube_union_report overlap_union;
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
   std::map<std::string, double> timings_ms;
+  /// The process's memory when the pipeline ended (see `internal::Memory_usage`).
+  internal::Memory_usage memory;
 
   bool valid() const { return status == Tube_meshing_status::SUCCESS; }
 
@@ -133,6 +136,11 @@ struct Tube_meshing_report
     w.key("timings_ms");
     w.begin_object();
     for(const auto& t : timings_ms) w.member(t.first, t.second);
+    w.end_object();
+    w.key("memory");
+    w.begin_object();
+    w.member("peak_resident_mb", memory.peak_resident_mb);
+    w.member("current_resident_mb", memory.current_resident_mb);
     w.end_object();
     w.end_object();
   }

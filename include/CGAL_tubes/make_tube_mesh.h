@@ -67,6 +67,8 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   override_with(np, internal_np::compute_accuracy, p.compute_accuracy);
   override_with(np, internal_np::accuracy_samples, p.accuracy_samples);
   override_with(np, CGAL::internal_np::random_seed, p.random_seed);
+  override_with(np, internal_np::max_simplex_vertices, p.max_simplex_vertices);
+  override_with(np, internal_np::max_triangles, p.max_triangles);
   if constexpr(!parameters::is_default_parameter<NP, CGAL::internal_np::visitor_t>::value)
   {
     auto visitor = get_parameter(np, CGAL::internal_np::visitor);
@@ -197,7 +199,8 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
       (`initial_mesh.relative_chord_tolerance`), `snap_to_creases` (`initial_mesh.snap_to_creases`),
       `repair_rounds`, `number_of_iterations` (`refinement.iterations`; 0 skips stage 2), `alpha`,
       `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`, `triangulate_near_surface`,
-      `unite_overlaps`, `compute_accuracy`, `accuracy_samples`, `random_seed`.
+      `unite_overlaps`, `compute_accuracy`, `accuracy_samples`, `random_seed`, `max_simplex_vertices`,
+      `max_triangles` (the output caps).
 
   Where the input's own tubes overlap and `unite_overlaps` is on (the default), `triangles` is the
   union of the tubes (CGAL's exact autorefinement, labels kept, enclosed cavities removed) and the

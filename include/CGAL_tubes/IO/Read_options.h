@@ -3,6 +3,8 @@
 #ifndef CGAL_TUBES_IO_READ_OPTIONS_H
 #define CGAL_TUBES_IO_READ_OPTIONS_H
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,17 @@ struct Read_options
   /// VTK polylines: points closer than this are the same point when merging overlapping or
   /// touching polylines. Negative: 1e-6 times the bounding-box diagonal.
   double merge_tolerance = -1;
+
+  // Input caps (every reader): a file beyond them is refused with a Read_error naming the cap and
+  // its option, instead of exhausting the memory or reading forever (a broken or hostile file).
+  /// Bytes read from one file at most (1 GiB; the largest public centerline files are ~100 MB).
+  std::uint64_t max_input_bytes = std::uint64_t(1) << 30;
+  /// Characters on one line at most in the line-based formats (SWC, ASC, VMV, CSV, node/edge,
+  /// Pajek; 1 MiB, a sample line has under 200). XML and legacy VTK are capped by bytes only: a
+  /// base64 array is one line.
+  std::size_t max_line_length = std::size_t(1) << 20;
+  /// Centerline samples at most (10 million, ~10x the largest public vessel graph).
+  std::size_t max_samples = 10000000;
 };
 
 } // namespace IO

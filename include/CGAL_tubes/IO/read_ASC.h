@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <fstream>
@@ -200,6 +201,9 @@ private:
       std::string name = asc_lower(w.text);
       if(name == "cell" && lex_.peek().kind == ASC_token::word) name += asc_lower(lex_.next().text);
       const int type = asc_neurite_type(name);
+      // "(NaN 0 1 1)" is a point with a non-finite x, not a property list named NaN.
+      if(type == 0 && is_non_finite_word(w.text) && lex_.peek().kind == ASC_token::number)
+        lex_.fail(w, number_error(Number_status::not_finite, "x", w.text));
       if(type == 0)
       {
         ++ignored.properties[std::string(w.text)];
@@ -233,6 +237,14 @@ private:
     s.branched = true;
   }
 
+  static bool is_non_finite_word(std::string_view w)
+  {
+    std::string l;
+    for(char c : w) l.push_back(char(std::tolower(static_cast<unsigned char>(c))));
+    if(!l.empty() && (l[0] == '+' || l[0] == '-')) l.erase(0, 1);
+    return l == "nan" || l == "inf" || l == "infinity";
+  }
+
   /// `(x y z d)`, optionally followed by a word (a section name such as S1); the `(` is consumed.
   void point(Section& s, const ASC_token& open)
   {
@@ -244,9 +256,13 @@ private:
     {
       const ASC_token t = lex_.next();
       if(t.kind == ASC_token::close) break;
+      if(t.kind == ASC_token::end) lex_.fail(open, "the '(' of this point is never closed (end of file reached)");
+      // NaN and infinities are words to the lexer: name them as numbers, not as a section name.
+      if(t.kind == ASC_token::word && n < 4 && is_non_finite_word(t.text))
+        lex_.fail(t, number_error(Number_status::not_finite, names[n], t.text));
       if(t.kind == ASC_token::word && n >= 3 && lex_.peek().kind == ASC_token::close) continue;
       if(t.kind != ASC_token::number)
-        lex_.fail(t, "'" + std::string(t.text) + "' in a point: expected a number (x y z diameter)");
+        lex_.fail(t, "'" + printable(t.text) + "' in a point: expected a number (x y z diameter)");
       if(n == 4) lex_.fail(t, "a point has 4 numbers (x y z diameter); this is a fifth");
       double d = 0;
       const Number_status st = parse_double(t.text, d);
@@ -378,7 +394,8 @@ Centerline_input<K> read_ASC(std::istream& in, const std::string& file_name, con
   Centerline_input<K> result;
   result.source = file_name;
   result.format = "asc";
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  internal::Input_limits limits(file_name, options);
+  const std::string text = internal::read_all_bytes(in, limits);
   internal::ASC_parser p(text, file_name, options);
   p.parse();
   const std::string ignored = internal::asc_ignored_warning(p.ignored);

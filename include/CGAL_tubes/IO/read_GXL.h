@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <istream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -50,10 +52,10 @@ inline bool parse_number(const std::string& text, double& v)
 }
 
 /// Parses a GXL file into `d` (kept for its text's line numbers); returns its `<graph>`.
-inline pugi::xml_node gxl_parse(const std::string& path, Vtk_xml_document& d)
+inline pugi::xml_node gxl_parse(std::string bytes, const std::string& path, Vtk_xml_document& d)
 {
   d.file = path;
-  d.text = read_file_bytes(path);
+  d.text = std::move(bytes);
   const pugi::xml_parse_result r = d.doc.load_buffer(d.text.data(), d.text.size(), pugi::parse_default);
   if(!r) throw Read_error(path, line_of_offset(d.text, r.offset), std::string("malformed XML: ") + r.description());
   pugi::xml_node graph = d.doc.child("gxl").child("graph");
@@ -222,10 +224,10 @@ std::vector<std::size_t> gxl_roots(bool directed, const Gxl_nodes& nodes, const 
   `options.repair_negative_radii`).
 */
 template <typename K>
-Centerline_input<K> read_GXL(const std::string& path, const Read_options& options = {})
+Centerline_input<K> read_GXL(std::istream& in, const std::string& path, const Read_options& options = {})
 {
   internal::Vtk_xml_document d;  // only for the parsed text and its line numbers
-  const pugi::xml_node graph = internal::gxl_parse(path, d);
+  const pugi::xml_node graph = internal::gxl_parse(internal::read_stream_bytes(in, path, options), path, d);
   Centerline_input<K> out;
   out.source = path;
   out.format = "gxl";
@@ -240,6 +242,18 @@ Centerline_input<K> read_GXL(const std::string& path, const Read_options& option
   if(edges.loops > 0) out.warnings.push_back(std::to_string(edges.loops) + " edges from a node to itself ignored");
   internal::finish_centerline_input(out, options);
   return out;
+}
+
+/*!
+  \brief Reads a GXL file; see the stream overload.
+  \throws Read_error `(path, 0, "cannot open ...")` when the file cannot be read.
+*/
+template <typename K>
+Centerline_input<K> read_GXL(const std::string& path, const Read_options& options = {})
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Read_error(path, 0, "cannot open the file");
+  return read_GXL<K>(in, path, options);
 }
 
 } // namespace IO

@@ -10,7 +10,10 @@
 #include <CGAL_tubes/IO/internal/text_tokens.h>
 #include <CGAL_tubes/IO/read_SWC.h>
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -47,7 +50,7 @@ struct H5_morphology
 /// Reads a two-dimensional dataset with `columns` columns, converted to `memory_type`.
 template <typename T>
 std::vector<T> h5_read_table(hid_t file, const char* name, hsize_t columns, hid_t memory_type, std::size_t& rows,
-                             const std::string& path)
+                             const std::string& path, std::size_t max_rows)
 {
   const std::string element = std::string("/") + name;
   if(!h5_exists(file, name))
@@ -66,6 +69,10 @@ std::vector<T> h5_read_table(hid_t file, const char* name, hsize_t columns, hid_
   H5_handle type(H5Dget_type(data.get()), H5Tclose);
   const H5T_class_t c = H5Tget_class(type.get());
   if(c != H5T_INTEGER && c != H5T_FLOAT) throw Read_error(path, element, "not a numeric dataset");
+  // A chunked dataset may declare far more rows than the file holds: check before allocating.
+  if(dims[0] > hsize_t(max_rows))
+    throw Read_error(path, element, std::to_string(dims[0]) + " rows, more than the limit of " +
+                                      std::to_string(max_rows) + " samples (Read_options::max_samples, --max-samples)");
   rows = std::size_t(dims[0]);
   std::vector<T> values(rows * std::size_t(columns));
   if(!values.empty() && H5Dread(data.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
@@ -99,9 +106,13 @@ inline std::string h5_read_version(hid_t file, const std::string& path)
   return version;
 }
 
-inline H5_morphology h5_read_morphology(const std::string& path)
+inline H5_morphology h5_read_morphology(const std::string& path, const Read_options& options)
 {
-  open_for_reading(path);  // a missing file is "cannot open", not "not an HDF5 file"
+  std::ifstream probe = open_for_reading(path);  // a missing file is "cannot open", not "not an HDF5 file"
+  probe.seekg(0, std::ios::end);
+  if(std::uint64_t(std::streamoff(probe.tellg())) > options.max_input_bytes)
+    throw Read_error(path, 0, "the input is larger than the limit of " + std::to_string(options.max_input_bytes) +
+                                " bytes (Read_options::max_input_bytes, --max-input-bytes)");
   H5_silence silence;
   if(H5Fis_hdf5(path.c_str()) <= 0) throw Read_error(path, 0, "not an HDF5 file");
   H5_handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -110,8 +121,10 @@ inline H5_morphology h5_read_morphology(const std::string& path)
     throw Read_error(path, "/neuron1", "the old HDF5 v2 layout is not read (convert with `morph-tool convert`)");
   H5_morphology m;
   m.version = h5_read_version(file.get(), path);
-  m.points = h5_read_table<double>(file.get(), "points", 4, H5T_NATIVE_DOUBLE, m.point_rows, path);
-  m.structure = h5_read_table<long long>(file.get(), "structure", 3, H5T_NATIVE_LLONG, m.sections, path);
+  m.points = h5_read_table<double>(file.get(), "points", 4, H5T_NATIVE_DOUBLE, m.point_rows, path,
+                                          options.max_samples);
+  m.structure = h5_read_table<long long>(file.get(), "structure", 3, H5T_NATIVE_LLONG, m.sections, path,
+                                              options.max_samples);
   return m;
 }
 
@@ -124,8 +137,22 @@ inline void h5_check_section(const H5_morphology& m, std::size_t i, const std::s
   const long long* row = &m.structure[3 * i];
   const std::string element = "/structure row " + std::to_string(i);
   const long long end = i + 1 < m.sections ? m.structure[3 * (i + 1)] : (long long)m.point_rows;
+  if(m.point_rows == 0) throw Read_error(path, "/points", "no point (the dataset has no row)");
   if(i == 0 && row[0] != 0)
     throw Read_error(path, element, "the first section starts at point " + std::to_string(row[0]) + ", not 0");
+  // Each row's first point, this one's and the next one's (which ends this section), in range.
+  for(std::size_t j = i; j <= i + 1 && j < m.sections; ++j)
+  {
+    const long long first = m.structure[3 * j];
+    if(first < 0 || first >= (long long)m.point_rows)
+      throw Read_error(path, "/structure row " + std::to_string(j),
+                       "section " + std::to_string(j) + " starts at point " + std::to_string(first) + ", outside the " +
+                         std::to_string(m.point_rows) + " points (0 to " + std::to_string((long long)m.point_rows - 1) + ")");
+  }
+  if(i + 1 < m.sections && end <= row[0])
+    throw Read_error(path, "/structure row " + std::to_string(i + 1),
+                     "section " + std::to_string(i + 1) + " starts at point " + std::to_string(end) + ", not after section " +
+                       std::to_string(i) + "'s first point " + std::to_string(row[0]) + " (sections are stored in point order)");
   if(row[0] < 0 || row[0] >= end || end > (long long)m.point_rows)
     throw Read_error(path, element, "section " + std::to_string(i) + " has no point (points " + std::to_string(row[0]) +
                                       " to " + std::to_string(end - 1) + " of " + std::to_string(m.point_rows) + ")");
@@ -164,6 +191,13 @@ inline std::vector<SWC_record> h5_records(const H5_morphology& m, const Read_opt
       r.type = row[1];
       r.x = q[0]; r.y = q[1]; r.z = q[2]; r.r = 0.5 * q[3];
       r.line = 0;
+      for(int c = 0; c < 4; ++c)
+        if(!std::isfinite(q[c]))
+        {
+          std::ostringstream os;
+          os << "xyzd"[c] << (c < 3 ? " coordinate" : " (diameter)") << " is not finite (" << q[c] << ")";
+          throw Read_error(path, "/points row " + std::to_string(p), os.str());
+        }
       if(r.r < 0)
       {
         if(!options.repair_negative_radii)
@@ -215,7 +249,7 @@ Centerline_input<K> read_HDF5_morphology(const std::string& path, const Read_opt
   Centerline_input<K> result;
   result.source = path;
   result.format = "h5";
-  const internal::H5_morphology m = internal::h5_read_morphology(path);
+  const internal::H5_morphology m = internal::h5_read_morphology(path, options);
   if(m.sections == 0) throw Read_error(path, "/structure", "no section");
   for(std::size_t i = 0; i < m.sections; ++i) internal::h5_check_section(m, i, path);
   std::size_t negative = 0;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <istream>
 #include <set>
@@ -141,8 +142,13 @@ inline long long pajek_vertex_line(const std::vector<Pajek_field>& f, long long 
   double probe = 0;
   if(k < f.size() && (f[k].quoted || parse_double(f[k].text, probe) != Number_status::ok)) ++k;  // the label
   std::size_t coordinates = 0;
-  while(k < f.size() && coordinates < 3 && !f[k].quoted && parse_double(f[k].text, v.xyz[coordinates]) == Number_status::ok)
+  while(k < f.size() && coordinates < 3 && !f[k].quoted)
   {
+    const Number_status st = parse_double(f[k].text, v.xyz[coordinates]);
+    if(st == Number_status::not_finite)  // 1e400, nan: a coordinate, not an attribute name
+      throw Read_error(file, line, number_error(st, std::string(1, "xyz"[coordinates]) + " of vertex " + std::to_string(id),
+                                                f[k].text));
+    if(st != Number_status::ok) break;
     ++coordinates;
     ++k;
   }
@@ -281,7 +287,8 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
   std::string line, stopped_at;
   long number = 0;
   std::vector<Pajek_field> f;
-  while(stopped_at.empty() && next_line(in, line, number))
+  Input_limits limits(file, options);
+  while(stopped_at.empty() && next_line(in, line, number, limits))
   {
     const std::string_view text = trim(line);
     if(text.empty() || text.front() == '%') continue;
@@ -295,6 +302,10 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
         if(f.size() < 2) throw Read_error(file, number, "*Vertices without a vertex count");
         count = read_integer(f[1].text, "the vertex count", file, number);
         if(count < 0) throw Read_error(file, number, "negative vertex count");
+        if(std::uint64_t(count) > options.max_samples)
+          throw Read_error(file, number, "vertex count " + std::to_string(count) + " is more than the limit of " +
+                                           std::to_string(options.max_samples) +
+                                           " samples (Read_options::max_samples, --max-samples)");
         count_line = number;
         vertices.assign(std::size_t(count), Pajek_vertex());
         edges.largest_radius.assign(std::size_t(count), -1);

@@ -194,7 +194,8 @@ inline std::vector<SWC_record> swc_read_records(std::istream& in, const std::str
   std::vector<std::string_view> f;
   std::size_t extra_columns = 0, negative_radii = 0;
   long first_extra = 0, first_negative = 0;
-  while(next_line(in, line, line_number))
+  Input_limits limits(file_name, options);
+  while(next_line(in, line, line_number, limits))
   {
     std::string_view text(line);
     const std::size_t hash = text.find('#');
@@ -216,6 +217,7 @@ inline std::vector<SWC_record> swc_read_records(std::istream& in, const std::str
       throw Read_error(file_name, line_number,
                        "duplicate sample id " + std::to_string(r.id) + " (first defined on line " +
                          std::to_string(s[ins.first->second].line) + ")");
+    if(s.size() == options.max_samples) samples_over_limit(file_name, line_number, options.max_samples);
     s.push_back(r);
   }
   if(s.empty()) throw Read_error(file_name, 0, "no SWC sample in the file");

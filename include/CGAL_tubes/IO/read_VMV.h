@@ -51,7 +51,8 @@ public:
     std::string line;
     long line_number = 0;
     std::vector<std::string_view> f;
-    while(next_line(in, line, line_number))
+    Input_limits limits(file_, options_);
+    while(next_line(in, line, line_number, limits))
     {
       std::string_view text(line);
       const std::size_t hash = text.find('#');
@@ -91,7 +92,7 @@ private:
   void open_block(std::string_view head, const std::string& name, long line_number)
   {
     if(block_ != Block::none)
-      throw Read_error(file_, line_number, "'" + std::string(head) + "' inside an unfinished block opened on line " +
+      throw Read_error(file_, line_number, "'" + printable(head) + "' inside an unfinished block opened on line " +
                                              std::to_string(block_line_));
     block_line_ = line_number;
     if(name == "PARAM") { block_ = Block::param; seen_param_ = true; }
@@ -105,7 +106,7 @@ private:
     const std::string open = block_ == Block::param ? "PARAM" : block_ == Block::verts ? "VERT_LIST"
                            : block_ == Block::strands ? "STRANDS_LIST" : block_ == Block::other ? other_name_ : "";
     if(name != open)
-      throw Read_error(file_, line_number, "'" + std::string(head) + "' does not close " +
+      throw Read_error(file_, line_number, "'" + printable(head) + "' does not close " +
                          (open.empty() ? std::string("any block") : "the block $" + open + "_BEGIN of line " +
                                                                         std::to_string(block_line_)));
     if(block_ == Block::verts && num_verts_ >= 0 && (long long)lists_.verts.size() != num_verts_)
@@ -128,7 +129,7 @@ private:
       case Block::strands: strand_line(f, line_number); break;
       case Block::other: break;
       case Block::none:
-        throw Read_error(file_, line_number, "'" + std::string(f[0]) + "' outside any $..._BEGIN/$..._END block");
+        throw Read_error(file_, line_number, "'" + printable(f[0]) + "' outside any $..._BEGIN/$..._END block");
     }
   }
 
@@ -161,6 +162,7 @@ private:
     Vmv_lists::Vertex v;
     v.line = line_number;
     v.index = read_integer(f[0], "vertex index", file_, line_number);
+    if(v.index < 0) throw Read_error(file_, line_number, "vertex index " + std::to_string(v.index) + " is negative");
     v.x = read_double(f[1], "x", file_, line_number);
     v.y = read_double(f[2], "y", file_, line_number);
     v.z = read_double(f[3], "z", file_, line_number);

@@ -11,6 +11,8 @@
 #include <CGAL_tubes/IO/internal/vtk_legacy.h>
 #include <CGAL_tubes/IO/internal/vtk_xml.h>
 
+#include <fstream>
+#include <istream>
 #include <string>
 
 namespace CGAL_tubes {
@@ -45,7 +47,8 @@ Centerline_input<K> read_VTP_centerlines(const std::string& path, const Read_opt
                                          const Polyline_merge_options& merging = {})
 {
   std::string format;
-  internal::Vtk_polylines lines = internal::read_vtk_xml_polylines(path, options, format);
+  internal::Vtk_polylines lines =
+    internal::read_vtk_xml_polylines(internal::read_file_bytes(path, options), path, options, format);
   return internal::finish_vtk<K>(std::move(lines), path, format, options, merging);
 }
 
@@ -70,7 +73,8 @@ template <typename K>
 Centerline_input<K> read_legacy_VTK_centerlines(const std::string& path, const Read_options& options = {},
                                                 const Polyline_merge_options& merging = {})
 {
-  internal::Vtk_polylines lines = internal::read_vtk_legacy_polylines(path, options);
+  internal::Vtk_polylines lines =
+    internal::read_vtk_legacy_polylines(internal::read_file_bytes(path, options), path, options);
   return internal::finish_vtk<K>(std::move(lines), path, "vtk", options, merging);
 }
 
@@ -103,26 +107,43 @@ Centerline_input<K> read_legacy_VTK_centerlines(const std::string& path, const R
   decreasing offsets, NaN/Inf coordinates, bad radius, no line cells.
 */
 template <typename K>
-Centerline_input<K> read_VTK_centerlines(const std::string& path, const Read_options& options = {},
+Centerline_input<K> read_VTK_centerlines(std::istream& in, const std::string& file_name, const Read_options& options = {},
                                          const Polyline_merge_options& merging = {})
 {
+  std::string text = internal::read_stream_bytes(in, file_name, options);
   std::string format = internal::lower(options.format);
   if(format.empty())
   {
-    const std::size_t dot = path.find_last_of('.');
-    const std::string ext = dot == std::string::npos ? "" : internal::lower(path.substr(dot + 1));
+    const std::size_t dot = file_name.find_last_of('.');
+    const std::string ext = dot == std::string::npos ? "" : internal::lower(file_name.substr(dot + 1));
     if(ext == "vtp" || ext == "vtu" || ext == "vtk") format = ext;
     else
     {
-      const std::string head = internal::read_file_bytes(path).substr(0, 512);
+      const std::string head = text.substr(0, 512);
       if(head.compare(0, 14, "# vtk DataFile") == 0) format = "vtk";
       else if(head.find("<VTKFile") != std::string::npos) format = "vtp";
-      else throw Read_error(path, 0, "not a VTK file (extension '" + ext + "', neither '# vtk DataFile' nor <VTKFile>)");
+      else throw Read_error(file_name, 0, "not a VTK file (extension '" + ext + "', neither '# vtk DataFile' nor <VTKFile>)");
     }
   }
-  if(format == "vtp" || format == "vtu") return read_VTP_centerlines<K>(path, options, merging);
-  if(format == "vtk") return read_legacy_VTK_centerlines<K>(path, options, merging);
-  throw Read_error(path, 0, "unknown VTK format '" + options.format + "' (vtp, vtu or vtk)");
+  internal::Vtk_polylines lines;
+  if(format == "vtp" || format == "vtu")
+    lines = internal::read_vtk_xml_polylines(std::move(text), file_name, options, format);
+  else if(format == "vtk") lines = internal::read_vtk_legacy_polylines(text, file_name, options);
+  else throw Read_error(file_name, 0, "unknown VTK format '" + options.format + "' (vtp, vtu or vtk)");
+  return internal::finish_vtk<K>(std::move(lines), file_name, format, options, merging);
+}
+
+/*!
+  \brief Reads a VTK centerline file; see the stream overload for the formats and the rules.
+  \throws Read_error `(path, 0, "cannot open ...")` when the file cannot be read.
+*/
+template <typename K>
+Centerline_input<K> read_VTK_centerlines(const std::string& path, const Read_options& options = {},
+                                         const Polyline_merge_options& merging = {})
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw Read_error(path, 0, "cannot open the file");
+  return read_VTK_centerlines<K>(in, path, options, merging);
 }
 
 } // namespace IO

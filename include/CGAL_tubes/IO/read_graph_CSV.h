@@ -34,14 +34,15 @@ struct CSV_table
   std::vector<long> lines;
 };
 
-inline CSV_table read_csv_table(std::istream& in, const std::string& file)
+inline CSV_table read_csv_table(std::istream& in, const std::string& file, const Read_options& options)
 {
+  Input_limits limits(file, options);
   CSV_table t;
   std::string line;
   long line_number = 0;
   char sep = 0;
   std::vector<std::string_view> f;
-  while(next_line(in, line, line_number))
+  while(next_line(in, line, line_number, limits))
   {
     if(trim(line).empty()) continue;
     if(sep == 0)
@@ -384,8 +385,8 @@ Centerline_input<K> read_graph_CSV(std::istream& vertices, std::istream& edges, 
   Centerline_input<K> result;
   result.source = vertex_file;
   result.format = "csv";
-  const internal::CSV_table nt = internal::read_csv_table(vertices, vertex_file);
-  const internal::CSV_table et = internal::read_csv_table(edges, edge_file);
+  const internal::CSV_table nt = internal::read_csv_table(vertices, vertex_file, options);
+  const internal::CSV_table et = internal::read_csv_table(edges, edge_file, options);
   if(nt.rows.empty()) throw Read_error(vertex_file, 0, "no node row in the file");
   const internal::CSV_node_columns node_columns = internal::csv_node_columns(nt, vertex_file);
   const internal::CSV_edge_columns edge_columns = internal::csv_edge_columns(et, edge_file);

@@ -24,9 +24,10 @@ namespace IO {
 namespace internal {
 
 /// Next non-empty line of a Triangle/TetGen file, `#` comments removed; false at the end.
-inline bool next_tokens(std::istream& in, std::string& line, long& line_number, std::vector<std::string_view>& f)
+inline bool next_tokens(std::istream& in, std::string& line, long& line_number, std::vector<std::string_view>& f,
+                        Input_limits& limits)
 {
-  while(next_line(in, line, line_number))
+  while(next_line(in, line, line_number, limits))
   {
     std::string_view text(line);
     const std::size_t hash = text.find('#');
@@ -40,10 +41,13 @@ inline bool next_tokens(std::istream& in, std::string& line, long& line_number, 
 /// The token lines of one file of the pair, with the current line's number.
 struct Token_lines
 {
-  explicit Token_lines(std::istream& stream) : in(stream) {}
-  bool next() { return next_tokens(in, line, number, fields); }
+  Token_lines(std::istream& stream, const std::string& file, const Read_options& options)
+    : in(stream), limits(file, options)
+  {}
+  bool next() { return next_tokens(in, line, number, fields, limits); }
 
   std::istream& in;
+  Input_limits limits;
   std::string line;
   long number = 0;
   std::vector<std::string_view> fields;
@@ -211,7 +215,7 @@ Centerline_input<K> read_node_edge(std::istream& nodes, std::istream& edges, con
   Centerline_input<K> result;
   result.source = node_file;
   result.format = "node";
-  internal::Token_lines node_lines(nodes), edge_lines(edges);
+  internal::Token_lines node_lines(nodes, node_file, options), edge_lines(edges, edge_file, options);
   const internal::Node_table table = internal::read_nodes(node_lines, node_file, options, result.graph);
   const internal::Skipped_edges skipped = internal::read_edges(edge_lines, edge_file, node_file, table, result.graph);
   if(table.negative_radii > 0)

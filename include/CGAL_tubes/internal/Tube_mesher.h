@@ -19,6 +19,8 @@
 #include <CGAL_tubes/Tube_meshing_report.h>
 #include <CGAL_tubes/internal/Simplex_mesh_builder.h>
 #include <CGAL_tubes/internal/accuracy_distances.h>
+#include <CGAL_tubes/internal/cross_sections.h>
+#include <CGAL_tubes/internal/memory_usage.h>
 #include <CGAL_tubes/internal/output_triangulation.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/refine_simplex_mesh.h>
@@ -98,13 +100,16 @@ public:
     start_ = clock::now();
     describe_input();
     thin();
+    if(!within_output_limits(estimated_simplex_vertices(), "estimated before stage 1")) return finish();
     if(!build(mesh, face_labels)) return finish();
+    if(!within_output_limits(num_vertices(mesh), "after stage 1")) return discard(mesh, triangles);
     choose_output_triangulation(mesh);
     refine(mesh);
     auto t0 = clock::now();
     validate(mesh);
     triangulate(mesh, triangles, triangle_labels);
     report_.timings_ms["validation"] = elapsed_ms(t0);
+    if(!within_triangle_limit(num_faces(triangles))) return discard(mesh, triangles);
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
@@ -126,6 +131,63 @@ private:
     report_.links = input_.links.size();
     report_.samples = input_.number_of_samples();
     report_.cycle_rank = input_.cycle_rank();
+  }
+
+  // ---- output caps (Tube_meshing_parameters::max_simplex_vertices, max_triangles) -----------
+
+  /// Stage 1's vertex count before it runs: one ring per thinned sample, of the ring size of its
+  /// radius; a node's junction polyhedron about one ring per incident link (a cap: one).
+  std::size_t estimated_simplex_vertices() const
+  {
+    const Initial_mesh_parameters& p = parameters.initial_mesh;
+    double largest = 0;
+    for(const auto& n : thinned_.nodes) largest = std::max(largest, CGAL::to_double(n.sample.radius));
+    for(const auto& l : thinned_.links)
+      for(const auto& s : l.samples) largest = std::max(largest, CGAL::to_double(s.radius));
+    const double abs_tol = p.absolute_chord_tolerance >= 0 ? p.absolute_chord_tolerance
+                                                            : 0.5 * p.relative_chord_tolerance * largest;
+    auto ring = [&](const auto& s) {
+      return ring_size(CGAL::to_double(s.radius), p.relative_chord_tolerance, abs_tol, p.min_ring_size, p.max_ring_size);
+    };
+    std::size_t v = 0;
+    for(const auto& n : thinned_.nodes) v += ring(n.sample) * std::max<std::size_t>(1, n.links.size());
+    for(const auto& l : thinned_.links)
+      for(const auto& s : l.samples) v += ring(s);
+    return v;
+  }
+
+  /// Whether `vertices` simplex vertices (and the 2V - 4 triangles they triangulate into) are
+  /// within the caps; if not, the status says which cap, by how much, and when it was found.
+  bool within_output_limits(std::size_t vertices, const char* when)
+  {
+    const std::size_t cap = parameters.max_simplex_vertices;
+    if(cap > 0 && vertices > cap)
+    {
+      limit_exceeded(std::to_string(vertices) + " simplex vertices (" + when + ") exceed max_simplex_vertices = " +
+                     std::to_string(cap) + " (--max-simplex-vertices)");
+      return false;
+    }
+    return within_triangle_limit(vertices >= 2 ? 2 * vertices - 4 : 0, when);
+  }
+  bool within_triangle_limit(std::size_t triangles, const char* when = "in the output")
+  {
+    const std::size_t cap = parameters.max_triangles;
+    if(cap == 0 || triangles <= cap) return true;
+    limit_exceeded(std::to_string(triangles) + " triangles (" + when + ") exceed max_triangles = " +
+                   std::to_string(cap) + " (--max-triangles)");
+    return false;
+  }
+  void limit_exceeded(const std::string& what)
+  {
+    report_.status = Tube_meshing_status::OUTPUT_LIMIT_EXCEEDED;
+    report_.message = "output size limit: " + what + "; raise the limit or coarsen the resolution";
+  }
+  /// Ends a run whose output broke a cap: no partial mesh is handed back.
+  Tube_meshing_report discard(PolygonMesh& mesh, TriangleMesh& triangles)
+  {
+    remove_all_elements(mesh);
+    remove_all_elements(triangles);
+    return finish();
   }
 
   // ---- stage 0 (paper 3.1) ----------------------------------------------------------------
@@ -907,6 +969,7 @@ private:
   Tube_meshing_report finish()
   {
     report_.timings_ms["total"] = elapsed_ms(start_);
+    report_.memory = current_memory_usage();
     return report_;
   }
 

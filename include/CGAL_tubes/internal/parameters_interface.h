@@ -38,6 +38,9 @@ CGAL_TUBES_add_named_parameter(influence_factor_t, influence_factor, influence_f
 CGAL_TUBES_add_named_parameter(ring_tolerance_t, ring_tolerance, ring_tolerance)
 CGAL_TUBES_add_named_parameter(snap_to_creases_t, snap_to_creases, snap_to_creases)
 CGAL_TUBES_add_named_parameter(repair_rounds_t, repair_rounds, repair_rounds)
+// Output caps (Tube_meshing_parameters::max_simplex_vertices, max_triangles).
+CGAL_TUBES_add_named_parameter(max_simplex_vertices_t, max_simplex_vertices, max_simplex_vertices)
+CGAL_TUBES_add_named_parameter(max_triangles_t, max_triangles, max_triangles)
 
 // Stage 2 (paper 3.3).
 CGAL_TUBES_add_named_parameter(alpha_t, alpha, alpha)

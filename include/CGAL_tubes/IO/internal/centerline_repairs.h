@@ -9,6 +9,7 @@
 #include <CGAL_tubes/Centerline_graph.h>
 #include <CGAL_tubes/IO/Read_error.h>
 #include <CGAL_tubes/IO/Read_options.h>
+#include <CGAL_tubes/IO/internal/text_tokens.h>
 
 #include <CGAL/number_utils.h>
 
@@ -37,49 +38,49 @@ std::string sample_name(const Centerline_graph<K>& g, std::size_t v)
 
 /*!
   Replaces zero radii by `fraction` times the mean positive radius of the nearest samples
-  (breadth-first along the graph, the first ring that has any), falling back to the smallest
-  positive radius of the file, or 1 when no radius is positive at all.
+  (breadth-first along the graph through zero-radius samples, the first ring that has any),
+  falling back to the smallest positive radius of the file for a component without one. A file
+  with no positive radius at all is refused: it gives no tube size to infer one from.
+
+  One breadth-first search from all positive samples at once, each zero sample summing the
+  (sum, count) its neighbours of the previous ring carry: O(V + E), where one search per zero
+  sample took quadratic time on a long run of zeros (a broken file; 10^5 zeros: minutes).
 */
 template <typename K>
 void replace_zero_radii(Centerline_input<K>& in, double fraction)
 {
   auto& g = in.graph;
-  const std::size_t n = num_vertices(g);
+  const std::size_t n = num_vertices(g), unreached = std::numeric_limits<std::size_t>::max();
   double min_positive = std::numeric_limits<double>::infinity();
-  std::vector<std::size_t> zeros;
+  std::vector<std::size_t> zeros, level(n, unreached), ring;
+  std::vector<double> sum(n, 0), count(n, 0);
   for(std::size_t v = 0; v < n; ++v)
   {
     const double r = CGAL::to_double(g[v].radius);
-    if(r > 0) min_positive = std::min(min_positive, r);
+    if(r > 0) { min_positive = std::min(min_positive, r); level[v] = 0; sum[v] = r; count[v] = 1; ring.push_back(v); }
     else zeros.push_back(v);
   }
   if(zeros.empty()) return;
-  const double fallback = std::isfinite(min_positive) ? min_positive : 1.0;
-  std::vector<double> replacement(zeros.size(), fallback * fraction);
-  std::vector<std::size_t> seen(n, std::numeric_limits<std::size_t>::max());
-  for(std::size_t z = 0; z < zeros.size(); ++z)
+  if(!std::isfinite(min_positive))
+    throw Read_error(in.source, 0, "no sample has a positive radius (all " + std::to_string(n) +
+                                     " are zero): the file gives no tube size");
+  for(std::size_t d = 1; !ring.empty(); ++d)
   {
-    std::vector<std::size_t> ring{zeros[z]};
-    seen[zeros[z]] = z;
-    while(!ring.empty())
-    {
-      std::vector<std::size_t> next;
-      double sum = 0;
-      std::size_t count = 0;
-      for(std::size_t v : ring)
-        for(auto e : boost::make_iterator_range(out_edges(v, g)))
-        {
-          const std::size_t w = target(e, g);
-          if(seen[w] == z) continue;
-          seen[w] = z;
-          const double r = CGAL::to_double(g[w].radius);
-          if(r > 0) { sum += r; ++count; }
-          else next.push_back(w);
-        }
-      if(count > 0) { replacement[z] = fraction * sum / double(count); break; }
-      ring.swap(next);
-    }
+    std::vector<std::size_t> next;
+    for(std::size_t v : ring)
+      for(auto e : boost::make_iterator_range(out_edges(v, g)))
+      {
+        const std::size_t w = target(e, g);
+        if(level[w] < d) continue;  // a positive sample or an earlier ring
+        if(level[w] == unreached) { level[w] = d; next.push_back(w); }
+        sum[w] += sum[v];
+        count[w] += count[v];
+      }
+    ring.swap(next);
   }
+  std::vector<double> replacement(zeros.size(), min_positive * fraction);
+  for(std::size_t z = 0; z < zeros.size(); ++z)
+    if(count[zeros[z]] > 0) replacement[z] = fraction * sum[zeros[z]] / count[zeros[z]];
   for(std::size_t z = 0; z < zeros.size(); ++z) g[zeros[z]].radius = replacement[z];
   std::ostringstream os;
   os << zeros.size() << " sample" << (zeros.size() > 1 ? "s" : "") << " with a zero radius (first: "
@@ -148,6 +149,7 @@ template <typename K>
 void finish_centerline_input(Centerline_input<K>& in, const Read_options& options)
 {
   if(num_vertices(in.graph) == 0) throw Read_error(in.source, 0, "no centerline sample in the file");
+  if(num_vertices(in.graph) > options.max_samples) samples_over_limit(in.source, 0, options.max_samples);
   merge_coincident_samples(in, options.strict);
   replace_zero_radii(in, options.zero_radius_fraction);
 }

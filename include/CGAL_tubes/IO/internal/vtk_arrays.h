@@ -124,6 +124,15 @@ inline std::size_t select_radius_array(const std::vector<Vtk_array_info>& arrays
   return chosen;
 }
 
+/// A number for a message, as short as it reads back ("-1", not "-1.000000").
+inline std::string number_text(double v)
+{
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 /// Refuses non-finite coordinates.
 inline void check_points(const std::vector<std::array<double, 3>>& points, std::size_t first,
                          const std::string& file, const Vtk_location& where)
@@ -181,7 +190,7 @@ inline void split_cells(const std::vector<double>& connectivity, const std::vect
     {
       const double id = connectivity[k];
       if(!(id >= 0) || id >= double(number_of_points) || id != std::floor(id))
-        throw vtk_error(file, conn_where, "connectivity index " + std::to_string(id) + " (value " + std::to_string(k) +
+        throw vtk_error(file, conn_where, "connectivity index " + number_text(id) + " (value " + std::to_string(k) +
                                               ", cell " + std::to_string(c) + ") is out of range: " +
                                               std::to_string(number_of_points) + " points");
       cell.push_back(point_base + std::size_t(id));

@@ -72,6 +72,9 @@ public:
   {
     std::vector<double> out;
     out.reserve(std::min<std::size_t>(count, std::size_t(1) << 24));
+    if(legacy_type_size(type) == 0)
+      throw Read_error(file_, header_line, "unknown data type '" + printable(type) + "' in " + what +
+                                             " (float, double, int, ... as in the VTK file format)");
     if(binary)
     {
       const std::size_t size = legacy_type_size(type);
@@ -201,7 +204,7 @@ inline std::vector<std::vector<std::size_t>> read_legacy_list_cells(Legacy_vtk_c
     {
       const double id = v[at + 1 + i];
       if(!(id >= 0) || id >= double(np))
-        throw Read_error(file, head_line, "connectivity index " + std::to_string(id) + " (cell " + std::to_string(k) +
+        throw Read_error(file, head_line, "connectivity index " + number_text(id) + " (cell " + std::to_string(k) +
                                               ") is out of range: " + std::to_string(np) + " points");
       cell.push_back(std::size_t(id));
     }
@@ -435,9 +438,9 @@ private:
 };
 
 /// Reads the points, line cells and radius of a legacy .vtk file.
-inline Vtk_polylines read_vtk_legacy_polylines(const std::string& path, const Read_options& options)
+inline Vtk_polylines read_vtk_legacy_polylines(const std::string& text, const std::string& path,
+                                              const Read_options& options)
 {
-  const std::string text = read_file_bytes(path);
   return Legacy_vtk_reader(path, text).read(options);
 }
 

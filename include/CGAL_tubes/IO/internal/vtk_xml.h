@@ -18,6 +18,8 @@
 // Header words and values follow byte_order (LittleEndian or BigEndian).
 
 #include <CGAL_tubes/IO/Read_error.h>
+#include <CGAL_tubes/IO/Read_options.h>
+#include <CGAL_tubes/IO/internal/text_tokens.h>
 #include <CGAL_tubes/IO/internal/base64.h>
 #include <CGAL_tubes/IO/internal/vtk_arrays.h>
 
@@ -25,6 +27,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -38,12 +41,20 @@ namespace CGAL_tubes {
 namespace IO {
 namespace internal {
 
-/// Reads a whole file as bytes; refuses a missing file.
-inline std::string read_file_bytes(const std::string& path)
+/// Reads a whole stream as bytes, refused beyond `options.max_input_bytes` (no line cap: a
+/// base64 array or a binary block is one "line").
+inline std::string read_stream_bytes(std::istream& in, const std::string& file, const Read_options& options)
+{
+  Input_limits limits(file, options, false);
+  return read_all_bytes(in, limits);
+}
+
+/// Reads a whole file as bytes; refuses a missing file and one beyond `options.max_input_bytes`.
+inline std::string read_file_bytes(const std::string& path, const Read_options& options = {})
 {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw Read_error(path, 0, "cannot open the file");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return read_stream_bytes(in, path, options);
 }
 
 /// 1-based line of a byte offset.
@@ -95,10 +106,9 @@ inline std::string xml_path(const Vtk_xml_document& d, pugi::xml_node node)
 inline Vtk_location xml_location(const Vtk_xml_document& d, pugi::xml_node node) { return {xml_path(d, node), 0}; }
 
 /// Parses the file; refuses malformed XML with the line of the problem.
-inline void parse_vtk_xml(const std::string& path, Vtk_xml_document& d)
+inline void parse_vtk_xml(std::string bytes, const std::string& path, Vtk_xml_document& d)
 {
   d.file = path;
-  std::string bytes = read_file_bytes(path);
   // Cut out the appended block before parsing: raw bytes may contain '<', '&' or NUL.
   const std::size_t tag = bytes.find("<AppendedData");
   if(tag != std::string::npos)
@@ -189,6 +199,24 @@ inline std::vector<double> convert_values(const std::string& bytes, std::size_t 
   return out;
 }
 
+/// Refuses subnormal floats: no coordinate or radius is within 1e-308 of zero without being zero,
+/// but doubles or floats read in the wrong byte order mostly are.
+inline void refuse_subnormal(const std::vector<double>& values, const std::string& type, const Vtk_xml_document& d,
+                             const Vtk_location& where)
+{
+  if(type != "Float32" && type != "Float64") return;
+  for(std::size_t i = 0; i < values.size(); ++i)
+  {
+    const double v = values[i];
+    const bool tiny = type == "Float32" ? (v != 0 && std::abs(v) < double(std::numeric_limits<float>::min()))
+                                        : std::fpclassify(v) == FP_SUBNORMAL;
+    if(tiny)
+      throw vtk_error(d.file, where, "value " + std::to_string(i) + " is subnormal (" + number_text(v) +
+                                         "): the data is not in the byte_order the file declares (" +
+                                         (d.big_endian ? "BigEndian" : "LittleEndian") + ")");
+  }
+}
+
 /// The bytes of a binary or appended array at `offset` of `stream` (base64 characters or raw bytes).
 inline std::string vtk_binary_bytes(const Vtk_xml_document& d, const std::string& stream, std::size_t offset,
                                     bool base64, const Vtk_location& where)
@@ -250,6 +278,12 @@ inline std::string vtk_binary_bytes(const Vtk_xml_document& d, const std::string
     for(std::size_t b = 0; b < nblocks; ++b)
     {
       uLongf expected = uLongf(b + 1 == nblocks && last != 0 ? last : block);
+      // Deflate expands 1032:1 at most: a larger claim is a broken header (or a zip bomb), refused
+      // before its buffer is allocated.
+      if(expected > 1032 * sizes[b] + 1024)
+        throw vtk_error(d.file, where, "implausible compression header: block " + std::to_string(b) + " claims " +
+                                           std::to_string(expected) + " bytes from " + std::to_string(sizes[b]) +
+                                           " compressed (zlib expands 1032:1 at most)");
       std::string plain(expected, '\0');
       uLongf got = expected;
       const int rc = uncompress(reinterpret_cast<Bytef*>(&plain[0]), &got,
@@ -318,6 +352,7 @@ inline std::vector<double> read_data_array(const Vtk_xml_document& d, pugi::xml_
       throw vtk_error(d.file, where, "wrong number of values: " + std::to_string(bytes.size()) +
                                          " bytes is not a whole number of " + type + " values");
     values = convert_values(bytes, 0, bytes.size() / size, type, d.big_endian);
+    refuse_subnormal(values, type, d, where);
   }
   if(expected != std::size_t(-1) && values.size() != expected)
     throw vtk_error(d.file, where, "wrong number of values: " + std::to_string(values.size()) + " found, " +
@@ -337,8 +372,10 @@ inline std::size_t piece_count(const Vtk_xml_document& d, pugi::xml_node piece, 
 {
   const pugi::xml_attribute a = piece.attribute(attribute);
   if(!a) return 0;
-  const long long n = a.as_llong(-1);
-  if(n < 0) throw vtk_error(d.file, xml_location(d, piece), std::string("bad ") + attribute + " '" + a.value() + "'");
+  long long n = -1;
+  if(parse_integer(trim(a.value()), n) != Number_status::ok || n < 0)
+    throw vtk_error(d.file, xml_location(d, piece), std::string("bad ") + attribute + " '" + printable(a.value()) +
+                                                          "' (a whole number >= 0 expected)");
   return std::size_t(n);
 }
 
@@ -469,10 +506,11 @@ inline void read_piece_radii(const Vtk_xml_document& d, pugi::xml_node piece, st
   Reads the points, line cells and chosen radius array of a .vtp or .vtu file, every piece.
   `format` becomes "vtp" or "vtu" from the VTKFile type.
 */
-inline Vtk_polylines read_vtk_xml_polylines(const std::string& path, const Read_options& options, std::string& format)
+inline Vtk_polylines read_vtk_xml_polylines(std::string bytes, const std::string& path, const Read_options& options,
+                                           std::string& format)
 {
   Vtk_xml_document d;
-  parse_vtk_xml(path, d);
+  parse_vtk_xml(std::move(bytes), path, d);
   pugi::xml_node root = d.doc.child("VTKFile");
   const std::string type = root.attribute("type").as_string("");
   if(type != "PolyData" && type != "UnstructuredGrid")
