@@ -667,7 +667,15 @@ TEST_CASE("broken legacy VTK files", "[broken][vtk][legacy]")
     {"binary cut in the points", legacy_binary(true, 100), 5, {"POINTS needs 9 binary double values, the file ends before"}},
     {"binary little-endian (wrong byte order)", legacy_binary(false), -1, {}},
     {"binary junk", junk, 1, {"not a legacy VTK file"}},
+    {"binary cut in the radii", legacy_binary(true, legacy_binary(true).size() - 9), -1,
+     {"needs 3 binary double values, the file ends before"}},
+    {"a comma between numbers", legacy_head + "POINTS 3 double\n0,0,0 0 0 1 0 0 2\n", 6, {"bad number", "'0,0,0'"}},
+    {"no DATASET line", "# vtk DataFile Version 3.0\nc\nASCII\n", 0, {"no DATASET line"}},
   }, "b.vtk", "", legacy);
+  Read_options bytes;
+  bytes.max_input_bytes = 50;
+  run_cases({{"more bytes than max_input_bytes", legacy_ascii(), 0, {"larger than the limit of 50 bytes", "--max-input-bytes"}}},
+            "b.vtk", "", legacy, bytes);
 }
 
 // ================================================================================================
@@ -711,10 +719,15 @@ TEST_CASE("broken GXL files", "[broken][gxl]")
     {"two numbers in one float", gxl_file(gnode("a", "<float>1 2</float><float>0</float>")), -1, {"node 'a'", "'1 2'"}},
     {"all radii zero", gxl_file(two_nodes + gedge("from=\"a\" to=\"b\"", "0")), 0, {"no sample has a positive radius"}},
     {"no graph element", "<gxl></gxl>\n", 0, {"not a GXL file"}},
+    {"radius a word", gxl_file(two_nodes + gedge("from=\"a\" to=\"b\"", "wide")), -1, {"non-numeric radius 'wide'"}},
+    {"edge to an unknown node", gxl_file(two_nodes + gedge("from=\"a\" to=\"zz\"", "1")), -1, {"unknown node 'zz'"}},
   }, "b.gxl", "", gxl);
   Read_options cap;
   cap.max_samples = 1;
   run_cases({{"more samples than max_samples", good, 0, {"more than 1 samples", "--max-samples"}}}, "b.gxl", "", gxl, cap);
+  Read_options bytes;
+  bytes.max_input_bytes = 30;
+  run_cases({{"more bytes than max_input_bytes", good, 0, {"larger than the limit of 30 bytes"}}}, "b.gxl", "", gxl, bytes);
   check_endless("<gxl><graph id=\"", 'g', "b.gxl", 0, {"larger than the limit of 10000000 bytes"}, [](std::istream& in) {
     Read_options o;
     o.max_input_bytes = 10000000;
@@ -972,7 +985,8 @@ TEST_CASE("the command line's caps: input caps exit 2, output caps exit 3", "[br
   const std::string report = dir / "r.json";
   r = run_cli("mesh '" + swc_file + "' -o '" + out + "' --iterations 0 --no-accuracy --report '" + report + "'", dir);
   CHECK(r.code == 0);
-  const std::string json = test_utilities::read_file(report);
+  std::string json = test_utilities::read_file(report);
+  json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
   CHECK_THAT(json, Catch::Contains("\"memory\":{\"peak_resident_mb\":"));
   CHECK_THAT(json, Catch::Contains("\"current_resident_mb\":"));
 }

@@ -319,8 +319,10 @@ int mesh(const Arguments& a)
   const bool simplex_polygons = a.simplex_polygons;
   const bool polygons_invalid = simplex_polygons && report.output == "union";
   const bool write = (report.valid() && !polygons_invalid) || a.keep_invalid;
+  // Over an output cap there is no mesh at all, not even an invalid one to keep.
+  const bool over_limit = report.status == CGAL_tubes::Tube_meshing_status::OUTPUT_LIMIT_EXCEEDED;
   const auto w0 = clock::now();
-  if(write && report.initial_mesh.ok())
+  if(write && !over_limit && report.initial_mesh.ok())
   {
     // The triangles are what validation checked; the polygons are only as good as the
     // triangulation a reader chooses for them (non-planar hexagons), hence opt-in.
@@ -336,6 +338,7 @@ int mesh(const Arguments& a)
   }
   report.timings_ms["write"] = ms(w0);
   report.timings_ms["total"] = ms(start);
+  report.memory = CGAL_tubes::internal::current_memory_usage();  // with the writing
   if(!a.report.empty())
   {
     std::ostringstream os;
@@ -347,7 +350,7 @@ int mesh(const Arguments& a)
     std::ostream& out = report.valid() && !polygons_invalid ? std::cout : std::cerr;
     out << a.input << ": " << report.trees << " tree" << (report.trees > 1 ? "s" : "") << ", " << report.links
         << " branches, " << report.samples << " samples (" << report.thinning.samples_after << " after thinning)\n";
-    if(report.initial_mesh.ok())
+    if(report.initial_mesh.ok() && !over_limit)
     {
       out << "simplex mesh: " << report.vertices << " vertices, " << report.edges << " edges, " << report.faces
           << " faces; triangulation: " << report.triangles << " triangles\n";
@@ -384,11 +387,11 @@ int mesh(const Arguments& a)
       if(report.has_accuracy) out << report.accuracy.summary();
     }
     out << to_string(report.status) << ": " << report.message << "\n";
-    if(write && report.initial_mesh.ok())
+    if(write && !over_limit && report.initial_mesh.ok())
       out << "wrote " << a.output << " (" << (a.simplex_polygons ? num_faces(simplex) : num_faces(triangles))
           << (a.simplex_polygons ? " simplex polygons" : " triangles")
           << (report.valid() && !polygons_invalid ? "" : "; INVALID, kept by --keep-invalid") << ")\n";
-    else if(!report.initial_mesh.ok())
+    else if(!report.initial_mesh.ok() || over_limit)
       out << "nothing written (no mesh was built)\n";
     else if(polygons_invalid)
       out << "nothing written: the input's tubes overlap, its valid mesh is their union, a triangle mesh;"

@@ -45,6 +45,8 @@ inline Memory_usage current_memory_usage()
       m.current_resident_mb = double(resident) * double(sysconf(_SC_PAGESIZE)) / 1e6;
     std::fclose(f);
   }
+  // ru_maxrss is sampled by the kernel; the peak is at least what is resident now.
+  if(m.current_resident_mb > m.peak_resident_mb) m.peak_resident_mb = m.current_resident_mb;
 #endif
   return m;
 }
