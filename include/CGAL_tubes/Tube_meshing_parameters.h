@@ -79,10 +79,11 @@ struct Tube_meshing_parameters
   std::size_t accuracy_samples = 20000;  ///< per direction
   unsigned random_seed = 0;              ///< of the accuracy's surface samples
   /*!
-    Output caps (0: none). Stage 1 does not start when its estimate (one ring per thinned sample,
-    the ring size of its radius, junctions counted once per incident link) exceeds
-    `max_simplex_vertices`, or twice that (a simplex mesh of V vertices triangulates into 2V - 4
-    triangles) exceeds `max_triangles`; the real counts are checked again after stage 1 and after
+    Output caps (0: none). Stage 1 does not start when its estimate exceeds `max_simplex_vertices`,
+    or twice that (a simplex mesh of V vertices triangulates into 2V - 4 triangles) exceeds
+    `max_triangles`. The estimate is from below (2m simplex vertices per ring of m, one ring per
+    thinned sample, a junction one per incident link; the real count is 1 to 2.5 times it): a cap
+    it exceeds is exceeded for sure. The real counts are checked again after stage 1 and after
     the triangulation. A breach ends with `Tube_meshing_status::OUTPUT_LIMIT_EXCEEDED` and empty
     meshes. 5 million simplex vertices (~10 million triangles, a few GB with the validation) is
     far above every public data set meshed so far.

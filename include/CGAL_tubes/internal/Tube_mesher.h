@@ -135,8 +135,14 @@ private:
 
   // ---- output caps (Tube_meshing_parameters::max_simplex_vertices, max_triangles) -----------
 
-  /// Stage 1's vertex count before it runs: one ring per thinned sample, of the ring size of its
-  /// radius; a node's junction polyhedron about one ring per incident link (a cap: one).
+  /*
+    Stage 1's vertex count before it runs, from below: a ring of m vertices between two
+    cross-sections gives 2m simplex vertices (the simplex mesh is the dual of the rings'
+    triangles), one ring per thinned sample and per midpoint stage 1 adds, a junction one ring per
+    incident link, a cap one. Stage 1 places more rings than samples on long links, so the real
+    count is 1 to 2.5 times this (DS1-like trees, the shared neurons): a cap this exceeds is
+    exceeded for sure, and the real count is checked after stage 1.
+  */
   std::size_t estimated_simplex_vertices() const
   {
     const Initial_mesh_parameters& p = parameters.initial_mesh;
@@ -152,8 +158,13 @@ private:
     std::size_t v = 0;
     for(const auto& n : thinned_.nodes) v += ring(n.sample) * std::max<std::size_t>(1, n.links.size());
     for(const auto& l : thinned_.links)
+    {
       for(const auto& s : l.samples) v += ring(s);
-    return v;
+      const bool midpoint = l.samples.empty() && thinned_.nodes[l.source].links.size() > 1 &&
+                            thinned_.nodes[l.target].links.size() > 1;  // add_midpoint_samples()
+      if(midpoint) v += ring(thinned_.nodes[l.source].sample);
+    }
+    return 2 * v;
   }
 
   /// Whether `vertices` simplex vertices (and the 2V - 4 triangles they triangulate into) are
