@@ -149,7 +149,7 @@ inline void h5_check_section(const H5_morphology& m, std::size_t i, const std::s
                        "section " + std::to_string(j) + " starts at point " + std::to_string(first) + ", outside the " +
                          std::to_string(m.point_rows) + " points (0 to " + std::to_string((long long)m.point_rows - 1) + ")");
   }
-  if(i + 1 < m.sections && end <= row[0])
+  if(i + 1 < m.sections && end < row[0])  // equal: section i is empty, said below
     throw Read_error(path, "/structure row " + std::to_string(i + 1),
                      "section " + std::to_string(i + 1) + " starts at point " + std::to_string(end) + ", not after section " +
                        std::to_string(i) + "'s first point " + std::to_string(row[0]) + " (sections are stored in point order)");
