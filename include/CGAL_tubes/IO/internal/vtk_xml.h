@@ -199,22 +199,28 @@ inline std::vector<double> convert_values(const std::string& bytes, std::size_t 
   return out;
 }
 
-/// Refuses subnormal floats: no coordinate or radius is within 1e-308 of zero without being zero,
-/// but doubles or floats read in the wrong byte order mostly are.
+/// Refuses an array whose non-zero values are mostly subnormal: no coordinate or radius is within
+/// 1e-308 (float: 1e-38) of zero without being zero, but doubles or floats read in the wrong byte
+/// order mostly are. A few (rounding noise near zero) are accepted.
 inline void refuse_subnormal(const std::vector<double>& values, const std::string& type, const Vtk_xml_document& d,
                              const Vtk_location& where)
 {
   if(type != "Float32" && type != "Float64") return;
+  std::size_t nonzero = 0, tiny = 0, first = 0;
   for(std::size_t i = 0; i < values.size(); ++i)
   {
     const double v = values[i];
-    const bool tiny = type == "Float32" ? (v != 0 && std::abs(v) < double(std::numeric_limits<float>::min()))
-                                        : std::fpclassify(v) == FP_SUBNORMAL;
-    if(tiny)
-      throw vtk_error(d.file, where, "value " + std::to_string(i) + " is subnormal (" + number_text(v) +
-                                         "): the data is not in the byte_order the file declares (" +
-                                         (d.big_endian ? "BigEndian" : "LittleEndian") + ")");
+    if(v == 0) continue;
+    ++nonzero;
+    const bool sub = type == "Float32" ? std::abs(v) < double(std::numeric_limits<float>::min())
+                                       : std::fpclassify(v) == FP_SUBNORMAL;
+    if(sub && tiny++ == 0) first = i;
   }
+  if(2 * tiny > nonzero)
+    throw vtk_error(d.file, where, std::to_string(tiny) + " of the " + std::to_string(nonzero) +
+                                       " non-zero values are subnormal (the first: value " + std::to_string(first) + ", " +
+                                       number_text(values[first]) + "): the data is not in the byte_order the file declares (" +
+                                       (d.big_endian ? "BigEndian" : "LittleEndian") + ")");
 }
 
 /// The bytes of a binary or appended array at `offset` of `stream` (base64 characters or raw bytes).
