@@ -9,6 +9,16 @@ endif()
 # -O2 rather than -O3: CGAL templates compile markedly faster and run about as fast.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target of this build (doc/robustness.md);
+# -O1 keeps the instrumented CGAL units' compile time and run time moderate.
+option(CGAL_TUBES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CGAL_TUBES_SANITIZE)
+  add_compile_options(-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets for the readers and the pipeline (clang only, test/fuzz/; doc/robustness.md).
+option(CGAL_TUBES_FUZZ "Build the libFuzzer targets under test/fuzz (needs clang)" OFF)
+
 set(CGAL_tubes_top_level OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(CGAL_tubes_top_level ON)
@@ -83,6 +93,9 @@ endif()
 if(CGAL_TUBES_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(CGAL_TUBES_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 if(CGAL_TUBES_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)

@@ -3,6 +3,12 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # The public data set lives beside the repository (never copied into it); tests skip when absent.
+# Random trees per property family (8 families): 700 in the normal build (5 600 trees).
+if(CGAL_TUBES_SANITIZE)
+  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 40 CACHE STRING "Random trees per property family")
+else()
+  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 700 CACHE STRING "Random trees per property family")
+endif()
 set(CGAL_TUBES_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared test data")
 
 # One Catch2 main compiled once; each module's tests are one translation unit, because CGAL
@@ -30,6 +36,15 @@ foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_thinning t
   endif()
 endforeach()
 
+# The robustness cases (corpus replay, property tests) alone, for the sanitizer build, which builds
+# and runs only this (.ci/run). Not part of `all`: the normal build runs the same cases in
+# test_pipeline, without the cost of another CGAL translation unit.
+add_executable(test_robustness EXCLUDE_FROM_ALL test_robustness.cpp)
+target_link_libraries(test_robustness PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
+target_compile_options(test_robustness PRIVATE ${CGAL_TUBES_WARNINGS})
+target_compile_definitions(test_robustness PRIVATE CGAL_TUBES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
+
 # find_package(CGAL_tubes) from a fresh install prefix, in a consumer project of its own.
 add_test(NAME install_and_consume
   COMMAND ${CMAKE_COMMAND}
@@ -41,6 +56,10 @@ add_test(NAME install_and_consume
 if(TARGET test_pipeline AND TARGET example_minimal_tube_mesh)
   target_compile_definitions(test_pipeline PRIVATE CGAL_TUBES_MINIMAL_EXAMPLE="$<TARGET_FILE:example_minimal_tube_mesh>")
   add_dependencies(test_pipeline example_minimal_tube_mesh)
+endif()
+
+if(TARGET test_pipeline)
+  target_compile_definitions(test_pipeline PRIVATE CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 endif()
 
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)

@@ -321,3 +321,7 @@ TEST_CASE("the README's minimal example prints the figures of cgal_tubes mesh", 
   CHECK(cli.find(example) != std::string::npos);
 }
 #endif // CGAL_TUBES_MINIMAL_EXAMPLE
+
+// The corpus replay of the fuzzers and the property tests (doc/robustness.md), here rather than in
+// a translation unit of their own: they instantiate the same pipeline.
+#include "robustness_cases.h"
