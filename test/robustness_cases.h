@@ -214,7 +214,7 @@ TEST_CASE("property: random trees mesh validly or are refused with a message", "
   WARN(fam.name << ": " << robustness::describe(t));
   CHECK(t.trees == CGAL_TUBES_PROPERTY_TREES_PER_FAMILY);
   // Not all refused: a family whose every tree were refused would test the refusals only.
-  CHECK(t.by_status["success"] > 0);
+  CHECK(t.by_status.count("success") == 1);
 }
 
 // Hidden (run by hand in the sanitizer build, where LeakSanitizer reports any leak at exit):

@@ -27,6 +27,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#ifdef CGAL_TUBES_HAS_HDF5
+#include <hdf5.h>
+#endif
 #include <stdlib.h> // mkdtemp (POSIX)
 
 #include <cmath>
@@ -182,10 +185,75 @@ inline int node_edge(const std::uint8_t* d, std::size_t n)
 }
 
 #ifdef CGAL_TUBES_HAS_HDF5
-/// HDF5 morphologies go through a file: the reader opens a path (H5Fopen).
+/// Writes a 2-D dataset `name` of `rows` x `columns` values (converted to `file_type`).
+inline void h5_write_table(hid_t f, const char* name, hid_t file_type, hid_t memory_type, hsize_t rows,
+                           hsize_t columns, const void* values)
+{
+  const hsize_t dims[2] = {rows, columns};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t d = H5Dcreate2(f, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if(rows > 0) H5Dwrite(d, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+/// Writes the metadata group: a `version` attribute (major, minor) and a `cell_family`.
+inline void h5_write_metadata(hid_t f, unsigned major, unsigned minor, int family)
+{
+  const hid_t g = H5Gcreate2(f, "metadata", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t two = 2;
+  const unsigned version[2] = {major, minor};
+  hid_t space = H5Screate_simple(1, &two, nullptr);
+  hid_t a = H5Acreate2(g, "version", H5T_STD_U32LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_UINT, version);
+  H5Aclose(a);
+  H5Sclose(space);
+  space = H5Screate(H5S_SCALAR);
+  a = H5Acreate2(g, "cell_family", H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT, &family);
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Gclose(g);
+}
+
+/*
+  HDF5 morphologies, structure-aware: raw bytes would mostly exercise libhdf5's own parser, so the
+  fuzz bytes choose the content of a well-formed file that our reader interprets: byte 0 flags
+  (bit 0 float32 points, bit 1 a /metadata group, bit 2 no /points, bit 3 a v2 /neuron1 group,
+  bits 4-5 the point columns 3, 4 or 5), byte 1 the version (major 1 + bit 7, minor low bits),
+  byte 2 the cell family, bytes 3 and 4 the point and structure row counts (below 64 and 32); then
+  the points (16-bit integers over 16) and the structure rows (start: 8 bits unsigned; type,
+  parent: 8 bits signed). Missing bytes read as zero.
+*/
 inline int hdf5(const std::uint8_t* d, std::size_t n)
 {
-  const std::string path = scratch_file("fuzz.h5", bytes(d, n));
+  std::size_t at = 0;
+  auto next = [&]() -> std::uint8_t { return at < n ? d[at++] : std::uint8_t(0); };
+  const std::uint8_t flags = next(), version = next(), family = next();
+  const hsize_t point_rows = next() % 64, structure_rows = next() % 32, columns = 3 + (flags >> 4) % 3;
+  std::vector<double> points;
+  for(hsize_t i = 0; i < point_rows * columns; ++i)
+  {
+    const int hi = next(), lo = next();
+    points.push_back(double(std::int16_t(std::uint16_t(hi << 8 | lo))) / 16.0);
+  }
+  std::vector<int> structure;
+  for(hsize_t i = 0; i < structure_rows; ++i)
+  {
+    structure.push_back(next());
+    structure.push_back(std::int8_t(next()));
+    structure.push_back(std::int8_t(next()));
+  }
+  const std::string path = (scratch_folder() / "fuzz.h5").string();
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if(f < 0) fuzz_failure("cannot create " + path);
+  if(!(flags & 4))
+    h5_write_table(f, "points", (flags & 1) ? H5T_IEEE_F32LE : H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, point_rows, columns,
+                   points.data());
+  h5_write_table(f, "structure", H5T_STD_I32LE, H5T_NATIVE_INT, structure_rows, 3, structure.data());
+  if(flags & 2) h5_write_metadata(f, 1u + (version >> 7), version & 7u, int(std::int8_t(family)) % 4);
+  if(flags & 8) H5Gclose(H5Gcreate2(f, "neuron1", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Fclose(f);
   return run_reader(path, [&] { return CGAL_tubes::IO::read_HDF5_morphology<Epick>(path); });
 }
 #endif
