@@ -10,10 +10,10 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target of this build (doc/robustness.md);
-# -O1 keeps the instrumented CGAL units' compile time and run time moderate.
+# -O1 and line tables only (-g1) keep the instrumented CGAL units' compile time and run time moderate.
 option(CGAL_TUBES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(CGAL_TUBES_SANITIZE)
-  add_compile_options(-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # libFuzzer targets for the readers and the pipeline (clang only, test/fuzz/; doc/robustness.md).

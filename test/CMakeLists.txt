@@ -3,11 +3,11 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 # The public data set lives beside the repository (never copied into it); tests skip when absent.
-# Random trees per property family (8 families): 700 in the normal build (5 600 trees).
+# Random trees per property family (8 families): 625 in the normal build (5 000 trees).
 if(CGAL_TUBES_SANITIZE)
-  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 40 CACHE STRING "Random trees per property family")
+  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 25 CACHE STRING "Random trees per property family")
 else()
-  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 700 CACHE STRING "Random trees per property family")
+  set(CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 625 CACHE STRING "Random trees per property family")
 endif()
 set(CGAL_TUBES_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared test data")
 

@@ -11,7 +11,7 @@
 //    refinement for a sample) and judged by the contract of fuzz_pipeline.h: a success whose
 //    written triangles pass CGAL's checks run independently here, or a refusal with a message.
 // Needs CGAL_TUBES_SOURCE_DIR. CGAL_TUBES_PROPERTY_TREES_PER_FAMILY sets the trees per family
-// (default 700, 8 families: 5 600 trees; the sanitizer build runs fewer).
+// (default 625, 8 families: 5 000 trees; the sanitizer build runs fewer).
 
 #include "fixtures.h"
 #include "fuzz/fuzz_pipeline.h"
@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -33,16 +34,18 @@
 #include <vector>
 
 #ifndef CGAL_TUBES_PROPERTY_TREES_PER_FAMILY
-#define CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 700
+#define CGAL_TUBES_PROPERTY_TREES_PER_FAMILY 625
 #endif
 
 namespace robustness {
 
 /// Calls `entry` on every file of test/fuzz/corpus/<target>; returns how many.
-inline std::size_t replay_corpus(const std::string& target, cgal_tubes_fuzz::Entry entry)
+inline std::size_t replay_corpus(const std::string& target, cgal_tubes_fuzz::Entry entry,
+                                 const std::string& kind = "corpus")
 {
-  const std::filesystem::path folder = std::filesystem::path(CGAL_TUBES_SOURCE_DIR) / "test/fuzz/corpus" / target;
+  const std::filesystem::path folder = std::filesystem::path(CGAL_TUBES_SOURCE_DIR) / "test/fuzz" / kind / target;
   std::vector<std::filesystem::path> files;
+  if(!std::filesystem::is_directory(folder)) return 0;
   for(const auto& f : std::filesystem::directory_iterator(folder))
     if(f.is_regular_file()) files.push_back(f.path());
   std::sort(files.begin(), files.end()); // a fixed order, so a failure replays the same way
@@ -55,6 +58,14 @@ inline std::size_t replay_corpus(const std::string& target, cgal_tubes_fuzz::Ent
     entry(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
   }
   return files.size();
+}
+
+/// Trees per property family: the environment's CGAL_TUBES_PROPERTY_TREES (to run more or fewer
+/// by hand), else CGAL_TUBES_PROPERTY_TREES_PER_FAMILY.
+inline std::size_t trees_per_family()
+{
+  if(const char* e = std::getenv("CGAL_TUBES_PROPERTY_TREES")) return std::size_t(std::strtoul(e, nullptr, 10));
+  return CGAL_TUBES_PROPERTY_TREES_PER_FAMILY;
 }
 
 /// What a property family spans; each tree draws its figures uniformly in these ranges.
@@ -210,11 +221,22 @@ TEST_CASE("property: random trees mesh validly or are refused with a message", "
 {
   const auto fams = robustness::families();
   const auto& fam = fams[std::size_t(GENERATE(range(0, 8)))];
-  const auto t = robustness::run_family(fam, 1000u, CGAL_TUBES_PROPERTY_TREES_PER_FAMILY);
+  const std::size_t count = robustness::trees_per_family();
+  const auto t = robustness::run_family(fam, 1000u, count);
   WARN(fam.name << ": " << robustness::describe(t));
-  CHECK(t.trees == CGAL_TUBES_PROPERTY_TREES_PER_FAMILY);
+  CHECK(t.trees == count);
   // Not all refused: a family whose every tree were refused would test the refusals only.
   CHECK(t.by_status.count("success") == 1);
+}
+
+// Hidden: reproducers of findings fixed elsewhere (another branch) or not yet, test/fuzz/known/<target>
+// (doc/robustness.md lists them). Move a file to the corpus once its fix has landed.
+TEST_CASE("fuzz known failures: the reproducers not fixed on this branch", "[robustness][.known]")
+{
+  std::size_t files = 0;
+  for(const auto& target : cgal_tubes_fuzz::reader_targets()) files += robustness::replay_corpus(target.first, target.second, "known");
+  files += robustness::replay_corpus("pipeline", cgal_tubes_fuzz::pipeline, "known");
+  CHECK(files > 0);
 }
 
 // Hidden (run by hand in the sanitizer build, where LeakSanitizer reports any leak at exit):

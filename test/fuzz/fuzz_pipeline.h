@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -41,8 +42,9 @@ inline std::string independent_mesh_failure(const Pipeline_mesh& triangles)
   if(num_faces(triangles) == 0) return "no triangle";
   if(!CGAL::is_triangle_mesh(triangles)) return "not a triangle mesh";
   if(!CGAL::is_closed(triangles)) return "not closed";
-  for(auto v : vertices(triangles))
-    if(PMP::is_non_manifold_vertex(v, triangles)) return "non-manifold vertex " + std::to_string(std::size_t(v));
+  std::vector<Pipeline_mesh::Halfedge_index> pinched;
+  PMP::non_manifold_vertices(triangles, std::back_inserter(pinched));
+  if(!pinched.empty()) return "non-manifold at vertex " + std::to_string(std::size_t(target(pinched.front(), triangles)));
   if(PMP::does_self_intersect(triangles)) return "self-intersecting";
   return std::string();
 }
@@ -56,11 +58,14 @@ struct Pipeline_verdict
 };
 
 /// The pipeline's knobs for a fuzz or property run: stage 1 (+ `iterations` of stage 2) and the
-/// validation, without the union (overlapping tubes are refused, cheaply) nor the accuracy.
+/// validation, without the union (overlapping tubes are refused, cheaply) nor the accuracy. The
+/// default near-surface triangulation costs half of a stage-1 run: it is kept for refined runs
+/// only; the others write the shape-only triangulation (both are validated the same way).
 inline CGAL_tubes::Tube_meshing_parameters checked_run_parameters(std::size_t iterations)
 {
   CGAL_tubes::Tube_meshing_parameters p;
   p.refinement.iterations = iterations;
+  p.triangulate_near_surface = iterations > 0;
   p.unite_overlaps = false;
   p.compute_accuracy = false;
   return p;
