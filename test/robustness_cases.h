@@ -217,17 +217,28 @@ TEST_CASE("fuzz corpus: the pipeline corpus replays without a broken contract", 
   CHECK(robustness::replay_corpus("pipeline", cgal_tubes_fuzz::pipeline) > 0);
 }
 
-TEST_CASE("property: random trees mesh validly or are refused with a message", "[robustness][property]")
+namespace robustness {
+/// One family's property test (a test case each, so that ctest -j runs the families side by side).
+inline void check_family(std::size_t index)
 {
-  const auto fams = robustness::families();
-  const auto& fam = fams[std::size_t(GENERATE(range(0, 8)))];
-  const std::size_t count = robustness::trees_per_family();
-  const auto t = robustness::run_family(fam, 1000u, count);
-  WARN(fam.name << ": " << robustness::describe(t));
+  const auto fam = families().at(index);
+  const std::size_t count = trees_per_family();
+  const auto t = run_family(fam, 1000u, count);
+  WARN(fam.name << ": " << describe(t));
   CHECK(t.trees == count);
   // Not all refused: a family whose every tree were refused would test the refusals only.
   CHECK(t.by_status.count("success") == 1);
 }
+} // namespace robustness
+
+TEST_CASE("property 1: angles 1 to 179 degrees mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(0); }
+TEST_CASE("property 2: radius ratios down to 0.01 mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(1); }
+TEST_CASE("property 3: very short links mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(2); }
+TEST_CASE("property 4: very long links mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(3); }
+TEST_CASE("property 5: dense sampling meshes validly or is refused with a message", "[robustness][property]") { robustness::check_family(4); }
+TEST_CASE("property 6: furcations of order up to 16 mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(5); }
+TEST_CASE("property 7: U-turns mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(6); }
+TEST_CASE("property 8: all extremes at once mesh validly or are refused with a message", "[robustness][property]") { robustness::check_family(7); }
 
 // Hidden: reproducers of findings fixed elsewhere (another branch) or not yet, test/fuzz/known/<target>
 // (doc/robustness.md lists them). Move a file to the corpus once its fix has landed.
