@@ -176,6 +176,20 @@ Graph theta()
   return c.g;
 }
 
+/// microvesselchaste_tapmeier_network's defect, reduced: three vessels between two nodes whose
+/// balls overlap, a tail at each node (cycle rank 2).
+Graph parallel_vessels()
+{
+  Cyclic_graph c;
+  const std::size_t a = c.node({0, 0, 0}, 3.2), b = c.node({5.8, 0, 0}, 2.7);
+  c.edge(a, b);
+  c.curve(a, b, [](double t) { return P3{5.8 * t, 0.5 * std::sin(pi * t), 0}; });
+  c.curve(a, b, [](double t) { return P3{5.8 * t, -0.4 * std::sin(pi * t), 0.3 * std::sin(pi * t)}; });
+  c.edge(c.node({-12, 0, 0}, 1.5), a);
+  c.edge(b, c.node({16, 0, 0}, 1.2));
+  return c.g;
+}
+
 /// The n x n x n grid graph, spacing 6 radii, with jittered nodes and radii when `seed` > 0;
 /// `keep` (if given) chooses the edges beyond a spanning tree, which is always kept so that the
 /// graph stays connected.
@@ -294,6 +308,25 @@ TEST_CASE("a theta graph with tails has genus 2, refined within the compact targ
   CHECK(a.mean_rel() <= 0.03);
   CHECK(a.mesh_to_ideal_rel.p95 <= 0.10);
   CHECK(a.ideal_to_mesh_rel.p95 <= 0.10);
+}
+
+TEST_CASE("vessels between two overlapping node balls: the duplicate links are dropped, one tube of genus 0",
+          "[cycles][thinning]")
+{
+  // Thinning removes every sample of the three vessels (their disks meet the node balls): three
+  // links without samples between the same nodes, one round cone, which stage 1 could only refuse
+  // as links leaving in the same direction. Two are dropped; the shape has no hole.
+  Outcome o = mesh_of(parallel_vessels());
+  INFO(o.report.message);
+  CHECK(o.report.cycle_rank == 2);
+  CHECK(o.report.thinning.removed_duplicate_links == 2);
+  REQUIRE(o.report.valid());
+  CHECK(o.report.validation.euler.expected_genus == 0);
+  CHECK(o.report.validation.euler.genus == 0);
+  const Mesh& t = o.triangles;
+  CHECK(CGAL::is_closed(t));
+  CHECK((long long)num_vertices(t) - (long long)num_edges(t) + (long long)num_faces(t) == 2);
+  CHECK_FALSE(CGAL::Polygon_mesh_processing::does_self_intersect(t));
 }
 
 TEST_CASE("the 3x3x3 grid graph has genus E - V + 1 = 28", "[cycles]")

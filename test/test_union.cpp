@@ -7,12 +7,14 @@
 #include "fixtures.h"
 
 #include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -20,6 +22,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -166,6 +169,50 @@ std::set<int> labelled_links(const Result& r)
   return links;
 }
 
+/// An axis-aligned box [lo, hi] as 12 outward triangles labelled `link`, appended to `soup`.
+void add_box(CGAL_tubes::internal::Labelled_triangles& soup, std::array<double, 3> lo, std::array<double, 3> hi, int link)
+{
+  const std::size_t base = soup.points.size();
+  for(int i = 0; i < 8; ++i) soup.points.push_back({i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  const std::size_t faces[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  for(const auto& f : faces)
+  {
+    soup.triangles.push_back({base + f[0], base + f[1], base + f[2]});
+    CGAL_tubes::Tube_face_label label;
+    label.link = link;
+    soup.labels.push_back(label);
+  }
+}
+
+/// The soup as a Surface_mesh (its vertices as they are).
+Mesh mesh_of(const CGAL_tubes::internal::Labelled_triangles& soup)
+{
+  Mesh m;
+  for(const auto& p : soup.points) m.add_vertex(Epick::Point_3(p[0], p[1], p[2]));
+  for(const auto& t : soup.triangles)
+    m.add_face(Mesh::Vertex_index(Mesh::size_type(t[0])), Mesh::Vertex_index(Mesh::size_type(t[1])),
+               Mesh::Vertex_index(Mesh::size_type(t[2])));
+  return m;
+}
+
+using Box = std::array<std::array<double, 3>, 2>;
+double overlap_volume(const std::vector<Box>& boxes)
+{
+  double v = 1;
+  for(int k = 0; k < 3; ++k)
+  {
+    double lo = -1e300, hi = 1e300;
+    for(const Box& b : boxes)
+    {
+      lo = std::max(lo, b[0][std::size_t(k)]);
+      hi = std::min(hi, b[1][std::size_t(k)]);
+    }
+    v *= std::max(0., hi - lo);
+  }
+  return v;
+}
+
 /// Two straight tubes crossing at the origin, as two trees.
 Graph crossing_x()
 {
@@ -307,4 +354,60 @@ TEST_CASE("the simplex-only form refuses overlapping inputs: a success always me
   CHECK(report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
   CHECK(report.output == "simplex");
   CHECK_FALSE(report.overlap_union.attempted);
+}
+
+TEST_CASE("the union checks CGAL's classification by winding number: three boxes overlapping at once, one nested",
+          "[union][winding]")
+{
+  // Reduced form of what CGAL 5.5's autorefine_and_remove_self_intersections gets wrong on
+  // navis_722817260 / navis_1734350788 / snt_AA0002 (the union keeps pieces inside the others):
+  // pieces overlapping three at a time, and one wholly inside another, which no intersection
+  // curve touches. Coordinates are generic: no two faces coplanar.
+  const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{1.1, 0.5, 0.3}, {3.2, 1.5, 1.7}}}, c{{{0.4, 1.2, -0.5}, {1.6, 2.9, 1.1}}},
+            d{{{0.2, 0.25, 1.2}, {0.5, 0.55, 1.5}}};
+  CGAL_tubes::internal::Labelled_triangles soup, out;
+  add_box(soup, a[0], a[1], 0);
+  add_box(soup, b[0], b[1], 1);
+  add_box(soup, c[0], c[1], 2);
+  add_box(soup, d[0], d[1], 3);
+  const auto o = CGAL_tubes::internal::unite_triangles(soup, out, [](const std::array<double, 3>&) { return 1.; }, 1);
+  INFO(o.failure);
+  REQUIRE(o.united);
+  const Mesh m = mesh_of(out);
+  const Cgal_verdict v = cgal_verdict(m);
+  CHECK(v.closed);
+  CHECK(v.manifold);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.outward);
+  CHECK(v.components == 1);
+  CHECK(v.euler == 2);
+  const double expected = overlap_volume({a}) + overlap_volume({b}) + overlap_volume({c}) - overlap_volume({a, b}) -
+                          overlap_volume({a, c}) - overlap_volume({b, c}) + overlap_volume({a, b, c});
+  CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - expected) < 1e-9);
+  std::set<int> links;
+  for(const auto& l : out.labels) links.insert(l.link);
+  CHECK(links == std::set<int>{0, 1, 2}); // the nested box has no face on the boundary
+}
+
+TEST_CASE("the winding-number union alone: patches between intersection curves kept or dropped", "[union][winding]")
+{
+  // A bar through a box: the two intersection loops cut the box into its two windows and the
+  // rest, the bar into its middle (inside the box) and two ends; the rest and the ends are kept.
+  const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{-1, 0.5, 0.3}, {3.2, 1.5, 1.7}}};
+  CGAL_tubes::internal::Labelled_triangles soup, out;
+  add_box(soup, a[0], a[1], 0);
+  add_box(soup, b[0], b[1], 1);
+  const CGAL_tubes::internal::Winding_number winding(soup);
+  CGAL_tubes::internal::Tube_union_outcome o;
+  REQUIRE(CGAL_tubes::internal::unite_by_winding(soup, winding, out, o));
+  CHECK(o.method == "winding_number");
+  CHECK(o.patches == 6);
+  CHECK(o.patches_kept == 3);
+  const Mesh m = mesh_of(out);
+  const Cgal_verdict v = cgal_verdict(m);
+  CHECK(v.closed);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.components == 1);
+  CHECK(v.euler == 2);
+  CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - (8 + 4.2 * 1.4 - 2 * 1.4)) < 1e-9);
 }

@@ -53,6 +53,7 @@ struct Thinning_report
   std::size_t merged_nodes = 0;           ///< child nodes merged into their parent node
   std::size_t removed_leaf_branches = 0;  ///< leaf branches (a root leaf included) that disappeared
   std::size_t dissolved_nodes = 0;        ///< nodes left with one parent and one child, turned into an intermediate sample
+  std::size_t removed_duplicate_links = 0; ///< links without samples joining the same two nodes as another one (the same tube twice)
 
   /// Sum of every removal, in samples.
   std::size_t removed_total() const
@@ -72,6 +73,7 @@ struct Thinning_report
     w.member("merged_nodes", merged_nodes);
     w.member("removed_leaf_branches", removed_leaf_branches);
     w.member("dissolved_nodes", dissolved_nodes);
+    w.member("removed_duplicate_links", removed_duplicate_links);
     w.end_object();
   }
   /// Writes the report as one JSON object; `indent` spaces before each line after the first.

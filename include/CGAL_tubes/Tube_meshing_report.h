@@ -42,6 +42,8 @@ struct Tube_union_report
   std::size_t triangles_before = 0, vertices = 0, triangles = 0;
   std::vector<long long> genus, euler_characteristic; ///< per component of the union (as `validation.components`)
   std::string failure;                   ///< why no union was found (empty when `united`)
+  std::string method;                    ///< the last classification tried: "autorefine_and_remove" (CGAL's) or "winding_number"
+  std::size_t patches = 0, patches_kept = 0; ///< of the winding-number classification (0 when not used)
 
   void write_json(internal::Json_writer& w) const
   {
@@ -54,6 +56,9 @@ struct Tube_union_report
     w.member("cavities_removed", cavities_removed);
     w.member("cavity_volume", cavity_volume);
     w.member("perturbation_attempts", perturbation_attempts);
+    w.member("method", method);
+    w.member("patches", patches);
+    w.member("patches_kept", patches_kept);
     w.member("expected_components", expected_components);
     w.member("triangles_before", triangles_before);
     w.member("vertices", vertices);

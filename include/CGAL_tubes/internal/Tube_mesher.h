@@ -570,10 +570,14 @@ private:
 
   /// One closed surface per tree of the input, of its cycle rank as genus (a forest: all spheres):
   /// thinning and repair must not change the topology, and the output is judged against the input's.
+  /// The one change of topology thinning makes on purpose is to drop duplicate links (the same
+  /// round cone twice, internal/thinning.h): their cycles are not in the shape, so the thinned
+  /// graph's cycle ranks are expected then.
   std::vector<long long> expected_genera() const
   {
+    const bool duplicates = report_.thinning.removed_duplicate_links > 0 && thinned_.trees.size() == input_.trees.size();
     std::vector<long long> genera;
-    for(const auto& tree : input_.trees) genera.push_back((long long)tree.cycle_rank);
+    for(const auto& tree : duplicates ? thinned_.trees : input_.trees) genera.push_back((long long)tree.cycle_rank);
     return genera;
   }
 
@@ -655,6 +659,9 @@ private:
     u.cavity_volume = o.cavity_volume;
     u.perturbation_attempts = o.perturbation_attempts;
     u.failure = o.failure;
+    u.method = o.method;
+    u.patches = o.patches;
+    u.patches_kept = o.patches_kept;
     if(o.united)
     {
       replace_triangles(united, triangles, triangle_labels);

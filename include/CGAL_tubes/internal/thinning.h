@@ -206,6 +206,7 @@ public:
     for(const auto& tree : topo.trees) roots.push_back(tree.root);
     if(param.restructure) restructure(roots);
     for(std::size_t l = 0; l < topo.links.size(); ++l) thin_link(l);
+    drop_duplicate_links();
     report.samples_after = topo.number_of_samples();
   }
 
@@ -387,6 +388,47 @@ private:
     link_alive[b] = 0;
     node_alive[P] = 0;
     ++report.dissolved_nodes;
+  }
+
+  /*
+    Links without samples that join the same two nodes are one round cone (the hull of the two
+    node balls) meshed twice, leaving both nodes in exactly the same direction: one is kept, and
+    a node left with two links is dissolved. They come from vessels running between two
+    overlapping node balls whose samples thinning removed (microvesselchaste_tapmeier_network:
+    three vessels between two nodes). The union has one cycle fewer per dropped link, as the
+    shape has.
+  */
+  void drop_duplicate_links()
+  {
+    node_alive.assign(topo.nodes.size(), 1);
+    link_alive.assign(topo.links.size(), 1);
+    std::vector<std::size_t> roots;
+    for(const auto& tree : topo.trees) roots.push_back(tree.root);
+    std::vector<std::pair<std::size_t, std::size_t>> seen;
+    for(std::size_t l = 0; l < topo.links.size(); ++l)
+    {
+      const auto& L = topo.links[l];
+      if(!L.samples.empty() || L.source == L.target) continue;
+      const std::pair<std::size_t, std::size_t> key(std::min(L.source, L.target), std::max(L.source, L.target));
+      if(std::find(seen.begin(), seen.end(), key) == seen.end())
+      {
+        seen.push_back(key);
+        continue;
+      }
+      erase_link_from(L.source, l);
+      erase_link_from(L.target, l);
+      link_alive[l] = 0;
+      ++report.removed_duplicate_links;
+    }
+    if(report.removed_duplicate_links == 0) return;
+    compact(roots); // re-orients: parent links are what try_dissolve reads
+    roots.clear();
+    for(const auto& tree : topo.trees) roots.push_back(tree.root);
+    node_alive.assign(topo.nodes.size(), 1);
+    link_alive.assign(topo.links.size(), 1);
+    for(std::size_t n = 0; n < topo.nodes.size(); ++n)
+      if(topo.nodes[n].links.size() == 2 && std::find(roots.begin(), roots.end(), n) == roots.end()) try_dissolve(n);
+    compact(roots);
   }
 
   void restructure(std::vector<std::size_t>& roots)

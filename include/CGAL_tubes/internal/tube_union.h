@@ -15,6 +15,9 @@
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -22,6 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -33,6 +37,7 @@
 #include <exception>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -63,6 +68,10 @@ struct Tube_union_outcome
   /// exception, a non-manifold vertex, intersections and degeneracies made by rounding to
   /// doubles (not a union that faces inward).
   bool perturbation_may_help = false;
+  /// Which classification of the autorefined patches gave the union: "autorefine_and_remove"
+  /// (CGAL's) or "winding_number" (ours, tried when CGAL's fails; see `unite_by_winding`).
+  std::string method;
+  std::size_t patches = 0, patches_kept = 0; ///< of the winding-number union
 };
 
 using Exact_union_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -210,9 +219,38 @@ inline std::string rounding_defect(const Labelled_triangles& t)
 }
 
 /*
-  One attempt: the union of the soup with its vertices moved by `offsets`, cavities removed,
-  checked for non-manifold vertices in exact arithmetic and for intersections after rounding.
+  What every union does once its faces are chosen: cavities removed, checked for non-manifold
+  vertices in exact arithmetic and for intersections after rounding to doubles.
 */
+inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels, Labelled_triangles& out,
+                         Tube_union_outcome& outcome)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::size_t unenclosed = 0, outward = 0;
+  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
+  outcome.cavities_removed = cavities.first;
+  outcome.cavity_volume = cavities.second;
+  if(unenclosed > 0)
+  {
+    outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
+    if(outward == 0) outcome.failure += " (the outer surface was dropped)";
+    return false;
+  }
+  std::vector<Exact_union_mesh::Halfedge_index> pinched;
+  PMP::non_manifold_vertices(m, std::back_inserter(pinched));
+  if(!pinched.empty())
+  {
+    outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
+    outcome.perturbation_may_help = true;
+    return false;
+  }
+  out = rounded(m, labels);
+  outcome.failure = rounding_defect(out);
+  outcome.perturbation_may_help = !outcome.failure.empty();
+  return outcome.failure.empty();
+}
+
+/// One attempt of CGAL's union: the soup with its vertices moved by `offsets` (may be empty).
 inline bool unite_once(const Labelled_triangles& in, const std::vector<std::array<double, 3>>& offsets,
                        Labelled_triangles& out, Tube_union_outcome& outcome)
 {
@@ -222,6 +260,7 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
   bool fixed = false;
   try
   {
+    outcome.method = "autorefine_and_remove";
     fixed = PMP::experimental::autorefine_and_remove_self_intersections(
       m, CGAL::parameters::visitor(Label_keeping_visitor(labels)));
   }
@@ -237,28 +276,7 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
     outcome.perturbation_may_help = true; // coincidences of the input can cause it
     return false;
   }
-  std::size_t unenclosed = 0, outward = 0;
-  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
-  outcome.cavities_removed = cavities.first;
-  outcome.cavity_volume = cavities.second;
-  if(unenclosed > 0)
-  {
-    outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
-    if(outward == 0) outcome.failure += " (CGAL's autorefinement dropped the outer surface)";
-    return false;
-  }
-  std::vector<Exact_union_mesh::Halfedge_index> pinched;
-  PMP::non_manifold_vertices(m, std::back_inserter(pinched));
-  if(!pinched.empty())
-  {
-    outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
-    outcome.perturbation_may_help = true;
-    return false;
-  }
-  out = rounded(m, labels);
-  outcome.failure = rounding_defect(out);
-  outcome.perturbation_may_help = !outcome.failure.empty();
-  return outcome.failure.empty();
+  return finish_union(m, labels, out, outcome);
 }
 
 /// Offsets of `scale(p) * relative` in seeded random directions, one per point.
@@ -282,6 +300,229 @@ inline std::vector<std::array<double, 3>> perturbation(const Labelled_triangles&
 }
 
 /*
+  The winding number of the closed, outward soup `in` about a point: along a ray from the point,
+  each triangle the ray leaves through counts +1, each it enters through -1 (exact predicates on
+  the doubles). A ray through an edge or a vertex counts wrongly, so three rays in unrelated
+  directions vote.
+*/
+class Winding_number
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Triangles = std::vector<K::Triangle_3>;
+  using Primitive = CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Triangles triangles_;
+  Tree tree_;
+
+  int along(const K::Point_3& p, const K::Vector_3& d) const
+  {
+    std::vector<Primitive::Id> hit;
+    tree_.all_intersected_primitives(K::Ray_3(p, d), std::back_inserter(hit));
+    int w = 0;
+    for(const auto& t : hit)
+    {
+      const double s = CGAL::cross_product(t->vertex(1) - t->vertex(0), t->vertex(2) - t->vertex(0)) * d;
+      w += s > 0 ? 1 : (s < 0 ? -1 : 0);
+    }
+    return w;
+  }
+
+public:
+  explicit Winding_number(const Labelled_triangles& in)
+  {
+    for(const auto& t : in.triangles)
+    {
+      const K::Point_3 a(in.points[t[0]][0], in.points[t[0]][1], in.points[t[0]][2]);
+      const K::Point_3 b(in.points[t[1]][0], in.points[t[1]][1], in.points[t[1]][2]);
+      const K::Point_3 c(in.points[t[2]][0], in.points[t[2]][1], in.points[t[2]][2]);
+      if(!CGAL::collinear(a, b, c)) triangles_.emplace_back(a, b, c);
+    }
+    tree_.insert(triangles_.begin(), triangles_.end());
+    tree_.build();
+  }
+
+  int operator()(const std::array<double, 3>& q) const
+  {
+    const K::Point_3 p(q[0], q[1], q[2]);
+    const int a = along(p, K::Vector_3(0.3141, 0.7712, 0.5537));
+    const int b = along(p, K::Vector_3(-0.8305, 0.2129, 0.5147));
+    if(a == b) return a;
+    const int c = along(p, K::Vector_3(0.1213, -0.6447, -0.7548));
+    return c == b ? b : a;
+  }
+};
+
+/// Per patch (faces between intersection curves), its largest face: the one whose sides are
+/// sampled, as the farthest from other surfaces a face of the patch is likely to be.
+struct Patch_sample
+{
+  double area = -1;
+  std::array<double, 3> centroid{}, unit_normal{};
+};
+
+/// Area, centroid and unit normal of a triangle, in doubles.
+inline Patch_sample triangle_sample(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                    const std::array<double, 3>& c)
+{
+  std::array<double, 3> u, w;
+  Patch_sample s;
+  for(std::size_t i = 0; i < 3; ++i)
+  {
+    u[i] = b[i] - a[i];
+    w[i] = c[i] - a[i];
+    s.centroid[i] = (a[i] + b[i] + c[i]) / 3;
+  }
+  const std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  s.area = len / 2;
+  for(std::size_t i = 0; i < 3; ++i) s.unit_normal[i] = len > 0 ? n[i] / len : 0;
+  return s;
+}
+
+inline std::vector<Patch_sample> patch_samples(const Exact_union_mesh& m,
+                                               const Exact_union_mesh::Property_map<Exact_face, std::size_t>& patch,
+                                               std::size_t n)
+{
+  std::vector<Patch_sample> sample(n);
+  for(Exact_face f : m.faces())
+  {
+    std::array<std::array<double, 3>, 3> q;
+    std::size_t k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
+      const auto& p = m.point(v);
+      q[k++] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+    const Patch_sample s = triangle_sample(q[0], q[1], q[2]);
+    if(s.area > sample[patch[f]].area) sample[patch[f]] = s;
+  }
+  return sample;
+}
+
+/// Whether the input winds 0 times about the outer side of a face (area `area`, centroid and
+/// unit normal given) and once about its inner side: the face is on the union's boundary.
+inline bool on_union_boundary(const Winding_number& winding, double area, const std::array<double, 3>& centroid,
+                              const std::array<double, 3>& unit_normal)
+{
+  const double off = 1e-3 * std::sqrt(area); // well within the face's own neighbourhood
+  std::array<double, 3> outer, inner;
+  for(std::size_t i = 0; i < 3; ++i)
+  {
+    outer[i] = centroid[i] + off * unit_normal[i];
+    inner[i] = centroid[i] - off * unit_normal[i];
+  }
+  return winding(outer) == 0 && winding(inner) == 1;
+}
+
+/*
+  The number of connected components of a union whose largest face is not on the union's
+  boundary by the winding number of the input: CGAL's classification keeps components that no
+  intersection touches, such as a tube wholly inside another.
+*/
+inline std::size_t misplaced_components(const Labelled_triangles& u, const Winding_number& winding)
+{
+  std::vector<std::size_t> parent(u.points.size());
+  for(std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+  std::function<std::size_t(std::size_t)> root = [&](std::size_t i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+  for(const auto& t : u.triangles)
+    for(std::size_t k = 1; k < 3; ++k) parent[root(t[k])] = root(t[0]);
+  std::map<std::size_t, Patch_sample> largest;
+  for(const auto& t : u.triangles)
+  {
+    const Patch_sample s = triangle_sample(u.points[t[0]], u.points[t[1]], u.points[t[2]]);
+    Patch_sample& l = largest[root(t[0])];
+    if(s.area > l.area) l = s;
+  }
+  std::size_t misplaced = 0;
+  for(const auto& c : largest) misplaced += !on_union_boundary(winding, c.second.area, c.second.centroid, c.second.unit_normal);
+  return misplaced;
+}
+
+/*
+  The kept faces of the autorefined mesh as an exact mesh, the copies of each intersection
+  point (autorefinement gives every patch its own) merged into one vertex. False when the kept
+  faces do not form a manifold mesh.
+*/
+inline bool kept_faces_mesh(const Exact_union_mesh& m, const Exact_label_map& labels,
+                            const std::function<bool(Exact_face)>& keep, Exact_union_mesh& out,
+                            Exact_label_map& out_labels)
+{
+  std::map<Exact_union_kernel::Point_3, std::size_t> index; // exact comparison: copies coincide exactly
+  std::vector<Exact_union_kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> triangles;
+  std::vector<Tube_face_label> face_labels;
+  for(Exact_face f : m.faces())
+  {
+    if(!keep(f)) continue;
+    std::vector<std::size_t> t;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
+      const auto inserted = index.emplace(m.point(v), points.size());
+      if(inserted.second) points.push_back(m.point(v));
+      t.push_back(inserted.first->second);
+    }
+    triangles.push_back(t);
+    face_labels.push_back(labels[f]);
+  }
+  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(triangles)) return false;
+  out_labels = out.add_property_map<Exact_face, Tube_face_label>("f:tube_label").first;
+  for(const auto& p : points) out.add_vertex(p);
+  using V = Exact_union_mesh::Vertex_index;
+  using S = Exact_union_mesh::size_type;
+  for(std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    const Exact_face f = out.add_face(V(S(triangles[t][0])), V(S(triangles[t][1])), V(S(triangles[t][2])));
+    if(f == Exact_union_mesh::null_face()) return false;
+    out_labels[f] = face_labels[t];
+  }
+  return true;
+}
+
+/*
+  The union by our own classification, for where CGAL's fails (issue 13; on navis_722817260 CGAL
+  5.5 keeps 8 inward faces): `experimental::autorefine` splits the triangles exactly along their
+  intersection curves; each patch, a connected set of faces between those curves, lies wholly
+  inside or outside the other tubes, so the winding number of the input about a point just off
+  its largest face decides it: a patch is on the union's boundary when the input winds 0 times
+  about its outer side and once about its inner side.
+*/
+inline bool unite_by_winding(const Labelled_triangles& in, const Winding_number& winding, Labelled_triangles& out,
+                             Tube_union_outcome& outcome)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  outcome.method = "winding_number";
+  Exact_label_map labels;
+  Exact_union_mesh m = exact_mesh(in, {}, labels);
+  auto curve = m.add_property_map<Exact_union_mesh::Edge_index, bool>("e:intersection", false).first;
+  try
+  {
+    PMP::experimental::autorefine(m, CGAL::parameters::visitor(Label_keeping_visitor(labels)).edge_is_constrained_map(curve));
+  }
+  catch(const std::exception& e)
+  {
+    outcome.failure = std::string("autorefinement threw: ") + e.what();
+    return false;
+  }
+  auto patch = m.add_property_map<Exact_face, std::size_t>("f:patch").first;
+  outcome.patches = PMP::connected_components(m, patch, CGAL::parameters::edge_is_constrained_map(curve));
+  const std::vector<Patch_sample> sample = patch_samples(m, patch, outcome.patches);
+  std::vector<char> kept(outcome.patches, 0);
+  for(std::size_t c = 0; c < outcome.patches; ++c)
+  {
+    kept[c] = on_union_boundary(winding, sample[c].area, sample[c].centroid, sample[c].unit_normal);
+    outcome.patches_kept += std::size_t(kept[c]);
+  }
+  Exact_union_mesh u;
+  Exact_label_map u_labels;
+  if(!kept_faces_mesh(m, labels, [&](Exact_face f) { return kept[patch[f]] != 0; }, u, u_labels))
+  {
+    outcome.failure = "the patches on the union's boundary do not form a manifold mesh";
+    return false;
+  }
+  return finish_union(u, u_labels, out, outcome);
+}
+
+/*
   The union of the volumes a closed, outward, self-intersecting triangle soup bounds, as a
   triangle soup whose labels are those of the triangles each new one was split from: first from
   the points as they are, then, while the failure is of a kind tiny moves can change, up to
@@ -302,7 +543,17 @@ inline Tube_union_outcome unite_triangles(const Labelled_triangles& in, Labelled
     outcome.perturbation_may_help = false;
     outcome.united = unite_once(in, perturbation(in, scale, relative, seed + unsigned(a)), out, outcome);
   }
-  return outcome;
+  // CGAL's union is tried first so that every union it found before stays the same; it is
+  // checked against the winding number of the input, and ours replaces it where it is wrong.
+  const Winding_number winding(in);
+  std::size_t misplaced = 0;
+  if(outcome.united && (misplaced = misplaced_components(out, winding)) == 0) return outcome;
+  if(misplaced > 0) outcome.failure = std::to_string(misplaced) + " component(s) of CGAL's union are not on its boundary";
+  Tube_union_outcome own;
+  own.perturbation_attempts = outcome.perturbation_attempts;
+  own.united = unite_by_winding(in, winding, out, own);
+  if(!own.united) own.failure = outcome.failure + "; with the winding-number classification: " + own.failure;
+  return own;
 }
 
 } // namespace internal
