@@ -473,12 +473,13 @@ TEST_CASE("every reader that carries cycles feeds the cyclic path", "[cycles][re
   }
 }
 
-TEST_CASE("the cyclic vessel network of the shared data is meshed or its overlaps named", "[cycles][data]")
+TEST_CASE("the cyclic vessel network of the shared data is meshed: genus 2 once its duplicate links are dropped",
+          "[cycles][data]")
 {
   // microvesselchaste_tapmeier_network (cycle rank 4): three vessels join two nodes whose balls
-  // overlap, so its tubes overlap and it needs the union of overlapping tubes; until then the
-  // overlap must be named, never an internal error or a refusal. (The vesselvio_vesselgraph pair,
-  // cycle rank 53, takes a minute: measured in the manual, not here.)
+  // overlap; thinning leaves them as three links without samples between the same nodes, one
+  // round cone, and drops two (parallel_vessels above is the reduced form). (The
+  // vesselvio_vesselgraph pair, cycle rank 53, takes minutes: measured in real-data.md, not here.)
   const std::string path = shared("vessels/microvesselchaste_tapmeier_network.vtp");
   if(!std::filesystem::exists(path))
   {
@@ -491,11 +492,8 @@ TEST_CASE("the cyclic vessel network of the shared data is meshed or its overlap
                                             params::roots(in.roots).number_of_iterations(0).compute_accuracy(false));
   INFO(to_string(r.status) << ": " << r.message);
   CHECK(r.cycle_rank == 4);
-  if(r.valid())
-  {
-    CHECK(r.validation.euler.genus == (long long)r.cycle_rank);
-    return;
-  }
-  CHECK(r.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES);
-  CHECK_FALSE(r.crossing_links.empty());
+  CHECK(r.thinning.removed_duplicate_links == 2);
+  REQUIRE(r.valid());
+  CHECK(r.validation.euler.expected_genus == 2);
+  CHECK(r.validation.euler.genus == 2);
 }
