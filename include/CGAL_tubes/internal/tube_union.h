@@ -11,6 +11,9 @@
 // inward are the walls of voids enclosed between tubes: they are removed, the outer surface is
 // what users mesh volumes from. Rounding the exact points back to doubles can make triangles meet
 // again; then the union is computed once more from vertices moved by a tiny, seeded amount.
+// CGAL 5.5's choice of the faces to keep is checked against the winding number of the input, and
+// where it is wrong or fails (navis_722817260: it keeps 5 small inner patches of 6, dropping the
+// outer surface) the faces are chosen by that winding number, patch by patch (`unite_by_winding`).
 
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/internal/self_intersection.h>
