@@ -15,6 +15,7 @@
 
 #include "fixtures.h"
 #include "fuzz/fuzz_pipeline.h"
+#include "fuzz/corpus_replay.h"
 #include "fuzz/fuzz_readers.h"
 
 #include <catch2/catch.hpp>
@@ -38,27 +39,6 @@
 #endif
 
 namespace robustness {
-
-/// Calls `entry` on every file of test/fuzz/corpus/<target>; returns how many.
-inline std::size_t replay_corpus(const std::string& target, cgal_tubes_fuzz::Entry entry,
-                                 const std::string& kind = "corpus")
-{
-  const std::filesystem::path folder = std::filesystem::path(CGAL_TUBES_SOURCE_DIR) / "test/fuzz" / kind / target;
-  std::vector<std::filesystem::path> files;
-  if(!std::filesystem::is_directory(folder)) return 0;
-  for(const auto& f : std::filesystem::directory_iterator(folder))
-    if(f.is_regular_file()) files.push_back(f.path());
-  std::sort(files.begin(), files.end()); // a fixed order, so a failure replays the same way
-  for(const auto& f : files)
-  {
-    std::ifstream in(f, std::ios::binary);
-    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    // A broken contract aborts (as under libFuzzer), naming this file.
-    cgal_tubes_fuzz::current_input() = f.string();
-    entry(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
-  }
-  return files.size();
-}
 
 /// Trees per property family: the environment's CGAL_TUBES_PROPERTY_TREES (to run more or fewer
 /// by hand), else CGAL_TUBES_PROPERTY_TREES_PER_FAMILY.
@@ -202,15 +182,6 @@ inline std::string describe(const Tally& t)
 }
 
 } // namespace robustness
-
-TEST_CASE("fuzz corpus: every reader's corpus replays without a broken contract", "[robustness][corpus]")
-{
-  for(const auto& target : cgal_tubes_fuzz::reader_targets())
-  {
-    INFO("target " << target.first);
-    CHECK(robustness::replay_corpus(target.first, target.second) > 0);
-  }
-}
 
 TEST_CASE("fuzz corpus: the pipeline corpus replays without a broken contract", "[robustness][corpus]")
 {
