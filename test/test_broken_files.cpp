@@ -18,6 +18,8 @@
 #include <CGAL_tubes/IO/read_VTK_centerlines.h>
 #include <CGAL_tubes/IO/read_graph_CSV.h>
 #include <CGAL_tubes/IO/read_node_edge.h>
+#include <CGAL_tubes/IO/read_volume.h>
+#include <CGAL_tubes/IO/write_volume.h>
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -898,6 +900,309 @@ TEST_CASE("broken HDF5 morphologies", "[broken][read_HDF5]")
 // ================================================================================================
 // The command line: exit 2 and the reader's message for one broken file per reader; the caps.
 
+// ---- Volume readers (issue 16's): one table per format, on top of the error cases of
+// test_volumes.cpp (missing and 0-byte files of every format, and the ones named there), which
+// these do not repeat. Each file is written to disk (the volume readers take a path).
+
+namespace {
+
+struct Volume_case
+{
+  std::string what;
+  std::string name;   // the file's name, its extension choosing the reader
+  std::string bytes;
+  long line;          // < 0: the format names an element (in `words`)
+  std::vector<std::string> words;
+};
+
+void run_volume_cases(const std::vector<Volume_case>& cases, const test_utilities::Temp_dir& dir)
+{
+  for(const Volume_case& c : cases)
+  {
+    INFO("case: " << c.what);
+    const std::string path = dir.write(c.name, c.bytes);
+    try
+    {
+      CGAL_tubes::IO::read_volume(path);
+      FAIL_CHECK("no Read_error thrown");
+    }
+    catch(const Read_error& e)
+    {
+      check_error(e, path, c.line, c.words);
+    }
+  }
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+std::string gzipped(const std::string& s)
+{
+  uLongf size = compressBound(uLong(s.size())) + 32;
+  std::string out(size, '\0');
+  z_stream zs{};
+  deflateInit2(&zs, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(s.data()));
+  zs.avail_in = uInt(s.size());
+  zs.next_out = reinterpret_cast<Bytef*>(&out[0]);
+  zs.avail_out = uInt(out.size());
+  deflate(&zs, Z_FINISH);
+  out.resize(zs.total_out);
+  deflateEnd(&zs);
+  return out;
+}
+
+const std::string binary_junk("\x89\x00\xff\x13\x37\xde\xad\xbe\xef\x01\x02\x7f\x80\x90\xa0", 15);
+const std::string utf16("\xff\xfeN\0D\0i\0m\0s\0 \0=\0 \x003\0\n\0", 22);
+
+/// A MetaImage header of 5 x 4 x 3 floats, one key a line (line numbers in the comments).
+std::string mha_header(const std::string& data_file = "LOCAL")
+{
+  return "ObjectType = Image\n"                       // 1
+         "NDims = 3\n"                                // 2
+         "BinaryData = True\n"                        // 3
+         "BinaryDataByteOrderMSB = False\n"           // 4
+         "CompressedData = False\n"                   // 5
+         "TransformMatrix = 1 0 0 0 1 0 0 0 1\n"      // 6
+         "Offset = 0 0 0\n"                           // 7
+         "ElementSpacing = 1 1 1\n"                   // 8
+         "DimSize = 5 4 3\n"                          // 9
+         "ElementType = MET_FLOAT\n"                  // 10
+         "ElementDataFile = " + data_file + "\n";     // 11
+}
+
+/// A valid NIfTI-1 file of the given size (floats, the sform and qform set by write_volume).
+std::string nifti_bytes(const test_utilities::Temp_dir& dir, int version = 1)
+{
+  CGAL_tubes::Volume_image v;
+  v.size = {{5, 4, 3}};
+  v.values.assign(60, 1.f);
+  CGAL_tubes::IO::Volume_write_options o;
+  o.nifti_version = version;
+  const std::string p = dir / (version == 1 ? "valid1.nii" : "valid2.nii");
+  CGAL_tubes::IO::write_volume(p, v, o);
+  return test_utilities::read_file(p);
+}
+
+template <typename T>
+std::string poked(std::string s, std::size_t offset, T value)
+{
+  std::memcpy(&s[offset], &value, sizeof value);
+  return s;
+}
+
+/// An INR header padded to 256 bytes.
+std::string inr_header(const std::string& fields)
+{
+  std::string h = "#INRIMAGE-4#{\n" + fields;
+  h.resize(252, '\n');
+  return h + "##}\n";
+}
+const std::string inr_fields = "XDIM=5\nYDIM=4\nZDIM=3\nVDIM=1\nTYPE=float\nPIXSIZE=32 bits\nCPU=decm\nVX=1\nVY=1\nVZ=1\n";
+
+} // namespace
+
+TEST_CASE("broken MetaImage volumes", "[broken][volumes][metaimage]")
+{
+  test_utilities::Temp_dir dir("broken_mha");
+  const std::string data(240, '\0');
+  const std::string h = mha_header();
+  const std::string long_line = "DimSize = 5 4 3 " + std::string(10000000, '7');
+  dir.write("short.raw", std::string(100, '\0'));
+  const std::vector<Volume_case> cases = {
+    {"header only", "a.mha", h, 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"truncated header", "a.mha", h.substr(0, 150), 8, {"header key ElementDataFile: missing"}},
+    {"binary junk", "a.mha", binary_junk, 1, {"not a MetaImage header line", "\\x89"}},
+    {"UTF-16 (wrong byte order mark)", "a.mha", utf16, 1, {"not a MetaImage header line", "\\xff\\xfe"}},
+    {"huge DimSize", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = 1e30 4 3") + data, 9, {"header key DimSize", "positive integers"}},
+    {"negative DimSize", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = 5 -4 3") + data, 9, {"header key DimSize", "positive integers"}},
+    {"zero DimSize", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = 5 0 3") + data, 9, {"header key DimSize"}},
+    {"NaN DimSize", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = nan 4 3") + data, 9, {"header key DimSize", "expected 3 numbers"}},
+    {"DimSize product over 64 bits", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = 4294967296 4294967296 4294967296") + data, 9,
+     {"header key DimSize", "overflow 64 bits"}},
+    {"10^15 voxels, raw", "a.mha", replaced(h, "DimSize = 5 4 3", "DimSize = 100000 100000 100000") + data, 0,
+     {"truncated data: 240 bytes of samples, 4000000000000000 expected"}},
+    {"10^15 voxels, compressed", "a.mha",
+     replaced(replaced(h, "DimSize = 5 4 3", "DimSize = 100000 100000 100000"), "CompressedData = False", "CompressedData = True") + data,
+     11, {"4000000000000000 bytes of samples cannot come from 240 compressed bytes"}},
+    {"zero spacing", "a.mha", replaced(h, "ElementSpacing = 1 1 1", "ElementSpacing = 1 0 1") + data, 8, {"header key ElementSpacing", "positive"}},
+    {"negative spacing", "a.mha", replaced(h, "ElementSpacing = 1 1 1", "ElementSpacing = -1 1 1") + data, 8, {"header key ElementSpacing", "positive"}},
+    {"NaN spacing", "a.mha", replaced(h, "ElementSpacing = 1 1 1", "ElementSpacing = 1 NaN 1") + data, 8, {"header key ElementSpacing", "expected 3 numbers"}},
+    {"1e400 spacing", "a.mha", replaced(h, "ElementSpacing = 1 1 1", "ElementSpacing = 1 1e400 1") + data, 8, {"header key ElementSpacing"}},
+    {"a header line of 10^7 characters", "a.mha", replaced(h, "DimSize = 5 4 3", long_line) + data, 9, {"header key DimSize", "expected 3 numbers", "..."}},
+    {"byte order flag not a boolean", "a.mha", replaced(h, "ByteOrderMSB = False", "ByteOrderMSB = Maybe") + data, 4,
+     {"header key BinaryDataByteOrderMSB", "True or False", "Maybe"}},
+    {"unknown element type", "a.mha", replaced(h, "MET_FLOAT", "MET_STRING") + data, 10, {"header key ElementType", "unsupported pixel type 'MET_STRING'"}},
+    {"detached data file missing", "a.mhd", mha_header("gone.raw"), 11, {"header key ElementDataFile", "'gone.raw' is missing"}},
+    {"ElementDataFile pointing outside (..)", "a.mhd", mha_header("../short.raw"), 11, {"header key ElementDataFile", "outside the header's folder"}},
+    {"ElementDataFile absolute", "a.mhd", mha_header("/etc/passwd"), 11, {"header key ElementDataFile", "outside the header's folder"}},
+    {"detached data file short", "a.mhd", mha_header("short.raw"), 0, {"truncated data: 100 bytes of samples, 240 expected"}},
+    {"HeaderSize beyond the data file", "a.mhd", replaced(mha_header("short.raw"), "ElementType", "HeaderSize = 1e12\nElementType"), 10,
+     {"header key HeaderSize", "within the 100-byte data file"}},
+    {"NDims 2 with three sizes", "a.mha", replaced(h, "NDims = 3", "NDims = 2") + data, 9, {"header key DimSize", "expected 2 numbers"}},
+    {"NDims 4", "a.mha", replaced(h, "NDims = 3", "NDims = 4") + data, 2, {"header key NDims: 4", "only 2-D and 3-D"}},
+    {"NDims 1e300", "a.mha", replaced(h, "NDims = 3", "NDims = 1e300") + data, 2, {"header key NDims: 1e300"}},
+    {"singular direction matrix", "a.mha", replaced(h, "TransformMatrix = 1 0 0 0 1 0 0 0 1", "TransformMatrix = 1 0 0 1 0 0 0 0 1") + data, -1,
+     {"header key TransformMatrix", "singular"}},
+    {"NaN direction matrix", "a.mha", replaced(h, "TransformMatrix = 1 0 0 0 1 0 0 0 1", "TransformMatrix = 1 0 0 0 nan 0 0 0 1") + data, 6,
+     {"header key TransformMatrix", "expected 9 numbers"}},
+    {"duplicate key", "a.mha", replaced(h, "ElementType", "DimSize = 6 4 3\nElementType") + data, 10, {"header key DimSize: given twice (first on line 9)"}},
+    {"a line without a key", "a.mha", replaced(h, "ElementType", "= 3\nElementType") + data, 10, {"a header line without a key"}},
+    {"a line without '='", "a.mha", replaced(h, "ElementType", "hello world\nElementType") + data, 10, {"not a MetaImage header line", "hello world"}},
+    {"ObjectType not Image", "a.mha", replaced(h, "ObjectType = Image", "ObjectType = Mesh") + data, 1, {"header key ObjectType: 'Mesh'"}},
+    {"negative CompressedDataSize", "a.mha",
+     replaced(replaced(h, "CompressedData = False", "CompressedData = True\nCompressedDataSize = -5"), "", "") + data, 6,
+     {"header key CompressedDataSize: -5"}},
+    {"Offset with two numbers", "a.mha", replaced(h, "Offset = 0 0 0", "Offset = 0 0") + data, 7, {"header key Offset", "expected 3 numbers"}},
+    {"ASCII samples", "a.mha", replaced(h, "BinaryData = True", "BinaryData = False") + data, 3, {"header key BinaryData: False"}},
+  };
+  run_volume_cases(cases, dir);
+}
+
+#if defined(CGAL_TUBES_HAS_NIFTI)
+TEST_CASE("broken NIfTI volumes", "[broken][volumes][nifti]")
+{
+  test_utilities::Temp_dir dir("broken_nii");
+  const std::string n1 = nifti_bytes(dir), n2 = nifti_bytes(dir, 2);
+  const std::string no_forms = poked(poked(n1, 252, std::int16_t(0)), 254, std::int16_t(0));
+  const auto dim = [&](int i, std::int16_t d) { return poked(n1, 40 + 2 * std::size_t(i), d); };
+  const std::vector<Volume_case> cases = {
+    {"header only", "a.nii", n1.substr(0, 352), 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"truncated header", "a.nii", n1.substr(0, 200), 0, {"truncated header: 200 bytes, 348 expected"}},
+    {"three bytes", "a.nii", n1.substr(0, 3), 0, {"truncated header: 3 bytes"}},
+    {"binary junk", "a.nii", binary_junk + std::string(400, '\x01'), -1, {"header field sizeof_hdr", "\\x89", "not a NIfTI file"}},
+    {"a text file", "a.nii", "hello world, this is not an image\n" + std::string(400, 'x'), -1, {"header field sizeof_hdr", "'hell'"}},
+    {"10^7 bytes of text", "a.nii", std::string(10000000, 'a'), -1, {"header field sizeof_hdr", "'aaaa'"}},
+    {"dim[1] zero", "a.nii", dim(1, 0), 0, {"nifti_clib"}},
+    {"dim[2] negative", "a.nii", dim(2, -4), 0, {"nifti_clib"}},
+    {"dim[0] 9", "a.nii", dim(0, 9), 0, {"nifti_clib"}},
+    {"huge dims", "a.nii", dim(3, 32767), 0, {"truncated data: 240 bytes of samples, 2621360 expected"}},
+    {"4-D", "a.nii", poked(dim(0, 4), 48, std::int16_t(5)), -1, {"header field dim[4]", "5 (a 4-D volume"}},
+    {"unknown datatype", "a.nii", poked(n1, 70, std::int16_t(9999)), -1, {"header field datatype"}},
+    {"complex datatype", "a.nii", poked(poked(n1, 70, std::int16_t(32)), 72, std::int16_t(64)), -1,
+     {"header field datatype", "unsupported pixel type COMPLEX64"}},
+    {"float128 datatype", "a.nii", poked(poked(n1, 70, std::int16_t(1536)), 72, std::int16_t(128)), -1, {"header field datatype", "FLOAT128"}},
+    {"NaN pixdim without forms", "a.nii", poked(no_forms, 80, std::numeric_limits<float>::quiet_NaN()), -1, {"header field pixdim", "spacing of axis 0"}},
+    {"infinite pixdim without forms", "a.nii", poked(no_forms, 84, std::numeric_limits<float>::infinity()), -1, {"header field pixdim", "spacing of axis 1"}},
+    {"NaN in the sform", "a.nii", poked(n1, 280, std::numeric_limits<float>::quiet_NaN()), -1, {"sform"}},
+    {"singular sform", "a.nii", poked(poked(poked(n1, 280, 0.f), 284, 0.f), 288, 0.f), -1, {"sform", "spacing of axis 0 is 0"}},
+    {"NaN quaternion (qform only)", "a.nii", poked(poked(n1, 254, std::int16_t(0)), 256, std::numeric_limits<float>::quiet_NaN()), -1, {"qform"}},
+    {"infinite qoffset (qform only)", "a.nii", poked(poked(n1, 254, std::int16_t(0)), 268, std::numeric_limits<float>::infinity()), -1,
+     {"qform", "origin"}},
+    {"vox_offset beyond the file", "a.nii", poked(n1, 108, 1e6f), 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"big-endian sizeof_hdr on little-endian fields", "a.nii", poked(n1, 0, std::int32_t(0x5c010000)), 0, {}},
+    {"corrupt gzip header", "a.nii.gz", replaced(gzipped(n1), std::string("\x1f\x8b\x08", 3), std::string("\x1f\x8b\x09", 3)), 0, {"zlib"}},
+    {"gzip cut short", "a.nii.gz", gzipped(n1).substr(0, 100), 0, {"zlib"}},
+    {"gzip of a header only", "a.nii.gz", gzipped(n1.substr(0, 352)), 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"NIfTI-2 truncated header", "a.nii", n2.substr(0, 400), 0, {"truncated header: 400 bytes, 540 expected"}},
+    {"NIfTI-2 header only", "a.nii", n2.substr(0, 544), 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"NIfTI-2 dims over 64 bits", "a.nii",
+     poked(poked(poked(n2, 24, std::int64_t(1) << 40), 32, std::int64_t(1) << 40), 40, std::int64_t(1) << 40), -1,
+     {"header field dim", "overflow 64 bits"}},
+    {"NIfTI-2 negative dim", "a.nii", poked(n2, 24, std::int64_t(-7)), 0, {"nifti_clib"}},
+  };
+  run_volume_cases(cases, dir);
+}
+#endif
+
+#if defined(CGAL_TUBES_HAS_NRRD)
+TEST_CASE("broken NRRD volumes", "[broken][volumes][nrrd]")
+{
+  test_utilities::Temp_dir dir("broken_nrrd");
+  const std::string h = "NRRD0004\ntype: float\ndimension: 3\nsizes: 5 4 3\nencoding: raw\nendian: little\n";
+  const std::string data(240, '\0');
+  const auto with = [&](const std::string& from, const std::string& to) { return replaced(h, from, to) + "\n" + data; };
+  const std::string space = "space: left-posterior-superior\nspace origin: (0,0,0)\n";
+  dir.write("d.raw", data);
+  const std::vector<Volume_case> cases = {
+    {"magic only", "a.nrrd", "NRRD0004\n", 0, {"NRRD:"}},
+    {"header cut in a field", "a.nrrd", h.substr(0, 40), 0, {"NRRD:"}},
+    {"header without data", "a.nrrd", h + "\n", 0, {"NRRD:"}},
+    {"binary junk", "a.nrrd", binary_junk, 0, {"NRRD:"}},
+    {"unknown magic", "a.nrrd", replaced(h, "NRRD0004", "NRRD9999") + "\n" + data, 0, {"NRRD:"}},
+    {"10^15 samples", "a.nrrd", with("sizes: 5 4 3", "sizes: 100000 100000 100000"), -1,
+     {"header field sizes", "1000000000000000 samples", "cannot come from"}},
+    {"10^15 samples, gzip", "a.nrrd", replaced(with("sizes: 5 4 3", "sizes: 100000 100000 100000"), "encoding: raw", "encoding: gzip"), -1,
+     {"header field sizes", "cannot come from"}},
+    {"sizes over 64 bits", "a.nrrd", with("sizes: 5 4 3", "sizes: 4294967296 4294967296 4294967296"), -1, {"sizes"}},
+    {"zero size", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 0 3"), 0, {"NRRD:", "size"}},
+    {"negative size", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 -4 3"), 0, {"NRRD:", "sizes"}},
+    {"NaN size", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 nan 3"), 0, {"NRRD:", "sizes"}},
+    {"dimension 1", "a.nrrd", replaced(with("sizes: 5 4 3", "sizes: 60"), "dimension: 3", "dimension: 1"), -1, {"header field dimension: 1"}},
+    {"dimension and sizes disagree", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 4"), 0, {"NRRD:", "sizes"}},
+    {"zero spacing", "a.nrrd", with("endian: little", "endian: little\nspacings: 1 0 1"), -1, {"header field spacings", "spacing of axis 1"}},
+    {"negative spacing", "a.nrrd", with("endian: little", "endian: little\nspacings: -1 1 1"), -1, {"header field spacings", "spacing of axis 0"}},
+    {"singular space directions", "a.nrrd", with("endian: little", "endian: little\n" + space + "space directions: (1,0,0) (1,0,0) (0,0,1)"), -1,
+     {"space directions", "singular"}},
+    {"zero space direction", "a.nrrd", with("endian: little", "endian: little\n" + space + "space directions: (1,0,0) (0,0,0) (0,0,1)"), -1,
+     {"space directions", "spacing of axis 1 is 0"}},
+    {"space direction none", "a.nrrd", with("endian: little", "endian: little\n" + space + "space directions: (1,0,0) none (0,0,1)"), -1,
+     {"header field space directions", "axis 1 has no direction"}},
+    {"wrong endian flag", "a.nrrd", with("endian: little", "endian: middle"), 0, {"NRRD:", "endian"}},
+    {"no endian for raw floats", "a.nrrd", with("endian: little\n", ""), 0, {"NRRD:", "endian"}},
+    {"unknown type", "a.nrrd", with("type: float", "type: quaternion"), 0, {"NRRD:", "type"}},
+    {"unknown encoding", "a.nrrd", with("encoding: raw", "encoding: zip"), 0, {"NRRD:", "encoding"}},
+    {"corrupt gzip data", "a.nrrd", replaced(h, "encoding: raw", "encoding: gzip") + "\n" + binary_junk + data, 0, {"NRRD:"}},
+    {"detached data file missing", "a.nhdr", h + "data file: gone.raw\n", 0, {"NRRD:", "gone.raw"}},
+    {"detached data file short", "a.nhdr", replaced(h, "sizes: 5 4 3", "sizes: 5 4 30") + "data file: d.raw\n", 0, {"NRRD:"}},
+    {"a header line of 10^7 characters", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 4 3 " + std::string(10000000, '3')), 0, {"NRRD:", "..."}},
+    {"duplicate field", "a.nrrd", with("type: float", "type: float\ntype: uchar"), 0, {"NRRD:", "type"}},
+    {"a line without a field", "a.nrrd", with("encoding: raw", "encoding: raw\nhello world"), 0, {"NRRD:"}},
+    {"unknown space", "a.nrrd", with("endian: little", "endian: little\nspace: banana"), 0, {"NRRD:", "space"}},
+    {"space dimension 4", "a.nrrd",
+     with("endian: little", "endian: little\nspace dimension: 4\nspace directions: (1,0,0,0) (0,1,0,0) (0,0,1,0)"), -1,
+     {"header field space dimension: 4 (3 expected)"}},
+    {"ascii data that are words", "a.nrrd", replaced(h, "encoding: raw", "encoding: ascii") + "\none two three\n", 0, {"NRRD:"}},
+  };
+  run_volume_cases(cases, dir);
+}
+#endif
+
+TEST_CASE("broken INR volumes", "[broken][volumes][inr]")
+{
+  test_utilities::Temp_dir dir("broken_inr");
+  const std::string data(240, '\0');
+  const std::string h = inr_header(inr_fields);
+  const auto with = [&](const std::string& from, const std::string& to) { return inr_header(replaced(inr_fields, from, to)) + data; };
+  const std::vector<Volume_case> cases = {
+    {"header only", "a.inr", h, 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"truncated header", "a.inr", h.substr(0, 100), 0, {"truncated header: no '##}'"}},
+    {"magic only", "a.inr", "#INRIMAGE-4#{", 0, {"truncated header"}},
+    {"binary junk", "a.inr", binary_junk, 1, {"\\x89", "an INR file starts with '#INRIMAGE-4#{'"}},
+    {"a PNM image named .inr", "a.inr", "P5\n2 2\n255\n" + std::string(4, '\x10'), 1, {"'P5\\x0a2 2", "#INRIMAGE-4#{"}},
+    {"UTF-16", "a.inr", utf16, 1, {"\\xff\\xfe"}},
+    {"XDIM zero", "a.inr", with("XDIM=5", "XDIM=0"), 0, {}},
+    {"XDIM negative", "a.inr", with("XDIM=5", "XDIM=-5"), 0, {}},
+    {"XDIM a word", "a.inr", with("XDIM=5", "XDIM=five"), 0, {}},
+    {"10^15 voxels", "a.inr", with("XDIM=5\nYDIM=4\nZDIM=3", "XDIM=100000\nYDIM=100000\nZDIM=100000"), 0,
+     {"truncated data: 240 bytes of samples, 4000000000000000 expected"}},
+    {"dimensions over 64 bits", "a.inr", with("XDIM=5\nYDIM=4\nZDIM=3", "XDIM=2000000000\nYDIM=2000000000\nZDIM=2000000000"), -1,
+     {"header keys XDIM, YDIM, ZDIM", "overflow 64 bits"}},
+    {"zero spacing", "a.inr", with("VX=1", "VX=0"), -1, {"header keys VX, VY, VZ", "spacing of axis 0"}},
+    {"negative spacing", "a.inr", with("VY=1", "VY=-2"), -1, {"header keys VX, VY, VZ", "spacing of axis 1"}},
+    {"NaN spacing", "a.inr", with("VZ=1", "VZ=nan"), -1, {"header keys VX, VY, VZ", "spacing of axis 2"}},
+    {"NaN origin", "a.inr", with("VZ=1", "VZ=1\nTX=nan"), -1, {"header keys VX, VY, VZ, TX", "origin coordinate 0"}},
+    {"vector image", "a.inr", with("VDIM=1", "VDIM=3"), -1, {"header key VDIM", "3 (vector images"}},
+    {"unknown type", "a.inr", with("TYPE=float", "TYPE=quaternion"), 0, {}},
+    {"7-bit pixels", "a.inr", with("TYPE=float\nPIXSIZE=32 bits", "TYPE=unsigned fixed\nPIXSIZE=7 bits"), 0, {}},
+    {"16-bit floats", "a.inr", with("PIXSIZE=32 bits", "PIXSIZE=16 bits"), 0, {}},
+    {"unknown byte order", "a.inr", with("CPU=decm", "CPU=banana"), 0, {}},
+    {"a rotation", "a.inr", with("VZ=1", "VZ=1\nRX=0.5"), -1, {"header keys RX, RY, RZ"}},
+    {"a header line of 10^7 characters", "a.inr", "#INRIMAGE-4#{\nXDIM=" + std::string(10000000, '5') + "\n##}\n" + data, 0,
+     {"truncated header: no '##}' end of header in the first 65536 bytes"}},
+    {"corrupt gzip block", "a.inr.gz", replaced(gzipped(h + data), std::string("\x1f\x8b\x08", 3), std::string("\x1f\x8b\x09", 3)), 0, {"zlib"}},
+    {"gzip cut short", "a.inr.gz", gzipped(h + data).substr(0, 60), 0, {}},
+    {"gzip of a header only", "a.inr.gz", gzipped(h), 0, {"truncated data: 0 bytes of samples, 240 expected"}},
+    {"no XDIM", "a.inr", with("XDIM=5\n", ""), 0, {}},
+    {"duplicate ##} and junk inside", "a.inr", inr_header(inr_fields + binary_junk) + data, 0, {}},
+  };
+  run_volume_cases(cases, dir);
+}
+
 namespace {
 
 struct Cli_result
@@ -990,4 +1295,30 @@ TEST_CASE("the command line's caps: input caps exit 2, output caps exit 3", "[br
   json.erase(std::remove_if(json.begin(), json.end(), [](char c) { return c == ' ' || c == '\n'; }), json.end());
   CHECK_THAT(json, Catch::Contains("\"memory\":{\"peak_resident_mb\":"));
   CHECK_THAT(json, Catch::Contains("\"current_resident_mb\":"));
+}
+
+// Not a test: writes the seed corpus of the volume fuzz target (test/fuzz/corpus/volume) into the
+// folder CGAL_TUBES_FUZZ_SEEDS names: small valid files of each format made by write_volume.
+TEST_CASE("write the volume fuzz seeds", "[.seeds]")
+{
+  const char* folder = std::getenv("CGAL_TUBES_FUZZ_SEEDS");
+  REQUIRE(folder != nullptr);
+  CGAL_tubes::Volume_image v;
+  v.size = {{3, 2, 2}};
+  v.spacing = {{0.5, 1, 2}};
+  v.origin = {{1, -2, 3}};
+  v.space = "LPS";
+  for(std::size_t i = 0; i < 12; ++i) v.values.push_back(float(i % 5));
+  for(const std::string type : {"uint8", "float32"})
+  {
+    v.pixel_type = type;
+    for(const std::string ext : {".mha", ".nii", ".nrrd", ".inr"})
+      for(bool compress : {false, true})
+      {
+        if(ext == ".inr" && compress) continue;
+        CGAL_tubes::IO::Volume_write_options o;
+        o.compress = compress;
+        CGAL_tubes::IO::write_volume(std::string(folder) + "/seed_" + type + (compress ? "_z" : "") + ext, v, o);
+      }
+  }
 }

@@ -6,7 +6,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 set(cgal_tubes_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
-set(cgal_tubes_fuzz_readers swc asc vmv pajek vtp vtk_legacy gxl csv_pair node_edge)
+set(cgal_tubes_fuzz_readers swc asc vmv pajek vtp vtk_legacy gxl csv_pair node_edge volume)
 if(HDF5_FOUND)
   list(APPEND cgal_tubes_fuzz_readers hdf5)
 endif()

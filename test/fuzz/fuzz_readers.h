@@ -24,6 +24,7 @@
 #include <CGAL_tubes/IO/read_VTK_centerlines.h>
 #include <CGAL_tubes/IO/read_graph_CSV.h>
 #include <CGAL_tubes/IO/read_node_edge.h>
+#include <CGAL_tubes/IO/read_volume.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -258,11 +259,47 @@ inline int hdf5(const std::uint8_t* d, std::size_t n)
 }
 #endif
 
+/// The volume half of the contract: a volume whose values match its size, with a finite positive
+/// spacing and a finite origin (what the segmentation force relies on).
+inline void check_volume(const CGAL_tubes::Volume_image& v, const std::string& file)
+{
+  if(v.voxel_count() == 0 || v.values.size() != v.voxel_count())
+    fuzz_failure(file + ": a volume of " + std::to_string(v.values.size()) + " values for " + std::to_string(v.voxel_count()) + " voxels");
+  for(int a = 0; a < 3; ++a)
+    if(!std::isfinite(v.spacing[a]) || !(v.spacing[a] > 0) || !std::isfinite(v.origin[a]))
+      fuzz_failure(file + ": spacing or origin not finite and positive on axis " + std::to_string(a));
+}
+
+/// The volume readers: the same bytes under each extension (the extension picks the reader, and
+/// each must refuse the others' files as cleanly as its own broken ones).
+inline int volume(const std::uint8_t* d, std::size_t n)
+{
+  const std::string text = bytes(d, n);
+  for(const char* name : {"fuzz.mha", "fuzz.nii", "fuzz.nrrd", "fuzz.inr"})
+  {
+    const std::string path = scratch_file(name, text);
+    try
+    {
+      check_volume(CGAL_tubes::IO::read_volume(path), path);
+    }
+    catch(const CGAL_tubes::IO::Read_error& e)
+    {
+      if(std::string(e.what()).compare(0, path.size(), path) != 0)
+        fuzz_failure("Read_error does not start with the file name: " + std::string(e.what()));
+    }
+    catch(const std::exception& e)
+    {
+      fuzz_failure(path + ": exception other than Read_error: " + e.what());
+    }
+  }
+  return 0;
+}
+
 /// Every reader target by the name of its corpus folder (test/fuzz/corpus/<name>).
 inline std::vector<std::pair<std::string, Entry>> reader_targets()
 {
   return {{"swc", swc}, {"asc", asc}, {"vmv", vmv}, {"pajek", pajek}, {"vtp", vtp}, {"vtk_legacy", vtk_legacy},
-          {"gxl", gxl}, {"csv_pair", csv_pair}, {"node_edge", node_edge}
+          {"gxl", gxl}, {"csv_pair", csv_pair}, {"node_edge", node_edge}, {"volume", volume}
 #ifdef CGAL_TUBES_HAS_HDF5
           , {"hdf5", hdf5}
 #endif

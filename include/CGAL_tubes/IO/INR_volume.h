@@ -56,6 +56,13 @@ inline Volume_image read_INR(const std::string& path)
   // the header's promise first; the header is the text up to "##}\n", a multiple of 256 bytes.
   std::string head;
   const std::uintmax_t length = internal::inflated_length(path, &head, 1 << 16);
+  // ImageIO picks its reader by the content, not the name (GIS, ANALYZE, PNM, BMP, ...): only
+  // INR goes through, so that a .inr file is read as INR or refused.
+  const std::string magic = "#INRIMAGE-4#{";
+  if(head.compare(0, magic.size(), magic) != 0)
+    throw Read_error(path, 1, "'" + internal::printable(head.substr(0, magic.size())) + "' (an INR file starts with '#INRIMAGE-4#{')");
+  if(head.find("##}\n") == std::string::npos)
+    throw Read_error(path, 0, "truncated header: no '##}' end of header in the first " + std::to_string(head.size()) + " bytes");
   internal::Image_ptr im(::_readImageHeader(path.c_str()));
   if(!im || im->openMode == OM_CLOSE) throw Read_error(path, 0, "not a readable INR header (CGAL ImageIO refused it)");
   Volume_image v;
@@ -69,8 +76,12 @@ inline Volume_image read_INR(const std::string& path)
     throw Read_error(path, "header key TYPE", "unsupported pixel type (" + std::to_string(im->wdim * 8) + "-bit words)");
   const std::size_t end = head.find("##}\n");
   const std::uintmax_t header_bytes = end == std::string::npos ? 256 : end + 4;
+  v.spacing = {{im->vx, im->vy, im->vz}};
+  v.origin = {{im->tx, im->ty, im->tz}};
+  internal::check_volume_geometry(path, "header keys VX, VY, VZ, TX, TY, TZ", v);
   internal::check_data_length(path, length > header_bytes ? length - header_bytes : 0,
-                              std::uintmax_t(im->xdim * im->ydim * im->zdim * im->wdim));
+                              internal::checked_byte_count(path, 0, "header keys XDIM, YDIM, ZDIM",
+                                                           {{im->xdim, im->ydim, im->zdim}}, im->wdim));
   if(::_readImageData(im.get()) < 0 || im->data == nullptr)
     throw Read_error(path, 0, "unreadable data (CGAL ImageIO refused them)");
   ::ImageIO_close(im.get());

@@ -103,6 +103,22 @@ inline void nifti_geometry(const nifti_image& n, Volume_image& v)
   v.space = "RAS";
 }
 
+/// The first field of a NIfTI header, its length: 348 (NIfTI-1) or 540 (NIfTI-2), in either byte
+/// order; checked here so that a file that is no NIfTI gets a precise word rather than "refused".
+inline void check_nifti_sizeof_hdr(const std::string& path, const std::string& head, std::uintmax_t length)
+{
+  if(head.size() < 4) throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes (348 at least)");
+  const auto* b = reinterpret_cast<const unsigned char*>(head.data());
+  const std::uint32_t le = b[0] | b[1] << 8 | b[2] << 16 | std::uint32_t(b[3]) << 24;
+  const std::uint32_t be = b[3] | b[2] << 8 | b[1] << 16 | std::uint32_t(b[0]) << 24;
+  const std::uint32_t size = (le == 348 || le == 540) ? le : (be == 348 || be == 540) ? be : 0;
+  if(size == 0)
+    throw Read_error(path, "header field sizeof_hdr", "'" + printable(head.substr(0, 4)) +
+                                                        "' (348 or 540 in either byte order expected: not a NIfTI file)");
+  if(length < size)
+    throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes, " + std::to_string(size) + " expected");
+}
+
 inline void apply_nifti_scaling(const nifti_image& n, Volume_image& v)
 {
   // The standard: a slope of 0 means "no scaling".
@@ -154,7 +170,9 @@ inline Volume_image read_NIfTI(const std::string& path)
 #else
   // First the whole (gunzipped) length: a corrupt gzip stream gets zlib's word, and short data are
   // caught (nifti_clib would fill the missing samples with zeros).
-  const std::uintmax_t length = internal::content_length(path);
+  std::string head;
+  const std::uintmax_t length = internal::inflated_length(path, &head, 4);
+  internal::check_nifti_sizeof_hdr(path, head, length);
   internal::Nifti_ptr n(nifti_image_read(path.c_str(), 0));
   if(!n) throw Read_error(path, 0, "not a readable NIfTI-1/NIfTI-2 header (nifti_clib refused it)");
   for(int d = 4; d <= 7; ++d)
@@ -172,7 +190,9 @@ inline Volume_image read_NIfTI(const std::string& path)
   v.size = {{std::size_t(std::max<int64_t>(n->nx, 1)), std::size_t(std::max<int64_t>(n->ny, 1)),
              std::size_t(std::max<int64_t>(n->nz, 1))}};
   internal::nifti_geometry(*n, v);
-  const std::uintmax_t bytes = std::uintmax_t(v.voxel_count()) * std::uintmax_t(n->nbyper);
+  internal::check_volume_geometry(path, n->sform_code > 0 ? "header field srow_x/y/z (sform)" :
+                                        n->qform_code > 0 ? "header fields quatern, pixdim (qform)" : "header field pixdim", v);
+  const std::uintmax_t bytes = internal::checked_byte_count(path, 0, "header field dim", v.size, std::uintmax_t(std::max(n->nbyper, 1)));
   internal::check_data_length(path, length > std::uintmax_t(n->iname_offset) ? length - std::uintmax_t(n->iname_offset) : 0, bytes);
   if(nifti_image_load(n.get()) < 0 || n->data == nullptr)
     throw Read_error(path, 0, "truncated or unreadable data: " + std::to_string(v.voxel_count()) + " voxels of " +

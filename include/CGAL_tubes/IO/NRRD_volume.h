@@ -19,6 +19,8 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <system_error>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -52,9 +54,53 @@ inline std::string teem_error()
   char* err = biffGetDone(NRRD);
   std::string s = err ? err : "";
   std::free(err);
-  for(char& c : s)
-    if(c == '\n') c = ' ';
-  return trim_spaces(s);
+  // biff stacks one line per calling function, the innermost (the cause) last, each naming the
+  // file again: keep the last two lines without their "[nrrd] function:" prefixes.
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while(at < s.size())
+  {
+    const std::size_t end = std::min(s.find('\n', at), s.size());
+    std::string line = trim_spaces(s.substr(at, end - at));
+    const std::size_t colon = line.rfind("[nrrd] ", 0) == 0 ? line.find(": ") : std::string::npos;
+    if(colon != std::string::npos) line = line.substr(colon + 2);
+    if(!line.empty()) lines.push_back(line);
+    at = end + 1;
+  }
+  std::string out;
+  for(std::size_t i = lines.size() > 2 ? lines.size() - 2 : 0; i < lines.size(); ++i)
+    out += (out.empty() ? "" : "; ") + lines[i];
+  return printable(out, 240);
+}
+
+/// The bytes the data of a header describes, refused (before teem allocates them) when they
+/// overflow or cannot come from the files present: raw data takes its bytes, text at least one
+/// character a sample, gzip and bzip2 compress at most about 1032:1.
+inline void check_nrrd_size(const std::string& path, const Nrrd& n, const NrrdIoState& io)
+{
+  std::uintmax_t elements = 1;
+  for(unsigned a = 0; a < n.dim; ++a)
+  {
+    const std::size_t s = n.axis[a].size;
+    if(s == 0) throw Read_error(path, "header field sizes", "axis " + std::to_string(a) + " has 0 samples");
+    if(elements > std::numeric_limits<std::uintmax_t>::max() / 16 / s)
+      throw Read_error(path, "header field sizes", "the sample count overflows 64 bits");
+    elements *= s;
+  }
+  std::uintmax_t present = 0;
+  std::error_code ec;
+  present += std::filesystem::file_size(path, ec);
+  for(unsigned i = 0; io.dataFNArr && i < io.dataFNArr->len; ++i)
+  {
+    const auto bytes = std::filesystem::file_size(io.dataFN[i] ? io.dataFN[i] : "", ec);
+    if(!ec) present += bytes;
+  }
+  const bool raw = io.encoding == nrrdEncodingRaw;
+  const bool compressed = io.encoding == nrrdEncodingGzip || io.encoding == nrrdEncodingBzip2;
+  const std::uintmax_t needed = raw || compressed ? elements * std::uintmax_t(nrrdTypeSize[n.type] > 0 ? nrrdTypeSize[n.type] : 1) : elements;
+  if(needed / (compressed ? 1032 : 1) > present + 64)
+    throw Read_error(path, "header field sizes", std::to_string(elements) + " samples (" + std::to_string(needed) +
+                                                   " bytes) cannot come from the " + std::to_string(present) + " bytes of the files");
 }
 
 struct Nrrd_deleter
@@ -109,7 +155,7 @@ inline void nrrd_geometry(const std::string& path, const Nrrd& n, Volume_image& 
   if(n.spaceDim == 0)
   {
     for(unsigned a = 0; a < n.dim; ++a)
-      v.spacing[a] = std::isfinite(n.axis[a].spacing) && n.axis[a].spacing > 0 ? n.axis[a].spacing : 1.0;
+      v.spacing[a] = std::isnan(n.axis[a].spacing) ? 1.0 : n.axis[a].spacing; // NaN: "no spacing" in teem
     v.space = "";
     return;
   }
@@ -149,6 +195,18 @@ inline Volume_image read_NRRD(const std::string& path)
 #if !defined(CGAL_TUBES_HAS_NRRD)
   throw Read_error(path, 0, "NRRD support is not compiled in (install teem: apt install libteem-dev, and reconfigure)");
 #else
+  struct Io_nix
+  {
+    void operator()(NrrdIoState* s) const { nrrdIoStateNix(s); }
+  };
+  {
+    // The header alone first (teem allocates the samples the header announces before reading).
+    std::unique_ptr<Nrrd, internal::Nrrd_deleter> header(nrrdNew());
+    std::unique_ptr<NrrdIoState, Io_nix> io(nrrdIoStateNew());
+    io->skipData = AIR_TRUE;
+    if(nrrdLoad(header.get(), path.c_str(), io.get())) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
+    if(header->type > nrrdTypeUnknown && header->type < nrrdTypeBlock) internal::check_nrrd_size(path, *header, *io);
+  }
   std::unique_ptr<Nrrd, internal::Nrrd_deleter> n(nrrdNew());
   if(nrrdLoad(n.get(), path.c_str(), nullptr)) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
   if(n->dim < 2 || n->dim > 3)
@@ -166,6 +224,7 @@ inline Volume_image read_NRRD(const std::string& path)
     throw Read_error(path, "header field type",
                      std::string("unsupported pixel type ") + airEnumStr(nrrdType, n->type) + " (scalar integer or float volumes are read)");
   internal::nrrd_geometry(path, *n, v);
+  internal::check_volume_geometry(path, n->spaceDim ? "header fields space directions, space origin" : "header field spacings", v);
   // teem has swapped the samples to this machine's byte order.
   internal::samples_to_float(v.pixel_type, n->data, v.voxel_count(), false, v.values);
   return v;

@@ -60,8 +60,11 @@ inline MetaImage_header parse_metaimage_header(const std::string& path, const st
     if(trim(text).empty()) continue;
     const auto eq = text.find('=');
     if(eq == std::string::npos || line > 200)
-      throw Read_error(path, line, "not a MetaImage header line (expected 'Key = Value'): '" + trim(text).substr(0, 60) + "'");
+      throw Read_error(path, line, "not a MetaImage header line (expected 'Key = Value'): '" + printable(trim(text), 60) + "'");
     const std::string key = trim(text.substr(0, eq));
+    if(key.empty()) throw Read_error(path, line, "a header line without a key: '" + printable(trim(text), 60) + "'");
+    if(h.keys.count(key))
+      throw Read_error(path, line, "header key " + printable(key) + ": given twice (first on line " + std::to_string(h.lines.at(key)) + ")");
     h.keys[key] = trim(text.substr(eq + 1));
     h.lines[key] = line;
     if(key == "ElementDataFile")
@@ -83,7 +86,7 @@ inline std::vector<double> metaimage_numbers(const std::string& path, const Meta
   while(is >> x) v.push_back(x);
   if(!is.eof() || v.size() != count)
     throw Read_error(path, h.lines.at(key), "header key " + key + ": expected " + std::to_string(count) +
-                                              " numbers, got '" + h.keys.at(key) + "'");
+                                              " numbers, got '" + printable(h.keys.at(key), 80) + "'");
   return v;
 }
 
@@ -94,7 +97,7 @@ inline bool metaimage_bool(const std::string& path, const MetaImage_header& h, c
   const std::string v = lower_case(it->second);
   if(v == "true" || v == "1") return true;
   if(v == "false" || v == "0") return false;
-  throw Read_error(path, h.lines.at(key), "header key " + key + ": expected True or False, got '" + it->second + "'");
+  throw Read_error(path, h.lines.at(key), "header key " + key + ": expected True or False, got '" + printable(it->second) + "'");
 }
 
 /// The Volume_image pixel type of a MetaIO element type, "" when we do not read it.
@@ -165,15 +168,15 @@ inline void metaimage_geometry(const std::string& path, const MetaImage_header& 
   for(const char* k : {"NDims", "DimSize", "ElementType"})
     if(!h.keys.count(k)) throw Read_error(path, 0, std::string("header key ") + k + ": missing");
   const auto nd = metaimage_numbers(path, h, "NDims", 1);
-  const int n = int(nd[0]);
-  if(n < 2 || n > 3 || nd[0] != n)
-    throw Read_error(path, h.lines.at("NDims"), "header key NDims: " + h.keys.at("NDims") + " (only 2-D and 3-D images are read)");
+  const int n = nd[0] == 2 ? 2 : nd[0] == 3 ? 3 : 0; // compared first: int(1e300) is undefined
+  if(n == 0)
+    throw Read_error(path, h.lines.at("NDims"), "header key NDims: " + printable(h.keys.at("NDims")) + " (only 2-D and 3-D images are read)");
   const auto dims = metaimage_numbers(path, h, "DimSize", n);
   for(int a = 0; a < 3; ++a)
   {
     const double d = a < n ? dims[a] : 1;
-    if(!(d >= 1) || d != std::floor(d))
-      throw Read_error(path, h.lines.at("DimSize"), "header key DimSize: '" + h.keys.at("DimSize") + "' (positive integers expected)");
+    if(!(d >= 1) || d != std::floor(d) || d > 9007199254740992.0) // 2^53: beyond, not an integer a double holds
+      throw Read_error(path, h.lines.at("DimSize"), "header key DimSize: '" + printable(h.keys.at("DimSize"), 80) + "' (positive integers expected)");
     v.size[a] = std::size_t(d);
   }
   const char* spacing_key = h.keys.count("ElementSpacing") ? "ElementSpacing" : h.keys.count("ElementSize") ? "ElementSize" : nullptr;
@@ -182,7 +185,8 @@ inline void metaimage_geometry(const std::string& path, const MetaImage_header& 
     const auto s = metaimage_numbers(path, h, spacing_key, n);
     for(int a = 0; a < n; ++a)
     {
-      if(!(s[a] > 0)) throw Read_error(path, h.lines.at(spacing_key), std::string("header key ") + spacing_key + ": spacing must be positive");
+      if(!(s[a] > 0) || !std::isfinite(s[a]))
+        throw Read_error(path, h.lines.at(spacing_key), std::string("header key ") + spacing_key + ": spacing must be positive and finite");
       v.spacing[a] = s[a];
     }
   }
@@ -190,7 +194,11 @@ inline void metaimage_geometry(const std::string& path, const MetaImage_header& 
     if(h.keys.count(k))
     {
       const auto o = metaimage_numbers(path, h, k, n);
-      for(int a = 0; a < n; ++a) v.origin[a] = o[a];
+      for(int a = 0; a < n; ++a)
+      {
+        if(!std::isfinite(o[a])) throw Read_error(path, h.lines.at(k), std::string("header key ") + k + ": the origin is not finite");
+        v.origin[a] = o[a];
+      }
       break;
     }
   for(const char* k : {"TransformMatrix", "Rotation", "Orientation"})
@@ -201,6 +209,7 @@ inline void metaimage_geometry(const std::string& path, const MetaImage_header& 
       const auto m = metaimage_numbers(path, h, k, std::size_t(n * n));
       for(int c = 0; c < n; ++c)
         for(int r = 0; r < n; ++r) v.direction[r][c] = m[std::size_t(c * n + r)];
+      check_volume_geometry(path, std::string("header key ") + k, v);
       break;
     }
   v.space = "LPS";
@@ -221,11 +230,28 @@ inline std::string metaimage_samples(const std::string& path, const std::string&
     if(data_file.find('%') != std::string::npos || lower_case(data_file).rfind("list", 0) == 0 || data_file.empty())
       throw Read_error(path, data_line, "header key ElementDataFile: '" + data_file +
                                           "' (a list or pattern of slice files is not supported; LOCAL or one file)");
-    const std::filesystem::path p = std::filesystem::path(path).parent_path() / data_file;
+    // The data file lies beside the header or below it: a header must not make us read any file
+    // of the machine ("/etc/shadow", "../../x").
+    const std::filesystem::path relative(data_file);
+    bool outside = relative.is_absolute();
+    for(const auto& part : relative) outside = outside || part == "..";
+    if(outside)
+      throw Read_error(path, data_line, "header key ElementDataFile: '" + printable(data_file, 80) +
+                                          "' lies outside the header's folder (a file beside the header or below it is read)");
+    const std::filesystem::path p = std::filesystem::path(path).parent_path() / relative;
+    std::error_code ec;
+    if(!std::filesystem::is_regular_file(p, ec))
+      throw Read_error(path, data_line, "header key ElementDataFile: the data file '" + printable(data_file, 80) +
+                                          "' is missing or not a regular file");
     raw = read_whole_file(p.string(), path);
     if(!compressed && h.keys.count("HeaderSize"))
     {
-      const long skip = long(metaimage_numbers(path, h, "HeaderSize", 1)[0]);
+      const double header_size = metaimage_numbers(path, h, "HeaderSize", 1)[0];
+      if(!(header_size >= -1) || header_size != std::floor(header_size) || header_size > double(raw.size()))
+        throw Read_error(path, h.lines.at("HeaderSize"), "header key HeaderSize: " + printable(h.keys.at("HeaderSize")) +
+                                                           " (-1, 0, or a byte count within the " +
+                                                           std::to_string(raw.size()) + "-byte data file expected)");
+      const long skip = long(header_size);
       if(skip == -1) raw = raw.size() >= bytes ? raw.substr(raw.size() - bytes) : raw;
       else if(skip > 0) raw = std::size_t(skip) <= raw.size() ? raw.substr(std::size_t(skip)) : std::string();
     }
@@ -235,11 +261,19 @@ inline std::string metaimage_samples(const std::string& path, const std::string&
     if(h.keys.count("CompressedDataSize"))
     {
       const double declared = metaimage_numbers(path, h, "CompressedDataSize", 1)[0];
+      if(!(declared >= 1) || declared != std::floor(declared))
+        throw Read_error(path, h.lines.at("CompressedDataSize"), "header key CompressedDataSize: " +
+                                                                   printable(h.keys.at("CompressedDataSize")) + " (a positive byte count expected)");
       if(declared > double(raw.size()))
-        throw Read_error(path, 0, "truncated compressed data: CompressedDataSize = " + h.keys.at("CompressedDataSize") +
+        throw Read_error(path, 0, "truncated compressed data: CompressedDataSize = " + printable(h.keys.at("CompressedDataSize")) +
                                     ", " + std::to_string(raw.size()) + " bytes present");
       raw.resize(std::size_t(declared));
     }
+    // deflate compresses at most 1032:1: a header asking for more than that from the bytes
+    // present is refused before the output is allocated.
+    if(bytes / 1032 > raw.size() + 64)
+      throw Read_error(path, data_line, "header keys DimSize, ElementType: " + std::to_string(bytes) +
+                                          " bytes of samples cannot come from " + std::to_string(raw.size()) + " compressed bytes");
     return inflate_exactly(path, raw, bytes);
   }
   if(raw.size() < bytes)
@@ -257,16 +291,16 @@ inline Volume_image read_metaimage(const std::string& path)
   Volume_image v;
   v.source = path;
   if(h.keys.count("ObjectType") && lower_case(h.keys.at("ObjectType")) != "image")
-    throw Read_error(path, h.lines.at("ObjectType"), "header key ObjectType: '" + h.keys.at("ObjectType") + "' (Image expected)");
+    throw Read_error(path, h.lines.at("ObjectType"), "header key ObjectType: '" + printable(h.keys.at("ObjectType")) + "' (Image expected)");
   metaimage_geometry(path, h, v);
   const std::string met = h.keys.at("ElementType");
   v.pixel_type = pixel_type_of_met(met);
   if(v.pixel_type.empty())
-    throw Read_error(path, h.lines.at("ElementType"), "header key ElementType: unsupported pixel type '" + met +
+    throw Read_error(path, h.lines.at("ElementType"), "header key ElementType: unsupported pixel type '" + printable(met) +
                                                         "' (MET_CHAR, MET_UCHAR, ..., MET_FLOAT, MET_DOUBLE scalars are read)");
   if(h.keys.count("ElementNumberOfChannels") && metaimage_numbers(path, h, "ElementNumberOfChannels", 1)[0] != 1)
     throw Read_error(path, h.lines.at("ElementNumberOfChannels"), "header key ElementNumberOfChannels: " +
-                                                                    h.keys.at("ElementNumberOfChannels") +
+                                                                    printable(h.keys.at("ElementNumberOfChannels")) +
                                                                     " (vector or RGB images are not supported; one channel)");
   if(!metaimage_bool(path, h, "BinaryData", true))
     throw Read_error(path, h.lines.count("BinaryData") ? h.lines.at("BinaryData") : 0,
@@ -274,8 +308,12 @@ inline Volume_image read_metaimage(const std::string& path)
   const bool msb = metaimage_bool(path, h, "BinaryDataByteOrderMSB", metaimage_bool(path, h, "ElementByteOrderMSB", false));
   const std::uint16_t probe = 1;
   const bool little_endian_machine = *reinterpret_cast<const unsigned char*>(&probe) == 1;
+  const std::uintmax_t byte_count = checked_byte_count(path, h.lines.at("DimSize"), "header key DimSize",
+                                                       v.size, pixel_type_size(v.pixel_type));
+  if(byte_count > std::uintmax_t(std::numeric_limits<std::size_t>::max() / 2))
+    throw Read_error(path, h.lines.at("DimSize"), "header key DimSize: too many voxels for this machine");
   const std::size_t n = v.voxel_count();
-  const std::string bytes = metaimage_samples(path, file, h, n * pixel_type_size(v.pixel_type));
+  const std::string bytes = metaimage_samples(path, file, h, std::size_t(byte_count));
   samples_to_float(v.pixel_type, bytes.data(), n, msb == little_endian_machine, v.values);
   return v;
 }

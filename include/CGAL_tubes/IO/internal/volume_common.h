@@ -10,6 +10,7 @@
 
 #include <CGAL_tubes/IO/Read_error.h>
 #include <CGAL_tubes/IO/Write_error.h>
+#include <CGAL_tubes/IO/internal/text_tokens.h>
 #include <CGAL_tubes/Volume_image.h>
 
 #include <zlib.h>
@@ -120,6 +121,44 @@ inline void check_data_length(const std::string& path, std::uintmax_t present, s
   if(present < expected)
     throw Read_error(path, 0, "truncated data: " + std::to_string(present) + " bytes of samples, " +
                                 std::to_string(expected) + " expected");
+}
+
+/// The bytes `sizes` x `bytes_per_sample` of a header, refused when the product overflows 64
+/// bits: a broken header must not wrap around to a small count that passes the length checks.
+inline std::uintmax_t checked_byte_count(const std::string& path, long line, const std::string& element,
+                                         const std::array<std::size_t, 3>& sizes, std::uintmax_t bytes_per_sample)
+{
+  std::uintmax_t n = bytes_per_sample;
+  for(std::size_t s : sizes)
+  {
+    if(s == 0) throw Read_error(path, line, element + ": a size of 0 voxels");
+    if(n > std::numeric_limits<std::uintmax_t>::max() / s)
+      throw Read_error(path, line, element + ": " + std::to_string(sizes[0]) + " x " + std::to_string(sizes[1]) + " x " +
+                                        std::to_string(sizes[2]) + " voxels overflow 64 bits");
+    n *= std::uintmax_t(s);
+  }
+  return n;
+}
+
+/// Refuses a geometry no image can have: non-finite or non-positive spacing, a non-finite origin,
+/// a non-finite or singular direction matrix (the segmentation force inverts it).
+inline void check_volume_geometry(const std::string& path, const std::string& element, const Volume_image& v)
+{
+  for(int a = 0; a < 3; ++a)
+    if(!std::isfinite(v.spacing[a]) || !(v.spacing[a] > 0))
+      throw Read_error(path, element, "spacing of axis " + std::to_string(a) + " is " + std::to_string(v.spacing[a]) +
+                                        " (positive and finite expected)");
+  for(int a = 0; a < 3; ++a)
+    if(!std::isfinite(v.origin[a]))
+      throw Read_error(path, element, "origin coordinate " + std::to_string(a) + " is not finite");
+  const auto& d = v.direction;
+  for(int r = 0; r < 3; ++r)
+    for(int c = 0; c < 3; ++c)
+      if(!std::isfinite(d[r][c])) throw Read_error(path, element, "the direction matrix is not finite");
+  const double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                     d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+  if(!(std::abs(det) > 1e-6))
+    throw Read_error(path, element, "the direction matrix is singular (determinant " + std::to_string(det) + ")");
 }
 
 /// The size in bytes of a pixel type name of Volume_image::pixel_type, 0 when unknown.
