@@ -14,6 +14,8 @@
 
 #include <CGAL/ImageIO.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -37,6 +39,43 @@ inline std::string pixel_type_of_image(const _image& im)
   if(im.wordKind == WK_FIXED && (im.wdim == 1 || im.wdim == 2 || im.wdim == 4 || im.wdim == 8))
     return (im.sign == SGN_SIGNED ? "int" : "uint") + bits;
   return "";
+}
+
+/// ImageIO refuses a bad key with one word for all ("refused") or takes a default in silence:
+/// the header's keys are checked here first, each refusal naming its line and key.
+inline void check_inr_header(const std::string& path, const std::string& head)
+{
+  const std::size_t end = head.find("##}\n");
+  std::size_t at = head.find('\n') + 1;
+  bool has_x = false, has_y = false;
+  for(long line = 2; at < end; ++line)
+  {
+    const std::size_t eol = std::min(head.find('\n', at), end);
+    const std::string text = head.substr(at, eol - at);
+    at = eol + 1;
+    if(text.empty() || text[0] == '#') continue;
+    const std::size_t eq = text.find('=');
+    if(eq == std::string::npos) throw Read_error(path, line, "not an INR header line (KEY=value): '" + printable(text) + "'");
+    const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+    double x = 0;
+    const bool number = parse_double(value, x) == Number_status::ok;
+    const auto refuse = [&](const std::string& expected) {
+      throw Read_error(path, line, "header key " + printable(key) + ": '" + printable(value) + "' (" + expected + " expected)");
+    };
+    if(key == "XDIM" || key == "YDIM" || key == "ZDIM" || key == "VDIM")
+    {
+      if(!number || !(x >= 1) || x != std::floor(x) || x > 2147483647.0) refuse("a positive integer");
+      has_x = has_x || key == "XDIM";
+      has_y = has_y || key == "YDIM";
+    }
+    else if((key == "VX" || key == "VY" || key == "VZ") && (!number || !(x > 0))) refuse("a positive finite voxel size");
+    else if((key == "TX" || key == "TY" || key == "TZ") && !number) refuse("a finite offset");
+    else if(key == "TYPE" && value != "float" && value != "signed fixed" && value != "unsigned fixed")
+      refuse("float, signed fixed or unsigned fixed");
+    else if(key == "PIXSIZE" && value != "8 bits" && value != "16 bits" && value != "32 bits" && value != "64 bits")
+      refuse("8, 16, 32 or 64 bits");
+  }
+  if(!has_x || !has_y) throw Read_error(path, 0, std::string("header key ") + (has_x ? "YDIM" : "XDIM") + ": missing");
 }
 
 } // namespace internal
@@ -63,6 +102,7 @@ inline Volume_image read_INR(const std::string& path)
     throw Read_error(path, 1, "'" + internal::printable(head.substr(0, magic.size())) + "' (an INR file starts with '#INRIMAGE-4#{')");
   if(head.find("##}\n") == std::string::npos)
     throw Read_error(path, 0, "truncated header: no '##}' end of header in the first " + std::to_string(head.size()) + " bytes");
+  internal::check_inr_header(path, head);
   internal::Image_ptr im(::_readImageHeader(path.c_str()));
   if(!im || im->openMode == OM_CLOSE) throw Read_error(path, 0, "not a readable INR header (CGAL ImageIO refused it)");
   Volume_image v;

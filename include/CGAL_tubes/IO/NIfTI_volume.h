@@ -89,7 +89,7 @@ inline void nifti_geometry(const nifti_image& n, Volume_image& v)
   if(m == nullptr)
   {
     const double d[3] = {n.dx, n.dy, n.dz};
-    for(int a = 0; a < 3; ++a) v.spacing[a] = d[a] > 0 ? d[a] : (d[a] < 0 ? -d[a] : 1.0);
+    for(int a = 0; a < 3; ++a) v.spacing[a] = d[a] > 0 ? d[a] : (d[a] < 0 ? -d[a] : d[a] == 0 ? 1.0 : d[a]);
     v.space = "";
     return;
   }
@@ -103,21 +103,80 @@ inline void nifti_geometry(const nifti_image& n, Volume_image& v)
   v.space = "RAS";
 }
 
-/// The first field of a NIfTI header, its length: 348 (NIfTI-1) or 540 (NIfTI-2), in either byte
-/// order; checked here so that a file that is no NIfTI gets a precise word rather than "refused".
-inline void check_nifti_sizeof_hdr(const std::string& path, const std::string& head, std::uintmax_t length)
+/// The NIfTI header's fields that nifti_clib either refuses with a word on stderr only or mends
+/// in silence (a NaN offset or quaternion becomes 0): checked here, in the file's byte order
+/// (sizeof_hdr tells it), so that each refusal names its field. `head`: the first 540 bytes.
+class Nifti_header_check
 {
-  if(head.size() < 4) throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes (348 at least)");
-  const auto* b = reinterpret_cast<const unsigned char*>(head.data());
-  const std::uint32_t le = b[0] | b[1] << 8 | b[2] << 16 | std::uint32_t(b[3]) << 24;
-  const std::uint32_t be = b[3] | b[2] << 8 | b[1] << 16 | std::uint32_t(b[0]) << 24;
-  const std::uint32_t size = (le == 348 || le == 540) ? le : (be == 348 || be == 540) ? be : 0;
-  if(size == 0)
-    throw Read_error(path, "header field sizeof_hdr", "'" + printable(head.substr(0, 4)) +
-                                                        "' (348 or 540 in either byte order expected: not a NIfTI file)");
-  if(length < size)
-    throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes, " + std::to_string(size) + " expected");
-}
+public:
+  Nifti_header_check(const std::string& path, const std::string& head, std::uintmax_t length) : path_(path), head_(head)
+  {
+    if(head.size() < 4) throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes (348 at least)");
+    const std::uint32_t le = std::uint32_t(get_int(0, 4));
+    swap_ = !(le == 348 || le == 540);
+    const std::uint32_t size = std::uint32_t(get_int(0, 4));
+    if(size != 348 && size != 540)
+      throw Read_error(path, "header field sizeof_hdr", "'" + printable(head.substr(0, 4)) +
+                                                          "' (348 or 540 in either byte order expected: not a NIfTI file)");
+    if(length < size)
+      throw Read_error(path, 0, "truncated header: " + std::to_string(length) + " bytes, " + std::to_string(size) + " expected");
+    version2_ = size == 540;
+    check_dims_and_type();
+    if(!version2_) check_nifti1_floats();
+  }
+
+private:
+  long long get_int(std::size_t at, int bytes) const
+  {
+    unsigned long long u = 0;
+    for(int i = 0; i < bytes; ++i)
+      u |= (unsigned long long)(unsigned char)head_[at + std::size_t(swap_ ? bytes - 1 - i : i)] << (8 * i);
+    if(bytes < 8 && (u >> (8 * bytes - 1)) & 1) u |= ~0ull << (8 * bytes); // sign
+    return (long long)u;
+  }
+  float get_float(std::size_t at) const
+  {
+    const std::uint32_t u = std::uint32_t(get_int(at, 4));
+    float f;
+    std::memcpy(&f, &u, 4);
+    return f;
+  }
+  void check_dims_and_type() const
+  {
+    const std::size_t dim_at = version2_ ? 16 : 40;
+    const int dim_bytes = version2_ ? 8 : 2;
+    const long long rank = get_int(dim_at, dim_bytes);
+    if(rank < 1 || rank > 7)
+      throw Read_error(path_, "header field dim[0]", std::to_string(rank) + " (1 to 7 dimensions expected)");
+    for(long long d = 1; d <= rank; ++d)
+    {
+      const long long n = get_int(dim_at + std::size_t(d) * std::size_t(dim_bytes), dim_bytes);
+      if(n < 1) throw Read_error(path_, "header field dim[" + std::to_string(d) + "]", std::to_string(n) + " (positive sizes expected)");
+    }
+    const int datatype = int(get_int(version2_ ? 12 : 70, 2));
+    if(pixel_type_of_nifti(datatype).empty())
+      throw Read_error(path_, "header field datatype", std::string("unsupported pixel type ") + nifti_datatype_string(datatype) +
+                                                         " (code " + std::to_string(datatype) + "; scalar integer or float volumes are read)");
+  }
+  void check_finite(std::size_t at, const std::string& field) const
+  {
+    if(!std::isfinite(get_float(at))) throw Read_error(path_, "header field " + field, "not finite");
+  }
+  void check_nifti1_floats() const
+  {
+    for(int i = 1; i <= 3; ++i) check_finite(76 + 4 * std::size_t(i), "pixdim[" + std::to_string(i) + "]");
+    const char* quatern[6] = {"quatern_b", "quatern_c", "quatern_d", "qoffset_x", "qoffset_y", "qoffset_z"};
+    if(get_int(252, 2) > 0)
+      for(std::size_t i = 0; i < 6; ++i) check_finite(256 + 4 * i, quatern[i]);
+    const char* rows[3] = {"srow_x", "srow_y", "srow_z"};
+    if(get_int(254, 2) > 0)
+      for(std::size_t i = 0; i < 12; ++i) check_finite(280 + 4 * i, std::string(rows[i / 4]) + "[" + std::to_string(i % 4) + "]");
+  }
+
+  const std::string& path_;
+  const std::string& head_;
+  bool swap_ = false, version2_ = false;
+};
 
 inline void apply_nifti_scaling(const nifti_image& n, Volume_image& v)
 {
@@ -171,8 +230,8 @@ inline Volume_image read_NIfTI(const std::string& path)
   // First the whole (gunzipped) length: a corrupt gzip stream gets zlib's word, and short data are
   // caught (nifti_clib would fill the missing samples with zeros).
   std::string head;
-  const std::uintmax_t length = internal::inflated_length(path, &head, 4);
-  internal::check_nifti_sizeof_hdr(path, head, length);
+  const std::uintmax_t length = internal::inflated_length(path, &head, 540);
+  internal::Nifti_header_check(path, head, length);
   internal::Nifti_ptr n(nifti_image_read(path.c_str(), 0));
   if(!n) throw Read_error(path, 0, "not a readable NIfTI-1/NIfTI-2 header (nifti_clib refused it)");
   for(int d = 4; d <= 7; ++d)

@@ -22,6 +22,7 @@
 #include <limits>
 #include <system_error>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +74,25 @@ inline std::string teem_error()
   return printable(out, 240);
 }
 
+/// Refuses a header line longer than teem's line buffer takes (it aborts on a 10^7-character line).
+inline void check_nrrd_lines(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::size_t length = 0, line = 1;
+  constexpr std::size_t max_length = 1 << 16;
+  for(int c = in.get(); c != EOF; c = in.get())
+  {
+    if(c == '\n')
+    {
+      if(length == 0 && line > 1) return; // the blank line ending the header
+      ++line;
+      length = 0;
+    }
+    else if(++length > max_length)
+      throw Read_error(path, long(line), "a header line longer than " + std::to_string(max_length) + " characters");
+  }
+}
+
 /// The bytes the data of a header describes, refused (before teem allocates them) when they
 /// overflow or cannot come from the files present: raw data takes its bytes, text at least one
 /// character a sample, gzip and bzip2 compress at most about 1032:1.
@@ -92,7 +112,9 @@ inline void check_nrrd_size(const std::string& path, const Nrrd& n, const NrrdIo
   present += std::filesystem::file_size(path, ec);
   for(unsigned i = 0; io.dataFNArr && i < io.dataFNArr->len; ++i)
   {
-    const auto bytes = std::filesystem::file_size(io.dataFN[i] ? io.dataFN[i] : "", ec);
+    std::filesystem::path data = io.dataFN[i] ? io.dataFN[i] : "";
+    if(data.is_relative() && io.path) data = std::filesystem::path(io.path) / data;
+    const auto bytes = std::filesystem::file_size(data, ec);
     if(!ec) present += bytes;
   }
   const bool raw = io.encoding == nrrdEncodingRaw;
@@ -204,6 +226,7 @@ inline Volume_image read_NRRD(const std::string& path)
     std::unique_ptr<Nrrd, internal::Nrrd_deleter> header(nrrdNew());
     std::unique_ptr<NrrdIoState, Io_nix> io(nrrdIoStateNew());
     io->skipData = AIR_TRUE;
+    internal::check_nrrd_lines(path);
     if(nrrdLoad(header.get(), path.c_str(), io.get())) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
     if(header->type > nrrdTypeUnknown && header->type < nrrdTypeBlock) internal::check_nrrd_size(path, *header, *io);
   }

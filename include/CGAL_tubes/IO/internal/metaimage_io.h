@@ -16,7 +16,10 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
+#include <string_view>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -62,6 +65,8 @@ inline MetaImage_header parse_metaimage_header(const std::string& path, const st
     if(eq == std::string::npos || line > 200)
       throw Read_error(path, line, "not a MetaImage header line (expected 'Key = Value'): '" + printable(trim(text), 60) + "'");
     const std::string key = trim(text.substr(0, eq));
+    if(!std::all_of(key.begin(), key.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == ' '; }))
+      throw Read_error(path, line, "not a MetaImage header key: '" + printable(key) + "' (letters, digits and '_' expected)");
     if(key.empty()) throw Read_error(path, line, "a header line without a key: '" + printable(trim(text), 60) + "'");
     if(h.keys.count(key))
       throw Read_error(path, line, "header key " + printable(key) + ": given twice (first on line " + std::to_string(h.lines.at(key)) + ")");
@@ -79,14 +84,20 @@ inline MetaImage_header parse_metaimage_header(const std::string& path, const st
 inline std::vector<double> metaimage_numbers(const std::string& path, const MetaImage_header& h, const std::string& key,
                                              std::size_t count)
 {
-  std::istringstream is(h.keys.at(key));
-  is.imbue(std::locale::classic());
+  // Token by token: a stream stops silently at a number it cannot hold (10^7 digits, 1e400).
+  std::vector<std::string_view> tokens;
+  split_blanks(h.keys.at(key), tokens);
   std::vector<double> v;
-  double x;
-  while(is >> x) v.push_back(x);
-  if(!is.eof() || v.size() != count)
+  bool ok = tokens.size() == count;
+  for(std::size_t i = 0; ok && i < tokens.size(); ++i)
+  {
+    double x = 0;
+    ok = parse_double(tokens[i], x) == Number_status::ok;
+    v.push_back(x);
+  }
+  if(!ok)
     throw Read_error(path, h.lines.at(key), "header key " + key + ": expected " + std::to_string(count) +
-                                              " numbers, got '" + printable(h.keys.at(key), 80) + "'");
+                                              " finite numbers, got '" + printable(h.keys.at(key), 80) + "'");
   return v;
 }
 
