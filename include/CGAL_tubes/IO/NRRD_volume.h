@@ -74,10 +74,18 @@ inline std::string teem_error()
   return printable(out, 240);
 }
 
-/// Refuses a header line longer than teem's line buffer takes (it aborts on a 10^7-character line).
+/// Refuses a file that is no NRRD, and a header line longer than teem's line buffer takes (it aborts on a 10^7-character line).
 inline void check_nrrd_lines(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
+  // teem reads other formats too (PNM, VTK, text tables) by their content, and leaks on some of
+  // their error paths: a .nrrd or .nhdr must be a NRRD.
+  char magic[8] = {};
+  in.read(magic, 8);
+  const std::string first(magic, std::size_t(in.gcount()));
+  if(first.compare(0, 7, "NRRD000") != 0)
+    throw Read_error(path, 1, "'" + printable(first) + "' (a NRRD file starts with NRRD0001 to NRRD0005)");
+  in.seekg(0);
   std::size_t length = 0, line = 1;
   constexpr std::size_t max_length = 1 << 16;
   for(int c = in.get(); c != EOF; c = in.get())
