@@ -23,6 +23,7 @@
 #include <system_error>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -99,6 +100,47 @@ inline void check_nrrd_lines(const std::string& path)
     else if(++length > max_length)
       throw Read_error(path, long(line), "a header line longer than " + std::to_string(max_length) + " characters");
   }
+}
+
+/// Inflates gzip-encoded samples with zlib first: teem leaks its gzip state when the stream is
+/// corrupt. Attached samples follow the blank line ending the header; detached ones fill their file.
+inline void check_nrrd_gzip(const std::string& path, const NrrdIoState& io)
+{
+  if(io.encoding != nrrdEncodingGzip) return;
+  if(io.dataFNArr && io.dataFNArr->len > 0)
+  {
+    for(unsigned i = 0; i < io.dataFNArr->len; ++i)
+    {
+      std::filesystem::path data = io.dataFN[i] ? io.dataFN[i] : "";
+      if(data.is_relative() && io.path) data = std::filesystem::path(io.path) / data;
+      try { inflated_length(data.string()); }
+      catch(const Read_error& e) { throw Read_error(path, "header field data file", printable(e.reason(), 200)); }
+    }
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t at = file.find("\n\n");
+  const std::size_t crlf = file.find("\r\n\r\n");
+  at = crlf < at ? crlf + 4 : at == std::string::npos ? at : at + 2;
+  if(at == std::string::npos) return; // teem says what is missing
+  z_stream zs{};
+  if(inflateInit2(&zs, 15 + 32) != Z_OK) return;
+  std::vector<unsigned char> out(1 << 16);
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(file.data() + at));
+  zs.avail_in = uInt(file.size() - at);
+  int rc = Z_OK;
+  while(rc == Z_OK)
+  {
+    zs.next_out = out.data();
+    zs.avail_out = uInt(out.size());
+    rc = inflate(&zs, Z_NO_FLUSH);
+    if(rc == Z_BUF_ERROR && zs.avail_in == 0) break; // cut short: teem reports the missing samples
+  }
+  const std::string message = zs.msg ? zs.msg : std::to_string(rc);
+  inflateEnd(&zs);
+  if(rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR || rc == Z_STREAM_ERROR)
+    throw Read_error(path, "header field encoding", "gzip: corrupt compressed data (zlib: " + printable(message, 80) + ")");
 }
 
 /// The bytes the data of a header describes, refused (before teem allocates them) when they
@@ -237,6 +279,7 @@ inline Volume_image read_NRRD(const std::string& path)
     internal::check_nrrd_lines(path);
     if(nrrdLoad(header.get(), path.c_str(), io.get())) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
     if(header->type > nrrdTypeUnknown && header->type < nrrdTypeBlock) internal::check_nrrd_size(path, *header, *io);
+    internal::check_nrrd_gzip(path, *io);
   }
   std::unique_ptr<Nrrd, internal::Nrrd_deleter> n(nrrdNew());
   if(nrrdLoad(n.get(), path.c_str(), nullptr)) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
