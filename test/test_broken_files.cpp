@@ -1120,7 +1120,7 @@ TEST_CASE("broken NRRD volumes", "[broken][volumes][nrrd]")
   dir.write("d.raw", data);
   const std::vector<Volume_case> cases = {
     {"magic only", "a.nrrd", "NRRD0004\n", 0, {"NRRD:"}},
-    {"header cut in a field", "a.nrrd", h.substr(0, 40), 0, {"NRRD:"}},
+    {"header cut in a field", "a.nrrd", h.substr(0, 40), 4, {"not a NRRD header line", "'sizes:'"}},
     {"header without data", "a.nrrd", h + "\n", -1, {"header field sizes", "240 bytes) cannot come from the 77 bytes"}},
     {"binary junk", "a.nrrd", binary_junk, 1, {"\\x89", "a NRRD file starts with NRRD0001"}},
     {"an INR file named .nrrd (teem's text-table reader leaked on it)", "a.nrrd", inr_header(inr_fields), 1, {"'#INRIMAG'", "NRRD0001"}},
@@ -1153,7 +1153,8 @@ TEST_CASE("broken NRRD volumes", "[broken][volumes][nrrd]")
     {"detached data file short", "a.nhdr", replaced(h, "sizes: 5 4 3", "sizes: 5 4 30") + "data file: d.raw\n", -1, {"header field sizes", "2400 bytes) cannot come from"}},
     {"a header line of 10^7 characters", "a.nrrd", with("sizes: 5 4 3", "sizes: 5 4 3 " + std::string(10000000, '3')), 4, {"a header line longer than 65536 characters"}},
     {"duplicate field", "a.nrrd", with("type: float", "type: float\ntype: uchar"), 0, {"NRRD:", "type"}},
-    {"a line without a field", "a.nrrd", with("encoding: raw", "encoding: raw\nhello world"), 0, {"NRRD:"}},
+    {"a line without a field", "a.nrrd", with("encoding: raw", "encoding: raw\nhello world"), 6, {"not a NRRD header line", "'hello world'"}},
+    {"an unknown field (teem leaked on it)", "a.nrrd", with("endian: little", "endGian: little"), 6, {"unknown NRRD field 'endGian'"}},
     {"unknown space", "a.nrrd", with("endian: little", "endian: little\nspace: banana"), 0, {"NRRD:", "space"}},
     {"space dimension 4", "a.nrrd",
      with("endian: little", "endian: little\nspace dimension: 4\nspace directions: (1,0,0,0) (0,1,0,0) (0,0,1,0)"), -1,

@@ -16,7 +16,9 @@
 #include <teem/nrrd.h>
 #endif
 
+#include <algorithm>
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -75,6 +77,26 @@ inline std::string teem_error()
   return printable(out, 240);
 }
 
+/// Refuses a header line that is neither a comment, a key/value pair nor a field of the format
+/// (teem leaks on some unknown fields); false when the lines that follow are data file names.
+inline bool check_nrrd_field(const std::string& path, long line, const std::string& text)
+{
+  static const char* known[] = {"content", "number", "type", "block size", "blocksize", "dimension", "space",
+                                "space dimension", "sizes", "space directions", "spacings", "thicknesses",
+                                "axis mins", "axismins", "axis maxs", "axismaxs", "centers", "centerings", "kinds",
+                                "labels", "units", "min", "max", "old min", "oldmin", "old max", "oldmax", "endian",
+                                "encoding", "line skip", "lineskip", "byte skip", "byteskip", "data file", "datafile",
+                                "sample units", "sampleunits", "space units", "space origin", "measurement frame"};
+  if(text[0] == '#' || text.find(":=") != std::string::npos) return true;
+  const std::size_t colon = text.find(": ");
+  if(colon == std::string::npos)
+    throw Read_error(path, line, "not a NRRD header line ('field: value' expected): '" + printable(text) + "'");
+  const std::string field = text.substr(0, colon);
+  if(std::find(std::begin(known), std::end(known), field) == std::end(known))
+    throw Read_error(path, line, "unknown NRRD field '" + printable(field) + "'");
+  return !((field == "data file" || field == "datafile") && text.compare(colon + 2, 4, "LIST") == 0);
+}
+
 /// Refuses a file that is no NRRD, and a header line longer than teem's line buffer takes (it aborts on a 10^7-character line).
 inline void check_nrrd_lines(const std::string& path)
 {
@@ -87,18 +109,24 @@ inline void check_nrrd_lines(const std::string& path)
   if(first.compare(0, 7, "NRRD000") != 0)
     throw Read_error(path, 1, "'" + printable(first) + "' (a NRRD file starts with NRRD0001 to NRRD0005)");
   in.seekg(0);
-  std::size_t length = 0, line = 1;
+  std::string text;
+  long line = 0;
   constexpr std::size_t max_length = 1 << 16;
-  for(int c = in.get(); c != EOF; c = in.get())
+  while(true)
   {
-    if(c == '\n')
+    text.clear();
+    int c = in.get();
+    for(; c != EOF && c != '\n'; c = in.get())
     {
-      if(length == 0 && line > 1) return; // the blank line ending the header
-      ++line;
-      length = 0;
+      text.push_back(char(c));
+      if(text.size() > max_length)
+        throw Read_error(path, line + 1, "a header line longer than " + std::to_string(max_length) + " characters");
     }
-    else if(++length > max_length)
-      throw Read_error(path, long(line), "a header line longer than " + std::to_string(max_length) + " characters");
+    ++line;
+    if(!text.empty() && text.back() == '\r') text.pop_back();
+    if(line > 1 && text.empty()) return; // the blank line ending the header
+    if(line > 1 && !check_nrrd_field(path, line, text)) return;
+    if(c == EOF) return;
   }
 }
 
