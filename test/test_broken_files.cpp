@@ -1119,7 +1119,9 @@ TEST_CASE("broken NRRD volumes", "[broken][volumes][nrrd]")
   const std::string space = "space: left-posterior-superior\nspace origin: (0,0,0)\n";
   dir.write("d.raw", data);
   const std::vector<Volume_case> cases = {
-    {"magic only", "a.nrrd", "NRRD0004\n", 0, {"NRRD:"}},
+    {"magic only", "a.nrrd", "NRRD0004\n", -1, {"header field type: missing"}},
+    {"comments hiding the sizes (teem leaked the comments)", "a.nrrd", replaced(h, "sizes", "# sizes") + "\n" + data, -1,
+     {"header field sizes: missing"}},
     {"header cut in a field", "a.nrrd", h.substr(0, 40), 4, {"not a NRRD header line", "'sizes:'"}},
     {"header without data", "a.nrrd", h + "\n", -1, {"header field sizes", "240 bytes) cannot come from the 77 bytes"}},
     {"binary junk", "a.nrrd", binary_junk, 1, {"\\x89", "a NRRD file starts with NRRD0001"}},

@@ -110,6 +110,7 @@ inline void check_nrrd_lines(const std::string& path)
     throw Read_error(path, 1, "'" + printable(first) + "' (a NRRD file starts with NRRD0001 to NRRD0005)");
   in.seekg(0);
   std::string text;
+  std::vector<std::string> fields;
   long line = 0;
   constexpr std::size_t max_length = 1 << 16;
   while(true)
@@ -124,9 +125,20 @@ inline void check_nrrd_lines(const std::string& path)
     }
     ++line;
     if(!text.empty() && text.back() == '\r') text.pop_back();
-    if(line > 1 && text.empty()) return; // the blank line ending the header
-    if(line > 1 && !check_nrrd_field(path, line, text)) return;
-    if(c == EOF) return;
+    const bool end = line > 1 && text.empty(); // the blank line ending the header
+    if(!end && line > 1)
+    {
+      if(!check_nrrd_field(path, line, text)) return;
+      fields.push_back(text.substr(0, text.find(": ")));
+    }
+    if(end || c == EOF)
+    {
+      // teem leaks the comments it has read when a required field is missing: say it first.
+      for(const char* required : {"type", "dimension", "sizes", "encoding"})
+        if(std::find(fields.begin(), fields.end(), required) == fields.end())
+          throw Read_error(path, "header field " + std::string(required), "missing");
+      return;
+    }
   }
 }
 
