@@ -1307,7 +1307,11 @@ TEST_CASE("the command line's caps: input caps exit 2, output caps exit 3", "[br
 TEST_CASE("write the volume fuzz seeds", "[.seeds]")
 {
   const char* folder = std::getenv("CGAL_TUBES_FUZZ_SEEDS");
-  REQUIRE(folder != nullptr);
+  if(folder == nullptr)
+  {
+    WARN("set CGAL_TUBES_FUZZ_SEEDS to the folder to write the seeds in");
+    return;
+  }
   CGAL_tubes::Volume_image v;
   v.size = {{3, 2, 2}};
   v.spacing = {{0.5, 1, 2}};
