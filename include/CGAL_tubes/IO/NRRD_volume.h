@@ -16,10 +16,16 @@
 #include <teem/nrrd.h>
 #endif
 
+#include <algorithm>
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <system_error>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,9 +58,161 @@ inline std::string teem_error()
   char* err = biffGetDone(NRRD);
   std::string s = err ? err : "";
   std::free(err);
-  for(char& c : s)
-    if(c == '\n') c = ' ';
-  return trim_spaces(s);
+  // biff stacks one line per calling function, the innermost (the cause) last, each naming the
+  // file again: keep the last two lines without their "[nrrd] function:" prefixes.
+  std::vector<std::string> lines;
+  std::size_t at = 0;
+  while(at < s.size())
+  {
+    const std::size_t end = std::min(s.find('\n', at), s.size());
+    std::string line = trim_spaces(s.substr(at, end - at));
+    const std::size_t colon = line.rfind("[nrrd] ", 0) == 0 ? line.find(": ") : std::string::npos;
+    if(colon != std::string::npos) line = line.substr(colon + 2);
+    if(!line.empty()) lines.push_back(line);
+    at = end + 1;
+  }
+  std::string out;
+  for(std::size_t i = lines.size() > 2 ? lines.size() - 2 : 0; i < lines.size(); ++i)
+    out += (out.empty() ? "" : "; ") + lines[i];
+  return printable(out, 240);
+}
+
+/// Refuses a header line that is neither a comment, a key/value pair nor a field of the format
+/// (teem leaks on some unknown fields); false when the lines that follow are data file names.
+inline bool check_nrrd_field(const std::string& path, long line, const std::string& text)
+{
+  static const char* known[] = {"content", "number", "type", "block size", "blocksize", "dimension", "space",
+                                "space dimension", "sizes", "space directions", "spacings", "thicknesses",
+                                "axis mins", "axismins", "axis maxs", "axismaxs", "centers", "centerings", "kinds",
+                                "labels", "units", "min", "max", "old min", "oldmin", "old max", "oldmax", "endian",
+                                "encoding", "line skip", "lineskip", "byte skip", "byteskip", "data file", "datafile",
+                                "sample units", "sampleunits", "space units", "space origin", "measurement frame"};
+  if(text[0] == '#' || text.find(":=") != std::string::npos) return true;
+  const std::size_t colon = text.find(": ");
+  if(colon == std::string::npos)
+    throw Read_error(path, line, "not a NRRD header line ('field: value' expected): '" + printable(text) + "'");
+  const std::string field = text.substr(0, colon);
+  if(std::find(std::begin(known), std::end(known), field) == std::end(known))
+    throw Read_error(path, line, "unknown NRRD field '" + printable(field) + "'");
+  return !((field == "data file" || field == "datafile") && text.compare(colon + 2, 4, "LIST") == 0);
+}
+
+/// Refuses a file that is no NRRD, and a header line longer than teem's line buffer takes (it aborts on a 10^7-character line).
+inline void check_nrrd_lines(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  // teem reads other formats too (PNM, VTK, text tables) by their content, and leaks on some of
+  // their error paths: a .nrrd or .nhdr must be a NRRD.
+  char magic[8] = {};
+  in.read(magic, 8);
+  const std::string first(magic, std::size_t(in.gcount()));
+  if(first.compare(0, 7, "NRRD000") != 0)
+    throw Read_error(path, 1, "'" + printable(first) + "' (a NRRD file starts with NRRD0001 to NRRD0005)");
+  in.seekg(0);
+  std::string text;
+  std::vector<std::string> fields;
+  long line = 0;
+  constexpr std::size_t max_length = 1 << 16;
+  while(true)
+  {
+    text.clear();
+    int c = in.get();
+    for(; c != EOF && c != '\n'; c = in.get())
+    {
+      text.push_back(char(c));
+      if(text.size() > max_length)
+        throw Read_error(path, line + 1, "a header line longer than " + std::to_string(max_length) + " characters");
+    }
+    ++line;
+    if(!text.empty() && text.back() == '\r') text.pop_back();
+    const bool end = line > 1 && text.empty(); // the blank line ending the header
+    if(!end && line > 1)
+    {
+      if(!check_nrrd_field(path, line, text)) return;
+      fields.push_back(text.substr(0, text.find(": ")));
+    }
+    if(end || c == EOF)
+    {
+      // teem leaks the comments it has read when a required field is missing: say it first.
+      for(const char* required : {"type", "dimension", "sizes", "encoding"})
+        if(std::find(fields.begin(), fields.end(), required) == fields.end())
+          throw Read_error(path, "header field " + std::string(required), "missing");
+      return;
+    }
+  }
+}
+
+/// Inflates gzip-encoded samples with zlib first: teem leaks its gzip state when the stream is
+/// corrupt. Attached samples follow the blank line ending the header; detached ones fill their file.
+inline void check_nrrd_gzip(const std::string& path, const NrrdIoState& io)
+{
+  if(io.encoding != nrrdEncodingGzip) return;
+  if(io.dataFNArr && io.dataFNArr->len > 0)
+  {
+    for(unsigned i = 0; i < io.dataFNArr->len; ++i)
+    {
+      std::filesystem::path data = io.dataFN[i] ? io.dataFN[i] : "";
+      if(data.is_relative() && io.path) data = std::filesystem::path(io.path) / data;
+      try { inflated_length(data.string()); }
+      catch(const Read_error& e) { throw Read_error(path, "header field data file", printable(e.reason(), 200)); }
+    }
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t at = file.find("\n\n");
+  const std::size_t crlf = file.find("\r\n\r\n");
+  at = crlf < at ? crlf + 4 : at == std::string::npos ? at : at + 2;
+  if(at == std::string::npos) return; // teem says what is missing
+  z_stream zs{};
+  if(inflateInit2(&zs, 15 + 32) != Z_OK) return;
+  std::vector<unsigned char> out(1 << 16);
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(file.data() + at));
+  zs.avail_in = uInt(file.size() - at);
+  int rc = Z_OK;
+  while(rc == Z_OK)
+  {
+    zs.next_out = out.data();
+    zs.avail_out = uInt(out.size());
+    rc = inflate(&zs, Z_NO_FLUSH);
+    if(rc == Z_BUF_ERROR && zs.avail_in == 0) break; // cut short: teem reports the missing samples
+  }
+  const std::string message = zs.msg ? zs.msg : std::to_string(rc);
+  inflateEnd(&zs);
+  if(rc == Z_DATA_ERROR || rc == Z_NEED_DICT || rc == Z_MEM_ERROR || rc == Z_STREAM_ERROR)
+    throw Read_error(path, "header field encoding", "gzip: corrupt compressed data (zlib: " + printable(message, 80) + ")");
+}
+
+/// The bytes the data of a header describes, refused (before teem allocates them) when they
+/// overflow or cannot come from the files present: raw data takes its bytes, text at least one
+/// character a sample, gzip and bzip2 compress at most about 1032:1.
+inline void check_nrrd_size(const std::string& path, const Nrrd& n, const NrrdIoState& io)
+{
+  std::uintmax_t elements = 1;
+  for(unsigned a = 0; a < n.dim; ++a)
+  {
+    const std::size_t s = n.axis[a].size;
+    if(s == 0) throw Read_error(path, "header field sizes", "axis " + std::to_string(a) + " has 0 samples");
+    if(elements > std::numeric_limits<std::uintmax_t>::max() / 16 / s)
+      throw Read_error(path, "header field sizes", "the sample count overflows 64 bits");
+    elements *= s;
+  }
+  std::uintmax_t present = 0;
+  std::error_code ec;
+  present += std::filesystem::file_size(path, ec);
+  for(unsigned i = 0; io.dataFNArr && i < io.dataFNArr->len; ++i)
+  {
+    std::filesystem::path data = io.dataFN[i] ? io.dataFN[i] : "";
+    if(data.is_relative() && io.path) data = std::filesystem::path(io.path) / data;
+    const auto bytes = std::filesystem::file_size(data, ec);
+    if(!ec) present += bytes;
+  }
+  const bool raw = io.encoding == nrrdEncodingRaw;
+  const bool compressed = io.encoding == nrrdEncodingGzip || io.encoding == nrrdEncodingBzip2;
+  const std::uintmax_t needed = raw || compressed ? elements * std::uintmax_t(nrrdTypeSize[n.type] > 0 ? nrrdTypeSize[n.type] : 1) : elements;
+  if(needed / (compressed ? 1032 : 1) > present + 64)
+    throw Read_error(path, "header field sizes", std::to_string(elements) + " samples (" + std::to_string(needed) +
+                                                   " bytes) cannot come from the " + std::to_string(present) + " bytes of the files");
 }
 
 struct Nrrd_deleter
@@ -109,7 +267,7 @@ inline void nrrd_geometry(const std::string& path, const Nrrd& n, Volume_image& 
   if(n.spaceDim == 0)
   {
     for(unsigned a = 0; a < n.dim; ++a)
-      v.spacing[a] = std::isfinite(n.axis[a].spacing) && n.axis[a].spacing > 0 ? n.axis[a].spacing : 1.0;
+      v.spacing[a] = std::isnan(n.axis[a].spacing) ? 1.0 : n.axis[a].spacing; // NaN: "no spacing" in teem
     v.space = "";
     return;
   }
@@ -149,6 +307,20 @@ inline Volume_image read_NRRD(const std::string& path)
 #if !defined(CGAL_TUBES_HAS_NRRD)
   throw Read_error(path, 0, "NRRD support is not compiled in (install teem: apt install libteem-dev, and reconfigure)");
 #else
+  struct Io_nix
+  {
+    void operator()(NrrdIoState* s) const { nrrdIoStateNix(s); }
+  };
+  {
+    // The header alone first (teem allocates the samples the header announces before reading).
+    std::unique_ptr<Nrrd, internal::Nrrd_deleter> header(nrrdNew());
+    std::unique_ptr<NrrdIoState, Io_nix> io(nrrdIoStateNew());
+    io->skipData = AIR_TRUE;
+    internal::check_nrrd_lines(path);
+    if(nrrdLoad(header.get(), path.c_str(), io.get())) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
+    if(header->type > nrrdTypeUnknown && header->type < nrrdTypeBlock) internal::check_nrrd_size(path, *header, *io);
+    internal::check_nrrd_gzip(path, *io);
+  }
   std::unique_ptr<Nrrd, internal::Nrrd_deleter> n(nrrdNew());
   if(nrrdLoad(n.get(), path.c_str(), nullptr)) throw Read_error(path, 0, "NRRD: " + internal::teem_error());
   if(n->dim < 2 || n->dim > 3)
@@ -166,6 +338,7 @@ inline Volume_image read_NRRD(const std::string& path)
     throw Read_error(path, "header field type",
                      std::string("unsupported pixel type ") + airEnumStr(nrrdType, n->type) + " (scalar integer or float volumes are read)");
   internal::nrrd_geometry(path, *n, v);
+  internal::check_volume_geometry(path, n->spaceDim ? "header fields space directions, space origin" : "header field spacings", v);
   // teem has swapped the samples to this machine's byte order.
   internal::samples_to_float(v.pixel_type, n->data, v.voxel_count(), false, v.values);
   return v;
