@@ -15,6 +15,11 @@ option(CGAL_TUBES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 if(CGAL_TUBES_SANITIZE)
   add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis under the sanitizers reports Boost.Graph's empty optional in named_graph.hpp
+  # as maybe uninitialised (a known false positive; the normal build does not warn).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 # libFuzzer targets for the readers and the pipeline (clang only, test/fuzz/; doc/robustness.md).
 option(CGAL_TUBES_FUZZ "Build the libFuzzer targets under test/fuzz (needs clang)" OFF)
