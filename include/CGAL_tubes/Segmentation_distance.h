@@ -41,15 +41,7 @@ struct Segmentation_distance
 
   void write_json(internal::Json_writer& w) const
   {
-    auto stats = [&](const char* name, const Distance_statistics& s) {
-      w.key(name);
-      w.begin_object();
-      w.member("mean", s.mean);
-      w.member("p95", s.p95);
-      w.member("max", s.max);
-      w.member("samples", s.samples);
-      w.end_object();
-    };
+    auto stats = [&](const char* name, const Distance_statistics& s) { s.write_json(w, name); };
     w.begin_object();
     stats("mesh_to_segmentation_mm", mesh_to_segmentation_mm);
     stats("mesh_to_segmentation_voxels", mesh_to_segmentation_voxels);

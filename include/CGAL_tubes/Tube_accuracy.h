@@ -42,6 +42,18 @@ struct Distance_statistics
     s.max = values.back();
     return s;
   }
+
+  /// Writes `"name": {mean, p95, max, samples}` at the writer's position (inside an object).
+  void write_json(internal::Json_writer& w, const char* name) const
+  {
+    w.key(name);
+    w.begin_object();
+    w.member("mean", mean);
+    w.member("p95", p95);
+    w.member("max", max);
+    w.member("samples", samples);
+    w.end_object();
+  }
 };
 
 /*!
@@ -72,15 +84,7 @@ struct Tube_accuracy
   /// Writes the four statistics as one JSON object at the writer's position.
   void write_json(internal::Json_writer& w) const
   {
-    auto stats = [&](const char* name, const Distance_statistics& s) {
-      w.key(name);
-      w.begin_object();
-      w.member("mean", s.mean);
-      w.member("p95", s.p95);
-      w.member("max", s.max);
-      w.member("samples", s.samples);
-      w.end_object();
-    };
+    auto stats = [&](const char* name, const Distance_statistics& s) { s.write_json(w, name); };
     w.begin_object();
     stats("mesh_to_ideal_abs", mesh_to_ideal_abs);
     stats("mesh_to_ideal_rel", mesh_to_ideal_rel);
