@@ -46,6 +46,7 @@ struct Tube_union_report
   std::string failure;                   ///< why no union was found (empty when `united`)
   std::string method;                    ///< the last classification tried: "autorefine_and_remove" (CGAL's) or "winding_number"
   std::size_t patches = 0, patches_kept = 0; ///< of the winding-number classification (0 when not used)
+  std::size_t pinches_separated = 0;     ///< vertices where kept patches touched only, split and moved apart
 
   void write_json(internal::Json_writer& w) const
   {
@@ -61,6 +62,7 @@ struct Tube_union_report
     w.member("method", method);
     w.member("patches", patches);
     w.member("patches_kept", patches_kept);
+    w.member("pinches_separated", pinches_separated);
     w.member("expected_components", expected_components);
     w.member("triangles_before", triangles_before);
     w.member("vertices", vertices);

@@ -833,6 +833,7 @@ private:
     u.method = o.method;
     u.patches = o.patches;
     u.patches_kept = o.patches_kept;
+    u.pinches_separated = o.pinches_separated;
     if(o.united)
     {
       replace_triangles(united, triangles, triangle_labels);

@@ -27,6 +27,8 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -34,15 +36,18 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <exception>
 #include <functional>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,6 +80,9 @@ struct Tube_union_outcome
   /// (CGAL's) or "winding_number" (ours, tried when CGAL's fails; see `unite_by_winding`).
   std::string method;
   std::size_t patches = 0, patches_kept = 0; ///< of the winding-number union
+  /// Vertices of the winding-number union where kept patches met at the vertex only, each copy
+  /// moved apart (`separate_pinches`).
+  std::size_t pinches_separated = 0;
 };
 
 using Exact_union_kernel = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -441,19 +449,128 @@ inline std::size_t misplaced_components(const Labelled_triangles& u, const Windi
   return misplaced;
 }
 
+/// What CGAL's soup orienter found in the kept faces: edges of more than two faces or of two
+/// faces of one orientation (not a closed surface), and the vertices it split.
+struct Kept_soup_visitor : CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  std::shared_ptr<std::size_t> bad_edges = std::make_shared<std::size_t>(0), reversed = std::make_shared<std::size_t>(0);
+  std::shared_ptr<std::vector<std::pair<std::size_t, std::size_t>>> copies =
+    std::make_shared<std::vector<std::pair<std::size_t, std::size_t>>>(); // (vertex, its new copy)
+
+  void non_manifold_edge(std::size_t, std::size_t, std::size_t) { ++*bad_edges; }
+  void polygon_orientation_reversed(std::size_t) { ++*reversed; }
+  void duplicated_vertex(std::size_t v, std::size_t copy) { copies->emplace_back(v, copy); }
+};
+
+/// The bounding box of the faces around `v`.
+inline CGAL::Bbox_3 fan_box(const Exact_union_mesh& m, Exact_union_mesh::Vertex_index v)
+{
+  CGAL::Bbox_3 box;
+  for(auto h : CGAL::halfedges_around_target(m.halfedge(v), m)) box += m.point(m.source(h)).bbox();
+  return box;
+}
+
+/// Candidate places for a copy of a split vertex, nearest first: a small step along each of its
+/// own edges (its faces on that edge keep their planes) or against the sum of its faces' normals.
+inline std::vector<Exact_union_kernel::Point_3> pinch_moves(const Exact_union_mesh& m, Exact_union_mesh::Vertex_index v)
+{
+  using P = Exact_union_kernel::Point_3;
+  const P& p = m.point(v);
+  std::vector<P> moves;
+  Exact_union_kernel::Vector_3 normal(0, 0, 0);
+  double shortest = std::numeric_limits<double>::infinity();
+  for(auto h : CGAL::halfedges_around_target(m.halfedge(v), m))
+  {
+    const P& a = m.point(m.source(h));
+    shortest = std::min(shortest, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, a))));
+    if(!m.is_border(h)) normal = normal + CGAL::normal(p, m.point(m.target(m.next(h))), m.point(m.source(h)));
+  }
+  const double len = std::sqrt(CGAL::to_double(normal.squared_length()));
+  for(double t : {1e-4, 1e-3, 1e-2})
+  {
+    for(auto h : CGAL::halfedges_around_target(m.halfedge(v), m))
+      moves.push_back(p + (m.point(m.source(h)) - p) * t); // exact: on the edge itself
+    if(len > 0) moves.push_back(p - normal * (t * shortest / len));
+  }
+  return moves;
+}
+
+/*
+  Moves the copies of the split vertices apart. Where the winding number is 1 on one side of two
+  umbrellas that touch at one vertex only (snt_AA0002, vesselvio_vesselgraph: the tube mesh
+  folds at an edge, the faces around its end vertices crossing along curves from them), the
+  union is pinched there; split, the copies coincide and their faces would touch. Every copy
+  but the first is moved to the first of `pinch_moves` after which no face near the vertex
+  intersects another or is degenerate (CGAL's exact predicates on the faces whose boxes meet
+  the umbrellas'). The rounded mesh is checked again as every union is. False when some copy
+  has no such place.
+*/
+inline bool separate_pinches(Exact_union_mesh& m, const std::vector<std::vector<Exact_union_mesh::Vertex_index>>& groups)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::set<Exact_union_mesh::Vertex_index> pending; // copies still where their vertex is
+  for(const auto& group : groups) pending.insert(std::next(group.begin()), group.end());
+  for(const auto& group : groups)
+  {
+    CGAL::Bbox_3 box;
+    for(auto v : group) box += fan_box(m, v);
+    const double margin = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+    const CGAL::Bbox_3 near(box.xmin() - margin, box.ymin() - margin, box.zmin() - margin, box.xmax() + margin,
+                            box.ymax() + margin, box.zmax() + margin);
+    std::vector<Exact_face> local;
+    for(Exact_face f : m.faces())
+    {
+      CGAL::Bbox_3 fb;
+      for(auto x : CGAL::vertices_around_face(m.halfedge(f), m)) fb += m.point(x).bbox();
+      if(CGAL::do_overlap(fb, near)) local.push_back(f);
+    }
+    for(std::size_t k = 1; k < group.size(); ++k)
+    {
+      pending.erase(group[k]);
+      std::set<Exact_face> unmoved; // they still touch their first copies: not checked yet
+      for(auto v : pending)
+        for(auto f : CGAL::faces_around_target(m.halfedge(v), m)) unmoved.insert(f);
+      std::vector<Exact_face> checked;
+      for(Exact_face f : local)
+        if(!unmoved.count(f)) checked.push_back(f);
+      const Exact_union_kernel::Point_3 origin = m.point(group[k]);
+      bool placed = false;
+      for(const auto& q : pinch_moves(m, group[k]))
+      {
+        m.point(group[k]) = q;
+        bool degenerate = false;
+        for(auto f : CGAL::faces_around_target(m.halfedge(group[k]), m))
+          degenerate = degenerate || (f != Exact_union_mesh::null_face() && PMP::is_degenerate_triangle_face(f, m));
+        if((placed = !degenerate && !PMP::does_self_intersect(checked, m))) break;
+      }
+      if(!placed)
+      {
+        m.point(group[k]) = origin;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 /*
   The kept faces of the autorefined mesh as an exact mesh, the copies of each intersection
-  point (autorefinement gives every patch its own) merged into one vertex. False when the kept
-  faces do not form a manifold mesh.
+  point (autorefinement gives every patch its own) merged into one vertex. Vertices where kept
+  patches meet at the vertex only are split by CGAL's soup orienter (`orient_polygon_soup`,
+  which must reverse no face and find no edge of more than two faces) and their copies moved
+  apart (`separate_pinches`, counted in `pinches`). False, with `why`, when the kept faces do
+  not form a closed surface or a copy cannot be moved.
 */
 inline bool kept_faces_mesh(const Exact_union_mesh& m, const Exact_label_map& labels,
                             const std::function<bool(Exact_face)>& keep, Exact_union_mesh& out,
-                            Exact_label_map& out_labels)
+                            Exact_label_map& out_labels, std::size_t& pinches, std::string& why)
 {
+  namespace PMP = CGAL::Polygon_mesh_processing;
   std::map<Exact_union_kernel::Point_3, std::size_t> index; // exact comparison: copies coincide exactly
   std::vector<Exact_union_kernel::Point_3> points;
   std::vector<std::vector<std::size_t>> triangles;
   std::vector<Tube_face_label> face_labels;
+  std::map<std::size_t, std::vector<Exact_union_mesh::Vertex_index>> pinched; // vertex: its copies
   for(Exact_face f : m.faces())
   {
     if(!keep(f)) continue;
@@ -467,7 +584,18 @@ inline bool kept_faces_mesh(const Exact_union_mesh& m, const Exact_label_map& la
     triangles.push_back(t);
     face_labels.push_back(labels[f]);
   }
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(triangles)) return false;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(triangles))
+  {
+    Kept_soup_visitor visitor;
+    PMP::orient_polygon_soup(points, triangles, CGAL::parameters::visitor(visitor));
+    if(*visitor.bad_edges > 0 || *visitor.reversed > 0)
+    {
+      why = "the patches on the union's boundary do not form a closed surface (" + std::to_string(*visitor.bad_edges) +
+            " edge(s) of more than two faces or of two faces of one orientation)";
+      return false;
+    }
+    for(const auto& c : *visitor.copies) pinched[c.first].push_back(Exact_union_mesh::Vertex_index(Exact_union_mesh::size_type(c.second)));
+  }
   out_labels = out.add_property_map<Exact_face, Tube_face_label>("f:tube_label").first;
   for(const auto& p : points) out.add_vertex(p);
   using V = Exact_union_mesh::Vertex_index;
@@ -475,8 +603,24 @@ inline bool kept_faces_mesh(const Exact_union_mesh& m, const Exact_label_map& la
   for(std::size_t t = 0; t < triangles.size(); ++t)
   {
     const Exact_face f = out.add_face(V(S(triangles[t][0])), V(S(triangles[t][1])), V(S(triangles[t][2])));
-    if(f == Exact_union_mesh::null_face()) return false;
+    if(f == Exact_union_mesh::null_face())
+    {
+      why = "the patches on the union's boundary do not form a manifold mesh";
+      return false;
+    }
     out_labels[f] = face_labels[t];
+  }
+  std::vector<std::vector<Exact_union_mesh::Vertex_index>> groups;
+  for(const auto& p : pinched)
+  {
+    groups.push_back({Exact_union_mesh::Vertex_index(Exact_union_mesh::size_type(p.first))});
+    groups.back().insert(groups.back().end(), p.second.begin(), p.second.end());
+  }
+  pinches = groups.size();
+  if(!separate_pinches(out, groups))
+  {
+    why = "the copies of a vertex where kept patches touch could not be moved apart without intersections";
+    return false;
   }
   return true;
 }
@@ -517,11 +661,9 @@ inline bool unite_by_winding(const Labelled_triangles& in, const Winding_number&
   }
   Exact_union_mesh u;
   Exact_label_map u_labels;
-  if(!kept_faces_mesh(m, labels, [&](Exact_face f) { return kept[patch[f]] != 0; }, u, u_labels))
-  {
-    outcome.failure = "the patches on the union's boundary do not form a manifold mesh";
+  if(!kept_faces_mesh(m, labels, [&](Exact_face f) { return kept[patch[f]] != 0; }, u, u_labels,
+                      outcome.pinches_separated, outcome.failure))
     return false;
-  }
   return finish_union(u, u_labels, out, outcome);
 }
 
