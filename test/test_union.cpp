@@ -411,3 +411,42 @@ TEST_CASE("the winding-number union alone: patches between intersection curves k
   CHECK(v.euler == 2);
   CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - (8 + 4.2 * 1.4 - 2 * 1.4)) < 1e-9);
 }
+
+TEST_CASE("the winding-number union splits a vertex where kept patches touch only, and moves its copies apart",
+          "[union][winding]")
+{
+  // Reduced form of what made snt_AA0002 and vesselvio_vesselgraph fail ("the patches on the
+  // union's boundary do not form a manifold mesh"): there the tube mesh folds at an edge and the
+  // kept faces around its end vertices form two umbrellas that meet at the vertex only. Here two
+  // boxes share one corner point exactly (their soups are apart) and two bars join them
+  // elsewhere: the kept faces are pinched at the corner. Split and moved apart, the union is one
+  // closed sphere (the pinch is no handle).
+  const Box a{{{0, 0, 0}, {1, 1, 1}}}, b{{{1, 1, 1}, {2, 2, 2}}}, c{{{0.5, 0.2, 0.2}, {1.5, 0.5, 0.5}}},
+            d{{{1.2, 0.3, 0.3}, {1.4, 1.5, 1.5}}};
+  CGAL_tubes::internal::Labelled_triangles soup, out;
+  add_box(soup, a[0], a[1], 0);
+  add_box(soup, b[0], b[1], 1);
+  add_box(soup, c[0], c[1], 2);
+  add_box(soup, d[0], d[1], 3);
+  const CGAL_tubes::internal::Winding_number winding(soup);
+  CGAL_tubes::internal::Tube_union_outcome o;
+  const bool united = CGAL_tubes::internal::unite_by_winding(soup, winding, out, o);
+  INFO(o.failure);
+  REQUIRE(united);
+  CHECK(o.pinches_separated == 1);
+  CHECK(o.patches == 10);
+  CHECK(o.patches_kept == 4);
+  const Mesh m = mesh_of(out);
+  const Cgal_verdict v = cgal_verdict(m);
+  CHECK(v.closed);
+  CHECK(v.manifold);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.outward);
+  CHECK(v.components == 1);
+  CHECK(v.euler == 2);
+  const double expected = overlap_volume({a}) + overlap_volume({b}) + overlap_volume({c}) + overlap_volume({d}) -
+                          overlap_volume({a, c}) - overlap_volume({c, d}) - overlap_volume({d, b});
+  // The moved copy cuts a sliver off one box (7.7e-6 here); the volume is otherwise exact.
+  CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - expected) < 1e-4);
+  CHECK(CGAL::to_double(PMP::volume(m)) < expected);
+}
