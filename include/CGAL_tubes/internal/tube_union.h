@@ -14,6 +14,8 @@
 // CGAL 5.5's choice of the faces to keep is checked against the winding number of the input, and
 // where it is wrong or fails (navis_722817260: it keeps 5 small inner patches of 6, dropping the
 // outer surface) the faces are chosen by that winding number, patch by patch (`unite_by_winding`).
+// Where the patches it keeps touch at a vertex only (snt_AA0002, vesselvio_vesselgraph: the tube
+// mesh folds there), the vertex is split and its copies moved apart (`separate_pinches`).
 
 #include <CGAL_tubes/Tube_mesh_labels.h>
 #include <CGAL_tubes/internal/self_intersection.h>
