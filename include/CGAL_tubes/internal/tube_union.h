@@ -500,7 +500,7 @@ inline std::vector<Exact_union_kernel::Point_3> pinch_moves(const Exact_union_me
 /*
   Moves the copies of the split vertices apart. Where the winding number is 1 on one side of two
   umbrellas that touch at one vertex only (snt_AA0002, vesselvio_vesselgraph: the tube mesh
-  folds at an edge, the faces around its end vertices crossing along curves from them), the
+  folds there, the faces around the vertex crossing each other along curves from it), the
   union is pinched there; split, the copies coincide and their faces would touch. Every copy
   but the first is moved to the first of `pinch_moves` after which no face near the vertex
   intersects another or is degenerate (CGAL's exact predicates on the faces whose boxes meet
