@@ -18,7 +18,17 @@
 #include <CGAL/Kernel_23/internal/Has_boolean_tags.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Named_function_parameters.h>
+// GCC 12 at -O2 flags a temporary of CGAL's face-pair test as maybe uninitialised once the test is
+// inlined into a face-range query on an exact mesh (the union's pinch separation): a false
+// positive inside CGAL, silenced for that header only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
