@@ -70,7 +70,8 @@ if(TARGET test_pipeline)
   target_compile_definitions(test_pipeline PRIVATE CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 endif()
 
-set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
+# COST: started among the first under ctest -j2 (about 19 s; test/ctest_costs.cmake has the others).
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900 COST 19)
 
 # Every header compiles on its own: one translation unit per header (built with `all`, so a header
 # that does not include what it uses breaks the build, naming itself). Each is included twice to
@@ -104,3 +105,7 @@ add_test(NAME internal_headers_include_no_algorithm_header
 # output with the command line's).
 add_test(NAME readme_example_is_the_example
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake)
+
+# The long cases first under `ctest -j2` on a fresh clone (no cost data yet): test/ctest_costs.cmake,
+# read by ctest after every discovered test (so appended last).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.cmake)
