@@ -37,7 +37,7 @@ foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_broken_fil
 endforeach()
 
 # The pipeline's robustness cases (its corpus replay, the property tests) alone, for the sanitizer
-# build, by hand (doc/robustness.md). Not part of `all`: the normal build runs the same cases in
+# build (the sanitizer step of .ci/run; doc/robustness.md). Not part of `all`: the normal build runs the same cases in
 # test_pipeline, without the cost of another CGAL translation unit.
 add_executable(test_robustness EXCLUDE_FROM_ALL test_robustness.cpp)
 target_link_libraries(test_robustness PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
@@ -46,7 +46,8 @@ target_compile_definitions(test_robustness PRIVATE CGAL_TUBES_SOURCE_DIR="${PROJ
                            CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 
 # The readers' fuzz corpus replayed (readers only: about a minute to build, no dependency on the
-# command-line tool), in every build; the sanitizer step of .ci/run builds and runs it.
+# command-line tool), in every build; the sanitizer step of .ci/run builds and runs it beside
+# test_robustness.
 add_executable(test_robustness_readers test_robustness_readers.cpp)
 target_link_libraries(test_robustness_readers PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
 target_compile_options(test_robustness_readers PRIVATE ${CGAL_TUBES_WARNINGS})
