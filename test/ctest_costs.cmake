@@ -3,18 +3,19 @@
 # TEST_INCLUDE_FILES last). A fresh clone has no CTestCostData.txt, so `ctest -j2` would start the
 # long cases in the order of their executables and leave one core idle through the last of them;
 # a COST makes ctest start them first. Costs are CPU seconds measured on the CI machine
-# (doc/benchmarks.md, "CI time"); only their order matters. Each entry: a test name's beginning,
+# (doc/benchmarks.md, "CI time"; the initial-mesh and CLI figures from an older fresh-clone log);
+# only their order matters. Each entry: a test name's beginning,
 # then its cost. A name that matches nothing sets nothing (a renamed case only loses its priority).
 set(cgal_tubes_long_tests
-  "test_refinement:the default refinement keeps 200 random trees" 260
-  "test_pipeline:property 8: all extremes" 160
+  "test_refinement:the default refinement keeps 200 random trees" 223
+  "test_pipeline:property 8: all extremes" 161
   "test_pipeline:property 4: very long links" 52
   "test_initial_mesh:random trees 1..200 through make_tube_mesh" 48
-  "test_refinement:the fine preset refined" 38
+  "test_refinement:the fine preset refined" 6
   "test_pipeline:property 7: U-turns" 32
   "test_pipeline:property 1: angles 1 to 179" 26
   "test_pipeline:property 6: furcations of order up to 16" 15
-  "test_refinement:the default refinement of the furcation suite" 13
+  "test_refinement:the default refinement of the furcation suite" 2
   "test_cli:mesh: the furcation suite's default output" 9
   "test_pipeline:property 2: radius ratios down to 0.01" 9
   "test_cli:mesh: ds1_artificial.swc in every format" 8
