@@ -5,7 +5,8 @@
 set -euo pipefail
 packages=(build-essential cmake libcgal-dev libeigen3-dev libboost-dev catch2 libgmp-dev libmpfr-dev
           libpugixml-dev zlib1g-dev libtbb-dev libhdf5-dev
-          libnifti2-dev libteem-dev)
+          libnifti2-dev libteem-dev
+          clang-14 libclang-rt-14-dev) # clang: the sanitizer step of CI (its unit compiles in 2/3 of gcc's time)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
