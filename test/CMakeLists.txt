@@ -37,8 +37,8 @@ foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_broken_fil
 endforeach()
 
 # The pipeline's robustness cases (its corpus replay, the property tests) alone, for the sanitizer
-# build (the sanitizer step of .ci/run; doc/robustness.md). Not part of `all`: the normal build runs the same cases in
-# test_pipeline, without the cost of another CGAL translation unit.
+# build (the sanitizer step of .ci/run; doc/robustness.md). Not part of `all`: the normal build
+# runs the same cases in test_pipeline, without the cost of another CGAL translation unit.
 add_executable(test_robustness EXCLUDE_FROM_ALL test_robustness.cpp)
 target_link_libraries(test_robustness PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
 target_compile_options(test_robustness PRIVATE ${CGAL_TUBES_WARNINGS})
