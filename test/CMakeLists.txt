@@ -37,8 +37,8 @@ foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_broken_fil
 endforeach()
 
 # The pipeline's robustness cases (its corpus replay, the property tests) alone, for the sanitizer
-# build, by hand (doc/robustness.md). Not part of `all`: the normal build runs the same cases in
-# test_pipeline, without the cost of another CGAL translation unit.
+# build (the sanitizer step of .ci/run; doc/robustness.md). Not part of `all`: the normal build
+# runs the same cases in test_pipeline, without the cost of another CGAL translation unit.
 add_executable(test_robustness EXCLUDE_FROM_ALL test_robustness.cpp)
 target_link_libraries(test_robustness PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
 target_compile_options(test_robustness PRIVATE ${CGAL_TUBES_WARNINGS})
@@ -46,7 +46,8 @@ target_compile_definitions(test_robustness PRIVATE CGAL_TUBES_SOURCE_DIR="${PROJ
                            CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 
 # The readers' fuzz corpus replayed (readers only: about a minute to build, no dependency on the
-# command-line tool), in every build; the sanitizer step of .ci/run builds and runs it.
+# command-line tool), in every build; the sanitizer step of .ci/run builds and runs it beside
+# test_robustness.
 add_executable(test_robustness_readers test_robustness_readers.cpp)
 target_link_libraries(test_robustness_readers PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
 target_compile_options(test_robustness_readers PRIVATE ${CGAL_TUBES_WARNINGS})
@@ -70,7 +71,8 @@ if(TARGET test_pipeline)
   target_compile_definitions(test_pipeline PRIVATE CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 endif()
 
-set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900)
+# COST: started among the first under ctest -j2 (about 19 s; test/ctest_costs.cmake has the others).
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 900 COST 19)
 
 # Every header compiles on its own: one translation unit per header (built with `all`, so a header
 # that does not include what it uses breaks the build, naming itself). Each is included twice to
@@ -104,3 +106,7 @@ add_test(NAME internal_headers_include_no_algorithm_header
 # output with the command line's).
 add_test(NAME readme_example_is_the_example
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.cmake)
+
+# The long cases first under `ctest -j2` on a fresh clone (no cost data yet): test/ctest_costs.cmake,
+# read by ctest after every discovered test (so appended last).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.cmake)
