@@ -95,16 +95,18 @@ public:
                        bool parallel) const
   {
     if(!surface_fit_) return;
+    // The quadrature points of a face, and its vertices, lie in its bounding box.
+    local_cones_.update(*surface_, x, faces, parallel);
     if(near_surface_refresh_ > 0)
     {
       // Fit the triangles the output will have (diagonals along the creases), not a fan.
       if(iteration_ <= near_surface_until_ && iteration_ % near_surface_refresh_ == 0)
-        fit_triangles_ = near_surface_triangles(x, faces, parallel);
+        fit_triangles_ = near_surface_triangles(x, faces, parallel, fit_triangle_face_);
       ++iteration_;
-      fit_polygons(x, fit_triangles_, parallel);
+      fit_polygons(x, fit_triangles_, &fit_triangle_face_, parallel);
       return;
     }
-    fit_polygons(x, faces, parallel);
+    fit_polygons(x, faces, nullptr, parallel);
   }
 
   /*!
@@ -132,15 +134,16 @@ private:
   mutable std::size_t iteration_ = 0;
   std::size_t near_surface_refresh_ = 0, near_surface_until_ = 0;
   mutable std::vector<std::vector<std::size_t>> fit_triangles_;
+  mutable std::vector<std::size_t> fit_triangle_face_; // the polygon of each of fit_triangles_
+  mutable internal::Local_cone_sets<Kernel> local_cones_; // per polygon, what its queries search
 
   std::vector<std::vector<std::size_t>> near_surface_triangles(const std::vector<Point_3>& x,
                                                                const std::vector<std::vector<std::size_t>>& faces,
-                                                               bool parallel) const
+                                                               bool parallel, std::vector<std::size_t>& face_of) const
   {
     std::vector<std::array<double, 3>> xd(x.size());
     for(std::size_t i = 0; i < x.size(); ++i)
       xd[i] = internal::to_array(x[i]);
-    std::vector<std::size_t> face_of;
     const auto tris = internal::triangulate_faces_near_surface(xd, faces, Ideal_surface_triangle_deviation<Kernel>(*surface_),
                                                                parallel, face_of);
     std::vector<std::vector<std::size_t>> out;
@@ -155,14 +158,15 @@ private:
   // distance's gradient.
   struct Fit_sample { double w, d; std::array<double, 3> g; };
 
-  // What begin_iteration() does, on the given faces (the polygons, or the near-surface triangles):
-  // the least-squares fit of the facets to the surface, accumulated per vertex.
+  // What begin_iteration() does, on the given faces (the polygons, or the near-surface triangles,
+  // with `polygon_of` their polygons; null: the faces are the polygons): the least-squares fit of
+  // the facets to the surface, accumulated per vertex.
   void fit_polygons(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
-                    bool parallel) const
+                    const std::vector<std::size_t>* polygon_of, bool parallel) const
   {
     std::vector<std::size_t> first(faces.size() + 1, 0);
     for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + 3 * faces[f].size();
-    const std::vector<Fit_sample> samples = sample_facets(x, faces, first, parallel);
+    const std::vector<Fit_sample> samples = sample_facets(x, faces, polygon_of, first, parallel);
     // Accumulation in face order, one thread: the sums do not depend on the schedule.
     fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
     fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
@@ -174,14 +178,17 @@ private:
 
   // The signed distance and its gradient at the three quadrature points of every triangle of
   // every face's fan around its centroid; face f's samples start at first[f] (in parallel: each
-  // face writes its own slots).
+  // face writes its own slots). Each face's points query the cones of its polygon's box.
   std::vector<Fit_sample> sample_facets(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                                        const std::vector<std::size_t>* polygon_of,
                                         const std::vector<std::size_t>& first, bool parallel) const
   {
     std::vector<Fit_sample> samples(first.back());
     const auto o = CGAL::ORIGIN;
     internal::for_each_index(faces.size(), parallel, [&](std::size_t f) {
       const auto& fv = faces[f];
+      const std::size_t polygon = !polygon_of ? f : f < polygon_of->size() ? (*polygon_of)[f] : std::size_t(-1);
+      const std::vector<std::size_t>& cones = local_cones_.of_face(polygon);
       const std::size_t k = fv.size();
       Vector_3 sum(0, 0, 0);
       for(std::size_t v : fv) sum = sum + (x[v] - o);
@@ -199,18 +206,19 @@ private:
         {
           const Point_3 sp =
             o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
-          samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(sp, tn, twice_area);
+          samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(cones, sp, tn, twice_area);
         }
       }
     });
     return samples;
   }
 
-  // One quadrature point at `sp` of a triangle with vector area tn / 2; weight 0 where the
-  // distance is not finite or the triangle is degenerate.
-  Fit_sample surface_sample(const Point_3& sp, const std::array<double, 3>& tn, double twice_area) const
+  // One quadrature point at `sp` of a triangle with vector area tn / 2, in the box of the cones
+  // `cones`; weight 0 where the distance is not finite or the triangle is degenerate.
+  Fit_sample surface_sample(const std::vector<std::size_t>& cones, const Point_3& sp, const std::array<double, 3>& tn,
+                            double twice_area) const
   {
-    const auto r = surface_->query(sp);
+    const auto r = surface_->query_among(cones, sp);
     const double sd = CGAL::to_double(r.signed_distance);
     Fit_sample out{0, 0, {{0, 0, 0}}};
     if(!std::isfinite(sd) || !(twice_area > 0)) return out;
@@ -268,7 +276,7 @@ private:
   {
     internal::for_each_index(x.size(), parallel, [&](std::size_t v) {
       if(edge_count[v] > 0) fit_edge_[v] /= edge_count[v];
-      const double sd = CGAL::to_double(surface_->signed_distance(x[v]));
+      const double sd = CGAL::to_double(surface_->signed_distance_among(local_cones_.of_vertex(v), x[v]));
       fit_sd_[v] = std::isfinite(sd) ? sd : 0.;
     });
   }

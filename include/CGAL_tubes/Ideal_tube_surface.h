@@ -10,6 +10,7 @@
 // Centerline_topology.h uses boost::vertex_index without including it (reported to the lead).
 #include <boost/graph/properties.hpp>
 #include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/round_cone.h>
 
@@ -333,6 +334,24 @@ public:
   /// Returns the signed distance of `p` to the union (negative inside).
   FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, internal::to_array(p)).second); }
 
+  /*
+    `signed_distance(p)` for a point where one of `candidates` (from `candidates_in_box()` of a
+    box holding p) is nearest: the same value, the minimum of the same per-cone distances (ties
+    do not matter here, only the value is returned).
+  */
+  FT signed_distance_among(const std::vector<std::size_t>& candidates, const Point_3& p) const
+  {
+    if(candidates.empty()) return signed_distance(p);
+    const internal::Vec3d q = internal::to_array(p);
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t i : candidates)
+    {
+      const double sd = cones_[i].signed_distance(q);
+      if(sd < best) best = sd;
+    }
+    return FT(best);
+  }
+
   /// Returns the number of cones (link segments plus isolated-node spheres).
   std::size_t number_of_cones() const { return cones_.size(); }
 
@@ -395,6 +414,87 @@ private:
   std::vector<internal::Round_cone> cones_;
   internal::Cone_hierarchy tree_;
 };
+
+namespace internal {
+
+/*
+  Per face of a mesh that moves a little at a time (stage 2's surface fit), the cones that can be
+  nearest somewhere in a box around the face (`Ideal_tube_surface::candidates_in_box()`), kept
+  while the face stays inside that box: the queries at the face's points then evaluate a few
+  cones instead of searching the hierarchy, and the box is searched again only when the face
+  leaves it. Any superset of the cones nearest in a box gives the hierarchy's answers there
+  (`query_among()`, `signed_distance_among()`), so the results do not depend on when the sets were
+  made. A face's box is its bounding box grown by a quarter of its largest extent on every side.
+*/
+template <typename Kernel>
+class Local_cone_sets
+{
+public:
+  /// The sets for the faces of `faces` (vertex indices into `x`), made again where a face left its box.
+  template <typename Point_3>
+  void update(const Ideal_tube_surface<Kernel>& surface, const std::vector<Point_3>& x,
+              const std::vector<std::vector<std::size_t>>& faces, bool parallel)
+  {
+    if(surface_ != &surface || faces != faces_ || vertex_face_.size() != x.size()) reset(surface, x.size(), faces);
+    for_each_index(faces.size(), parallel, [&](std::size_t f) {
+      const auto& fv = faces[f];
+      if(fv.empty()) return;
+      std::array<double, 3> lo = to_array(x[fv[0]]), hi = lo;
+      for(std::size_t v : fv)
+      {
+        const Vec3d p = to_array(x[v]);
+        for(int k = 0; k < 3; ++k) { lo[k] = (std::min)(lo[k], p[k]); hi[k] = (std::max)(hi[k], p[k]); }
+      }
+      Slot& s = slots_[f];
+      if(s.made && contains(s, lo, hi)) return;
+      const double m = 0.25 * (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+      for(int k = 0; k < 3; ++k) { s.lo[k] = lo[k] - m; s.hi[k] = hi[k] + m; }
+      s.cones = surface.candidates_in_box(s.lo, s.hi);
+      s.made = true;
+    });
+  }
+
+  /// The cones of face `f` (empty: search them all).
+  const std::vector<std::size_t>& of_face(std::size_t f) const { return f < slots_.size() ? slots_[f].cones : none_; }
+  /// The cones of the first face holding vertex `v` (empty: search them all).
+  const std::vector<std::size_t>& of_vertex(std::size_t v) const
+  {
+    return v < vertex_face_.size() ? of_face(vertex_face_[v]) : none_;
+  }
+
+private:
+  struct Slot
+  {
+    bool made = false;
+    std::array<double, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
+    std::vector<std::size_t> cones;
+  };
+  const Ideal_tube_surface<Kernel>* surface_ = nullptr;
+  std::vector<std::vector<std::size_t>> faces_;
+  std::vector<Slot> slots_;
+  std::vector<std::size_t> vertex_face_;
+  std::vector<std::size_t> none_;
+
+  static bool contains(const Slot& s, const std::array<double, 3>& lo, const std::array<double, 3>& hi)
+  {
+    for(int k = 0; k < 3; ++k)
+      if(!(s.lo[k] <= lo[k] && hi[k] <= s.hi[k])) return false;
+    return true;
+  }
+
+  void reset(const Ideal_tube_surface<Kernel>& surface, std::size_t nv, const std::vector<std::vector<std::size_t>>& faces)
+  {
+    surface_ = &surface;
+    faces_ = faces;
+    slots_.assign(faces.size(), Slot());
+    vertex_face_.assign(nv, std::size_t(-1));
+    for(std::size_t f = faces.size(); f-- > 0;)
+      for(std::size_t v : faces[f])
+        if(v < nv) vertex_face_[v] = f;
+  }
+};
+
+} // namespace internal
 
 /*!
   \brief A model of `TriangleDeviation` (see `triangulate_tube_mesh()`): how far a triangle strays
