@@ -188,7 +188,7 @@ private:
     internal::for_each_index(faces.size(), parallel, [&](std::size_t f) {
       const auto& fv = faces[f];
       const std::size_t polygon = !polygon_of ? f : f < polygon_of->size() ? (*polygon_of)[f] : std::size_t(-1);
-      const std::vector<std::size_t>& cones = local_cones_.of_face(polygon);
+      const auto& cones = local_cones_.of_face(polygon);
       const std::size_t k = fv.size();
       Vector_3 sum(0, 0, 0);
       for(std::size_t v : fv) sum = sum + (x[v] - o);
@@ -215,7 +215,7 @@ private:
 
   // One quadrature point at `sp` of a triangle with vector area tn / 2, in the box of the cones
   // `cones`; weight 0 where the distance is not finite or the triangle is degenerate.
-  Fit_sample surface_sample(const std::vector<std::size_t>& cones, const Point_3& sp, const std::array<double, 3>& tn,
+  Fit_sample surface_sample(const typename Ideal_tube_surface<Kernel>::Cone_candidates& cones, const Point_3& sp, const std::array<double, 3>& tn,
                             double twice_area) const
   {
     const auto r = surface_->query_among(cones, sp);

@@ -287,22 +287,45 @@ public:
   }
 
   /*
+    The cones that can be nearest somewhere in a box (`candidates_in_box()`), by increasing signed
+    distance at the box's centre (then by index): a cone's signed distance at p is at least its
+    distance at the centre minus |p - centre| (1-Lipschitz), so a query can stop at the first cone
+    whose bound exceeds the best distance found (with a margin for rounding): the cones it skips
+    are strictly farther, and cannot even tie.
+  */
+  struct Cone_candidates
+  {
+    internal::Vec3d centre{{0, 0, 0}};
+    std::vector<std::size_t> cones;
+    std::vector<double> at_centre; ///< the signed distance of each of `cones` at `centre`
+    double tolerance = 0;          ///< rounding margin of the bound
+    bool empty() const { return cones.empty(); }
+  };
+
+  /*
     The cones that can be nearest (minimal signed distance) at some point of the box [lo, hi]: a
     signed distance is 1-Lipschitz, so with h the box's half diagonal and S the minimum at its
     centre, a cone nearest somewhere in the box is within S + 2h at the centre (with a margin for
     rounding: a superset is harmless). For `query_among()`, which then costs a few cone
     evaluations instead of a search of the hierarchy. Empty when there is no cone.
   */
-  std::vector<std::size_t> candidates_in_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const
+  Cone_candidates candidates_in_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const
   {
-    std::vector<std::size_t> out;
+    Cone_candidates out;
     const internal::Vec3d centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
     const double h = 0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
     const double S = tree_.nearest(cones_, centre).second;
     if(!std::isfinite(S) || !std::isfinite(h)) return out;
     const double scale = std::abs(S) + 2 * h + std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]);
-    tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, out);
+    std::vector<std::size_t> found;
+    tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, found);
+    std::vector<std::pair<double, std::size_t>> order;
+    for(std::size_t i : found) order.emplace_back(cones_[i].signed_distance(centre), i);
+    std::sort(order.begin(), order.end());
+    out.centre = centre;
+    out.tolerance = 1e-9 * scale + 1e-300;
+    for(const auto& o : order) { out.at_centre.push_back(o.first); out.cones.push_back(o.second); }
     return out;
   }
 
@@ -312,15 +335,19 @@ public:
     (every other cone is farther); where two cones tie exactly (symmetric inputs), which one the
     hierarchy's search returns depends on its pruning, so the search itself answers.
   */
-  Query query_among(const std::vector<std::size_t>& candidates, const Point_3& p) const
+  Query query_among(const Cone_candidates& candidates, const Point_3& p) const
   {
     if(candidates.empty()) return query(p);
     const internal::Vec3d q = internal::to_array(p);
+    const double dist = internal::norm3(internal::sub3(q, candidates.centre));
+    const double margin = candidates.tolerance + 1e-9 * dist;
     std::size_t best_i = std::numeric_limits<std::size_t>::max();
     double best = std::numeric_limits<double>::infinity();
     bool tie = false;
-    for(std::size_t i : candidates)
+    for(std::size_t k = 0; k < candidates.cones.size(); ++k)
     {
+      if(candidates.at_centre[k] - dist > best + margin) break; // this one and the rest are farther
+      const std::size_t i = candidates.cones[k];
       const double sd = cones_[i].signed_distance(q);
       if(sd < best) { best = sd; best_i = i; tie = false; }
       else if(sd == best) tie = true;
@@ -336,17 +363,19 @@ public:
 
   /*
     `signed_distance(p)` for a point where one of `candidates` (from `candidates_in_box()` of a
-    box holding p) is nearest: the same value, the minimum of the same per-cone distances (ties
-    do not matter here, only the value is returned).
+    box holding p) is nearest: the same value, the minimum of the same per-cone distances.
   */
-  FT signed_distance_among(const std::vector<std::size_t>& candidates, const Point_3& p) const
+  FT signed_distance_among(const Cone_candidates& candidates, const Point_3& p) const
   {
     if(candidates.empty()) return signed_distance(p);
     const internal::Vec3d q = internal::to_array(p);
+    const double dist = internal::norm3(internal::sub3(q, candidates.centre));
+    const double margin = candidates.tolerance + 1e-9 * dist;
     double best = std::numeric_limits<double>::infinity();
-    for(std::size_t i : candidates)
+    for(std::size_t k = 0; k < candidates.cones.size(); ++k)
     {
-      const double sd = cones_[i].signed_distance(q);
+      if(candidates.at_centre[k] - dist > best + margin) break;
+      const double sd = cones_[candidates.cones[k]].signed_distance(q);
       if(sd < best) best = sd;
     }
     return FT(best);
@@ -455,9 +484,9 @@ public:
   }
 
   /// The cones of face `f` (empty: search them all).
-  const std::vector<std::size_t>& of_face(std::size_t f) const { return f < slots_.size() ? slots_[f].cones : none_; }
+  const typename Ideal_tube_surface<Kernel>::Cone_candidates& of_face(std::size_t f) const { return f < slots_.size() ? slots_[f].cones : none_; }
   /// The cones of the first face holding vertex `v` (empty: search them all).
-  const std::vector<std::size_t>& of_vertex(std::size_t v) const
+  const typename Ideal_tube_surface<Kernel>::Cone_candidates& of_vertex(std::size_t v) const
   {
     return v < vertex_face_.size() ? of_face(vertex_face_[v]) : none_;
   }
@@ -467,13 +496,13 @@ private:
   {
     bool made = false;
     std::array<double, 3> lo{{0, 0, 0}}, hi{{0, 0, 0}};
-    std::vector<std::size_t> cones;
+    typename Ideal_tube_surface<Kernel>::Cone_candidates cones;
   };
   const Ideal_tube_surface<Kernel>* surface_ = nullptr;
   std::vector<std::vector<std::size_t>> faces_;
   std::vector<Slot> slots_;
   std::vector<std::size_t> vertex_face_;
-  std::vector<std::size_t> none_;
+  typename Ideal_tube_surface<Kernel>::Cone_candidates none_;
 
   static bool contains(const Slot& s, const std::array<double, 3>& lo, const std::array<double, 3>& hi)
   {
@@ -561,7 +590,7 @@ public:
 
 private:
   const Ideal_tube_surface<Kernel>* surface_;
-  std::vector<std::size_t> candidates_; ///< empty: every cone (`restricted_to()`)
+  typename Ideal_tube_surface<Kernel>::Cone_candidates candidates_; ///< empty: every cone (`restricted_to()`)
 
   typename Ideal_tube_surface<Kernel>::Query query(const std::array<double, 3>& p) const
   {
