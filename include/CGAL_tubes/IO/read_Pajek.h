@@ -17,6 +17,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -62,6 +63,7 @@ struct Pajek_vertex
   double radius = -1;  // -1: none given
   bool has_position = false;
   long line = 0;
+  long long id = 0;
 };
 
 /// Parses "x y z", "[x, y, z]" or "x,y" (a `pos` value) into `xyz`; false unless 2 or 3 numbers.
@@ -155,15 +157,17 @@ inline long long pajek_vertex_line(const std::vector<Pajek_field>& f, long long 
   if(coordinates == 1) throw Read_error(file, line, "vertex " + std::to_string(id) + " has one coordinate (2 or 3 expected)");
   v.has_position = coordinates >= 2;
   v.line = line;
+  v.id = id;
   pajek_attributes(f, k, v, counts, file, line);
   return id;
 }
 
 /// What the edge sections gave: the pairs, each vertex's largest incident edge radius, skips.
+/// Keyed by the vertex index (id - 1) and as large as the edge lines read, not the announced count.
 struct Pajek_edges
 {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  std::vector<double> largest_radius;
+  std::unordered_map<std::size_t, double> largest_radius;
   std::size_t loops = 0, duplicates = 0;
   std::set<std::pair<std::size_t, std::size_t>> seen;
 };
@@ -179,7 +183,11 @@ inline std::size_t pajek_edge_end(const Pajek_field& f, long long count, const s
 inline void pajek_add_edge(Pajek_edges& e, std::size_t a, std::size_t b, double radius)
 {
   if(radius >= 0)
-    for(std::size_t v : {a, b}) e.largest_radius[v] = std::max(e.largest_radius[v], radius);
+    for(std::size_t v : {a, b})
+    {
+      const auto r = e.largest_radius.emplace(v, radius).first;
+      r->second = std::max(r->second, radius);
+    }
   if(a == b) { ++e.loops; return; }
   if(!e.seen.insert(std::minmax(a, b)).second) { ++e.duplicates; return; }
   e.pairs.emplace_back(a, b);
@@ -205,20 +213,45 @@ inline void pajek_edge_line(const std::vector<Pajek_field>& f, bool list, long l
   pajek_add_edge(e, a, b, attributes.radius);
 }
 
+/// The vertex lines read, in the order read; the ids seen, so that a huge announced count costs
+/// nothing before its lines exist (a fuzzed `*Vertices 58888888` allocated 2.8 GB up front).
+struct Pajek_vertex_lines
+{
+  std::vector<Pajek_vertex> read;
+  std::unordered_map<long long, long> line_of;  // id -> the line that gave it
+
+  void add(const Pajek_vertex& v, const std::string& file)
+  {
+    const auto slot = line_of.emplace(v.id, v.line);
+    if(!slot.second)
+      throw Read_error(file, v.line, "vertex " + std::to_string(v.id) + " given twice (first on line " +
+                                       std::to_string(slot.first->second) + ")");
+    read.push_back(v);
+  }
+};
+
 /// The graph of the read vertices and edges; refuses a vertex without a line, a position or a radius.
+/// The ids are distinct and in 1..count, so once sorted, the i-th line read is vertex i + 1 unless
+/// a vertex before it has no line.
 template <typename K>
-void pajek_build_graph(std::vector<Pajek_vertex>& vertices, const Pajek_edges& edges, long count_line,
+void pajek_build_graph(Pajek_vertex_lines& lines, long long count, const Pajek_edges& edges, long count_line,
                        const std::string& file, Centerline_graph<K>& g)
 {
-  for(std::size_t i = 0; i < vertices.size(); ++i)
+  std::vector<Pajek_vertex>& vertices = lines.read;
+  std::sort(vertices.begin(), vertices.end(), [](const Pajek_vertex& a, const Pajek_vertex& b) { return a.id < b.id; });
+  for(std::size_t i = 0; i < std::size_t(count); ++i)
   {
-    Pajek_vertex& v = vertices[i];
     const std::string name = "vertex " + std::to_string(i + 1);
-    if(v.line == 0)
-      throw Read_error(file, count_line, name + " of the " + std::to_string(vertices.size()) +
+    if(i >= vertices.size() || vertices[i].id != (long long)i + 1)
+      throw Read_error(file, count_line, name + " of the " + std::to_string(count) +
                                            " announced has no line, so no position");
+    Pajek_vertex& v = vertices[i];
     if(!v.has_position) throw Read_error(file, v.line, name + " has no position (x y z after the label, or pos \"[x y z]\")");
-    if(v.radius < 0) v.radius = edges.largest_radius[i];
+    if(v.radius < 0)
+    {
+      const auto r = edges.largest_radius.find(i);
+      if(r != edges.largest_radius.end()) v.radius = r->second;
+    }
     if(v.radius < 0)
       throw Read_error(file, v.line, name + " has no radius (an 'r' or 'radius' attribute on the vertex or on one of its edges)");
     Centerline_sample<K> s;
@@ -277,7 +310,7 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
   Centerline_input<K> result;
   result.source = file;
   result.format = "pajek";
-  std::vector<Pajek_vertex> vertices;
+  Pajek_vertex_lines vertices;
   Pajek_edges edges;
   Pajek_counts counts;
   counts.repair_negative = options.repair_negative_radii;
@@ -307,8 +340,6 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
                                            std::to_string(options.max_samples) +
                                            " samples (Read_options::max_samples, --max-samples)");
         count_line = number;
-        vertices.assign(std::size_t(count), Pajek_vertex());
-        edges.largest_radius.assign(std::size_t(count), -1);
       }
       else if(section == Pajek_section::other) stopped_at = std::string(f[0].text) + " on line " + std::to_string(number);
       else if(count < 0 && section != Pajek_section::none)
@@ -320,16 +351,13 @@ Centerline_input<K> read_Pajek(std::istream& in, const std::string& file, const 
     if(section == Pajek_section::vertices)
     {
       Pajek_vertex v;
-      const long long id = pajek_vertex_line(f, count, v, counts, file, number);
-      Pajek_vertex& slot = vertices[std::size_t(id - 1)];
-      if(slot.line != 0)
-        throw Read_error(file, number, "vertex " + std::to_string(id) + " given twice (first on line " + std::to_string(slot.line) + ")");
-      slot = v;
+      pajek_vertex_line(f, count, v, counts, file, number);
+      vertices.add(v, file);
     }
     else pajek_edge_line(f, section == Pajek_section::edge_list, count, edges, counts, file, number);
   }
   if(count < 0) throw Read_error(file, 0, "no *Vertices line (not a Pajek network)");
-  pajek_build_graph(vertices, edges, count_line, file, result.graph);
+  pajek_build_graph(vertices, count, edges, count_line, file, result.graph);
   if(!stopped_at.empty()) result.warnings.push_back("the network ends at " + stopped_at + "; the rest of the file was ignored");
   if(counts.ignored > 0)
     result.warnings.push_back(std::to_string(counts.ignored) + " attribute(s) other than position and radius ignored");
