@@ -399,6 +399,9 @@ TEST_CASE("broken Pajek files", "[broken][read_Pajek]")
     {"binary junk", junk, 1, {"outside any section"}},
     {"negative vertex count", "*Vertices -1\n", 1, {"vertex count", "negative"}},
     {"huge vertex count", "*Vertices 99999999999999\n1 0 0 0 r 1\n", 1, {"vertex count 99999999999999", "max_samples"}},
+    // Just under the cap: refused at the end, without a table of 10^7 vertices (fuzz finding, session 9).
+    {"count under the cap, one line", "*Vertices 9999999\n9999999 0 0 0 r 1\n", 1, {"vertex 1 of the 9999999 announced has no line"}},
+    {"vertex ids in any order, one missing", "*Vertices 3\n3 0 0 0 r 1\n1 1 0 0 r 1\n", 1, {"vertex 2 of the 3 announced has no line"}},
     {"1e400 coordinate", pajek_two + "2 b 1e400 0 0 r 1\n", 3, {"x of vertex 2 is not a finite number: '1e400'"}},
     {"NaN coordinate", pajek_two + "2 b 0 nan 0 r 1\n", 3, {"y of vertex 2 is not a finite number: 'nan'"}},
     {"1e308*10 radius", pajek_two + "2 1 0 0 r 1e309\n", 3, {"attribute 'r'", "not a finite number"}},
