@@ -218,7 +218,9 @@ TEST_CASE("fuzz known failures: the reproducers not fixed on this branch", "[rob
   std::size_t files = 0;
   for(const auto& target : cgal_tubes_fuzz::reader_targets()) files += robustness::replay_corpus(target.first, target.second, "known");
   files += robustness::replay_corpus("pipeline", cgal_tubes_fuzz::pipeline, "known");
-  CHECK(files > 0);
+  // None since session 10 (the Pajek reproducer was fixed): a reproducer that breaks its contract
+  // still aborts the replay above.
+  if(files == 0) WARN("test/fuzz/known holds no reproducer");
 }
 
 // Hidden (run by hand in the sanitizer build, where LeakSanitizer reports any leak at exit):
