@@ -31,7 +31,7 @@ for t in "${targets[@]}"; do
     -timeout=20 -rss_limit_mb=2048 -artifact_prefix="$work/$t.crashes/" -print_final_stats=1 ${FUZZ_FLAGS:-} 2>&1 |
     while IFS= read -r l; do printf '%s %s\n' "$((SECONDS - start))" "$l"; done > "$work/$t.log"
   progress() { grep -E '^[0-9]+ #[0-9]+.*(INITED|DONE|pulse|NEW|REDUCE)' "$work/$t.log"; }
-  echo "$t: start $(progress | head -1)"
+  echo "$t: start $(grep -E '^[0-9]+ #[0-9]+.*INITED' "$work/$t.log")"
   echo "$t: half  $(progress | awk -v h=$((seconds / 2)) '$1 <= h' | tail -1)"
   echo "$t: end   $(progress | tail -1)"
   grep -h "stat::number_of_executed_units" "$work/$t.log" | sed "s/^/$t: /"
