@@ -218,8 +218,8 @@ TEST_CASE("fuzz known failures: the reproducers not fixed on this branch", "[rob
   std::size_t files = 0;
   for(const auto& target : cgal_tubes_fuzz::reader_targets()) files += robustness::replay_corpus(target.first, target.second, "known");
   files += robustness::replay_corpus("pipeline", cgal_tubes_fuzz::pipeline, "known");
-  // None since session 10 (the Pajek reproducer was fixed): a reproducer that breaks its contract
-  // still aborts the replay above.
+  // Once every finding is fixed the folders are empty: nothing to replay is not a failure (a
+  // reproducer that breaks its contract still aborts the replay above).
   if(files == 0) WARN("test/fuzz/known holds no reproducer");
 }
 
