@@ -110,6 +110,18 @@ Cgal_verdict cgal_verdict(const Mesh& tm)
   return v;
 }
 
+/// One closed, manifold, outward sphere with no self-intersection, as CGAL sees the triangles.
+void check_one_sphere(const Mesh& m)
+{
+  const Cgal_verdict v = cgal_verdict(m);
+  CHECK(v.closed);
+  CHECK(v.manifold);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.outward);
+  CHECK(v.components == 1);
+  CHECK(v.euler == 2);
+}
+
 struct Result
 {
   CGAL_tubes::Tube_meshing_report report;
@@ -374,13 +386,7 @@ TEST_CASE("the union checks CGAL's classification by winding number: three boxes
   INFO(o.failure);
   REQUIRE(o.united);
   const Mesh m = mesh_of(out);
-  const Cgal_verdict v = cgal_verdict(m);
-  CHECK(v.closed);
-  CHECK(v.manifold);
-  CHECK_FALSE(v.self_intersects);
-  CHECK(v.outward);
-  CHECK(v.components == 1);
-  CHECK(v.euler == 2);
+  check_one_sphere(m);
   const double expected = overlap_volume({a}) + overlap_volume({b}) + overlap_volume({c}) - overlap_volume({a, b}) -
                           overlap_volume({a, c}) - overlap_volume({b, c}) + overlap_volume({a, b, c});
   CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - expected) < 1e-9);
@@ -404,11 +410,7 @@ TEST_CASE("the winding-number union alone: patches between intersection curves k
   CHECK(o.patches == 6);
   CHECK(o.patches_kept == 3);
   const Mesh m = mesh_of(out);
-  const Cgal_verdict v = cgal_verdict(m);
-  CHECK(v.closed);
-  CHECK_FALSE(v.self_intersects);
-  CHECK(v.components == 1);
-  CHECK(v.euler == 2);
+  check_one_sphere(m);
   CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - (8 + 4.2 * 1.4 - 2 * 1.4)) < 1e-9);
 }
 
@@ -437,13 +439,7 @@ TEST_CASE("the winding-number union splits a vertex where kept patches touch onl
   CHECK(o.patches == 10);
   CHECK(o.patches_kept == 4);
   const Mesh m = mesh_of(out);
-  const Cgal_verdict v = cgal_verdict(m);
-  CHECK(v.closed);
-  CHECK(v.manifold);
-  CHECK_FALSE(v.self_intersects);
-  CHECK(v.outward);
-  CHECK(v.components == 1);
-  CHECK(v.euler == 2);
+  check_one_sphere(m);
   const double expected = overlap_volume({a}) + overlap_volume({b}) + overlap_volume({c}) + overlap_volume({d}) -
                           overlap_volume({a, c}) - overlap_volume({c, d}) - overlap_volume({d, b});
   // The moved copy cuts a sliver off one box (7.7e-6 here); the volume is otherwise exact.
