@@ -209,6 +209,14 @@ Mesh mesh_of(const CGAL_tubes::internal::Labelled_triangles& soup)
 }
 
 using Box = std::array<std::array<double, 3>, 2>;
+
+/// The boxes' surfaces in one soup, box k labelled link k.
+CGAL_tubes::internal::Labelled_triangles soup_of_boxes(const std::vector<Box>& boxes)
+{
+  CGAL_tubes::internal::Labelled_triangles soup;
+  for(std::size_t k = 0; k < boxes.size(); ++k) add_box(soup, boxes[k][0], boxes[k][1], int(k));
+  return soup;
+}
 double overlap_volume(const std::vector<Box>& boxes)
 {
   double v = 1;
@@ -377,11 +385,8 @@ TEST_CASE("the union checks CGAL's classification by winding number: three boxes
   // curve touches. Coordinates are generic: no two faces coplanar.
   const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{1.1, 0.5, 0.3}, {3.2, 1.5, 1.7}}}, c{{{0.4, 1.2, -0.5}, {1.6, 2.9, 1.1}}},
             d{{{0.2, 0.25, 1.2}, {0.5, 0.55, 1.5}}};
-  CGAL_tubes::internal::Labelled_triangles soup, out;
-  add_box(soup, a[0], a[1], 0);
-  add_box(soup, b[0], b[1], 1);
-  add_box(soup, c[0], c[1], 2);
-  add_box(soup, d[0], d[1], 3);
+  const CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b, c, d});
+  CGAL_tubes::internal::Labelled_triangles out;
   const auto o = CGAL_tubes::internal::unite_triangles(soup, out, [](const std::array<double, 3>&) { return 1.; }, 1);
   INFO(o.failure);
   REQUIRE(o.united);
@@ -400,9 +405,8 @@ TEST_CASE("the winding-number union alone: patches between intersection curves k
   // A bar through a box: the two intersection loops cut the box into its two windows and the
   // rest, the bar into its middle (inside the box) and two ends; the rest and the ends are kept.
   const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{-1, 0.5, 0.3}, {3.2, 1.5, 1.7}}};
-  CGAL_tubes::internal::Labelled_triangles soup, out;
-  add_box(soup, a[0], a[1], 0);
-  add_box(soup, b[0], b[1], 1);
+  const CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b});
+  CGAL_tubes::internal::Labelled_triangles out;
   const CGAL_tubes::internal::Winding_number winding(soup);
   CGAL_tubes::internal::Tube_union_outcome o;
   REQUIRE(CGAL_tubes::internal::unite_by_winding(soup, winding, out, o));
@@ -425,11 +429,8 @@ TEST_CASE("the winding-number union splits a vertex where kept patches touch onl
   // closed sphere (the pinch is no handle).
   const Box a{{{0, 0, 0}, {1, 1, 1}}}, b{{{1, 1, 1}, {2, 2, 2}}}, c{{{0.5, 0.2, 0.2}, {1.5, 0.5, 0.5}}},
             d{{{1.2, 0.3, 0.3}, {1.4, 1.5, 1.5}}};
-  CGAL_tubes::internal::Labelled_triangles soup, out;
-  add_box(soup, a[0], a[1], 0);
-  add_box(soup, b[0], b[1], 1);
-  add_box(soup, c[0], c[1], 2);
-  add_box(soup, d[0], d[1], 3);
+  const CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b, c, d});
+  CGAL_tubes::internal::Labelled_triangles out;
   const CGAL_tubes::internal::Winding_number winding(soup);
   CGAL_tubes::internal::Tube_union_outcome o;
   const bool united = CGAL_tubes::internal::unite_by_winding(soup, winding, out, o);
