@@ -19,6 +19,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
@@ -321,6 +322,94 @@ TEST_CASE("the README's minimal example prints the figures of cgal_tubes mesh", 
   CHECK(cli.find(example) != std::string::npos);
 }
 #endif // CGAL_TUBES_MINIMAL_EXAMPLE
+
+namespace {
+
+/// The pipeline on data/furcation_case3.swc (doc/manual.md section 13), stage 1 and 5 iterations.
+CGAL_tubes::Tube_meshing_report mesh_furcation_case3(const CGAL_tubes::Tube_meshing_parameters& p, Epick_SM& triangles)
+{
+  const auto in = CGAL_tubes::IO::read_SWC<Epick>(std::string(CGAL_TUBES_SOURCE_DIR) + "/data/furcation_case3.swc");
+  Epick_SM mesh;
+  return CGAL_tubes::make_tube_mesh(in.graph, mesh, triangles,
+                                    params::meshing_parameters(p).roots(in.roots).number_of_iterations(5).compute_accuracy(false));
+}
+
+/// A straight tube of radius 1 along +z from 0 to `length`, samples 1 apart.
+CGAL_tubes::Centerline_topology<Epick> straight_tube(int length)
+{
+  fixtures::detail::Builder<Epick> b("straight");
+  const std::size_t root = b.root(fixtures::detail::V3{0, 0, 0}, 1.0);
+  b.straight(root, fixtures::detail::V3{0, 0, double(length)}, 1.0, std::size_t(length));
+  const auto f = b.done(1, 1, {});
+  return CGAL_tubes::make_centerline_topology(f.graph, CGAL_tubes::centerline_point_map(f.graph),
+                                              CGAL_tubes::centerline_radius_map(f.graph), f.roots);
+}
+
+} // namespace
+
+// The invariant "no success unless the output represents the input" on the case that broke it:
+// with thinning's coverage rule the trunk's end is meshed and the check passes; without the rule
+// the trunk's end is lost and the check refuses the otherwise valid mesh.
+TEST_CASE("furcation case 3: the output contains the trunk's end; without the coverage rule it misses it",
+          "[make_tube_mesh][representation]")
+{
+  CGAL_tubes::Tube_meshing_parameters p;
+  Epick_SM triangles;
+  const auto ok = mesh_furcation_case3(p, triangles);
+  INFO(ok.message);
+  REQUIRE(ok.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  CHECK(ok.representation.evaluated);
+  CHECK(ok.representation.passed);
+  CHECK(ok.representation.samples_checked == 97);
+  CHECK(ok.representation.samples_missed == 0);
+  const CGAL::Side_of_triangle_mesh<Epick_SM, Epick> inside(triangles);
+  CHECK(inside(Epick::Point_3(0, 0, 0)) == CGAL::ON_BOUNDED_SIDE);    // the trunk's end node
+  CHECK(inside(Epick::Point_3(0, 0, 0.75)) == CGAL::ON_BOUNDED_SIDE); // 3/4 of its ball's radius beyond
+
+  p.thinning.coverage_tolerance = -1;
+  Epick_SM lost;
+  const auto refused = mesh_furcation_case3(p, lost);
+  INFO(refused.message);
+  CHECK(refused.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
+  CHECK(!refused.valid());
+  CHECK(refused.validation.valid()); // every CGAL check passed: only the representation fails
+  CHECK(!refused.representation.passed);
+  REQUIRE(!refused.representation.missed.empty());
+  const auto& worst = refused.representation.missed.front();
+  CHECK(worst.vertex == 12); // SWC id 13, the trunk's end at the origin
+  CHECK(worst.outside > 0.9);
+  CHECK(refused.message.find("leaves out part of the input") != std::string::npos);
+}
+
+// The check alone: the mesh of a tube of length 10 against the input it was made from and against
+// a longer one. Its cap reaches z = 11; of the longer input's samples 1 apart, those at 12, 13
+// and 14 lie 1, 2 and 3 radii beyond it.
+TEST_CASE("the representation check refuses a mesh shorter than its input and passes its own", "[validation][representation]")
+{
+  const auto short_tube = straight_tube(10), long_tube = straight_tube(14);
+  Epick_SM mesh, triangles;
+  const auto report = CGAL_tubes::make_tube_mesh(short_tube, mesh, triangles, CGAL_tubes::Tube_meshing_parameters());
+  REQUIRE(report.valid());
+  const auto vpm = get(CGAL::vertex_point, triangles);
+  const auto own = CGAL_tubes::internal::check_representation(triangles, vpm, short_tube, 0.5);
+  CHECK(own.evaluated);
+  CHECK(own.passed);
+  CHECK(own.samples_checked == 11);
+  CHECK(own.samples_outside == 0);
+  const auto longer = CGAL_tubes::internal::check_representation(triangles, vpm, long_tube, 0.5);
+  CHECK(longer.samples_checked == 15);
+  CHECK(!longer.passed);
+  CHECK(longer.samples_missed == 3);
+  REQUIRE(longer.missed.size() == 3);
+  CHECK(longer.missed[0].z == 14);
+  CHECK(longer.missed[0].outside == Approx(3).margin(0.1));
+  CHECK(longer.missed[2].z == 12);
+  CHECK(longer.missed[2].outside_rel == Approx(1).margin(0.1));
+  std::ostringstream json;
+  CGAL_tubes::internal::Json_writer w(json, 0, 0); // compact
+  longer.write_json(w);
+  CHECK(json.str().find("\"samples_missed\":3") != std::string::npos);
+}
 
 // The corpus replay of the fuzzers and the property tests (doc/robustness.md), here rather than in
 // a translation unit of their own: they instantiate the same pipeline.

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace {
@@ -705,6 +706,63 @@ TEST_CASE("the default thinning is the pipeline's: one radius of spacing, close 
   CHECK(ra.samples_after == rb.samples_after);
   CHECK(ra.removed_in_branches == rb.removed_in_branches);
   CHECK(ra.removed_in_branches > 0); // samples 0.25 r apart: three of every four go
+}
+
+namespace {
+/// How far the input ball of vertex `v` sticks out of the thinned round cones, in its radius
+/// (<= 0: one cone covers it). Computed from the cones themselves, not from the thinner's rule.
+double excess_over_thinned(const CGAL_tubes::Centerline_input<Epick>& in, std::size_t v, const Topo& thinned)
+{
+  const auto& s = in.graph[v];
+  const double r = s.radius;
+  const CGAL_tubes::internal::Vec3d c{s.point.x(), s.point.y(), s.point.z()};
+  double best = std::numeric_limits<double>::infinity();
+  for(const auto& cone : CGAL_tubes::internal::topology_round_cones(thinned, std::size_t(-1)))
+    best = std::min(best, cone.signed_distance(c) + r);
+  return best / r;
+}
+} // namespace
+
+// Furcation case 3 of the benchmark (data/furcation_case3.swc; doc/manual.md section 13): thinning
+// drops the inner child and the two tiny leaves and dissolves both furcations, so the trunk runs
+// on into the thin child across a 125-degree bend. The link rules alone joined the trunk sample
+// at z = -1.5 straight to the child and lost the trunk's end, a ball of radius 1; the coverage
+// rule keeps the dissolved node's sample.
+TEST_CASE("furcation case 3: the trunk's end ball stays covered across the dissolved bend", "[thinning][coverage]")
+{
+  const auto in = CGAL_tubes::IO::read_SWC<Epick>(std::string(CGAL_TUBES_SOURCE_DIR) + "/data/furcation_case3.swc");
+  REQUIRE(boost::num_vertices(in.graph) == 97);
+  auto thin = [&](double tolerance, CGAL_tubes::Thinning_report& report) {
+    Topo t = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
+                                                  CGAL_tubes::centerline_radius_map(in.graph), in.roots);
+    CGAL_tubes::Thinning_parameters p;
+    p.coverage_tolerance = tolerance;
+    report = CGAL_tubes::thin_centerline(t, params::thinning_parameters(p));
+    return t;
+  };
+  const std::size_t trunk_end = 12; // SWC id 13, at the origin, radius 1
+  REQUIRE(in.graph[trunk_end].point.z() == 0);
+  REQUIRE(in.graph[trunk_end].radius == 1);
+  CGAL_tubes::Thinning_report without, with;
+  const Topo lost = thin(-1, without), kept = thin(CGAL_tubes::Thinning_parameters().coverage_tolerance, with);
+  // The restructuring is the same: one link from the root to the thin child's end.
+  for(const auto* r : {&without, &with})
+  {
+    CHECK(r->removed_leaf_branches == 2);
+    CHECK(r->dissolved_nodes == 2);
+    CHECK(r->samples_before - r->samples_after == r->removed_total());
+  }
+  REQUIRE(lost.links.size() == 1);
+  REQUIRE(kept.links.size() == 1);
+  CHECK(without.kept_for_coverage == 0);
+  CHECK(with.kept_for_coverage >= 1);
+  // Without the rule the trunk's end sticks out of every cone by more than its radius.
+  CHECK(excess_over_thinned(in, trunk_end, lost) > 1);
+  // With it, every ball of the input is covered within the tolerance, the trunk's end exactly.
+  CHECK(excess_over_thinned(in, trunk_end, kept) <= 1e-9);
+  double worst = -1;
+  for(std::size_t v = 0; v < boost::num_vertices(in.graph); ++v) worst = std::max(worst, excess_over_thinned(in, v, kept));
+  CHECK(worst <= CGAL_tubes::Thinning_parameters().coverage_tolerance);
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -65,6 +65,10 @@ const char* usage_text =
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
+  "  --coverage-tolerance C   thinning keeps a sample whose ball sticks out of the cone replacing it by\n"
+  "                           more than C of its radius (default 0.25; negative: off)\n"
+  "  --representation-tolerance T   refuse (misses_input, exit 3) an output that an input sample centre\n"
+  "                           lies outside of by more than T local radii (default 0.5; negative: off)\n"
   "  --no-union               refuse inputs whose tubes overlap (crossing_branches, exit 3) instead of\n"
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"
@@ -224,6 +228,8 @@ Arguments parse(int argc, char** argv)
     }
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
+    else if(arg == "--coverage-tolerance") a.mesh.thinning.coverage_tolerance = number(arg, value());
+    else if(arg == "--representation-tolerance") a.mesh.representation_tolerance = number(arg, value());
     else if(arg == "--repair-rounds") a.mesh.repair_rounds = count(arg, value());
     else if(arg == "--simplex-polygons") a.simplex_polygons = true;
     else if(arg == "--triangulate") {} // deprecated: the triangles it asked for are now the default

@@ -37,6 +37,13 @@ struct Thinning_parameters
     overlap become one junction, since stage 1 needs room for a ring between two.
   */
   double merge_close_furcations = 1.1;
+  /*!
+    Keep a sample the link rules would remove when its ball sticks out of the round cone between
+    the kept samples around it by more than this fraction of its radius (so no part of the input
+    is lost at a bend); negative = off. Default 0.25: a straight or gently curved tube loses
+    nothing to it, a bend keeps the samples that carry its outer side.
+  */
+  double coverage_tolerance = 0.25;
 };
 
 /*!
@@ -54,6 +61,7 @@ struct Thinning_report
   std::size_t removed_leaf_branches = 0;  ///< leaf branches (a root leaf included) that disappeared
   std::size_t dissolved_nodes = 0;        ///< nodes left with one parent and one child, turned into an intermediate sample
   std::size_t removed_duplicate_links = 0; ///< links without samples joining the same two nodes as another one (the same tube twice)
+  std::size_t kept_for_coverage = 0;      ///< samples the link rules would remove, kept because the cone around them would not cover their ball
 
   /// Sum of every removal, in samples.
   std::size_t removed_total() const
@@ -74,6 +82,7 @@ struct Thinning_report
     w.member("removed_leaf_branches", removed_leaf_branches);
     w.member("dissolved_nodes", dissolved_nodes);
     w.member("removed_duplicate_links", removed_duplicate_links);
+    w.member("kept_for_coverage", kept_for_coverage);
     w.end_object();
   }
   /// Writes the report as one JSON object; `indent` spaces before each line after the first.

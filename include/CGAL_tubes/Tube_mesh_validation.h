@@ -322,6 +322,70 @@ struct Tube_mesh_validation
   }
 };
 
+/*!
+  \brief Whether the output represents the input: every sample centre of the input centerline
+  (before thinning) must lie inside the closed output, or outside it by at most `tolerance` times
+  its local radius (the largest radius of the balls along its link that meet its own ball, end
+  nodes included). Centres are tested, not the balls' surfaces: a centre lies a whole radius
+  inside the ideal surface, deeper than any approximation of it, and the centres of tiny leaves
+  that thinning removes inside a parent (paper 3.1) still lie inside the parent.
+  `Tube_meshing_status::MISSES_INPUT` when it fails.
+*/
+struct Tube_representation_check
+{
+  static constexpr std::size_t max_listed = 20;
+  /// An input sample whose centre lies outside the output beyond the tolerance.
+  struct Missed_sample
+  {
+    std::size_t vertex = 0;         ///< index of the sample in the input graph
+    double x = 0, y = 0, z = 0;     ///< its centre
+    double radius = 0;              ///< its radius
+    double outside = 0;             ///< distance from the centre to the output (it lies outside)
+    double outside_rel = 0;         ///< `outside` / the sample's local radius
+  };
+  bool evaluated = false;  ///< false when not run (another check failed first, or turned off)
+  bool passed = true;
+  double tolerance = 0;                ///< the one used (`Tube_meshing_parameters::representation_tolerance`)
+  std::size_t samples_checked = 0;     ///< every sample of the input: nodes and intermediate samples
+  std::size_t samples_outside = 0;     ///< centres outside the output at all
+  std::size_t samples_missed = 0;      ///< of those, beyond the tolerance
+  double max_outside_rel = 0;          ///< the largest `outside_rel` (0 when every centre is inside)
+  std::vector<Missed_sample> missed;   ///< the worst `max_listed` missed samples, worst first
+  std::string note;
+
+  void write_json(internal::Json_writer& w) const
+  {
+    w.begin_object();
+    w.member("evaluated", evaluated);
+    w.member("passed", passed);
+    w.member("tolerance", tolerance);
+    w.member("samples_checked", samples_checked);
+    w.member("samples_outside", samples_outside);
+    w.member("samples_missed", samples_missed);
+    w.member("max_outside_rel", max_outside_rel);
+    w.key("missed");
+    w.begin_array();
+    for(const Missed_sample& m : missed)
+    {
+      w.begin_object();
+      w.member("vertex", m.vertex);
+      w.key("position");
+      w.begin_array();
+      w.value(m.x);
+      w.value(m.y);
+      w.value(m.z);
+      w.end_array();
+      w.member("radius", m.radius);
+      w.member("outside", m.outside);
+      w.member("outside_rel", m.outside_rel);
+      w.end_object();
+    }
+    w.end_array();
+    if(!note.empty()) w.member("note", note);
+    w.end_object();
+  }
+};
+
 } // namespace CGAL_tubes
 
 #endif // CGAL_TUBES_TUBE_MESH_VALIDATION_H

@@ -80,6 +80,14 @@ struct Tube_meshing_parameters
   bool unite_overlaps = true;
   /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
   bool compute_accuracy = true;
+  /*!
+    The representation check (`Tube_representation_check`): a valid output is a success only when
+    every sample centre of the input lies inside it or outside by at most this many local radii;
+    else `Tube_meshing_status::MISSES_INPUT`. Default 0.5: half a radius outside is further than
+    any kept tube's centre ever lies (they lie a radius deep) and closer than the end of a tube
+    thinning lost. Negative: off.
+  */
+  double representation_tolerance = 0.5;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
   /// itself although the input's tubes do not overlap there (0 turns the repair off).
   std::size_t repair_rounds = 8;

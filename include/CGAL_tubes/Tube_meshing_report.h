@@ -87,6 +87,8 @@ struct Tube_meshing_report
   bool refined = false;
   Refinement_report refinement;
   Tube_mesh_validation validation;
+  /// Whether the output represents the input (evaluated on outputs that passed every check).
+  Tube_representation_check representation;
   bool has_accuracy = false, has_initial_accuracy = false;
   /// Smallest triangle angle (degrees) of the triangulation before refinement (NaN without it);
   /// the final one is `validation.min_triangle_angle`.
@@ -132,6 +134,8 @@ struct Tube_meshing_report
     else w.null();
     w.key("validation");
     validation.write_json(w);
+    w.key("representation");
+    representation.write_json(w);
     w.key("crossing_links");
     write_pairs(w, crossing_links);
     w.member("output", output);

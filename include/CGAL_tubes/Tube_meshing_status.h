@@ -13,7 +13,8 @@ enum class Tube_meshing_status
   CONSTRUCTION_FAILED,  ///< stage 1 could not build a closed mesh (internal error, reported)
   CROSSING_BRANCHES,    ///< branches of the input overlap in space: no intersection-free genus-0 surface exists
   VALIDATION_FAILED,    ///< a validation check failed (see the report)
-  OUTPUT_LIMIT_EXCEEDED ///< the mesh would exceed `max_simplex_vertices` or `max_triangles` (nothing is output)
+  OUTPUT_LIMIT_EXCEEDED, ///< the mesh would exceed `max_simplex_vertices` or `max_triangles` (nothing is output)
+  MISSES_INPUT          ///< the mesh is valid but leaves out part of the input (`Tube_representation_check`)
 };
 
 /*! \brief Returns the name of a status as the report's JSON spells it ("success", ...). */
@@ -27,6 +28,7 @@ inline const char* to_string(Tube_meshing_status s)
     case Tube_meshing_status::CROSSING_BRANCHES: return "crossing_branches";
     case Tube_meshing_status::VALIDATION_FAILED: return "validation_failed";
     case Tube_meshing_status::OUTPUT_LIMIT_EXCEEDED: return "output_limit_exceeded";
+    case Tube_meshing_status::MISSES_INPUT: return "misses_input";
   }
   return "unknown";
 }

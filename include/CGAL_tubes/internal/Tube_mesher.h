@@ -120,6 +120,7 @@ public:
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
+    check_representation(triangles);
     return finish();
   }
 
@@ -978,6 +979,30 @@ private:
   }
 
   // ---- the verdict, and crossing branches (DESIGN 6) --------------------------------------
+
+  /*
+    No success unless the output represents the input: a valid output whose triangles leave out a
+    sample centre of the unthinned input (beyond `representation_tolerance` local radii) is
+    refused. Checked last, on exactly the triangles output (the union's where it applies).
+  */
+  void check_representation(const TriangleMesh& triangles)
+  {
+    if(report_.status != Tube_meshing_status::SUCCESS || !(parameters.representation_tolerance >= 0)) return;
+    const auto t0 = clock::now();
+    report_.representation = internal::check_representation(triangles, get(CGAL::vertex_point, triangles), input_,
+                                                            parameters.representation_tolerance);
+    report_.timings_ms["representation"] = elapsed_ms(t0);
+    const Tube_representation_check& r = report_.representation;
+    if(!r.evaluated || r.passed) return;
+    std::ostringstream os;
+    os << "the output leaves out part of the input: " << r.samples_missed << " of the " << r.samples_checked
+       << " input sample centres lie outside it by more than " << r.tolerance << " local radii";
+    const auto& m = r.missed.front();
+    os << " (worst: input vertex " << m.vertex << " at (" << m.x << ", " << m.y << ", " << m.z << "), radius "
+       << m.radius << ", " << m.outside << " outside = " << m.outside_rel << " local radii); it was: " << report_.message;
+    report_.status = Tube_meshing_status::MISSES_INPUT;
+    report_.message = os.str();
+  }
 
   void conclude(const PolygonMesh& mesh)
   {

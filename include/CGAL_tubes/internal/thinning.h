@@ -10,6 +10,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Thinning_parameters.h>
 #include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/vec3d.h>
 
 #include <CGAL/number_utils.h>
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -501,7 +503,54 @@ private:
         for(auto& s : topo.links[l].samples) s.normal = -s.normal;
   }
 
-  // Paper Fig. 1b plus the near-node rule of Fig. 1a, on one link (cycle links included).
+  /*
+    How far the ball of `s` sticks out of the round cone between `a` and `b` (the hull of their
+    balls), in units of its radius: <= 0 when the cone covers it. The cone is convex and its signed
+    distance exact inside, so the ball is covered iff its centre lies at least its radius deep.
+  */
+  static double excess_over_cone(const typename Topo::Sample& s, const typename Topo::Sample& a,
+                                 const typename Topo::Sample& b)
+  {
+    const double r = CGAL::to_double(s.radius);
+    const double out = round_cone_between(a, b).signed_distance(to_array(s.point)) + r;
+    return r > 0 ? out / r : (out > 0 ? std::numeric_limits<double>::infinity() : 0.);
+  }
+
+  /*
+    The rules of thin_link() judge a sample by its disk and its predecessor only, so a bend can
+    lose what lay between two kept samples: the round cone that replaces the removed ones need not
+    cover their balls (a trunk whose end node was dissolved into a 125-degree bend towards a thin
+    child lost its end ball). Between consecutive kept samples of `chain` (ends always kept), the
+    removed sample sticking out farthest beyond `coverage_tolerance` of its radius is kept again,
+    and both halves are looked at anew (as Douglas-Peucker), until every removed ball is covered.
+  */
+  void keep_uncovered(const std::vector<typename Topo::Sample>& chain, std::vector<char>& keep) const
+  {
+    if(!(param.coverage_tolerance >= 0)) return; // negative or NaN: off
+    std::vector<std::pair<std::size_t, std::size_t>> gaps;
+    std::size_t prev = 0;
+    for(std::size_t i = 1; i < chain.size(); ++i)
+      if(keep[i]) { if(i > prev + 1) gaps.emplace_back(prev, i); prev = i; }
+    while(!gaps.empty())
+    {
+      const auto [a, b] = gaps.back();
+      gaps.pop_back();
+      std::size_t worst = a;
+      double worst_excess = param.coverage_tolerance;
+      for(std::size_t i = a + 1; i < b; ++i)
+      {
+        const double e = excess_over_cone(chain[i], chain[a], chain[b]);
+        if(e > worst_excess) { worst_excess = e; worst = i; }
+      }
+      if(worst == a) continue;
+      keep[worst] = 1;
+      if(worst > a + 1) gaps.emplace_back(a, worst);
+      if(b > worst + 1) gaps.emplace_back(worst, b);
+    }
+  }
+
+  // Paper Fig. 1b plus the near-node rule of Fig. 1a, on one link (cycle links included), then
+  // the coverage rule (keep_uncovered()).
   void thin_link(std::size_t l)
   {
     auto& L = topo.links[l];
@@ -509,14 +558,15 @@ private:
     const bool sphere_s = owns_influence_sphere(topo, S), sphere_t = owns_influence_sphere(topo, T);
     const Disk end = disk_of(topo.nodes[T].sample);
     Disk last = disk_of(topo.nodes[S].sample);
-    std::vector<typename Topo::Sample> kept;
     std::vector<char> near_node(L.samples.size(), 0);
+    // keep[i + 1] for sample i; the two end nodes are kept.
+    std::vector<char> keep(L.samples.size() + 2, 0);
+    keep.front() = keep.back() = 1;
     for(std::size_t i = 0; i < L.samples.size(); ++i)
     {
       const auto& s = L.samples[i];
       if((sphere_s && meets_sphere(s, S)) || (sphere_t && meets_sphere(s, T)))
       {
-        ++report.removed_near_nodes;
         near_node[i] = 1;
         continue;
       }
@@ -525,12 +575,18 @@ private:
       const bool too_close = param.min_spacing_factor > 0 &&
         std::sqrt(dot3(gap, gap)) < param.min_spacing_factor * std::max(d.r, last.r);
       if(too_close || disks_intersect(d, last, param.safety_margin) || disks_intersect(d, end, param.safety_margin))
-      {
-        ++report.removed_in_branches;
         continue;
-      }
-      kept.push_back(s);
+      keep[i + 1] = 1;
       last = d;
+    }
+    const std::vector<char> greedy = keep;
+    keep_uncovered(topo.chain(l), keep);
+    std::vector<typename Topo::Sample> kept;
+    for(std::size_t i = 0; i < L.samples.size(); ++i)
+    {
+      if(keep[i + 1]) kept.push_back(L.samples[i]);
+      else ++(near_node[i] ? report.removed_near_nodes : report.removed_in_branches);
+      if(keep[i + 1] && !greedy[i + 1]) ++report.kept_for_coverage;
     }
     // A self-loop keeps one sample, or it would be a link from its node to itself without a
     // course. (That all its samples went means the loop is small against its radii: its tube

@@ -13,12 +13,18 @@
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/self_intersection.h>
+#include <CGAL_tubes/internal/vec3d.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel_traits.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -636,6 +642,90 @@ Tube_mesh_validation run_triangle_mesh_validation_checks(const TriangleMesh& tm,
   r.min_triangle_angle = triangulation_min_angle(tri.mesh);
   check_self_intersections(tri, gt, r.self_intersection);
   check_orientation(tri, comps, ids.face_of, gt, r);
+  return r;
+}
+
+/*
+  The local radius of every sample of one link's chain (source node, samples, target node): the
+  largest radius among the chain's balls that meet its own ball, a little enlarged (thinning's
+  tests carry a safety margin). Walking outwards stops at the first ball that does not meet it.
+  A leaf removed inside a parent node's sphere (paper 3.1) ends close to the node: its scale is
+  the node's radius, so its centre, a little outside the node's ball, is not called missed.
+*/
+template <typename Sample>
+std::vector<double> chain_local_radii(const std::vector<Sample>& chain)
+{
+  const double grow = 1.1;
+  std::vector<double> scale(chain.size(), 0.);
+  auto meets = [&](std::size_t i, std::size_t j) {
+    const Vec3d d = sub3(to_array(chain[i].point), to_array(chain[j].point));
+    return norm3(d) <= grow * (CGAL::to_double(chain[i].radius) + CGAL::to_double(chain[j].radius));
+  };
+  for(std::size_t i = 0; i < chain.size(); ++i)
+  {
+    double r = CGAL::to_double(chain[i].radius);
+    for(std::size_t j = i + 1; j < chain.size() && meets(i, j); ++j) r = std::max(r, CGAL::to_double(chain[j].radius));
+    for(std::size_t j = i; j-- > 0 && meets(i, j);) r = std::max(r, CGAL::to_double(chain[j].radius));
+    scale[i] = r;
+  }
+  return scale;
+}
+
+/*
+  Does the closed triangle mesh `tm` represent the centerline `input` (before thinning)? Every
+  sample centre must lie inside it (`CGAL::Side_of_triangle_mesh`, exact predicates, through one
+  AABB tree) or outside by at most `tolerance` times its local radius (chain_local_radii()).
+  O((n + m) log m) for n samples and m triangles. The invariant "no success unless the output
+  represents the input" is checked with it (DESIGN 6).
+*/
+template <typename TriangleMesh, typename VPM, typename Topology>
+Tube_representation_check check_representation(const TriangleMesh& tm, const VPM& vpm, const Topology& input,
+                                               double tolerance)
+{
+  using Point = typename boost::property_traits<VPM>::value_type;
+  using K = typename CGAL::Kernel_traits<Point>::Kernel;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Sample = typename Topology::Sample;
+  Tube_representation_check r;
+  r.tolerance = tolerance;
+  if(faces(tm).first == faces(tm).second)
+  {
+    r.note = "not evaluated: the output has no triangles";
+    return r;
+  }
+  Tree tree(faces(tm).first, faces(tm).second, tm, vpm);
+  tree.accelerate_distance_queries();
+  const CGAL::Side_of_triangle_mesh<TriangleMesh, K, VPM, Tree> side(tree);
+  r.evaluated = true;
+  auto check = [&](const Sample& s, double scale) {
+    ++r.samples_checked;
+    const Point p(CGAL::to_double(s.point.x()), CGAL::to_double(s.point.y()), CGAL::to_double(s.point.z()));
+    if(side(p) != CGAL::ON_UNBOUNDED_SIDE) return;
+    ++r.samples_outside;
+    const double d = std::sqrt(CGAL::to_double(tree.squared_distance(p)));
+    const double rel = scale > 0 ? d / scale : std::numeric_limits<double>::infinity();
+    r.max_outside_rel = std::max(r.max_outside_rel, rel);
+    if(!(rel > tolerance)) return;
+    ++r.samples_missed;
+    r.missed.push_back({s.vertex, CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()),
+                        CGAL::to_double(s.radius), d, rel});
+  };
+  // Nodes belong to several chains: their scale is the largest, and they are checked once.
+  std::vector<double> node_scale(input.nodes.size(), 0.);
+  for(std::size_t n = 0; n < input.nodes.size(); ++n) node_scale[n] = CGAL::to_double(input.nodes[n].sample.radius);
+  for(std::size_t l = 0; l < input.links.size(); ++l)
+  {
+    const std::vector<Sample> chain = input.chain(l);
+    const std::vector<double> scale = chain_local_radii(chain);
+    for(std::size_t i = 1; i + 1 < chain.size(); ++i) check(chain[i], scale[i]);
+    node_scale[input.links[l].source] = std::max(node_scale[input.links[l].source], scale.front());
+    node_scale[input.links[l].target] = std::max(node_scale[input.links[l].target], scale.back());
+  }
+  for(std::size_t n = 0; n < input.nodes.size(); ++n) check(input.nodes[n].sample, node_scale[n]);
+  std::sort(r.missed.begin(), r.missed.end(), [](const auto& a, const auto& b) { return a.outside_rel > b.outside_rel; });
+  if(r.missed.size() > Tube_representation_check::max_listed) r.missed.resize(Tube_representation_check::max_listed);
+  r.passed = r.samples_missed == 0;
   return r;
 }
 
