@@ -348,14 +348,12 @@ CGAL_tubes::Centerline_topology<Epick> straight_tube(int length)
 } // namespace
 
 // The invariant "no success unless the output represents the input" on the case that broke it:
-// with thinning's coverage rule the trunk's end is meshed and the check passes; without the rule
-// the trunk's end is lost and the check refuses the otherwise valid mesh.
-TEST_CASE("furcation case 3: the output contains the trunk's end; without the coverage rule it misses it",
-          "[make_tube_mesh][representation]")
+// stage 1's crowded-corner rule dropped the trunk's end (a ball of radius 1 at the origin) and
+// every CGAL check passed. Now the output contains it, and the representation check agrees.
+TEST_CASE("furcation case 3: the output contains the trunk's end and represents the input", "[make_tube_mesh][representation]")
 {
-  CGAL_tubes::Tube_meshing_parameters p;
   Epick_SM triangles;
-  const auto ok = mesh_furcation_case3(p, triangles);
+  const auto ok = mesh_furcation_case3(CGAL_tubes::Tube_meshing_parameters(), triangles);
   INFO(ok.message);
   REQUIRE(ok.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
   CHECK(ok.representation.evaluated);
@@ -365,20 +363,43 @@ TEST_CASE("furcation case 3: the output contains the trunk's end; without the co
   const CGAL::Side_of_triangle_mesh<Epick_SM, Epick> inside(triangles);
   CHECK(inside(Epick::Point_3(0, 0, 0)) == CGAL::ON_BOUNDED_SIDE);    // the trunk's end node
   CHECK(inside(Epick::Point_3(0, 0, 0.75)) == CGAL::ON_BOUNDED_SIDE); // 3/4 of its ball's radius beyond
+}
 
-  p.thinning.coverage_tolerance = -1;
-  Epick_SM lost;
-  const auto refused = mesh_furcation_case3(p, lost);
+// A valid mesh that leaves out part of its input is refused: with influence spheres of 3 radii,
+// thinning drops a fat leaf 2.5 radii long as lying "inside" the node's sphere (paper 3.1); its
+// end lies 1.5 radii outside the output. The default sphere keeps it, and the output succeeds.
+TEST_CASE("a valid output that misses a leaf is refused as misses_input", "[make_tube_mesh][representation]")
+{
+  using fixtures::detail::V3;
+  fixtures::detail::Builder<Epick> b("fat_leaf");
+  const std::size_t root = b.root(V3{0, 0, -6}, 1.0);
+  const std::size_t node = b.straight(root, V3{0, 0, 0}, 1.0);
+  const std::size_t leaf_end = b.straight(node, V3{2.5, 0, 0}, 1.0, 5);
+  b.straight(node, V3{-6, 0, 6}, 1.0);
+  const auto f = b.done(1, 3, {2});
+  auto mesh_with = [&](double influence, Epick_SM& triangles) {
+    Epick_SM mesh;
+    return CGAL_tubes::make_tube_mesh(f.graph, mesh, triangles,
+                                      params::roots(f.roots).influence_factor(influence).number_of_iterations(0).compute_accuracy(false));
+  };
+  Epick_SM kept, lost;
+  const auto ok = mesh_with(1.0, kept);
+  INFO(ok.message);
+  CHECK(ok.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  CHECK(ok.representation.passed);
+  const auto refused = mesh_with(3.0, lost);
   INFO(refused.message);
+  CHECK(refused.thinning.removed_leaf_branches == 1);
+  CHECK(refused.validation.valid()); // every CGAL check passed: only the representation fails
   CHECK(refused.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
   CHECK(!refused.valid());
-  CHECK(refused.validation.valid()); // every CGAL check passed: only the representation fails
-  CHECK(!refused.representation.passed);
+  CHECK(std::string(CGAL_tubes::to_string(refused.status)) == "misses_input");
+  CHECK(refused.message.find("leaves out part of the input") != std::string::npos);
   REQUIRE(!refused.representation.missed.empty());
   const auto& worst = refused.representation.missed.front();
-  CHECK(worst.vertex == 12); // SWC id 13, the trunk's end at the origin
-  CHECK(worst.outside > 0.9);
-  CHECK(refused.message.find("leaves out part of the input") != std::string::npos);
+  CHECK(worst.vertex == leaf_end);
+  CHECK(worst.outside == Approx(1.5).margin(0.25));
+  CHECK(refused.representation.samples_missed == refused.representation.missed.size());
 }
 
 // The check alone: the mesh of a tube of length 10 against the input it was made from and against

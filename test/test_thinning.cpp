@@ -7,6 +7,7 @@
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_SWC.h>
+#include <CGAL_tubes/internal/ring_planes.h>
 #include <CGAL_tubes/thin_centerline.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -40,6 +41,7 @@ CGAL_tubes::Thinning_parameters paper_thinning()
   CGAL_tubes::Thinning_parameters p;
   p.min_spacing_factor = 0;
   p.merge_close_furcations = 0;
+  p.coverage_tolerance = -1; // the paper judges cross-sections only, not what the cones cover
   return p;
 }
 
@@ -724,11 +726,11 @@ double excess_over_thinned(const CGAL_tubes::Centerline_input<Epick>& in, std::s
 } // namespace
 
 // Furcation case 3 of the benchmark (data/furcation_case3.swc; doc/manual.md section 13): thinning
-// drops the inner child and the two tiny leaves and dissolves both furcations, so the trunk runs
-// on into the thin child across a 125-degree bend. The link rules alone joined the trunk sample
-// at z = -1.5 straight to the child and lost the trunk's end, a ball of radius 1; the coverage
-// rule keeps the dissolved node's sample.
-TEST_CASE("furcation case 3: the trunk's end ball stays covered across the dissolved bend", "[thinning][coverage]")
+// drops the inner child and a tiny leaf and dissolves both furcations, so the trunk runs on into
+// the thin child across a 125-degree bend, and the child into the other tiny leaf. The link rules
+// alone dropped the child's dissolved furcation, whose ball then stuck out of the cone between its
+// neighbours by half its radius; the coverage rule keeps it, so every input ball is covered.
+TEST_CASE("furcation case 3: after thinning every input ball lies in the thinned cones", "[thinning][coverage]")
 {
   const auto in = CGAL_tubes::IO::read_SWC<Epick>(std::string(CGAL_TUBES_SOURCE_DIR) + "/data/furcation_case3.swc");
   REQUIRE(boost::num_vertices(in.graph) == 97);
@@ -740,12 +742,9 @@ TEST_CASE("furcation case 3: the trunk's end ball stays covered across the disso
     report = CGAL_tubes::thin_centerline(t, params::thinning_parameters(p));
     return t;
   };
-  const std::size_t trunk_end = 12; // SWC id 13, at the origin, radius 1
-  REQUIRE(in.graph[trunk_end].point.z() == 0);
-  REQUIRE(in.graph[trunk_end].radius == 1);
+  const double tolerance = CGAL_tubes::Thinning_parameters().coverage_tolerance;
   CGAL_tubes::Thinning_report without, with;
-  const Topo lost = thin(-1, without), kept = thin(CGAL_tubes::Thinning_parameters().coverage_tolerance, with);
-  // The restructuring is the same: one link from the root to the thin child's end.
+  const Topo lost = thin(-1, without), kept = thin(tolerance, with);
   for(const auto* r : {&without, &with})
   {
     CHECK(r->removed_leaf_branches == 2);
@@ -755,14 +754,66 @@ TEST_CASE("furcation case 3: the trunk's end ball stays covered across the disso
   REQUIRE(lost.links.size() == 1);
   REQUIRE(kept.links.size() == 1);
   CHECK(without.kept_for_coverage == 0);
-  CHECK(with.kept_for_coverage >= 1);
-  // Without the rule the trunk's end sticks out of every cone by more than its radius.
-  CHECK(excess_over_thinned(in, trunk_end, lost) > 1);
-  // With it, every ball of the input is covered within the tolerance, the trunk's end exactly.
-  CHECK(excess_over_thinned(in, trunk_end, kept) <= 1e-9);
+  CHECK(with.kept_for_coverage == 1);
+  CHECK(with.samples_after == without.samples_after + 1);
+  const std::size_t child_furcation = 54; // SWC id 55, radius 0.087, where the child forked
+  CHECK(excess_over_thinned(in, child_furcation, lost) > 0.45);
+  CHECK(excess_over_thinned(in, child_furcation, kept) <= 1e-9);
   double worst = -1;
   for(std::size_t v = 0; v < boost::num_vertices(in.graph); ++v) worst = std::max(worst, excess_over_thinned(in, v, kept));
-  CHECK(worst <= CGAL_tubes::Thinning_parameters().coverage_tolerance);
+  CHECK(worst <= tolerance);
+  // The trunk's end (SWC id 13, at the origin) is a kept sample either way: what lost it was
+  // stage 1's corner rule (next case).
+  const auto has_origin = [](const Topo& t) {
+    for(const auto& s : t.chain(0))
+      if(s.point == Epick::Point_3(0, 0, 0) && s.radius == 1) return true;
+    return false;
+  };
+  CHECK(has_origin(lost));
+  CHECK(has_origin(kept));
+}
+
+// Stage 1's rings (internal/ring_planes.h) on the same chain: the segment from the 125-degree
+// corner at the trunk's end to the child is too short for the corner's mitre. Dropping the gentler
+// corner, as before, dropped the child's stations and then the trunk's end itself; now a station
+// goes only when the cone of its neighbours covers its ball.
+TEST_CASE("furcation case 3: stage 1's crowded-corner rule keeps the trunk's end", "[thinning][coverage][rings]")
+{
+  using CGAL_tubes::internal::Station;
+  const auto in = CGAL_tubes::IO::read_SWC<Epick>(std::string(CGAL_TUBES_SOURCE_DIR) + "/data/furcation_case3.swc");
+  Topo t = CGAL_tubes::make_centerline_topology(in.graph, CGAL_tubes::centerline_point_map(in.graph),
+                                                CGAL_tubes::centerline_radius_map(in.graph), in.roots);
+  CGAL_tubes::thin_centerline(t);
+  REQUIRE(t.links.size() == 1);
+  std::vector<Station> st;
+  for(const auto& s : t.chain(0))
+  {
+    Station x;
+    x.c = {s.point.x(), s.point.y(), s.point.z()};
+    x.r = s.radius;
+    x.n = {s.normal.x(), s.normal.y(), s.normal.z()};
+    x.chain_index = st.size();
+    st.push_back(x);
+  }
+  const std::vector<Station> before = st;
+  auto turns = CGAL_tubes::internal::measure_turns(st);
+  CGAL_tubes::internal::drop_crowded_corners(st, turns);
+  CHECK(st.size() < before.size()); // corners were crowded: some stations went
+  bool origin = false;
+  for(const Station& x : st) origin = origin || (x.c == CGAL_tubes::internal::Vec3d{0, 0, 0} && x.r == 1);
+  CHECK(origin);
+  // Every station that went lies in the cones of those that stayed, within a quarter radius.
+  for(const Station& x : before)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k + 1 < st.size(); ++k)
+    {
+      CGAL_tubes::internal::Round_cone cone;
+      cone.set(st[k].c, st[k].r, st[k + 1].c, st[k + 1].r);
+      best = std::min(best, cone.signed_distance(x.c) + x.r);
+    }
+    CHECK(best <= CGAL_tubes::internal::corner_drop_coverage * x.r);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The command-line program: `cgal_tubes info INPUT` and `cgal_tubes mesh INPUT -o OUTPUT`.
 // Exit codes: 0 success, 1 usage error, 2 bad input (message names file and line), 3 the mesh
-// failed validation (nothing written unless --keep-invalid) or the output would exceed
+// failed validation or leaves out part of the input (misses_input; nothing written unless
+// --keep-invalid) or the output would exceed
 // --max-triangles / --max-simplex-vertices, 4 an output could not be written. The input caps
 // (--max-input-bytes, --max-line-length, --max-samples) are bad input: exit 2.
 
@@ -67,8 +68,9 @@ const char* usage_text =
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --coverage-tolerance C   thinning keeps a sample whose ball sticks out of the cone replacing it by\n"
   "                           more than C of its radius (default 0.25; negative: off)\n"
-  "  --representation-tolerance T   refuse (misses_input, exit 3) an output that an input sample centre\n"
-  "                           lies outside of by more than T local radii (default 0.5; negative: off)\n"
+  "  --representation-tolerance T\n"
+  "                           refuse (misses_input, exit 3) an output that an input sample centre lies\n"
+  "                           outside of by more than T local radii (default 0.5; negative: off)\n"
   "  --no-union               refuse inputs whose tubes overlap (crossing_branches, exit 3) instead of\n"
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"

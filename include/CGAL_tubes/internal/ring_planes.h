@@ -14,6 +14,7 @@
 */
 
 #include <CGAL_tubes/internal/cross_sections.h>
+#include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/vec3d.h>
 
 #include <algorithm>
@@ -46,10 +47,26 @@ inline Segment_turns measure_turns(const std::vector<Station>& st)
   return m;
 }
 
+/// A corner station is dropped only when the round cone of its neighbours covers its ball but for
+/// this fraction of its radius (as thinning's `coverage_tolerance`): no part of the input is lost.
+constexpr double corner_drop_coverage = 0.25;
+
+/// Whether the ball of interior station k lies in the round cone between its neighbours, within
+/// `corner_drop_coverage` of its radius (the cone is convex, its signed distance exact inside).
+inline bool covered_without(const std::vector<Station>& st, std::size_t k)
+{
+  Round_cone cone;
+  cone.set(st[k - 1].c, st[k - 1].r, st[k + 1].c, st[k + 1].r);
+  return cone.signed_distance(st[k].c) + st[k].r <= corner_drop_coverage * st[k].r;
+}
+
 /*
   The mitre of a turn theta reaches r tan(theta / 2) along each segment; where two mitres of one
   segment would cross, the segment is too short for both corners: drop the gentler one (the tube
-  then turns once, by about the sum, at the other). Repeated until every segment has room.
+  then turns once, by about the sum, at the other). Repeated until every segment has room. A
+  station whose ball its neighbours' cone would not cover stays (the other one goes if it may, else
+  both stay): a trunk of radius 1 turning by 125 degrees into a child of radius 0.09 (furcation
+  case 3 of the benchmark) lost its end ball when the corner went.
 */
 inline void drop_crowded_corners(std::vector<Station>& st, Segment_turns& m)
 {
@@ -65,7 +82,14 @@ inline void drop_crowded_corners(std::vector<Station>& st, Segment_turns& m)
       if(L >= need) continue;
       const bool k_interior = k > 0, k1_interior = k + 2 < st.size();
       if(!k_interior && !k1_interior) continue;
-      const std::size_t drop = !k_interior ? k + 1 : !k1_interior ? k : (m.turn[k] <= m.turn[k + 1] ? k : k + 1);
+      std::size_t drop = !k_interior ? k + 1 : !k1_interior ? k : (m.turn[k] <= m.turn[k + 1] ? k : k + 1);
+      if(!covered_without(st, drop))
+      {
+        const std::size_t other = drop == k ? k + 1 : k;
+        const bool other_interior = other == k ? k_interior : k1_interior;
+        if(!other_interior || !covered_without(st, other)) continue;
+        drop = other;
+      }
       st.erase(st.begin() + long(drop));
       m = measure_turns(st);
       changed = true;

@@ -523,8 +523,11 @@ private:
     child lost its end ball). Between consecutive kept samples of `chain` (ends always kept), the
     removed sample sticking out farthest beyond `coverage_tolerance` of its radius is kept again,
     and both halves are looked at anew (as Douglas-Peucker), until every removed ball is covered.
+    Samples removed inside an influence sphere (`near_node`, indexed as `keep`) are not brought
+    back: that room belongs to the junction (paper 3.1), which stage 1 builds from the node.
   */
-  void keep_uncovered(const std::vector<typename Topo::Sample>& chain, std::vector<char>& keep) const
+  void keep_uncovered(const std::vector<typename Topo::Sample>& chain, const std::vector<char>& near_node,
+                      std::vector<char>& keep) const
   {
     if(!(param.coverage_tolerance >= 0)) return; // negative or NaN: off
     std::vector<std::pair<std::size_t, std::size_t>> gaps;
@@ -539,6 +542,7 @@ private:
       double worst_excess = param.coverage_tolerance;
       for(std::size_t i = a + 1; i < b; ++i)
       {
+        if(near_node[i]) continue;
         const double e = excess_over_cone(chain[i], chain[a], chain[b]);
         if(e > worst_excess) { worst_excess = e; worst = i; }
       }
@@ -558,8 +562,8 @@ private:
     const bool sphere_s = owns_influence_sphere(topo, S), sphere_t = owns_influence_sphere(topo, T);
     const Disk end = disk_of(topo.nodes[T].sample);
     Disk last = disk_of(topo.nodes[S].sample);
-    std::vector<char> near_node(L.samples.size(), 0);
-    // keep[i + 1] for sample i; the two end nodes are kept.
+    // keep[i + 1] and near_node[i + 1] for sample i; the two end nodes are kept.
+    std::vector<char> near_node(L.samples.size() + 2, 0);
     std::vector<char> keep(L.samples.size() + 2, 0);
     keep.front() = keep.back() = 1;
     for(std::size_t i = 0; i < L.samples.size(); ++i)
@@ -567,7 +571,7 @@ private:
       const auto& s = L.samples[i];
       if((sphere_s && meets_sphere(s, S)) || (sphere_t && meets_sphere(s, T)))
       {
-        near_node[i] = 1;
+        near_node[i + 1] = 1;
         continue;
       }
       const Disk d = disk_of(s);
@@ -580,12 +584,12 @@ private:
       last = d;
     }
     const std::vector<char> greedy = keep;
-    keep_uncovered(topo.chain(l), keep);
+    keep_uncovered(topo.chain(l), near_node, keep);
     std::vector<typename Topo::Sample> kept;
     for(std::size_t i = 0; i < L.samples.size(); ++i)
     {
       if(keep[i + 1]) kept.push_back(L.samples[i]);
-      else ++(near_node[i] ? report.removed_near_nodes : report.removed_in_branches);
+      else ++(near_node[i + 1] ? report.removed_near_nodes : report.removed_in_branches);
       if(keep[i + 1] && !greedy[i + 1]) ++report.kept_for_coverage;
     }
     // A self-loop keeps one sample, or it would be a link from its node to itself without a
@@ -595,7 +599,7 @@ private:
     {
       const std::size_t i = farthest_interior_sample(topo, l);
       kept.push_back(L.samples[i]);
-      --(near_node[i] ? report.removed_near_nodes : report.removed_in_branches);
+      --(near_node[i + 1] ? report.removed_near_nodes : report.removed_in_branches);
     }
     L.samples = std::move(kept);
   }
