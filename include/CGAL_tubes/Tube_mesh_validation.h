@@ -325,8 +325,8 @@ struct Tube_mesh_validation
 /*!
   \brief Whether the output represents the input: every sample centre of the input centerline
   (before thinning) must lie inside the closed output, or outside it by at most `tolerance` times
-  its local radius (the largest radius of the balls along its link that meet its own ball, end
-  nodes included). Centres are tested, not the balls' surfaces: a centre lies a whole radius
+  its local radius (the largest radius of the balls along its link, end nodes included, closer to
+  its own than twice the sum of their radii). Centres are tested, not the balls' surfaces: a centre lies a whole radius
   inside the ideal surface, deeper than any approximation of it, and the centres of tiny leaves
   that thinning removes inside a parent (paper 3.1) still lie inside the parent.
   `Tube_meshing_status::MISSES_INPUT` when it fails.

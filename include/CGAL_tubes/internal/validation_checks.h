@@ -647,15 +647,16 @@ Tube_mesh_validation run_triangle_mesh_validation_checks(const TriangleMesh& tm,
 
 /*
   The local radius of every sample of one link's chain (source node, samples, target node): the
-  largest radius among the chain's balls that meet its own ball, a little enlarged (thinning's
-  tests carry a safety margin). Walking outwards stops at the first ball that does not meet it.
-  A leaf removed inside a parent node's sphere (paper 3.1) ends close to the node: its scale is
-  the node's radius, so its centre, a little outside the node's ball, is not called missed.
+  largest radius among the chain's balls closer to its own than twice the sum of their radii.
+  Walking outwards stops at the first ball farther away. Near a junction that is the node's
+  radius: stage 1 builds the junction at the node's scale (its polyhedron spans the influence
+  sphere, paper 3.2), and thinning removes leaves ending in that sphere (3.1), so a thin branch's
+  centre a little outside the junction is judged against the node's radius, not its own.
 */
 template <typename Sample>
 std::vector<double> chain_local_radii(const std::vector<Sample>& chain)
 {
-  const double grow = 1.1;
+  const double grow = 2;
   std::vector<double> scale(chain.size(), 0.);
   auto meets = [&](std::size_t i, std::size_t j) {
     const Vec3d d = sub3(to_array(chain[i].point), to_array(chain[j].point));
