@@ -70,7 +70,7 @@ const char* usage_text =
   "                           more than C of its radius (default 0.25; negative: off)\n"
   "  --representation-tolerance T\n"
   "                           refuse (misses_input, exit 3) an output that an input sample centre lies\n"
-  "                           outside of by more than T local radii (default 0.5; negative: off)\n"
+  "                           outside of by more than T local radii (default 1; negative: off)\n"
   "  --no-union               refuse inputs whose tubes overlap (crossing_branches, exit 3) instead of\n"
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"

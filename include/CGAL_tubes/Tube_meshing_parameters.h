@@ -83,11 +83,11 @@ struct Tube_meshing_parameters
   /*!
     The representation check (`Tube_representation_check`): a valid output is a success only when
     every sample centre of the input lies inside it or outside by at most this many local radii;
-    else `Tube_meshing_status::MISSES_INPUT`. Default 0.5: half a radius outside is further than
-    any kept tube's centre ever lies (they lie a radius deep) and closer than the end of a tube
-    thinning lost. Negative: off.
+    else `Tube_meshing_status::MISSES_INPUT`. Default 1: every input ball (at its local scale)
+    still meets the output; a represented tube's centre lies about a radius deep, and a part of
+    the input the output leaves out lies outside by more. Negative: off.
   */
-  double representation_tolerance = 0.5;
+  double representation_tolerance = 1.0;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
   /// itself although the input's tubes do not overlap there (0 turns the repair off).
   std::size_t repair_rounds = 8;
