@@ -15,6 +15,9 @@ set(CGAL_TUBES_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Fo
 # templates compile slowly and every extra unit costs minutes on two cores.
 add_library(cgal_tubes_catch_main STATIC test_main.cpp)
 target_link_libraries(cgal_tubes_catch_main PUBLIC Catch2::Catch2)
+# Catch's runner costs nothing measurable at run time next to the cases; at -O0 it compiles in
+# about half the CPU of -O2 (and of the sanitizer build's -O1).
+target_compile_options(cgal_tubes_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 
 function(cgal_tubes_add_test name)
   add_executable(${name} ${name}.cpp)
@@ -28,11 +31,51 @@ function(cgal_tubes_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endfunction()
 
-foreach(t IN ITEMS test_centerline test_readers test_readers_xml test_broken_files test_thinning test_initial_mesh
+foreach(t IN ITEMS test_centerline test_readers test_thinning test_initial_mesh
                  test_validation test_refinement test_writers test_cli test_pipeline test_cycles
-                 test_union test_volumes test_segmentation)
+                 test_union test_segmentation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
     cgal_tubes_add_test(${t})
+  endif()
+endforeach()
+
+# Units of several files: each file stays a test file of its own, but they compile as one
+# translation unit (CMake's unity build), so that their common headers and their common reader
+# instantiations are compiled once (doc/benchmarks.md, "CI time"). The readers, the XML readers,
+# the broken files and the volumes all instantiate the readers; test_pipeline already instantiates
+# every reader's fuzz target for its robustness cases, so the readers' corpus replay costs it nothing.
+function(cgal_tubes_add_to_unit exe)
+  if(TARGET ${exe})
+    target_sources(${exe} PRIVATE ${ARGN})
+    set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+endfunction()
+cgal_tubes_add_to_unit(test_readers test_readers_xml.cpp test_broken_files.cpp test_volumes.cpp)
+cgal_tubes_add_to_unit(test_pipeline test_robustness_readers.cpp)
+
+# Optimisation per unit (Release; doc/benchmarks.md, "CI time"): most of a unit's compile time is
+# CGAL's templates going through gcc's optimiser. The units whose cases read and write small
+# files build at -O0, those that mesh small inputs in a few seconds at -O1; the units of the long
+# cases (the refined trees, the property families, the initial meshes of 200 trees) keep the build
+# type's level. Measured CPU of each unit's build and run is in doc/benchmarks.md.
+set(cgal_tubes_test_optimization
+  test_centerline -O0
+  test_readers -O0
+  test_writers -O0
+  test_cli -O0
+  test_thinning -O1
+  test_validation -O1
+  test_cycles -O1
+  test_union -O1
+  test_segmentation -O1)
+list(LENGTH cgal_tubes_test_optimization n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET cgal_tubes_test_optimization ${i} exe)
+  list(GET cgal_tubes_test_optimization ${j} level)
+  if(TARGET ${exe})
+    target_compile_options(${exe} PRIVATE $<$<CONFIG:Release>:${level}>)
   endif()
 endforeach()
 
@@ -45,14 +88,14 @@ target_compile_options(test_robustness PRIVATE ${CGAL_TUBES_WARNINGS})
 target_compile_definitions(test_robustness PRIVATE CGAL_TUBES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            CGAL_TUBES_PROPERTY_TREES_PER_FAMILY=${CGAL_TUBES_PROPERTY_TREES_PER_FAMILY})
 
-# The readers' fuzz corpus replayed (readers only: about a minute to build, no dependency on the
-# command-line tool), in every build; the sanitizer step of .ci/run builds and runs it beside
-# test_robustness.
-add_executable(test_robustness_readers test_robustness_readers.cpp)
+# The readers' fuzz corpus replayed alone (readers only), by hand or in a sanitizer build: `all` runs
+# the same case in test_pipeline (above), and the sanitizer step in test_robustness (below).
+add_executable(test_robustness_readers EXCLUDE_FROM_ALL test_robustness_readers.cpp)
 target_link_libraries(test_robustness_readers PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
 target_compile_options(test_robustness_readers PRIVATE ${CGAL_TUBES_WARNINGS})
 target_compile_definitions(test_robustness_readers PRIVATE CGAL_TUBES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(test_robustness_readers TEST_PREFIX "test_robustness_readers: ")
+# The sanitizer step's one instrumented unit: the pipeline's cases and the readers' corpus replay.
+cgal_tubes_add_to_unit(test_robustness test_robustness_readers.cpp)
 
 # find_package(CGAL_tubes) from a fresh install prefix, in a consumer project of its own.
 add_test(NAME install_and_consume
@@ -97,6 +140,19 @@ endforeach()
 add_library(cgal_tubes_header_check OBJECT ${header_check_sources})
 target_link_libraries(cgal_tubes_header_check PRIVATE CGAL_tubes::CGAL_tubes)
 target_compile_options(cgal_tubes_header_check PRIVATE ${CGAL_TUBES_WARNINGS})
+# With gcc, the checks run clang's front end (-fsyntax-only) on the same command line when a clang++
+# is installed (CI installs clang 14 for its sanitizer step): a check is front-end work only, and
+# clang does it in about half of gcc's CPU time (doc/benchmarks.md, "CI time"). Each header is
+# still its own translation unit, with the same include paths, definitions and warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  find_program(CGAL_TUBES_HEADER_CHECK_CLANG NAMES clang++-14 clang++
+               DOC "clang++ that checks each header alone (-fsyntax-only); empty: the C++ compiler does")
+endif()
+if(CGAL_TUBES_HEADER_CHECK_CLANG)
+  set_target_properties(cgal_tubes_header_check PROPERTIES CXX_COMPILER_LAUNCHER
+    "${CMAKE_CURRENT_SOURCE_DIR}/header_check_with_clang.sh;${CGAL_TUBES_HEADER_CHECK_CLANG}")
+  message(STATUS "CGAL_tubes: headers checked alone by ${CGAL_TUBES_HEADER_CHECK_CLANG} -fsyntax-only")
+endif()
 
 # Dependency direction: nothing under internal/ includes a public algorithm header.
 add_test(NAME internal_headers_include_no_algorithm_header

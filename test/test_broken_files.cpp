@@ -173,7 +173,7 @@ const std::string junk = std::string("\x00\x01\x02\xff\xfe\x7f\x80 \x1b[31m\x00\
 // SWC
 
 namespace {
-const Reader swc = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_SWC<K>(in, "b.swc", o); };
+const Reader swc_reader = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_SWC<K>(in, "b.swc", o); };
 const std::string swc_root = "1 1 0 0 0 1 -1\n";
 } // namespace
 
@@ -206,7 +206,7 @@ TEST_CASE("broken SWC files", "[broken][read_SWC]")
     {"CRLF blank lines only", "\r\n\r\n  \r\n", 0, {"no SWC sample"}},
     {"comment marker only", "#", 0, {"no SWC sample"}},
     {"negative zero id then negative id", "-0 1 0 0 0 1 -1\n-1 3 0 0 1 1 0\n", 2, {"negative sample id -1"}},
-  }, "b.swc", "", swc);
+  }, "b.swc", "", swc_reader);
 
   check_endless(swc_root, '7', "b.swc", 2, too_long, [](std::istream& in) { CGAL_tubes::IO::read_SWC<K>(in, "b.swc"); });
   check_endless(swc_root + "2 3 0 0 1 1 1 # ", 'x', "b.swc", 2, too_long,
@@ -214,18 +214,18 @@ TEST_CASE("broken SWC files", "[broken][read_SWC]")
   Read_options cap;
   cap.max_samples = 2;
   run_cases({{"more samples than max_samples", swc_root + "2 3 0 0 1 1 1\n3 3 0 0 2 1 2\n", 3,
-              {"more than 2 samples", "max_samples", "--max-samples"}}}, "b.swc", "", swc, cap);
+              {"more than 2 samples", "max_samples", "--max-samples"}}}, "b.swc", "", swc_reader, cap);
   Read_options bytes;
   bytes.max_input_bytes = 20;
   run_cases({{"more bytes than max_input_bytes", swc_root + "2 3 0 0 1 1 1\n", 2,
-              {"larger than the limit of 20 bytes", "max_input_bytes", "--max-input-bytes"}}}, "b.swc", "", swc, bytes);
+              {"larger than the limit of 20 bytes", "max_input_bytes", "--max-input-bytes"}}}, "b.swc", "", swc_reader, bytes);
 }
 
 // ================================================================================================
 // VMV
 
 namespace {
-const Reader vmv = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_VMV<K>(in, "b.vmv", o); };
+const Reader vmv_reader = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_VMV<K>(in, "b.vmv", o); };
 // Lines 1-5, vertices on 6-7, lists end on 8-11.
 const std::string vmv_head = "$PARAM_BEGIN\n$NUM_VERTS 2\n$NUM_STRANDS 1\n$PARAM_END\n$VERT_LIST_BEGIN\n";
 const std::string vmv_v1 = "1 0 0 0 1\n";
@@ -261,19 +261,19 @@ TEST_CASE("broken VMV files", "[broken][read_VMV]")
     {"vertex index a word", vmv_with("b 0 0 1 1"), 7, {"vertex index", "not a number"}},
     {"UTF-16 (wrong byte order)", utf16le(vmv_head), 1, {"'\\xff\\xfe$", "outside any"}},
     {"vertex list never closed", vmv_head + vmv_v1, 5, {"not closed"}},
-  }, "b.vmv", "", vmv);
+  }, "b.vmv", "", vmv_reader);
   check_endless(vmv_head, '1', "b.vmv", 6, too_long, [](std::istream& in) { CGAL_tubes::IO::read_VMV<K>(in, "b.vmv"); });
   Read_options cap;
   cap.max_samples = 1;
   run_cases({{"more samples than max_samples", vmv_with("2 0 0 1 1"), 0, {"more than 1 samples", "--max-samples"}}},
-            "b.vmv", "", vmv, cap);
+            "b.vmv", "", vmv_reader, cap);
 }
 
 // ================================================================================================
 // CSV pair
 
 namespace {
-const Reader csv = [](std::istream& n, std::istream& e, const Read_options& o) {
+const Reader csv_reader = [](std::istream& n, std::istream& e, const Read_options& o) {
   CGAL_tubes::IO::read_graph_CSV<K>(n, e, "v.csv", "e.csv", o);
 };
 const std::string csv_nodes = "id;x;y;z\n0;0;0;0\n1;0;0;1\n";
@@ -310,7 +310,7 @@ TEST_CASE("broken CSV pairs", "[broken][read_graph_CSV]")
     nodes_case("UTF-16 (wrong byte order)", utf16le(csv_nodes), 1, {"no x column"}),
     {"all radii zero", csv_nodes, 0, {"no sample has a positive radius"}, "node1id;node2id;radius\n0;1;0\n", false},
     edges_case("negative diameter", "node1id;node2id;diameter\n0;1;-2\n", 2, {"negative radius", "'diameter'"}),
-  }, "v.csv", "e.csv", csv);
+  }, "v.csv", "e.csv", csv_reader);
   check_endless("id;x;y;z\n", '0', "v.csv", 2, too_long, [](std::istream& in) {
     std::istringstream e(csv_edges);
     CGAL_tubes::IO::read_graph_CSV<K>(in, e, "v.csv", "e.csv");
@@ -322,14 +322,14 @@ TEST_CASE("broken CSV pairs", "[broken][read_graph_CSV]")
   Read_options cap;
   cap.max_samples = 1;
   run_cases({nodes_case("more samples than max_samples", csv_nodes, 0, {"more than 1 samples", "--max-samples"})},
-            "v.csv", "e.csv", csv, cap);
+            "v.csv", "e.csv", csv_reader, cap);
 }
 
 // ================================================================================================
 // node / edge pair
 
 namespace {
-const Reader node_edge = [](std::istream& n, std::istream& e, const Read_options& o) {
+const Reader node_edge_reader = [](std::istream& n, std::istream& e, const Read_options& o) {
   CGAL_tubes::IO::read_node_edge<K>(n, e, "t.node", "t.edge", o);
 };
 const std::string ne_nodes = "2 3 1 0\n1 0 0 0 1\n2 0 0 1 1\n";
@@ -373,7 +373,7 @@ TEST_CASE("broken node/edge pairs", "[broken][read_node_edge]")
     edge_case("edge index a word", "1 0\n1 a 2\n", 2, {"not a number"}),
     edge_case("more edge lines than announced", "1 0\n1 1 2\n2 2 1\n", 3, {"more edge lines than the 1 announced on line 1"}),
     node_case("UTF-16 (wrong byte order)", utf16le(ne_nodes), 1, {"not a number"}),
-  }, "t.node", "t.edge", node_edge);
+  }, "t.node", "t.edge", node_edge_reader);
   check_endless("2 3 1 0\n", '5', "t.node", 2, too_long, [](std::istream& in) {
     std::istringstream e(ne_edges);
     CGAL_tubes::IO::read_node_edge<K>(in, e, "t.node", "t.edge");
@@ -381,14 +381,14 @@ TEST_CASE("broken node/edge pairs", "[broken][read_node_edge]")
   Read_options cap;
   cap.max_samples = 1;
   run_cases({node_case("more samples than max_samples", ne_nodes, 0, {"more than 1 samples", "--max-samples"})},
-            "t.node", "t.edge", node_edge, cap);
+            "t.node", "t.edge", node_edge_reader, cap);
 }
 
 // ================================================================================================
 // Pajek
 
 namespace {
-const Reader pajek = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_Pajek<K>(in, "b.net", o); };
+const Reader pajek_reader = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_Pajek<K>(in, "b.net", o); };
 const std::string pajek_two = "*Vertices 2\n1 0 0 0 r 1\n";
 } // namespace
 
@@ -412,19 +412,19 @@ TEST_CASE("broken Pajek files", "[broken][read_Pajek]")
     {"truncated vertex line", pajek_two + "2 1", 3, {"vertex 2 has one coordinate"}},
     {"UTF-16 (wrong byte order)", utf16le(pajek_two), 1, {"outside any section"}},
     {"all radii zero", "*Vertices 2\n1 0 0 0 r 0\n2 1 0 0 r 0\n*Edges\n1 2\n", 0, {"no sample has a positive radius"}},
-  }, "b.net", "", pajek);
+  }, "b.net", "", pajek_reader);
   check_endless(pajek_two, '0', "b.net", 3, too_long, [](std::istream& in) { CGAL_tubes::IO::read_Pajek<K>(in, "b.net"); });
   Read_options cap;
   cap.max_samples = 1;
   run_cases({{"more samples than max_samples", pajek_two + "2 1 0 0 r 1\n", 1, {"vertex count 2 is more than the limit of 1 samples", "--max-samples"}}},
-            "b.net", "", pajek, cap);
+            "b.net", "", pajek_reader, cap);
 }
 
 // ================================================================================================
 // Neurolucida ASC
 
 namespace {
-const Reader asc = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_ASC<K>(in, "b.asc", o); };
+const Reader asc_reader = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_ASC<K>(in, "b.asc", o); };
 } // namespace
 
 TEST_CASE("broken Neurolucida ASC files", "[broken][read_ASC]")
@@ -441,24 +441,24 @@ TEST_CASE("broken Neurolucida ASC files", "[broken][read_ASC]")
     {"only comments", "; Neurolucida\n; nothing\n", 0, {"no tree and no soma contour"}},
     {"UTF-16 (wrong byte order)", utf16le("( (Axon) (0 0 0 1) )"), 1, {"unexpected character"}},
     {"all diameters zero", "( (Axon) (0 0 0 0) (0 0 1 0) )", 0, {"no sample has a positive radius"}},
-  }, "b.asc", "", asc);
+  }, "b.asc", "", asc_reader);
   check_endless("( (Axon)\n (0 0 0 1)\n (", '1', "b.asc", 3, too_long,
                 [](std::istream& in) { CGAL_tubes::IO::read_ASC<K>(in, "b.asc"); });
   Read_options cap;
   cap.max_samples = 1;
   run_cases({{"more samples than max_samples", "( (Axon) (0 0 0 1) (0 0 1 1) )", 0, {"more than 1 samples", "--max-samples"}}},
-            "b.asc", "", asc, cap);
+            "b.asc", "", asc_reader, cap);
 }
 
 // ================================================================================================
 // VTK XML (.vtp, .vtu): ascii, base64 binary, zlib
 
 namespace {
-const Reader vtk = [](std::istream& in, std::istream&, const Read_options& o) {
+const Reader vtk_reader = [](std::istream& in, std::istream&, const Read_options& o) {
   CGAL_tubes::IO::read_VTK_centerlines<K>(in, "b.vtp", o);
 };
 
-std::string base64(const std::string& in)
+std::string base64_of(const std::string& in)
 {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -481,7 +481,7 @@ std::string raw(const std::vector<T>& v, bool big_endian = false)
 }
 std::string u32(std::uint32_t v) { return raw(std::vector<std::uint32_t>{v}); }
 /// VTK's uncompressed binary: base64 of (byte count, data).
-std::string binary(const std::string& data) { return base64(u32(std::uint32_t(data.size())) + data); }
+std::string binary(const std::string& data) { return base64_of(u32(std::uint32_t(data.size())) + data); }
 /// VTK's zlib binary, one block: base64 of the header, then base64 of the compressed block.
 std::string zlib_binary(const std::string& data)
 {
@@ -489,8 +489,8 @@ std::string zlib_binary(const std::string& data)
   std::string z(n, '\0');
   compress2(reinterpret_cast<Bytef*>(&z[0]), &n, reinterpret_cast<const Bytef*>(data.data()), uLong(data.size()), 6);
   z.resize(n);
-  return base64(u32(1) + u32(std::uint32_t(data.size())) + u32(std::uint32_t(data.size())) + u32(std::uint32_t(z.size()))) +
-         base64(z);
+  return base64_of(u32(1) + u32(std::uint32_t(data.size())) + u32(std::uint32_t(data.size())) + u32(std::uint32_t(z.size()))) +
+         base64_of(z);
 }
 
 struct Vtp
@@ -559,7 +559,7 @@ TEST_CASE("broken VTK XML files", "[broken][vtk]")
   std::string bad_b64 = bin_points;
   bad_b64[bad_b64.find('>') + 3] = '!';
   Vtp big_endian_data = vtp_with(&Vtp::points, array("Float64", "", 3, "binary",
-                                                     base64(u32(72) + raw(three_points, true))));
+                                                     base64_of(u32(72) + raw(three_points, true))));
   Vtp wrong_order = vtp_with(&Vtp::points, array("Int64", "", 3, "binary", binary(raw(std::vector<std::int64_t>{
                                                   0, 0, 0, 0, 0, 1, 0, 0, 2}))));
   wrong_order.root = "type=\"PolyData\" version=\"1.0\" byte_order=\"BigEndian\" header_type=\"UInt32\"";
@@ -599,7 +599,7 @@ TEST_CASE("broken VTK XML files", "[broken][vtk]")
     vtp_case("NumberOfPoints huge", vtp_with(&Vtp::piece, "NumberOfPoints=\"99999999999999\" NumberOfLines=\"1\""),
              {points_element, "wrong number of values: 9 found, 299999999999997 expected"}),
     vtp_case("unknown format", vtp_with(&Vtp::radius, array("Float64", "Radius", 1, "hex", "1 1 1")), {radius_element, "'hex'"}),
-  }, "b.vtp", "", vtk);
+  }, "b.vtp", "", vtk_reader);
   check_endless("<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"", '9', "b.vtp", 0,
                 {"larger than the limit of 10000000 bytes", "--max-input-bytes"}, [](std::istream& in) {
                   Read_options o;
@@ -612,7 +612,7 @@ TEST_CASE("broken VTK XML files", "[broken][vtk]")
 // Legacy VTK (ascii and binary)
 
 namespace {
-const Reader legacy = [](std::istream& in, std::istream&, const Read_options& o) {
+const Reader legacy_reader = [](std::istream& in, std::istream&, const Read_options& o) {
   CGAL_tubes::IO::read_VTK_centerlines<K>(in, "b.vtk", o);
 };
 const std::string legacy_head = "# vtk DataFile Version 3.0\ncenterline\nASCII\nDATASET POLYDATA\n";  // lines 1-4
@@ -676,18 +676,18 @@ TEST_CASE("broken legacy VTK files", "[broken][vtk][legacy]")
      {"needs 3 binary double values, the file ends before"}},
     {"a comma between numbers", legacy_head + "POINTS 3 double\n0,0,0 0 0 1 0 0 2\n", 6, {"bad number", "'0,0,0'"}},
     {"no DATASET line", "# vtk DataFile Version 3.0\nc\nASCII\n", 0, {"no DATASET line"}},
-  }, "b.vtk", "", legacy);
+  }, "b.vtk", "", legacy_reader);
   Read_options bytes;
   bytes.max_input_bytes = 50;
   run_cases({{"more bytes than max_input_bytes", legacy_ascii(), 0, {"larger than the limit of 50 bytes", "--max-input-bytes"}}},
-            "b.vtk", "", legacy, bytes);
+            "b.vtk", "", legacy_reader, bytes);
 }
 
 // ================================================================================================
 // GXL
 
 namespace {
-const Reader gxl = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_GXL<K>(in, "b.gxl", o); };
+const Reader gxl_reader = [](std::istream& in, std::istream&, const Read_options& o) { CGAL_tubes::IO::read_GXL<K>(in, "b.gxl", o); };
 std::string gnode(const std::string& id, const std::string& pos)
 {
   return "<node id=\"" + id + "\"><attr name=\"position\"><tup>" + pos + "</tup></attr></node>\n";
@@ -726,13 +726,13 @@ TEST_CASE("broken GXL files", "[broken][gxl]")
     {"no graph element", "<gxl></gxl>\n", 0, {"not a GXL file"}},
     {"radius a word", gxl_file(two_nodes + gedge("from=\"a\" to=\"b\"", "wide")), -1, {"non-numeric radius 'wide'"}},
     {"edge to an unknown node", gxl_file(two_nodes + gedge("from=\"a\" to=\"zz\"", "1")), -1, {"unknown node 'zz'"}},
-  }, "b.gxl", "", gxl);
+  }, "b.gxl", "", gxl_reader);
   Read_options cap;
   cap.max_samples = 1;
-  run_cases({{"more samples than max_samples", good, 0, {"more than 1 samples", "--max-samples"}}}, "b.gxl", "", gxl, cap);
+  run_cases({{"more samples than max_samples", good, 0, {"more than 1 samples", "--max-samples"}}}, "b.gxl", "", gxl_reader, cap);
   Read_options bytes;
   bytes.max_input_bytes = 30;
-  run_cases({{"more bytes than max_input_bytes", good, 0, {"larger than the limit of 30 bytes"}}}, "b.gxl", "", gxl, bytes);
+  run_cases({{"more bytes than max_input_bytes", good, 0, {"larger than the limit of 30 bytes"}}}, "b.gxl", "", gxl_reader, bytes);
   check_endless("<gxl><graph id=\"", 'g', "b.gxl", 0, {"larger than the limit of 10000000 bytes"}, [](std::istream& in) {
     Read_options o;
     o.max_input_bytes = 10000000;
