@@ -1472,6 +1472,55 @@ TEST_CASE("a predicate that allows nothing guards as strictly as none", "[refine
   CHECK_FALSE(output_self_intersects(nothing));
 }
 
+TEST_CASE("the refinement's self-intersection check re-tests what moved and answers as a whole test", "[refine][safety]")
+{
+  // One checks object sees a sequence of states, each re-tested against the last (only the polygons
+  // with a moved vertex); a fresh object tests each state whole (CGAL's test of every triangle).
+  Epick_SM mesh;
+  simplex_sphere(mesh, 2);
+  std::vector<Epick_SM::Vertex_index> verts;
+  const auto a = CGAL_tubes::internal::simplex_mesh_arrays(mesh, get(CGAL::vertex_point, mesh), verts);
+  using Checks = CGAL_tubes::internal::Refinement_checks<Epick, CGAL_tubes::internal::Shape_only_output>;
+  const CGAL_tubes::internal::Output_deviation<CGAL_tubes::internal::Shape_only_output> shape;
+  const CGAL_tubes::internal::Allowed_self_intersections all = [](std::size_t, std::size_t) { return true; };
+  Checks incremental(a.points.size(), a.faces, shape), incremental_allowing(a.points.size(), a.faces, shape, all);
+  const auto whole = [&](const std::vector<Epick::Point_3>& x, std::vector<std::size_t>& faces) {
+    return Checks(a.points.size(), a.faces, shape).intersecting_faces(x, faces);
+  };
+  const auto allowed_pairs = [&](const std::vector<Epick::Point_3>& x) {
+    std::size_t n = 0;
+    Checks(a.points.size(), a.faces, shape, all).self_intersects(x, &n);
+    return n;
+  };
+  std::vector<Epick::Point_3> x = a.points;
+  std::vector<std::size_t> got, expected;
+  std::size_t n = 0;
+  CHECK_FALSE(incremental.intersecting_faces(x, got));
+  CHECK_FALSE(incremental_allowing.self_intersects(x, &n));
+  CHECK(n == 0);
+  // One vertex pushed through the far side of the sphere: its three faces cross others.
+  x[0] = Epick::Point_3(-1.5 * x[0].x(), -1.5 * x[0].y(), -1.5 * x[0].z());
+  REQUIRE(whole(x, expected));
+  CHECK(incremental.intersecting_faces(x, got));
+  CHECK(got == expected);
+  CHECK_FALSE(incremental_allowing.self_intersects(x, &n));
+  CHECK(n == allowed_pairs(x));
+  CHECK(n > 0);
+  // Another vertex nudged: the pairs of the first stay known from the last test.
+  x[7] = x[7] + 0.01 * (x[7] - CGAL::ORIGIN);
+  REQUIRE(whole(x, expected));
+  CHECK(incremental.intersecting_faces(x, got));
+  CHECK(got == expected);
+  CHECK_FALSE(incremental_allowing.self_intersects(x, &n));
+  CHECK(n == allowed_pairs(x));
+  // Back in place: free again.
+  x[0] = a.points[0];
+  CHECK_FALSE(incremental.intersecting_faces(x, got));
+  CHECK(got.empty());
+  CHECK_FALSE(incremental_allowing.self_intersects(x, &n));
+  CHECK(n == 0);
+}
+
 TEST_CASE("allowing one link pair still refuses the intersections a step creates elsewhere", "[refine][overlap][safety]")
 {
   // Squashing both tubes towards z = 0.1 makes each tube's top meet its own bottom. Allowing

@@ -170,6 +170,8 @@ private:
     std::vector<FT> local_edge;              // mean length of the vertex's three edges
     std::vector<FT> factor;                  // the back-off of the fold and angle tests
     std::vector<std::size_t> folded, bad_faces;
+    std::vector<char> moved;                 // scratch of next_candidate()
+    std::vector<std::size_t> stale;          // the faces next_candidate() changed
     Orientation reference, candidate;        // of the accepted state; of the candidate
     double input_angle = 0;                  // the input's smallest triangle angle (degrees)
     Min_angle_guard angle_guard;
@@ -246,14 +248,13 @@ private:
   */
   bool hold_back_folding_faces(Run& r, Refinement_report& report)
   {
-    const std::size_t n = x_.size();
     std::fill(r.factor.begin(), r.factor.end(), FT(1));
     bool reduced = false;
     for(int attempt = 0;; ++attempt)
     {
-      for(std::size_t i = 0; i < n; ++i) r.next[i] = x_[i] + r.factor[i] * r.step[i];
-      const bool geometric_fold = check_.folds(r.next, r.reference, r.candidate, r.folded);
-      const bool thinner = r.angle_guard.flag_thinner_faces(r.next, r.p.parallel, r.folded);
+      next_candidate(r, attempt == 0);
+      const bool geometric_fold = check_.folds(r.next, r.reference, r.candidate, r.folded, r.p.parallel);
+      const bool thinner = r.angle_guard.flag_thinner_faces(r.next, r.p.parallel, r.folded, r.stale, attempt == 0);
       if(!geometric_fold && !thinner) break;
       ++(geometric_fold ? report.fold_back_offs : report.angle_back_offs);
       reduced = true;
@@ -269,6 +270,25 @@ private:
       }
     }
     return reduced;
+  }
+
+  // The candidate state of the back-off's next attempt in r.next, and in r.stale the faces with a
+  // point that differs (bit for bit) from the current state (`first`) or from the last attempt's:
+  // only those need their angle again (a later attempt moves only the vertices it holds back).
+  void next_candidate(Run& r, bool first)
+  {
+    const std::size_t n = x_.size();
+    r.moved.assign(n, 0);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const Point_3 c = x_[i] + r.factor[i] * r.step[i];
+      r.moved[i] = !same_bits(c, first ? x_[i] : r.next[i]);
+      r.next[i] = c;
+    }
+    r.stale.clear();
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      if(std::any_of(faces_[f].begin(), faces_[f].end(), [&](std::size_t v) { return r.moved[v] != 0; }))
+        r.stale.push_back(f);
   }
 
   // The candidate becomes the current state; a frozen vertex loses its velocity. Returns whether

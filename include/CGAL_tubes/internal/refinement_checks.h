@@ -7,6 +7,7 @@
 // triangulation, self-intersections of the output triangulation, smallest angles.
 
 #include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
@@ -94,15 +95,15 @@ public:
     std::vector<std::array<double, 3>> triangle_normal; // scratch
   };
 
+  /// (In parallel when `parallel`: each face writes its own entries only.)
   template <typename Point_3>
-  void orientation(const std::vector<Point_3>& x, Orientation& o) const
+  void orientation(const std::vector<Point_3>& x, Orientation& o, bool parallel = false) const
   {
     o.face_normal.assign(face_first_.size() - 1, std::array<double, 3>{{0, 0, 0}});
     o.agrees.resize(triangles_.size());
     o.guarded.resize(triangles_.size());
     o.triangle_normal.resize(triangles_.size());
-    for(std::size_t f = 0; f + 1 < face_first_.size(); ++f)
-    {
+    for_each_index(face_first_.size() - 1, parallel, [&](std::size_t f) {
       auto& nf = o.face_normal[f];
       for(std::size_t t = face_first_[f]; t < face_first_[f + 1]; ++t)
       {
@@ -116,7 +117,7 @@ public:
         const double c = dot(nt, nf);
         o.guarded[t] = c > 0 && c * c > guard_cosine * guard_cosine * dot(nt, nt) * dot(nf, nf);
       }
-    }
+    });
   }
 
   /*!
@@ -127,9 +128,9 @@ public:
   */
   template <typename Point_3>
   bool folds(const std::vector<Point_3>& x, const Orientation& ref, Orientation& o,
-             std::vector<std::size_t>& folded) const
+             std::vector<std::size_t>& folded, bool parallel = false) const
   {
-    orientation(x, o);
+    orientation(x, o, parallel);
     folded.clear();
     for(std::size_t f = 0; f < o.face_normal.size(); ++f)
     {
@@ -161,10 +162,7 @@ public:
   bool self_intersects(const std::vector<Point_3>& x, std::size_t* allowed_pairs = nullptr)
   {
     if(allowed_pairs) *allowed_pairs = 0;
-    if(!allowed_)
-      return !output_self_intersections(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), false, 0,
-                                        output_.get())
-                .free_of_intersections();
+    if(!allowed_) return !test(x).free_of_intersections();
     return disallowed_intersections(x, nullptr, allowed_pairs);
   }
 
@@ -178,8 +176,7 @@ public:
   {
     faces.clear();
     if(allowed_) return disallowed_intersections(x, &faces, nullptr);
-    const Output_self_intersections si = output_self_intersections(
-      polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
+    const Output_self_intersections& si = test(x);
     if(!si.triangulation_complete) return true;
     if(!si.intersects) return false;
     for(const auto& tp : si.triangle_pairs)
@@ -239,8 +236,7 @@ private:
   bool disallowed_intersections(const std::vector<Point_3>& x, std::vector<std::size_t>* faces,
                                 std::size_t* allowed_pairs)
   {
-    const Output_self_intersections si = output_self_intersections(
-      polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_), true, 0, output_.get());
+    const Output_self_intersections& si = test(x);
     if(!si.triangulation_complete) return true;
     if(!si.intersects) return false;
     Triangle_pairs refused, allowed;
@@ -263,6 +259,106 @@ private:
     }
     if(allowed_pairs) *allowed_pairs = internal::polygon_pairs(allowed, si.triangle_to_polygon).size();
     return !refused.empty();
+  }
+
+  using Test_kernel = Self_intersection_kernel_of_map<
+    decltype(get_const_property_map(CGAL::vertex_point, std::declval<const Mesh&>()))>;
+  using Test_point = typename Test_kernel::Point_3;
+
+  /*
+    The last triangulation tested, complete, with every intersecting triangle pair it has (in
+    its own triangle indices; (t, t) for a degenerate one): the next test re-tests only the
+    polygons whose points or triangles differ from it (issue 15: check only what moved).
+  */
+  struct Tested_triangulation
+  {
+    bool known = false;
+    std::vector<Test_point> points;                      // per vertex
+    std::vector<std::array<std::size_t, 3>> triangles;   // vertices of each triangle, as `tm` has them
+    std::vector<std::size_t> first;                      // polygon p: triangles [first[p], first[p + 1])
+    Triangle_pairs pairs;
+  };
+
+  /*
+    The self-intersections of the output triangulation of `x` (what `output_self_intersections()`
+    finds, every pair listed, as a set), by re-testing only what changed since the last complete
+    test: the triangles of the polygons with a moved vertex or other diagonals, against each other
+    and against all others (`self_intersections_involving()`); a pair of two unchanged triangles
+    intersects now exactly when it did then (same points, same topology), so it is taken from that
+    test. The first test runs CGAL's whole-mesh test. An incomplete triangulation is not tested
+    (every caller counts it as intersecting).
+  */
+  template <typename Point_3>
+  const Output_self_intersections& test(const std::vector<Point_3>& x)
+  {
+    Output_self_intersections& r = result_;
+    r = Output_self_intersections();
+    CGAL::Surface_mesh<Test_point> tm;
+    r.triangulation_complete = triangulate_output(polygons_at(x), get_const_property_map(CGAL::vertex_point, polygons_),
+                                                  tm, &r.triangle_to_polygon, output_.get());
+    if(!r.triangulation_complete) return r;
+    Tested_triangulation now;
+    describe(tm, r.triangle_to_polygon, now);
+    if(!last_.known) triangle_mesh_self_intersects(tm, Test_kernel(), &now.pairs);
+    else retest_changed(tm, r.triangle_to_polygon, now);
+    r.triangle_pairs = now.pairs;
+    r.intersects = !now.pairs.empty();
+    last_ = std::move(now);
+    return r;
+  }
+
+  // The points, triangles and per-polygon triangle ranges of the complete triangulation `tm`.
+  void describe(const CGAL::Surface_mesh<Test_point>& tm, const std::vector<std::size_t>& polygon_of,
+                Tested_triangulation& d) const
+  {
+    d.known = true;
+    d.points.clear();
+    for(auto v : vertices(tm)) d.points.push_back(tm.point(v));
+    d.triangles.clear();
+    for(auto f : faces(tm))
+    {
+      const auto h = halfedge(f, tm);
+      d.triangles.push_back({{std::size_t(target(h, tm)), std::size_t(target(next(h, tm), tm)),
+                              std::size_t(target(prev(h, tm), tm))}});
+    }
+    // The triangles come face after face (`triangulate_output()`), so each polygon's are a range.
+    d.first.assign(face_first_.size(), 0);
+    for(std::size_t p : polygon_of) ++d.first[p + 1];
+    for(std::size_t p = 1; p < d.first.size(); ++p) d.first[p] += d.first[p - 1];
+  }
+
+  void retest_changed(const CGAL::Surface_mesh<Test_point>& tm, const std::vector<std::size_t>& polygon_of,
+                      Tested_triangulation& now) const
+  {
+    const std::size_t np = face_first_.size() - 1;
+    std::vector<char> moved(now.points.size());
+    for(std::size_t v = 0; v < moved.size(); ++v) moved[v] = !(now.points[v] == last_.points[v]);
+    std::vector<char> changed_polygon(np, 0);
+    for(std::size_t p = 0; p < np; ++p)
+    {
+      const std::size_t b = now.first[p], e = now.first[p + 1], lb = last_.first[p];
+      bool c = e - b != last_.first[p + 1] - lb;
+      for(std::size_t t = b; t < e && !c; ++t)
+      {
+        const auto& tr = now.triangles[t];
+        c = tr != last_.triangles[lb + (t - b)] || moved[tr[0]] || moved[tr[1]] || moved[tr[2]];
+      }
+      changed_polygon[p] = c;
+    }
+    std::vector<char> changed(now.triangles.size());
+    for(std::size_t t = 0; t < changed.size(); ++t) changed[t] = changed_polygon[polygon_of[t]];
+    self_intersections_involving(tm, Test_kernel(), changed, now.pairs);
+    // The pairs of two unchanged triangles, from the last test: its triangle t of polygon p is
+    // now the triangle at the same place in p's range.
+    std::vector<std::size_t> last_polygon(last_.triangles.size());
+    for(std::size_t p = 0; p < np; ++p)
+      for(std::size_t t = last_.first[p]; t < last_.first[p + 1]; ++t) last_polygon[t] = p;
+    for(const auto& tp : last_.pairs)
+    {
+      const std::size_t pa = last_polygon[tp.first], pb = last_polygon[tp.second];
+      if(changed_polygon[pa] || changed_polygon[pb]) continue;
+      now.pairs.emplace_back(now.first[pa] + (tp.first - last_.first[pa]), now.first[pb] + (tp.second - last_.first[pb]));
+    }
   }
 
   /// The simplex mesh of the checks with the positions `x` (in `CheckKernel`).
@@ -293,6 +389,8 @@ private:
   Output_deviation<Deviation> output_;
   Allowed_self_intersections allowed_;
   Mesh polygons_; // the simplex mesh itself, with points of CheckKernel
+  Tested_triangulation last_;          // see `test()`
+  Output_self_intersections result_;   // of the last `test()`
   std::vector<Vertex_index> vertex_;
   std::vector<std::array<std::size_t, 3>> triangles_;
   std::vector<std::size_t> face_first_; // fan triangles of face f: [face_first_[f], face_first_[f+1])

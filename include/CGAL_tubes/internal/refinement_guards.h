@@ -23,6 +23,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <limits>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -67,25 +69,79 @@ bool halve_steps_of_faces(const std::vector<std::size_t>& faces, int attempt, co
   with the same formula as the output's figure.
 */
 template <typename Point_3>
+double fattest_face_angle(const std::vector<std::size_t>& fv, const std::vector<Point_3>& x)
+{
+  std::vector<std::array<double, 3>> pts;
+  std::vector<std::size_t> ids;
+  for(std::size_t i = 0; i < fv.size(); ++i)
+  {
+    const auto& q = x[fv[i]];
+    pts.push_back({{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}});
+    ids.push_back(i);
+  }
+  double a = 180;
+  for(const auto& t : triangulate_polygon(pts, ids, [](std::size_t, std::size_t) { return false; }))
+    a = (std::min)(a, triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}));
+  return a;
+}
+
+/*!
+  \brief `fattest_face_angle()` where it is below `floor` (degrees); elsewhere it may be any value
+  at least `floor`. The fan from the face's first vertex is one of the triangulations the
+  programme ranks (by `triangle_quality()`, the smallest angle of triangles that agree with the
+  face's Newell normal): when its worst triangle agrees and is above `floor` by a margin far
+  larger than the programme's tolerance (1e-12 radians per comparison, at most k^2 of them for a
+  k-gon: 1e-3 degrees covers k up to 4 000), so is the programme's worst triangle, and the fan's
+  figure is returned without running the programme.
+*/
+template <typename Point_3>
+double fattest_face_angle_or_above(const std::vector<std::size_t>& fv, const std::vector<Point_3>& x, double floor)
+{
+  const std::size_t k = fv.size();
+  if(k > 3)
+  {
+    std::vector<std::array<double, 3>> pts(k);
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const auto& q = x[fv[i]];
+      pts[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    }
+    // The Newell normal, as the programme computes it.
+    std::array<double, 3> N{{0, 0, 0}};
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const auto& a = pts[i];
+      const auto& b = pts[(i + 1) % k];
+      N[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      N[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      N[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    const double nl = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+    if(nl > 0) for(double& c : N) c /= nl;
+    double q = std::numeric_limits<double>::infinity();
+    for(std::size_t j = 1; j + 1 < k; ++j) q = (std::min)(q, triangle_quality(pts[0], pts[j], pts[j + 1], N));
+    const double deg = q * (180 / 3.14159265358979323846);
+    if(q > 0 && deg >= floor + 1e-3) return deg;
+  }
+  return fattest_face_angle(fv, x);
+}
+
+/// `fattest_face_angle()` of every face.
+template <typename Point_3>
 void fattest_face_angles(const std::vector<std::vector<std::size_t>>& faces, const std::vector<Point_3>& x,
                          std::vector<double>& out, bool parallel)
 {
   out.resize(faces.size());
-  for_each_index(faces.size(), parallel, [&](std::size_t f) {
-    const auto& fv = faces[f];
-    std::vector<std::array<double, 3>> pts;
-    std::vector<std::size_t> ids;
-    for(std::size_t i = 0; i < fv.size(); ++i)
-    {
-      const auto& q = x[fv[i]];
-      pts.push_back({{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}});
-      ids.push_back(i);
-    }
-    double a = 180;
-    for(const auto& t : triangulate_polygon(pts, ids, [](std::size_t, std::size_t) { return false; }))
-      a = (std::min)(a, triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}));
-    out[f] = a;
-  });
+  for_each_index(faces.size(), parallel, [&](std::size_t f) { out[f] = fattest_face_angle(faces[f], x); });
+}
+
+/// Whether two points are the same bit for bit (so that anything computed from one holds for the other).
+template <typename Point_3>
+bool same_bits(const Point_3& p, const Point_3& q)
+{
+  const double a[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  const double b[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+  return std::memcmp(a, b, sizeof a) == 0;
 }
 
 /*!
@@ -113,7 +169,7 @@ public:
   template <typename Point_3>
   void restart(const std::vector<Point_3>& x, bool parallel)
   {
-    if(on_) fattest_face_angles(*faces_, x, now_, parallel);
+    if(on_) figures(x, now_, parallel);
   }
 
   /*!
@@ -124,17 +180,26 @@ public:
   bool flag_thinner_faces(const std::vector<Point_3>& next, bool parallel, std::vector<std::size_t>& faces)
   {
     if(!on_) return false;
-    fattest_face_angles(*faces_, next, next_, parallel);
-    bool any = false;
-    for(std::size_t f = 0; f < faces_->size(); ++f)
-      if(next_[f] < floor_ && next_[f] < now_[f])
-      {
-        faces.push_back(f);
-        any = true;
-      }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    return any;
+    figures(next, next_, parallel);
+    return collect_thinner(faces);
+  }
+
+  /*!
+    Like `flag_thinner_faces()`, recomputing only the faces in `stale`: the others have the points,
+    bit for bit, of the current state (`from_current`) or of the state last passed here, so their
+    figures are those (what the back-off's later attempts, which move a few vertices, need: the
+    answer is the same, for a fraction of the work).
+  */
+  template <typename Point_3>
+  bool flag_thinner_faces(const std::vector<Point_3>& next, bool parallel, std::vector<std::size_t>& faces,
+                          const std::vector<std::size_t>& stale, bool from_current)
+  {
+    if(!on_) return false;
+    if(from_current || next_.size() != faces_->size()) next_ = now_;
+    for_each_index(stale.size(), parallel, [&](std::size_t i) {
+      next_[stale[i]] = fattest_face_angle_or_above((*faces_)[stale[i]], next, floor_);
+    });
+    return collect_thinner(faces);
   }
 
   /// The state last passed to `flag_thinner_faces()` becomes the current one.
@@ -147,6 +212,30 @@ public:
   void stand_still() { next_ = now_; }
 
 private:
+  // Per face, its figure (`fattest_face_angle_or_above()`): a face is flagged when its figure is
+  // below the floor and below its current one, and a current figure at or above the floor makes
+  // the second test follow from the first, so its exact value is never needed.
+  template <typename Point_3>
+  void figures(const std::vector<Point_3>& x, std::vector<double>& out, bool parallel) const
+  {
+    out.resize(faces_->size());
+    for_each_index(faces_->size(), parallel, [&](std::size_t f) { out[f] = fattest_face_angle_or_above((*faces_)[f], x, floor_); });
+  }
+
+  bool collect_thinner(std::vector<std::size_t>& faces) const
+  {
+    bool any = false;
+    for(std::size_t f = 0; f < faces_->size(); ++f)
+      if(next_[f] < floor_ && next_[f] < now_[f])
+      {
+        faces.push_back(f);
+        any = true;
+      }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    return any;
+  }
+
   const std::vector<std::vector<std::size_t>>* faces_;
   bool on_;
   double floor_ = 0;

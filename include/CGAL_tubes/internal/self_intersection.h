@@ -30,9 +30,11 @@
 #pragma GCC diagnostic pop
 #endif
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -101,6 +103,54 @@ bool triangle_mesh_self_intersects(const CGAL::Surface_mesh<Point>& tm, const GT
     for(const auto& fp : found) pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second));
     return true;
   }
+}
+
+/*
+  The intersecting triangle pairs of `tm` (a fresh Surface_mesh, face indices in creation order)
+  that involve a triangle `changed[t]` marks, appended to `pairs`, each once, by the face-pair test
+  of `PMP::self_intersections()` itself (`Strict_intersect_faces`, on `gt` with exact predicates):
+  the marked triangles' boxes against each other and against the unmarked ones' (CGAL's box
+  intersection), and, like PMP, a degenerate marked triangle as (t, t) without a box. Together with
+  the pairs among unmarked triangles, known from an earlier test of the same triangles, this is the
+  set `PMP::self_intersections()` reports (in another order): what lets the refinement re-test only
+  what moved (issue 15).
+*/
+template <typename Point, typename GT>
+void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const std::vector<char>& changed,
+                                  Triangle_pairs& pairs)
+{
+  static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using face = typename boost::graph_traits<Mesh>::face_descriptor;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, face, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+  std::vector<Box> marked, others;
+  for(face f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Point &p = tm.point(target(h, tm)), &q = tm.point(target(next(h, tm), tm)), &r = tm.point(target(prev(h, tm), tm));
+    // As in PMP: a degenerate triangle is reported alone and gets no box.
+    if(CGAL::collinear(p, q, r))
+    {
+      if(changed[std::size_t(f)]) pairs.emplace_back(std::size_t(f), std::size_t(f));
+      continue;
+    }
+    (changed[std::size_t(f)] ? marked : others).push_back(Box(p.bbox() + q.bbox() + r.bbox(), f));
+  }
+  std::vector<const Box*> mp, op;
+  for(const Box& b : marked) mp.push_back(&b);
+  for(const Box& b : others) op.push_back(&b);
+  struct Append // copy-assignable, unlike a lambda, as an output iterator's function must be
+  {
+    Triangle_pairs* pairs;
+    void operator()(const std::pair<face, face>& fp) const { pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second)); }
+  };
+  using Out = boost::function_output_iterator<Append>;
+  using Test = CGAL::Polygon_mesh_processing::internal::Strict_intersect_faces<
+    Box, Mesh, typename Mesh::template Property_map<typename Mesh::Vertex_index, Point>, GT, Out>;
+  const Test test(tm, tm.points(), gt, Out(Append{&pairs}));
+  const std::ptrdiff_t cutoff = 2000; // PMP's
+  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), test, cutoff);
+  if(!op.empty()) CGAL::box_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), op.begin(), op.end(), test, cutoff);
 }
 
 /// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
