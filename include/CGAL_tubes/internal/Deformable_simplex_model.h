@@ -192,6 +192,7 @@ private:
   void start(Run& r, Refinement_report& report)
   {
     rings_.build(nbr_, r.p.rigidity);
+    check_.set_parallel(r.p.parallel);
     check_.orientation(x_, r.reference); // updated with each accepted step
     std::vector<std::size_t> low;
     r.input_angle = check_.min_angle(x_, 0, low);

@@ -80,6 +80,9 @@ public:
   /// Whether some intersections are allowed (the checks then list every intersecting pair).
   bool allows_intersections() const { return bool(allowed_); }
 
+  /// Whether the self-intersection tests may use two threads (the answer is the same).
+  void set_parallel(bool parallel) { parallel_ = parallel; }
+
   /*!
     Orientation of a state: the vector area of every face (the sum of its fan triangles' normals)
     and whether each fan triangle agrees with its face (positive dot product), and does so by more
@@ -347,7 +350,7 @@ private:
     }
     std::vector<char> changed(now.triangles.size());
     for(std::size_t t = 0; t < changed.size(); ++t) changed[t] = changed_polygon[polygon_of[t]];
-    self_intersections_involving(tm, Test_kernel(), changed, now.pairs);
+    self_intersections_involving(tm, Test_kernel(), changed, now.pairs, parallel_);
     // The pairs of two unchanged triangles, from the last test: its triangle t of polygon p is
     // now the triangle at the same place in p's range.
     std::vector<std::size_t> last_polygon(last_.triangles.size());
@@ -391,6 +394,7 @@ private:
   Mesh polygons_; // the simplex mesh itself, with points of CheckKernel
   Tested_triangulation last_;          // see `test()`
   Output_self_intersections result_;   // of the last `test()`
+  bool parallel_ = false;
   std::vector<Vertex_index> vertex_;
   std::vector<std::array<std::size_t, 3>> triangles_;
   std::vector<std::size_t> face_first_; // fan triangles of face f: [face_first_[f], face_first_[f+1])

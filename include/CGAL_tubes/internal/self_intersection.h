@@ -10,6 +10,7 @@
 // (`Simple_cartesian<double>`) is replaced by `Epick` (the same doubles, filtered exact predicates).
 
 #include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
 
@@ -117,7 +118,7 @@ bool triangle_mesh_self_intersects(const CGAL::Surface_mesh<Point>& tm, const GT
 */
 template <typename Point, typename GT>
 void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const std::vector<char>& changed,
-                                  Triangle_pairs& pairs)
+                                  Triangle_pairs& pairs, bool parallel = false)
 {
   static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
   using Mesh = CGAL::Surface_mesh<Point>;
@@ -136,9 +137,6 @@ void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT&
     }
     (changed[std::size_t(f)] ? marked : others).push_back(Box(p.bbox() + q.bbox() + r.bbox(), f));
   }
-  std::vector<const Box*> mp, op;
-  for(const Box& b : marked) mp.push_back(&b);
-  for(const Box& b : others) op.push_back(&b);
   struct Append // copy-assignable, unlike a lambda, as an output iterator's function must be
   {
     Triangle_pairs* pairs;
@@ -147,10 +145,28 @@ void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT&
   using Out = boost::function_output_iterator<Append>;
   using Test = CGAL::Polygon_mesh_processing::internal::Strict_intersect_faces<
     Box, Mesh, typename Mesh::template Property_map<typename Mesh::Vertex_index, Point>, GT, Out>;
-  const Test test(tm, tm.points(), gt, Out(Append{&pairs}));
+  // Two tasks, each with its own box pointers (the box intersection sorts them) and output: the
+  // marked boxes split into halves A and B, task 1 tests A with A, B and the others, task 2 B
+  // with B and the others. Every pair is tested once, in one of them; the union is the same set
+  // whatever the schedule.
+  const std::size_t half = marked.size() / 2;
+  Triangle_pairs second;
+  const auto pointers = [](const std::vector<Box>& boxes, std::size_t b, std::size_t e, std::vector<const Box*>& out) {
+    for(std::size_t i = b; i < e; ++i) out.push_back(&boxes[i]);
+  };
   const std::ptrdiff_t cutoff = 2000; // PMP's
-  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), test, cutoff);
-  if(!op.empty()) CGAL::box_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), op.begin(), op.end(), test, cutoff);
+  const auto test_range = [&](std::size_t b, std::size_t e, bool with_later_marked, Triangle_pairs& found) {
+    std::vector<const Box*> mp, op;
+    pointers(marked, b, e, mp);
+    if(with_later_marked) pointers(marked, e, marked.size(), op);
+    pointers(others, 0, others.size(), op);
+    const Test test(tm, tm.points(), gt, Out(Append{&found}));
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), test, cutoff);
+    if(!mp.empty() && !op.empty())
+      CGAL::box_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), op.begin(), op.end(), test, cutoff);
+  };
+  invoke_both(parallel, [&] { test_range(0, half, true, pairs); }, [&] { test_range(half, marked.size(), false, second); });
+  pairs.insert(pairs.end(), second.begin(), second.end());
 }
 
 /// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
