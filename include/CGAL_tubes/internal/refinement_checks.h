@@ -36,9 +36,10 @@ namespace internal {
     the face's first vertex), cheap and local.
   - Self-intersections, every `check_every` iterations and at the end: on the triangulation the
     caller outputs (`triangulate_output()` near `Deviation`, rebuilt for the current positions
-    because its diagonals depend on the geometry), by the package's one self-intersection test
-    (`output_self_intersections()`) on `CheckKernel`, a kernel with exact predicates
-    (`Self_intersection_kernel`), so the answer can be trusted. Where the input's own tubes
+    because its diagonals depend on the geometry), by CGAL's face-pair test on `CheckKernel`, a
+    kernel with exact predicates (`Self_intersection_kernel`), so the answer can be trusted: the
+    whole mesh the first time, then only what changed since the last test (`test()`), with the
+    same answer as `output_self_intersections()`. Where the input's own tubes
     overlap, the caller may allow the intersections of some polygon pairs
     (`Allowed_self_intersections`): the checks then fail only on the others, as strictly as
     without, at the cost of listing every intersecting pair instead of stopping at the first.
