@@ -10,6 +10,7 @@
 // (`Simple_cartesian<double>`) is replaced by `Epick` (the same doubles, filtered exact predicates).
 
 #include <CGAL_tubes/internal/output_triangulation.h>
+#include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
 
@@ -30,9 +31,11 @@
 #pragma GCC diagnostic pop
 #endif
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/number_utils.h>
 
+#include <boost/iterator/function_output_iterator.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
@@ -101,6 +104,69 @@ bool triangle_mesh_self_intersects(const CGAL::Surface_mesh<Point>& tm, const GT
     for(const auto& fp : found) pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second));
     return true;
   }
+}
+
+/*
+  The intersecting triangle pairs of `tm` (a fresh Surface_mesh, face indices in creation order)
+  that involve a triangle `changed[t]` marks, appended to `pairs`, each once, by the face-pair test
+  of `PMP::self_intersections()` itself (`Strict_intersect_faces`, on `gt` with exact predicates):
+  the marked triangles' boxes against each other and against the unmarked ones' (CGAL's box
+  intersection), and, like PMP, a degenerate marked triangle as (t, t) without a box. Together with
+  the pairs among unmarked triangles, known from an earlier test of the same triangles, this is the
+  set `PMP::self_intersections()` reports (in another order): what lets the refinement re-test only
+  what moved (issue 15).
+*/
+template <typename Point, typename GT>
+void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const std::vector<char>& changed,
+                                  Triangle_pairs& pairs, bool parallel = false)
+{
+  static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using face = typename boost::graph_traits<Mesh>::face_descriptor;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, face, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+  std::vector<Box> marked, others;
+  for(face f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Point &p = tm.point(target(h, tm)), &q = tm.point(target(next(h, tm), tm)), &r = tm.point(target(prev(h, tm), tm));
+    // As in PMP: a degenerate triangle is reported alone and gets no box.
+    if(CGAL::collinear(p, q, r))
+    {
+      if(changed[std::size_t(f)]) pairs.emplace_back(std::size_t(f), std::size_t(f));
+      continue;
+    }
+    (changed[std::size_t(f)] ? marked : others).push_back(Box(p.bbox() + q.bbox() + r.bbox(), f));
+  }
+  struct Append // copy-assignable, unlike a lambda, as an output iterator's function must be
+  {
+    Triangle_pairs* pairs;
+    void operator()(const std::pair<face, face>& fp) const { pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second)); }
+  };
+  using Out = boost::function_output_iterator<Append>;
+  using Test = CGAL::Polygon_mesh_processing::internal::Strict_intersect_faces<
+    Box, Mesh, typename Mesh::template Property_map<typename Mesh::Vertex_index, Point>, GT, Out>;
+  // Two tasks, each with its own box pointers (the box intersection sorts them) and output: the
+  // marked boxes split into halves A and B, task 1 tests A with A, B and the others, task 2 B
+  // with B and the others. Every pair is tested once, in one of them; the union is the same set
+  // whatever the schedule.
+  const std::size_t half = marked.size() / 2;
+  Triangle_pairs second;
+  const auto pointers = [](const std::vector<Box>& boxes, std::size_t b, std::size_t e, std::vector<const Box*>& out) {
+    for(std::size_t i = b; i < e; ++i) out.push_back(&boxes[i]);
+  };
+  const std::ptrdiff_t cutoff = 2000; // PMP's
+  const auto test_range = [&](std::size_t b, std::size_t e, bool with_later_marked, Triangle_pairs& found) {
+    std::vector<const Box*> mp, op;
+    pointers(marked, b, e, mp);
+    if(with_later_marked) pointers(marked, e, marked.size(), op);
+    pointers(others, 0, others.size(), op);
+    const Test test(tm, tm.points(), gt, Out(Append{&found}));
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), test, cutoff);
+    if(!mp.empty() && !op.empty())
+      CGAL::box_intersection_d<CGAL::Sequential_tag>(mp.begin(), mp.end(), op.begin(), op.end(), test, cutoff);
+  };
+  invoke_both(parallel, [&] { test_range(0, half, true, pairs); }, [&] { test_range(half, marked.size(), false, second); });
+  pairs.insert(pairs.end(), second.begin(), second.end());
 }
 
 /// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
