@@ -6,7 +6,10 @@
 
 #include "fixtures.h"
 
+#include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
@@ -240,6 +243,85 @@ Graph crossing_x()
                                           {{0, -5, 0.2, 1}, {0, 0, 0.2, 1}, {0, 5, 0.2, 1}}});
 }
 
+/// A branch that leaves its parent at x = -4, arcs up and ends inside the parent at x = 4 (genus 1).
+Graph re_entering_branch()
+{
+  Graph g;
+  const auto parent = add_polyline(g, -1, sampled({{-10, 0, 0, 1}, {10, 0, 0, 1}}, 0.5));
+  const std::size_t node = parent[11];
+  REQUIRE(std::abs(g[node].point.x() + 4) < 1e-9);
+  std::vector<Sample> arc;
+  for(int k = 1; k <= 24; ++k)
+  {
+    const double t = 3.14159265358979 * k / 24;
+    arc.push_back({-4 * std::cos(t), 5 * std::sin(t) + (k == 24 ? 0.2 : 0), 0, 0.5});
+  }
+  add_polyline(g, long(node), arc);
+  return g;
+}
+
+/// Two siblings that leave the node apart, then run parallel 0.8 apart with radius 0.5: their
+/// tubes overlap from x = 5 on, and the gap between the node and there is a hole (genus 1).
+Graph touching_siblings()
+{
+  Graph g;
+  const auto trunk = add_polyline(g, -1, sampled({{-8, 0, 0, 1}, {0, 0, 0, 1}}, 0.5));
+  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, 1.6, 0, 0.5}, {5, 0.4, 0, 0.5}, {12, 0.4, 0, 0.5}}, 0.3));
+  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, -1.6, 0, 0.5}, {5, -0.4, 0, 0.5}, {12, -0.4, 0, 0.5}}, 0.3));
+  return g;
+}
+
+/// A hairpin: a tube running out along x, turning on a circle of 0.9 and coming back 1.8 above
+/// (its two legs overlap; genus 0).
+Graph fold_back()
+{
+  Graph g;
+  std::vector<Sample> hairpin = sampled({{0, 0, 0, 1}, {10, 0, 0, 1}}, 0.5);
+  for(int k = 1; k <= 8; ++k)
+  {
+    const double t = 3.14159265358979 * k / 8;
+    hairpin.push_back({10 + 0.9 * std::sin(t), 0.9 - 0.9 * std::cos(t), 0, 1});
+  }
+  const std::vector<Sample> back = sampled({{10, 1.8, 0, 1}, {0, 1.8, 0, 1}}, 0.5);
+  hairpin.insert(hairpin.end(), back.begin(), back.end());
+  hairpin.insert(hairpin.begin(), Sample{-0.5, 0, 0, 1});
+  add_polyline(g, -1, hairpin);
+  return g;
+}
+
+/// A soma with dendrite A along +x carrying four side branches up +y, and dendrite B that goes
+/// up, then along +x at y = 6, a little above the plane: it crosses every side branch once
+/// (genus 4). The side branches' ends and B's height are jittered by `seed`.
+Graph neuron_like(unsigned seed)
+{
+  std::mt19937 random(seed);
+  auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
+  Graph g;
+  const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
+  const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {20, 0, 0, 0.8}}, 0.4));
+  for(std::size_t i = 1; i <= 4; ++i)
+  {
+    const std::size_t at = a[i * a.size() / 5];
+    const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
+    add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(1.0), 10, jitter(0.4), 0.4}}, 0.2));
+  }
+  add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-2, 6, 0.1, 0.6}, {22, 6 + jitter(0.5), 0.1, 0.6}}, 0.3));
+  return g;
+}
+
+/// The compact targets of the refinement issue, in both directions, against the ideal union of round cones.
+void check_compact_accuracy(const Result& r)
+{
+  REQUIRE(r.report.has_accuracy);
+  const auto& a = r.report.accuracy;
+  INFO("mean " << a.mesh_to_ideal_rel.mean << " / " << a.ideal_to_mesh_rel.mean << ", p95 " << a.mesh_to_ideal_rel.p95
+               << " / " << a.ideal_to_mesh_rel.p95 << "; iterations " << r.report.refinement.iterations);
+  CHECK(a.mesh_to_ideal_rel.mean <= 0.03);
+  CHECK(a.ideal_to_mesh_rel.mean <= 0.03);
+  CHECK(a.mesh_to_ideal_rel.p95 <= 0.10);
+  CHECK(a.ideal_to_mesh_rel.p95 <= 0.10);
+}
+
 } // namespace
 
 TEST_CASE("two tubes crossing in an X: one component of genus 0, every link labelled", "[union]")
@@ -268,50 +350,21 @@ TEST_CASE("unite_overlaps(false) keeps the refusal, the link pair named", "[unio
 
 TEST_CASE("a branch that leaves its parent and re-enters it: genus 1", "[union]")
 {
-  Graph g;
-  const auto parent = add_polyline(g, -1, sampled({{-10, 0, 0, 1}, {10, 0, 0, 1}}, 0.5));
-  // The node at x = -4; the branch arcs up and ends inside the parent at x = 4.
-  const std::size_t node = parent[11];
-  REQUIRE(std::abs(g[node].point.x() + 4) < 1e-9);
-  std::vector<Sample> arc;
-  for(int k = 1; k <= 24; ++k)
-  {
-    const double t = 3.14159265358979 * k / 24;
-    arc.push_back({-4 * std::cos(t), 5 * std::sin(t) + (k == 24 ? 0.2 : 0), 0, 0.5});
-  }
-  add_polyline(g, long(node), arc);
-  const Result r = mesh_it(g);
+  const Result r = mesh_it(re_entering_branch());
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 1);
 }
 
 TEST_CASE("two siblings running side by side and touching", "[union]")
 {
-  Graph g;
-  const auto trunk = add_polyline(g, -1, sampled({{-8, 0, 0, 1}, {0, 0, 0, 1}}, 0.5));
-  // Both leave the node apart, then run parallel 0.8 apart with radius 0.5: their tubes overlap
-  // from x = 5 on, and the gap between the node and there is a hole through the union.
-  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, 1.6, 0, 0.5}, {5, 0.4, 0, 0.5}, {12, 0.4, 0, 0.5}}, 0.3));
-  add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, -1.6, 0, 0.5}, {5, -0.4, 0, 0.5}, {12, -0.4, 0, 0.5}}, 0.3));
-  const Result r = mesh_it(g);
+  const Result r = mesh_it(touching_siblings());
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 1);
 }
 
 TEST_CASE("a tube folding back onto itself: genus 0", "[union]")
 {
-  Graph g;
-  std::vector<Sample> hairpin = sampled({{0, 0, 0, 1}, {10, 0, 0, 1}}, 0.5);
-  for(int k = 1; k <= 8; ++k)
-  {
-    const double t = 3.14159265358979 * k / 8;
-    hairpin.push_back({10 + 0.9 * std::sin(t), 0.9 - 0.9 * std::cos(t), 0, 1});
-  }
-  const std::vector<Sample> back = sampled({{10, 1.8, 0, 1}, {0, 1.8, 0, 1}}, 0.5);
-  hairpin.insert(hairpin.end(), back.begin(), back.end());
-  hairpin.insert(hairpin.begin(), Sample{-0.5, 0, 0, 1});
-  add_polyline(g, -1, hairpin);
-  const Result r = mesh_it(g);
+  const Result r = mesh_it(fold_back());
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 0);
 }
@@ -320,22 +373,8 @@ TEST_CASE("a neuron-like tree with several crossings (seeded): one loop per cros
 {
   for(unsigned seed : {1u, 2u})
   {
-    std::mt19937 random(seed);
-    auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
-    Graph g;
-    const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
-    // Dendrite A along +x with four side branches up +y; dendrite B goes up, then along +x at
-    // y = 6, a little above the plane: it crosses every side branch once.
-    const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {20, 0, 0, 0.8}}, 0.4));
-    std::size_t crossings = 0;
-    for(std::size_t i = 1; i <= 4; ++i)
-    {
-      const std::size_t at = a[i * a.size() / 5];
-      const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
-      add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(1.0), 10, jitter(0.4), 0.4}}, 0.2));
-      ++crossings;
-    }
-    add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-2, 6, 0.1, 0.6}, {22, 6 + jitter(0.5), 0.1, 0.6}}, 0.3));
+    const std::size_t crossings = 4;
+    const Graph g = neuron_like(seed);
     INFO("seed " << seed);
     const Result r = mesh_it(g);
     require_valid_union(r, 1);
@@ -446,4 +485,78 @@ TEST_CASE("the winding-number union splits a vertex where kept patches touch onl
   // The moved copy cuts a sliver off one box (7.7e-6 here); the volume is otherwise exact.
   CHECK(std::abs(CGAL::to_double(PMP::volume(m)) - expected) < 1e-4);
   CHECK(CGAL::to_double(PMP::volume(m)) < expected);
+}
+
+TEST_CASE("per-link cone groups: each tube of an X is pulled to its own cones only", "[union][force]")
+{
+  // Two trees, so no junction joins them: no group may hold a cone of the other tree's link,
+  // before thinning (input == built) and after it (the links renumbered, matched by vertex).
+  const Graph g = crossing_x();
+  const auto input = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                          CGAL_tubes::centerline_radius_map(g), std::vector<std::size_t>{});
+  const CGAL_tubes::Ideal_tube_surface<Epick> surface(input);
+  REQUIRE(input.links.size() == 2);
+  auto tree_of_cone = [&](std::size_t c) { return input.nodes[input.links[surface.cone_origin(c).first].source].tree; };
+  const auto groups = CGAL_tubes::internal::link_cone_groups(input, input);
+  REQUIRE(groups.size() == input.links.size() + input.nodes.size());
+  for(std::size_t l = 0; l < input.links.size(); ++l)
+  {
+    INFO("link " << l);
+    REQUIRE_FALSE(groups[l].empty());
+    CHECK(std::is_sorted(groups[l].begin(), groups[l].end()));
+    std::size_t own = 0;
+    for(std::size_t c : groups[l])
+    {
+      CHECK(surface.cone_origin(c).first == l);
+      ++own;
+    }
+    CHECK(own == input.links[l].samples.size() + 1); // every segment of its own
+  }
+  for(std::size_t n = 0; n < input.nodes.size(); ++n)
+    for(std::size_t c : groups[input.links.size() + n]) CHECK(tree_of_cone(c) == input.nodes[n].tree);
+}
+
+TEST_CASE("per-link cone groups of a tree: a branch keeps its junction, not the far end of a sibling", "[union][force]")
+{
+  const Graph g = touching_siblings();
+  const auto input = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                          CGAL_tubes::centerline_radius_map(g), std::vector<std::size_t>{0});
+  const CGAL_tubes::Ideal_tube_surface<Epick> surface(input);
+  REQUIRE(input.links.size() == 3);
+  const auto groups = CGAL_tubes::internal::link_cone_groups(input, input);
+  for(std::size_t l = 0; l < 3; ++l)
+  {
+    std::set<std::size_t> links;
+    std::size_t others = 0;
+    for(std::size_t c : groups[l])
+    {
+      links.insert(surface.cone_origin(c).first);
+      if(surface.cone_origin(c).first != l) ++others;
+    }
+    INFO("link " << l << ": " << others << " cones of other links");
+    CHECK(links.size() == 3); // the junction's segments of the two others
+    // The siblings (radius 0.5) overlap from x = 5 on, 5 node radii from the junction: their
+    // segments there are not in each other's group.
+    for(std::size_t c : groups[l])
+    {
+      const auto [m, seg] = surface.cone_origin(c);
+      if(m == l) continue;
+      const auto chain = input.chain(m);
+      CHECK(CGAL::to_double(chain[seg].point.x()) < 3.5);
+    }
+  }
+}
+
+TEST_CASE("refined unions meet the compact accuracy targets, each tube pulled to its own cones", "[union][refine]")
+{
+  const int shape = GENERATE(0, 1, 2, 3, 4);
+  const char* names[] = {"X crossing", "re-entering branch", "touching siblings", "fold-back", "neuron-like tree"};
+  INFO(names[shape]);
+  const Graph g = shape == 0 ? crossing_x() : shape == 1 ? re_entering_branch() : shape == 2 ? touching_siblings()
+                  : shape == 3 ? fold_back() : neuron_like(1);
+  const Result r = mesh_it(g, true, 40);
+  require_valid_union(r, 1);
+  CHECK(r.report.refined);
+  CHECK(r.report.refinement.iterations > 0);
+  check_compact_accuracy(r);
 }

@@ -69,6 +69,8 @@ const char* usage_text =
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"
   "                           the stage-1 tubes; faster on large crossing inputs)\n"
+  "  --union-force            stage 2 pulls overlapping tubes to the union of all tubes rather than each\n"
+  "                           to its own link and end junctions (the behaviour before 2026-12-17)\n"
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
   "                           mesh intersects itself without an overlap of the input (default 8; 0: off)\n"
   "  --segmentation VOLUME    stage 2 pulls to this segmentation (.nii .nii.gz .nrrd .mha .mhd .inr): each\n"
@@ -229,6 +231,7 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--triangulate") {} // deprecated: the triangles it asked for are now the default
     else if(arg == "--no-union") a.mesh.unite_overlaps = false;
     else if(arg == "--no-refine-overlaps") a.mesh.refine_overlaps = false;
+    else if(arg == "--union-force") a.mesh.overlap_force_per_link = false;
     else if(arg == "--keep-invalid") a.keep_invalid = true;
     else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;
     else if(arg == "--ascii") a.ascii = true;

@@ -53,7 +53,7 @@ public:
   Vector_3 operator()(const Point_3& p, const Vector_3& n, std::size_t i) const
   {
     if(surface_fit_) return fit_step(n, i);
-    const auto q = surface_->query(p);
+    const auto q = surface_->query(p, vertex_subset(i));
     if(!std::isfinite(CGAL::to_double(q.signed_distance))) return Vector_3(0, 0, 0); // no cone
     Vector_3 f = q.closest - p;
     if(offset_ != 0)
@@ -94,9 +94,10 @@ public:
   void begin_iteration(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
                        bool parallel) const
   {
+    if(groups_) vertex_groups(x.size(), faces);
     if(!surface_fit_) return;
     // The quadrature points of a face, and its vertices, lie in its bounding box.
-    local_cones_.update(*surface_, x, faces, parallel);
+    local_cones_.update(*surface_, x, faces, parallel, groups_.get());
     if(near_surface_refresh_ > 0)
     {
       // Fit the triangles the output will have (diagonals along the creases), not a fan.
@@ -130,12 +131,43 @@ public:
     iteration_ = 0;
   }
 
+  /*!
+    \brief Pulls the points of each polygon f (in the order of the `faces` of `begin_iteration()`)
+    to the union of the cones of its group `groups->of(f)` only, instead of every cone (null: every
+    cone, the default). Meant for overlapping tubes: each tube is pulled to its own round cones
+    and those of its end junctions, as if the others were not there, and not to the union, whose
+    surface would fold the walls of one tube that lie inside another (the union step resolves the
+    overlap afterwards). A vertex follows the group of the first polygon holding it.
+  */
+  void set_polygon_cone_groups(std::shared_ptr<const internal::Polygon_cone_groups> groups)
+  {
+    groups_ = std::move(groups);
+    vertex_group_.clear();
+  }
+
 private:
   mutable std::size_t iteration_ = 0;
   std::size_t near_surface_refresh_ = 0, near_surface_until_ = 0;
   mutable std::vector<std::vector<std::size_t>> fit_triangles_;
   mutable std::vector<std::size_t> fit_triangle_face_; // the polygon of each of fit_triangles_
   mutable internal::Local_cone_sets<Kernel> local_cones_; // per polygon, what its queries search
+  std::shared_ptr<const internal::Polygon_cone_groups> groups_; // null: every polygon sees every cone
+  mutable std::vector<std::size_t> vertex_group_;               // per vertex, the polygon it follows
+
+  // The polygon whose group each vertex follows: the first holding it.
+  void vertex_groups(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces) const
+  {
+    if(vertex_group_.size() == nv) return;
+    vertex_group_.assign(nv, std::size_t(-1));
+    for(std::size_t f = faces.size(); f-- > 0;)
+      for(std::size_t v : faces[f])
+        if(v < nv) vertex_group_[v] = f;
+  }
+
+  internal::Cone_subset vertex_subset(std::size_t v) const
+  {
+    return groups_ && v < vertex_group_.size() ? groups_->of(vertex_group_[v]) : internal::Cone_subset();
+  }
 
   std::vector<std::vector<std::size_t>> near_surface_triangles(const std::vector<Point_3>& x,
                                                                const std::vector<std::vector<std::size_t>>& faces,

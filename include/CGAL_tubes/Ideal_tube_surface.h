@@ -59,8 +59,17 @@ public:
     if(!cones.empty()) build_node(cones, 0, cones.size());
   }
 
-  /// Index of the cone of minimal signed distance at p (none if empty) and that distance.
-  std::pair<std::size_t, double> nearest(const std::vector<Round_cone>& cones, const Vec3d& p) const
+  /// Every cone (the default filter of `nearest()` and `cones_within()`).
+  struct Any_cone
+  {
+    bool operator()(std::size_t) const { return true; }
+  };
+
+  /// Index of the cone of minimal signed distance at p among those `allowed` accepts (none if
+  /// there is none) and that distance. The bounds of a box hold for any subset of its cones.
+  template <typename Allowed = Any_cone>
+  std::pair<std::size_t, double> nearest(const std::vector<Round_cone>& cones, const Vec3d& p,
+                                         const Allowed& allowed = Allowed()) const
   {
     std::size_t best_i = std::numeric_limits<std::size_t>::max();
     double best = std::numeric_limits<double>::infinity();
@@ -80,6 +89,7 @@ public:
         for(std::size_t k = node.first; k < node.last; ++k)
         {
           const std::size_t i = order_[k];
+          if(!allowed(i)) continue;
           const double sd = cones[i].signed_distance(p);
           if(sd < best || (sd == best && i < best_i)) { best = sd; best_i = i; }
         }
@@ -116,9 +126,10 @@ public:
     return false;
   }
 
-  /// Appends to `out` the cones whose signed distance at p is at most `bound`, in index order.
+  /// Appends to `out` the cones `allowed` accepts whose signed distance at p is at most `bound`, in index order.
+  template <typename Allowed = Any_cone>
   void cones_within(const std::vector<Round_cone>& cones, const Vec3d& p, double bound,
-                    std::vector<std::size_t>& out) const
+                    std::vector<std::size_t>& out, const Allowed& allowed = Allowed()) const
   {
     const std::size_t first = out.size();
     if(nodes_.empty()) return;
@@ -131,7 +142,7 @@ public:
       if(node.leaf)
       {
         for(std::size_t k = node.first; k < node.last; ++k)
-          if(cones[order_[k]].signed_distance(p) <= bound) out.push_back(order_[k]);
+          if(allowed(order_[k]) && cones[order_[k]].signed_distance(p) <= bound) out.push_back(order_[k]);
         continue;
       }
       stack.push_back(node.first);
@@ -218,6 +229,32 @@ private:
   }
 };
 
+/*
+  A subset of the cones of an ideal surface, as sorted cone indices: what one tube of an
+  overlapping input is refined towards (its own link and its end junctions, see
+  `link_cone_groups()` in internal/tube_overlap.h), so that it keeps its own round shape where
+  another tube runs through it and the union step resolves the overlap afterwards.
+*/
+struct Cone_subset
+{
+  const std::vector<std::size_t>* cones = nullptr; ///< sorted; null: every cone
+  bool operator()(std::size_t i) const { return !cones || std::binary_search(cones->begin(), cones->end(), i); }
+};
+
+/// Per polygon of a mesh, the cones its points are pulled to: `groups[of_polygon[f]]` (sorted
+/// cone indices); a polygon beyond `of_polygon`, or of group `none`, sees every cone.
+struct Polygon_cone_groups
+{
+  static constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<std::size_t> of_polygon;
+  Cone_subset of(std::size_t f) const
+  {
+    if(f >= of_polygon.size() || of_polygon[f] >= groups.size()) return Cone_subset();
+    return Cone_subset{&groups[of_polygon[f]]};
+  }
+};
+
 } // namespace internal
 
 /*!
@@ -273,11 +310,12 @@ public:
     std::size_t segment;
   };
 
-  /// Returns the signed distance, the closest point and the local radius at `p` (see `Query`).
-  Query query(const Point_3& p) const
+  /// Returns the signed distance, the closest point and the local radius at `p` (see `Query`),
+  /// among the cones of `subset` (default: every cone).
+  Query query(const Point_3& p, const internal::Cone_subset& subset = internal::Cone_subset()) const
   {
     const internal::Vec3d q = internal::to_array(p);
-    const auto [i, sd] = tree_.nearest(cones_, q);
+    const auto [i, sd] = subset.cones ? tree_.nearest(cones_, q, subset) : tree_.nearest(cones_, q);
     if(i >= cones_.size())
       return Query{FT(std::numeric_limits<double>::infinity()), p, FT(0), no_link, no_link};
     const internal::Round_cone_eval e = cones_[i].evaluate(q);
@@ -299,6 +337,7 @@ public:
     std::vector<std::size_t> cones;
     std::vector<double> at_centre; ///< the signed distance of each of `cones` at `centre`
     double tolerance = 0;          ///< rounding margin of the bound
+    internal::Cone_subset subset;  ///< the cones these were chosen among (a search falls back to them)
     bool empty() const { return cones.empty(); }
   };
 
@@ -309,17 +348,21 @@ public:
     rounding: a superset is harmless). For `query_among()`, which then costs a few cone
     evaluations instead of a search of the hierarchy. Empty when there is no cone.
   */
-  Cone_candidates candidates_in_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi) const
+  Cone_candidates candidates_in_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                                    const internal::Cone_subset& subset = internal::Cone_subset()) const
   {
     Cone_candidates out;
+    out.subset = subset;
+    if(subset.cones && subset.cones->empty()) return out;
     const internal::Vec3d centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
     const double h = 0.5 * std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    const double S = tree_.nearest(cones_, centre).second;
+    const double S = subset.cones ? tree_.nearest(cones_, centre, subset).second : tree_.nearest(cones_, centre).second;
     if(!std::isfinite(S) || !std::isfinite(h)) return out;
     const double scale = std::abs(S) + 2 * h + std::abs(centre[0]) + std::abs(centre[1]) + std::abs(centre[2]);
     std::vector<std::size_t> found;
-    tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, found);
+    if(subset.cones) tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, found, subset);
+    else tree_.cones_within(cones_, centre, S + 2 * h + 1e-9 * scale + 1e-300, found);
     std::vector<std::pair<double, std::size_t>> order;
     for(std::size_t i : found) order.emplace_back(cones_[i].signed_distance(centre), i);
     std::sort(order.begin(), order.end());
@@ -337,7 +380,7 @@ public:
   */
   Query query_among(const Cone_candidates& candidates, const Point_3& p) const
   {
-    if(candidates.empty()) return query(p);
+    if(candidates.empty()) return query(p, candidates.subset);
     const internal::Vec3d q = internal::to_array(p);
     const double dist = internal::norm3(internal::sub3(q, candidates.centre));
     const double margin = candidates.tolerance + 1e-9 * dist;
@@ -352,14 +395,19 @@ public:
       if(sd < best) { best = sd; best_i = i; tie = false; }
       else if(sd == best) tie = true;
     }
-    if(tie || best_i >= cones_.size()) return query(p);
+    if(tie || best_i >= cones_.size()) return query(p, candidates.subset);
     const internal::Round_cone_eval e = cones_[best_i].evaluate(q);
     return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[best_i].link,
                  cones_[best_i].segment};
   }
 
-  /// Returns the signed distance of `p` to the union (negative inside).
-  FT signed_distance(const Point_3& p) const { return FT(tree_.nearest(cones_, internal::to_array(p)).second); }
+  /// Returns the signed distance of `p` to the union (negative inside) of the cones of `subset`
+  /// (default: every cone).
+  FT signed_distance(const Point_3& p, const internal::Cone_subset& subset = internal::Cone_subset()) const
+  {
+    const internal::Vec3d q = internal::to_array(p);
+    return FT(subset.cones ? tree_.nearest(cones_, q, subset).second : tree_.nearest(cones_, q).second);
+  }
 
   /*
     `signed_distance(p)` for a point where one of `candidates` (from `candidates_in_box()` of a
@@ -367,7 +415,7 @@ public:
   */
   FT signed_distance_among(const Cone_candidates& candidates, const Point_3& p) const
   {
-    if(candidates.empty()) return signed_distance(p);
+    if(candidates.empty()) return signed_distance(p, candidates.subset);
     const internal::Vec3d q = internal::to_array(p);
     const double dist = internal::norm3(internal::sub3(q, candidates.centre));
     const double margin = candidates.tolerance + 1e-9 * dist;
@@ -383,6 +431,8 @@ public:
 
   /// Returns the number of cones (link segments plus isolated-node spheres).
   std::size_t number_of_cones() const { return cones_.size(); }
+  /// The link of cone `i` (`no_link` for a node sphere) and its segment in the link's chain (or the node).
+  std::pair<std::size_t, std::size_t> cone_origin(std::size_t i) const { return {cones_[i].link, cones_[i].segment}; }
 
   /// Returns the bounding box of the union (an empty box when there is no cone).
   CGAL::Bbox_3 bbox() const
@@ -460,11 +510,14 @@ class Local_cone_sets
 {
 public:
   /// The sets for the faces of `faces` (vertex indices into `x`), made again where a face left its box.
+  /// With `groups` (null: none), the sets of face f are chosen among the cones of `groups->of(f)`.
   template <typename Point_3>
   void update(const Ideal_tube_surface<Kernel>& surface, const std::vector<Point_3>& x,
-              const std::vector<std::vector<std::size_t>>& faces, bool parallel)
+              const std::vector<std::vector<std::size_t>>& faces, bool parallel,
+              const Polygon_cone_groups* groups = nullptr)
   {
-    if(surface_ != &surface || faces != faces_ || vertex_face_.size() != x.size()) reset(surface, x.size(), faces);
+    if(surface_ != &surface || groups != groups_ || faces != faces_ || vertex_face_.size() != x.size())
+      reset(surface, x.size(), faces, groups);
     for_each_index(faces.size(), parallel, [&](std::size_t f) {
       const auto& fv = faces[f];
       if(fv.empty()) return;
@@ -478,7 +531,7 @@ public:
       if(s.made && contains(s, lo, hi)) return;
       const double m = 0.25 * (std::max)({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
       for(int k = 0; k < 3; ++k) { s.lo[k] = lo[k] - m; s.hi[k] = hi[k] + m; }
-      s.cones = surface.candidates_in_box(s.lo, s.hi);
+      s.cones = groups ? surface.candidates_in_box(s.lo, s.hi, groups->of(f)) : surface.candidates_in_box(s.lo, s.hi);
       s.made = true;
     });
   }
@@ -499,6 +552,7 @@ private:
     typename Ideal_tube_surface<Kernel>::Cone_candidates cones;
   };
   const Ideal_tube_surface<Kernel>* surface_ = nullptr;
+  const Polygon_cone_groups* groups_ = nullptr;
   std::vector<std::vector<std::size_t>> faces_;
   std::vector<Slot> slots_;
   std::vector<std::size_t> vertex_face_;
@@ -511,9 +565,11 @@ private:
     return true;
   }
 
-  void reset(const Ideal_tube_surface<Kernel>& surface, std::size_t nv, const std::vector<std::vector<std::size_t>>& faces)
+  void reset(const Ideal_tube_surface<Kernel>& surface, std::size_t nv, const std::vector<std::vector<std::size_t>>& faces,
+             const Polygon_cone_groups* groups)
   {
     surface_ = &surface;
+    groups_ = groups;
     faces_ = faces;
     slots_.assign(faces.size(), Slot());
     vertex_face_.assign(nv, std::size_t(-1));

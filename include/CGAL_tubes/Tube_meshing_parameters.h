@@ -63,6 +63,13 @@ struct Tube_meshing_parameters
   */
   bool refine_overlaps = true;
   /*!
+    Where stage 2 refines overlapping tubes (`refine_overlaps`), each tube is pulled to its own
+    round cones and those of its end junctions, as if the tubes it overlaps were not there, and
+    the union step resolves the overlap afterwards. false: every tube is pulled to the union of
+    all cones, which folds the walls of one tube that lie inside another.
+  */
+  bool overlap_force_per_link = true;
+  /*!
     Stage 2 pulls to a segmentation volume where one is given (`segmentation.volume`;
     `Segmentation_external_force`, the centerline force where its search finds nothing), and the
     report measures the distance to its surface before and after (`Tube_meshing_report::segmentation`).

@@ -31,6 +31,7 @@
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
+#include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/internal/validity_repair.h>
@@ -510,6 +511,7 @@ private:
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
       t0 = clock::now();
       allow_input_overlaps(mesh);
+      group_cones_per_link(mesh);
       if(inside_ && parameters.segmentation.pull) refine_with_segmentation_force(mesh);
       else refine_with_centerline_force(mesh);
     }
@@ -612,7 +614,33 @@ private:
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
     if(near_surface_) force.set_near_surface_fit(5, 15);
+    if(cone_groups_) force.set_polygon_cone_groups(cone_groups_);
     return force;
+  }
+
+  /*
+    Where stage 2 refines overlapping tubes (`allow_input_overlaps()` allowed their
+    intersections), each tube is pulled to its own cones and those of its end junctions
+    (`link_cone_groups()`), not to the union: pulled to the union, the walls of one tube inside
+    another are drawn to the other's surface and fold (snt_AA0002: genus 51 from 19). The union
+    step then resolves the overlap of round tubes. Inputs without overlaps are not affected.
+  */
+  void group_cones_per_link(const PolygonMesh& mesh)
+  {
+    cone_groups_.reset();
+    if(!allowed_intersections_ || !parameters.overlap_force_per_link) return;
+    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
+    auto groups = std::make_shared<Polygon_cone_groups>();
+    groups->groups = link_cone_groups(input_, built);
+    const std::size_t nl = built.links.size();
+    for(face_descriptor f : faces(mesh))
+    {
+      const Tube_face_label l = get(*labels_, f);
+      const std::size_t g = l.node >= 0 ? nl + std::size_t(l.node) : l.link >= 0 ? std::size_t(l.link) : Polygon_cone_groups::none;
+      const bool usable = g < groups->groups.size() && !groups->groups[g].empty();
+      groups->of_polygon.push_back(usable ? g : Polygon_cone_groups::none);
+    }
+    cone_groups_ = std::move(groups);
   }
 
   template <typename Force>
@@ -1110,6 +1138,8 @@ private:
   std::optional<std::vector<std::array<double, 3>>> segmentation_points_; ///< its surface near the mesh
   /// Which intersecting polygon pairs stage 2 accepts (`allow_input_overlaps()`; empty: none).
   Allowed_self_intersections allowed_intersections_;
+  /// Per polygon, the cones stage 2 pulls it to (`group_cones_per_link()`; null: every cone).
+  std::shared_ptr<const Polygon_cone_groups> cone_groups_;
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
   bool search_failed_ = false;       ///< the search for `self_intersections_` threw
   std::vector<Tube_face_label> triangle_labels_; ///< of the output triangles, in `faces(triangles)` order

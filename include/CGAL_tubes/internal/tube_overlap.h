@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -179,6 +180,114 @@ bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size
   for(const Round_cone& cone : link_round_cones(t, l))
     if(cone.signed_distance(centre) < R) return true;
   return false;
+}
+
+/*
+  What each tube of an overlapping input is refined towards (stage 2 with `refine_overlaps`): per
+  link of `built` (the thinned, repaired topology the mesh is built from) its own cones and those
+  of its two end junctions, per node of `built` (its junction and cap faces) the cones of its
+  links. Cones are numbered as `topology_round_cones(input)` numbers them (link by link, segment
+  by segment, then a sphere per node without links): the ideal surface of `input`.
+
+  Thinning merges and renumbers links and nodes, so `built`'s are matched to `input`'s by the
+  input vertex each sample came from (`Sample::vertex`): an intermediate sample names its input
+  link, a node sample its input node (a dissolved node inside a built link adds the input links
+  at it). A junction's cones are those of its links' segments that start within `reach` node radii
+  of its centre, so that a branch keeps its junction but not the far end of a sibling that may
+  cross it. Returns groups `0 .. built.links.size()-1` for the links, then one per node; a group
+  is empty where no sample carries a vertex (a topology made by hand): such polygons see every cone.
+*/
+template <typename K>
+std::vector<std::vector<std::size_t>> link_cone_groups(const Centerline_topology<K>& input,
+                                                       const Centerline_topology<K>& built, double reach = 3)
+{
+  using Topo = Centerline_topology<K>;
+  const std::size_t none = Topo::none;
+  std::vector<std::size_t> first(input.links.size() + 1, 0); // cone index of each link's segment 0
+  for(std::size_t l = 0; l < input.links.size(); ++l) first[l + 1] = first[l] + input.links[l].samples.size() + 1;
+  std::vector<std::size_t> sphere(input.nodes.size(), none);
+  for(std::size_t n = 0, c = first.back(); n < input.nodes.size(); ++n)
+    if(input.nodes[n].links.empty()) sphere[n] = c++;
+  std::map<std::size_t, std::size_t> node_of, link_of; // input vertex -> input node / link
+  for(std::size_t n = 0; n < input.nodes.size(); ++n)
+    if(input.nodes[n].sample.vertex != none) node_of[input.nodes[n].sample.vertex] = n;
+  for(std::size_t l = 0; l < input.links.size(); ++l)
+    for(const auto& s : input.links[l].samples)
+      if(s.vertex != none) link_of[s.vertex] = l;
+  auto input_node = [&](std::size_t built_node) {
+    const auto it = node_of.find(built.nodes[built_node].sample.vertex);
+    return it == node_of.end() ? none : it->second;
+  };
+  auto add_link = [&](std::size_t l, std::vector<std::size_t>& out) {
+    for(std::size_t c = first[l]; c < first[l + 1]; ++c) out.push_back(c);
+  };
+  // The input links a built link runs along: those of its samples, and a sample-free input link
+  // between two of its nodes.
+  std::vector<std::vector<std::size_t>> own(built.links.size());
+  for(std::size_t b = 0; b < built.links.size(); ++b)
+  {
+    std::vector<std::size_t> nodes{input_node(built.links[b].source), input_node(built.links[b].target)};
+    for(const auto& s : built.links[b].samples)
+    {
+      if(link_of.count(s.vertex)) own[b].push_back(link_of[s.vertex]);
+      if(node_of.count(s.vertex)) nodes.push_back(node_of[s.vertex]);
+    }
+    for(std::size_t i = 2; i < nodes.size(); ++i) // a dissolved node: its links are this one's
+      for(std::size_t l : input.nodes[nodes[i]].links) own[b].push_back(l);
+    auto is_node = [&](std::size_t n) { return n != none && std::find(nodes.begin(), nodes.end(), n) != nodes.end(); };
+    if(nodes[0] != none)
+      for(std::size_t l : input.nodes[nodes[0]].links)
+        if(input.links[l].samples.empty() && is_node(input.links[l].source) && is_node(input.links[l].target) &&
+           input.links[l].source != input.links[l].target)
+          own[b].push_back(l);
+    std::sort(own[b].begin(), own[b].end());
+    own[b].erase(std::unique(own[b].begin(), own[b].end()), own[b].end());
+  }
+  // The segments of the input links at input node n (and of `extra` links) that start within reach of it.
+  auto junction = [&](std::size_t n, const std::vector<std::size_t>& extra, std::vector<std::size_t>& out) {
+    const Vec3d c = to_array(input.nodes[n].sample.point);
+    const double r = reach * CGAL::to_double(input.nodes[n].sample.radius);
+    std::vector<std::size_t> ls = input.nodes[n].links;
+    ls.insert(ls.end(), extra.begin(), extra.end());
+    for(std::size_t l : ls)
+    {
+      const auto chain = input.chain(l);
+      for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+        if((std::min)(norm3(sub3(to_array(chain[i].point), c)), norm3(sub3(to_array(chain[i + 1].point), c))) <= r)
+          out.push_back(first[l] + i);
+    }
+    if(sphere[n] != none) out.push_back(sphere[n]);
+  };
+  std::vector<std::vector<std::size_t>> groups(built.links.size() + built.nodes.size());
+  for(std::size_t b = 0; b < built.links.size(); ++b)
+  {
+    if(own[b].empty()) continue;
+    for(std::size_t l : own[b]) add_link(l, groups[b]);
+    for(std::size_t end : {built.links[b].source, built.links[b].target})
+    {
+      std::vector<std::size_t> at_end;
+      for(std::size_t m : built.nodes[end].links) at_end.insert(at_end.end(), own[m].begin(), own[m].end());
+      if(input_node(end) != none) junction(input_node(end), at_end, groups[b]);
+    }
+  }
+  for(std::size_t n = 0; n < built.nodes.size(); ++n)
+  {
+    std::vector<std::size_t>& g = groups[built.links.size() + n];
+    for(std::size_t m : built.nodes[n].links)
+      for(std::size_t l : own[m]) add_link(l, g);
+    const std::size_t in = input_node(n);
+    if(in != none)
+    {
+      for(std::size_t l : input.nodes[in].links) add_link(l, g);
+      if(sphere[in] != none) g.push_back(sphere[in]);
+    }
+  }
+  for(auto& g : groups)
+  {
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+  }
+  return groups;
 }
 
 } // namespace internal
