@@ -2,14 +2,19 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Meshes every supported file of the shared data set with the CLI and prints a markdown table
 # (file, exit code, status, output, genus, triangles, accuracy, iterations, time).
-# Usage: doc/real_data_table.sh BUILD_DIR DATA_DIR
+# Usage: doc/real_data_table.sh BUILD_DIR DATA_DIR [FILE...]
+# With FILEs (names under DATA_DIR, e.g. swc/snt_AA0002.swc), only their rows are made.
 set -u
 build=${1:-build}; data=${2:-../shared/data}
+shift 2 2>/dev/null || shift $#
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 echo "| file | exit | status | output | genus | triangles | mean / p95 rel. deviation, stage 1 | final | iterations | union ms | total ms |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|"
-for f in "$data"/swc/*.swc "$data"/swc/*.asc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk "$data"/vessels/*.xml \
-         "$data"/vessels/*.node "$data"/vessels/*_edges.csv; do
+files=()
+for f in "$@"; do files+=("$data/$f"); done
+[ ${#files[@]} -gt 0 ] || files=("$data"/swc/*.swc "$data"/swc/*.asc "$data"/vessels/*.swc "$data"/vessels/*.vtp "$data"/vessels/*.vtk \
+                                 "$data"/vessels/*.xml "$data"/vessels/*.node "$data"/vessels/*_edges.csv)
+for f in "${files[@]}"; do
   [ -e "$f" ] || continue
   "$build/bin/cgal_tubes" mesh "$f" -o "$tmp/out.off" --report "$tmp/r.json" --quiet > "$tmp/log" 2>&1
   rc=$?

@@ -47,6 +47,9 @@ struct Tube_union_report
   std::string method;                    ///< the last classification tried: "autorefine_and_remove" (CGAL's) or "winding_number"
   std::size_t patches = 0, patches_kept = 0; ///< of the winding-number classification (0 when not used)
   std::size_t pinches_separated = 0;     ///< vertices where kept patches touched only, split and moved apart
+  /// Why the union of the refined tubes failed, when the output is then the union of the stage-1
+  /// tubes (empty otherwise; written only when not empty).
+  std::string refined_union_failure;
 
   void write_json(internal::Json_writer& w) const
   {
@@ -63,6 +66,7 @@ struct Tube_union_report
     w.member("patches", patches);
     w.member("patches_kept", patches_kept);
     w.member("pinches_separated", pinches_separated);
+    if(!refined_union_failure.empty()) w.member("refined_union_failure", refined_union_failure);
     w.member("expected_components", expected_components);
     w.member("triangles_before", triangles_before);
     w.member("vertices", vertices);

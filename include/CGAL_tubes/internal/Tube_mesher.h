@@ -119,6 +119,7 @@ public:
     report_.timings_ms["validation"] = elapsed_ms(t0);
     if(!within_triangle_limit(num_faces(triangles))) return discard(mesh, triangles);
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
+    if(refined_union_failed()) unite_stage1_tubes(mesh, triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
     return finish();
@@ -512,6 +513,7 @@ private:
       t0 = clock::now();
       allow_input_overlaps(mesh);
       group_cones_per_link(mesh);
+      keep_stage1_points(mesh);
       if(inside_ && parameters.segmentation.pull) refine_with_segmentation_force(mesh);
       else refine_with_centerline_force(mesh);
     }
@@ -870,6 +872,59 @@ private:
     report_.timings_ms["union"] = elapsed_ms(t0);
   }
 
+  // ---- the union of the stage-1 tubes, where that of the refined ones fails ---------------
+
+  /// Where stage 2 refines overlapping tubes, their stage-1 positions (`unite_stage1_tubes()`).
+  void keep_stage1_points(const PolygonMesh& mesh)
+  {
+    stage1_points_.reset();
+    if(!allowed_intersections_) return;
+    stage1_points_.emplace();
+    for(auto v : vertices(mesh)) stage1_points_->push_back(get(CGAL::vertex_point, mesh, v));
+  }
+
+  bool refined_union_failed() const
+  {
+    const Tube_union_report& u = report_.overlap_union;
+    return stage1_points_ && report_.refined && u.attempted && !(u.united && report_.validation.valid());
+  }
+
+  /*
+    Refinement of overlapping tubes can fold them where they run through each other (its checks
+    allow intersections between those tubes), and the union of folded tubes can have a stray
+    piece or fail (snt_AA0002, per-link force: a separate component of 38 triangles). The tubes of
+    stage 1 do not fold: their union is tried next, from the mesh moved back to its stage-1
+    positions, and the report says why the refined one failed (`refined_union_failure`). The
+    refinement's report stays that of the run whose result was discarded.
+  */
+  template <typename TriangleLabelMap>
+  void unite_stage1_tubes(PolygonMesh& mesh, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    std::string why = report_.overlap_union.failure;
+    if(report_.overlap_union.united)
+    {
+      why = "the union failed validation:";
+      for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
+    }
+    const double first_ms = report_.timings_ms["union"];
+    std::size_t i = 0;
+    for(auto v : vertices(mesh)) put(get_property_map(CGAL::vertex_point, mesh), v, (*stage1_points_)[i++]);
+    stage1_points_.reset();
+    self_intersections_.reset();
+    report_.overlap_union = Tube_union_report();
+    report_.crossing_links.clear();
+    report_.output = "simplex";
+    explained_pairs_ = 0;
+    auto t0 = clock::now();
+    validate(mesh);
+    remove_all_elements(triangles); // keeps the caller's label map, which clearing would drop
+    triangulate(mesh, triangles, triangle_labels);
+    report_.timings_ms["validation"] += elapsed_ms(t0);
+    if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
+    report_.overlap_union.refined_union_failure = why;
+    report_.timings_ms["union"] += first_ms;
+  }
+
   /// The output triangles as a soup, with their labels (`triangle_labels_`).
   Labelled_triangles labelled_triangles(const TriangleMesh& triangles) const
   {
@@ -1140,6 +1195,9 @@ private:
   Allowed_self_intersections allowed_intersections_;
   /// Per polygon, the cones stage 2 pulls it to (`group_cones_per_link()`; null: every cone).
   std::shared_ptr<const Polygon_cone_groups> cone_groups_;
+  /// The stage-1 positions of a mesh whose overlapping tubes stage 2 refines (`keep_stage1_points()`).
+  std::optional<std::vector<typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type>> stage1_points_;
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
   bool search_failed_ = false;       ///< the search for `self_intersections_` threw
   std::vector<Tube_face_label> triangle_labels_; ///< of the output triangles, in `faces(triangles)` order
