@@ -563,7 +563,7 @@ TEST_CASE("refined unions meet the compact accuracy targets, each tube pulled to
 
 TEST_CASE("a refined neuron-like tree with crossings: near the compact targets", "[union][refine]")
 {
-  // Measured (40 iterations, not converged): mean 0.033 / 0.027, p95 0.083 / 0.078: the mean
+  // Measured (39 iterations): mean 0.033 / 0.027, p95 0.083 / 0.078: the mean
   // misses 0.03 by a tenth, mesh to ideal surface.
   const Result r = mesh_it(neuron_like(1), true, 40);
   require_valid_union(r, 1);
