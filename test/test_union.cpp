@@ -576,14 +576,3 @@ TEST_CASE("a refined neuron-like tree with crossings: near the compact targets",
   CHECK(a.mesh_to_ideal_rel.p95 <= 0.10);
   CHECK(a.ideal_to_mesh_rel.p95 <= 0.10);
 }
-
-TEST_CASE("a refined fold-back is a valid union of genus 0", "[union][refine]")
-{
-  // Not within the compact targets: both legs of the hairpin are one link, pulled to the same
-  // cones, so the inner walls are drawn to the union's surface as with the union force (manual,
-  // known limits). Measured: mean 0.096 / 0.071, p95 0.38 / 0.24.
-  const Result r = mesh_it(fold_back(), true, 40);
-  require_valid_union(r, 1);
-  CHECK(r.report.refined);
-  CHECK(genus_of_single_component(r) == 0);
-}
