@@ -192,7 +192,7 @@ bool sphere_meets_link(const Centerline_topology<K>& t, std::size_t n, std::size
   Thinning merges and renumbers links and nodes, so `built`'s are matched to `input`'s by the
   input vertex each sample came from (`Sample::vertex`): an intermediate sample names its input
   link, a node sample its input node (a dissolved node inside a built link adds the input links
-  at it). A junction's cones are those of its links' segments that start within `reach` node radii
+  at it). A junction's cones are those of its links' segments with an end within `reach` node radii
   of its centre, so that a branch keeps its junction but not the far end of a sibling that may
   cross it. Returns groups `0 .. built.links.size()-1` for the links, then one per node; a group
   is empty where no sample carries a vertex (a topology made by hand): such polygons see every cone.
@@ -243,7 +243,7 @@ std::vector<std::vector<std::size_t>> link_cone_groups(const Centerline_topology
     std::sort(own[b].begin(), own[b].end());
     own[b].erase(std::unique(own[b].begin(), own[b].end()), own[b].end());
   }
-  // The segments of the input links at input node n (and of `extra` links) that start within reach of it.
+  // The segments of the input links at input node n (and of `extra` links) with an end within reach of it.
   auto junction = [&](std::size_t n, const std::vector<std::size_t>& extra, std::vector<std::size_t>& out) {
     const Vec3d c = to_array(input.nodes[n].sample.point);
     const double r = reach * CGAL::to_double(input.nodes[n].sample.radius);
