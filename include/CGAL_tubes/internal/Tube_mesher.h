@@ -31,6 +31,7 @@
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
+#include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/internal/validity_repair.h>
@@ -118,6 +119,7 @@ public:
     report_.timings_ms["validation"] = elapsed_ms(t0);
     if(!within_triangle_limit(num_faces(triangles))) return discard(mesh, triangles);
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
+    if(refined_union_failed()) unite_stage1_tubes(mesh, triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
     check_representation(triangles);
@@ -511,6 +513,8 @@ private:
       if(parameters.compute_accuracy) measure_initial_accuracy(mesh);
       t0 = clock::now();
       allow_input_overlaps(mesh);
+      group_cones_per_link(mesh);
+      keep_stage1_points(mesh);
       if(inside_ && parameters.segmentation.pull) refine_with_segmentation_force(mesh);
       else refine_with_centerline_force(mesh);
     }
@@ -613,7 +617,33 @@ private:
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
     if(near_surface_) force.set_near_surface_fit(5, 15);
+    if(cone_groups_) force.set_polygon_cone_groups(cone_groups_);
     return force;
+  }
+
+  /*
+    Where stage 2 refines overlapping tubes (`allow_input_overlaps()` allowed their
+    intersections), each tube is pulled to its own cones and those of its end junctions
+    (`link_cone_groups()`), not to the union: pulled to the union, the walls of one tube inside
+    another are drawn to the other's surface and fold (snt_AA0002: genus 51 from 19). The union
+    step then resolves the overlap of round tubes. Inputs without overlaps are not affected.
+  */
+  void group_cones_per_link(const PolygonMesh& mesh)
+  {
+    cone_groups_.reset();
+    if(!allowed_intersections_ || !parameters.overlap_force_per_link) return;
+    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
+    auto groups = std::make_shared<Polygon_cone_groups>();
+    groups->groups = link_cone_groups(input_, built);
+    const std::size_t nl = built.links.size();
+    for(face_descriptor f : faces(mesh))
+    {
+      const Tube_face_label l = get(*labels_, f);
+      const std::size_t g = l.node >= 0 ? nl + std::size_t(l.node) : l.link >= 0 ? std::size_t(l.link) : Polygon_cone_groups::none;
+      const bool usable = g < groups->groups.size() && !groups->groups[g].empty();
+      groups->of_polygon.push_back(usable ? g : Polygon_cone_groups::none);
+    }
+    cone_groups_ = std::move(groups);
   }
 
   template <typename Force>
@@ -841,6 +871,59 @@ private:
       validate_union(triangles, united.labels);
     }
     report_.timings_ms["union"] = elapsed_ms(t0);
+  }
+
+  // ---- the union of the stage-1 tubes, where that of the refined ones fails ---------------
+
+  /// Where stage 2 refines overlapping tubes, their stage-1 positions (`unite_stage1_tubes()`).
+  void keep_stage1_points(const PolygonMesh& mesh)
+  {
+    stage1_points_.reset();
+    if(!allowed_intersections_) return;
+    stage1_points_.emplace();
+    for(auto v : vertices(mesh)) stage1_points_->push_back(get(CGAL::vertex_point, mesh, v));
+  }
+
+  bool refined_union_failed() const
+  {
+    const Tube_union_report& u = report_.overlap_union;
+    return stage1_points_ && report_.refined && u.attempted && !(u.united && report_.validation.valid());
+  }
+
+  /*
+    Refinement of overlapping tubes can fold them where they run through each other (its checks
+    allow intersections between those tubes), and the union of folded tubes can have a stray
+    piece or fail (snt_AA0002, per-link force: a separate component of 38 triangles). The tubes of
+    stage 1 do not fold: their union is tried next, from the mesh moved back to its stage-1
+    positions, and the report says why the refined one failed (`refined_union_failure`). The
+    refinement's report stays that of the run whose result was discarded.
+  */
+  template <typename TriangleLabelMap>
+  void unite_stage1_tubes(PolygonMesh& mesh, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    std::string why = report_.overlap_union.failure;
+    if(report_.overlap_union.united)
+    {
+      why = "the union failed validation:";
+      for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
+    }
+    const double first_ms = report_.timings_ms["union"];
+    std::size_t i = 0;
+    for(auto v : vertices(mesh)) put(get_property_map(CGAL::vertex_point, mesh), v, (*stage1_points_)[i++]);
+    stage1_points_.reset();
+    self_intersections_.reset();
+    report_.overlap_union = Tube_union_report();
+    report_.crossing_links.clear();
+    report_.output = "simplex";
+    explained_pairs_ = 0;
+    auto t0 = clock::now();
+    validate(mesh);
+    remove_all_elements(triangles); // keeps the caller's label map, which clearing would drop
+    triangulate(mesh, triangles, triangle_labels);
+    report_.timings_ms["validation"] += elapsed_ms(t0);
+    if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
+    report_.overlap_union.refined_union_failure = why;
+    report_.timings_ms["union"] += first_ms;
   }
 
   /// The output triangles as a soup, with their labels (`triangle_labels_`).
@@ -1135,6 +1218,11 @@ private:
   std::optional<std::vector<std::array<double, 3>>> segmentation_points_; ///< its surface near the mesh
   /// Which intersecting polygon pairs stage 2 accepts (`allow_input_overlaps()`; empty: none).
   Allowed_self_intersections allowed_intersections_;
+  /// Per polygon, the cones stage 2 pulls it to (`group_cones_per_link()`; null: every cone).
+  std::shared_ptr<const Polygon_cone_groups> cone_groups_;
+  /// The stage-1 positions of a mesh whose overlapping tubes stage 2 refines (`keep_stage1_points()`).
+  std::optional<std::vector<typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type>> stage1_points_;
   std::optional<Output_self_intersections> self_intersections_; ///< of the output triangulation
   bool search_failed_ = false;       ///< the search for `self_intersections_` threw
   std::vector<Tube_face_label> triangle_labels_; ///< of the output triangles, in `faces(triangles)` order
