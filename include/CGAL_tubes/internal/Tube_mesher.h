@@ -238,8 +238,10 @@ private:
     build_ideal_surface();
     set_initial_mesh_parameters();
     const Topology& built = parameters.repair_rounds > 0 ? repair(t0) : thinned_;
-    report_.initial_mesh = build_initial_tube_mesh(built, mesh, initial_parameters_,
-                                                   get_property_map(CGAL::vertex_point, mesh), *labels_, vertex_origins);
+    if(repaired_construction_) emit_repaired_construction(mesh, vertex_origins);
+    else
+      report_.initial_mesh = build_initial_tube_mesh(built, mesh, initial_parameters_,
+                                                     get_property_map(CGAL::vertex_point, mesh), *labels_, vertex_origins);
     for(auto f : faces(mesh)) put(face_labels, f, get(*labels_, f));
     report_.timings_ms["initial_mesh"] = elapsed_ms(t0);
     if(report_.initial_mesh.ok()) return true;
@@ -296,7 +298,7 @@ private:
     // Kept only for the retry below (the repair edits both topologies).
     Topology before_repair = initial_parameters_.snap_to_creases ? thinned_ : Topology();
     built_ = thinned_;
-    report_.repair = repair_rounds(thinned_, built_, initial_parameters_);
+    report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_);
     // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
     // repairs with them, the same repair without them is tried, and the one that intersects
     // itself less (then removes fewer cross-sections) is kept.
@@ -310,19 +312,58 @@ private:
 
   void retry_without_creases(Topology&& before_repair)
   {
-    Initial_mesh_parameters off = initial_parameters_;
-    off.snap_to_creases = false;
+    // A member: the construction kept from the retry refers to its parameters.
+    retry_parameters_ = initial_parameters_;
+    retry_parameters_.snap_to_creases = false;
     Topology reference_off = before_repair, built_off = std::move(before_repair);
-    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, off);
+    Kept_construction kept_off;
+    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, retry_parameters_, kept_off);
     if(r_off.unexplained_pairs < report_.repair.unexplained_pairs ||
        (r_off.unexplained_pairs == report_.repair.unexplained_pairs && repair_cost(r_off) < repair_cost(report_.repair)))
     {
       thinned_ = std::move(reference_off);
       built_ = std::move(built_off);
       report_.repair = r_off;
-      initial_parameters_ = off;
+      initial_parameters_ = retry_parameters_;
+      repaired_construction_ = std::move(kept_off);
     }
   }
+
+  /*
+    `build_initial_tube_mesh()` in its two steps, the construction kept: the repair's last round
+    usually built exactly what stage 1 builds (the final topology, the same parameters), and
+    emitting that construction again costs a fraction of constructing it a second time, with the
+    same mesh (the same emit, into the same empty mesh).
+  */
+  template <typename Mesh, typename LabelMap, typename OriginMap>
+  std::unique_ptr<Simplex_mesh_builder<Kernel>> construct(const Topology& built, const Initial_mesh_parameters& p,
+                                                          Mesh& mesh, LabelMap labels, OriginMap origins,
+                                                          Initial_mesh_report& report) const
+  {
+    auto builder = std::make_unique<Simplex_mesh_builder<Kernel>>(built, p);
+    report = builder->build();
+    Initial_mesh_report emitted = report;
+    if(report.ok()) builder->emit(mesh, get_property_map(CGAL::vertex_point, mesh), labels, origins, emitted);
+    if(!emitted.ok()) { report = emitted; builder.reset(); }
+    return builder;
+  }
+
+  template <typename OriginMap>
+  void emit_repaired_construction(PolygonMesh& mesh, OriginMap vertex_origins)
+  {
+    report_.initial_mesh = repaired_construction_.report;
+    repaired_construction_.builder->emit(mesh, get_property_map(CGAL::vertex_point, mesh), *labels_, vertex_origins,
+                                         report_.initial_mesh);
+    repaired_construction_ = Kept_construction();
+  }
+
+  /// A construction of stage 1 and what it reported (null: none kept).
+  struct Kept_construction
+  {
+    std::unique_ptr<Simplex_mesh_builder<Kernel>> builder;
+    Initial_mesh_report report;
+    explicit operator bool() const { return bool(builder); }
+  };
 
   /// What one round of the repair removes: cross-sections per link, and bare links to contract.
   struct Repair_plan
@@ -340,7 +381,8 @@ private:
     junctions become one or the stub goes: in both topologies alike, so their numbering stays the
     same and `reference` still tells what overlaps. The final mesh is built by `build()`.
   */
-  Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p) const
+  Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p,
+                                       Kept_construction& kept) const
   {
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
@@ -349,14 +391,18 @@ private:
     // The topologies before the last round's changes: where those made stage 1 fail (links
     // leaving a merged junction side by side), the repair stops at the last one that built.
     std::optional<std::pair<Topology, Topology>> last_built;
+    // The construction of `built` as it stands (`kept`), and of the last one that built.
+    Kept_construction last_construction;
     for(std::size_t round = 0; round < parameters.repair_rounds; ++round)
     {
       Check_mesh mesh;
       auto labels = mesh.template add_property_map<face, Tube_face_label>("f:tube_label").first;
       auto origins = mesh.template add_property_map<vertex, Tube_vertex_origin>("v:tube_origin").first;
       ++report.rounds;
-      if(!build_initial_tube_mesh(built, mesh, p, get_property_map(CGAL::vertex_point, mesh), labels, origins).ok())
+      kept.builder = construct(built, p, mesh, labels, origins, kept.report);
+      if(!kept.builder)
       {
+        kept = Kept_construction();
         if(last_built)
         {
           reference = std::move(last_built->first);
@@ -364,6 +410,7 @@ private:
           const std::size_t rounds = report.rounds;
           report = last_report;
           report.rounds = rounds;
+          kept = std::move(last_construction);
         }
         return report;
       }
@@ -388,6 +435,8 @@ private:
       if(plan.empty()) return report;
       last_built.emplace(reference, built);
       last_report = report;
+      last_construction = std::move(kept);
+      kept = Kept_construction();
       apply_repair(plan, reference, built, report, verdict);
     }
     return report;
@@ -1210,6 +1259,9 @@ private:
   Topology thinned_;                 ///< after stage 0; the reference for what overlaps in the input
   Topology built_;                   ///< the repaired copy the mesh is built from (with the repair on)
   Initial_mesh_parameters initial_parameters_;
+  Initial_mesh_parameters retry_parameters_; ///< the repair's retry without creases
+  /// The repair's construction of `built_` with `initial_parameters_`, for stage 1 to emit (null: none).
+  Kept_construction repaired_construction_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
   std::optional<Output_triangle_deviation> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
