@@ -708,7 +708,13 @@ TEST_CASE("sharp corners and hairpins: mitre rings keep the tube from entering i
   Mesh mesh, triangles;
   const auto report = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   INFO(report.message);
-  CHECK(report.valid());
+  // Where the validity repair has to remove the corner's cross-section (170 degrees at 4 and 8
+  // radii), the output cuts the corner and leaves its ball out: that is refused as misses_input,
+  // never called a success (manual, section 13). Every other case is a success.
+  const bool corner_cut = report.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT &&
+                          report.repair.removed_samples > 0;
+  CHECK((report.valid() || corner_cut));
+  CHECK(report.validation.valid());
   CHECK(report.validation.self_intersection.passed);
 }
 
@@ -774,7 +780,10 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   p.refinement.iterations = 0;
   const auto repaired = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   INFO(repaired.message);
-  CHECK(repaired.valid());
+  // The repaired surface is valid, but the removed cross-sections take the thin end's samples
+  // with them: the representation check refuses it (manual, section 13), as it must.
+  CHECK(repaired.validation.valid());
+  CHECK(repaired.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
   CHECK(repaired.repair.removed_samples >= 1);
   CHECK(repaired.repair.removed_samples <= 3);
   CHECK(repaired.repair.links == std::set<std::size_t>{0});
@@ -875,6 +884,13 @@ TEST_CASE("junctions of clustered zero radii and zero-length segments are built"
     REQUIRE(report.status != CGAL_tubes::Tube_meshing_status::CONSTRUCTION_FAILED);
     if(report.status == CGAL_tubes::Tube_meshing_status::CROSSING_BRANCHES)
       CHECK_FALSE(report.crossing_links.empty());  // the input's tubes overlap: the pair is named
+    else if(k == 0 && report.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT)
+    {
+      // The validity repair removes the cross-sections of a fat leaf's end (radius 5 at x = 37):
+      // a valid surface that leaves that ball out, refused as misses_input (manual, section 13).
+      CHECK(report.validation.valid());
+      CHECK(report.repair.removed_samples > 0);
+    }
     else
       check_valid_run("input " + std::to_string(k), r.run);
   }
