@@ -110,6 +110,25 @@ struct triangle_deviation_is_active : std::true_type {};
 template <typename T>
 struct triangle_deviation_is_active<T, std::void_t<decltype(T::active)>> : std::bool_constant<bool(T::active)> {};
 
+/// The unit Newell normal of a polygon (zero for a degenerate one): robust for non-planar and
+/// non-convex polygons, hence the reference normal of every quality figure of a polygon here.
+inline std::array<double, 3> newell_unit_normal(const std::vector<std::array<double, 3>>& pts)
+{
+  const std::size_t k = pts.size();
+  std::array<double, 3> N{{0, 0, 0}};
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const auto& a = pts[i];
+    const auto& b = pts[(i + 1) % k];
+    N[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    N[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    N[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  const double nl = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+  if(nl > 0) for(double& c : N) c /= nl;
+  return N;
+}
+
 /*
   Optimal triangulation of a polygon (indices 0..k-1, in face order) by dynamic programming over
   its O(k^2) sub-polygons: O(k^3), immaterial for the hexagons of a simplex mesh and still fast for
@@ -129,18 +148,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
   if(k < 3) return out;
   if(k == 3) { out.push_back({0, 1, 2}); return out; }
 
-  // Newell normal: robust for non-planar and non-convex polygons.
-  std::array<double, 3> N{0, 0, 0};
-  for(std::size_t i = 0; i < k; ++i)
-  {
-    const auto& a = pts[i];
-    const auto& b = pts[(i + 1) % k];
-    N[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    N[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    N[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  const double nl = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
-  if(nl > 0) for(double& x : N) x /= nl;
+  const std::array<double, 3> N = newell_unit_normal(pts);
 
   auto is_side = [k](std::size_t i, std::size_t j) { return j == i + 1 || (i == 0 && j == k - 1); };
   auto quality = [&](std::size_t i, std::size_t m, std::size_t j, const std::array<double, 3>& up) {

@@ -106,18 +106,8 @@ double fattest_face_angle_or_above(const std::vector<std::size_t>& fv, const std
       const auto& q = x[fv[i]];
       pts[i] = {{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
     }
-    // The Newell normal, as the programme computes it.
-    std::array<double, 3> N{{0, 0, 0}};
-    for(std::size_t i = 0; i < k; ++i)
-    {
-      const auto& a = pts[i];
-      const auto& b = pts[(i + 1) % k];
-      N[0] += (a[1] - b[1]) * (a[2] + b[2]);
-      N[1] += (a[2] - b[2]) * (a[0] + b[0]);
-      N[2] += (a[0] - b[0]) * (a[1] + b[1]);
-    }
-    const double nl = std::sqrt(N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
-    if(nl > 0) for(double& c : N) c /= nl;
+    // The programme's own reference normal.
+    const std::array<double, 3> N = newell_unit_normal(pts);
     double q = std::numeric_limits<double>::infinity();
     for(std::size_t j = 1; j + 1 < k; ++j) q = (std::min)(q, triangle_quality(pts[0], pts[j], pts[j + 1], N));
     const double deg = q * (180 / 3.14159265358979323846);
