@@ -431,7 +431,8 @@ private:
       auto label_of = [&](std::size_t t) { return labels[polygon[to_polygon[t]]]; };
       auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
-      const Repair_plan plan = plan_repair(built, tri, pairs, c, label_of, origin_of, report);
+      const Repair_plan plan =
+        plan_repair(built, tri, pairs, c, label_of, origin_of, parameters.representation_tolerance, report);
       if(plan.empty()) return report;
       last_built.emplace(reference, built);
       last_report = report;
@@ -446,16 +447,19 @@ private:
   template <typename Pairs, typename LabelOf, typename OriginOf>
   static Repair_plan plan_repair(const Topology& built, const Check_mesh& tri, const Pairs& pairs,
                                  const Intersection_classification& c, LabelOf label_of, OriginOf origin_of,
-                                 Validity_repair_report& report)
+                                 double representation_tolerance, Validity_repair_report& report)
   {
     Repair_plan plan;
     auto branching = [&](std::size_t n) { return built.nodes[n].links.size() >= 2; };
     // A link without cross-sections between two junctions, or from a junction to a leaf (a stub
-    // whose cap runs into the junction): the junctions become one, the stub goes.
+    // whose cap runs into the junction): the junctions become one, the stub goes. Not where that
+    // leaves the target's centre outside by more than the representation check allows (manual
+    // section 13): the output would be refused, where the fold left in place may still be united.
     auto bare_link = [&](std::size_t l) {
       const auto& L = built.links[l];
       return L.samples.empty() && !contraction_makes_parallel_links(built, l) && branching(L.source) &&
-             (branching(L.target) || built.nodes[L.target].links.size() == 1);
+             (branching(L.target) || built.nodes[L.target].links.size() == 1) &&
+             !(contraction_uncovered_excess(built, l) > representation_tolerance);
     };
     report.unexplained_pairs = 0;
     for(std::size_t i = 0; i < pairs.size(); ++i)

@@ -152,6 +152,37 @@ bool contraction_makes_parallel_links(const Centerline_topology<K>& topo, std::s
   return !common.empty();
 }
 
+/*
+  How far the centre of link `l`'s target T lies outside what is left of the tubes around it once
+  the validity repair contracts `l` (merge_link_targets()), in units of T's radius (<= 0: inside).
+  The merged junction stays at the source P and T's other links start there, so T's centre is
+  left to P's ball and the round cones from P to the next sample of every link at P or T. On
+  vesselvio_vesselgraph (manual section 13) a contraction of a bare link of 18 units between
+  junctions of radius 2 left T's centre 3.5 units outside the output, which the representation
+  check then refused.
+*/
+template <typename K>
+double contraction_uncovered_excess(const Centerline_topology<K>& topo, std::size_t l)
+{
+  const auto& L = topo.links[l];
+  const auto& P = topo.nodes[L.source].sample;
+  const auto& T = topo.nodes[L.target].sample;
+  const Vec3d c = to_array(T.point);
+  double outside = norm3(sub3(c, to_array(P.point))) - CGAL::to_double(P.radius);
+  for(std::size_t n : {L.source, L.target})
+    for(std::size_t m : topo.nodes[n].links)
+    {
+      if(m == l) continue;
+      const auto& M = topo.links[m];
+      // The sample next to n along m (for a self-loop at n, from its source end).
+      const auto& next = M.source == n ? (M.samples.empty() ? topo.nodes[M.target].sample : M.samples.front())
+                                       : (M.samples.empty() ? topo.nodes[M.source].sample : M.samples.back());
+      outside = std::min(outside, round_cone_between(P, next).signed_distance(c));
+    }
+  const double r = CGAL::to_double(T.radius);
+  return r > 0 ? outside / r : (outside > 0 ? std::numeric_limits<double>::infinity() : 0.);
+}
+
 /// The index of the sample of link `l` farthest from the segment between its nodes (from the
 /// node of a self-loop): the one that gives the link its own course.
 template <typename K>
