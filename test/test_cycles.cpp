@@ -404,6 +404,43 @@ TEST_CASE("the repair's contraction keeps the cycle rank and never makes paralle
   }
 }
 
+TEST_CASE("the repair contracts no bare link whose target's centre would be left outside", "[cycles][thinning]")
+{
+  // vesselvio_vesselgraph (manual section 13): a junction T of radius 2 joined to a junction P of
+  // radius 2.3 by a bare link of 17 units, with a stub of 9 units and a bare link of 18 units
+  // going on. Merged into P, T's centre is left to P's ball and the cones from P to T's other
+  // neighbours: 2.4 radii outside (the cone to the stub's end passes 6.65 units from it, with a
+  // radius of 1.94 there), where the representation check refuses anything beyond 1. A neighbour
+  // 2 units away (balls overlapping) lies inside P's ball and the cone to its far neighbour.
+  auto excess = [](double far) {
+    Graph g;
+    auto node = [&](const P3& p, double r) {
+      const auto v = boost::add_vertex(g);
+      g[v].point = K::Point_3(p[0], p[1], p[2]);
+      g[v].radius = r;
+      return v;
+    };
+    const auto p = node({0, 0, 0}, 2.3), t = node({far, 0, 0}, 2);
+    boost::add_edge(p, t, g);
+    boost::add_edge(p, node({0, -6, 0}, 2.3), g);
+    boost::add_edge(p, node({0, 6, 0}, 2.3), g);
+    boost::add_edge(t, node({far + 3, 8.5, 0}, 1.8), g);
+    boost::add_edge(t, node({far + 12, -14, 0}, 2), g);
+    const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g), CGAL_tubes::centerline_radius_map(g));
+    for(std::size_t l = 0; l < topo.links.size(); ++l)
+      if(topo.nodes[topo.links[l].source].sample.vertex == p && topo.nodes[topo.links[l].target].sample.vertex == t)
+        return CGAL_tubes::internal::contraction_uncovered_excess(topo, l);
+    FAIL("no link from p to t");
+    return 0.;
+  };
+  const double tolerance = CGAL_tubes::Tube_meshing_parameters().representation_tolerance;
+  const double far = excess(17), near = excess(2);
+  INFO("excess at 17 units " << far << ", at 2 units " << near);
+  CHECK(far > tolerance);
+  CHECK(far == Approx((6.65 - 1.94) / 2).margin(0.05));
+  CHECK(near < 0);
+}
+
 TEST_CASE("the validation expects the genera it is given", "[cycles][validation]")
 {
   const Outcome o = mesh_of(ring(8, 1));

@@ -157,9 +157,9 @@ bool contraction_makes_parallel_links(const Centerline_topology<K>& topo, std::s
   the validity repair contracts `l` (merge_link_targets()), in units of T's radius (<= 0: inside).
   The merged junction stays at the source P and T's other links start there, so T's centre is
   left to P's ball and the round cones from P to the next sample of every link at P or T. On
-  vesselvio_vesselgraph (manual section 13) a contraction of a bare link of 18 units between
-  junctions of radius 2 left T's centre 3.5 units outside the output, which the representation
-  check then refused.
+  vesselvio_vesselgraph (manual section 13) the contraction of a bare link of 17 units between
+  junctions of radius 2.3 and 1.95 left T's centre 1.74 radii outside them (3.5 units outside the
+  output), which the representation check then refused.
 */
 template <typename K>
 double contraction_uncovered_excess(const Centerline_topology<K>& topo, std::size_t l)
