@@ -455,11 +455,12 @@ private:
     // whose cap runs into the junction): the junctions become one, the stub goes. Not where that
     // leaves the target's centre outside by more than the representation check allows (manual
     // section 13): the output would be refused, where the fold left in place may still be united.
+    // A negative tolerance turns the check off, and this with it.
     auto bare_link = [&](std::size_t l) {
       const auto& L = built.links[l];
       return L.samples.empty() && !contraction_makes_parallel_links(built, l) && branching(L.source) &&
              (branching(L.target) || built.nodes[L.target].links.size() == 1) &&
-             !(contraction_uncovered_excess(built, l) > representation_tolerance);
+             !(representation_tolerance >= 0 && contraction_uncovered_excess(built, l) > representation_tolerance);
     };
     report.unexplained_pairs = 0;
     for(std::size_t i = 0; i < pairs.size(); ++i)
