@@ -11,6 +11,7 @@
 #include <CGAL_tubes/internal/parallel_for.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/surface_triangulation.h>
+#include <CGAL_tubes/internal/vec3d.h>
 
 #include <algorithm>
 #include <array>
@@ -225,32 +226,69 @@ private:
       Vector_3 sum(0, 0, 0);
       for(std::size_t v : fv) sum = sum + (x[v] - o);
       const Point_3 c = o + sum / FT(k);
+      if(k > max_fan_)
+      {
+        const typename Ideal_tube_surface<Kernel>::Ball_candidates none; // unusable: the face's candidates answer
+        for(std::size_t j = 0; j < k; ++j)
+        {
+          const Fan_triangle t = fan_triangle(x, fv, c, j);
+          for(int q = 0; q < 3; ++q)
+            samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(cones, none, t.sp[q], t.tn, t.twice_area);
+        }
+        return;
+      }
+      // All the face's quadrature points first: the cones that can be nearest within their
+      // largest distance from the centroid are then found once for all of them.
+      std::array<Fan_triangle, max_fan_> t;
+      const internal::Vec3d cd = internal::to_array(c);
+      double r = 0;
       for(std::size_t j = 0; j < k; ++j)
       {
-        const Point_3& a = x[fv[j]];
-        const Point_3& b = x[fv[(j + 1) % k]];
-        const Vector_3 u = a - c, v = b - c;
-        const std::array<double, 3> tn{{CGAL::to_double(u.y() * v.z() - u.z() * v.y()),
-                                        CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
-                                        CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
-        const double twice_area = std::sqrt(tn[0] * tn[0] + tn[1] * tn[1] + tn[2] * tn[2]);
-        for(int q = 0; q < 3; ++q)
-        {
-          const Point_3 sp =
-            o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
-          samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(cones, sp, tn, twice_area);
-        }
+        t[j] = fan_triangle(x, fv, c, j);
+        for(int q = 0; q < 3; ++q) r = (std::max)(r, internal::norm3(internal::sub3(internal::to_array(t[j].sp[q]), cd)));
       }
+      const auto nearby = surface_->candidates_in_ball(cones, cd, r);
+      for(std::size_t j = 0; j < k; ++j)
+        for(int q = 0; q < 3; ++q)
+          samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(cones, nearby, t[j].sp[q], t[j].tn, t[j].twice_area);
     });
     return samples;
   }
 
-  // One quadrature point at `sp` of a triangle with vector area tn / 2, in the box of the cones
-  // `cones`; weight 0 where the distance is not finite or the triangle is degenerate.
-  Fit_sample surface_sample(const typename Ideal_tube_surface<Kernel>::Cone_candidates& cones, const Point_3& sp, const std::array<double, 3>& tn,
-                            double twice_area) const
+  // The faces of up to this many vertices find their samples' cones once per face (`sample_facets()`).
+  static constexpr std::size_t max_fan_ = 16;
+
+  // The triangle (c, v_j, v_j+1) of a face's fan: its vector area (tn / 2) and its quadrature points.
+  struct Fan_triangle
   {
-    const auto r = surface_->query_among(cones, sp);
+    std::array<double, 3> tn{{0, 0, 0}};
+    double twice_area = 0;
+    std::array<Point_3, 3> sp;
+  };
+  static Fan_triangle fan_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv, const Point_3& c,
+                                   std::size_t j)
+  {
+    const auto o = CGAL::ORIGIN;
+    const std::size_t k = fv.size();
+    const Point_3& a = x[fv[j]];
+    const Point_3& b = x[fv[(j + 1) % k]];
+    const Vector_3 u = a - c, v = b - c;
+    Fan_triangle t;
+    t.tn = {{CGAL::to_double(u.y() * v.z() - u.z() * v.y()), CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
+             CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
+    t.twice_area = std::sqrt(t.tn[0] * t.tn[0] + t.tn[1] * t.tn[1] + t.tn[2] * t.tn[2]);
+    for(int q = 0; q < 3; ++q)
+      t.sp[q] = o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
+    return t;
+  }
+
+  // One quadrature point at `sp` of a triangle with vector area tn / 2, in the box of the cones
+  // `cones` (and within the ball of `nearby`, when usable); weight 0 where the distance is not finite or the triangle is degenerate.
+  Fit_sample surface_sample(const typename Ideal_tube_surface<Kernel>::Cone_candidates& cones,
+                            const typename Ideal_tube_surface<Kernel>::Ball_candidates& nearby, const Point_3& sp,
+                            const std::array<double, 3>& tn, double twice_area) const
+  {
+    const auto r = surface_->query_among(cones, nearby, sp);
     const double sd = CGAL::to_double(r.signed_distance);
     Fit_sample out{0, 0, {{0, 0, 0}}};
     if(!std::isfinite(sd) || !(twice_area > 0)) return out;

@@ -401,6 +401,91 @@ public:
                  cones_[best_i].segment};
   }
 
+  /*
+    The cones of a `Cone_candidates` that can be nearest within distance r of a point c (e.g. the
+    quadrature points of one small triangle of a face, around its centroid), by increasing signed
+    distance at c (then by index), at most `capacity` of them. With S the minimum at c, a cone
+    whose distance at c exceeds S + 2r (plus a rounding margin) is, at every such point, strictly
+    farther than the cone nearest at c (1-Lipschitz), so it can neither be nearest nor tie there.
+    `usable` is false where the list would not fit or is not finite: the candidates answer then.
+  */
+  struct Ball_candidates
+  {
+    static constexpr std::size_t capacity = 16;
+    bool usable = false;
+    internal::Vec3d centre{{0, 0, 0}};
+    double tolerance = 0;
+    std::size_t size = 0;
+    std::array<double, capacity> at_centre{};
+    std::array<std::size_t, capacity> cones{};
+  };
+
+  /// The `Ball_candidates` of the ball (c, r) among `candidates` (see there).
+  Ball_candidates candidates_in_ball(const Cone_candidates& candidates, const internal::Vec3d& c, double r) const
+  {
+    Ball_candidates out;
+    if(candidates.empty() || !std::isfinite(r) || !std::isfinite(c[0] + c[1] + c[2])) return out;
+    const double dc = internal::norm3(internal::sub3(c, candidates.centre));
+    const double margin = candidates.tolerance + 1e-9 * (dc + r);
+    std::array<std::pair<double, std::size_t>, Ball_candidates::capacity> found;
+    std::size_t n = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < candidates.cones.size(); ++k)
+    {
+      // This cone and the rest are farther than best + 2r at c (the candidates' own bound).
+      if(candidates.at_centre[k] - dc > best + 2 * r + 2 * margin) break;
+      const std::size_t i = candidates.cones[k];
+      const double sd = cones_[i].signed_distance(c);
+      if(!std::isfinite(sd)) return out;
+      best = (std::min)(best, sd);
+      if(sd > best + 2 * r + margin) continue; // already farther than the bound
+      if(n == found.size()) return out;
+      found[n++] = {sd, i};
+    }
+    if(n == 0 || !std::isfinite(best)) return out;
+    std::sort(found.begin(), found.begin() + long(n));
+    out.centre = c;
+    out.tolerance = margin;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      if(found[k].first > best + 2 * r + margin) break; // kept before `best` fell to its minimum
+      out.at_centre[out.size] = found[k].first;
+      out.cones[out.size] = found[k].second;
+      ++out.size;
+    }
+    out.usable = true;
+    return out;
+  }
+
+  /*
+    `query_among(candidates, p)` for a point p within the radius that `ball` was made for
+    (`candidates_in_ball()` of `candidates`): the same result, from fewer cone evaluations. The cones
+    left out are strictly farther at p than the nearest one, so the minimum, and whether it is a tie
+    (then the hierarchy's search answers, as there), are the same.
+  */
+  Query query_among(const Cone_candidates& candidates, const Ball_candidates& ball, const Point_3& p) const
+  {
+    if(!ball.usable) return query_among(candidates, p);
+    const internal::Vec3d q = internal::to_array(p);
+    const double dist = internal::norm3(internal::sub3(q, ball.centre));
+    const double margin = ball.tolerance + 1e-9 * dist;
+    std::size_t best_i = std::numeric_limits<std::size_t>::max();
+    double best = std::numeric_limits<double>::infinity();
+    bool tie = false;
+    for(std::size_t k = 0; k < ball.size; ++k)
+    {
+      if(ball.at_centre[k] - dist > best + margin) break; // this one and the rest are farther
+      const std::size_t i = ball.cones[k];
+      const double sd = cones_[i].signed_distance(q);
+      if(sd < best) { best = sd; best_i = i; tie = false; }
+      else if(sd == best) tie = true;
+    }
+    if(tie || best_i >= cones_.size()) return query(p, candidates.subset);
+    const internal::Round_cone_eval e = cones_[best_i].evaluate(q);
+    return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[best_i].link,
+                 cones_[best_i].segment};
+  }
+
   /// Returns the signed distance of `p` to the union (negative inside) of the cones of `subset`
   /// (default: every cone).
   FT signed_distance(const Point_3& p, const internal::Cone_subset& subset = internal::Cone_subset()) const

@@ -52,8 +52,7 @@ public:
                              const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation)
     : x_(x), faces_(faces), deviation_(deviation), n_(x.size())
   {
-    for(const auto& fv : faces_)
-      for(std::size_t j = 0; j < fv.size(); ++j) edges_.insert(key(fv[j], fv[(j + 1) % fv.size()]));
+    index_edges();
   }
 
   /// The triangles face after face (global vertex indices); face_of[t] is the face of triangle t.
@@ -72,7 +71,8 @@ private:
   const std::vector<std::vector<std::size_t>>& faces_;
   const Deviation& deviation_;
   const std::uint64_t n_;
-  std::unordered_set<std::uint64_t> edges_;               // the polygon edges
+  std::vector<std::size_t> edge_first_, edge_end_;         // the polygon edges: vertex v's neighbours are
+  std::vector<std::size_t> edge_other_;                    // edge_other_[edge_first_[v] .. edge_end_[v])
   double floor_rad_ = std::numeric_limits<double>::infinity();
   std::vector<Local_triangles> local_;                     // per face, local indices
   std::unordered_map<std::uint64_t, std::size_t> diagonal_owner_;
@@ -84,22 +84,53 @@ private:
     return a < b ? std::uint64_t(a) * n_ + b : std::uint64_t(b) * n_ + a;
   }
 
-  // Which corner pairs (i, j) of face fv `taken(key)` forbids as diagonals, asked once per pair:
-  // the programme asks for the three sides of every candidate triangle, O(k^3) hash lookups
-  // that were a tenth of stage 1 (DS2-scale).
+  // The polygon edges as per-vertex neighbour lists (both directions): a lookup scans a vertex's
+  // few neighbours (three in a 2-simplex mesh) where a hash set of all edges missed the cache, a
+  // twentieth of the refinement's time (DS2-scale). The same set of edges, so the same answers.
+  void index_edges()
+  {
+    std::size_t nv = n_;
+    for(const auto& fv : faces_)
+      for(std::size_t v : fv) nv = (std::max)(nv, v + 1);
+    std::vector<std::size_t> degree(nv + 1, 0);
+    for(const auto& fv : faces_)
+      for(std::size_t j = 0; j < fv.size(); ++j) { ++degree[fv[j]]; ++degree[fv[(j + 1) % fv.size()]]; }
+    edge_first_.assign(nv, 0);
+    for(std::size_t v = 1; v < nv; ++v) edge_first_[v] = edge_first_[v - 1] + degree[v - 1];
+    edge_end_ = edge_first_;
+    edge_other_.assign(nv ? edge_first_[nv - 1] + degree[nv - 1] : 0, 0);
+    for(const auto& fv : faces_)
+      for(std::size_t j = 0; j < fv.size(); ++j)
+      {
+        const std::size_t a = fv[j], b = fv[(j + 1) % fv.size()];
+        edge_other_[edge_end_[a]++] = b;
+        edge_other_[edge_end_[b]++] = a;
+      }
+  }
+
+  bool is_edge(std::size_t a, std::size_t b) const
+  {
+    for(std::size_t e = edge_first_[a]; e < edge_end_[a]; ++e)
+      if(edge_other_[e] == b) return true;
+    return false;
+  }
+
+  // Which corner pairs (i, j) of face fv `taken(a, b)` forbids as diagonals (a, b the vertices),
+  // asked once per pair: the programme asks for the three sides of every candidate triangle,
+  // O(k^3) lookups that were a tenth of stage 1 (DS2-scale).
   template <typename Taken>
   std::vector<char> forbidden_pairs(const std::vector<std::size_t>& fv, const Taken& taken) const
   {
     const std::size_t k = fv.size();
     std::vector<char> m(k * k, 0);
     for(std::size_t i = 0; i < k; ++i)
-      for(std::size_t j = i + 1; j < k; ++j) m[i * k + j] = m[j * k + i] = taken(key(fv[i], fv[j])) ? 1 : 0;
+      for(std::size_t j = i + 1; j < k; ++j) m[i * k + j] = m[j * k + i] = taken(fv[i], fv[j]) ? 1 : 0;
     return m;
   }
 
   std::vector<char> polygon_edge_pairs(const std::vector<std::size_t>& fv) const
   {
-    return forbidden_pairs(fv, [&](std::uint64_t k) { return edges_.count(k) > 0; });
+    return forbidden_pairs(fv, [&](std::size_t a, std::size_t b) { return is_edge(a, b); });
   }
 
   void gather(const std::vector<std::size_t>& fv, std::vector<std::array<double, 3>>& pts,
@@ -169,8 +200,8 @@ private:
     for(const auto& t : tris)
       for(int e = 0; e < 3; ++e)
       {
-        const std::uint64_t k = key(fv[t[e]], fv[t[(e + 1) % 3]]);
-        if(edges_.count(k) == 0) d.push_back(k);
+        const std::size_t a = fv[t[e]], b = fv[t[(e + 1) % 3]];
+        if(!is_edge(a, b)) d.push_back(key(a, b));
       }
     std::sort(d.begin(), d.end());
     d.erase(std::unique(d.begin(), d.end()), d.end());
@@ -182,8 +213,9 @@ private:
   {
     const auto& fv = faces_[f];
     gather(fv, pts_, ids_);
-    const std::vector<char> taken = forbidden_pairs(fv, [&](std::uint64_t k) {
-      return edges_.count(k) > 0 || diagonal_owner_.count(k) > 0 || also.count(k) > 0;
+    const std::vector<char> taken = forbidden_pairs(fv, [&](std::size_t a, std::size_t b) {
+      const std::uint64_t k = key(a, b);
+      return is_edge(a, b) || diagonal_owner_.count(k) > 0 || also.count(k) > 0;
     });
     const std::size_t k = fv.size();
     return near_surface(pts_, ids_, [&](std::size_t i, std::size_t j) { return taken[i * k + j] != 0; });
