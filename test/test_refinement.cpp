@@ -1551,3 +1551,67 @@ TEST_CASE("allowing one link pair still refuses the intersections a step creates
   CHECK(r.restored_states > 0);
   for(const auto& pp : intersecting_polygon_pairs(guarded.mesh)) CHECK(across(pp.first, pp.second));
 }
+
+TEST_CASE("the fit's per-face ball of cones answers as the face's candidates", "[refine][centerline][ideal]")
+{
+  // The surface fit queries each face's quadrature points among the cones that can be nearest
+  // within their largest distance from the centroid (`candidates_in_ball()`): every answer must be
+  // the face's candidates' own, bit for bit (ties included: fan8_coplanar is symmetric), from fewer cones.
+  using Surface = CGAL_tubes::Ideal_tube_surface<Epick>;
+  std::size_t queries = 0, usable = 0, faces = 0, box_cones = 0, ball_cones = 0;
+  for(const char* name : {"fan8_coplanar", "random_3", "close_furcations"})
+  {
+    const auto fx = fixtures::make<Epick>(name);
+    const auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                           CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+    const Surface ideal(topo);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> U(-1, 1), W(0, 1);
+    for(const auto& [p0, radius] : ideal.sample_boundary(400, 5))
+    {
+      // A small triangle around a surface point (up to 0.4 local radii across), its box grown as
+      // Local_cone_sets grows it, and points inside it as the fan's quadrature points are.
+      const double s = 0.4 * radius * W(rng);
+      std::array<std::array<double, 3>, 3> corner;
+      for(auto& c : corner)
+        c = {{p0.x() + s * U(rng), p0.y() + s * U(rng), p0.z() + s * U(rng)}};
+      std::array<double, 3> lo = corner[0], hi = corner[0], c{{0, 0, 0}};
+      for(const auto& q : corner)
+        for(int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], q[k]); hi[k] = std::max(hi[k], q[k]); c[k] += q[k] / 3; }
+      const double m = 0.25 * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+      for(int k = 0; k < 3; ++k) { lo[k] -= m; hi[k] += m; }
+      const auto cand = ideal.candidates_in_box(lo, hi);
+      std::vector<Epick::Point_3> pts;
+      double r = 0;
+      for(int i = 0; i < 9; ++i)
+      {
+        double b0 = W(rng), b1 = W(rng) * (1 - b0);
+        const double b2 = 1 - b0 - b1;
+        const Epick::Point_3 p(b0 * corner[0][0] + b1 * corner[1][0] + b2 * corner[2][0],
+                               b0 * corner[0][1] + b1 * corner[1][1] + b2 * corner[2][1],
+                               b0 * corner[0][2] + b1 * corner[1][2] + b2 * corner[2][2]);
+        r = std::max(r, CGAL_tubes::internal::norm3(CGAL_tubes::internal::sub3(CGAL_tubes::internal::to_array(p), c)));
+        pts.push_back(p);
+      }
+      const Surface::Ball_candidates ball = ideal.candidates_in_ball(cand, c, r);
+      ++faces;
+      usable += ball.usable;
+      box_cones += cand.cones.size();
+      ball_cones += ball.usable ? ball.size : cand.cones.size();
+      for(const auto& p : pts)
+      {
+        const auto a = ideal.query_among(cand, p), b = ideal.query_among(cand, ball, p);
+        ++queries;
+        REQUIRE(a.signed_distance == b.signed_distance);
+        REQUIRE(a.closest == b.closest);
+        REQUIRE(a.local_radius == b.local_radius);
+        REQUIRE(a.link == b.link);
+        REQUIRE(a.segment == b.segment);
+      }
+    }
+  }
+  INFO(faces << " faces, " << usable << " balls usable, cones per face: box " << box_cones << ", ball " << ball_cones);
+  CHECK(queries == 9 * faces);
+  CHECK(usable > faces * 9 / 10);
+  CHECK(ball_cones < box_cones);
+}
