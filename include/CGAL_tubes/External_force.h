@@ -146,6 +146,18 @@ public:
     vertex_group_.clear();
   }
 
+  /*!
+    \brief Shares the near-surface triangulations of the fit (`set_near_surface_fit()`) with those
+    of `memo` (`internal::Near_surface_triangulation_memo`), the pipeline's: the refinement's checks
+    triangulate the same state the fit triangulates next (the input before iteration 1, the state
+    checked at iteration 10 before iteration 11), and a hit needs the same points, bit for bit,
+    and the same faces, so the triangles are the ones the fit would make (null: none shared).
+  */
+  void set_triangulation_memo(std::shared_ptr<internal::Near_surface_triangulation_memo> memo)
+  {
+    memo_ = std::move(memo);
+  }
+
 private:
   mutable std::size_t iteration_ = 0;
   std::size_t near_surface_refresh_ = 0, near_surface_until_ = 0;
@@ -154,6 +166,7 @@ private:
   mutable internal::Local_cone_sets<Kernel> local_cones_; // per polygon, what its queries search
   std::shared_ptr<const internal::Polygon_cone_groups> groups_; // null: every polygon sees every cone
   mutable std::vector<std::size_t> vertex_group_;               // per vertex, the polygon it follows
+  std::shared_ptr<internal::Near_surface_triangulation_memo> memo_; // shared with the checks (null: none)
 
   // The polygon whose group each vertex follows: the first holding it.
   void vertex_groups(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces) const
@@ -177,8 +190,16 @@ private:
     std::vector<std::array<double, 3>> xd(x.size());
     for(std::size_t i = 0; i < x.size(); ++i)
       xd[i] = internal::to_array(x[i]);
-    const auto tris = internal::triangulate_faces_near_surface(xd, faces, Ideal_surface_triangle_deviation<Kernel>(*surface_),
-                                                               parallel, face_of);
+    const Ideal_surface_triangle_deviation<Kernel> deviation(*surface_);
+    std::vector<std::array<std::size_t, 3>> tris;
+    if(memo_)
+    {
+      internal::Memoized_triangle_deviation<Ideal_surface_triangle_deviation<Kernel>> memoized(deviation);
+      memoized.memo = memo_;
+      tris = internal::triangulate_faces_near_surface(xd, faces, memoized, parallel, face_of);
+    }
+    else
+      tris = internal::triangulate_faces_near_surface(xd, faces, deviation, parallel, face_of);
     std::vector<std::vector<std::size_t>> out;
     out.reserve(tris.size());
     for(const auto& t : tris) out.push_back({t[0], t[1], t[2]});

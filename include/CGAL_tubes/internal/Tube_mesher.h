@@ -665,7 +665,12 @@ private:
     Centerline_external_force<Kernel> force(ideal_, parameters.external_force_normal_only);
     force.set_offset(parameters.initial_mesh.outward_offset);
     force.set_surface_fit(parameters.fit_surface);
-    if(near_surface_) force.set_near_surface_fit(5, 15);
+    if(near_surface_)
+    {
+      force.set_near_surface_fit(5, 15);
+      // The fit triangulates states the refinement's checks have just triangulated (same surface).
+      force.set_triangulation_memo(deviation_->memo);
+    }
     if(cone_groups_) force.set_polygon_cone_groups(cone_groups_);
     return force;
   }
