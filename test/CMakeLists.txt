@@ -19,6 +19,17 @@ target_link_libraries(cgal_tubes_catch_main PUBLIC Catch2::Catch2)
 # about half the CPU of -O2 (and of the sanitizer build's -O1).
 target_compile_options(cgal_tubes_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 
+# Test files compiled as one translation unit with another's (CMake's unity build; one executable,
+# named after the first): files that instantiate the same CGAL templates (the whole pipeline on
+# Epick and Surface_mesh, stage 1, the refinement) compile them once (doc/benchmarks.md, "CI
+# time"). Each file keeps its own ctest names (`test_initial_mesh: ...`): its cases are found by
+# Catch's file-name tag (`-#`, "[#test_initial_mesh]"). One list per unit, the host first.
+set(cgal_tubes_shared_units
+  "test_refinement test_initial_mesh"
+  "test_cycles test_union test_segmentation")
+# test_pipeline's cases include the robustness cases (a header) and the readers' corpus replay (below).
+set(cgal_tubes_cases_of_test_pipeline robustness_cases test_robustness_readers)
+
 function(cgal_tubes_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL_tubes::CGAL_tubes cgal_tubes_catch_main)
@@ -28,13 +39,43 @@ function(cgal_tubes_add_test name)
     CGAL_TUBES_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CGAL_TUBES_CLI="$<TARGET_FILE:cgal_tubes>")
   add_dependencies(${name} cgal_tubes)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  set(files)
+  foreach(unit IN LISTS cgal_tubes_shared_units)
+    separate_arguments(unit_files UNIX_COMMAND "${unit}")
+    list(GET unit_files 0 host)
+    if(host STREQUAL name)
+      set(files ${unit_files})
+    endif()
+  endforeach()
+  if(NOT files)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    return()
+  endif()
+  list(SUBLIST files 1 -1 guests)
+  list(TRANSFORM guests APPEND .cpp)
+  target_sources(${name} PRIVATE ${guests})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  foreach(file IN LISTS files)
+    # A file's cases, and those of the files it brings into its unit (cgal_tubes_cases_of_<file>).
+    set(spec "[#${file}]")
+    foreach(other IN LISTS cgal_tubes_cases_of_${file})
+      string(APPEND spec ",[#${other}]")
+    endforeach()
+    # `-#` in the spec: Catch lists the cases with the spec only (the extra arguments are the runs').
+    catch_discover_tests(${name} TEST_SPEC "-#" "${spec}" TEST_PREFIX "${file}: " TEST_LIST ${file}_TESTS)
+  endforeach()
 endfunction()
 
+set(cgal_tubes_guest_tests)
+foreach(unit IN LISTS cgal_tubes_shared_units)
+  separate_arguments(unit_files UNIX_COMMAND "${unit}")
+  list(SUBLIST unit_files 1 -1 guests)
+  list(APPEND cgal_tubes_guest_tests ${guests})
+endforeach()
 foreach(t IN ITEMS test_centerline test_readers test_thinning test_initial_mesh
                  test_validation test_refinement test_writers test_cli test_pipeline test_cycles
                  test_union test_segmentation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp AND NOT t IN_LIST cgal_tubes_guest_tests)
     cgal_tubes_add_test(${t})
   endif()
 endforeach()

@@ -48,8 +48,6 @@ namespace params = CGAL_tubes::parameters;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-
 template <typename K>
 CGAL_tubes::Centerline_topology<K> topology_of(const fixtures::Fixture<K>& f)
 {
@@ -79,7 +77,7 @@ std::size_t expected_ring_size(double r, double rel, double abs_tol, std::size_t
 {
   double eps = rel;
   if(abs_tol > 0) eps = std::min(eps, abs_tol / r);
-  const std::size_t m = std::size_t(std::ceil(pi / std::acos(1 - eps) - 1e-9));
+  const std::size_t m = std::size_t(std::ceil(CGAL_PI / std::acos(1 - eps) - 1e-9));
   return std::min(hi, std::max(lo, m));
 }
 
@@ -908,7 +906,7 @@ TEST_CASE("an all-type-1 neuron meshes with every branch", "[initial_mesh][soma]
     long p = 1;
     for(int k = 0; k < 12; ++k, p = id++)
     {
-      const double r = 13 + 4 * k, a = 2 * pi * d / 3;
+      const double r = 13 + 4 * k, a = 2 * CGAL_PI * d / 3;
       os << id << " 1 " << r * std::cos(a) << " " << r * std::sin(a) << " " << 0.5 * k << " 1 " << p << "\n";
     }
   }
