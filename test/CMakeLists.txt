@@ -25,7 +25,7 @@ target_compile_options(cgal_tubes_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 # time"). Each file keeps its own ctest names (`test_initial_mesh: ...`): its cases are found by
 # Catch's file-name tag (`-#`, "[#test_initial_mesh]"). One list per unit, the host first.
 set(cgal_tubes_shared_units
-  "test_refinement test_initial_mesh"
+  "test_pipeline test_refinement test_initial_mesh"
   "test_cycles test_union test_segmentation")
 # test_pipeline's cases include the robustness cases (a header) and the readers' corpus replay (below).
 set(cgal_tubes_cases_of_test_pipeline robustness_cases test_robustness_readers)
@@ -56,10 +56,11 @@ function(cgal_tubes_add_test name)
   target_sources(${name} PRIVATE ${guests})
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   foreach(file IN LISTS files)
-    # A file's cases, and those of the files it brings into its unit (cgal_tubes_cases_of_<file>).
-    set(spec "[#${file}]")
+    # A file's cases, and those of the files it brings into its unit (cgal_tubes_cases_of_<file>);
+    # not the hidden ones (`[.]`), which a spec would otherwise select.
+    set(spec "[#${file}]~[.]")
     foreach(other IN LISTS cgal_tubes_cases_of_${file})
-      string(APPEND spec ",[#${other}]")
+      string(APPEND spec ",[#${other}]~[.]")
     endforeach()
     # `-#` in the spec: Catch lists the cases with the spec only (the extra arguments are the runs').
     catch_discover_tests(${name} TEST_SPEC "-#" "${spec}" TEST_PREFIX "${file}: " TEST_LIST ${file}_TESTS)
