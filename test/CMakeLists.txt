@@ -26,7 +26,7 @@ target_compile_options(cgal_tubes_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 # Catch's file-name tag (`-#`, "[#test_initial_mesh]"). One list per unit, the host first.
 set(cgal_tubes_shared_units
   "test_pipeline test_refinement test_initial_mesh"
-  "test_cycles test_union test_segmentation")
+  "test_cycles test_union test_segmentation test_validation")
 # test_pipeline's cases include the robustness cases (a header) and the readers' corpus replay (below).
 set(cgal_tubes_cases_of_test_pipeline robustness_cases test_robustness_readers)
 

@@ -26,8 +26,6 @@ namespace params = CGAL_tubes::parameters;
 
 namespace {
 
-const double pi = 3.14159265358979323846;
-
 // A centerline graph from polylines of (point, radius); each polyline shares no vertex with others
 // unless given the same index through `shared`.
 template <typename K>
@@ -380,7 +378,7 @@ void make_prism(Mesh& m, std::size_t n, double dx = 0, double radius = 1, double
   const std::size_t base = num_vertices(m);
   for(int level = 0; level < 2; ++level)
     for(std::size_t i = 0; i < n; ++i)
-      b.point(dx + radius * std::cos(2 * pi * i / n), radius * std::sin(2 * pi * i / n), level * height);
+      b.point(dx + radius * std::cos(2 * CGAL_PI * i / n), radius * std::sin(2 * CGAL_PI * i / n), level * height);
   // Builder indices count from the first vertex this call added; `base` offsets nothing there.
   (void)base;
   std::vector<std::size_t> top, bottom;
@@ -660,7 +658,7 @@ TEST_CASE("triangulation near a surface: flips judged against the surface's norm
   const CGAL_tubes::Ideal_surface_triangle_deviation<Epick> d(s);
   SM m;
   Mesh_builder<SM> b(m);
-  auto at = [&](double deg, double z) { b.point(std::cos(deg * pi / 180), std::sin(deg * pi / 180), z); };
+  auto at = [&](double deg, double z) { b.point(std::cos(deg * CGAL_PI / 180), std::sin(deg * CGAL_PI / 180), z); };
   for(double a : {100, 30, -40, -100}) at(a, 1);
   for(double a : {-100, -40, 30, 100}) at(a, 0);
   at(150, 0.5);
@@ -684,7 +682,7 @@ TEST_CASE("triangulation near a surface: flips judged against the surface's norm
   REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, with, params::triangle_deviation(d)));
   REQUIRE(CGAL_tubes::triangulate_tube_mesh(m, without, params::triangle_deviation(Without_normal<decltype(d)>{&d})));
   double out_with, out_without;
-  CHECK(worst(with, out_with) == Approx(1 - std::cos(35 * pi / 180)).epsilon(0.02));
+  CHECK(worst(with, out_with) == Approx(1 - std::cos(35 * CGAL_PI / 180)).epsilon(0.02));
   CHECK(out_with > 0.95);
   CHECK(halfedge(SM::Vertex_index(7), SM::Vertex_index(0), with).second);
   CHECK(worst(without, out_without) > 0.3);
@@ -1126,20 +1124,20 @@ void make_capsule(Mesh& m, double R, double L, std::size_t N, std::size_t M, std
   std::vector<std::pair<double, double>> profile; // (x, rho), from pole to pole without the poles
   for(std::size_t k = 1; k <= M; ++k)
   {
-    const double phi = 0.5 * pi * double(k) / double(M);
+    const double phi = 0.5 * CGAL_PI * double(k) / double(M);
     profile.emplace_back(-R * std::cos(phi), R * std::sin(phi));
   }
   for(std::size_t j = 1; j < S; ++j) profile.emplace_back(L * double(j) / double(S), R);
   for(std::size_t k = M; k >= 1; --k)
   {
-    const double phi = 0.5 * pi * double(k) / double(M);
+    const double phi = 0.5 * CGAL_PI * double(k) / double(M);
     profile.emplace_back(L + R * std::cos(phi), R * std::sin(phi));
   }
   Mesh_builder<Mesh> b(m);
   const std::size_t pa = b.point(-R, 0, 0);
   for(const auto& [x, rho] : profile)
     for(std::size_t i = 0; i < N; ++i)
-      b.point(x, rho * std::cos(2 * pi * double(i) / double(N)), rho * std::sin(2 * pi * double(i) / double(N)));
+      b.point(x, rho * std::cos(2 * CGAL_PI * double(i) / double(N)), rho * std::sin(2 * CGAL_PI * double(i) / double(N)));
   const std::size_t pb = b.point(L + R, 0, 0);
   auto ring = [&](std::size_t r, std::size_t i) { return 1 + r * N + (i % N); };
   const std::size_t nr = profile.size();
@@ -1166,7 +1164,7 @@ TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topol
   const CGAL_tubes::Ideal_tube_surface<K> ideal(topo);
   // Chord error of a ring of N vertices: sagitta 1 - cos(pi / N).
   const std::size_t N = 128;
-  const double sagitta = 1 - std::cos(pi / N);
+  const double sagitta = 1 - std::cos(CGAL_PI / N);
   SECTION("the ideal surface's own dense triangulation: errors below the sagitta")
   {
     Mesh m;
@@ -1177,7 +1175,7 @@ TEMPLATE_TEST_CASE("accuracy of capsule meshes against a straight cylinder topol
     CHECK(a.ideal_to_mesh_abs.samples == 20000);
     // Worst triangles are the caps' near-square ones: a quad (2 pi / N) by (pi / 2M) split on its
     // diagonal; a triangle of circumradius c is at most c^2 / 2 below the sphere.
-    const double c2 = ((2 * pi / N) * (2 * pi / N) + (pi / 64) * (pi / 64)) / 4;
+    const double c2 = ((2 * CGAL_PI / N) * (2 * CGAL_PI / N) + (CGAL_PI / 64) * (CGAL_PI / 64)) / 4;
     const double bound = 1.02 * std::max(sagitta, c2 / 2);
     CHECK(a.mesh_to_ideal_rel.max <= bound);
     CHECK(a.ideal_to_mesh_rel.max <= bound);
