@@ -13,6 +13,9 @@ option(CGAL_TUBES_QUICK_EXAMPLES "Release: the examples the tests only compile a
 if(CGAL_TUBES_QUICK_EXAMPLES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   find_program(CGAL_TUBES_EXAMPLES_CLANG NAMES clang++-14 clang++
                DOC "clang++ that compiles the examples the tests do not run; empty: the C++ compiler does")
+  if(CGAL_TUBES_EXAMPLES_CLANG)
+    message(STATUS "CGAL_tubes: the examples the tests do not run compiled by ${CGAL_TUBES_EXAMPLES_CLANG} at -O0")
+  endif()
 endif()
 file(GLOB example_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS example_sources)
