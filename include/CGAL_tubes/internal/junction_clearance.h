@@ -191,8 +191,11 @@ private:
         const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
         if(sep >= (caps[i].angle + caps[j].angle) * (1 + clearance_)) continue;
         const std::size_t big = caps[i].angle >= caps[j].angle ? i : j, small = big == i ? j : i;
-        if(can_advance(ends[big])) advance(ends[big]);
-        else if(can_advance(ends[small])) advance(ends[small]);
+        // A move that would leave a sample uncovered in the junction waits until both caps are
+        // as narrow as they may be (navis_722817260: a twig's ring walked to its leaf end).
+        const bool narrowest = ends[i].shrink <= min_shrink && ends[j].shrink <= min_shrink;
+        if(can_advance(ends[big]) && (narrowest || keeps_covered(ends[big]))) advance(ends[big]);
+        else if(can_advance(ends[small]) && (narrowest || keeps_covered(ends[small]))) advance(ends[small]);
         else if(ends[i].shrink > min_shrink || ends[j].shrink > min_shrink)
         {
           ends[i].shrink = std::max(min_shrink, 0.9 * ends[i].shrink);
@@ -203,6 +206,20 @@ private:
         return true;
       }
     return false;
+  }
+
+  // Whether moving end `e` one sample out leaves the sample it stands at in the round cone from
+  // the node ball to the next sample, within a quarter of its radius (as `covered_without`,
+  // ring_planes.h): the junction then still covers its ball.
+  bool keeps_covered(const End& e) const
+  {
+    const auto& L = t_.links[e.link];
+    const std::size_t n = e.at_source ? L.source : L.target;
+    const Station here = station(e.link, e.index);
+    const Station next = station(e.link, e.at_source ? e.index + 1 : e.index - 1);
+    Round_cone cone;
+    cone.set(to_array(t_.nodes[n].sample.point), CGAL::to_double(t_.nodes[n].sample.radius), next.c, next.r);
+    return cone.signed_distance(here.c) + here.r <= 0.25 * here.r;
   }
 
   // Whether the terminal ring of end `a` has a point inside the tube of end `b` near the node: the
