@@ -917,3 +917,29 @@ TEST_CASE("an all-type-1 neuron meshes with every branch", "[initial_mesh][soma]
   CHECK(r.run.report.links == 3);
   check_valid_run("all type 1", r.run);
 }
+
+// Manual, sections 4 and 13: a junction's clearance walked a thin twig's terminal ring, one sample
+// per move, along the whole twig against a sibling's larger cap that could not move, and one
+// straight strip from the junction to the leaf cut the twig's bend off (5 centres outside, up to
+// 3.3 local radii). Reduced from navis_722817260 (21 of its samples, the twig is 3004 - 3009,
+// radius 11 - 20, beside the link 2274 - 2275 of radius 33 - 49, at a merged junction of radius
+// 99): the ring now moves past a sample only when the junction still covers that sample's ball,
+// else the caps narrow first.
+TEST_CASE("junction clearance keeps a thin twig that bends away beside a large cap", "[initial_mesh][junction][coverage]")
+{
+  const std::string swc =
+    "608 3 210.5 188.5 192.7 63.9883 -1\n610 3 94 116 84 99 608\n611 3 72 116 62 91.3305 610\n"
+    "613 3 -38 182 -70 77 611\n983 3 6 116 194 51.2254 610\n984 3 -38 94 238 33 983\n"
+    "1729 3 144.6 -35.8 106 49.958 610\n2274 3 0 0 0 49 611\n2275 3 -24.8 -16 -65.6 33 2274\n"
+    "2277 3 -60 -38 -114 11 2275\n3004 3 72 -60 -26 20.1127 2274\n3005 3 72 -82 -48 20.1127 3004\n"
+    "3006 3 72 -82 -70 11 3005\n3007 3 94 -82 -92 20.1127 3006\n3008 3 94 -60 -114 11 3007\n"
+    "3009 3 116 -38 -136 11 3008\n3630 3 -104 28 172 38.1935 983\n3642 3 182 270 128 11 608\n"
+    "3965 3 -104 -38 -26 38.1935 2275\n3974 3 116 -170 62 33 1729\n3989 3 226 -38 128 11 1729\n";
+  const Swc_run r = run_swc(swc);
+  const auto& report = r.run.report;
+  check_valid_run("navis twig", r.run);
+  CHECK(report.repair.removed_samples == 0); // the clearance alone, not the repair
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_missed == 0);
+  CHECK(report.representation.max_outside_rel < 0.25); // 3.3 with the walk
+}

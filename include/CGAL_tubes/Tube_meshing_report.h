@@ -213,6 +213,8 @@ private:
     w.begin_object();
     w.member("rounds", repair.rounds);
     w.member("removed_samples", repair.removed_samples);
+    w.member("kept_for_coverage", repair.kept_for_coverage);
+    w.member("narrowed_samples", repair.narrowed_samples);
     w.key("links");
     w.begin_array();
     for(std::size_t l : repair.links) w.value(l);

@@ -295,29 +295,62 @@ private:
   */
   const Topology& repair(clock::time_point t0)
   {
-    // Kept only for the retry below (the repair edits both topologies).
-    Topology before_repair = initial_parameters_.snap_to_creases ? thinned_ : Topology();
-    built_ = thinned_;
-    report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_);
-    // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
-    // repairs with them, the same repair without them is tried, and the one that intersects
-    // itself less (then removes fewer cross-sections) is kept.
-    if(initial_parameters_.snap_to_creases && (report_.repair.unexplained_pairs > 0 || repair_cost(report_.repair) > 0))
-      retry_without_creases(std::move(before_repair));
+    // Kept only for the retries below (the repair edits both topologies).
+    const Topology before_repair = thinned_;
+    const Initial_mesh_parameters given = initial_parameters_;
+    repair_from(before_repair, true);
+    if(report_.repair.unexplained_pairs > 0 && report_.repair.kept_for_coverage > 0)
+      retry_without_coverage(before_repair, given);
     report_.timings_ms["repair"] = elapsed_ms(t0);
     return built_;
   }
 
+  /// The repair of `before` into `thinned_` and `built_`, with or without its coverage rule.
+  void repair_from(const Topology& before, bool keep_coverage)
+  {
+    built_ = before;
+    thinned_ = before;
+    report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_, keep_coverage);
+    // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
+    // repairs with them, the same repair without them is tried, and the one that intersects
+    // itself less (then removes fewer cross-sections) is kept.
+    if(initial_parameters_.snap_to_creases && (report_.repair.unexplained_pairs > 0 || repair_cost(report_.repair) > 0))
+      retry_without_creases(Topology(before), keep_coverage);
+  }
+
+  /*
+    Keeping the input covered (manual, section 5) can leave the repair out of rounds, or out of
+    removals, where removing what the intersecting faces blame would have made the mesh valid:
+    then the repair is done again as it was before that rule, and the one whose mesh intersects
+    itself less is kept (the coverage rule's on a tie). The kept construction refers to
+    `initial_parameters_` or `retry_parameters_`, which both runs set to the same values.
+  */
+  void retry_without_coverage(const Topology& before, const Initial_mesh_parameters& given)
+  {
+    Topology thinned = thinned_, built = std::move(built_);
+    const Validity_repair_report covering = report_.repair;
+    const Initial_mesh_parameters chosen = initial_parameters_;
+    Kept_construction kept = std::move(repaired_construction_);
+    initial_parameters_ = given;
+    repair_from(before, false);
+    if(report_.repair.unexplained_pairs < covering.unexplained_pairs) return;
+    thinned_ = std::move(thinned);
+    built_ = std::move(built);
+    report_.repair = covering;
+    initial_parameters_ = chosen;
+    repaired_construction_ = std::move(kept);
+  }
+
   static std::size_t repair_cost(const Validity_repair_report& r) { return r.removed_samples + r.merged_nodes; }
 
-  void retry_without_creases(Topology&& before_repair)
+  void retry_without_creases(Topology&& before_repair, bool keep_coverage)
   {
     // A member: the construction kept from the retry refers to its parameters.
     retry_parameters_ = initial_parameters_;
     retry_parameters_.snap_to_creases = false;
     Topology reference_off = before_repair, built_off = std::move(before_repair);
     Kept_construction kept_off;
-    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, retry_parameters_, kept_off);
+    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, retry_parameters_, kept_off, keep_coverage);
     if(r_off.unexplained_pairs < report_.repair.unexplained_pairs ||
        (r_off.unexplained_pairs == report_.repair.unexplained_pairs && repair_cost(r_off) < repair_cost(report_.repair)))
     {
@@ -382,7 +415,7 @@ private:
     same and `reference` still tells what overlaps. The final mesh is built by `build()`.
   */
   Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p,
-                                       Kept_construction& kept) const
+                                       Kept_construction& kept, bool keep_coverage) const
   {
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
@@ -437,7 +470,7 @@ private:
       last_report = report;
       last_construction = std::move(kept);
       kept = Kept_construction();
-      apply_repair(plan, reference, built, report, verdict);
+      apply_repair(plan, reference, built, report, verdict, keep_coverage);
     }
     return report;
   }
@@ -495,11 +528,14 @@ private:
   }
 
   static void apply_repair(const Repair_plan& plan, Topology& reference, Topology& built,
-                           Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict)
+                           Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict,
+                           bool keep_coverage)
   {
     for(const auto& entry : plan.doomed)
     {
-      std::set<std::size_t> d = entry.second;
+      // What the link may lose and still cover its input (manual, section 5), if asked.
+      std::set<std::size_t> d =
+          keep_coverage ? covering_removals(reference, built, entry.first, entry.second, report) : entry.second;
       auto& samples = built.links[entry.first].samples;
       // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
       // cycle is never repaired away.

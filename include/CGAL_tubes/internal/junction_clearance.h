@@ -12,6 +12,7 @@
 #include <CGAL_tubes/internal/cross_sections.h>
 #include <CGAL_tubes/internal/link_chains.h>
 #include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/ring_planes.h>
 #include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/vec3d.h>
 
@@ -177,7 +178,8 @@ private:
   }
 
   // Two caps closer than their angular radii allow (with the clearance): the larger moves out,
-  // else the smaller, else both narrow, down to `min_shrink` of their radius. Narrowing does not
+  // else the smaller, else both narrow, down to `min_shrink` of their radius. A move past a
+  // sample the junction would leave uncovered comes only after the narrowing (`keeps_covered`). Narrowing does not
   // separate every pair: a ring around the node centre (a link whose first segment is shorter than
   // the ring is wide) can keep a cap of about 90 degrees however narrow, and narrowing it without
   // end left rings of radius 0 whose directions coincide (issue 14: "not in convex position"). Past the floor the
@@ -192,7 +194,8 @@ private:
         if(sep >= (caps[i].angle + caps[j].angle) * (1 + clearance_)) continue;
         const std::size_t big = caps[i].angle >= caps[j].angle ? i : j, small = big == i ? j : i;
         // A move that would leave a sample uncovered in the junction waits until both caps are
-        // as narrow as they may be (navis_722817260: a twig's ring walked to its leaf end).
+        // as narrow as they may be (navis_722817260: a twig's ring walked to its leaf end, one
+        // sample per move, each barely widening the angle between the caps).
         const bool narrowest = ends[i].shrink <= min_shrink && ends[j].shrink <= min_shrink;
         if(can_advance(ends[big]) && (narrowest || keeps_covered(ends[big]))) advance(ends[big]);
         else if(can_advance(ends[small]) && (narrowest || keeps_covered(ends[small]))) advance(ends[small]);
@@ -208,9 +211,12 @@ private:
     return false;
   }
 
-  // Whether moving end `e` one sample out leaves the sample it stands at in the round cone from
-  // the node ball to the next sample, within a quarter of its radius (as `covered_without`,
-  // ring_planes.h): the junction then still covers its ball.
+  /*
+    Whether moving end `e` one sample out leaves the sample it stands at in the round cone from
+    the node's ball to the next sample, within `corner_drop_coverage` of its radius (the test of
+    `covered_without`, ring_planes.h): the junction polyhedron, which spans that cone, then still
+    covers the sample's ball (manual, sections 4 and 13: navis_722817260's twig).
+  */
   bool keeps_covered(const End& e) const
   {
     const auto& L = t_.links[e.link];
@@ -219,7 +225,7 @@ private:
     const Station next = station(e.link, e.at_source ? e.index + 1 : e.index - 1);
     Round_cone cone;
     cone.set(to_array(t_.nodes[n].sample.point), CGAL::to_double(t_.nodes[n].sample.radius), next.c, next.r);
-    return cone.signed_distance(here.c) + here.r <= 0.25 * here.r;
+    return cone.signed_distance(here.c) + here.r <= corner_drop_coverage * here.r;
   }
 
   // Whether the terminal ring of end `a` has a point inside the tube of end `b` near the node: the

@@ -14,6 +14,9 @@
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/Tube_mesh_labels.h>
+#include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/ring_planes.h>
+#include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 
 #include <CGAL/Distance_3/Point_3_Point_3.h>
@@ -112,10 +115,119 @@ struct Validity_repair_report
 {
   std::size_t rounds = 0;            ///< builds checked (0: repair off)
   std::size_t removed_samples = 0;   ///< cross-sections removed in all
+  std::size_t kept_for_coverage = 0; ///< blamed cross-sections kept because their ball would be left out (a neighbour went instead, or they were narrowed)
+  std::size_t narrowed_samples = 0;  ///< narrowings of such cross-sections (each by `repair_narrowing`)
   std::size_t merged_nodes = 0;      ///< junctions merged into a neighbour (a link without samples between them)
   std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
+
+/// Whether the ball of `s` lies in the round cone between `a` and `b` within `corner_drop_coverage`
+/// of its radius: the test of `covered_without` (ring_planes.h) and of thinning.
+template <typename Sample>
+bool ball_in_cone(const Sample& a, const Sample& b, const Sample& s)
+{
+  const double r = CGAL::to_double(s.radius);
+  return round_cone_between(a, b).signed_distance(to_array(s.point)) + r <= corner_drop_coverage * r;
+}
+
+/*
+  Whether link `l` of `built` can lose its cross-sections at the chain indices `gone` (1 to its
+  number of samples) and still cover the link of `reference` (the thinned topology, whose chain
+  holds `built`'s as a subsequence: the repair only removes samples from `built`): every ball of
+  `reference` between two cross-sections left in `built` lies in their round cone. Counting what
+  earlier rounds removed keeps a run of removals from drifting off the input (manual, section 5).
+*/
+template <typename K>
+bool removal_keeps_coverage(const Centerline_topology<K>& reference, const Centerline_topology<K>& built,
+                            std::size_t l, const std::set<std::size_t>& gone)
+{
+  using Sample = typename Centerline_topology<K>::Sample;
+  const std::vector<Sample> ref = reference.chain(l), cur = built.chain(l);
+  // Which reference samples stay: `cur` matched into `ref` in order, by input vertex and point.
+  std::vector<char> kept(ref.size(), 0);
+  std::size_t j = 0;
+  for(std::size_t i = 0; i < cur.size(); ++i, ++j)
+  {
+    while(j < ref.size() && !(ref[j].vertex == cur[i].vertex && ref[j].point == cur[i].point)) ++j;
+    if(j == ref.size()) return false; // not a subsequence: no removal is known to be safe
+    kept[j] = gone.count(i) == 0;
+  }
+  if(!kept.front() || !kept.back()) return false;
+  for(std::size_t a = 0, b = 1; b < ref.size(); ++b)
+  {
+    if(!kept[b]) continue;
+    for(std::size_t k = a + 1; k < b; ++k)
+      if(!ball_in_cone(ref[a], ref[b], ref[k])) return false;
+    a = b;
+  }
+  return true;
+}
+
+/// Cross-sections of the repair are narrowed by this factor a round, down to this fraction of
+/// their thinned radius (manual, section 5).
+constexpr double repair_narrowing = 0.7, repair_narrowest = 0.2;
+
+/*
+  Narrows cross-section `k` (chain index) of link `l` in `built` by `repair_narrowing`, unless that
+  would take it below `repair_narrowest` of its radius in `reference`. A narrower tube needs a
+  shorter mitre and bends in less room, and its centre stays inside it: what a hairpin's tip needs.
+*/
+template <typename K>
+bool narrow_cross_section(const Centerline_topology<K>& reference, Centerline_topology<K>& built, std::size_t l,
+                          std::size_t k)
+{
+  auto& s = built.links[l].samples[k - 1];
+  for(const auto& ref : reference.links[l].samples)
+    if(ref.vertex == s.vertex && ref.point == s.point)
+    {
+      if(!(CGAL::to_double(s.radius) * repair_narrowing >= repair_narrowest * CGAL::to_double(ref.radius))) return false;
+      s.radius = s.radius * repair_narrowing;
+      return true;
+    }
+  return false;
+}
+
+/*
+  What link `l` gives up in one round of the repair for the cross-sections its intersecting faces
+  blame (`doomed`, chain indices), keeping its input covered (manual, section 5). Each goes if the
+  link then still covers its input (`removal_keeps_coverage`); one that cannot go gives way to its
+  nearer interior neighbour that can (a corner keeps its ball and gets a longer segment on that
+  side, which is what its mitre needed), else it is narrowed (`narrow_cross_section`). Where none
+  of that is possible the blamed cross-sections go all the same: validity first, and the
+  representation check (manual, section 8) then says whether the output still stands for the
+  input. Returns the chain indices to remove.
+*/
+template <typename K>
+std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference, Centerline_topology<K>& built,
+                                        std::size_t l, const std::set<std::size_t>& doomed,
+                                        Validity_repair_report& report)
+{
+  const std::size_t n = built.links[l].samples.size();
+  std::set<std::size_t> gone;
+  bool narrowed = false;
+  auto try_remove = [&](std::size_t c) {
+    if(c < 1 || c > n || gone.count(c)) return false;
+    std::set<std::size_t> with = gone;
+    with.insert(c);
+    if(!removal_keeps_coverage(reference, built, l, with)) return false;
+    gone = std::move(with);
+    return true;
+  };
+  auto alive = [&](std::size_t c, int step) {
+    for(c += step; c >= 1 && c <= n; c += step)
+      if(!gone.count(c)) return c;
+    return std::size_t(0);
+  };
+  for(std::size_t k : doomed)
+  {
+    if(gone.count(k) || try_remove(k)) continue;
+    ++report.kept_for_coverage;
+    if(try_remove(alive(k, -1)) || try_remove(alive(k, +1))) continue;
+    if(narrow_cross_section(reference, built, l, k)) { ++report.narrowed_samples; narrowed = true; }
+  }
+  return gone.empty() && !narrowed ? doomed : gone;
+}
 
 } // namespace internal
 } // namespace CGAL_tubes
