@@ -943,3 +943,22 @@ TEST_CASE("junction clearance keeps a thin twig that bends away beside a large c
   CHECK(report.representation.samples_missed == 0);
   CHECK(report.representation.max_outside_rel < 0.25); // 3.3 with the walk
 }
+
+// Manual, section 5: the validity repair cut the tip off a hairpin spike of a thin dendrite (7
+// samples of radius 0.31 - 0.62, the tip 6 units from the stem; reduced from nmv_BG001.CNG, input
+// vertices 1007 - 1015), leaving 4 centres outside by up to 3.2 local radii. No cross-section of
+// the tip can go without leaving its ball out: they are narrowed instead, and the tip stays.
+TEST_CASE("validity repair narrows a hairpin's tip instead of cutting it off", "[initial_mesh][repair][coverage]")
+{
+  const Swc_run r = run_swc("1008 3 3.1 6.82 -6.2 0.31 -1\n1009 3 3.1 6.2 -4.96 0.31 1008\n"
+                            "1010 3 2.48 5.58 -3.72 0.31 1009\n1011 3 0.31 -0.62 -2.48 0.62 1010\n"
+                            "1012 3 0 -0.62 -1.24 0.31 1011\n1013 3 0 0 0 0.31 1012\n"
+                            "1014 3 -0.31 -1.24 -0.62 0.62 1013\n1015 3 4.03 3.41 -3.1 0.31 1014\n"
+                            "1016 3 5.89 3.72 -4.34 0.62 1015\n");
+  const auto& report = r.run.report;
+  check_valid_run("nmv spike", r.run);
+  CHECK(report.repair.narrowed_samples > 0);
+  CHECK(report.repair.removed_samples == 0); // 4 without the coverage rule
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_missed == 0);
+}
