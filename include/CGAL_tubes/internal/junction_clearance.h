@@ -179,8 +179,8 @@ private:
 
   // Two caps closer than their angular radii allow (with the clearance): the larger moves out,
   // else the smaller, else both narrow, down to `min_shrink` of their radius. A move past a
-  // sample the junction would leave uncovered comes only after the narrowing (`keeps_covered`). Narrowing does not
-  // separate every pair: a ring around the node centre (a link whose first segment is shorter than
+  // sample the junction would leave uncovered comes only after the narrowing (`keeps_covered`).
+  // Narrowing does not separate every pair: a ring around the node centre (a link whose first segment is shorter than
   // the ring is wide) can keep a cap of about 90 degrees however narrow, and narrowing it without
   // end left rings of radius 0 whose directions coincide (issue 14: "not in convex position"). Past the floor the
   // builder narrows the caps on the sphere of directions only (separate_junction_caps).
