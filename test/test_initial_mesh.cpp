@@ -915,3 +915,48 @@ TEST_CASE("an all-type-1 neuron meshes with every branch", "[initial_mesh][soma]
   CHECK(r.run.report.links == 3);
   check_valid_run("all type 1", r.run);
 }
+
+// Manual, sections 4 and 13: a junction's clearance walked a thin twig's terminal ring, one sample
+// per move, along the whole twig against a sibling's larger cap that could not move, and one
+// straight strip from the junction to the leaf cut the twig's bend off (5 centres outside, up to
+// 3.3 local radii). Reduced from navis_722817260 (21 of its samples, the twig is 3004 - 3009,
+// radius 11 - 20, beside the link 2274 - 2275 of radius 33 - 49, at a merged junction of radius
+// 99): the ring now moves past a sample only when the junction still covers that sample's ball,
+// else the caps narrow first.
+TEST_CASE("junction clearance keeps a thin twig that bends away beside a large cap", "[initial_mesh][junction][coverage]")
+{
+  const std::string swc =
+    "608 3 210.5 188.5 192.7 63.9883 -1\n610 3 94 116 84 99 608\n611 3 72 116 62 91.3305 610\n"
+    "613 3 -38 182 -70 77 611\n983 3 6 116 194 51.2254 610\n984 3 -38 94 238 33 983\n"
+    "1729 3 144.6 -35.8 106 49.958 610\n2274 3 0 0 0 49 611\n2275 3 -24.8 -16 -65.6 33 2274\n"
+    "2277 3 -60 -38 -114 11 2275\n3004 3 72 -60 -26 20.1127 2274\n3005 3 72 -82 -48 20.1127 3004\n"
+    "3006 3 72 -82 -70 11 3005\n3007 3 94 -82 -92 20.1127 3006\n3008 3 94 -60 -114 11 3007\n"
+    "3009 3 116 -38 -136 11 3008\n3630 3 -104 28 172 38.1935 983\n3642 3 182 270 128 11 608\n"
+    "3965 3 -104 -38 -26 38.1935 2275\n3974 3 116 -170 62 33 1729\n3989 3 226 -38 128 11 1729\n";
+  const Swc_run r = run_swc(swc);
+  const auto& report = r.run.report;
+  check_valid_run("navis twig", r.run);
+  CHECK(report.repair.removed_samples == 0); // the clearance alone, not the repair
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_missed == 0);
+  CHECK(report.representation.max_outside_rel < 0.25); // 3.3 with the walk
+}
+
+// Manual, section 5: the validity repair cut the tip off a hairpin spike of a thin dendrite (7
+// samples of radius 0.31 - 0.62, the tip 6 units from the stem; reduced from nmv_BG001.CNG, input
+// vertices 1007 - 1015), leaving 4 centres outside by up to 3.2 local radii. No cross-section of
+// the tip can go without leaving its ball out: they are narrowed instead, and the tip stays.
+TEST_CASE("validity repair narrows a hairpin's tip instead of cutting it off", "[initial_mesh][repair][coverage]")
+{
+  const Swc_run r = run_swc("1008 3 3.1 6.82 -6.2 0.31 -1\n1009 3 3.1 6.2 -4.96 0.31 1008\n"
+                            "1010 3 2.48 5.58 -3.72 0.31 1009\n1011 3 0.31 -0.62 -2.48 0.62 1010\n"
+                            "1012 3 0 -0.62 -1.24 0.31 1011\n1013 3 0 0 0 0.31 1012\n"
+                            "1014 3 -0.31 -1.24 -0.62 0.62 1013\n1015 3 4.03 3.41 -3.1 0.31 1014\n"
+                            "1016 3 5.89 3.72 -4.34 0.62 1015\n");
+  const auto& report = r.run.report;
+  check_valid_run("nmv spike", r.run);
+  CHECK(report.repair.narrowed_samples > 0);
+  CHECK(report.repair.removed_samples == 0); // 4 without the coverage rule
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_missed == 0);
+}

@@ -12,6 +12,7 @@
 #include <CGAL_tubes/internal/cross_sections.h>
 #include <CGAL_tubes/internal/link_chains.h>
 #include <CGAL_tubes/internal/point_conversion.h>
+#include <CGAL_tubes/internal/ring_planes.h>
 #include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/vec3d.h>
 
@@ -177,8 +178,9 @@ private:
   }
 
   // Two caps closer than their angular radii allow (with the clearance): the larger moves out,
-  // else the smaller, else both narrow, down to `min_shrink` of their radius. Narrowing does not
-  // separate every pair: a ring around the node centre (a link whose first segment is shorter than
+  // else the smaller, else both narrow, down to `min_shrink` of their radius. A move past a
+  // sample the junction would leave uncovered comes only after the narrowing (`keeps_covered`).
+  // Narrowing does not separate every pair: a ring around the node centre (a link whose first segment is shorter than
   // the ring is wide) can keep a cap of about 90 degrees however narrow, and narrowing it without
   // end left rings of radius 0 whose directions coincide (issue 14: "not in convex position"). Past the floor the
   // builder narrows the caps on the sphere of directions only (separate_junction_caps).
@@ -191,8 +193,12 @@ private:
         const double sep = std::acos(std::min(1., std::max(-1., dot3(caps[i].axis, caps[j].axis))));
         if(sep >= (caps[i].angle + caps[j].angle) * (1 + clearance_)) continue;
         const std::size_t big = caps[i].angle >= caps[j].angle ? i : j, small = big == i ? j : i;
-        if(can_advance(ends[big])) advance(ends[big]);
-        else if(can_advance(ends[small])) advance(ends[small]);
+        // A move that would leave a sample uncovered in the junction waits until both caps are
+        // as narrow as they may be (navis_722817260: a twig's ring walked to its leaf end, one
+        // sample per move, each barely widening the angle between the caps).
+        const bool narrowest = ends[i].shrink <= min_shrink && ends[j].shrink <= min_shrink;
+        if(can_advance(ends[big]) && (narrowest || keeps_covered(ends[big]))) advance(ends[big]);
+        else if(can_advance(ends[small]) && (narrowest || keeps_covered(ends[small]))) advance(ends[small]);
         else if(ends[i].shrink > min_shrink || ends[j].shrink > min_shrink)
         {
           ends[i].shrink = std::max(min_shrink, 0.9 * ends[i].shrink);
@@ -203,6 +209,23 @@ private:
         return true;
       }
     return false;
+  }
+
+  /*
+    Whether moving end `e` one sample out leaves the sample it stands at in the round cone from
+    the node's ball to the next sample, within `corner_drop_coverage` of its radius (the test of
+    `covered_without`, ring_planes.h): the junction polyhedron, which spans that cone, then still
+    covers the sample's ball (manual, sections 4 and 13: navis_722817260's twig).
+  */
+  bool keeps_covered(const End& e) const
+  {
+    const auto& L = t_.links[e.link];
+    const std::size_t n = e.at_source ? L.source : L.target;
+    const Station here = station(e.link, e.index);
+    const Station next = station(e.link, e.at_source ? e.index + 1 : e.index - 1);
+    Round_cone cone;
+    cone.set(to_array(t_.nodes[n].sample.point), CGAL::to_double(t_.nodes[n].sample.radius), next.c, next.r);
+    return cone.signed_distance(here.c) + here.r <= corner_drop_coverage * here.r;
   }
 
   // Whether the terminal ring of end `a` has a point inside the tube of end `b` near the node: the
