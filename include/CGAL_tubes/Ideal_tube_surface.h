@@ -373,38 +373,6 @@ public:
   }
 
   /*
-    The nearest to q of `n` cones listed in ascending order of their distance `at_centre` to
-    `centre`, or an out-of-range index where two tie exactly (then the hierarchy's search answers):
-    a cone whose distance at the centre exceeds the best one's at q by more than |q - centre| (and
-    the rounding `tolerance`) is farther at q, and so are the rest of the list.
-  */
-  std::size_t nearest_listed(const internal::Vec3d& q, const internal::Vec3d& centre, double tolerance,
-                             const double* at_centre, const std::size_t* cones, std::size_t n) const
-  {
-    const double dist = internal::norm3(internal::sub3(q, centre));
-    const double margin = tolerance + 1e-9 * dist;
-    std::size_t best_i = std::numeric_limits<std::size_t>::max();
-    double best = std::numeric_limits<double>::infinity();
-    bool tie = false;
-    for(std::size_t k = 0; k < n; ++k)
-    {
-      if(at_centre[k] - dist > best + margin) break; // this one and the rest are farther
-      const std::size_t i = cones[k];
-      const double sd = cones_[i].signed_distance(q);
-      if(sd < best) { best = sd; best_i = i; tie = false; }
-      else if(sd == best) tie = true;
-    }
-    return tie ? std::numeric_limits<std::size_t>::max() : best_i;
-  }
-
-  Query query_of(std::size_t i, const internal::Vec3d& q) const
-  {
-    const internal::Round_cone_eval e = cones_[i].evaluate(q);
-    return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[i].link,
-                 cones_[i].segment};
-  }
-
-  /*
     `query(p)` for a point where one of `candidates` (from `candidates_in_box()` of a box holding
     p) is nearest: the same result. A unique minimum among them is the hierarchy's answer too
     (every other cone is farther); where two cones tie exactly (symmetric inputs), which one the
@@ -580,6 +548,38 @@ public:
   }
 
 private:
+  /*
+    The nearest to q of `n` cones listed in ascending order of their distance `at_centre` to
+    `centre`, or an out-of-range index where two tie exactly (then the hierarchy's search answers):
+    a cone whose distance at the centre exceeds the best one's at q by more than |q - centre| (and
+    the rounding `tolerance`) is farther at q, and so are the rest of the list.
+  */
+  std::size_t nearest_listed(const internal::Vec3d& q, const internal::Vec3d& centre, double tolerance,
+                             const double* at_centre, const std::size_t* cones, std::size_t n) const
+  {
+    const double dist = internal::norm3(internal::sub3(q, centre));
+    const double margin = tolerance + 1e-9 * dist;
+    std::size_t best_i = std::numeric_limits<std::size_t>::max();
+    double best = std::numeric_limits<double>::infinity();
+    bool tie = false;
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      if(at_centre[k] - dist > best + margin) break; // this one and the rest are farther
+      const std::size_t i = cones[k];
+      const double sd = cones_[i].signed_distance(q);
+      if(sd < best) { best = sd; best_i = i; tie = false; }
+      else if(sd == best) tie = true;
+    }
+    return tie ? std::numeric_limits<std::size_t>::max() : best_i;
+  }
+
+  Query query_of(std::size_t i, const internal::Vec3d& q) const
+  {
+    const internal::Round_cone_eval e = cones_[i].evaluate(q);
+    return Query{FT(e.signed_distance), internal::to_point<Point_3>(e.closest), FT(e.local_radius), cones_[i].link,
+                 cones_[i].segment};
+  }
+
   std::vector<internal::Round_cone> cones_;
   internal::Cone_hierarchy tree_;
 };
