@@ -1615,3 +1615,83 @@ TEST_CASE("the fit's per-face ball of cones answers as the face's candidates", "
   CHECK(usable > faces * 9 / 10);
   CHECK(ball_cones < box_cones);
 }
+
+TEST_CASE("the surface fit keeps the samples of unmoved faces: the same steps as a fresh fit", "[refine][centerline][settle]")
+{
+  // One force sees a sequence of states where only some vertices move (as settled vertices stand
+  // still); a fresh force fits each state whole. Every step must be the same, bit for bit, with
+  // the fan fit and with the near-surface one.
+  for(const bool near_surface : {false, true})
+  {
+    const auto fx = fixtures::make<Epick>("random_3");
+    auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                     CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+    const auto ideal = std::make_shared<const CGAL_tubes::Ideal_tube_surface<Epick>>(topo);
+    Epick_SM mesh;
+    REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh).ok());
+    std::vector<Epick_SM::Vertex_index> verts;
+    const auto a = CGAL_tubes::internal::simplex_mesh_arrays(mesh, get(CGAL::vertex_point, mesh), verts);
+    const auto make = [&] {
+      CGAL_tubes::Centerline_external_force<Epick> f(ideal);
+      f.set_surface_fit(true);
+      if(near_surface) f.set_near_surface_fit(5, 15);
+      return f;
+    };
+    const auto kept = make();
+    std::vector<Epick::Point_3> x = a.points;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-0.02, 0.02);
+    std::size_t compared = 0;
+    for(int it = 0; it < 4; ++it)
+    {
+      if(it > 0) // a tenth of the vertices move
+        for(std::size_t v = 0; v < x.size(); v += 10)
+          x[(v + std::size_t(it)) % x.size()] = x[(v + std::size_t(it)) % x.size()] + Epick::Vector_3(U(rng), U(rng), U(rng));
+      auto fresh = make();
+      // The fresh force must be at the same iteration of its near-surface schedule.
+      for(int k = 0; k < it; ++k) fresh.begin_iteration(a.points, a.faces, false);
+      kept.begin_iteration(x, a.faces, true);
+      fresh.begin_iteration(x, a.faces, false);
+      for(std::size_t v = 0; v < x.size(); ++v)
+      {
+        const Epick::Vector_3 n(0, 0, 1);
+        REQUIRE(kept(x[v], n, v) == fresh(x[v], n, v));
+        ++compared;
+      }
+    }
+    CHECK(compared == 4 * x.size());
+  }
+}
+
+TEST_CASE("local convergence: settled vertices stand still, the furcation fixtures stay within the targets", "[refine][pipeline][settle]")
+{
+  // The default (settle_iterations 3) against every vertex moving to the end (0), through the
+  // pipeline: both valid and converged within the compact targets; with settling some vertices
+  // stand still at the end, without none does, and the two results differ by less than a tenth of
+  // an edge.
+  const std::string name = GENERATE(as<std::string>{}, "y_symmetric", "close_furcations", "random_3");
+  INFO("fixture " << name);
+  CGAL_tubes::Tube_meshing_parameters p;
+  REQUIRE(p.refinement.settle_iterations == 3);
+  Epick_SM settled, moving;
+  const auto rs = mesh_fixture(name, p, settled);
+  p.refinement.settle_iterations = 0;
+  const auto rm = mesh_fixture(name, p, moving);
+  INFO("iterations " << rs.refinement.iterations << " / " << rm.refinement.iterations << ", settled "
+       << rs.refinement.settled_vertices << ", mean " << rs.accuracy.mean_rel() << " / " << rm.accuracy.mean_rel());
+  for(const auto* r : {&rs, &rm})
+  {
+    CHECK(r->valid());
+    CHECK(r->refinement.converged);
+    CHECK(r->accuracy.mean_rel() <= 0.03);
+    CHECK(std::max(r->accuracy.mesh_to_ideal_rel.p95, r->accuracy.ideal_to_mesh_rel.p95) <= 0.10);
+  }
+  CHECK(rs.refinement.settled_vertices > 0);
+  CHECK(rm.refinement.settled_vertices == 0);
+  const auto xs = positions(settled), xm = positions(moving);
+  REQUIRE(xs.size() == xm.size());
+  double worst = 0;
+  for(std::size_t i = 0; i < xs.size(); ++i) worst = std::max(worst, std::sqrt(CGAL::squared_distance(xs[i], xm[i])));
+  INFO("largest vertex difference " << worst << ", mean edge " << rm.refinement.mean_edge_length);
+  CHECK(worst < 0.1 * rm.refinement.mean_edge_length);
+}

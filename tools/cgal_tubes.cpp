@@ -55,6 +55,8 @@ const char* usage_text =
   "                           (.obj groups, .ply and .vtp face arrays link, node, kind)\n"
   "  --iterations N           refinement iterations at most (stage 2; default 100, stops when converged;\n"
   "                           0: the initial mesh of stage 1 only)\n"
+  "  --settle N               a vertex calm N refinement iterations in a row stands still while its\n"
+  "                           faces do (default 3; 0: every vertex moves until the run ends)\n"
   "  --alpha A --beta B --gamma G --rigidity R   deformable-model parameters (defaults 0, 0.5, 0.4, 1;\n"
   "                           alpha > 0 adds Delingette's internal force: smoother, further from the data)\n"
   "  --fit F                  stage 2 fits the surface (default) or its vertices to the ideal surface\n"
@@ -200,6 +202,7 @@ Arguments parse(int argc, char** argv)
       else throw Usage_error("--volume-direction takes auto, honour, ignore or negate-xy, got '" + how + "'");
     }
     else if(arg == "--iterations") a.mesh.refinement.iterations = count(arg, value());
+    else if(arg == "--settle") a.mesh.refinement.settle_iterations = count(arg, value());
     else if(arg == "--alpha") a.mesh.refinement.alpha = number(arg, value());
     else if(arg == "--beta") a.mesh.refinement.beta = number(arg, value());
     else if(arg == "--gamma") a.mesh.refinement.gamma = number(arg, value());
@@ -480,7 +483,8 @@ int mesh(const Arguments& a)
           out << "refinement: " << r.iterations << " iterations, "
               << (r.converged ? "converged" : "not converged") << " (last max displacement "
               << r.max_displacement / r.mean_edge_length << " mean edge lengths), " << r.back_offs
-              << " back-offs, " << r.pinned_vertices << " pinned vertices";
+              << " back-offs, " << r.pinned_vertices << " pinned vertices, " << r.settled_vertices
+              << " settled";
           if(r.initial_allowed_intersections > 0)
             out << ", " << r.initial_allowed_intersections << " -> " << r.allowed_intersections
                 << " intersecting polygon pairs allowed where the input overlaps";

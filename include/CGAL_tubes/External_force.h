@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -144,6 +145,7 @@ public:
   {
     groups_ = std::move(groups);
     vertex_group_.clear();
+    kept_.x.clear(); // nothing kept: the samples depend on the groups
   }
 
   /*!
@@ -220,26 +222,73 @@ private:
   {
     std::vector<std::size_t> first(faces.size() + 1, 0);
     for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + 3 * faces[f].size();
-    const std::vector<Fit_sample> samples = sample_facets(x, faces, polygon_of, first, parallel);
-    // Accumulation in face order, one thread: the sums do not depend on the schedule.
-    fit_b_.assign(x.size(), std::array<double, 3>{{0, 0, 0}});
-    fit_m_.assign(x.size(), std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    keep_unmoved(x, faces);
+    sample_facets(x, faces, polygon_of, first, parallel, kept_.samples);
+    const std::vector<Fit_sample>& samples = kept_.samples;
     std::vector<double> edge_count(x.size(), 0.);
     fit_normals_and_edge_sums(x, faces, edge_count);
     fit_vertex_distances(x, edge_count, parallel);
-    accumulate_fit(faces, first, samples);
+    accumulate_fit(x.size(), faces, first, samples, parallel);
+  }
+
+  /*
+    What the last fit computed from the points alone, kept for the faces and vertices whose points
+    did not move (bit for bit: `Local_settling` keeps settled vertices so), since a sample depends
+    on its face's points only (its cone is the nearest one, whatever candidate set found it) and a
+    vertex's distance on its point only: the same values, without the cone evaluations.
+  */
+  struct Kept_samples
+  {
+    std::vector<std::vector<std::size_t>> faces; // the faces the samples are of
+    std::vector<Point_3> x;                      // the points they were computed at
+    std::vector<Fit_sample> samples;             // per face, from first[f] (`fit_polygons()`)
+    std::vector<double> vertex_sd;               // per vertex, its signed distance (finite, or 0)
+    std::vector<unsigned char> moved;            // per vertex: differs from `x` (all, when nothing is kept)
+    std::vector<unsigned char> face_moved;       // per face: a vertex of it moved
+    std::size_t version = 0;                     // counts the changes of `faces`
+  };
+  mutable Kept_samples kept_;
+
+  static bool same_bits(const Point_3& p, const Point_3& q)
+  {
+    const double a[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const double b[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+    return std::memcmp(a, b, sizeof a) == 0;
+  }
+
+  // Marks in kept_ what moved since the last fit (everything when the faces or sizes differ), and
+  // makes `x` the kept points.
+  void keep_unmoved(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces) const
+  {
+    const bool same = kept_.x.size() == x.size() && kept_.faces == faces;
+    kept_.moved.assign(x.size(), 1);
+    if(same)
+      for(std::size_t v = 0; v < x.size(); ++v) kept_.moved[v] = !same_bits(x[v], kept_.x[v]);
+    kept_.face_moved.assign(faces.size(), 1);
+    if(same)
+      for(std::size_t f = 0; f < faces.size(); ++f)
+        kept_.face_moved[f] = std::any_of(faces[f].begin(), faces[f].end(), [&](std::size_t v) { return kept_.moved[v] != 0; });
+    else
+    {
+      kept_.faces = faces;
+      kept_.vertex_sd.assign(x.size(), 0.);
+      ++kept_.version;
+    }
+    kept_.x = x;
   }
 
   // The signed distance and its gradient at the three quadrature points of every triangle of
-  // every face's fan around its centroid; face f's samples start at first[f] (in parallel: each
-  // face writes its own slots). Each face's points query the cones of its polygon's box.
-  std::vector<Fit_sample> sample_facets(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
-                                        const std::vector<std::size_t>* polygon_of,
-                                        const std::vector<std::size_t>& first, bool parallel) const
+  // every face's fan around its centroid, where the face moved (`kept_.face_moved`; the others
+  // keep theirs); face f's samples start at first[f] (in parallel: each face writes its own
+  // slots). Each face's points query the cones of its polygon's box.
+  void sample_facets(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
+                     const std::vector<std::size_t>* polygon_of, const std::vector<std::size_t>& first, bool parallel,
+                     std::vector<Fit_sample>& samples) const
   {
-    std::vector<Fit_sample> samples(first.back());
+    samples.resize(first.back());
     const auto o = CGAL::ORIGIN;
     internal::for_each_index(faces.size(), parallel, [&](std::size_t f) {
+      if(!kept_.face_moved[f]) return;
       const auto& fv = faces[f];
       const std::size_t polygon = !polygon_of ? f : f < polygon_of->size() ? (*polygon_of)[f] : std::size_t(-1);
       const auto& cones = local_cones_.of_face(polygon);
@@ -273,7 +322,6 @@ private:
         for(int q = 0; q < 3; ++q)
           samples[first[f] + 3 * j + std::size_t(q)] = surface_sample(cones, nearby, t[j].sp[q], t[j].tn, t[j].twice_area);
     });
-    return samples;
   }
 
   // The faces of up to this many vertices find their samples' cones once per face (`sample_facets()`).
@@ -367,38 +415,89 @@ private:
   {
     internal::for_each_index(x.size(), parallel, [&](std::size_t v) {
       if(edge_count[v] > 0) fit_edge_[v] /= edge_count[v];
-      const double sd = CGAL::to_double(surface_->signed_distance_among(local_cones_.of_vertex(v), x[v]));
-      fit_sd_[v] = std::isfinite(sd) ? sd : 0.;
+      if(kept_.moved[v])
+      {
+        const double sd = CGAL::to_double(surface_->signed_distance_among(local_cones_.of_vertex(v), x[v]));
+        kept_.vertex_sd[v] = std::isfinite(sd) ? sd : 0.;
+      }
+      fit_sd_[v] = kept_.vertex_sd[v];
     });
   }
 
-  // The normal equations of the fit: each sample adds to the vertices its point depends on, with
-  // the barycentric weight of each (the centroid's share spread over the face's vertices).
-  void accumulate_fit(const std::vector<std::vector<std::size_t>>& faces, const std::vector<std::size_t>& first,
-                      const std::vector<Fit_sample>& samples) const
+  /*
+    The normal equations of the fit: each sample adds to the vertices its point depends on, with
+    the barycentric weight of each (the centroid's share spread over the face's vertices). Each
+    vertex gathers its own sums (in parallel), adding its terms in face order, then sample order,
+    then centroid share before corner shares: the order of one pass over the faces, so the sums do
+    not depend on the schedule. A vertex none of whose faces moved keeps the sums it has (the same
+    terms in the same order).
+  */
+  void accumulate_fit(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces,
+                      const std::vector<std::size_t>& first, const std::vector<Fit_sample>& samples, bool parallel) const
   {
-    auto add = [&](std::size_t v, double wl, const Fit_sample& sm) {
-      auto& b = fit_b_[v];
-      auto& m = fit_m_[v];
-      for(int t = 0; t < 3; ++t) b[t] += wl * sm.d * sm.g[t];
-      m[0] += wl * sm.g[0] * sm.g[0]; m[1] += wl * sm.g[0] * sm.g[1]; m[2] += wl * sm.g[0] * sm.g[2];
-      m[3] += wl * sm.g[1] * sm.g[1]; m[4] += wl * sm.g[1] * sm.g[2]; m[5] += wl * sm.g[2] * sm.g[2];
-    };
-    for(std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const auto& fv = faces[f];
-      const std::size_t k = fv.size();
-      for(std::size_t j = 0; j < k; ++j)
-        for(int q = 0; q < 3; ++q)
-        {
-          const Fit_sample& sm = samples[first[f] + 3 * j + std::size_t(q)];
-          if(sm.w == 0) continue;
-          for(std::size_t v : fv) add(v, sm.w * fit_bary_[q][0] / double(k), sm);
-          add(fv[j], sm.w * fit_bary_[q][1], sm);
-          add(fv[(j + 1) % k], sm.w * fit_bary_[q][2], sm);
-        }
-    }
+    const bool rebuilt = vertex_faces(nv, faces);
+    fit_b_.resize(nv, std::array<double, 3>{{0, 0, 0}});
+    fit_m_.resize(nv, std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
+    internal::for_each_index(nv, parallel, [&](std::size_t v) {
+      const std::size_t* fb = fit_face_of_.data() + fit_face_first_[v];
+      const std::size_t* fe = fit_face_of_.data() + fit_face_first_[v + 1];
+      if(!rebuilt && std::none_of(fb, fe, [&](std::size_t f) { return kept_.face_moved[f] != 0; })) return;
+      std::array<double, 3> b{{0, 0, 0}};
+      std::array<double, 6> m{{0, 0, 0, 0, 0, 0}};
+      auto add = [&](double wl, const Fit_sample& sm) {
+        for(int t = 0; t < 3; ++t) b[t] += wl * sm.d * sm.g[t];
+        m[0] += wl * sm.g[0] * sm.g[0]; m[1] += wl * sm.g[0] * sm.g[1]; m[2] += wl * sm.g[0] * sm.g[2];
+        m[3] += wl * sm.g[1] * sm.g[1]; m[4] += wl * sm.g[1] * sm.g[2]; m[5] += wl * sm.g[2] * sm.g[2];
+      };
+      for(const std::size_t* it = fb; it != fe; ++it)
+      {
+        const std::size_t f = *it;
+        const auto& fv = faces[f];
+        const std::size_t k = fv.size();
+        const std::size_t own = std::size_t(std::count(fv.begin(), fv.end(), v));
+        for(std::size_t j = 0; j < k; ++j)
+          for(int q = 0; q < 3; ++q)
+          {
+            const Fit_sample& sm = samples[first[f] + 3 * j + std::size_t(q)];
+            if(sm.w == 0) continue;
+            for(std::size_t c = 0; c < own; ++c) add(sm.w * fit_bary_[q][0] / double(k), sm);
+            if(fv[j] == v) add(sm.w * fit_bary_[q][1], sm);
+            if(fv[(j + 1) % k] == v) add(sm.w * fit_bary_[q][2], sm);
+          }
+      }
+      fit_b_[v] = b;
+      fit_m_[v] = m;
+    });
   }
+
+  // The faces holding each vertex, in increasing order, once each (CSR: fit_face_of_ from
+  // fit_face_first_[v]), made again when the faces changed; returns whether they were.
+  bool vertex_faces(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces) const
+  {
+    if(fit_face_first_.size() == nv + 1 && fit_faces_version_ == kept_.version) return false;
+    fit_face_first_.assign(nv + 1, 0);
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(std::size_t j = 0; j < faces[f].size(); ++j)
+      {
+        const std::size_t v = faces[f][j];
+        if(v < nv && std::find(faces[f].begin(), faces[f].begin() + long(j), v) == faces[f].begin() + long(j))
+          ++fit_face_first_[v + 1];
+      }
+    for(std::size_t v = 0; v < nv; ++v) fit_face_first_[v + 1] += fit_face_first_[v];
+    fit_face_of_.resize(fit_face_first_[nv]);
+    std::vector<std::size_t> at(fit_face_first_.begin(), fit_face_first_.end() - 1);
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(std::size_t j = 0; j < faces[f].size(); ++j)
+      {
+        const std::size_t v = faces[f][j];
+        if(v < nv && std::find(faces[f].begin(), faces[f].begin() + long(j), v) == faces[f].begin() + long(j))
+          fit_face_of_[at[v]++] = f;
+      }
+    fit_faces_version_ = kept_.version;
+    return true;
+  }
+  mutable std::vector<std::size_t> fit_face_first_, fit_face_of_;
+  mutable std::size_t fit_faces_version_ = std::size_t(-1);
 
 public:
   /// Sets the target offset, in local radii outside the ideal surface (0 = on it; unused by the fit).

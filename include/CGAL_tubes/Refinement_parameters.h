@@ -76,6 +76,15 @@ struct Refinement_parameters
   /// Convergence: stop when the largest displacement of an iteration is below
   /// `tolerance` times the mean edge length of the mesh.
   double tolerance = 1e-3;
+  /*!
+    Local convergence: a vertex whose displacement stayed below `tolerance` times the mean edge
+    length for this many iterations in a row, with no vertex of its faces moving more than that in
+    the last one, stands still until one of them does (`internal::Local_settling`); the run's work
+    then follows the part of the mesh still moving. Default 3: a vertex settles only after passing
+    the global convergence test three times on its own (0: off, every vertex moves until the run
+    ends).
+  */
+  std::size_t settle_iterations = 3;
   /// Each vertex moves at most this fraction of the mean length of its three edges per iteration.
   double max_step_fraction = 0.2;
   /*!
@@ -133,6 +142,8 @@ struct Refinement_report
   /// of those, the returns of the vertices around the intersecting triangles alone (the others kept their progress)
   std::size_t local_restores = 0;
   std::size_t pinned_vertices = 0;    ///< vertices held back by the fold or angle test three iterations in a row, then kept still
+  /// vertices standing still at the end because they and their faces had settled (`settle_iterations`)
+  std::size_t settled_vertices = 0;
   std::size_t self_intersection_checks = 0;
   /// the input's output triangulation already self-intersected where that is not allowed
   /// (`allowed_self_intersections`): nothing was moved
@@ -164,6 +175,7 @@ struct Refinement_report
     w.member("restored_states", restored_states);
     w.member("local_restores", local_restores);
     w.member("pinned_vertices", pinned_vertices);
+    w.member("settled_vertices", settled_vertices);
     w.member("self_intersection_checks", self_intersection_checks);
     w.member("initial_min_angle_deg", initial_min_angle);
     w.member("min_angle_deg", min_angle);

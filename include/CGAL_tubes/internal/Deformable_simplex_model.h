@@ -123,13 +123,15 @@ public:
       propose_steps(r, force);
       const bool reduced = hold_back_folding_faces(r, report);
       report.pinned_vertices += r.pinning.update(r.factor);
-      const bool moved = take_steps(r);
+      const bool moved = take_steps(r, reduced);
       const std::pair<FT, FT> d = displacements(r); // largest and sum
-      const bool restored = p.check_every > 0 && it % p.check_every == 0 && check_and_restore(r, report);
+      const bool restored = p.check_every > 0 && it % p.check_every == 0 && checked_restore(r, report);
+      r.settling.update(r.displacement, FT(p.tolerance) * mean_edge, r.disturbed);
 
       if(!notify(visitor, record_iteration(it, d.first, d.second, t0, report))) break;
       // Converged only on a full, unreduced step: a step cut by the safety checks says nothing.
-      if(moved && !reduced && !restored && d.first < FT(p.tolerance) * mean_edge)
+      // Nothing moved and nothing was held back: every vertex free to move has settled.
+      if((moved || r.settling.any()) && !reduced && !restored && d.first < FT(p.tolerance) * mean_edge)
       {
         report.converged = true;
         break;
@@ -159,7 +161,8 @@ private:
     Run(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
         const Refinement_parameters& p)
       : p(p), input(x), prev(x), next(x.size()), step(x.size()), geo(x.size()), local_edge(x.size()),
-        factor(x.size(), FT(1)), angle_guard(faces, p.keep_min_angle), pinning(x.size()), restore(x)
+        factor(x.size(), FT(1)), displacement(x.size(), FT(0)), angle_guard(faces, p.keep_min_angle),
+        pinning(x.size()), settling(x.size(), faces, p.settle_iterations), restore(x)
     {}
 
     const Refinement_parameters& p;
@@ -169,6 +172,9 @@ private:
     std::vector<Simplex_vertex_geometry<Kernel>> geo;
     std::vector<FT> local_edge;              // mean length of the vertex's three edges
     std::vector<FT> factor;                  // the back-off of the fold and angle tests
+    std::vector<FT> displacement;            // of every vertex in the last iteration
+    std::vector<unsigned char> disturbed;    // the vertices the last restore put back (empty: none)
+    std::vector<Point_3> before_check;       // scratch of checked_restore()
     std::vector<std::size_t> folded, bad_faces;
     std::vector<char> moved;                 // scratch of next_candidate()
     std::vector<std::size_t> stale;          // the faces next_candidate() changed
@@ -176,6 +182,7 @@ private:
     double input_angle = 0;                  // the input's smallest triangle angle (degrees)
     Min_angle_guard angle_guard;
     Vertex_pinning pinning;
+    Local_settling settling;
     Restore_guard<Point_3, FT> restore;
   };
 
@@ -227,6 +234,11 @@ private:
   {
     const Refinement_parameters& p = r.p;
     for_each_index(x_.size(), p.parallel, [&](std::size_t i) {
+      if(r.pinning.pinned(i) || r.settling.settled(i))
+      {
+        r.step[i] = Vector_3(0, 0, 0);
+        return;
+      }
       const FT phi_t = rings_.target_simplex_angle(i, r.geo);
       const auto& q = nbr_[i];
       const Internal_force<Kernel> fi =
@@ -237,7 +249,7 @@ private:
       const FT b = p.beta_per_vertex.empty() ? FT(p.beta) : FT(p.beta_per_vertex[i]);
       const Vector_3 d = bound_step(law_of_motion_displacement<Kernel>(x_[i], r.prev[i], fint, fext, a, b, p.gamma),
                                     r.local_edge[i], p.max_step_fraction);
-      r.step[i] = r.pinning.pinned(i) ? Vector_3(0, 0, 0) : r.restore.step_scale(i) * d;
+      r.step[i] = r.restore.step_scale(i) * d;
     });
   }
 
@@ -293,8 +305,9 @@ private:
   }
 
   // The candidate becomes the current state; a frozen vertex loses its velocity. Returns whether
-  // some vertex moved (a stuck model halves its steps and stops once stalled).
-  bool take_steps(Run& r)
+  // some vertex moved (a stuck model, where the back-off held back everything that had not
+  // settled, halves its steps and stops once stalled).
+  bool take_steps(Run& r, bool reduced)
   {
     const std::size_t n = x_.size();
     std::swap(r.reference, r.candidate);
@@ -305,22 +318,36 @@ private:
     x_.swap(r.next);
     for(std::size_t i = 0; i < n; ++i)
       if(r.factor[i] == FT(0)) r.prev[i] = x_[i];
-    if(!moved) r.restore.halve_all_steps();
+    if(!moved && (reduced || !r.settling.any())) r.restore.halve_all_steps();
     r.restore.step_taken(moved);
     return moved;
   }
 
-  // The largest and the sum of the displacements of the iteration.
-  std::pair<FT, FT> displacements(const Run& r) const
+  // The largest and the sum of the displacements of the iteration (each in r.displacement).
+  std::pair<FT, FT> displacements(Run& r) const
   {
     FT dmax = 0, dsum = 0;
     for(std::size_t i = 0; i < x_.size(); ++i)
     {
-      const FT d = std::sqrt(CGAL::squared_distance(x_[i], r.prev[i]));
+      const FT d = r.displacement[i] = std::sqrt(CGAL::squared_distance(x_[i], r.prev[i]));
       dmax = (std::max)(dmax, d);
       dsum += d;
     }
     return {dmax, dsum};
+  }
+
+  // check_and_restore(), marking in r.disturbed the vertices a restore put back (for `Local_settling`).
+  bool checked_restore(Run& r, Refinement_report& report)
+  {
+    r.disturbed.clear();
+    if(r.p.settle_iterations > 0) r.before_check = x_;
+    if(!check_and_restore(r, report)) return false;
+    if(r.p.settle_iterations > 0)
+    {
+      r.disturbed.assign(x_.size(), 0);
+      for(std::size_t i = 0; i < x_.size(); ++i) r.disturbed[i] = !same_bits(x_[i], r.before_check[i]);
+    }
+    return true;
   }
 
   // The periodic self-intersection check (`check_every`) of a state not checked yet, and the
@@ -379,6 +406,7 @@ private:
     if(r.p.keep_min_angle) keep_min_angle(x_, r.input, r.input_angle, check_, report);
     else report.min_angle = check_.min_angle(x_, 0, low);
     report.back_offs = report.fold_back_offs + report.angle_back_offs + report.restored_states;
+    report.settled_vertices = r.settling.count();
     report.valid = true; // the input was free of self-intersections, and so is every state handed back
     if(check_.allows_intersections())
     {

@@ -263,6 +263,79 @@ private:
 };
 
 /*!
+  \brief Local convergence (`Refinement_parameters::settle_iterations`, issue 15: "stop early where
+  the mesh has converged locally"): a vertex whose displacement has stayed below the convergence
+  bound (`tolerance` times the mean edge length, the global test's) for `iterations` iterations in
+  a row, and none of whose faces' vertices moved more than that in the last one, stands still: the
+  state around it is the one its last steps were computed from, so its next step would be about
+  as small. It moves again as soon as a vertex of one of its faces moves more than the bound (or
+  is put back by a restore). Standing still keeps its points bit for bit, so the work that depends
+  on them alone (the force's samples, the guards' figures) can be kept (`Centerline_external_force`).
+  `iterations == 0`: off, no vertex ever settles.
+*/
+class Local_settling
+{
+public:
+  Local_settling(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces, std::size_t iterations)
+    : iterations_(iterations), calm_(nv, 0), settled_(nv, 0), small_(nv, 0), first_(nv + 1, 0)
+  {
+    if(iterations_ == 0) return;
+    for(const auto& f : faces)
+      for(std::size_t v : f) ++first_[v + 1];
+    for(std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
+    face_of_.resize(first_[nv]);
+    std::vector<std::size_t> at(first_.begin(), first_.end() - 1);
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(std::size_t v : faces[f]) face_of_[at[v]++] = f;
+    faces_ = &faces;
+  }
+
+  bool settled(std::size_t v) const { return settled_[v] != 0; }
+  /// Whether some vertex stands still now.
+  bool any() const { return count_ > 0; }
+  std::size_t count() const { return count_; }
+
+  /*!
+    Counts the last iteration in: `displacement[v]` of each vertex against `bound`; the vertices
+    marked in `disturbed` (when not empty: put back by a restore) count as moving.
+  */
+  template <typename FT>
+  void update(const std::vector<FT>& displacement, FT bound, const std::vector<unsigned char>& disturbed)
+  {
+    if(iterations_ == 0) return;
+    const std::size_t n = calm_.size();
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      small_[v] = displacement[v] < bound && (disturbed.empty() || !disturbed[v]);
+      calm_[v] = small_[v] ? calm_[v] + 1 : 0;
+    }
+    count_ = 0;
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      settled_[v] = calm_[v] >= iterations_ && quiet_around(v);
+      count_ += settled_[v];
+    }
+  }
+
+private:
+  // No vertex of v's faces moved more than the bound in the last iteration.
+  bool quiet_around(std::size_t v) const
+  {
+    for(std::size_t k = first_[v]; k < first_[v + 1]; ++k)
+      for(std::size_t w : (*faces_)[face_of_[k]])
+        if(!small_[w]) return false;
+    return true;
+  }
+
+  std::size_t iterations_;
+  std::vector<std::size_t> calm_;            // per vertex: small displacements in a row
+  std::vector<unsigned char> settled_, small_;
+  std::vector<std::size_t> first_, face_of_; // the faces of vertex v: face_of_[first_[v] .. first_[v + 1])
+  const std::vector<std::vector<std::size_t>>* faces_ = nullptr;
+  std::size_t count_ = 0;
+};
+
+/*!
   \brief The restore policy: keeps the last state that passed the self-intersection check and the
   step scales, and goes back to that state when a check fails.
 
