@@ -173,7 +173,7 @@ private:
     std::vector<FT> local_edge;              // mean length of the vertex's three edges
     std::vector<FT> factor;                  // the back-off of the fold and angle tests
     std::vector<FT> displacement;            // of every vertex in the last iteration
-    std::vector<unsigned char> disturbed;    // the vertices the last restore put back (empty: none)
+    std::vector<unsigned char> disturbed;    // the vertices the last restore put back (empty: none), see checked_restore()
     std::vector<Point_3> before_check;       // scratch of checked_restore()
     std::vector<std::size_t> folded, bad_faces;
     std::vector<char> moved;                 // scratch of next_candidate()
@@ -336,7 +336,9 @@ private:
     return {dmax, dsum};
   }
 
-  // check_and_restore(), marking in r.disturbed the vertices a restore put back (for `Local_settling`).
+  // check_and_restore(), marking in r.disturbed the vertices a restore put back (for
+  // `Local_settling`). The marks stay until the next check (this runs at the checks only): a vertex
+  // put back, its later steps halved, does not settle before a check has passed the state again.
   bool checked_restore(Run& r, Refinement_report& report)
   {
     r.disturbed.clear();

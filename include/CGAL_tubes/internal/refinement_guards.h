@@ -268,8 +268,8 @@ private:
   bound (`tolerance` times the mean edge length, the global test's) for `iterations` iterations in
   a row, and none of whose faces' vertices moved more than that in the last one, stands still: the
   state around it is the one its last steps were computed from, so its next step would be about
-  as small. It moves again as soon as a vertex of one of its faces moves more than the bound (or
-  is put back by a restore). Standing still keeps its points bit for bit, so the work that depends
+  as small. It moves again as soon as a vertex of one of its faces moves more than the bound (a
+  vertex a restore put back counts as moving until the next check). Standing still keeps its points bit for bit, so the work that depends
   on them alone (the force's samples, the guards' figures) can be kept (`Centerline_external_force`).
   `iterations == 0`: off, no vertex ever settles.
 */
