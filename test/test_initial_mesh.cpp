@@ -757,8 +757,10 @@ TEST_CASE("tube overlap certificates: ball gaps of round cones", "[initial_mesh]
 TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampled", "[initial_mesh][repair]")
 {
   // A thin tube turning by about 147 degrees where its radius halves (seen on traced dendrites):
-  // its tubes do not overlap, but the strips around the mitre would intersect. The repair
-  // removes the cross-sections there and the result is valid; without it, it is not.
+  // its tubes do not overlap, but the strips around the mitre would intersect. Without the
+  // repair the result is not valid; with it, narrowing does not help, and the corner becomes a
+  // junction of its two legs (it used to be removed, leaving the thin end's centres outside by up
+  // to 11 local radii: misses_input).
   const double c = 0.839, s = 0.545;
   const auto topo = chain_topology({{0, 0, 0, 0.275}, {2, 0, 0, 0.275}, {4, 0, 0, 0.275}, {5.8, 0, 0, 0.14},
                                     {5.8 - 2.2 * c, 2.2 * s, 0, 0.275}, {5.8 - 2.2 * c - 2, 2.2 * s + 1, 0, 0.275}});
@@ -778,15 +780,14 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   p.refinement.iterations = 0;
   const auto repaired = CGAL_tubes::make_tube_mesh(topo, mesh, triangles, p);
   INFO(repaired.message);
-  // The repaired surface is valid, but the removed cross-sections take the thin end's samples
-  // with them: the representation check refuses it (manual, section 13), as it must.
   CHECK(repaired.validation.valid());
-  CHECK(repaired.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
-  CHECK(repaired.repair.removed_samples >= 1);
-  CHECK(repaired.repair.removed_samples <= 3);
+  CHECK(repaired.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  CHECK(repaired.repair.split_corners == 1);
+  CHECK(repaired.repair.removed_samples == 0);
   CHECK(repaired.repair.links == std::set<std::size_t>{0});
   CHECK(repaired.repair.unexplained_pairs == 0);
-  CHECK(num_vertices(mesh) < plain.vertices);
+  REQUIRE(repaired.representation.evaluated);
+  CHECK(repaired.representation.samples_outside == 0);
   std::ostringstream json;
   repaired.write_json(json);
   const std::size_t repair = json.str().find("\"repair\": {");
@@ -959,4 +960,22 @@ TEST_CASE("validity repair narrows a hairpin's tip instead of cutting it off", "
   CHECK(report.repair.removed_samples == 0); // 4 without the coverage rule
   REQUIRE(report.representation.evaluated);
   CHECK(report.representation.samples_missed == 0);
+}
+
+// Manual, section 5: a hairpin of a thin dendrite that turns by 159 degrees at a sample of radius
+// 0.15 between legs of 0.13 and 0.32 (reduced from morphio_nrn_ordering, input vertices 692 - 696).
+// The tip's mitre ring and its strips fold across the crease between the legs at any scale, so
+// narrowing to the floor did not help, and the repair removed the tip (1.9 units, 12.9 local
+// radii outside). The tip becomes a junction of its two legs instead, which cannot fold.
+TEST_CASE("validity repair makes a hairpin's tip a junction where narrowing does not help", "[initial_mesh][repair][coverage]")
+{
+  const Swc_run r = run_swc("1 3 286.2883 447.6358 69.991 0.2389 -1\n2 3 286.0 448.3302 68.5292 0.1271 1\n"
+                            "3 3 285.9851 449.0463 66.6526 0.1473 2\n4 3 285.5424 448.9216 68.5896 0.3173 3\n"
+                            "5 3 285.3113 449.314 70.56 0.3201 4\n");
+  const auto& report = r.run.report;
+  check_valid_run("nrn_ordering hairpin", r.run);
+  CHECK(report.repair.split_corners == 1);
+  CHECK(report.repair.removed_samples == 0); // 2 before: the tip and its fat neighbour
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_outside == 0);
 }

@@ -214,6 +214,7 @@ private:
     w.member("rounds", repair.rounds);
     w.member("removed_samples", repair.removed_samples);
     w.member("kept_for_coverage", repair.kept_for_coverage);
+    w.member("split_corners", repair.split_corners);
     w.member("narrowed_samples", repair.narrowed_samples);
     w.key("links");
     w.begin_array();

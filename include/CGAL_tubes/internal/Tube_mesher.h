@@ -536,11 +536,19 @@ private:
                            Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict,
                            bool keep_coverage)
   {
+    std::vector<std::pair<std::size_t, std::set<std::size_t>>> corners;
     for(const auto& entry : plan.doomed)
     {
       // What the link may lose and still cover its input (manual, section 5), if asked.
       std::set<std::size_t> d =
           keep_coverage ? covering_removals(reference, built, entry.first, entry.second, report) : entry.second;
+      // Narrowed to the floor and still blamed: the corner becomes a junction (after the loop:
+      // the split appends a link and a node).
+      if(keep_coverage && d == entry.second && !removal_keeps_coverage(reference, built, entry.first, d))
+      {
+        corners.emplace_back(entry.first, d);
+        continue;
+      }
       auto& samples = built.links[entry.first].samples;
       // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
       // cycle is never repaired away.
@@ -551,6 +559,7 @@ private:
       report.removed_samples += d.size();
       report.links.insert(entry.first);
     }
+    apply_corner_splits(corners, reference, built, report, verdict);
     if(plan.contract.empty()) return;
     // Link numbers change: what was said of links so far refers to the old numbering.
     const std::vector<std::size_t> ls(plan.contract.begin(), plan.contract.end());
@@ -561,6 +570,31 @@ private:
     report.merged_nodes += merged;
     report.links.clear();
     verdict.clear();
+  }
+
+  /// The corners `apply_repair` could neither narrow further nor remove: junctions instead, else
+  /// removed as before (validity first).
+  static void apply_corner_splits(const std::vector<std::pair<std::size_t, std::set<std::size_t>>>& corners,
+                                  Topology& reference, Topology& built, Validity_repair_report& report,
+                                  std::map<std::pair<long, long>, bool>& verdict)
+  {
+    for(const auto& c : corners)
+    {
+      if(split_at_corner(reference, built, c.first, c.second))
+      {
+        ++report.split_corners;
+        report.links.insert(c.first);
+        verdict.clear();
+        continue;
+      }
+      auto& samples = built.links[c.first].samples;
+      std::set<std::size_t> d = c.second;
+      if(d.size() >= samples.size() && link_needs_interior_sample(built, c.first))
+        d.erase(farthest_interior_sample(built, c.first) + 1);
+      for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
+      report.removed_samples += d.size();
+      if(!d.empty()) report.links.insert(c.first);
+    }
   }
 
   // ---- the output triangulation: one choice, three places decide it ----------------------

@@ -23,6 +23,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <map>
 #include <set>
@@ -118,6 +119,7 @@ struct Validity_repair_report
   std::size_t kept_for_coverage = 0; ///< blamed cross-sections kept because their ball would be left out (a neighbour went instead, or they were narrowed)
   std::size_t narrowed_samples = 0;  ///< narrowings of such cross-sections (each by `repair_narrowing`)
   std::size_t merged_nodes = 0;      ///< junctions merged into a neighbour (a link without samples between them)
+  std::size_t split_corners = 0;     ///< cross-sections made junctions, where narrowing did not make the mesh valid and removal would leave their ball out
   std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
@@ -227,6 +229,93 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
     if(narrow_cross_section(reference, built, l, k)) { ++report.narrowed_samples; narrowed = true; }
   }
   return gone.empty() && !narrowed ? doomed : gone;
+}
+
+/*
+  The chain index among `candidates` (interior, 1 to the link's number of samples) where link `l`
+  turns most: the corner of a hairpin. `none` when there is no candidate.
+*/
+template <typename K>
+std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const std::set<std::size_t>& candidates)
+{
+  const auto chain = t.chain(l);
+  std::size_t best = Centerline_topology<K>::none;
+  double lowest = 2;
+  for(std::size_t k : candidates)
+  {
+    if(k < 1 || k + 1 >= chain.size()) continue;
+    const auto u = chain[k].point - chain[k - 1].point, v = chain[k + 1].point - chain[k].point;
+    const double uu = CGAL::to_double(u.squared_length()), vv = CGAL::to_double(v.squared_length());
+    const double c = uu > 0 && vv > 0 ? CGAL::to_double(u * v) / std::sqrt(uu * vv) : 1;
+    if(c < lowest) { lowest = c; best = k; }
+  }
+  return best;
+}
+
+/*
+  Makes the sample of `built`'s link `l` at chain index `k` a node of two links, in `reference` as
+  well (the same sample, found by input vertex and point, so both keep one numbering): `l` runs to
+  the new node, and a new last link from it to `l`'s old target. Only in a tree (the orientation
+  from the roots then stays as it was); false, and nothing changed, elsewhere.
+*/
+template <typename K>
+bool split_link_at(Centerline_topology<K>& t, std::size_t l, const typename Centerline_topology<K>::Sample& at)
+{
+  using Topology = Centerline_topology<K>;
+  typename Topology::Link& L = t.links[l];
+  const auto it = std::find_if(L.samples.begin(), L.samples.end(),
+                               [&](const auto& s) { return s.vertex == at.vertex && s.point == at.point; });
+  const std::size_t tree = t.nodes[L.source].tree;
+  if(it == L.samples.end() || L.source == L.target || L.closes_cycle || tree >= t.trees.size() ||
+     t.trees[tree].cycle_rank != 0)
+    return false;
+  const std::size_t node = t.nodes.size(), tail = t.links.size();
+  typename Topology::Node n;
+  n.sample = *it;
+  n.links = {l, tail};
+  typename Topology::Link T;
+  T.source = node;
+  T.target = L.target;
+  T.samples.assign(it + 1, L.samples.end());
+  L.samples.erase(it, L.samples.end());
+  L.target = node;
+  std::replace(t.nodes[T.target].links.begin(), t.nodes[T.target].links.end(), l, tail);
+  t.nodes.push_back(std::move(n));
+  t.links.push_back(std::move(T));
+  std::vector<std::size_t> roots;
+  for(const auto& tr : t.trees) roots.push_back(tr.root);
+  t.orient_from_roots(roots);
+  return true;
+}
+
+/*
+  A corner that no narrowing let the strips mesh (`covering_removals` gave up: the blamed
+  cross-sections would go and leave their balls out) becomes a junction instead, at the sharpest
+  turn of the blamed cross-sections: at a hairpin whose legs differ in radius the mitre ring and
+  its strips fold across the crease between the legs at any scale (narrowing keeps the shape),
+  whereas a junction polyhedron is star-shaped about the node centre and cannot fold (manual,
+  section 5). In both topologies; false where the link cannot be split (a cycle, a self-loop).
+*/
+template <typename K>
+bool split_at_corner(Centerline_topology<K>& reference, Centerline_topology<K>& built, std::size_t l,
+                     const std::set<std::size_t>& doomed)
+{
+  const std::size_t k = sharpest_turn(built, l, doomed);
+  if(k == Centerline_topology<K>::none) return false;
+  const auto at = built.links[l].samples[k - 1];
+  const auto ref_at = std::find_if(reference.links[l].samples.begin(), reference.links[l].samples.end(),
+                                   [&](const auto& s) { return s.vertex == at.vertex && s.point == at.point; });
+  if(ref_at == reference.links[l].samples.end()) return false;
+  Centerline_topology<K> r = reference, b = built;
+  // The narrowings of this link did not help: its cross-sections, the new node's ball among them,
+  // get back their thinned radii.
+  for(auto& s : b.links[l].samples)
+    for(const auto& ref : reference.links[l].samples)
+      if(ref.vertex == s.vertex && ref.point == s.point) s.radius = ref.radius;
+  if(!split_link_at(r, l, *ref_at) || !split_link_at(b, l, at)) return false;
+  reference = std::move(r);
+  built = std::move(b);
+  return true;
 }
 
 } // namespace internal
