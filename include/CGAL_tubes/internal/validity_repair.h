@@ -232,8 +232,10 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 }
 
 /*
-  The chain index among `candidates` (interior, 1 to the link's number of samples) where link `l`
-  turns most: the corner of a hairpin. `none` when there is no candidate.
+  The chain index among `candidates` where link `l` turns most (the corner of a hairpin), among
+  those with a cross-section on either side: a junction next to the node would be joined to it by
+  a link without cross-sections, whose strip the repair could neither thin nor contract without
+  leaving the corner's ball out. `none` when there is no candidate.
 */
 template <typename K>
 std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const std::set<std::size_t>& candidates)
@@ -243,7 +245,7 @@ std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const 
   double lowest = 2;
   for(std::size_t k : candidates)
   {
-    if(k < 1 || k + 1 >= chain.size()) continue;
+    if(k < 2 || k + 3 > chain.size()) continue;
     const auto u = chain[k].point - chain[k - 1].point, v = chain[k + 1].point - chain[k].point;
     const double uu = CGAL::to_double(u.squared_length()), vv = CGAL::to_double(v.squared_length());
     const double c = uu > 0 && vv > 0 ? CGAL::to_double(u * v) / std::sqrt(uu * vv) : 1;
