@@ -232,8 +232,9 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 }
 
 /*
-  The chain index among `candidates` where link `l` turns most (the corner of a hairpin), among
-  those with a cross-section on either side: a junction next to the node would be joined to it by
+  The chain index among `candidates` where link `l` turns most, by more than a right angle (the
+  corner of a hairpin: the mitre ring of a gentler turn is short), among those with a
+  cross-section on either side: a junction next to the node would be joined to it by
   a link without cross-sections, whose strip the repair could neither thin nor contract without
   leaving the corner's ball out. `none` when there is no candidate.
 */
@@ -242,7 +243,7 @@ std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const 
 {
   const auto chain = t.chain(l);
   std::size_t best = Centerline_topology<K>::none;
-  double lowest = 2;
+  double lowest = 0; // the cosine of the turn: a right angle
   for(std::size_t k : candidates)
   {
     if(k < 2 || k + 3 > chain.size()) continue;
