@@ -233,10 +233,10 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 
 /*
   The chain index among `candidates` where link `l` turns most, by more than a right angle (the
-  corner of a hairpin: the mitre ring of a gentler turn is short), among those with a
-  cross-section on either side: a junction next to the node would be joined to it by
-  a link without cross-sections, whose strip the repair could neither thin nor contract without
-  leaving the corner's ball out. `none` when there is no candidate.
+  corner of a hairpin: the mitre ring of a gentler turn is short), among those not next to a
+  junction: a junction there would be joined to it by a link without cross-sections, whose strip
+  the repair could neither thin nor contract without leaving the corner's ball out (a leaf next
+  to it is fine: a stub). `none` when there is no candidate.
 */
 template <typename K>
 std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const std::set<std::size_t>& candidates)
@@ -246,7 +246,9 @@ std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const 
   double lowest = 0; // the cosine of the turn: a right angle
   for(std::size_t k : candidates)
   {
-    if(k < 2 || k + 3 > chain.size()) continue;
+    const bool after_junction = k == 1 && t.nodes[t.links[l].source].links.size() >= 2;
+    const bool before_junction = k + 2 == chain.size() && t.nodes[t.links[l].target].links.size() >= 2;
+    if(k < 1 || k + 1 >= chain.size() || after_junction || before_junction) continue;
     const auto u = chain[k].point - chain[k - 1].point, v = chain[k + 1].point - chain[k].point;
     const double uu = CGAL::to_double(u.squared_length()), vv = CGAL::to_double(v.squared_length());
     const double c = uu > 0 && vv > 0 ? CGAL::to_double(u * v) / std::sqrt(uu * vv) : 1;
