@@ -299,6 +299,8 @@ private:
     const Topology before_repair = thinned_;
     const Initial_mesh_parameters given = initial_parameters_;
     repair_from(before_repair, true);
+    if(report_.repair.unexplained_pairs > 0 && report_.repair.split_corners > 0)
+      retry_without_corner_splits(before_repair, given);
     if(report_.repair.unexplained_pairs > 0 && report_.repair.kept_for_coverage > 0)
       retry_without_coverage(before_repair, given);
     report_.timings_ms["repair"] = elapsed_ms(t0);
@@ -337,6 +339,29 @@ private:
     thinned_ = std::move(thinned);
     built_ = std::move(built);
     report_.repair = covering;
+    initial_parameters_ = chosen;
+    repaired_construction_ = std::move(kept);
+  }
+
+  /*
+    Corners made junctions take rounds of their own (their links get their radii back): where the
+    repair with them still leaves unexplained intersecting pairs, it is done again removing those
+    corners as before, and the one whose mesh intersects itself less is kept (the splits' on a tie).
+  */
+  void retry_without_corner_splits(const Topology& before, const Initial_mesh_parameters& given)
+  {
+    Topology thinned = thinned_, built = std::move(built_);
+    const Validity_repair_report splitting = report_.repair;
+    const Initial_mesh_parameters chosen = initial_parameters_;
+    Kept_construction kept = std::move(repaired_construction_);
+    initial_parameters_ = given;
+    corner_splits_ = false;
+    repair_from(before, true);
+    corner_splits_ = true;
+    if(report_.repair.unexplained_pairs < splitting.unexplained_pairs) return;
+    thinned_ = std::move(thinned);
+    built_ = std::move(built);
+    report_.repair = splitting;
     initial_parameters_ = chosen;
     repaired_construction_ = std::move(kept);
   }
@@ -471,7 +496,7 @@ private:
       last_report = report;
       last_construction = std::move(kept);
       kept = Kept_construction();
-      apply_repair(plan, reference, built, report, verdict, keep_coverage);
+      apply_repair(plan, reference, built, report, verdict, keep_coverage, corner_splits_);
     }
     return report;
   }
@@ -534,7 +559,7 @@ private:
 
   static void apply_repair(const Repair_plan& plan, Topology& reference, Topology& built,
                            Validity_repair_report& report, std::map<std::pair<long, long>, bool>& verdict,
-                           bool keep_coverage)
+                           bool keep_coverage, bool corner_splits)
   {
     std::vector<std::pair<std::size_t, std::set<std::size_t>>> corners;
     for(const auto& entry : plan.doomed)
@@ -544,7 +569,7 @@ private:
           keep_coverage ? covering_removals(reference, built, entry.first, entry.second, report) : entry.second;
       // Narrowed to the floor and still blamed: the corner becomes a junction (after the loop:
       // the split appends a link and a node).
-      if(keep_coverage && d == entry.second && !removal_keeps_coverage(reference, built, entry.first, d))
+      if(corner_splits && keep_coverage && d == entry.second && !removal_keeps_coverage(reference, built, entry.first, d))
       {
         corners.emplace_back(entry.first, d);
         continue;
@@ -1340,6 +1365,7 @@ private:
   Topology built_;                   ///< the repaired copy the mesh is built from (with the repair on)
   Initial_mesh_parameters initial_parameters_;
   Initial_mesh_parameters retry_parameters_; ///< the repair's retry without creases
+  bool corner_splits_ = true;                ///< the repair makes corners junctions (off in its retry without)
   /// The repair's construction of `built_` with `initial_parameters_`, for stage 1 to emit (null: none).
   Kept_construction repaired_construction_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
