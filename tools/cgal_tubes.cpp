@@ -496,8 +496,9 @@ int mesh(const Arguments& a)
         out << "union: " << (u.united ? "" : "FAILED, ") << u.united_link_pairs << " overlapping link pair(s), "
             << report.validation.components.size() << " component(s), genus";
         for(long long g : u.genus) out << ' ' << g;
-        out << ", " << u.cavities_removed << " cavit" << (u.cavities_removed == 1 ? "y" : "ies") << " removed, "
-            << u.triangles << " triangles (written as triangles)\n";
+        out << ", " << u.cavities_removed << " cavit" << (u.cavities_removed == 1 ? "y" : "ies") << " removed, ";
+        if(u.strays_removed > 0) out << u.strays_removed << " stray piece(s) of folded faces removed, ";
+        out << u.triangles << " triangles (written as triangles)\n";
       }
       out << report.validation.summary();
       if(report.has_accuracy) out << report.accuracy.summary();

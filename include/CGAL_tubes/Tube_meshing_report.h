@@ -39,6 +39,8 @@ struct Tube_union_report
   std::size_t unexplained_pairs = 0;     ///< of those, pairs no overlap of the input explains (construction failures)
   std::size_t cavities_removed = 0;      ///< inward components (voids enclosed between tubes) removed
   double cavity_volume = 0;              ///< their total volume
+  std::size_t strays_removed = 0;        ///< outward components holding no sample centre (bubbles of folded faces) removed
+  double stray_volume = 0;               ///< their total volume
   std::size_t perturbation_attempts = 0; ///< unions recomputed from vertices moved by 1e-7 local radii
   std::size_t expected_components = 0;   ///< connected groups of trees (trees whose tubes overlap are one)
   std::size_t triangles_before = 0, vertices = 0, triangles = 0;
@@ -61,6 +63,8 @@ struct Tube_union_report
     w.member("unexplained_pairs", unexplained_pairs);
     w.member("cavities_removed", cavities_removed);
     w.member("cavity_volume", cavity_volume);
+    w.member("strays_removed", strays_removed);
+    w.member("stray_volume", stray_volume);
     w.member("perturbation_attempts", perturbation_attempts);
     w.member("method", method);
     w.member("patches", patches);

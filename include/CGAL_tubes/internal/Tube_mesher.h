@@ -954,6 +954,8 @@ private:
     u.united = o.united;
     u.cavities_removed = o.cavities_removed;
     u.cavity_volume = o.cavity_volume;
+    u.strays_removed = o.strays_removed;
+    u.stray_volume = o.stray_volume;
     u.perturbation_attempts = o.perturbation_attempts;
     u.failure = o.failure;
     u.method = o.method;
@@ -1041,6 +1043,11 @@ private:
       soup.triangles.push_back(t);
     }
     soup.labels = triangle_labels_;
+    // The centres the tubes are built around: every component of their union holds some.
+    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
+    for(const auto& node : built.nodes) soup.centres.push_back(to_array(node.sample.point));
+    for(const auto& link : built.links)
+      for(const auto& s : link.samples) soup.centres.push_back(to_array(s.point));
     return soup;
   }
 

@@ -9,7 +9,8 @@
 // corefinement.h) splits the triangles along their intersections in an exact-construction kernel
 // and keeps the faces on the boundary of the union. Closed components of that boundary that face
 // inward are the walls of voids enclosed between tubes: they are removed, the outer surface is
-// what users mesh volumes from. Rounding the exact points back to doubles can make triangles meet
+// what users mesh volumes from. Closed components that hold no centre of the input's samples are
+// bubbles of folded faces, no part of the tubes: they are removed too. Rounding the exact points back to doubles can make triangles meet
 // again; then the union is computed once more from vertices moved by a tiny, seeded amount.
 // CGAL 5.5's choice of the faces to keep is checked against the winding number of the input, and
 // where it is wrong or fails (navis_722817260: it keeps 5 small inner patches of 6, dropping the
@@ -64,6 +65,9 @@ struct Labelled_triangles
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<Tube_face_label> labels; ///< one per triangle
+  /// Of an input: the centres of the samples its tubes are built around (may be empty). A
+  /// component of the union that holds none of them is no part of the tubes (`remove_strays`).
+  std::vector<std::array<double, 3>> centres;
 };
 
 /// What the union did.
@@ -72,6 +76,8 @@ struct Tube_union_outcome
   bool united = false;                  ///< a union was found whose doubles pass the checks below
   std::size_t cavities_removed = 0;     ///< inward components removed (voids enclosed between tubes)
   double cavity_volume = 0;             ///< their total volume (positive)
+  std::size_t strays_removed = 0;       ///< outward components that hold no centre, removed (`remove_strays`)
+  double stray_volume = 0;              ///< their total volume
   std::size_t perturbation_attempts = 0; ///< unions recomputed from perturbed vertices
   std::string failure;                  ///< why the last attempt was refused, when not `united`
   /// The failure is of the kinds tiny moves of the vertices can change: CGAL's refusal or
@@ -135,183 +141,6 @@ inline Exact_union_mesh exact_mesh(const Labelled_triangles& in, const std::vect
   went wrong): it stays, counted in `unenclosed`; `outward` counts the components of positive
   volume. Returns the count and volume removed.
 */
-inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::size_t& unenclosed, std::size_t& outward)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  auto component = m.add_property_map<Exact_face, std::size_t>("f:union_component").first;
-  const std::size_t n = PMP::connected_components(m, component);
-  // In doubles: a sum of lazy exact volumes over every face would build a DAG as deep as the
-  // mesh is large, and the sign of a component's volume is far from rounding.
-  std::vector<double> volume(n, 0.);
-  std::vector<CGAL::Bbox_3> box(n);
-  for(Exact_face f : m.faces())
-  {
-    std::array<std::array<double, 3>, 3> q;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
-    {
-      const auto& p = m.point(v);
-      q[std::size_t(k++)] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-      box[component[f]] += CGAL::Bbox_3(q[std::size_t(k - 1)][0], q[std::size_t(k - 1)][1], q[std::size_t(k - 1)][2],
-                                        q[std::size_t(k - 1)][0], q[std::size_t(k - 1)][1], q[std::size_t(k - 1)][2]);
-    }
-    volume[component[f]] += (q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
-                             q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
-                             q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0])) / 6.;
-  }
-  auto inside = [](const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
-    return b.xmin() <= a.xmin() && a.xmax() <= b.xmax() && b.ymin() <= a.ymin() && a.ymax() <= b.ymax() &&
-           b.zmin() <= a.zmin() && a.zmax() <= b.zmax();
-  };
-  std::vector<std::size_t> cavities;
-  double removed = 0;
-  for(std::size_t c = 0; c < n; ++c)
-  {
-    if(volume[c] >= 0)
-    {
-      ++outward;
-      continue;
-    }
-    bool enclosed = false;
-    for(std::size_t d = 0; d < n && !enclosed; ++d) enclosed = volume[d] > -volume[c] && inside(box[c], box[d]);
-    if(!enclosed)
-    {
-      ++unenclosed;
-      continue;
-    }
-    cavities.push_back(c);
-    removed -= volume[c];
-  }
-  if(!cavities.empty())
-  {
-    PMP::remove_connected_components(m, cavities, component);
-    m.collect_garbage();
-  }
-  m.remove_property_map(component);
-  return {cavities.size(), removed};
-}
-
-/// The exact mesh rounded to doubles, with its labels.
-inline Labelled_triangles rounded(const Exact_union_mesh& m, const Exact_label_map& labels)
-{
-  Labelled_triangles out;
-  std::vector<std::size_t> index(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
-  for(auto v : m.vertices())
-  {
-    index[std::size_t(v)] = out.points.size();
-    const auto& p = m.point(v);
-    out.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-  }
-  for(Exact_face f : m.faces())
-  {
-    std::array<std::size_t, 3> t;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = index[std::size_t(v)];
-    out.triangles.push_back(t);
-    out.labels.push_back(labels[f]);
-  }
-  return out;
-}
-
-/// Why the rounded union cannot be output as it is (empty: it can): CGAL's checks in doubles.
-inline std::string rounding_defect(const Labelled_triangles& t)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  CGAL::Surface_mesh<K::Point_3> m;
-  for(const auto& p : t.points) m.add_vertex(K::Point_3(p[0], p[1], p[2]));
-  using V = CGAL::Surface_mesh<K::Point_3>::Vertex_index;
-  using S = CGAL::Surface_mesh<K::Point_3>::size_type;
-  for(const auto& tr : t.triangles)
-    if(m.add_face(V(S(tr[0])), V(S(tr[1])), V(S(tr[2]))) == CGAL::Surface_mesh<K::Point_3>::null_face())
-      return "the rounded union is not a valid mesh";
-  for(auto f : m.faces())
-    if(PMP::is_degenerate_triangle_face(f, m)) return "rounding to doubles made a triangle degenerate";
-  if(PMP::does_self_intersect(m)) return "rounding to doubles made triangles intersect";
-  return {};
-}
-
-/*
-  What every union does once its faces are chosen: cavities removed, checked for non-manifold
-  vertices in exact arithmetic and for intersections after rounding to doubles.
-*/
-inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels, Labelled_triangles& out,
-                         Tube_union_outcome& outcome)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  std::size_t unenclosed = 0, outward = 0;
-  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
-  outcome.cavities_removed = cavities.first;
-  outcome.cavity_volume = cavities.second;
-  if(unenclosed > 0)
-  {
-    outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
-    if(outward == 0) outcome.failure += " (the outer surface was dropped)";
-    return false;
-  }
-  std::vector<Exact_union_mesh::Halfedge_index> pinched;
-  PMP::non_manifold_vertices(m, std::back_inserter(pinched));
-  if(!pinched.empty())
-  {
-    outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
-    outcome.perturbation_may_help = true;
-    return false;
-  }
-  out = rounded(m, labels);
-  outcome.failure = rounding_defect(out);
-  outcome.perturbation_may_help = !outcome.failure.empty();
-  return outcome.failure.empty();
-}
-
-/// One attempt of CGAL's union: the soup with its vertices moved by `offsets` (may be empty).
-inline bool unite_once(const Labelled_triangles& in, const std::vector<std::array<double, 3>>& offsets,
-                       Labelled_triangles& out, Tube_union_outcome& outcome)
-{
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  Exact_label_map labels;
-  Exact_union_mesh m = exact_mesh(in, offsets, labels);
-  bool fixed = false;
-  try
-  {
-    outcome.method = "autorefine_and_remove";
-    fixed = PMP::experimental::autorefine_and_remove_self_intersections(
-      m, CGAL::parameters::visitor(Label_keeping_visitor(labels)));
-  }
-  catch(const std::exception& e)
-  {
-    outcome.failure = std::string("autorefinement threw: ") + e.what();
-    outcome.perturbation_may_help = true;
-    return false;
-  }
-  if(!fixed)
-  {
-    outcome.failure = "CGAL could not remove every self-intersection (non-manifold configuration)";
-    outcome.perturbation_may_help = true; // coincidences of the input can cause it
-    return false;
-  }
-  return finish_union(m, labels, out, outcome);
-}
-
-/// Offsets of `scale(p) * relative` in seeded random directions, one per point.
-inline std::vector<std::array<double, 3>> perturbation(const Labelled_triangles& in,
-                                                       const std::function<double(const std::array<double, 3>&)>& scale,
-                                                       double relative, unsigned seed)
-{
-  std::mt19937 random(seed);
-  std::normal_distribution<double> normal;
-  std::vector<std::array<double, 3>> offsets;
-  offsets.reserve(in.points.size());
-  for(const auto& p : in.points)
-  {
-    std::array<double, 3> d{normal(random), normal(random), normal(random)};
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const double s = n > 0 ? relative * scale(p) / n : 0;
-    for(double& x : d) x *= s;
-    offsets.push_back(d);
-  }
-  return offsets;
-}
-
 /*
   The winding number of the closed, outward soup `in` about a point: along a ray from the point,
   each triangle the ray leaves through counts +1, each it enters through -1 (exact predicates on
@@ -364,6 +193,277 @@ public:
     return c == b ? b : a;
   }
 };
+
+/// The closed components of an exact union mesh: per face its component, per component its
+/// signed volume and bounding box.
+struct Union_components
+{
+  Exact_union_mesh::Property_map<Exact_face, std::size_t> of_face;
+  std::size_t count = 0;
+  std::vector<double> volume;
+  std::vector<CGAL::Bbox_3> box;
+};
+
+/// A triangle of `m` in doubles.
+inline std::array<std::array<double, 3>, 3> double_triangle(const Exact_union_mesh& m, Exact_face f)
+{
+  std::array<std::array<double, 3>, 3> q;
+  std::size_t k = 0;
+  for(auto v : CGAL::vertices_around_face(m.halfedge(f), m))
+  {
+    const auto& p = m.point(v);
+    if(k < 3) q[k++] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+  return q;
+}
+
+/// Adds the property map "f:union_component" to `m` (the caller removes it).
+inline Union_components union_components(Exact_union_mesh& m)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Union_components c;
+  c.of_face = m.add_property_map<Exact_face, std::size_t>("f:union_component").first;
+  c.count = PMP::connected_components(m, c.of_face);
+  // In doubles: a sum of lazy exact volumes over every face would build a DAG as deep as the
+  // mesh is large, and the sign of a component's volume is far from rounding.
+  c.volume.assign(c.count, 0.);
+  c.box.assign(c.count, CGAL::Bbox_3());
+  for(Exact_face f : m.faces())
+  {
+    const auto q = double_triangle(m, f);
+    for(const auto& p : q) c.box[c.of_face[f]] += CGAL::Bbox_3(p[0], p[1], p[2], p[0], p[1], p[2]);
+    c.volume[c.of_face[f]] += (q[0][0] * (q[1][1] * q[2][2] - q[1][2] * q[2][1]) -
+                               q[0][1] * (q[1][0] * q[2][2] - q[1][2] * q[2][0]) +
+                               q[0][2] * (q[1][0] * q[2][1] - q[1][1] * q[2][0])) / 6.;
+  }
+  return c;
+}
+
+inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::size_t& unenclosed, std::size_t& outward)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const Union_components comps = union_components(m);
+  auto component = comps.of_face;
+  const std::size_t n = comps.count;
+  const std::vector<double>& volume = comps.volume;
+  const std::vector<CGAL::Bbox_3>& box = comps.box;
+  auto inside = [](const CGAL::Bbox_3& a, const CGAL::Bbox_3& b) {
+    return b.xmin() <= a.xmin() && a.xmax() <= b.xmax() && b.ymin() <= a.ymin() && a.ymax() <= b.ymax() &&
+           b.zmin() <= a.zmin() && a.zmax() <= b.zmax();
+  };
+  std::vector<std::size_t> cavities;
+  double removed = 0;
+  for(std::size_t c = 0; c < n; ++c)
+  {
+    if(volume[c] >= 0)
+    {
+      ++outward;
+      continue;
+    }
+    bool enclosed = false;
+    for(std::size_t d = 0; d < n && !enclosed; ++d) enclosed = volume[d] > -volume[c] && inside(box[c], box[d]);
+    if(!enclosed)
+    {
+      ++unenclosed;
+      continue;
+    }
+    cavities.push_back(c);
+    removed -= volume[c];
+  }
+  if(!cavities.empty())
+  {
+    PMP::remove_connected_components(m, cavities, component);
+    m.collect_garbage();
+  }
+  m.remove_property_map(component);
+  return {cavities.size(), removed};
+}
+
+/// The faces of component `c` as a soup, in doubles.
+inline Labelled_triangles component_soup(const Exact_union_mesh& m, const Union_components& comps, std::size_t c)
+{
+  Labelled_triangles soup;
+  for(Exact_face f : m.faces())
+  {
+    if(comps.of_face[f] != c) continue;
+    const std::size_t base = soup.points.size();
+    for(const auto& p : double_triangle(m, f)) soup.points.push_back(p);
+    soup.triangles.push_back({base, base + 1, base + 2});
+  }
+  return soup;
+}
+
+/// Whether one of `centres` lies inside the closed outward component `c` (its winding number).
+inline bool holds_a_centre(const Exact_union_mesh& m, const Union_components& comps, std::size_t c,
+                           const std::vector<std::array<double, 3>>& centres)
+{
+  const CGAL::Bbox_3& b = comps.box[c];
+  std::vector<std::array<double, 3>> candidates;
+  for(const auto& p : centres)
+    if(b.xmin() <= p[0] && p[0] <= b.xmax() && b.ymin() <= p[1] && p[1] <= b.ymax() && b.zmin() <= p[2] && p[2] <= b.zmax())
+      candidates.push_back(p);
+  if(candidates.empty()) return false;
+  const Winding_number winding(component_soup(m, comps, c));
+  for(const auto& p : candidates)
+    if(winding(p) != 0) return true;
+  return false;
+}
+
+/*
+  Removes the closed components of positive volume that hold none of `centres` (the centres of the
+  samples the tubes are built around; none given, nothing is removed). Each component of a union
+  of round cones holds the axes of its cones, so a component without a centre is no part of the
+  tubes' union: it is a bubble bounded by faces of the tube mesh that fold over one another, whose
+  winding number is 1 inside (snt_AA0002's stage-1 tubes: a tetrahedron of 4 faces 0.04 from the
+  surface), or such a bubble that touched the surface at a vertex only and was split off there
+  (`separate_pinches`; two of 8 and 12 faces on snt_AA0002). Returns the count and volume removed.
+*/
+inline std::pair<std::size_t, double> remove_strays(Exact_union_mesh& m, const std::vector<std::array<double, 3>>& centres)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if(centres.empty()) return {0, 0.};
+  Union_components comps = union_components(m);
+  std::vector<std::size_t> strays;
+  double removed = 0;
+  for(std::size_t c = 0; c < comps.count; ++c)
+    if(comps.volume[c] > 0 && !holds_a_centre(m, comps, c, centres))
+    {
+      strays.push_back(c);
+      removed += comps.volume[c];
+    }
+  if(!strays.empty())
+  {
+    PMP::remove_connected_components(m, strays, comps.of_face);
+    m.collect_garbage();
+  }
+  m.remove_property_map(comps.of_face);
+  return {strays.size(), removed};
+}
+
+/// The exact mesh rounded to doubles, with its labels.
+inline Labelled_triangles rounded(const Exact_union_mesh& m, const Exact_label_map& labels)
+{
+  Labelled_triangles out;
+  std::vector<std::size_t> index(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+  for(auto v : m.vertices())
+  {
+    index[std::size_t(v)] = out.points.size();
+    const auto& p = m.point(v);
+    out.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  }
+  for(Exact_face f : m.faces())
+  {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = index[std::size_t(v)];
+    out.triangles.push_back(t);
+    out.labels.push_back(labels[f]);
+  }
+  return out;
+}
+
+/// Why the rounded union cannot be output as it is (empty: it can): CGAL's checks in doubles.
+inline std::string rounding_defect(const Labelled_triangles& t)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  CGAL::Surface_mesh<K::Point_3> m;
+  for(const auto& p : t.points) m.add_vertex(K::Point_3(p[0], p[1], p[2]));
+  using V = CGAL::Surface_mesh<K::Point_3>::Vertex_index;
+  using S = CGAL::Surface_mesh<K::Point_3>::size_type;
+  for(const auto& tr : t.triangles)
+    if(m.add_face(V(S(tr[0])), V(S(tr[1])), V(S(tr[2]))) == CGAL::Surface_mesh<K::Point_3>::null_face())
+      return "the rounded union is not a valid mesh";
+  for(auto f : m.faces())
+    if(PMP::is_degenerate_triangle_face(f, m)) return "rounding to doubles made a triangle degenerate";
+  if(PMP::does_self_intersect(m)) return "rounding to doubles made triangles intersect";
+  return {};
+}
+
+/*
+  What every union does once its faces are chosen: cavities and strays removed, checked for non-manifold
+  vertices in exact arithmetic and for intersections after rounding to doubles.
+*/
+inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels,
+                         const std::vector<std::array<double, 3>>& centres, Labelled_triangles& out,
+                         Tube_union_outcome& outcome)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::size_t unenclosed = 0, outward = 0;
+  const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
+  outcome.cavities_removed = cavities.first;
+  outcome.cavity_volume = cavities.second;
+  const std::pair<std::size_t, double> strays = remove_strays(m, centres);
+  outcome.strays_removed = strays.first;
+  outcome.stray_volume = strays.second;
+  if(unenclosed > 0)
+  {
+    outcome.failure = std::to_string(unenclosed) + " component(s) of the union face inward and enclose nothing";
+    if(outward == 0) outcome.failure += " (the outer surface was dropped)";
+    return false;
+  }
+  std::vector<Exact_union_mesh::Halfedge_index> pinched;
+  PMP::non_manifold_vertices(m, std::back_inserter(pinched));
+  if(!pinched.empty())
+  {
+    outcome.failure = std::to_string(pinched.size()) + " non-manifold vertex umbrella(s) in the union";
+    outcome.perturbation_may_help = true;
+    return false;
+  }
+  out = rounded(m, labels);
+  outcome.failure = rounding_defect(out);
+  outcome.perturbation_may_help = !outcome.failure.empty();
+  return outcome.failure.empty();
+}
+
+/// One attempt of CGAL's union: the soup with its vertices moved by `offsets` (may be empty).
+inline bool unite_once(const Labelled_triangles& in, const std::vector<std::array<double, 3>>& offsets,
+                       Labelled_triangles& out, Tube_union_outcome& outcome)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Exact_label_map labels;
+  Exact_union_mesh m = exact_mesh(in, offsets, labels);
+  bool fixed = false;
+  try
+  {
+    outcome.method = "autorefine_and_remove";
+    fixed = PMP::experimental::autorefine_and_remove_self_intersections(
+      m, CGAL::parameters::visitor(Label_keeping_visitor(labels)));
+  }
+  catch(const std::exception& e)
+  {
+    outcome.failure = std::string("autorefinement threw: ") + e.what();
+    outcome.perturbation_may_help = true;
+    return false;
+  }
+  if(!fixed)
+  {
+    outcome.failure = "CGAL could not remove every self-intersection (non-manifold configuration)";
+    outcome.perturbation_may_help = true; // coincidences of the input can cause it
+    return false;
+  }
+  return finish_union(m, labels, in.centres, out, outcome);
+}
+
+/// Offsets of `scale(p) * relative` in seeded random directions, one per point.
+inline std::vector<std::array<double, 3>> perturbation(const Labelled_triangles& in,
+                                                       const std::function<double(const std::array<double, 3>&)>& scale,
+                                                       double relative, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  std::vector<std::array<double, 3>> offsets;
+  offsets.reserve(in.points.size());
+  for(const auto& p : in.points)
+  {
+    std::array<double, 3> d{normal(random), normal(random), normal(random)};
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double s = n > 0 ? relative * scale(p) / n : 0;
+    for(double& x : d) x *= s;
+    offsets.push_back(d);
+  }
+  return offsets;
+}
 
 /// Per patch (faces between intersection curves), its largest face: the one whose sides are
 /// sampled, as the farthest from other surfaces a face of the patch is likely to be.
@@ -666,7 +766,7 @@ inline bool unite_by_winding(const Labelled_triangles& in, const Winding_number&
   if(!kept_faces_mesh(m, labels, [&](Exact_face f) { return kept[patch[f]] != 0; }, u, u_labels,
                       outcome.pinches_separated, outcome.failure))
     return false;
-  return finish_union(u, u_labels, out, outcome);
+  return finish_union(u, u_labels, in.centres, out, outcome);
 }
 
 /*
