@@ -487,26 +487,26 @@ TEST_CASE("the winding-number union splits a vertex where kept patches touch onl
   CHECK(CGAL::to_double(PMP::volume(m)) < expected);
 }
 
-TEST_CASE("the winding-number union removes a piece split off at a pinch that holds no sample centre",
+TEST_CASE("the winding-number union removes a piece split off at a pinch that holds no axis point",
           "[union][winding][strays]")
 {
   // Reduced form of what made snt_AA0002's union of stage-1 tubes fail connected_components (4
   // components, 1 expected): where the tube mesh folds, faces crossing each other bound small
   // bubbles of winding number 1; some touch the surface at a vertex only, are split off there
   // and become components of their own (of 8 and 12 faces there). Here box b touches box a at a
-  // corner only and holds no centre: it is no part of the tubes, and is removed.
+  // corner only and holds no point of an axis: it is no part of the tubes, and is removed.
   const Box a{{{0, 0, 0}, {1, 1, 1}}}, b{{{1, 1, 1}, {1.3, 1.2, 1.4}}};
   CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b});
   const CGAL_tubes::internal::Winding_number winding(soup);
   CGAL_tubes::internal::Labelled_triangles out;
   {
-    CGAL_tubes::internal::Tube_union_outcome o; // without centres, nothing is removed: two spheres
+    CGAL_tubes::internal::Tube_union_outcome o; // without axis points, nothing is removed: two spheres
     REQUIRE(CGAL_tubes::internal::unite_by_winding(soup, winding, out, o));
     CHECK(o.pinches_separated == 1);
     CHECK(o.strays_removed == 0);
     CHECK(cgal_verdict(mesh_of(out)).components == 2);
   }
-  soup.centres = {{0.5, 0.5, 0.5}, {0.9, 0.9, 0.9}};
+  soup.axis_points = {{0.5, 0.5, 0.5}, {0.9, 0.9, 0.9}};
   CGAL_tubes::internal::Tube_union_outcome o;
   const bool united = CGAL_tubes::internal::unite_by_winding(soup, winding, out, o);
   INFO(o.failure);
@@ -520,16 +520,16 @@ TEST_CASE("the winding-number union removes a piece split off at a pinch that ho
   for(const auto& l : out.labels) CHECK(l.link == 0);
 }
 
-TEST_CASE("CGAL's union removes a detached bubble that holds no sample centre, keeps every component that holds one",
+TEST_CASE("CGAL's union removes a detached bubble that holds no axis point, keeps every component that holds one",
           "[union][strays]")
 {
   // The other kind of stray on snt_AA0002's stage-1 tubes: a closed bubble of 4 faces 0.04 away
   // from the surface, winding number 1 inside. Here: two overlapping boxes (one tree), a box
-  // apart holding a centre (a second tree, kept) and a small box holding none (removed).
+  // apart holding an axis point (a second tree, kept) and a small box holding none (removed).
   const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{1.1, 0.5, 0.3}, {3.2, 1.5, 1.7}}}, f{{{5, 0, 0}, {6, 1, 1}}},
             bubble{{{0.3, 3.1, 0.2}, {0.35, 3.13, 0.24}}};
   CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b, f, bubble});
-  soup.centres = {{1, 1, 1}, {3, 1, 1}, {5.5, 0.5, 0.5}};
+  soup.axis_points = {{1, 1, 1}, {3, 1, 1}, {5.5, 0.5, 0.5}};
   CGAL_tubes::internal::Labelled_triangles out;
   const auto o = CGAL_tubes::internal::unite_triangles(soup, out, [](const std::array<double, 3>&) { return 1.; }, 1);
   INFO(o.failure);

@@ -39,7 +39,7 @@ struct Tube_union_report
   std::size_t unexplained_pairs = 0;     ///< of those, pairs no overlap of the input explains (construction failures)
   std::size_t cavities_removed = 0;      ///< inward components (voids enclosed between tubes) removed
   double cavity_volume = 0;              ///< their total volume
-  std::size_t strays_removed = 0;        ///< outward components holding no sample centre (bubbles of folded faces) removed
+  std::size_t strays_removed = 0;        ///< outward components holding no point of the input's axes (bubbles of folded faces) removed
   double stray_volume = 0;               ///< their total volume
   std::size_t perturbation_attempts = 0; ///< unions recomputed from vertices moved by 1e-7 local radii
   std::size_t expected_components = 0;   ///< connected groups of trees (trees whose tubes overlap are one)

@@ -48,6 +48,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <initializer_list>
 #include <numeric>
@@ -1043,12 +1044,38 @@ private:
       soup.triangles.push_back(t);
     }
     soup.labels = triangle_labels_;
-    // The centres the tubes are built around: every component of their union holds some.
-    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
-    for(const auto& node : built.nodes) soup.centres.push_back(to_array(node.sample.point));
-    for(const auto& link : built.links)
-      for(const auto& s : link.samples) soup.centres.push_back(to_array(s.point));
+    soup.axis_points = axis_points();
     return soup;
+  }
+
+  /*
+    Points of the axes the tubes are built around, where every component of their union has some:
+    each link's samples and points between consecutive ones, half the smaller radius apart (at
+    most 64 a segment), so that a piece of a long link without samples holds some too.
+  */
+  std::vector<std::array<double, 3>> axis_points() const
+  {
+    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
+    std::vector<std::array<double, 3>> points;
+    for(std::size_t l = 0; l < built.links.size(); ++l)
+    {
+      const auto chain = built.chain(l);
+      for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+      {
+        const std::array<double, 3> a = to_array(chain[i].point), b = to_array(chain[i + 1].point);
+        const double r = std::min(CGAL::to_double(chain[i].radius), CGAL::to_double(chain[i + 1].radius));
+        const double length = std::sqrt(CGAL::square(b[0] - a[0]) + CGAL::square(b[1] - a[1]) + CGAL::square(b[2] - a[2]));
+        const std::size_t steps = r > 0 ? std::min<std::size_t>(64, std::size_t(std::ceil(length / (0.5 * r)))) : 64;
+        for(std::size_t k = 0; k < std::max<std::size_t>(steps, 1); ++k)
+        {
+          const double t = double(k) / double(std::max<std::size_t>(steps, 1));
+          points.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
+        }
+      }
+      if(!chain.empty()) points.push_back(to_array(chain.back().point));
+    }
+    for(const auto& node : built.nodes) points.push_back(to_array(node.sample.point)); // isolated nodes too
+    return points;
   }
 
   template <typename TriangleLabelMap>

@@ -9,7 +9,7 @@
 // corefinement.h) splits the triangles along their intersections in an exact-construction kernel
 // and keeps the faces on the boundary of the union. Closed components of that boundary that face
 // inward are the walls of voids enclosed between tubes: they are removed, the outer surface is
-// what users mesh volumes from. Closed components that hold no centre of the input's samples are
+// what users mesh volumes from. Closed components that hold no point of the input's axes are
 // bubbles of folded faces, no part of the tubes: they are removed too. Rounding the exact points back to doubles can make triangles meet
 // again; then the union is computed once more from vertices moved by a tiny, seeded amount.
 // CGAL 5.5's choice of the faces to keep is checked against the winding number of the input, and
@@ -65,9 +65,10 @@ struct Labelled_triangles
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<Tube_face_label> labels; ///< one per triangle
-  /// Of an input: the centres of the samples its tubes are built around (may be empty). A
-  /// component of the union that holds none of them is no part of the tubes (`remove_strays`).
-  std::vector<std::array<double, 3>> centres;
+  /// Of an input: points of the axes its tubes are built around (sample centres and points
+  /// between them; may be empty). A component of the union that holds none of them is no part
+  /// of the tubes (`remove_strays`).
+  std::vector<std::array<double, 3>> axis_points;
 };
 
 /// What the union did.
@@ -76,7 +77,7 @@ struct Tube_union_outcome
   bool united = false;                  ///< a union was found whose doubles pass the checks below
   std::size_t cavities_removed = 0;     ///< inward components removed (voids enclosed between tubes)
   double cavity_volume = 0;             ///< their total volume (positive)
-  std::size_t strays_removed = 0;       ///< outward components that hold no centre, removed (`remove_strays`)
+  std::size_t strays_removed = 0;       ///< outward components that hold no axis point, removed (`remove_strays`)
   double stray_volume = 0;              ///< their total volume
   std::size_t perturbation_attempts = 0; ///< unions recomputed from perturbed vertices
   std::string failure;                  ///< why the last attempt was refused, when not `united`
@@ -293,13 +294,13 @@ inline Labelled_triangles component_soup(const Exact_union_mesh& m, const Union_
   return soup;
 }
 
-/// Whether one of `centres` lies inside the closed outward component `c` (its winding number).
-inline bool holds_a_centre(const Exact_union_mesh& m, const Union_components& comps, std::size_t c,
-                           const std::vector<std::array<double, 3>>& centres)
+/// Whether one of `points` lies inside the closed outward component `c` (its winding number).
+inline bool holds_a_point(const Exact_union_mesh& m, const Union_components& comps, std::size_t c,
+                          const std::vector<std::array<double, 3>>& points)
 {
   const CGAL::Bbox_3& b = comps.box[c];
   std::vector<std::array<double, 3>> candidates;
-  for(const auto& p : centres)
+  for(const auto& p : points)
     if(b.xmin() <= p[0] && p[0] <= b.xmax() && b.ymin() <= p[1] && p[1] <= b.ymax() && b.zmin() <= p[2] && p[2] <= b.zmax())
       candidates.push_back(p);
   if(candidates.empty()) return false;
@@ -310,23 +311,24 @@ inline bool holds_a_centre(const Exact_union_mesh& m, const Union_components& co
 }
 
 /*
-  Removes the closed components of positive volume that hold none of `centres` (the centres of the
-  samples the tubes are built around; none given, nothing is removed). Each component of a union
-  of round cones holds the axes of its cones, so a component without a centre is no part of the
+  Removes the closed components of positive volume that hold none of `axis_points` (points of the
+  axes the tubes are built around; none given, nothing is removed). Each component of a union of
+  round cones holds the axes of its cones, so a component without an axis point is no part of the
   tubes' union: it is a bubble bounded by faces of the tube mesh that fold over one another, whose
   winding number is 1 inside (snt_AA0002's stage-1 tubes: a tetrahedron of 4 faces 0.04 from the
   surface), or such a bubble that touched the surface at a vertex only and was split off there
   (`separate_pinches`; two of 8 and 12 faces on snt_AA0002). Returns the count and volume removed.
 */
-inline std::pair<std::size_t, double> remove_strays(Exact_union_mesh& m, const std::vector<std::array<double, 3>>& centres)
+inline std::pair<std::size_t, double> remove_strays(Exact_union_mesh& m,
+                                                   const std::vector<std::array<double, 3>>& axis_points)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
-  if(centres.empty()) return {0, 0.};
+  if(axis_points.empty()) return {0, 0.};
   Union_components comps = union_components(m);
   std::vector<std::size_t> strays;
   double removed = 0;
   for(std::size_t c = 0; c < comps.count; ++c)
-    if(comps.volume[c] > 0 && !holds_a_centre(m, comps, c, centres))
+    if(comps.volume[c] > 0 && !holds_a_point(m, comps, c, axis_points))
     {
       strays.push_back(c);
       removed += comps.volume[c];
@@ -385,7 +387,7 @@ inline std::string rounding_defect(const Labelled_triangles& t)
   vertices in exact arithmetic and for intersections after rounding to doubles.
 */
 inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels,
-                         const std::vector<std::array<double, 3>>& centres, Labelled_triangles& out,
+                         const std::vector<std::array<double, 3>>& axis_points, Labelled_triangles& out,
                          Tube_union_outcome& outcome)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
@@ -393,7 +395,7 @@ inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels,
   const std::pair<std::size_t, double> cavities = remove_cavities(m, unenclosed, outward);
   outcome.cavities_removed = cavities.first;
   outcome.cavity_volume = cavities.second;
-  const std::pair<std::size_t, double> strays = remove_strays(m, centres);
+  const std::pair<std::size_t, double> strays = remove_strays(m, axis_points);
   outcome.strays_removed = strays.first;
   outcome.stray_volume = strays.second;
   if(unenclosed > 0)
@@ -442,7 +444,7 @@ inline bool unite_once(const Labelled_triangles& in, const std::vector<std::arra
     outcome.perturbation_may_help = true; // coincidences of the input can cause it
     return false;
   }
-  return finish_union(m, labels, in.centres, out, outcome);
+  return finish_union(m, labels, in.axis_points, out, outcome);
 }
 
 /// Offsets of `scale(p) * relative` in seeded random directions, one per point.
@@ -766,7 +768,7 @@ inline bool unite_by_winding(const Labelled_triangles& in, const Winding_number&
   if(!kept_faces_mesh(m, labels, [&](Exact_face f) { return kept[patch[f]] != 0; }, u, u_labels,
                       outcome.pinches_separated, outcome.failure))
     return false;
-  return finish_union(u, u_labels, in.centres, out, outcome);
+  return finish_union(u, u_labels, in.axis_points, out, outcome);
 }
 
 /*
