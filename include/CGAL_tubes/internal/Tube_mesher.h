@@ -1065,10 +1065,11 @@ private:
         const std::array<double, 3> a = to_array(chain[i].point), b = to_array(chain[i + 1].point);
         const double r = std::min(CGAL::to_double(chain[i].radius), CGAL::to_double(chain[i + 1].radius));
         const double length = std::sqrt(CGAL::square(b[0] - a[0]) + CGAL::square(b[1] - a[1]) + CGAL::square(b[2] - a[2]));
-        const std::size_t steps = r > 0 ? std::min<std::size_t>(64, std::size_t(std::ceil(length / (0.5 * r)))) : 64;
-        for(std::size_t k = 0; k < std::max<std::size_t>(steps, 1); ++k)
+        const double wanted = r > 0 ? std::ceil(length / (0.5 * r)) : 64.;
+        const std::size_t steps = !(wanted >= 1) ? 1 : wanted > 64 ? 64 : std::size_t(wanted);
+        for(std::size_t k = 0; k < steps; ++k)
         {
-          const double t = double(k) / double(std::max<std::size_t>(steps, 1));
+          const double t = double(k) / double(steps);
           points.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])});
         }
       }
