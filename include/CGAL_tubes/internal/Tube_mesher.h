@@ -455,7 +455,7 @@ private:
       Triangle_pairs pairs;
       try
       {
-        if(!triangle_mesh_self_intersects(tri, Check_kernel(), &pairs)) { report.unexplained_pairs = 0; return report; }
+        if(!repair_tests_.run(tri, Check_kernel(), pairs)) { report.unexplained_pairs = 0; return report; }
       }
       catch(...) { return report; }
       // Triangulation keeps the vertices, in order, and lists triangles polygon by polygon.
@@ -1308,6 +1308,9 @@ private:
   Initial_mesh_parameters retry_parameters_; ///< the repair's retry without creases
   /// The repair's construction of `built_` with `initial_parameters_`, for stage 1 to emit (null: none).
   Kept_construction repaired_construction_;
+  /// The repair's self-intersection tests, each against the last (its rounds and retries rebuild
+  /// the whole mesh but change it in places: only what changed is tested again, issue 15).
+  mutable Incremental_self_intersections repair_tests_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
   std::optional<Output_triangle_deviation> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface

@@ -39,10 +39,15 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <cstddef>
 #include <functional>
 #include <iterator>
 #include <type_traits>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -168,6 +173,128 @@ void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT&
   invoke_both(parallel, [&] { test_range(0, half, true, pairs); }, [&] { test_range(half, marked.size(), false, second); });
   pairs.insert(pairs.end(), second.begin(), second.end());
 }
+
+/*
+  The self-intersections of a sequence of triangulations that differ in places (the rounds of the
+  validity repair and its retries, issue 15: each round rebuilds the mesh, but only the links and
+  junctions it changed move). Each triangulation is compared with the last one tested, triangle by
+  triangle (the same three points, bit for bit, in the same cyclic order); only the triangles it
+  does not share with it are tested, against all (`self_intersections_involving()`), and the pairs
+  among shared triangles are the last test's. When no two vertices of either triangulation share a
+  point, PMP's verdict on a pair (it tells shared vertices by their descriptors) depends on the six
+  points alone, so the union is the set `PMP::self_intersections()` reports, in another order.
+  Where points repeat, or there is no last test, the whole test runs.
+*/
+class Incremental_self_intersections
+{
+public:
+  /// The intersecting pairs of `tm` (a fresh Surface_mesh; as `triangle_mesh_self_intersects()`
+  /// with all pairs) into `pairs`; whether there are any. Exceptions of PMP pass through (and the
+  /// next test is a whole one).
+  template <typename Point, typename GT>
+  bool run(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
+  {
+    static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
+    std::vector<Key> keys;
+    const bool distinct = triangle_keys(tm, keys);
+    const bool incremental = has_last_ && distinct;
+    has_last_ = false;
+    pairs.clear();
+    if(incremental) test_changed(tm, gt, keys, pairs);
+    else triangle_mesh_self_intersects(tm, gt, &pairs);
+    if(distinct) remember(std::move(keys), pairs);
+    return !pairs.empty();
+  }
+
+  /// Forgets the last test: the next one is whole.
+  void clear() { has_last_ = false; last_.clear(); last_pairs_.clear(); }
+
+private:
+  using Key = std::array<std::uint64_t, 9>; // a triangle's points, bit for bit, the least first
+  struct Key_hash
+  {
+    std::size_t operator()(const Key& k) const
+    {
+      std::uint64_t h = 1469598103934665603ull;
+      for(std::uint64_t x : k) h = (h ^ x) * 1099511628211ull ^ (x >> 29);
+      return std::size_t(h);
+    }
+  };
+  using Point_bits = std::array<std::uint64_t, 3>;
+  struct Point_hash
+  {
+    std::size_t operator()(const Point_bits& p) const { return Key_hash()(Key{p[0], p[1], p[2]}); }
+  };
+
+  template <typename Point>
+  static Point_bits bits_of(const Point& p)
+  {
+    Point_bits b;
+    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for(int i = 0; i < 3; ++i) std::memcpy(&b[std::size_t(i)], &c[i], sizeof(double));
+    return b;
+  }
+
+  /// Every triangle's key, in face order; false if two vertices share a point.
+  template <typename Point>
+  static bool triangle_keys(const CGAL::Surface_mesh<Point>& tm, std::vector<Key>& keys)
+  {
+    std::unordered_set<Point_bits, Point_hash> seen;
+    seen.reserve(num_vertices(tm));
+    for(auto v : vertices(tm))
+      if(!seen.insert(bits_of(tm.point(v))).second) return false;
+    keys.reserve(num_faces(tm));
+    for(auto f : faces(tm))
+    {
+      std::array<Point_bits, 3> p;
+      std::size_t i = 0;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+        if(i < 3) p[i++] = bits_of(tm.point(v));
+      // The same triangle from another first halfedge: rotate the least point first.
+      std::rotate(p.begin(), std::min_element(p.begin(), p.end()), p.end());
+      Key k;
+      for(std::size_t j = 0; j < 9; ++j) k[j] = p[j / 3][j % 3];
+      keys.push_back(k);
+    }
+    return true;
+  }
+
+  template <typename Point, typename GT>
+  void test_changed(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const std::vector<Key>& keys, Triangle_pairs& pairs)
+  {
+    const std::size_t none = std::size_t(-1);
+    std::vector<std::size_t> now_of_last(last_keys_, none);
+    std::vector<char> changed(keys.size(), 1);
+    for(std::size_t t = 0; t < keys.size(); ++t)
+    {
+      const auto it = last_.find(keys[t]);
+      if(it == last_.end() || now_of_last[it->second] != none) continue;
+      now_of_last[it->second] = t;
+      changed[t] = 0;
+    }
+    for(const auto& p : last_pairs_)
+    {
+      const std::size_t a = now_of_last[p.first], b = now_of_last[p.second];
+      if(a != none && b != none) pairs.emplace_back(a, b);
+    }
+    self_intersections_involving(tm, gt, changed, pairs);
+  }
+
+  void remember(std::vector<Key>&& keys, const Triangle_pairs& pairs)
+  {
+    last_.clear();
+    last_.reserve(keys.size());
+    for(std::size_t t = 0; t < keys.size(); ++t) last_.emplace(keys[t], t);
+    last_keys_ = keys.size();
+    last_pairs_ = pairs;
+    has_last_ = true;
+  }
+
+  std::unordered_map<Key, std::size_t, Key_hash> last_;
+  std::size_t last_keys_ = 0;
+  Triangle_pairs last_pairs_;
+  bool has_last_ = false;
+};
 
 /// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
 inline std::vector<std::pair<std::size_t, std::size_t>>
