@@ -13,6 +13,7 @@
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/robust_kernel.h>
 #include <CGAL_tubes/internal/round_cone.h>
+#include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/validation.h>
@@ -24,6 +25,7 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
 
@@ -33,6 +35,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -793,6 +796,67 @@ TEST_CASE("validity repair: a sharp corner the construction cannot mesh as sampl
   REQUIRE(repair != std::string::npos);
   CHECK(json.str().find("\"rounds\": ", repair) == json.str().find('"', repair + 11));
 
+}
+
+namespace {
+
+// Two icosahedra as one fresh mesh: the first at the origin with vertex 0 moved by `bump`, the
+// second at `offset` (radius 1 each).
+Mesh two_icosahedra(const Epick::Vector_3& offset, const Epick::Vector_3& bump)
+{
+  Mesh m;
+  CGAL::make_icosahedron(m, Epick::Point_3(0, 0, 0), 1.0);
+  CGAL::make_icosahedron(m, Epick::Point_3(0, 0, 0) + offset, 1.0);
+  const auto v0 = *vertices(m).begin();
+  m.point(v0) = m.point(v0) + bump;
+  return m;
+}
+
+// The pairs as sets of (smaller, larger), what the repair reads of them.
+std::set<std::pair<std::size_t, std::size_t>> pair_set(const CGAL_tubes::internal::Triangle_pairs& pairs)
+{
+  std::set<std::pair<std::size_t, std::size_t>> s;
+  for(const auto& p : pairs) s.insert({std::min(p.first, p.second), std::max(p.first, p.second)});
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("the repair's incremental self-intersection test finds PMP's pairs", "[initial_mesh][repair][self_intersection]")
+{
+  // A sequence like the repair's rounds: each mesh fresh, changed in places; each answer must be
+  // the whole test's, whatever was carried over from the last one.
+  using V = Epick::Vector_3;
+  CGAL_tubes::internal::Incremental_self_intersections tests;
+  const std::vector<std::pair<V, V>> rounds = {
+    {V(5, 0, 0), V(0, 0, 0)},       // apart: no pair (a whole test)
+    {V(1.5, 0, 0), V(0, 0, 0)},     // the second overlaps the first: all of its triangles changed
+    {V(1.5, 0, 0), V(0, 0, 0.05)},  // one vertex of the first moved: the other overlaps carried
+    {V(1.5, 0, 0), V(0, 0, 0.05)},  // nothing changed
+    {V(1.5, 0, 0), V(0.6, 0, 0)},   // that vertex moved further: its triangles tested again
+    {V(5, 0, 0), V(0, 0, 0)},       // apart again: the carried pairs must not survive
+  };
+  std::size_t intersecting = 0;
+  for(std::size_t i = 0; i < rounds.size(); ++i)
+  {
+    INFO("round " << i);
+    const Mesh m = two_icosahedra(rounds[i].first, rounds[i].second);
+    CGAL_tubes::internal::Triangle_pairs whole, incremental;
+    const bool expected = CGAL_tubes::internal::triangle_mesh_self_intersects(m, Epick(), &whole);
+    CHECK(tests.run(m, Epick(), incremental) == expected);
+    CHECK(pair_set(incremental) == pair_set(whole));
+    CHECK(incremental.size() == whole.size());
+    if(expected) ++intersecting;
+  }
+  CHECK(intersecting == 4);
+  // Two vertices at one point: the verdicts depend on the descriptors, so the whole test runs.
+  Mesh pinched = two_icosahedra(V(1.5, 0, 0), V(0, 0, 0));
+  const auto v = vertices(pinched).begin();
+  pinched.point(*std::next(v, 12)) = pinched.point(*v);
+  CGAL_tubes::internal::Triangle_pairs whole, incremental;
+  CGAL_tubes::internal::triangle_mesh_self_intersects(pinched, Epick(), &whole);
+  tests.run(pinched, Epick(), incremental);
+  CHECK(pair_set(incremental) == pair_set(whole));
 }
 
 TEST_CASE("one round-cone builder, one point conversion, a robust kernel by trait", "[initial_mesh][kernel]")

@@ -46,8 +46,6 @@
 #include <functional>
 #include <iterator>
 #include <type_traits>
-#include <unordered_map>
-#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -195,35 +193,42 @@ public:
   bool run(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
   {
     static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
-    std::vector<Key> keys;
-    const bool distinct = triangle_keys(tm, keys);
-    const bool incremental = has_last_ && distinct;
+    Snapshot now = snapshot(tm);
+    const bool incremental = has_last_ && now.distinct;
     has_last_ = false;
     pairs.clear();
-    if(incremental) test_changed(tm, gt, keys, pairs);
-    else triangle_mesh_self_intersects(tm, gt, &pairs);
-    if(distinct) remember(std::move(keys), pairs);
+    if(incremental) test_changed(tm, gt, now, pairs);
+    else whole_test(tm, gt, pairs);
+    if(now.distinct)
+    {
+      last_ = std::move(now);
+      last_pairs_ = pairs;
+      has_last_ = true;
+    }
     return !pairs.empty();
   }
 
-  /// Forgets the last test: the next one is whole.
-  void clear() { has_last_ = false; last_.clear(); last_pairs_.clear(); }
-
 private:
-  using Key = std::array<std::uint64_t, 9>; // a triangle's points, bit for bit, the least first
-  struct Key_hash
+  /// `triangle_mesh_self_intersects()`'s pairs (the same call), without its first, early-out pass.
+  template <typename Point, typename GT>
+  static void whole_test(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
   {
-    std::size_t operator()(const Key& k) const
-    {
-      std::uint64_t h = 1469598103934665603ull;
-      for(std::uint64_t x : k) h = (h ^ x) * 1099511628211ull ^ (x >> 29);
-      return std::size_t(h);
-    }
-  };
-  using Point_bits = std::array<std::uint64_t, 3>;
-  struct Point_hash
+    using face = typename boost::graph_traits<CGAL::Surface_mesh<Point>>::face_descriptor;
+    if(num_faces(tm) == 0) return;
+    std::vector<std::pair<face, face>> found;
+    CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(found), CGAL::parameters::geom_traits(gt));
+    for(const auto& fp : found) pairs.emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+  }
+
+  using Point_bits = std::array<std::uint64_t, 3>;        // a point, bit for bit
+  using Triangle = std::array<std::uint32_t, 3>;          // vertex indices, the least first
+  /// What a later test compares with: the points sorted (with their vertices), the triangles
+  /// sorted (with their faces). Sorted vectors, not hash tables: a few allocations per test.
+  struct Snapshot
   {
-    std::size_t operator()(const Point_bits& p) const { return Key_hash()(Key{p[0], p[1], p[2]}); }
+    std::vector<std::pair<Point_bits, std::uint32_t>> points;
+    std::vector<std::pair<Triangle, std::uint32_t>> triangles;
+    bool distinct = true; // no two vertices at one point
   };
 
   template <typename Point>
@@ -235,63 +240,74 @@ private:
     return b;
   }
 
-  /// Every triangle's key, in face order; false if two vertices share a point.
-  template <typename Point>
-  static bool triangle_keys(const CGAL::Surface_mesh<Point>& tm, std::vector<Key>& keys)
+  // The same triangle from another first halfedge: rotated, the least vertex first.
+  static Triangle canonical(Triangle t)
   {
-    std::unordered_set<Point_bits, Point_hash> seen;
-    seen.reserve(num_vertices(tm));
-    for(auto v : vertices(tm))
-      if(!seen.insert(bits_of(tm.point(v))).second) return false;
-    keys.reserve(num_faces(tm));
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  }
+
+  template <typename Point>
+  static Snapshot snapshot(const CGAL::Surface_mesh<Point>& tm)
+  {
+    Snapshot s;
+    s.points.reserve(num_vertices(tm));
+    for(auto v : vertices(tm)) s.points.emplace_back(bits_of(tm.point(v)), std::uint32_t(v));
+    std::sort(s.points.begin(), s.points.end());
+    for(std::size_t i = 1; i < s.points.size() && s.distinct; ++i)
+      s.distinct = s.points[i].first != s.points[i - 1].first;
+    s.triangles.reserve(num_faces(tm));
     for(auto f : faces(tm))
     {
-      std::array<Point_bits, 3> p;
+      Triangle t{0, 0, 0};
       std::size_t i = 0;
       for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-        if(i < 3) p[i++] = bits_of(tm.point(v));
-      // The same triangle from another first halfedge: rotate the least point first.
-      std::rotate(p.begin(), std::min_element(p.begin(), p.end()), p.end());
-      Key k;
-      for(std::size_t j = 0; j < 9; ++j) k[j] = p[j / 3][j % 3];
-      keys.push_back(k);
+        if(i < 3) t[i++] = std::uint32_t(v);
+      s.triangles.emplace_back(canonical(t), std::uint32_t(f));
     }
-    return true;
+    std::sort(s.triangles.begin(), s.triangles.end());
+    return s;
+  }
+
+  /// Per vertex of `now`, the vertex of the last test at the same point (or `none`).
+  std::vector<std::uint32_t> last_vertices(const Snapshot& now, std::size_t n) const
+  {
+    std::vector<std::uint32_t> of(n, none);
+    auto it = last_.points.begin();
+    for(const auto& p : now.points)
+    {
+      while(it != last_.points.end() && it->first < p.first) ++it;
+      if(it != last_.points.end() && it->first == p.first) of[p.second] = it->second;
+    }
+    return of;
   }
 
   template <typename Point, typename GT>
-  void test_changed(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const std::vector<Key>& keys, Triangle_pairs& pairs)
+  void test_changed(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const Snapshot& now, Triangle_pairs& pairs) const
   {
-    const std::size_t none = std::size_t(-1);
-    std::vector<std::size_t> now_of_last(last_keys_, none);
-    std::vector<char> changed(keys.size(), 1);
-    for(std::size_t t = 0; t < keys.size(); ++t)
+    const std::vector<std::uint32_t> old_vertex = last_vertices(now, num_vertices(tm));
+    std::vector<std::size_t> now_of_last(last_.triangles.size(), std::size_t(-1));
+    std::vector<char> changed(num_faces(tm), 1);
+    for(const auto& t : now.triangles)
     {
-      const auto it = last_.find(keys[t]);
-      if(it == last_.end() || now_of_last[it->second] != none) continue;
-      now_of_last[it->second] = t;
-      changed[t] = 0;
+      Triangle o{old_vertex[t.first[0]], old_vertex[t.first[1]], old_vertex[t.first[2]]};
+      if(o[0] == none || o[1] == none || o[2] == none) continue;
+      o = canonical(o);
+      const auto it = std::lower_bound(last_.triangles.begin(), last_.triangles.end(), std::make_pair(o, std::uint32_t(0)));
+      if(it == last_.triangles.end() || it->first != o || now_of_last[it->second] != std::size_t(-1)) continue;
+      now_of_last[it->second] = t.second;
+      changed[t.second] = 0;
     }
     for(const auto& p : last_pairs_)
     {
       const std::size_t a = now_of_last[p.first], b = now_of_last[p.second];
-      if(a != none && b != none) pairs.emplace_back(a, b);
+      if(a != std::size_t(-1) && b != std::size_t(-1)) pairs.emplace_back(a, b);
     }
     self_intersections_involving(tm, gt, changed, pairs);
   }
 
-  void remember(std::vector<Key>&& keys, const Triangle_pairs& pairs)
-  {
-    last_.clear();
-    last_.reserve(keys.size());
-    for(std::size_t t = 0; t < keys.size(); ++t) last_.emplace(keys[t], t);
-    last_keys_ = keys.size();
-    last_pairs_ = pairs;
-    has_last_ = true;
-  }
-
-  std::unordered_map<Key, std::size_t, Key_hash> last_;
-  std::size_t last_keys_ = 0;
+  static constexpr std::uint32_t none = std::uint32_t(-1);
+  Snapshot last_;
   Triangle_pairs last_pairs_;
   bool has_last_ = false;
 };
