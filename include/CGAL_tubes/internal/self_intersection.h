@@ -39,6 +39,9 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
 #include <cstddef>
 #include <functional>
 #include <iterator>
@@ -168,6 +171,146 @@ void self_intersections_involving(const CGAL::Surface_mesh<Point>& tm, const GT&
   invoke_both(parallel, [&] { test_range(0, half, true, pairs); }, [&] { test_range(half, marked.size(), false, second); });
   pairs.insert(pairs.end(), second.begin(), second.end());
 }
+
+/*
+  The self-intersections of a sequence of triangulations that differ in places (the rounds of the
+  validity repair and its retries, issue 15: each round rebuilds the mesh, but only the links and
+  junctions it changed move). Each triangulation is compared with the last one tested, triangle by
+  triangle (the same three points, bit for bit, in the same cyclic order); only the triangles it
+  does not share with it are tested, against all (`self_intersections_involving()`), and the pairs
+  among shared triangles are the last test's. When no two vertices of either triangulation share a
+  point, PMP's verdict on a pair (it tells shared vertices by their descriptors) depends on the six
+  points alone, so the union is the set `PMP::self_intersections()` reports, in another order.
+  Where points repeat, or there is no last test, the whole test runs.
+*/
+class Incremental_self_intersections
+{
+public:
+  /// The intersecting pairs of `tm` (a fresh Surface_mesh; as `triangle_mesh_self_intersects()`
+  /// with all pairs) into `pairs`; whether there are any. Exceptions of PMP pass through (and the
+  /// next test is a whole one).
+  template <typename Point, typename GT>
+  bool run(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
+  {
+    static_assert(has_exact_predicates<GT>::value, "the face-pair test is only trustworthy with exact predicates");
+    Snapshot now = snapshot(tm);
+    const bool incremental = has_last_ && now.distinct;
+    has_last_ = false;
+    pairs.clear();
+    if(incremental) test_changed(tm, gt, now, pairs);
+    else whole_test(tm, gt, pairs);
+    if(now.distinct)
+    {
+      last_ = std::move(now);
+      last_pairs_ = pairs;
+      has_last_ = true;
+    }
+    return !pairs.empty();
+  }
+
+private:
+  /// `triangle_mesh_self_intersects()`'s pairs (the same call), without its first, early-out pass.
+  template <typename Point, typename GT>
+  static void whole_test(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
+  {
+    using face = typename boost::graph_traits<CGAL::Surface_mesh<Point>>::face_descriptor;
+    if(num_faces(tm) == 0) return;
+    std::vector<std::pair<face, face>> found;
+    CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(found), CGAL::parameters::geom_traits(gt));
+    for(const auto& fp : found) pairs.emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+  }
+
+  using Point_bits = std::array<std::uint64_t, 3>;        // a point, bit for bit
+  using Triangle = std::array<std::uint32_t, 3>;          // vertex indices, the least first
+  /// What a later test compares with: the points sorted (with their vertices), the triangles
+  /// sorted (with their faces). Sorted vectors, not hash tables: a few allocations per test.
+  struct Snapshot
+  {
+    std::vector<std::pair<Point_bits, std::uint32_t>> points;
+    std::vector<std::pair<Triangle, std::uint32_t>> triangles;
+    bool distinct = true; // no two vertices at one point
+  };
+
+  template <typename Point>
+  static Point_bits bits_of(const Point& p)
+  {
+    Point_bits b;
+    const double c[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for(int i = 0; i < 3; ++i) std::memcpy(&b[std::size_t(i)], &c[i], sizeof(double));
+    return b;
+  }
+
+  // The same triangle from another first halfedge: rotated, the least vertex first.
+  static Triangle canonical(Triangle t)
+  {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    return t;
+  }
+
+  template <typename Point>
+  static Snapshot snapshot(const CGAL::Surface_mesh<Point>& tm)
+  {
+    Snapshot s;
+    s.points.reserve(num_vertices(tm));
+    for(auto v : vertices(tm)) s.points.emplace_back(bits_of(tm.point(v)), std::uint32_t(v));
+    std::sort(s.points.begin(), s.points.end());
+    for(std::size_t i = 1; i < s.points.size() && s.distinct; ++i)
+      s.distinct = s.points[i].first != s.points[i - 1].first;
+    s.triangles.reserve(num_faces(tm));
+    for(auto f : faces(tm))
+    {
+      Triangle t{0, 0, 0};
+      std::size_t i = 0;
+      for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
+        if(i < 3) t[i++] = std::uint32_t(v);
+      s.triangles.emplace_back(canonical(t), std::uint32_t(f));
+    }
+    std::sort(s.triangles.begin(), s.triangles.end());
+    return s;
+  }
+
+  /// Per vertex of `now`, the vertex of the last test at the same point (or `none`).
+  std::vector<std::uint32_t> last_vertices(const Snapshot& now, std::size_t n) const
+  {
+    std::vector<std::uint32_t> of(n, none);
+    auto it = last_.points.begin();
+    for(const auto& p : now.points)
+    {
+      while(it != last_.points.end() && it->first < p.first) ++it;
+      if(it != last_.points.end() && it->first == p.first) of[p.second] = it->second;
+    }
+    return of;
+  }
+
+  template <typename Point, typename GT>
+  void test_changed(const CGAL::Surface_mesh<Point>& tm, const GT& gt, const Snapshot& now, Triangle_pairs& pairs) const
+  {
+    const std::vector<std::uint32_t> old_vertex = last_vertices(now, num_vertices(tm));
+    std::vector<std::size_t> now_of_last(last_.triangles.size(), std::size_t(-1));
+    std::vector<char> changed(num_faces(tm), 1);
+    for(const auto& t : now.triangles)
+    {
+      Triangle o{old_vertex[t.first[0]], old_vertex[t.first[1]], old_vertex[t.first[2]]};
+      if(o[0] == none || o[1] == none || o[2] == none) continue;
+      o = canonical(o);
+      const auto it = std::lower_bound(last_.triangles.begin(), last_.triangles.end(), std::make_pair(o, std::uint32_t(0)));
+      if(it == last_.triangles.end() || it->first != o || now_of_last[it->second] != std::size_t(-1)) continue;
+      now_of_last[it->second] = t.second;
+      changed[t.second] = 0;
+    }
+    for(const auto& p : last_pairs_)
+    {
+      const std::size_t a = now_of_last[p.first], b = now_of_last[p.second];
+      if(a != std::size_t(-1) && b != std::size_t(-1)) pairs.emplace_back(a, b);
+    }
+    self_intersections_involving(tm, gt, changed, pairs);
+  }
+
+  static constexpr std::uint32_t none = std::uint32_t(-1);
+  Snapshot last_;
+  Triangle_pairs last_pairs_;
+  bool has_last_ = false;
+};
 
 /// The polygons of triangle pairs, each pair (smaller, larger), sorted, once each.
 inline std::vector<std::pair<std::size_t, std::size_t>>
