@@ -872,15 +872,16 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK(off.all().find("validation_failed") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "plain.off"));
   CHECK(compact_json(test_utilities::read_file(dir / "plain.json")).find("\"repair\":{\"rounds\":0,\"removed_samples\":0,") != std::string::npos);
-  // The repaired surface is valid, but the removed cross-sections take the thin end's samples
-  // with them: refused as misses_input (manual, section 13), written here with --keep-invalid.
+  // With the repair the corner, narrowed to the floor without becoming valid, is made a junction
+  // of its two legs (manual, section 5): a valid surface that keeps every sample.
   const Result on = run({"mesh", dir / "corner.swc", "-o", dir / "repaired.off", "--no-accuracy",
-                         "--simplex-polygons", "--keep-invalid", "--report", dir / "repaired.json"}, dir);
+                         "--simplex-polygons", "--report", dir / "repaired.json"}, dir);
   INFO(on.all());
-  CHECK(on.code == 3);
-  CHECK(on.all().find("misses_input") != std::string::npos);
-  CHECK(on.all().find("after removing") != std::string::npos);
-  CHECK(test_utilities::read_file(dir / "repaired.json").find("\"removed_samples\": 0") == std::string::npos);
+  CHECK(on.code == 0);
+  CHECK(on.all().find("success") != std::string::npos);
+  const std::string repaired = compact_json(test_utilities::read_file(dir / "repaired.json"));
+  CHECK(repaired.find("\"removed_samples\":0,") != std::string::npos);
+  CHECK(repaired.find("\"split_corners\":1,") != std::string::npos);
   Mesh mesh;
   const Mesh_check c = read_indexed(dir / "repaired.off", mesh);
   CHECK(c.closed);
