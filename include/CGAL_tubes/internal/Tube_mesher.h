@@ -323,46 +323,40 @@ private:
 
   /*
     Keeping the input covered (manual, section 5) can leave the repair out of rounds, or out of
-    removals, where removing what the intersecting faces blame would have made the mesh valid:
-    then the repair is done again as it was before that rule, and the one whose mesh intersects
-    itself less is kept (the coverage rule's on a tie). The kept construction refers to
-    `initial_parameters_` or `retry_parameters_`, which both runs set to the same values.
+    removals, where removing what the intersecting faces blame would have made the mesh valid; and
+    corners made junctions take rounds of their own (their links get their radii back). Where
+    either rule leaves unexplained intersecting pairs, the repair is done again without it (as it
+    was before that rule), and the one whose mesh intersects itself less is kept (the rule's on a
+    tie). The kept construction refers to `initial_parameters_` or `retry_parameters_`, which both
+    runs set to the same values.
   */
   void retry_without_coverage(const Topology& before, const Initial_mesh_parameters& given)
   {
-    Topology thinned = thinned_, built = std::move(built_);
-    const Validity_repair_report covering = report_.repair;
-    const Initial_mesh_parameters chosen = initial_parameters_;
-    Kept_construction kept = std::move(repaired_construction_);
-    initial_parameters_ = given;
-    repair_from(before, false);
-    if(report_.repair.unexplained_pairs < covering.unexplained_pairs) return;
-    thinned_ = std::move(thinned);
-    built_ = std::move(built);
-    report_.repair = covering;
-    initial_parameters_ = chosen;
-    repaired_construction_ = std::move(kept);
+    retry_keeping_fewer_pairs(given, [&] { repair_from(before, false); });
   }
 
-  /*
-    Corners made junctions take rounds of their own (their links get their radii back): where the
-    repair with them still leaves unexplained intersecting pairs, it is done again removing those
-    corners as before, and the one whose mesh intersects itself less is kept (the splits' on a tie).
-  */
   void retry_without_corner_splits(const Topology& before, const Initial_mesh_parameters& given)
   {
+    retry_keeping_fewer_pairs(given, [&] {
+      corner_splits_ = false;
+      repair_from(before, true);
+      corner_splits_ = true;
+    });
+  }
+
+  template <class Repair>
+  void retry_keeping_fewer_pairs(const Initial_mesh_parameters& given, Repair&& repair_again)
+  {
     Topology thinned = thinned_, built = std::move(built_);
-    const Validity_repair_report splitting = report_.repair;
+    const Validity_repair_report first = report_.repair;
     const Initial_mesh_parameters chosen = initial_parameters_;
     Kept_construction kept = std::move(repaired_construction_);
     initial_parameters_ = given;
-    corner_splits_ = false;
-    repair_from(before, true);
-    corner_splits_ = true;
-    if(report_.repair.unexplained_pairs < splitting.unexplained_pairs) return;
+    repair_again();
+    if(report_.repair.unexplained_pairs < first.unexplained_pairs) return;
     thinned_ = std::move(thinned);
     built_ = std::move(built);
-    report_.repair = splitting;
+    report_.repair = first;
     initial_parameters_ = chosen;
     repaired_construction_ = std::move(kept);
   }
@@ -575,15 +569,7 @@ private:
         corners.emplace_back(entry.first, d);
         continue;
       }
-      auto& samples = built.links[entry.first].samples;
-      // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
-      // cycle is never repaired away.
-      if(d.size() >= samples.size() && link_needs_interior_sample(built, entry.first))
-        d.erase(farthest_interior_sample(built, entry.first) + 1);
-      if(d.empty()) continue;
-      for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
-      report.removed_samples += d.size();
-      report.links.insert(entry.first);
+      remove_cross_sections(built, entry.first, std::move(d), report);
     }
     apply_corner_splits(corners, reference, built, report, verdict);
     if(plan.contract.empty()) return;
@@ -613,14 +599,22 @@ private:
         verdict.clear();
         continue;
       }
-      auto& samples = built.links[c.first].samples;
-      std::set<std::size_t> d = c.second;
-      if(d.size() >= samples.size() && link_needs_interior_sample(built, c.first))
-        d.erase(farthest_interior_sample(built, c.first) + 1);
-      for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
-      report.removed_samples += d.size();
-      if(!d.empty()) report.links.insert(c.first);
+      remove_cross_sections(built, c.first, c.second, report);
     }
+  }
+
+  /// Removes the cross-sections at chain indices `d` of `built`'s link `l`.
+  static void remove_cross_sections(Topology& built, std::size_t l, std::set<std::size_t> d, Validity_repair_report& report)
+  {
+    auto& samples = built.links[l].samples;
+    // A self-loop or a link parallel to another keeps its course (a sample off the chord): a
+    // cycle is never repaired away.
+    if(d.size() >= samples.size() && link_needs_interior_sample(built, l))
+      d.erase(farthest_interior_sample(built, l) + 1);
+    if(d.empty()) return;
+    for(auto it = d.rbegin(); it != d.rend(); ++it) samples.erase(samples.begin() + long(*it - 1));
+    report.removed_samples += d.size();
+    report.links.insert(l);
   }
 
   // ---- the output triangulation: one choice, three places decide it ----------------------

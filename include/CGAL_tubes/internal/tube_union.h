@@ -280,31 +280,38 @@ inline std::pair<std::size_t, double> remove_cavities(Exact_union_mesh& m, std::
   return {cavities.size(), removed};
 }
 
-/// The faces of component `c` as a soup, in doubles.
-inline Labelled_triangles component_soup(const Exact_union_mesh& m, const Union_components& comps, std::size_t c)
+/// The faces of each component marked in `wanted` as a soup, in doubles (one pass over the faces).
+inline std::vector<Labelled_triangles> component_soups(const Exact_union_mesh& m, const Union_components& comps,
+                                                       const std::vector<char>& wanted)
 {
-  Labelled_triangles soup;
+  std::vector<Labelled_triangles> soups(comps.count);
   for(Exact_face f : m.faces())
   {
-    if(comps.of_face[f] != c) continue;
+    const std::size_t c = comps.of_face[f];
+    if(!wanted[c]) continue;
+    Labelled_triangles& soup = soups[c];
     const std::size_t base = soup.points.size();
     for(const auto& p : double_triangle(m, f)) soup.points.push_back(p);
     soup.triangles.push_back({base, base + 1, base + 2});
   }
-  return soup;
+  return soups;
 }
 
-/// Whether one of `points` lies inside the closed outward component `c` (its winding number).
-inline bool holds_a_point(const Exact_union_mesh& m, const Union_components& comps, std::size_t c,
-                          const std::vector<std::array<double, 3>>& points)
+/// Those of `points` in `box`.
+inline std::vector<std::array<double, 3>> points_in(const CGAL::Bbox_3& b, const std::vector<std::array<double, 3>>& points)
 {
-  const CGAL::Bbox_3& b = comps.box[c];
-  std::vector<std::array<double, 3>> candidates;
+  std::vector<std::array<double, 3>> in;
   for(const auto& p : points)
     if(b.xmin() <= p[0] && p[0] <= b.xmax() && b.ymin() <= p[1] && p[1] <= b.ymax() && b.zmin() <= p[2] && p[2] <= b.zmax())
-      candidates.push_back(p);
+      in.push_back(p);
+  return in;
+}
+
+/// Whether one of `candidates` lies inside the closed outward soup `component` (its winding number).
+inline bool holds_a_point(const Labelled_triangles& component, const std::vector<std::array<double, 3>>& candidates)
+{
   if(candidates.empty()) return false;
-  const Winding_number winding(component_soup(m, comps, c));
+  const Winding_number winding(component);
   for(const auto& p : candidates)
     if(winding(p) != 0) return true;
   return false;
@@ -325,10 +332,20 @@ inline std::pair<std::size_t, double> remove_strays(Exact_union_mesh& m,
   namespace PMP = CGAL::Polygon_mesh_processing;
   if(axis_points.empty()) return {0, 0.};
   Union_components comps = union_components(m);
+  // Only components of positive volume with axis points in their box need their winding number.
+  std::vector<std::vector<std::array<double, 3>>> candidates(comps.count);
+  std::vector<char> tested(comps.count, 0);
+  for(std::size_t c = 0; c < comps.count; ++c)
+    if(comps.volume[c] > 0)
+    {
+      candidates[c] = points_in(comps.box[c], axis_points);
+      tested[c] = !candidates[c].empty();
+    }
+  const std::vector<Labelled_triangles> soups = component_soups(m, comps, tested);
   std::vector<std::size_t> strays;
   double removed = 0;
   for(std::size_t c = 0; c < comps.count; ++c)
-    if(comps.volume[c] > 0 && !holds_a_point(m, comps, c, axis_points))
+    if(comps.volume[c] > 0 && !holds_a_point(soups[c], candidates[c]))
     {
       strays.push_back(c);
       removed += comps.volume[c];
