@@ -14,6 +14,7 @@
 #include <CGAL_tubes/internal/robust_kernel.h>
 #include <CGAL_tubes/internal/round_cone.h>
 #include <CGAL_tubes/internal/self_intersection.h>
+#include <CGAL_tubes/internal/validity_repair.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/thin_centerline.h>
 #include <CGAL_tubes/validation.h>
@@ -1040,6 +1041,90 @@ TEST_CASE("validity repair makes a hairpin's tip a junction where narrowing does
   check_valid_run("nrn_ordering hairpin", r.run);
   CHECK(report.repair.split_corners == 1);
   CHECK(report.repair.removed_samples == 0); // 2 before: the tip and its fat neighbour
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_outside == 0);
+}
+
+// Manual, section 5: a spike of a thin dendrite next to a junction (reduced from nmv_C040600B3.CNG,
+// input vertices 4985 - 4998: the tip, radius 0.14, turns by 150 degrees 2.2 units before the
+// junction of radius 0.275; a second spike beyond the junction). Narrowing did not help and the
+// tip next to the junction was not split, so it was removed and its centre left 10 local radii
+// out (misses_input). The link from the junction to the tip has room for both caps: split.
+TEST_CASE("validity repair makes a spike next to a junction a junction too", "[initial_mesh][repair][coverage]")
+{
+  const std::string swc = "4986 3 -3.71 -26.69 -32.23 0.275 -1\n4987 3 -5.07 -27.04 -32.06 0.275 4986\n"
+                          "4988 3 -6.45 -27.38 -32.67 0.415 4987\n4989 3 -7.82 -27.46 -33.62 0.14 4988\n"
+                          "4990 3 -8.93 -27.52 -33.62 0.275 4989\n4991 3 -10.28 -28.42 -35 0.275 4990\n"
+                          "4992 3 -12.17 -29.36 -40.46 0.14 4991\n4993 3 -12.72 -29.39 -38.3 0.275 4992\n"
+                          "4994 3 -14.11 -29.18 -40.55 0.14 4993\n4995 3 -14.98 -28.66 -41.33 0.275 4994\n"
+                          "4996 3 -15.56 -28.14 -46.27 0.14 4995\n4997 3 -16.39 -28.19 -40.98 0.275 4996\n"
+                          "4998 3 -12.91 -31.06 -39.34 0.14 4993\n4999 3 -13.15 -31.62 -39.34 0.415 4998\n";
+  const Swc_run r = run_swc(swc);
+  const auto& report = r.run.report;
+  check_valid_run("nmv_C040600B3 spike", r.run);
+  CHECK(report.repair.split_corners == 2); // the spike before the junction and the one beyond it
+  CHECK(report.repair.removed_samples == 0); // 1 before: the tip
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_outside == 0);
+}
+
+// Which corners next to a junction may become junctions (`leaves_room_for_junction`): the spike
+// above (2.2 units from a junction of radius 0.275, legs of 0.275) may; the hairpin of
+// nmv_BG001.CNG (input vertices 1729 - 1742: 2.0 units from a junction of radius 0.62, turning by
+// 148 degrees, legs of 0.62) may not (its link without cross-sections met the junction).
+TEST_CASE("a corner next to a junction is split only where both caps have room", "[initial_mesh][repair]")
+{
+  auto corner_of = [](const std::string& text, std::size_t vertex) {
+    std::istringstream in(text);
+    const auto input = CGAL_tubes::IO::read_SWC<Epick>(in, "mem.swc");
+    const auto t = CGAL_tubes::make_centerline_topology(input.graph, CGAL_tubes::centerline_point_map(input.graph),
+                                                        CGAL_tubes::centerline_radius_map(input.graph), input.roots);
+    for(std::size_t l = 0; l < t.links.size(); ++l)
+      for(std::size_t i = 0; i < t.links[l].samples.size(); ++i)
+        if(t.links[l].samples[i].vertex == vertex)
+          return std::make_pair(i + 1, CGAL_tubes::internal::sharpest_turn(t, l, {i + 1}));
+    return std::make_pair(std::size_t(0), std::size_t(0));
+  };
+  const std::string spike = "1 3 -10.28 -28.42 -35 0.275 -1\n2 3 -12.17 -29.36 -40.46 0.14 1\n"
+                            "3 3 -12.72 -29.39 -38.3 0.275 2\n4 3 -14.11 -29.18 -40.55 0.14 3\n"
+                            "5 3 -12.91 -31.06 -39.34 0.14 3\n";
+  const auto s = corner_of(spike, 1);
+  CHECK(s.first == 1);
+  CHECK(s.second == s.first);
+  const std::string hairpin = "1 3 27.28 39.37 112.22 0.93 -1\n2 3 31 35.96 111.6 0.62 1\n"
+                              "3 3 31.62 36.27 110.98 0.31 2\n4 3 29.76 36.89 112.84 0.31 2\n"
+                              "5 3 34.1 33.48 112.22 0.62 4\n";
+  const auto h = corner_of(hairpin, 3);
+  CHECK(h.first == 1);
+  CHECK(h.second == CGAL_tubes::Centerline_topology<Epick>::none);
+}
+
+// Manual, section 5: the hairpin of nmv_BG001.CNG (input vertices 1729 - 1742): a dendrite of
+// radius 0.31 - 0.62 leaves a junction of radius 0.62, turns back by 148 degrees 2.0 units out
+// (too close to split) and runs back through the crease between its parent and its own first
+// segment, 0.02 units from the parent's tube. The junction polyhedron fills that crease, so the
+// mesh intersects itself there; removing the corner left its centre 1.1 local radii out
+// (misses_input). The corner is left to the union instead, which meshes the touching tubes.
+TEST_CASE("validity repair leaves a hairpin too close to its junction to the union", "[initial_mesh][repair][coverage]")
+{
+  const std::string swc = "1730 3 25.11 40.92 111.6 0.6944 -1\n1731 3 27.28 39.37 112.22 0.93 1730\n"
+                          "1732 3 31 35.96 111.6 0.62 1731\n1733 3 31.62 36.27 110.98 0.31 1732\n"
+                          "1734 3 31.62 36.58 110.36 0.62 1733\n1735 3 33.48 35.65 109.12 0.31 1734\n"
+                          "1736 3 35.34 35.03 107.88 0.31 1735\n1737 3 37.82 35.65 107.26 0.31 1736\n"
+                          "1738 3 38.75 36.58 106.64 0.31 1737\n1739 3 39.99 38.44 105.4 0.31 1738\n"
+                          "1740 3 29.76 36.89 112.84 0.31 1732\n1741 3 34.1 33.48 112.22 0.62 1740\n"
+                          "1742 3 36.58 32.24 113.46 0.62 1741\n1743 3 40.92 32.24 114.7 0.62 1742\n";
+  const Swc_run r = run_swc(swc);
+  const auto& report = r.run.report;
+  INFO("status " << CGAL_tubes::to_string(report.status) << " (" << report.message << ")");
+  CHECK(report.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  CHECK(report.validation.valid());
+  CHECK(report.output == "union");
+  CHECK(report.repair.united_corners.size() == 1);
+  CHECK(report.repair.removed_samples == 0); // 2 before: the corner and its neighbour
+  CHECK(report.repair.unexplained_pairs == 0);
+  REQUIRE(report.overlap_union.united);
+  CHECK(report.overlap_union.genus == std::vector<long long>{0});
   REQUIRE(report.representation.evaluated);
   CHECK(report.representation.samples_outside == 0);
 }

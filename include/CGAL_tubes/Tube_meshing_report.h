@@ -219,6 +219,7 @@ private:
     w.member("removed_samples", repair.removed_samples);
     w.member("kept_for_coverage", repair.kept_for_coverage);
     w.member("split_corners", repair.split_corners);
+    w.member("united_corners", repair.united_corners.size());
     w.member("narrowed_samples", repair.narrowed_samples);
     w.key("links");
     w.begin_array();

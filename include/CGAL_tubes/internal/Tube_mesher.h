@@ -483,6 +483,7 @@ private:
       const std::vector<vertex> vertex_of(mesh.vertices().begin(), mesh.vertices().end());
       auto label_of = [&](std::size_t t) { return labels[polygon[to_polygon[t]]]; };
       auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
+      seed_united_corners(reference, report.united_corners, verdict);
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan =
         plan_repair(built, tri, pairs, c, label_of, origin_of, parameters.representation_tolerance, report);
@@ -597,6 +598,12 @@ private:
         ++report.split_corners;
         report.links.insert(c.first);
         verdict.clear();
+        continue;
+      }
+      const std::size_t united = leave_corner_to_union(reference, built, c.first, c.second);
+      if(united != Topology::none)
+      {
+        report.united_corners.insert(united);
         continue;
       }
       remove_cross_sections(built, c.first, c.second, report);
@@ -868,6 +875,7 @@ private:
   {
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
+    seed_united_corners(thinned_, report_.repair.united_corners, verdict);
     const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     std::set<std::pair<Label_key, Label_key>> explained;
     for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
@@ -1356,6 +1364,7 @@ private:
     const std::vector<face_descriptor> polygon = polygons(mesh);
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
+    seed_united_corners(thinned_, report_.repair.united_corners, verdict);
     const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     report_.crossing_links.assign(c.crossing.begin(), c.crossing.end());
     if(report_.crossing_links.empty()) return;

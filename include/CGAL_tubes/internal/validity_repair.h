@@ -120,6 +120,7 @@ struct Validity_repair_report
   std::size_t narrowed_samples = 0;  ///< narrowings of such cross-sections (each by `repair_narrowing`)
   std::size_t merged_nodes = 0;      ///< junctions merged into a neighbour (a link without samples between them)
   std::size_t split_corners = 0;     ///< cross-sections made junctions, where narrowing did not make the mesh valid and removal would leave their ball out
+  std::set<std::size_t> united_corners; ///< input vertices of corners next to a junction left to the union (too close to split, and removal would leave their ball out)
   std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
 };
@@ -232,27 +233,54 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 }
 
 /*
-  The chain index among `candidates` where link `l` turns most, by more than a right angle (the
-  corner of a hairpin: the mitre ring of a gentler turn is short), among those not next to a
-  junction: a junction there would be joined to it by a link without cross-sections, whose strip
-  the repair could neither thin nor contract without leaving the corner's ball out (a leaf next
-  to it is fine: a stub). `none` when there is no candidate.
+  Whether the corner at chain index `k` of link `l`, whose turn has cosine `c`, stands far enough
+  from a junction next to it (chain index 0 or last, a node of two or more links) for both to keep
+  their caps once the corner is a node: the two legs' tubes part only at r / sin(a / 2) from the
+  corner (a the angle between the legs, r the largest radius of the corner and its two
+  neighbours), and the junction's own cap needs its radius. Closer, the link without
+  cross-sections between them gets a strip that meets the junction, which the repair can neither
+  thin nor contract without leaving the corner's ball out (nmv_BG001.CNG, manual section 5); a
+  leaf next to the corner is fine (a stub). Reduced from nmv_C040600B3.CNG: a spike 2.2 units
+  from its junction, radii 0.14 - 0.275, turning by 150 degrees, has room.
 */
 template <typename K>
-std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const std::set<std::size_t>& candidates)
+bool leaves_room_for_junction(const Centerline_topology<K>& t, std::size_t l, std::size_t k, double c)
+{
+  const auto chain = t.chain(l);
+  const bool after_junction = k == 1 && t.nodes[t.links[l].source].links.size() >= 2;
+  const bool before_junction = k + 2 == chain.size() && t.nodes[t.links[l].target].links.size() >= 2;
+  if(!after_junction && !before_junction) return true;
+  const double r = std::max({CGAL::to_double(chain[k - 1].radius), CGAL::to_double(chain[k].radius),
+                             CGAL::to_double(chain[k + 1].radius)});
+  const double half_angle_sine = std::sqrt(std::max(0., (1 + c) / 2)); // sin(a / 2), a = pi - turn
+  for(const std::size_t j : {k - 1, k + 1})
+  {
+    if(!(j == 0 ? after_junction : j + 1 == chain.size() && before_junction)) continue;
+    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(chain[k].point, chain[j].point)));
+    if(!(half_angle_sine * (d - CGAL::to_double(chain[j].radius)) > r)) return false;
+  }
+  return true;
+}
+
+/*
+  The chain index among `candidates` where link `l` turns most, by more than a right angle (the
+  corner of a hairpin: the mitre ring of a gentler turn is short), among those that leave room
+  for a junction next to them (`leaves_room_for_junction`). `none` when there is no candidate.
+*/
+template <typename K>
+std::size_t sharpest_turn(const Centerline_topology<K>& t, std::size_t l, const std::set<std::size_t>& candidates,
+                          bool need_room = true)
 {
   const auto chain = t.chain(l);
   std::size_t best = Centerline_topology<K>::none;
   double lowest = 0; // the cosine of the turn: a right angle
   for(std::size_t k : candidates)
   {
-    const bool after_junction = k == 1 && t.nodes[t.links[l].source].links.size() >= 2;
-    const bool before_junction = k + 2 == chain.size() && t.nodes[t.links[l].target].links.size() >= 2;
-    if(k < 1 || k + 1 >= chain.size() || after_junction || before_junction) continue;
+    if(k < 1 || k + 1 >= chain.size()) continue;
     const auto u = chain[k].point - chain[k - 1].point, v = chain[k + 1].point - chain[k].point;
     const double uu = CGAL::to_double(u.squared_length()), vv = CGAL::to_double(v.squared_length());
     const double c = uu > 0 && vv > 0 ? CGAL::to_double(u * v) / std::sqrt(uu * vv) : 1;
-    if(c < lowest) { lowest = c; best = k; }
+    if(c < lowest && (!need_room || leaves_room_for_junction(t, l, k, c))) { lowest = c; best = k; }
   }
   return best;
 }
@@ -321,6 +349,44 @@ bool split_at_corner(Centerline_topology<K>& reference, Centerline_topology<K>& 
   reference = std::move(r);
   built = std::move(b);
   return true;
+}
+
+/*
+  A corner that could not be split only because it stands too close to its junction
+  (`leaves_room_for_junction`) and whose removal would leave its ball out is left to the union
+  instead (manual, section 5): there a leg of the hairpin runs back through the crease that the
+  junction's convex polyhedron fills (nmv_BG001.CNG: 0.02 units from the parent's tube, 0.06 of
+  its own radius), which no narrowing, removal or split meshes apart while keeping the corner.
+  Returns the corner's input vertex, `none` where the corner is not such a one; the link gets its
+  thinned radii back (the narrowings did not help).
+*/
+template <typename K>
+std::size_t leave_corner_to_union(const Centerline_topology<K>& reference, Centerline_topology<K>& built, std::size_t l,
+                                  const std::set<std::size_t>& doomed)
+{
+  using Topology = Centerline_topology<K>;
+  if(sharpest_turn(built, l, doomed) != Topology::none) return Topology::none; // it can be split
+  const std::size_t k = sharpest_turn(built, l, doomed, false);
+  const auto& L = built.links[l];
+  const std::size_t tree = built.nodes[L.source].tree;
+  if(k == Topology::none || L.closes_cycle || tree >= built.trees.size() || built.trees[tree].cycle_rank != 0)
+    return Topology::none;
+  for(auto& s : built.links[l].samples)
+    for(const auto& ref : reference.links[l].samples)
+      if(ref.vertex == s.vertex && ref.point == s.point) s.radius = ref.radius;
+  return built.links[l].samples[k - 1].vertex;
+}
+
+/// Marks the links of `t` that hold a corner left to the union as overlapping themselves, in the
+/// verdicts `classify_self_intersections` caches: the union then resolves their intersections.
+template <typename K>
+void seed_united_corners(const Centerline_topology<K>& t, const std::set<std::size_t>& corners,
+                         std::map<std::pair<long, long>, bool>& verdict)
+{
+  if(corners.empty()) return;
+  for(std::size_t l = 0; l < t.links.size(); ++l)
+    for(const auto& s : t.links[l].samples)
+      if(corners.count(s.vertex)) verdict[std::make_pair(long(l), long(l))] = true;
 }
 
 } // namespace internal
