@@ -898,7 +898,8 @@ struct Swc_run
   std::size_t links = 0;
 };
 
-Swc_run run_swc(const std::string& text)
+Swc_run run_swc(const std::string& text,
+                std::size_t repair_rounds = CGAL_tubes::Tube_meshing_parameters().repair_rounds)
 {
   std::istringstream in(text);
   const auto input = CGAL_tubes::IO::read_SWC<Epick>(in, "mem.swc");
@@ -911,6 +912,7 @@ Swc_run run_swc(const std::string& text)
   CGAL_tubes::Tube_meshing_parameters p;
   p.compute_accuracy = false;
   p.refinement.iterations = 0;
+  p.repair_rounds = repair_rounds;
   r.run.report = CGAL_tubes::make_tube_mesh(topo, r.run.mesh, triangles, p);
   return r;
 }
@@ -1040,6 +1042,33 @@ TEST_CASE("validity repair makes a hairpin's tip a junction where narrowing does
   check_valid_run("nrn_ordering hairpin", r.run);
   CHECK(report.repair.split_corners == 1);
   CHECK(report.repair.removed_samples == 0); // 2 before: the tip and its fat neighbour
+  REQUIRE(report.representation.evaluated);
+  CHECK(report.representation.samples_outside == 0);
+}
+
+// Manual, section 5: the corner split takes the rounds its narrowing schedule needs. A dendrite of
+// radius 0.455 that turns back at one sample (reduced from arbor_pyramidal, input vertices 309 -
+// 321): its blamed cross-sections are narrowed round after round to the floor, the sixth round
+// makes the tip a junction, and the seventh shows it valid. In arbor_pyramidal corners were split
+// in rounds 5 and 6 of 8, their legs needed narrowing anew, the repair ran out of rounds, the one
+// without splits was kept, and it removed the corner (4 centres outside by up to 1.75 local
+// radii). Here with 6 rounds, the split in the last one: the count starts again after a split, so
+// the split is kept (before: 4 samples removed, by the retry without the coverage rule).
+TEST_CASE("validity repair counts its rounds again after a corner split", "[initial_mesh][repair][coverage]")
+{
+  const std::string swc = "312 3 -37.59 -65.08 -7.26 0.455 -1\n313 3 -38.15 -66.27 -7.26 0.455 312\n"
+                          "314 3 -37.78 -66.21 -7.26 0.455 313\n315 3 -37.78 -67.49 -7.26 0.455 314\n"
+                          "316 3 -37.57 -67.64 -7.26 0.455 315\n317 3 -37.51 -68.01 -7.26 0.455 316\n"
+                          "318 3 -37.61 -69.87 -7.26 0.455 317\n319 3 -37.73 -70.25 -7.26 0.455 318\n"
+                          "320 3 -37.88 -70.45 -7.26 0.455 319\n321 3 -37.58 -70.04 -7.26 0.455 320\n"
+                          "322 3 -38.29 -71.43 -8.73 0.455 321\n323 3 -38.24 -71.8 -8.73 0.455 322\n"
+                          "324 3 -40.08 -75.57 -8.73 0.455 323\n";
+  const Swc_run r = run_swc(swc, 6);
+  const auto& report = r.run.report;
+  check_valid_run("arbor_pyramidal fold", r.run);
+  CHECK(report.repair.split_corners == 1);
+  CHECK(report.repair.rounds == 7); // one more than asked
+  CHECK(report.repair.removed_samples == 0);
   REQUIRE(report.representation.evaluated);
   CHECK(report.representation.samples_outside == 0);
 }

@@ -96,7 +96,8 @@ struct Tube_meshing_parameters
   */
   double representation_tolerance = 1.0;
   /// Validity first: rounds of removing the cross-sections where the initial mesh intersects
-  /// itself although the input's tubes do not overlap there (0 turns the repair off).
+  /// itself although the input's tubes do not overlap there (0 turns the repair off); counted
+  /// again after a round that made a corner a junction, up to twice this (manual, section 5).
   std::size_t repair_rounds = 8;
   std::size_t accuracy_samples = 20000;  ///< per direction
   unsigned random_seed = 0;              ///< of the accuracy's surface samples

@@ -446,7 +446,8 @@ private:
     std::optional<std::pair<Topology, Topology>> last_built;
     // The construction of `built` as it stands (`kept`), and of the last one that built.
     Kept_construction last_construction;
-    for(std::size_t round = 0; round < parameters.repair_rounds; ++round)
+    std::size_t limit = parameters.repair_rounds;
+    for(std::size_t round = 0; round < limit; ++round)
     {
       Check_mesh mesh;
       auto labels = mesh.template add_property_map<face, Tube_face_label>("f:tube_label").first;
@@ -491,7 +492,9 @@ private:
       last_report = report;
       last_construction = std::move(kept);
       kept = Kept_construction();
+      const std::size_t splits = report.split_corners;
       apply_repair(plan, reference, built, report, verdict, keep_coverage, corner_splits_);
+      if(report.split_corners > splits) limit = rounds_after_split(limit, round, parameters.repair_rounds);
     }
     return report;
   }

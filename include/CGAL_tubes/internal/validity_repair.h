@@ -232,6 +232,20 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 }
 
 /*
+  How many rounds the repair may build, after `round` (0-based) made corners junctions: counted
+  again from there, up to twice the `repair_rounds` asked for. A split gives its link the thinned
+  radii back, and the cross-sections next to the new junction may need the whole narrowing
+  schedule again (four rounds from 1 to 0.24 of their radius, then a removal or a split, then the
+  build that shows it worked); a corner found late (arbor_pyramidal: split in round 6 of 8) would
+  otherwise run out of rounds, and the repair without splits, which removes the corner, would be
+  kept (manual, section 5).
+*/
+inline std::size_t rounds_after_split(std::size_t limit, std::size_t round, std::size_t repair_rounds)
+{
+  return std::max(limit, std::min(round + 1 + repair_rounds, 2 * repair_rounds));
+}
+
+/*
   The chain index among `candidates` where link `l` turns most, by more than a right angle (the
   corner of a hairpin: the mitre ring of a gentler turn is short), among those not next to a
   junction: a junction there would be joined to it by a link without cross-sections, whose strip
