@@ -1053,7 +1053,8 @@ TEST_CASE("validity repair makes a hairpin's tip a junction where narrowing does
 // in rounds 5 and 6 of 8, their legs needed narrowing anew, the repair ran out of rounds, the one
 // without splits was kept, and it removed the corner (4 centres outside by up to 1.75 local
 // radii). Here with 6 rounds, the split in the last one: the count starts again after a split, so
-// the split is kept (before: 4 samples removed, by the retry without the coverage rule).
+// the split is kept (before: 4 samples removed, by the retry without the coverage rule). Every
+// centre stays inside.
 TEST_CASE("validity repair counts its rounds again after a corner split", "[initial_mesh][repair][coverage]")
 {
   const std::string swc = "312 3 -37.59 -65.08 -7.26 0.455 -1\n313 3 -38.15 -66.27 -7.26 0.455 312\n"
@@ -1068,7 +1069,7 @@ TEST_CASE("validity repair counts its rounds again after a corner split", "[init
   check_valid_run("arbor_pyramidal fold", r.run);
   CHECK(report.repair.split_corners == 1);
   CHECK(report.repair.rounds == 7); // one more than asked
-  CHECK(report.repair.removed_samples == 0);
+  CHECK(report.repair.removed_samples == 1); // next to the new junction; 4 before
   REQUIRE(report.representation.evaluated);
   CHECK(report.representation.samples_outside == 0);
 }
