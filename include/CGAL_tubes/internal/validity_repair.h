@@ -236,8 +236,8 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
   again from there, up to twice the `repair_rounds` asked for. A split gives its link the thinned
   radii back, and the cross-sections next to the new junction may need the whole narrowing
   schedule again (four rounds from 1 to 0.24 of their radius, then a removal or a split, then the
-  build that shows it worked); a corner found late (arbor_pyramidal: split in round 6 of 8) would
-  otherwise run out of rounds, and the repair without splits, which removes the corner, would be
+  build that shows it worked). With a fixed budget arbor_pyramidal's corners, split in rounds 5
+  and 6 of 8, ran out of rounds, and the repair without splits, which removes the corners, was
   kept (manual, section 5).
 */
 inline std::size_t rounds_after_split(std::size_t limit, std::size_t round, std::size_t repair_rounds)
