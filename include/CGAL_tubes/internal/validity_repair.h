@@ -233,6 +233,20 @@ std::set<std::size_t> covering_removals(const Centerline_topology<K>& reference,
 }
 
 /*
+  How many rounds the repair may build, after `round` (0-based) made corners junctions: counted
+  again from there, up to twice the `repair_rounds` asked for. A split gives its link the thinned
+  radii back, and the cross-sections next to the new junction may need the whole narrowing
+  schedule again (four rounds from 1 to 0.24 of their radius, then a removal or a split, then the
+  build that shows it worked). With a fixed budget arbor_pyramidal's corners, split in rounds 5
+  and 6 of 8, ran out of rounds, and the repair without splits, which removes the corners, was
+  kept (manual, section 5).
+*/
+inline std::size_t rounds_after_split(std::size_t limit, std::size_t round, std::size_t repair_rounds)
+{
+  return std::max(limit, std::min(round + 1 + repair_rounds, 2 * repair_rounds));
+}
+
+/*
   Whether the corner at chain index `k` of link `l`, whose turn has cosine `c`, stands far enough
   from a junction next to it (chain index 0 or last, a node of two or more links) for both to keep
   their caps once the corner is a node: the two legs' tubes part only at r / sin(a / 2) from the
