@@ -132,13 +132,14 @@ struct Result
   std::vector<CGAL_tubes::Tube_face_label> labels; ///< of `triangles`
 };
 
-Result mesh_it(const Graph& g, bool unite = true, std::size_t iterations = 0)
+Result mesh_it(const Graph& g, bool unite = true, std::size_t iterations = 0, std::vector<std::size_t> roots = {})
 {
   Result r;
   auto labels = r.triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
   r.report = CGAL_tubes::make_tube_mesh(g, r.mesh, r.triangles,
                                         params::number_of_iterations(iterations).compute_accuracy(true)
-                                          .accuracy_samples(3000).unite_overlaps(unite).triangle_patch_map(labels));
+                                          .accuracy_samples(3000).unite_overlaps(unite).triangle_patch_map(labels)
+                                          .roots(roots));
   for(auto f : r.triangles.faces()) r.labels.push_back(labels[f]);
   return r;
 }
@@ -623,18 +624,16 @@ TEST_CASE("refined unions meet the compact accuracy targets, each tube pulled to
   check_compact_accuracy(r);
 }
 
-TEST_CASE("a refined neuron-like tree with crossings: near the compact targets", "[union][refine]")
+TEST_CASE("a refined neuron-like tree with crossings meets the compact accuracy targets", "[union][refine]")
 {
-  // Measured (39 iterations): mean 0.033 / 0.027, p95 0.083 / 0.078: the mean
-  // misses 0.03 by a tenth, mesh to ideal surface.
-  const Result r = mesh_it(neuron_like(1), true, 40);
+  // Rooted at the soma, as the SWC reader roots a neuron: without a root the soma is no node but
+  // a sample where the tube bends by 110 degrees (mean 0.033 / 0.027 then, 0.026 from the SWC
+  // file). The diagonals follow the ideal surface, their only intersections being the crossings
+  // (shape-only before: 0.026 / 0.025, p95 0.073 / 0.074); measured 0.010 / 0.010, p95 0.029 / 0.028
+  // from the SWC file (30 iterations, converged).
+  const Result r = mesh_it(neuron_like(1), true, 40, {0});
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 4);
-  REQUIRE(r.report.has_accuracy);
-  const auto& a = r.report.accuracy;
-  INFO("mean " << a.mesh_to_ideal_rel.mean << " / " << a.ideal_to_mesh_rel.mean << ", p95 " << a.mesh_to_ideal_rel.p95
-               << " / " << a.ideal_to_mesh_rel.p95);
-  CHECK(a.mean_rel() <= 0.04);
-  CHECK(a.mesh_to_ideal_rel.p95 <= 0.10);
-  CHECK(a.ideal_to_mesh_rel.p95 <= 0.10);
+  CHECK(r.report.triangulation == "near_surface");
+  check_compact_accuracy(r);
 }

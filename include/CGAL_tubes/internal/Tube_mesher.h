@@ -640,10 +640,32 @@ private:
   */
   void choose_output_triangulation(const PolygonMesh& mesh)
   {
+    near_surface_intersections_.reset();
     near_surface_ = parameters.triangulate_near_surface;
     if(!near_surface_) return;
-    near_surface_ = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), false, 0,
-                                              &*deviation_).free_of_intersections();
+    const bool overlaps_may_stay = parameters.refine_overlaps && parameters.unite_overlaps;
+    Output_self_intersections si = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh),
+                                                                       overlaps_may_stay, 0, &*deviation_);
+    near_surface_ = si.free_of_intersections() || (overlaps_may_stay && only_input_overlaps(mesh, si));
+    if(near_surface_ && si.intersects) near_surface_intersections_.emplace(std::move(si));
+  }
+
+  /*
+    Whether every intersecting triangle pair of the complete triangulation `si` lies where the
+    input's own tubes overlap (`classify_self_intersections()`). Then the diagonals near the surface
+    are kept for a mesh the union step will resolve, and stage 2 fits and checks the triangles that
+    will be output: without them an overlapping input lost the near-surface fit everywhere, not
+    only where its tubes cross (the neuron-like tree of test_union: mean deviation 0.026 -> 0.010).
+    Where the diagonals near the surface also fold a tube onto itself (neurom_Neuron: 32 of 1571
+    pairs), the shape-only ones stay.
+  */
+  bool only_input_overlaps(const PolygonMesh& mesh, const Output_self_intersections& si) const
+  {
+    if(!si.triangulation_complete || si.triangle_pairs.empty()) return false;
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    return classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict).explained == si.triangle_pairs.size();
   }
 
   // ---- stage 2 (paper 3.3) ----------------------------------------------------------------
@@ -841,12 +863,15 @@ private:
   void allow_input_overlaps(const PolygonMesh& mesh)
   {
     allowed_intersections_ = nullptr;
-    // The checks' triangles near the surface were chosen free of intersections.
-    if(!parameters.refine_overlaps || refinement_checks_near_surface()) return;
+    if(!parameters.refine_overlaps) return;
+    // The checks' triangles near the surface were chosen free of intersections, or intersecting
+    // only where the input overlaps (`choose_output_triangulation()`): those pairs are allowed.
+    if(refinement_checks_near_surface() && !near_surface_intersections_) return;
     std::optional<Output_self_intersections> si;
     try
     {
-      si.emplace(internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), true));
+      if(refinement_checks_near_surface()) si = near_surface_intersections_;
+      else si.emplace(internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), true));
     }
     catch(...) { return; } // the refinement's own check says what it can
     if(!si->triangulation_complete || !si->intersects) return;
@@ -1403,6 +1428,9 @@ private:
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
   std::optional<Output_triangle_deviation> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
+  /// The stage-1 mesh's intersections near the surface, where the input's overlaps explain them all
+  /// (`choose_output_triangulation()`; empty: none, or the diagonals are shape-only).
+  std::optional<Output_self_intersections> near_surface_intersections_;
   std::optional<Label_map> labels_;  ///< face labels of the simplex mesh
   std::shared_ptr<const Segmentation_inside> inside_; ///< the segmentation force's function (with a segmentation)
   std::optional<std::vector<std::array<double, 3>>> segmentation_points_; ///< its surface near the mesh
