@@ -629,8 +629,9 @@ TEST_CASE("a refined neuron-like tree with crossings meets the compact accuracy 
   // Rooted at the soma, as the SWC reader roots a neuron: without a root the soma is no node but
   // a sample where the tube bends by 110 degrees (mean 0.033 / 0.027 then, 0.026 from the SWC
   // file). The diagonals follow the ideal surface, their only intersections being the crossings
-  // (shape-only before: 0.026 / 0.025, p95 0.073 / 0.074); measured 0.010 / 0.010, p95 0.029 / 0.028
-  // from the SWC file (30 iterations, converged).
+  // (shape-only before: 0.026 / 0.024, p95 0.072 / 0.073 from the SWC file). Measured here: mean
+  // 0.013 / 0.009, p95 0.038 / 0.026, converged in 30 iterations (0.010 / 0.010, p95 0.030 / 0.026
+  // with the command line's 20 000 samples).
   const Result r = mesh_it(neuron_like(1), true, 40, {0});
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 4);

@@ -646,7 +646,12 @@ private:
     const bool overlaps_may_stay = parameters.refine_overlaps && parameters.unite_overlaps;
     Output_self_intersections si = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh),
                                                                        overlaps_may_stay, 0, &*deviation_);
-    near_surface_ = si.free_of_intersections() || (overlaps_may_stay && only_input_overlaps(mesh, si));
+    // Kept for a mesh the union step resolves anyway: one whose shape-only triangles intersect too
+    // (else the shape-only ones keep it a simplex mesh, as before).
+    near_surface_ = si.free_of_intersections() ||
+                    (overlaps_may_stay && only_input_overlaps(mesh, si) &&
+                     !internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), false)
+                        .free_of_intersections());
     if(near_surface_ && si.intersects) near_surface_intersections_.emplace(std::move(si));
   }
 
