@@ -863,7 +863,8 @@ private:
     link) is allowed, also away from where they overlap; the union step resolves any of them, and
     the data force pulls both towards the ideal surface, which separates them there. Every other
     intersection (another link pair, an unexplained pair, a degenerate triangle) stays refused.
-    Self-contained: it reads only the mesh, its labels and `thinned_` (the union step may call it).
+    It reads only the mesh, its labels, `thinned_` and what `choose_output_triangulation()` kept
+    (the union step may call it).
   */
   void allow_input_overlaps(const PolygonMesh& mesh)
   {
