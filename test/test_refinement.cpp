@@ -1663,6 +1663,63 @@ TEST_CASE("the surface fit keeps the samples of unmoved faces: the same steps as
   }
 }
 
+TEST_CASE("the near-surface triangulation reuses the faces that did not move: the same triangles as a fresh one", "[refine][triangulate][settle]")
+{
+  // A memoized deviation triangulates a sequence of states (a few vertices moved each time;
+  // once none: the whole-result hit; last, one vertex pulled onto a neighbour, which makes the
+  // mesh's floor thinner, so that step 2 reuses a face only where its floor interval holds);
+  // a plain one triangulates each state fresh. The triangles and their faces must be the same,
+  // bit for bit, and the records must show the reuse.
+  const auto fx = fixtures::make<Epick>("random_3");
+  auto topo = CGAL_tubes::make_centerline_topology(fx.graph, CGAL_tubes::centerline_point_map(fx.graph),
+                                                   CGAL_tubes::centerline_radius_map(fx.graph), fx.roots);
+  const CGAL_tubes::Ideal_tube_surface<Epick> ideal(topo);
+  const CGAL_tubes::Ideal_surface_triangle_deviation<Epick> plain(ideal);
+  const CGAL_tubes::internal::Memoized_triangle_deviation<CGAL_tubes::Ideal_surface_triangle_deviation<Epick>> memoized(plain);
+  Epick_SM mesh;
+  REQUIRE(CGAL_tubes::make_initial_tube_mesh(topo, mesh).ok());
+  std::vector<Epick_SM::Vertex_index> verts;
+  const auto a = CGAL_tubes::internal::simplex_mesh_arrays(mesh, get(CGAL::vertex_point, mesh), verts);
+  std::vector<std::array<double, 3>> x;
+  for(const auto& p : a.points) x.push_back({p.x(), p.y(), p.z()});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-0.01, 0.01);
+  double last_floor = 0;
+  for(int it = 0; it < 5; ++it)
+  {
+    if(it == 1 || it == 3) // a twentieth of the vertices move a little
+      for(std::size_t v = std::size_t(it); v < x.size(); v += 20)
+        for(double& c : x[v]) c += U(rng);
+    if(it == 4)
+    {
+      const auto& f = a.faces[a.faces.size() / 2];
+      for(int d = 0; d < 3; ++d) x[f[0]][d] = 0.9 * x[f[1]][d] + 0.1 * x[f[0]][d];
+    }
+    std::vector<std::size_t> face_fresh, face_kept;
+    const auto fresh = CGAL_tubes::internal::triangulate_faces_near_surface(x, a.faces, plain, true, face_fresh);
+    const auto kept = CGAL_tubes::internal::triangulate_faces_near_surface(x, a.faces, memoized, true, face_kept);
+    INFO("state " << it);
+    REQUIRE(kept == fresh);
+    REQUIRE(face_kept == face_fresh);
+    const auto rec = memoized.memo->last();
+    REQUIRE(rec);
+    INFO("faces " << a.faces.size() << ", floors reused " << rec->reused_floors << ", faces reused " << rec->reused_faces);
+    if(it == 0) CHECK(rec->reused_floors == 0);
+    if(it == 1 || it == 3)
+    {
+      CHECK(rec->reused_floors > a.faces.size() / 2);
+      CHECK(rec->reused_floors < a.faces.size());
+      CHECK(rec->reused_faces > 0);
+    }
+    if(it == 4)
+    {
+      CHECK(rec->floor_rad < last_floor); // the floor moved: reuse only through the intervals
+      CHECK(rec->reused_faces > 0);
+    }
+    last_floor = rec->floor_rad;
+  }
+}
+
 TEST_CASE("local convergence: settled vertices stand still, the furcation fixtures stay within the targets", "[refine][pipeline][settle]")
 {
   // The default (settle_iterations 3) against every vertex moving to the end (0), through the

@@ -130,18 +130,46 @@ inline std::array<double, 3> newell_unit_normal(const std::vector<std::array<dou
 }
 
 /*
+  The floors for which a polygon's near-surface programme (`triangulate_polygon()` with a
+  deviation) gives the triangles it gave: it sees the floor only through min(v, floor) and
+  v >= floor of its candidate values v (qualities, angles), so every floor that leaves each of
+  those values on the same side (below, or at or above) orders every key alike. `below` is the
+  largest value under the floor it ran with, `above` the smallest at or over it.
+*/
+struct Floor_interval
+{
+  double below = -std::numeric_limits<double>::infinity();
+  double above = std::numeric_limits<double>::infinity();
+  bool exact = false; // a NaN among the values: only the floor it ran with
+
+  void note(double v, double floor_q)
+  {
+    if(std::isnan(v)) exact = true;
+    else if(v < floor_q) below = (std::max)(below, v);
+    else above = (std::min)(above, v);
+  }
+  /// Whether `angle_floor_rad` (as passed to `triangulate_polygon()`) gives the same triangles.
+  bool holds(double angle_floor_rad) const
+  {
+    const double floor_q = angle_floor_rad - 1e-12; // as the programme clamps
+    return !exact && below < floor_q && floor_q <= above;
+  }
+};
+
+/*
   Optimal triangulation of a polygon (indices 0..k-1, in face order) by dynamic programming over
   its O(k^2) sub-polygons: O(k^3), immaterial for the hexagons of a simplex mesh and still fast for
   the large cap polygons. `forbidden(i, j)` says the diagonal (i, j) is an existing mesh edge.
   With an active `deviation`, a second pass chooses, among the triangulations no thinner than
   min(angle_floor_rad, the best), the one that deviates least (see `triangulate_tube_mesh()`).
-  Returns k - 2 triangles of local indices, each in the polygon's orientation.
+  Returns k - 2 triangles of local indices, each in the polygon's orientation. `floors`, when
+  given, receives the floors that give the same triangles (`Floor_interval`; it starts unbounded).
 */
 template <typename Forbidden, typename Deviation = No_triangle_deviation>
 std::vector<std::array<std::size_t, 3>>
 triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& ids,
                     const Forbidden& forbidden, const Deviation& deviation = Deviation(),
-                    double angle_floor_rad = 0)
+                    double angle_floor_rad = 0, Floor_interval* floors = nullptr)
 {
   const std::size_t k = pts.size();
   std::vector<std::array<std::size_t, 3>> out;
@@ -219,6 +247,11 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
     auto angle = [&](std::size_t i, std::size_t m, std::size_t j) {
       return triangle_min_angle_deg({pts[i], pts[m], pts[j]}) * (3.14159265358979323846 / 180);
     };
+    // Every value the floor clamps passes through here (see `Floor_interval`).
+    auto clamp = [&](double v) {
+      if(floors) floors->note(v, floor_q);
+      return std::min(v, floor_q);
+    };
     struct Key { double q, a, dev, dev_sum, sum; };
     std::vector<Key> best2(k * k, Key{inf, inf, 0., 0., 0.});
     std::vector<std::size_t> split2(k * k, 0);
@@ -246,7 +279,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
         for(std::size_t m = i + 1; m < j; ++m)
         {
           const double q = surface_quality(i, m, j);
-          const double a = q < 0 ? std::min(angle(i, m, j), floor_q) : std::min(q, floor_q);
+          const double a = q < 0 ? clamp(angle(i, m, j)) : clamp(q);
           double& d = d_cache[(i * k + m) * k + j];
           if(d < 0)
             d = a >= floor_q ? std::max({edge_dev(i, m), edge_dev(m, j), edge_dev(i, j),
@@ -254,7 +287,7 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
                              : 0.;
           const Key& l = best2[at(i, m)];
           const Key& r = best2[at(m, j)];
-          const Key c{std::min({q < 0 ? q : std::min(q, floor_q), l.q, r.q}), std::min({a, l.a, r.a}),
+          const Key c{std::min({q < 0 ? q : clamp(q), l.q, r.q}), std::min({a, l.a, r.a}),
                       std::max({d, l.dev, r.dev}), d + l.dev_sum + r.dev_sum, q + l.sum + r.sum};
           if(better(c, b)) { b = c; bm = m; }
         }
@@ -272,8 +305,8 @@ triangulate_polygon(const std::vector<std::array<double, 3>>& pts, const std::ve
         stack.pop_back();
         if(j < i + 2) continue;
         const std::size_t m = sp[at(i, j)];
-        q = std::min(q, std::min(surface_quality(i, m, j), floor_q));
-        a = std::min(a, std::min(angle(i, m, j), floor_q));
+        q = std::min(q, clamp(surface_quality(i, m, j)));
+        a = std::min(a, clamp(angle(i, m, j)));
         stack.emplace_back(i, m);
         stack.emplace_back(m, j);
       }

@@ -44,6 +44,29 @@ template <typename T>
 struct has_restricted_deviation<T, std::void_t<decltype(std::declval<const T&>().restricted_to(
                                        std::declval<const std::vector<std::array<double, 3>>&>()))>> : std::true_type {};
 
+/*
+  One near-surface triangulation of a whole mesh with what its steps found per face: the input
+  (points, faces), the result, and per face its shape-only floor (step 1) and its triangles near
+  the surface alone (step 2, before the conflicts). A face's two programmes depend on its points,
+  the polygon edges among its vertices and (step 2) the mesh's floor only, with the same
+  deviation: where the points and edges are the same bit for bit, and (step 2) the floor is
+  within the face's `Floor_interval` (the floors that give the same triangles), the next
+  triangulation takes them from here instead of solving them again (issue 15: a refinement
+  check costs what moved; the floor is the thinnest triangle of the whole mesh, which moves).
+*/
+struct Near_surface_triangulation_record
+{
+  std::vector<std::array<double, 3>> x;
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<std::array<std::size_t, 3>> triangles; // the result, face after face
+  std::vector<std::size_t> face_of;                  // the face of each triangle
+  std::vector<double> face_floor;                    // per face, step 1 (radians)
+  double floor_rad = std::numeric_limits<double>::quiet_NaN(); // the floor step 2 solved with
+  std::vector<Local_triangles> alone;                // per face, step 2 (local indices)
+  std::vector<Floor_interval> alone_floors;          // per face, the floors giving `alone`
+  std::size_t reused_floors = 0, reused_faces = 0;   // what this run took from the previous record
+};
+
 template <typename Deviation>
 class Near_surface_triangulation
 {
@@ -64,6 +87,28 @@ public:
     return collect(face_of);
   }
 
+  /*
+    The same triangulation, taking from `last` (a record of the same deviation, or null) the
+    per-face results of the faces that are the same (`same_as_last()`), and recording this one.
+    The result is the one `run()` gives: each reused entry is what its programme returns again.
+  */
+  Near_surface_triangulation_record run_recorded(bool parallel, const Near_surface_triangulation_record* last)
+  {
+    last_ = last;
+    mark_unchanged_faces();
+    Near_surface_triangulation_record rec;
+    rec.triangles = run(parallel, rec.face_of);
+    rec.x = x_;
+    rec.faces = faces_;
+    rec.face_floor = std::move(face_floor_);
+    rec.floor_rad = floor_rad_;
+    rec.alone = std::move(alone_);
+    rec.alone_floors = std::move(alone_floors_);
+    rec.reused_floors = reused_floors_;
+    rec.reused_faces = reused_faces_;
+    return rec;
+  }
+
 private:
   static constexpr double deg = 3.14159265358979323846 / 180;
 
@@ -78,6 +123,30 @@ private:
   std::unordered_map<std::uint64_t, std::size_t> diagonal_owner_;
   std::vector<std::array<double, 3>> pts_;                 // scratch of the sequential steps
   std::vector<std::size_t> ids_;
+  const Near_surface_triangulation_record* last_ = nullptr; // see run_recorded()
+  std::vector<char> unchanged_;                            // per face: same as in last_ (empty: none)
+  std::vector<double> face_floor_;                         // step 1 per face
+  std::vector<Local_triangles> alone_;                     // step 2 per face, before the conflicts
+  std::vector<Floor_interval> alone_floors_;               // the floors giving each of alone_
+  std::size_t reused_floors_ = 0, reused_faces_ = 0;
+
+  // A face is the same as in last_ when the whole face list is (so are the polygon edges among
+  // its vertices) and each of its points is, bit for bit (-0 and 0 differ to the programme).
+  void mark_unchanged_faces()
+  {
+    unchanged_.clear();
+    if(!last_ || last_->x.size() != x_.size() || last_->faces != faces_ ||
+       last_->face_floor.size() != faces_.size() || last_->alone.size() != faces_.size() ||
+       last_->alone_floors.size() != faces_.size())
+      return;
+    std::vector<char> same_point(x_.size());
+    for(std::size_t v = 0; v < x_.size(); ++v)
+      same_point[v] = std::memcmp(x_[v].data(), last_->x[v].data(), sizeof(x_[v])) == 0;
+    unchanged_.assign(faces_.size(), 0);
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      unchanged_[f] = std::all_of(faces_[f].begin(), faces_[f].end(), [&](std::size_t v) { return same_point[v] != 0; });
+  }
+  bool same_as_last(std::size_t f) const { return !unchanged_.empty() && unchanged_[f]; }
 
   std::uint64_t key(std::size_t a, std::size_t b) const
   {
@@ -150,19 +219,20 @@ private:
   // One face near the surface, with the deviation restricted to the face's box where it can be.
   template <typename Forbidden>
   Local_triangles near_surface(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& ids,
-                               const Forbidden& forbidden) const
+                               const Forbidden& forbidden, Floor_interval* floors = nullptr) const
   {
     if constexpr(has_restricted_deviation<Deviation>::value)
-      return triangulate_polygon(pts, ids, forbidden, deviation_.restricted_to(pts), floor_rad_);
+      return triangulate_polygon(pts, ids, forbidden, deviation_.restricted_to(pts), floor_rad_, floors);
     else
-      return triangulate_polygon(pts, ids, forbidden, deviation_, floor_rad_);
+      return triangulate_polygon(pts, ids, forbidden, deviation_, floor_rad_, floors);
   }
 
   // Step 1, the floor: the thinnest triangle of the shape-only triangulation of the whole mesh.
-  double shape_only_floor(bool parallel) const
+  double shape_only_floor(bool parallel)
   {
-    std::vector<double> face_floor(faces_.size(), std::numeric_limits<double>::infinity());
+    face_floor_.assign(faces_.size(), std::numeric_limits<double>::infinity());
     for_each_index(faces_.size(), parallel, [&](std::size_t f) {
+      if(same_as_last(f)) { face_floor_[f] = last_->face_floor[f]; return; }
       std::vector<std::array<double, 3>> pts;
       std::vector<std::size_t> ids;
       const auto& fv = faces_[f];
@@ -170,26 +240,40 @@ private:
       const std::vector<char> edge = polygon_edge_pairs(fv);
       const std::size_t k = fv.size();
       for(const auto& t : triangulate_polygon(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; }))
-        face_floor[f] = std::min(face_floor[f], triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}) * deg);
+        face_floor_[f] = std::min(face_floor_[f], triangle_min_angle_deg({pts[t[0]], pts[t[1]], pts[t[2]]}) * deg);
     });
+    if(!unchanged_.empty()) reused_floors_ = std::size_t(std::count(unchanged_.begin(), unchanged_.end(), 1));
     double floor_rad = std::numeric_limits<double>::infinity();
-    for(double a : face_floor) floor_rad = std::min(floor_rad, a);
+    for(double a : face_floor_) floor_rad = std::min(floor_rad, a);
     return floor_rad;
   }
 
-  // Step 2: every face near the surface, alone.
+  // Step 2: every face near the surface, alone (kept in alone_ before step 3 changes local_).
   void solve_each_face(bool parallel)
   {
     local_.assign(faces_.size(), Local_triangles());
+    alone_floors_.assign(faces_.size(), Floor_interval());
+    std::vector<char> reused(faces_.size(), 0);
+    const bool same_floor = !unchanged_.empty() && std::memcmp(&floor_rad_, &last_->floor_rad, sizeof(double)) == 0;
     for_each_index(faces_.size(), parallel, [&](std::size_t f) {
+      if(same_as_last(f) && (same_floor || last_->alone_floors[f].holds(floor_rad_)))
+      {
+        local_[f] = last_->alone[f];
+        alone_floors_[f] = last_->alone_floors[f];
+        reused[f] = 1;
+        return;
+      }
       std::vector<std::array<double, 3>> pts;
       std::vector<std::size_t> ids;
       const auto& fv = faces_[f];
       gather(fv, pts, ids);
       const std::vector<char> edge = polygon_edge_pairs(fv);
       const std::size_t k = fv.size();
-      local_[f] = near_surface(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; });
+      local_[f] = near_surface(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; },
+                               &alone_floors_[f]);
     });
+    reused_faces_ = std::size_t(std::count(reused.begin(), reused.end(), 1));
+    alone_ = local_;
   }
 
   // The diagonals (not polygon edges) of face f's triangles, sorted, once each.
@@ -320,40 +404,46 @@ private:
   diagonals, its self-intersections, the validation, the output, the accuracy; and the
   refinement's last check before them), and those per-face programmes were half of stage 1.
   Exact: a hit needs the same points, bit for bit, and the same faces, and the computation is
-  deterministic, so the triangles are those it would give again. Thread-safe.
+  deterministic, so the triangles are those it would give again. On a miss the next
+  triangulation still takes the per-face results of the faces that did not change
+  (`Near_surface_triangulation_record`): between two refinement checks most faces of a mesh
+  that settles locally have not moved. Thread-safe.
 */
 class Near_surface_triangulation_memo
 {
 public:
   using Triangles = std::vector<std::array<std::size_t, 3>>;
+  using Record = Near_surface_triangulation_record;
 
   bool find(const std::vector<std::array<double, 3>>& x, const std::vector<std::vector<std::size_t>>& faces,
             Triangles& tris, std::vector<std::size_t>& face_of) const
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if(!filled_ || x.size() != x_.size() || faces != faces_) return false;
+    const std::shared_ptr<const Record> r = last();
+    if(!r || x.size() != r->x.size() || faces != r->faces) return false;
     // Bitwise: -0 and 0, or two NaNs, are not the same input to the programme.
-    if(!x.empty() && std::memcmp(x.data(), x_.data(), x.size() * sizeof(x[0])) != 0) return false;
-    tris = tris_;
-    face_of = face_of_;
+    if(!x.empty() && std::memcmp(x.data(), r->x.data(), x.size() * sizeof(x[0])) != 0) return false;
+    tris = r->triangles;
+    face_of = r->face_of;
     return true;
   }
 
-  void store(const std::vector<std::array<double, 3>>& x, const std::vector<std::vector<std::size_t>>& faces,
-             const Triangles& tris, const std::vector<std::size_t>& face_of)
+  /// The last triangulation stored, with its per-face results (null: none yet).
+  std::shared_ptr<const Record> last() const
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    x_ = x; faces_ = faces; tris_ = tris; face_of_ = face_of;
-    filled_ = true;
+    return last_;
+  }
+
+  void store(Record record)
+  {
+    auto r = std::make_shared<const Record>(std::move(record));
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_ = std::move(r);
   }
 
 private:
   mutable std::mutex mutex_;
-  bool filled_ = false;
-  std::vector<std::array<double, 3>> x_;
-  std::vector<std::vector<std::size_t>> faces_;
-  Triangles tris_;
-  std::vector<std::size_t> face_of_;
+  std::shared_ptr<const Record> last_; // immutable once stored: readers keep theirs while it is replaced
 };
 
 /*
@@ -386,9 +476,13 @@ triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
 {
   Near_surface_triangulation_memo* memo = triangulation_memo_of(deviation);
   std::vector<std::array<std::size_t, 3>> tris;
-  if(memo && memo->find(x, faces, tris, face_of)) return tris;
-  tris = Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
-  if(memo) memo->store(x, faces, tris, face_of);
+  if(!memo) return Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
+  if(memo->find(x, faces, tris, face_of)) return tris;
+  const auto last = memo->last();
+  auto record = Near_surface_triangulation<Deviation>(x, faces, deviation).run_recorded(parallel, last.get());
+  tris = record.triangles;
+  face_of = record.face_of;
+  memo->store(std::move(record));
   return tris;
 }
 
