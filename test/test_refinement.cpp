@@ -1693,7 +1693,7 @@ TEST_CASE("the near-surface triangulation reuses the faces that did not move: th
     if(it == 4)
     {
       const auto& f = a.faces[a.faces.size() / 2];
-      for(int d = 0; d < 3; ++d) x[f[0]][d] = 0.9 * x[f[1]][d] + 0.1 * x[f[0]][d];
+      for(int d = 0; d < 3; ++d) x[f[0]][d] = 0.98 * x[f[1]][d] + 0.02 * x[f[0]][d];
     }
     std::vector<std::size_t> face_fresh, face_kept;
     const auto fresh = CGAL_tubes::internal::triangulate_faces_near_surface(x, a.faces, plain, true, face_fresh);
