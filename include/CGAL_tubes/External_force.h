@@ -12,12 +12,12 @@
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/surface_triangulation.h>
 #include <CGAL_tubes/internal/vec3d.h>
+#include <CGAL_tubes/internal/vertex_faces.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -249,13 +249,6 @@ private:
   };
   mutable Kept_samples kept_;
 
-  static bool same_bits(const Point_3& p, const Point_3& q)
-  {
-    const double a[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-    const double b[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-    return std::memcmp(a, b, sizeof a) == 0;
-  }
-
   // Marks in kept_ what moved since the last fit (everything when the faces or sizes differ), and
   // makes `x` the kept points.
   void keep_unmoved(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces) const
@@ -263,7 +256,7 @@ private:
     const bool same = kept_.x.size() == x.size() && kept_.faces == faces;
     kept_.moved.assign(x.size(), 1);
     if(same)
-      for(std::size_t v = 0; v < x.size(); ++v) kept_.moved[v] = !same_bits(x[v], kept_.x[v]);
+      for(std::size_t v = 0; v < x.size(); ++v) kept_.moved[v] = !internal::same_bits(x[v], kept_.x[v]);
     kept_.face_moved.assign(faces.size(), 1);
     if(same)
       for(std::size_t f = 0; f < faces.size(); ++f)
@@ -439,8 +432,8 @@ private:
     fit_b_.resize(nv, std::array<double, 3>{{0, 0, 0}});
     fit_m_.resize(nv, std::array<double, 6>{{0, 0, 0, 0, 0, 0}});
     internal::for_each_index(nv, parallel, [&](std::size_t v) {
-      const std::size_t* fb = fit_face_of_.data() + fit_face_first_[v];
-      const std::size_t* fe = fit_face_of_.data() + fit_face_first_[v + 1];
+      const std::size_t* fb = fit_vertex_faces_.begin(v);
+      const std::size_t* fe = fit_vertex_faces_.end(v);
       if(!rebuilt && std::none_of(fb, fe, [&](std::size_t f) { return kept_.face_moved[f] != 0; })) return;
       std::array<double, 3> b{{0, 0, 0}};
       std::array<double, 6> m{{0, 0, 0, 0, 0, 0}};
@@ -470,33 +463,16 @@ private:
     });
   }
 
-  // The faces holding each vertex, in increasing order, once each (CSR: fit_face_of_ from
-  // fit_face_first_[v]), made again when the faces changed; returns whether they were.
+  // The faces of each vertex (`internal::Vertex_faces`), made again when the faces changed;
+  // returns whether they were.
   bool vertex_faces(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces) const
   {
-    if(fit_face_first_.size() == nv + 1 && fit_faces_version_ == kept_.version) return false;
-    fit_face_first_.assign(nv + 1, 0);
-    for(std::size_t f = 0; f < faces.size(); ++f)
-      for(std::size_t j = 0; j < faces[f].size(); ++j)
-      {
-        const std::size_t v = faces[f][j];
-        if(v < nv && std::find(faces[f].begin(), faces[f].begin() + long(j), v) == faces[f].begin() + long(j))
-          ++fit_face_first_[v + 1];
-      }
-    for(std::size_t v = 0; v < nv; ++v) fit_face_first_[v + 1] += fit_face_first_[v];
-    fit_face_of_.resize(fit_face_first_[nv]);
-    std::vector<std::size_t> at(fit_face_first_.begin(), fit_face_first_.end() - 1);
-    for(std::size_t f = 0; f < faces.size(); ++f)
-      for(std::size_t j = 0; j < faces[f].size(); ++j)
-      {
-        const std::size_t v = faces[f][j];
-        if(v < nv && std::find(faces[f].begin(), faces[f].begin() + long(j), v) == faces[f].begin() + long(j))
-          fit_face_of_[at[v]++] = f;
-      }
+    if(fit_vertex_faces_.vertices() == nv && fit_faces_version_ == kept_.version) return false;
+    fit_vertex_faces_.build(nv, faces);
     fit_faces_version_ = kept_.version;
     return true;
   }
-  mutable std::vector<std::size_t> fit_face_first_, fit_face_of_;
+  mutable internal::Vertex_faces fit_vertex_faces_;
   mutable std::size_t fit_faces_version_ = std::size_t(-1);
 
 public:

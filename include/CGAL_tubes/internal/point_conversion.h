@@ -12,6 +12,8 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/number_utils.h>
 
+#include <cstring>
+
 namespace CGAL_tubes {
 namespace internal {
 
@@ -20,6 +22,15 @@ template <typename PointOrVector>
 Vec3d to_array(const PointOrVector& p)
 {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// Whether two points are the same bit for bit (so that anything computed from one holds for the
+/// other: the refinement's kept fit samples and settled vertices rely on it).
+template <typename Point_3>
+bool same_bits(const Point_3& p, const Point_3& q)
+{
+  const Vec3d a = to_array(p), b = to_array(q);
+  return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0;
 }
 
 /// The kernel point with the coordinates `v` (each converted to the point's `FT`).

@@ -15,7 +15,9 @@
 //                              back to it (locally around the intersecting faces, or everywhere)
 
 #include <CGAL_tubes/internal/parallel_for.h>
+#include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/polygon_triangulation.h>
+#include <CGAL_tubes/internal/vertex_faces.h>
 
 #include <CGAL/number_utils.h>
 
@@ -23,7 +25,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -123,15 +124,6 @@ void fattest_face_angles(const std::vector<std::vector<std::size_t>>& faces, con
 {
   out.resize(faces.size());
   for_each_index(faces.size(), parallel, [&](std::size_t f) { out[f] = fattest_face_angle(faces[f], x); });
-}
-
-/// Whether two points are the same bit for bit (so that anything computed from one holds for the other).
-template <typename Point_3>
-bool same_bits(const Point_3& p, const Point_3& q)
-{
-  const double a[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  const double b[3] = {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-  return std::memcmp(a, b, sizeof a) == 0;
 }
 
 /*!
@@ -277,16 +269,10 @@ class Local_settling
 {
 public:
   Local_settling(std::size_t nv, const std::vector<std::vector<std::size_t>>& faces, std::size_t iterations)
-    : iterations_(iterations), calm_(nv, 0), settled_(nv, 0), small_(nv, 0), first_(nv + 1, 0)
+    : iterations_(iterations), calm_(nv, 0), settled_(nv, 0), small_(nv, 0)
   {
     if(iterations_ == 0) return;
-    for(const auto& f : faces)
-      for(std::size_t v : f) ++first_[v + 1];
-    for(std::size_t v = 0; v < nv; ++v) first_[v + 1] += first_[v];
-    face_of_.resize(first_[nv]);
-    std::vector<std::size_t> at(first_.begin(), first_.end() - 1);
-    for(std::size_t f = 0; f < faces.size(); ++f)
-      for(std::size_t v : faces[f]) face_of_[at[v]++] = f;
+    around_.build(nv, faces);
     faces_ = &faces;
   }
 
@@ -321,8 +307,8 @@ private:
   // No vertex of v's faces moved more than the bound in the last iteration.
   bool quiet_around(std::size_t v) const
   {
-    for(std::size_t k = first_[v]; k < first_[v + 1]; ++k)
-      for(std::size_t w : (*faces_)[face_of_[k]])
+    for(const std::size_t* f = around_.begin(v); f != around_.end(v); ++f)
+      for(std::size_t w : (*faces_)[*f])
         if(!small_[w]) return false;
     return true;
   }
@@ -330,7 +316,7 @@ private:
   std::size_t iterations_;
   std::vector<std::size_t> calm_;            // per vertex: small displacements in a row
   std::vector<unsigned char> settled_, small_;
-  std::vector<std::size_t> first_, face_of_; // the faces of vertex v: face_of_[first_[v] .. first_[v + 1])
+  Vertex_faces around_;                      // the faces of each vertex
   const std::vector<std::vector<std::size_t>>* faces_ = nullptr;
   std::size_t count_ = 0;
 };
