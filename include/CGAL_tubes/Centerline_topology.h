@@ -7,6 +7,7 @@
 // links are the chains of samples between them. It is derived from any Boost graph of samples.
 
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/squared_distance_3.h>
 #include <CGAL/number_utils.h>
 
 #include <boost/graph/graph_traits.hpp>
@@ -76,6 +77,12 @@ struct Centerline_topology
   std::vector<Node> nodes;
   std::vector<Link> links;
   std::vector<Tree> trees;
+  /// Input samples merged into a neighbour's twin by `make_centerline_topology()` (a leg that
+  /// retraces another one: out-and-back spikes, siblings leaving from one point).
+  std::size_t merged_retraced_samples = 0;
+  /// Two neighbours of one sample closer than this fraction of their smaller radius are the same
+  /// place (`make_centerline_topology()`).
+  static constexpr double retrace_tolerance = 0.1;
 
   /// The children links of a node in a tree (all incident links but the parent one and cycle links).
   std::vector<std::size_t> children(std::size_t node) const
@@ -125,6 +132,66 @@ Vector_3 unit_or(const Vector_3& v, const Vector_3& fallback)
   const double l2 = CGAL::to_double(v.squared_length());
   if(!(l2 > 0) || !std::isfinite(l2)) return fallback;
   return v / std::sqrt(l2);
+}
+
+/// Whether the sorted neighbour lists `a` and `b` share a vertex other than `x`.
+inline bool share_other_neighbour(const std::vector<std::size_t>& a, const std::vector<std::size_t>& b, std::size_t x)
+{
+  for(std::size_t y : a)
+    if(y != x && std::binary_search(b.begin(), b.end(), y)) return true;
+  return false;
+}
+
+/// Replaces `from` by `to` in the sorted list `v`, keeping it sorted.
+inline void replace_sorted(std::vector<std::size_t>& v, std::size_t from, std::size_t to)
+{
+  v.erase(std::remove(v.begin(), v.end(), from), v.end());
+  v.insert(std::upper_bound(v.begin(), v.end(), to), to);
+}
+
+/*
+  Beyond the paper: a sample x two of whose neighbours a and b lie at one place (`same_place`) while
+  x lies outside both their balls (`outside`). Either the centerline runs out to x and back
+  (an out-and-back spike: snt_AA0002's SWC samples 529 -> 530 -> 531, 531 on 529, 530 3.8 away at
+  radius 1) or two siblings leave x from one point. The two legs' tubes are then the same tube
+  twice, which the overlap classification counts as the input's own and CGAL's union of two
+  coincident tubes does not resolve: the spike's tip went missing and the union got false handles.
+  b is merged into a, as for zero-length segments: x becomes a leaf of a (spike) or its branch
+  runs through a (siblings), and b's other neighbours hang from a. Repeated until stable, so a
+  chain retracing itself over several samples folds one sample at a time. Refused where it would
+  change the cycle rank (a and b adjacent or sharing another neighbour) and where both are roots
+  (a root is never the one dropped). A sample x near a or b (a near-zero-length section) is left
+  to thinning, whose sphere and covered-leaf rules handle it. Returns the merges; `gone` marks the
+  dropped samples, `radius` keeps the larger radius of each merged pair.
+*/
+template <typename FT, typename SamePlace, typename Outside>
+std::size_t merge_retraced_neighbours(std::vector<std::vector<std::size_t>>& adj, std::vector<FT>& radius,
+                                      std::vector<char>& gone, const std::vector<char>& is_root,
+                                      const SamePlace& same_place, const Outside& outside)
+{
+  // Returns whether b was merged into a (or a into b, to keep a root).
+  auto try_merge = [&](std::size_t x, std::size_t a, std::size_t b) {
+    if(!same_place(a, b) || !outside(x, a) || !outside(x, b)) return false;
+    if(std::binary_search(adj[a].begin(), adj[a].end(), b) || share_other_neighbour(adj[a], adj[b], x)) return false;
+    if(is_root[b]) { if(is_root[a]) return false; std::swap(a, b); }
+    for(std::size_t y : adj[b])
+      if(y != x) { replace_sorted(adj[y], b, a); adj[a].insert(std::upper_bound(adj[a].begin(), adj[a].end(), y), y); }
+    adj[x].erase(std::remove(adj[x].begin(), adj[x].end(), b), adj[x].end());
+    adj[b].clear();
+    gone[b] = 1;
+    if(radius[a] < radius[b]) radius[a] = radius[b];
+    return true;
+  };
+  std::size_t merges = 0;
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t x = 0; x < adj.size(); ++x)
+      for(std::size_t i = 0; i < adj[x].size(); ++i)
+        for(std::size_t j = i + 1; j < adj[x].size(); ++j)
+          if(try_merge(x, adj[x][i], adj[x][j])) { ++merges; changed = true; i = adj[x].size(); break; }
+  }
+  return merges;
 }
 
 } // namespace internal
@@ -306,7 +373,11 @@ void Centerline_topology<K>::compute_normals(bool keep_given_normals)
   \tparam RadiusMap readable property map from vertices to a number
   \tparam NormalMap readable property map from vertices to a `Vector_3` (null = not given)
   \param roots preferred root vertices (graph vertex indices); see `orient_from_roots()`
-  Self-loops and repeated edges of the input are ignored (they carry no geometry).
+  Self-loops and repeated edges of the input are ignored (they carry no geometry). A sample two of
+  whose neighbours lie at one place (within `retrace_tolerance` of their smaller radius) while it
+  lies outside both their balls, the tip of an out-and-back spike or the start of two siblings, has
+  the second neighbour merged into the first (counted in `merged_retraced_samples`; the merged
+  sample keeps the larger radius and the lower index, a root is kept).
 */
 template <typename Graph, typename PointMap, typename RadiusMap, typename NormalMap>
 Centerline_topology<typename CGAL::Kernel_traits<
@@ -337,19 +408,31 @@ make_centerline_topology(const Graph& g, PointMap points, RadiusMap radii, Norma
   for(auto& a : adj) { std::sort(a.begin(), a.end()); a.erase(std::unique(a.begin(), a.end()), a.end()); }
 
   Topo t;
+  std::vector<char> is_root(nv, 0), gone(nv, 0);
+  for(std::size_t r : roots) if(r < nv) is_root[r] = 1;
+  std::vector<typename Topo::FT> radius(nv);
+  for(std::size_t i = 0; i < nv; ++i) radius[i] = get(radii, vertex_of[i]);
+  auto distance = [&](std::size_t a, std::size_t b) {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(get(points, vertex_of[a]), get(points, vertex_of[b]))));
+  };
+  t.merged_retraced_samples = internal::merge_retraced_neighbours(
+    adj, radius, gone, is_root,
+    [&](std::size_t a, std::size_t b) {
+      return distance(a, b) <= Topo::retrace_tolerance * CGAL::to_double((std::min)(radius[a], radius[b]));
+    },
+    [&](std::size_t x, std::size_t a) { return distance(x, a) > CGAL::to_double(radius[a]); });
+
   auto sample_of = [&](std::size_t i) {
     typename Topo::Sample s;
     s.point = get(points, vertex_of[i]);
-    s.radius = get(radii, vertex_of[i]);
+    s.radius = radius[i];
     s.normal = get(normals, vertex_of[i]);
     s.vertex = i;
     return s;
   };
-  std::vector<char> is_root(nv, 0);
-  for(std::size_t r : roots) if(r < nv) is_root[r] = 1;
   std::vector<std::size_t> node_of(nv, Topo::none);
   for(std::size_t i = 0; i < nv; ++i)
-    if(adj[i].size() != 2 || is_root[i])
+    if(!gone[i] && (adj[i].size() != 2 || is_root[i]))
     {
       node_of[i] = t.nodes.size();
       typename Topo::Node n;
@@ -400,7 +483,7 @@ make_centerline_topology(const Graph& g, PointMap points, RadiusMap radii, Norma
   // Pure cycles (every vertex of degree 2, no root given): promote one vertex to a node.
   for(std::size_t i = 0; i < nv; ++i)
   {
-    if(interior_done[i] || node_of[i] != Topo::none) continue;
+    if(gone[i] || interior_done[i] || node_of[i] != Topo::none) continue;
     node_of[i] = t.nodes.size();
     typename Topo::Node n;
     n.sample = sample_of(i);

@@ -62,6 +62,7 @@ struct Thinning_report
   std::size_t dissolved_nodes = 0;        ///< nodes left with one parent and one child, turned into an intermediate sample
   std::size_t removed_duplicate_links = 0; ///< links without samples joining the same two nodes as another one (the same tube twice)
   std::size_t kept_for_coverage = 0;      ///< samples the link rules would remove, kept because the cone around them would not cover their ball
+  std::size_t merged_retraced_samples = 0; ///< input samples merged into a neighbour's twin before thinning (a leg retracing another: out-and-back spikes; Centerline_topology), not in `samples_before`
 
   /// Sum of every removal, in samples.
   std::size_t removed_total() const
@@ -83,6 +84,7 @@ struct Thinning_report
     w.member("dissolved_nodes", dissolved_nodes);
     w.member("removed_duplicate_links", removed_duplicate_links);
     w.member("kept_for_coverage", kept_for_coverage);
+    w.member("merged_retraced_samples", merged_retraced_samples);
     w.end_object();
   }
   /// Writes the report as one JSON object; `indent` spaces before each line after the first.

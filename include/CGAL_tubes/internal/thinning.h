@@ -235,6 +235,7 @@ public:
   void run()
   {
     report.samples_before = topo.number_of_samples();
+    report.merged_retraced_samples = topo.merged_retraced_samples; // done when the topology was built
     std::vector<std::size_t> roots;
     for(const auto& tree : topo.trees) roots.push_back(tree.root);
     if(param.restructure) restructure(roots);
