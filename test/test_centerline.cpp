@@ -607,6 +607,99 @@ TEMPLATE_TEST_CASE("self-loops and duplicate edges of the input are ignored", "[
   }
 }
 
+/// The input vertices the topology holds, as nodes or intermediate samples, sorted.
+template <typename K>
+std::vector<std::size_t> held_vertices(const CGAL_tubes::Centerline_topology<K>& t)
+{
+  std::vector<std::size_t> out;
+  for(const auto& n : t.nodes) out.push_back(n.sample.vertex);
+  for(const auto& l : t.links)
+    for(const auto& s : l.samples) out.push_back(s.vertex);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEMPLATE_TEST_CASE("a leg retracing another is merged into it: spikes become leaves", "[topology][retrace]", Epick, SC)
+{
+  using K = TestType;
+  SECTION("out and back: 4 on 2, the tip 3 three radii away becomes a leaf of 2")
+  {
+    Builder<K> b;
+    for(double x : {0., 2., 4.}) b.add(x, 0, 0, 1);
+    b.add(4, 3, 0, 1);
+    for(double x : {4., 6., 8.}) b.add(x, 0, 0, 1);
+    b.path({0, 1, 2, 3, 4, 5, 6});
+    const auto t = b.topology({0});
+    CHECK(t.merged_retraced_samples == 1);
+    CHECK(held_vertices(t) == std::vector<std::size_t>{0, 1, 2, 3, 5, 6});
+    REQUIRE(t.nodes.size() == 4);
+    REQUIRE(t.links.size() == 3);
+    CHECK(t.cycle_rank() == 0);
+    const std::size_t fork = node_of_vertex(t, 2), tip = node_of_vertex(t, 3);
+    REQUIRE(fork != none);
+    REQUIRE(tip != none);
+    CHECK(t.nodes[fork].links.size() == 3);
+    CHECK(t.number_of_children(fork) == 2);
+    CHECK(t.links[t.nodes[tip].parent_link].source == fork);
+    CHECK(t.links[t.nodes[tip].parent_link].samples.empty());
+    CHECK(t.links[t.nodes[node_of_vertex(t, 6)].parent_link].samples.size() == 1);
+  }
+  SECTION("a chain retracing itself over two samples folds up: 5 on 3, then 6 on 2")
+  {
+    Builder<K> b;
+    for(double x : {0., 2., 4.}) b.add(x, 0, 0, 1);
+    b.add(4, 2, 0, 1); b.add(4, 4, 0, 1); b.add(4, 2, 0, 1);
+    for(double x : {4., 6., 8.}) b.add(x, 0, 0, 1);
+    b.path({0, 1, 2, 3, 4, 5, 6, 7, 8});
+    const auto t = b.topology({0});
+    CHECK(t.merged_retraced_samples == 2);
+    CHECK(held_vertices(t) == std::vector<std::size_t>{0, 1, 2, 3, 4, 7, 8});
+    REQUIRE(t.nodes.size() == 4);
+    const std::size_t fork = node_of_vertex(t, 2);
+    REQUIRE(fork != none);
+    CHECK(t.number_of_children(fork) == 2);
+    const std::size_t tip = node_of_vertex(t, 4);
+    REQUIRE(tip != none);
+    CHECK(sample_vertices(t, t.nodes[tip].parent_link) == std::vector<std::size_t>{3});
+  }
+  SECTION("two siblings leaving from one point: one branch to it, then the fork")
+  {
+    Builder<K> b;
+    b.add(0, 0, 0, 1); b.add(2, 0, 0, 1); b.add(4, 0, 0, 1); b.add(4, 0, 0, 1.5);
+    b.add(6, 1, 0, 1); b.add(6, -1, 0, 1);
+    b.path({0, 1, 2, 4});
+    b.path({1, 3, 5});
+    const auto t = b.topology({0});
+    CHECK(t.merged_retraced_samples == 1);
+    CHECK(held_vertices(t) == std::vector<std::size_t>{0, 1, 2, 4, 5});
+    const std::size_t fork = node_of_vertex(t, 2);
+    REQUIRE(fork != none);
+    CHECK(t.number_of_children(fork) == 2);
+    CHECK(t.nodes[fork].sample.radius == 1.5); // the larger of the two
+    CHECK(node_of_vertex(t, 1) == none);       // no longer a branching point
+  }
+  SECTION("left alone: a tip inside a neighbour's ball, and a merge that would drop a cycle")
+  {
+    Builder<K> b;
+    for(double x : {0., 2., 4.}) b.add(x, 0, 0, 1);
+    b.add(4, 0.8, 0, 1);
+    for(double x : {4., 6.}) b.add(x, 0, 0, 1);
+    b.path({0, 1, 2, 3, 4, 5});
+    const auto t = b.topology({0});
+    CHECK(t.merged_retraced_samples == 0);
+    check_invariants(t, 6);
+
+    Builder<K> c; // x = 0 with neighbours 1 and 2 at one place, themselves joined: a triangle
+    c.add(0, 3, 0, 1); c.add(0, 0, 0, 1); c.add(0.05, 0, 0, 1); c.add(-2, 0, 0, 1);
+    c.path({0, 1, 2, 0});
+    c.edge(1, 3);
+    const auto tc = c.topology();
+    CHECK(tc.merged_retraced_samples == 0);
+    CHECK(tc.cycle_rank() == 1);
+    check_invariants(tc, 4);
+  }
+}
+
 namespace {
 
 // What a CGAL::Mean_curvature_flow_skeletonization user holds: a plain Boost graph whose vertices

@@ -387,6 +387,34 @@ TEST_CASE("a neuron-like tree with several crossings (seeded): one loop per cros
   }
 }
 
+TEST_CASE("an out-and-back spike (snt_AA0002.swc, SWC samples 526-534): its tip is meshed, genus 0", "[union][retrace]")
+{
+  // Sample 531 lies on 529, so 530 is the tip of a spike 3.8 long at radius 1 whose two legs are
+  // one tube: united as two, the tip went missing (1.08 radii out, misses_input). Merged at
+  // topology time, the spike is a leaf branch of 529 and the tree meshes as any furcation.
+  Graph g;
+  add_polyline(g, -1, {{5022.116987, 1563.431624, 3529.252013, 1}, {5022.116987, 1563.684947, 3529.502643, 1},
+                       {5015.213243, 1568.947654, 3530.798888, 1}, {5017.217709, 1566.921072, 3529.545738, 1},
+                       {5017.107358, 1563.136500, 3529.646671, 1}, {5017.217709, 1566.921072, 3529.545738, 1},
+                       {5024.011103, 1558.867552, 3527.888228, 1}, {5025.013336, 1558.107584, 3527.888228, 1},
+                       {5027.017803, 1557.347616, 3527.888228, 1}});
+  const Result r = mesh_it(g, true, 0, {0});
+  INFO(r.report.message << "\n" << r.report.validation.summary());
+  REQUIRE(r.report.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
+  REQUIRE(r.report.valid());
+  CHECK(r.report.thinning.merged_retraced_samples == 1);
+  CHECK(r.report.representation.evaluated);
+  CHECK(r.report.representation.samples_missed == 0);
+  CHECK(r.report.representation.samples_checked == 8); // sample 531 merged into 529
+  const Cgal_verdict v = cgal_verdict(r.triangles);
+  CHECK(v.closed);
+  CHECK(v.manifold);
+  CHECK_FALSE(v.self_intersects);
+  CHECK(v.outward);
+  CHECK(v.components == 1);
+  CHECK(v.euler == 2);
+}
+
 TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][shared]")
 {
   const std::string file = std::string(CGAL_TUBES_SHARED_DATA) + "/swc/neurom_Neuron.swc";
