@@ -382,6 +382,9 @@ int info(const Arguments& a)
   for(const auto& o : orders) std::cout << o.second << " of order " << o.first << "  ";
   std::cout << "\nradius:      " << rmin << " .. " << rmax << "\n"
             << "cycles:      " << t.cycle_rank() << (t.cycle_rank() ? " (the graph is not a tree)" : "") << "\n";
+  if(t.merged_retraced_samples > 0)
+    std::cout << "retraced:    " << t.merged_retraced_samples
+              << " sample(s) on a neighbour's twin merged into it (out-and-back spikes; manual section 2)\n";
   std::cout << "problems:    " << (in.warnings.empty() ? "none" : std::to_string(in.warnings.size())) << "\n";
   for(const auto& w : in.warnings) std::cout << "  warning: " << w << "\n";
   for(const auto& w : in.notes) std::cout << "note:        " << w << "\n";
