@@ -489,14 +489,15 @@ TEST_CASE("leaf stubs covered by a sibling stub's ball are dropped, the others k
   const std::size_t n = b.straight(r, V3{0, 0, 0}, 1.0);
   b.straight(n, V3{0, 0, 6}, 1.0);
   b.straight(n, V3{3, 0, 0}, 0.5, 1);   // A: kept
-  b.straight(n, V3{3, 0, 0}, 0.5, 1);   // B: the same ball as A, dropped (the first is kept)
+  b.straight(n, V3{3, 0, 0}, 0.5, 1);   // B: at A's place, merged into A with the topology (a retraced leg)
   b.straight(n, V3{3, 0.1, 0}, 0.1, 1); // C: inside A's ball (0.1 + 0.1 <= 0.5), dropped
   b.straight(n, V3{3, 1, 0}, 0.3, 1);   // D: 1 + 0.3 > 0.5, kept
   auto t = topology_of(b.done(1, 6, {5}));
-  REQUIRE(t.links.size() == 6);
+  CHECK(t.merged_retraced_samples == 1);
+  REQUIRE(t.links.size() == 5);
   const auto rep = thin_as_paper(t);
-  CHECK(rep.removed_leaf_branches == 2);
-  CHECK(rep.removed_leaves == 2);
+  CHECK(rep.removed_leaf_branches == 1);
+  CHECK(rep.removed_leaves == 1);
   CHECK(t.links.size() == 4);
   REQUIRE(t.trees.size() == 1);
   std::vector<double> stub_radii;

@@ -300,8 +300,12 @@ TEST_CASE("ideal surface query cost: 100k points against 10k cones", "[ideal]")
     }
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const CGAL_tubes::Ideal_tube_surface<Epick> s(b.topology());
-  REQUIRE(s.number_of_cones() == 10000);
+  const auto topology = b.topology();
+  const CGAL_tubes::Ideal_tube_surface<Epick> s(topology);
+  // A walk that steps out and back onto the sample two steps behind is an out-and-back spike,
+  // whose return leg the topology merges (one cone fewer each; seed 5 has one such return).
+  CHECK(topology.merged_retraced_samples == 1);
+  REQUIRE(s.number_of_cones() + topology.merged_retraced_samples == 10000);
   const auto pts = s.sample_boundary(100000, 1);
   REQUIRE(pts.size() == 100000);
   const auto t1 = std::chrono::steady_clock::now();
