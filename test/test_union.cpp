@@ -406,13 +406,7 @@ TEST_CASE("an out-and-back spike (snt_AA0002.swc, SWC samples 526-534): its tip 
   CHECK(r.report.representation.evaluated);
   CHECK(r.report.representation.samples_missed == 0);
   CHECK(r.report.representation.samples_checked == 8); // sample 531 merged into 529
-  const Cgal_verdict v = cgal_verdict(r.triangles);
-  CHECK(v.closed);
-  CHECK(v.manifold);
-  CHECK_FALSE(v.self_intersects);
-  CHECK(v.outward);
-  CHECK(v.components == 1);
-  CHECK(v.euler == 2);
+  check_one_sphere(r.triangles);
 }
 
 TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][shared]")
