@@ -9,7 +9,7 @@
 # (--quick: 10^2 to 10^4, else to 10^6; each size under a time cap, said when it did not finish, and
 # an 8 GiB address-space limit), and CGAL's Mesh_3 / alpha wrap beside ours on the same ideal surface.
 # The full mode also reruns the older suite (bench_furcation_suite on the fixtures, random trees and
-# the files given; bench_refinement) into doc/benchmark-results.txt, and times a 20 000-branch tree
+# the files given; bench_refinement) into benchmark/results/older_suite.tsv (raw, not rendered), and times a 20 000-branch tree
 # end to end. JOBS sets the build parallelism (default 1). Times are single runs: record the load.
 set -eu
 quick=no
@@ -29,7 +29,7 @@ commit=$(git -C "$source_dir" rev-parse --short HEAD 2>/dev/null || echo unknown
 git -C "$source_dir" diff --quiet HEAD -- include benchmark ':!benchmark/results' 2>/dev/null ||
   commit="$commit + uncommitted changes"
 mkdir -p "$results"
-rm -f "$results"/*.csv "$results/meta.txt"
+rm -f "$results"/*.csv "$results/meta.txt" "$results/older_suite.tsv"
 start=$(date +%s)
 cpu=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 mem=$(awk '/MemTotal/ { printf "%.0f GiB RAM", $2 / 1048576 }' /proc/meminfo)
@@ -91,8 +91,8 @@ else
 fi
 
 if [ "$quick" = no ]; then
-  echo "== older suite -> doc/benchmark-results.txt"
-  tmp="$doc/benchmark-results.txt.tmp"
+  echo "== older suite -> benchmark/results/older_suite.tsv"
+  tmp="$results/older_suite.tsv.tmp"
   {
     echo "# commit $commit, $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) cores"
     "$bin/bench_furcation_suite" "$@"
@@ -103,7 +103,7 @@ if [ "$quick" = no ]; then
     echo
     "$bin/bench_refinement"
   } >"$tmp"
-  mv "$tmp" "$doc/benchmark-results.txt"
+  mv "$tmp" "$results/older_suite.tsv"
 fi
 
 {
