@@ -78,12 +78,17 @@ public:
 
     The fit pulls the surface, not the vertices, to the ideal surface: the vertices' own distances
     say little once they lie on it, since the flat facets between them cut inside a convex tube
-    and bridge over a concave crease. Each face is fanned from its centroid c (the output's own
-    diagonals depend on the geometry; the fan is close to them and independent of it); on each
-    triangle (c, v_j, v_j+1) the signed distance d and its gradient g (the unit normal of the
-    ideal surface at the closest point) are sampled at the three degree-2 quadrature points,
-    weighted by a third of the triangle's area. A sample's barycentric weight for face vertex v_m
-    is lambda_m = b_c / k + b_j [m = j] + b_j+1 [m = j+1]. Moving a vertex by delta along its
+    and bridge over a concave crease. The signed distance d and its gradient g (the unit normal of
+    the ideal surface at the closest point) are sampled at the three degree-2 quadrature points
+    (barycentrics (2/3, 1/6, 1/6) and permutations) of each triangle, weighted by a third of its
+    area: of each face that is a triangle (the near-surface triangles of
+    `set_near_surface_fit()`, what `make_tube_mesh()` fits), where a sample's weight for corner v_m
+    is its barycentric lambda_m; and of each triangle (c, v_j, v_j+1) of the fan of a larger face
+    from its centroid c (the output's own diagonals depend on the geometry; the fan is close to
+    them and independent of it), where lambda_m = b_c / k + b_j [m = j] + b_j+1 [m = j+1]. (A
+    triangle was fanned too, nine points instead of three; the three-point rule is exact for the
+    same quadratic distances, and on the suite it fits as closely: doc/manual.md section 7.)
+    Moving a vertex by delta along its
     normal n (the sum of its faces' vector areas, normalised; the model's normal only where that
     vanishes) changes d by about lambda delta (n.g); each vertex takes the delta that, applied to
     it and the vertices around it alike, minimises the weighted squared distances of its samples:
@@ -208,7 +213,8 @@ private:
     return out;
   }
 
-  // Quadrature points of a triangle (c, a, b) of a face fan: barycentrics (2/3, 1/6, 1/6) and permutations.
+  // Quadrature points of a triangle (a, b, c), or (c, a, b) of a face fan: barycentrics
+  // (2/3, 1/6, 1/6) and permutations (row q puts 2/3 on corner q).
   static constexpr double fit_bary_[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
   // One quadrature point: its weight (a third of its triangle's area), signed distance and the
   // distance's gradient.
@@ -221,7 +227,7 @@ private:
                     const std::vector<std::size_t>* polygon_of, bool parallel) const
   {
     std::vector<std::size_t> first(faces.size() + 1, 0);
-    for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + 3 * faces[f].size();
+    for(std::size_t f = 0; f < faces.size(); ++f) first[f + 1] = first[f] + samples_of(faces[f].size());
     keep_unmoved(x, faces);
     sample_facets(x, faces, polygon_of, first, parallel, kept_.samples);
     const std::vector<Fit_sample>& samples = kept_.samples;
@@ -270,8 +276,8 @@ private:
     kept_.x = x;
   }
 
-  // The signed distance and its gradient at the three quadrature points of every triangle of
-  // every face's fan around its centroid, where the face moved (`kept_.face_moved`; the others
+  // The signed distance and its gradient at the three quadrature points of every triangle face,
+  // or of every triangle of a larger face's fan around its centroid, where the face moved (`kept_.face_moved`; the others
   // keep theirs); face f's samples start at first[f] (in parallel: each face writes its own
   // slots). Each face's points query the cones of its polygon's box.
   void sample_facets(const std::vector<Point_3>& x, const std::vector<std::vector<std::size_t>>& faces,
@@ -286,6 +292,18 @@ private:
       const std::size_t polygon = !polygon_of ? f : f < polygon_of->size() ? (*polygon_of)[f] : std::size_t(-1);
       const auto& cones = local_cones_.of_face(polygon);
       const std::size_t k = fv.size();
+      if(k == 3)
+      {
+        // A triangle: its own three points, their cones found once.
+        const Fan_triangle t = own_triangle(x, fv);
+        const internal::Vec3d cd = internal::to_array(t.centroid);
+        double r = 0;
+        for(int q = 0; q < 3; ++q) r = (std::max)(r, internal::norm3(internal::sub3(internal::to_array(t.sp[q]), cd)));
+        const auto nearby = surface_->candidates_in_ball(cones, cd, r);
+        for(int q = 0; q < 3; ++q)
+          samples[first[f] + std::size_t(q)] = surface_sample(cones, nearby, t.sp[q], t.tn, t.twice_area);
+        return;
+      }
       Vector_3 sum(0, 0, 0);
       for(std::size_t v : fv) sum = sum + (x[v] - o);
       const Point_3 c = o + sum / FT(k);
@@ -319,6 +337,8 @@ private:
 
   // The faces of up to this many vertices find their samples' cones once per face (`sample_facets()`).
   static constexpr std::size_t max_fan_ = 16;
+  // The number of samples of a face of k vertices: a triangle's three, or three per fan triangle.
+  static std::size_t samples_of(std::size_t k) { return k == 3 ? 3 : 3 * k; }
 
   // The triangle (c, v_j, v_j+1) of a face's fan: its vector area (tn / 2) and its quadrature points.
   struct Fan_triangle
@@ -326,6 +346,7 @@ private:
     std::array<double, 3> tn{{0, 0, 0}};
     double twice_area = 0;
     std::array<Point_3, 3> sp;
+    Point_3 centroid = CGAL::ORIGIN; // own_triangle() only
   };
   static Fan_triangle fan_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv, const Point_3& c,
                                    std::size_t j)
@@ -341,6 +362,24 @@ private:
     t.twice_area = std::sqrt(t.tn[0] * t.tn[0] + t.tn[1] * t.tn[1] + t.tn[2] * t.tn[2]);
     for(int q = 0; q < 3; ++q)
       t.sp[q] = o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
+    return t;
+  }
+
+  // A triangle face (a, b, c) itself: its vector area and its quadrature points.
+  static Fan_triangle own_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv)
+  {
+    const auto o = CGAL::ORIGIN;
+    const Point_3& a = x[fv[0]];
+    const Point_3& b = x[fv[1]];
+    const Point_3& c = x[fv[2]];
+    const Vector_3 u = b - a, v = c - a;
+    Fan_triangle t;
+    t.tn = {{CGAL::to_double(u.y() * v.z() - u.z() * v.y()), CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
+             CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
+    t.twice_area = std::sqrt(t.tn[0] * t.tn[0] + t.tn[1] * t.tn[1] + t.tn[2] * t.tn[2]);
+    for(int q = 0; q < 3; ++q)
+      t.sp[q] = o + (FT(fit_bary_[q][0]) * (a - o) + FT(fit_bary_[q][1]) * (b - o) + FT(fit_bary_[q][2]) * (c - o));
+    t.centroid = o + ((a - o) + (b - o) + (c - o)) / FT(3);
     return t;
   }
 
@@ -447,6 +486,17 @@ private:
         const std::size_t f = *it;
         const auto& fv = faces[f];
         const std::size_t k = fv.size();
+        if(k == 3)
+        {
+          for(int q = 0; q < 3; ++q)
+          {
+            const Fit_sample& sm = samples[first[f] + std::size_t(q)];
+            if(sm.w == 0) continue;
+            for(int m = 0; m < 3; ++m)
+              if(fv[std::size_t(m)] == v) add(sm.w * fit_bary_[q][m], sm);
+          }
+          continue;
+        }
         const std::size_t own = std::size_t(std::count(fv.begin(), fv.end(), v));
         for(std::size_t j = 0; j < k; ++j)
           for(int q = 0; q < 3; ++q)
