@@ -87,7 +87,8 @@ public:
     from its centroid c (the output's own diagonals depend on the geometry; the fan is close to
     them and independent of it), where lambda_m = b_c / k + b_j [m = j] + b_j+1 [m = j+1]. (A
     triangle was fanned too, nine points instead of three; the three-point rule is exact for the
-    same quadratic distances, and on the suite it fits as closely: doc/manual.md section 7.)
+    same quadratic distances, costs a third and fits within a few per cent as closely:
+    doc/manual.md, "External force".)
     Moving a vertex by delta along its
     normal n (the sum of its faces' vector areas, normalised; the model's normal only where that
     vanishes) changes d by about lambda delta (n.g); each vertex takes the delta that, applied to
