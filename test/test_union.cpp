@@ -310,6 +310,37 @@ Graph neuron_like(unsigned seed)
   return g;
 }
 
+/*
+  A soma with dendrite A along +x carrying four side branches up +y (to y = 14), and dendrite C
+  going up at x = -3 with three side branches along +x at y = 4, 8 and 12, a little above the
+  plane: each of C's branches crosses each of A's once, twelve clean crossings of two branches of
+  one tree, one handle each (genus 12; issue 13's acceptance). The ends are jittered by `seed`.
+*/
+Graph neuron_like_dozen_crossings(unsigned seed)
+{
+  std::mt19937 random(seed);
+  auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
+  Graph g;
+  const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
+  const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {18, 0, 0, 0.8}}, 0.4));
+  for(std::size_t i = 1; i <= 4; ++i)
+  {
+    const std::size_t at = a[i * a.size() / 5];
+    const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
+    add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(0.8), 14, jitter(0.4), 0.4}}, 0.2));
+  }
+  const auto c = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-3, 3, 0, 0.8}, {-3, 12, 0, 0.6}}, 0.3));
+  for(double y : {4., 8., 12.})
+  {
+    std::size_t at = c.front();
+    for(std::size_t v : c)
+      if(std::abs(g[v].point.y() - y) < std::abs(g[at].point.y() - y)) at = v;
+    const double r = CGAL::to_double(g[at].radius);
+    add_polyline(g, long(at), sampled({{-3, g[at].point.y(), 0, r}, {-1, y, 0.1, 0.5}, {19, y + jitter(0.5), 0.1, 0.5}}, 0.3));
+  }
+  return g;
+}
+
 /// The compact targets of the refinement issue, in both directions, against the ideal union of round cones.
 void check_compact_accuracy(const Result& r)
 {
@@ -658,5 +689,21 @@ TEST_CASE("a refined neuron-like tree with crossings meets the compact accuracy 
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 4);
   CHECK(r.report.triangulation == "near_surface");
+  check_compact_accuracy(r);
+}
+
+TEST_CASE("a refined neuron-like tree with a dozen crossings: every check, genus 12, the compact targets",
+          "[union][refine]")
+{
+  // Issue 13's acceptance. The near-surface diagonals are kept (per polygon where they fold a
+  // tube onto itself, doc/manual.md section 6); rooted at the soma as the SWC reader roots a neuron.
+  const Result r = mesh_it(neuron_like_dozen_crossings(1), true, 40, {0});
+  require_valid_union(r, 1);
+  CHECK(r.report.overlap_union.united_link_pairs >= 12);
+  CHECK(genus_of_single_component(r) == 12);
+  CHECK(r.report.triangulation == "near_surface");
+  std::set<int> every;
+  for(int l = 0; l < int(r.report.links); ++l) every.insert(l);
+  CHECK(labelled_links(r) == every);
   check_compact_accuracy(r);
 }

@@ -104,6 +104,10 @@ struct Tube_meshing_report
   /// How the output was triangulated: "near_surface" or "shape" (see
   /// `Tube_meshing_parameters::triangulate_near_surface`).
   std::string triangulation = "shape";
+  /// With "near_surface": the polygons triangulated for shape alone all the same, where the
+  /// near-surface diagonals fold a union's tube onto itself (the per-face choice, doc/manual.md
+  /// section 6); 0 elsewhere.
+  std::size_t shape_only_polygons = 0;
   Tube_accuracy accuracy, initial_accuracy;
   /// Pairs of links whose ideal tubes overlap in space although they share no node.
   std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
@@ -208,6 +212,7 @@ private:
     w.member("vertices", output == "union" ? overlap_union.vertices : vertices);
     w.member("faces", triangles);
     w.member("diagonals", triangulation);
+    w.member("shape_only_polygons", shape_only_polygons);
     w.end_object();
     w.end_object();
   }

@@ -651,8 +651,14 @@ private:
   void choose_output_triangulation(const PolygonMesh& mesh)
   {
     near_surface_intersections_.reset();
+    set_shape_only_polygons(nullptr);
     near_surface_ = parameters.triangulate_near_surface;
     if(!near_surface_) return;
+    if(parameters.refine_overlaps && parameters.unite_overlaps)
+    {
+      choose_output_triangulation_per_polygon(mesh);
+      return;
+    }
     const bool overlaps_may_stay = parameters.refine_overlaps && parameters.unite_overlaps;
     Output_self_intersections si = internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh),
                                                                        overlaps_may_stay, 0, &*deviation_);
@@ -663,6 +669,99 @@ private:
                      !internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), false)
                         .free_of_intersections());
     if(near_surface_ && si.intersects) near_surface_intersections_.emplace(std::move(si));
+  }
+
+  /// The polygons (one entry per polygon of `faces(mesh)`) every triangulation near the surface
+  /// makes for shape alone (null: none), through the memo the output, its checks and the fit share.
+  void set_shape_only_polygons(std::shared_ptr<const std::vector<char>> polygons)
+  {
+    report_.shape_only_polygons = polygons ? std::size_t(std::count(polygons->begin(), polygons->end(), 1)) : 0;
+    deviation_->memo->set_shape_only_faces(std::move(polygons));
+  }
+
+  /*
+    The output triangulation where the union may resolve the input's overlaps (`refine_overlaps`
+    and `unite_overlaps`), chosen per polygon: near the surface everywhere, except the polygons
+    whose near-surface triangles intersect where the input's overlaps do not explain it
+    (`classify_self_intersections()`: a tube folded onto itself, the diagonals of a face reaching
+    a neighbouring sheet), which are triangulated for shape alone, with `ring` rings of
+    neighbours in round `ring`; the whole triangulation is tested again after each round (the
+    diagonals of a polygon can change those of its neighbours through the conflicts), until every
+    intersecting pair is explained. Were all the diagonals shape-only, unions were fitted and
+    output away from the ideal surface everywhere, not only where a tube folds (neurom_Neuron:
+    32 of 1571 pairs, navis_1734350788: 53 of 75). Deterministic: the polygons in mesh order, the
+    rounds bounded; where they do not converge, or where the shape-only triangles do not intersect
+    either (they keep the mesh a simplex mesh, as before), shape-only everywhere.
+  */
+  void choose_output_triangulation_per_polygon(const PolygonMesh& mesh)
+  {
+    const auto vpm = get_const_property_map(CGAL::vertex_point, mesh);
+    Output_self_intersections si = internal::output_self_intersections(mesh, vpm, true, 0, &*deviation_);
+    if(si.free_of_intersections()) return;
+    near_surface_ = false;
+    if(!si.triangulation_complete || internal::output_self_intersections(mesh, vpm, false).free_of_intersections())
+      return;
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    std::map<face_descriptor, std::size_t> index;
+    for(std::size_t i = 0; i < polygon.size(); ++i) index.emplace(polygon[i], i);
+    auto shape_only = std::make_shared<std::vector<char>>(polygon.size(), 0);
+    constexpr int rounds = 6;
+    for(int ring = 0; ring <= rounds; ++ring)
+    {
+      if(!si.triangulation_complete) break;
+      const std::vector<std::size_t> folded = unexplained_polygons(mesh, si);
+      if(folded.empty())
+      {
+        near_surface_ = true;
+        if(si.intersects) near_surface_intersections_.emplace(std::move(si));
+        return;
+      }
+      if(ring == rounds) break;
+      std::vector<std::size_t> front = folded;
+      for(std::size_t p : front) (*shape_only)[p] = 1;
+      for(int r = 0; r < ring; ++r)
+      {
+        std::vector<std::size_t> next;
+        for(std::size_t p : front)
+          for(auto h : CGAL::halfedges_around_face(halfedge(polygon[p], mesh), mesh))
+          {
+            const face_descriptor g = face(opposite(h, mesh), mesh);
+            if(g == boost::graph_traits<PolygonMesh>::null_face()) continue;
+            const std::size_t q = index.at(g);
+            if(!(*shape_only)[q]) { (*shape_only)[q] = 1; next.push_back(q); }
+          }
+        front = std::move(next);
+      }
+      set_shape_only_polygons(std::make_shared<const std::vector<char>>(*shape_only));
+      si = internal::output_self_intersections(mesh, vpm, true, 0, &*deviation_);
+      if(si.free_of_intersections())
+      {
+        near_surface_ = true;
+        return;
+      }
+    }
+    set_shape_only_polygons(nullptr);
+  }
+
+  /// The polygons (indices in `faces(mesh)` order, sorted, once each) of the intersecting pairs
+  /// of `si` that the input's overlaps do not explain (`classify_self_intersections()`).
+  std::vector<std::size_t> unexplained_polygons(const PolygonMesh& mesh, const Output_self_intersections& si) const
+  {
+    const std::vector<face_descriptor> polygon = polygons(mesh);
+    auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
+    std::map<std::pair<long, long>, bool> verdict;
+    seed_united_corners(thinned_, report_.repair.united_corners, verdict); // hairpins left to the union
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
+    std::vector<std::size_t> out;
+    for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
+      if(!c.is_explained[i])
+      {
+        out.push_back(si.triangle_to_polygon[si.triangle_pairs[i].first]);
+        out.push_back(si.triangle_to_polygon[si.triangle_pairs[i].second]);
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
   /*

@@ -71,9 +71,13 @@ template <typename Deviation>
 class Near_surface_triangulation
 {
 public:
+  /// `shape_only` (null, or one entry per face): the faces triangulated for shape alone, the
+  /// others near the surface (`Near_surface_triangulation_memo::set_shape_only_faces()`).
   Near_surface_triangulation(const std::vector<std::array<double, 3>>& x,
-                             const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation)
-    : x_(x), faces_(faces), deviation_(deviation), n_(x.size())
+                             const std::vector<std::vector<std::size_t>>& faces, const Deviation& deviation,
+                             const std::vector<char>* shape_only = nullptr)
+    : x_(x), faces_(faces), deviation_(deviation), n_(x.size()),
+      shape_only_(shape_only && shape_only->size() == faces.size() ? shape_only : nullptr)
   {
     index_edges();
   }
@@ -116,6 +120,7 @@ private:
   const std::vector<std::vector<std::size_t>>& faces_;
   const Deviation& deviation_;
   const std::uint64_t n_;
+  const std::vector<char>* shape_only_;                    // per face: for shape alone (null: none)
   std::vector<std::size_t> edge_first_, edge_end_;         // the polygon edges: vertex v's neighbours are
   std::vector<std::size_t> edge_other_;                    // edge_other_[edge_first_[v] .. edge_end_[v])
   double floor_rad_ = std::numeric_limits<double>::infinity();
@@ -216,11 +221,15 @@ private:
     }
   }
 
-  // One face near the surface, with the deviation restricted to the face's box where it can be.
+  // One face near the surface, with the deviation restricted to the face's box where it can be;
+  // a face marked shape-only (`shape_only_`) for shape alone, under the same floor and conflicts.
   template <typename Forbidden>
-  Local_triangles near_surface(const std::vector<std::array<double, 3>>& pts, const std::vector<std::size_t>& ids,
-                               const Forbidden& forbidden, Floor_interval* floors = nullptr) const
+  Local_triangles near_surface(std::size_t f, const std::vector<std::array<double, 3>>& pts,
+                               const std::vector<std::size_t>& ids, const Forbidden& forbidden,
+                               Floor_interval* floors = nullptr) const
   {
+    if(shape_only_ && (*shape_only_)[f])
+      return triangulate_polygon(pts, ids, forbidden, No_triangle_deviation(), floor_rad_, floors);
     if constexpr(has_restricted_deviation<Deviation>::value)
       return triangulate_polygon(pts, ids, forbidden, deviation_.restricted_to(pts), floor_rad_, floors);
     else
@@ -269,7 +278,7 @@ private:
       gather(fv, pts, ids);
       const std::vector<char> edge = polygon_edge_pairs(fv);
       const std::size_t k = fv.size();
-      local_[f] = near_surface(pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; },
+      local_[f] = near_surface(f, pts, ids, [&](std::size_t i, std::size_t j) { return edge[i * k + j] != 0; },
                                &alone_floors_[f]);
     });
     reused_faces_ = std::size_t(std::count(reused.begin(), reused.end(), 1));
@@ -302,7 +311,7 @@ private:
       return is_edge(a, b) || diagonal_owner_.count(k) > 0 || also.count(k) > 0;
     });
     const std::size_t k = fv.size();
-    return near_surface(pts_, ids_, [&](std::size_t i, std::size_t j) { return taken[i * k + j] != 0; });
+    return near_surface(f, pts_, ids_, [&](std::size_t i, std::size_t j) { return taken[i * k + j] != 0; });
   }
 
   bool above_floor(std::size_t f, const Local_triangles& tris) const
@@ -434,6 +443,26 @@ public:
     return last_;
   }
 
+  /*
+    The faces (one entry per face, in the order of the faces triangulated; null or another size:
+    none) that every triangulation through this memo makes for shape alone, the others near the
+    surface: the per-face choice of a union's output (`Tube_mesher::choose_output_triangulation()`),
+    where the near-surface diagonals of a few faces fold a tube onto itself. Carried by the memo
+    because the memo is what the output, its checks and the fit of stage 2 share. Forgets the last
+    triangulation, made with the faces before.
+  */
+  void set_shape_only_faces(std::shared_ptr<const std::vector<char>> faces)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    shape_only_ = std::move(faces);
+    last_.reset();
+  }
+  std::shared_ptr<const std::vector<char>> shape_only_faces() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return shape_only_;
+  }
+
   void store(Record record)
   {
     auto r = std::make_shared<const Record>(std::move(record));
@@ -444,6 +473,7 @@ public:
 private:
   mutable std::mutex mutex_;
   std::shared_ptr<const Record> last_; // immutable once stored: readers keep theirs while it is replaced
+  std::shared_ptr<const std::vector<char>> shape_only_; // see set_shape_only_faces()
 };
 
 /*
@@ -479,7 +509,8 @@ triangulate_faces_near_surface(const std::vector<std::array<double, 3>>& x,
   if(!memo) return Near_surface_triangulation<Deviation>(x, faces, deviation).run(parallel, face_of);
   if(memo->find(x, faces, tris, face_of)) return tris;
   const auto last = memo->last();
-  auto record = Near_surface_triangulation<Deviation>(x, faces, deviation).run_recorded(parallel, last.get());
+  const auto shape_only = memo->shape_only_faces();
+  auto record = Near_surface_triangulation<Deviation>(x, faces, deviation, shape_only.get()).run_recorded(parallel, last.get());
   tris = record.triangles;
   face_of = record.face_of;
   memo->store(std::move(record));
