@@ -687,7 +687,7 @@ private:
     a neighbouring sheet), which are triangulated for shape alone, with `ring` rings of
     neighbours in round `ring`; the whole triangulation is tested again after each round (the
     diagonals of a polygon can change those of its neighbours through the conflicts), until every
-    intersecting pair is explained. Were all the diagonals shape-only, unions were fitted and
+    intersecting pair is explained, or a round finds no culprit that is not made for shape yet. Were all the diagonals shape-only, unions were fitted and
     output away from the ideal surface everywhere, not only where a tube folds (neurom_Neuron:
     32 of 1571 pairs, navis_1734350788: 53 of 75). Deterministic: the polygons in mesh order, the
     rounds bounded; where they do not converge, or where the shape-only triangles do not intersect
@@ -716,7 +716,10 @@ private:
         if(si.intersects) near_surface_intersections_.emplace(std::move(si));
         return;
       }
-      if(ring == rounds) break;
+      // Every culprit already made for shape: the diagonals are not to blame, stage 1 intersects
+      // itself there (navis_722817260: 2 polygons); more rings would not help.
+      const bool stalled = std::all_of(folded.begin(), folded.end(), [&](std::size_t p) { return (*shape_only)[p] != 0; });
+      if(ring == rounds || stalled) break;
       std::vector<std::size_t> front = folded;
       for(std::size_t p : front) (*shape_only)[p] = 1;
       for(int r = 0; r < ring; ++r)
