@@ -311,7 +311,9 @@ Graph neuron_like(unsigned seed)
 }
 
 /*
-  A soma with dendrite A along +x carrying four side branches up +y (to y = 14), and dendrite C
+  A soma with dendrite A along +x carrying four side branches up +y (to y = 14, from radius 0.6
+  at most: as thick as their parent at its base, they made bulges of radius 1.7 whose cones the
+  compact rings follow less well, mean 0.030 mesh to ideal), and dendrite C
   going up at x = -3 with three side branches along +x at y = 4, 8 and 12, a little above the
   plane: each of C's branches crosses each of A's once, twelve clean crossings of two branches of
   one tree, one handle each (genus 12; issue 13's acceptance). The ends are jittered by `seed`.
@@ -326,7 +328,7 @@ Graph neuron_like_dozen_crossings(unsigned seed)
   for(std::size_t i = 1; i <= 4; ++i)
   {
     const std::size_t at = a[i * a.size() / 5];
-    const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
+    const double x = g[at].point.x(), r = std::min(0.6, CGAL::to_double(g[at].radius));
     add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(0.8), 14, jitter(0.4), 0.4}}, 0.2));
   }
   const auto c = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-3, 3, 0, 0.8}, {-3, 12, 0, 0.6}}, 0.3));

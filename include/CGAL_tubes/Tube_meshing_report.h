@@ -108,6 +108,9 @@ struct Tube_meshing_report
   /// near-surface diagonals fold a union's tube onto itself (the per-face choice, doc/manual.md
   /// section 6); 0 elsewhere.
   std::size_t shape_only_polygons = 0;
+  /// Where the per-polygon choice was made and its output was no success: that output's message;
+  /// the output is then the one of shape-only diagonals everywhere (`shape_only_polygons` 0).
+  std::string per_polygon_diagonals_failure;
   Tube_accuracy accuracy, initial_accuracy;
   /// Pairs of links whose ideal tubes overlap in space although they share no node.
   std::vector<std::pair<std::size_t, std::size_t>> crossing_links;
@@ -213,6 +216,7 @@ private:
     w.member("faces", triangles);
     w.member("diagonals", triangulation);
     w.member("shape_only_polygons", shape_only_polygons);
+    if(!per_polygon_diagonals_failure.empty()) w.member("per_polygon_failure", per_polygon_diagonals_failure);
     w.end_object();
     w.end_object();
   }

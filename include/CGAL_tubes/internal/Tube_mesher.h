@@ -112,22 +112,59 @@ public:
     if(!within_output_limits(estimated_simplex_vertices(), "estimated before stage 1")) return finish();
     if(!build(mesh, face_labels)) return finish();
     if(!within_output_limits(num_vertices(mesh), "after stage 1")) return discard(mesh, triangles);
+    const auto t_choice = clock::now();
     choose_output_triangulation(mesh);
+    // The per-polygon choice of a union's diagonals (choose_output_triangulation_per_polygon()) is
+    // tried first; where its output is no success, the shape-only diagonals everywhere, from the
+    // same stage-1 mesh, as before that choice existed.
+    std::optional<Tube_meshing_report> before_refinement;
+    std::vector<typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type> stage1;
+    if(report_.shape_only_polygons > 0)
+    {
+      before_refinement = report_;
+      for(auto v : vertices(mesh)) stage1.push_back(get(CGAL::vertex_point, mesh, v));
+    }
+    if(!refine_and_output(mesh, triangles, triangle_labels)) return discard(mesh, triangles);
+    if(before_refinement && report_.status != Tube_meshing_status::SUCCESS)
+    {
+      const double first_ms = elapsed_ms(t_choice);
+      const std::string first = report_.message;
+      report_ = std::move(*before_refinement);
+      std::size_t i = 0;
+      for(auto v : vertices(mesh)) put(get_property_map(CGAL::vertex_point, mesh), v, stage1[i++]);
+      set_shape_only_polygons(nullptr);
+      near_surface_ = false;
+      near_surface_intersections_.reset();
+      self_intersections_.reset();
+      search_failed_ = false;
+      explained_pairs_ = 0;
+      remove_all_elements(triangles); // keeps the caller's label map, which clearing would drop
+      if(!refine_and_output(mesh, triangles, triangle_labels)) return discard(mesh, triangles);
+      report_.timings_ms["per_polygon_diagonals_attempt"] = first_ms;
+      report_.per_polygon_diagonals_failure = first;
+    }
+    return finish();
+  }
+
+private:
+  /// Stage 2 and what follows it up to the verdict; false where the output exceeds `max_triangles`.
+  template <typename TriangleLabelMap>
+  bool refine_and_output(PolygonMesh& mesh, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
     refine(mesh);
     auto t0 = clock::now();
     validate(mesh);
     triangulate(mesh, triangles, triangle_labels);
     report_.timings_ms["validation"] = elapsed_ms(t0);
-    if(!within_triangle_limit(num_faces(triangles))) return discard(mesh, triangles);
+    if(!within_triangle_limit(num_faces(triangles))) return false;
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
     if(refined_union_failed()) unite_stage1_tubes(mesh, triangles, triangle_labels);
     measure_accuracy(triangles);
     conclude(mesh);
     check_representation(triangles);
-    return finish();
+    return true;
   }
 
-private:
   using Check_kernel = typename Self_intersection_kernel<Kernel>::type;
   // Memoized: the triangulations of one mesh near the surface (the output's choice, its
   // self-intersections, the validation, the output, the accuracy) are computed once.
