@@ -1329,8 +1329,24 @@ private:
       return;
     }
     report_.status = Tube_meshing_status::VALIDATION_FAILED;
-    report_.message = "validation failed";
+    report_.message = validation_failure_message(report_.validation);
     if(!report_.validation.self_intersection.passed) classify_crossings(mesh);
+  }
+
+  /// "validation failed: " and the checks that failed, with the self-intersection's pair count.
+  static std::string validation_failure_message(const Tube_mesh_validation& v)
+  {
+    std::ostringstream os;
+    os << "validation failed";
+    const std::vector<std::string> failed = v.failed_checks();
+    for(std::size_t i = 0; i < failed.size(); ++i)
+    {
+      os << (i ? ", " : ": ") << failed[i];
+      if(failed[i] == "self_intersection" && v.self_intersection.evaluated)
+        os << " (" << (v.self_intersection.truncated ? "at least " : "") << v.self_intersection.intersecting_pairs
+           << " intersecting triangle pairs)";
+    }
+    return os.str();
   }
 
   /// The verdict on the union: success when its triangles pass every check, else the refusal stands.

@@ -337,6 +337,7 @@ private:
     if(!close_furcation && !meets_sphere(topo.nodes[T].sample, P)) return false;
     // No restructuring across cycles: their links keep their end nodes.
     if(has_cycle_link(T)) return false;
+    if(close_furcation && collapse_leaves_inside(T)) return true;
     const std::size_t mid = topo.links[l].samples.size();
     if(topo.nodes[T].links.size() == 1)
     {
@@ -351,6 +352,30 @@ private:
     }
     drop_link_and_end(P, l, T);
     return true;
+  }
+
+  /*
+    Before a close furcation T merges into its parent P, the leaves of T inside T's own influence
+    sphere go (paper Fig. 1a at T): merged into P, they would start at P's centre and run, thin and
+    side by side, to their ends around T, their caps crowded on P's sphere of directions where T's
+    ball subtends a small angle (a 15-furcation of children 0.003 thick, 1.1 from a trunk node of
+    radius 1: the strips and caps folded into each other, 324 intersecting pairs; furcation
+    benchmark, case 18). T's ball covers them. Where T keeps one other link it is dissolved, as
+    restructure() does after removing leaves; with more it merges as before. Returns whether
+    anything changed (the caller then looks at P's children again).
+  */
+  bool collapse_leaves_inside(std::size_t T)
+  {
+    if(!owns_influence_sphere(topo, T)) return false;
+    bool removed = false;
+    for(bool again = true; again;)
+    {
+      again = false;
+      for(std::size_t m : topo.children(T))
+        if(topo.nodes[topo.links[m].target].links.size() == 1 && try_collapse_child(T, m)) { again = removed = true; break; }
+    }
+    if(removed) try_dissolve(T);
+    return removed;
   }
 
   // A leaf branch without intermediate samples whose end ball lies inside the end ball of a sibling
