@@ -1158,3 +1158,53 @@ TEST_CASE("validity repair counts its rounds again after a corner split", "[init
   REQUIRE(report.representation.evaluated);
   CHECK(report.representation.samples_outside == 0);
 }
+
+// Manual, section 3 (close furcations): case 18 of the furcation benchmark (bench_trees.h's
+// `furcation_case`, parameters from its SWC): a trunk of radius 1 whose end furcates into 15
+// children of radius 0.0544 at 105.6 degrees, the first 1.108 long, furcating again into 15
+// children of radius 0.0030, 0.033 long, all inside the ball of their node. The two furcations
+// are close (1.108 < 1.1 (1 + 0.0544)) and thinning merged the second into the first: its
+// children then ran from the trunk's centre side by side to their ends 1.1 away, and their strips
+// and caps folded (324 intersecting pairs the repair could not remove, validation failed). Now
+// those children go first (inside their node's ball), and the first child stays a leaf.
+TEST_CASE("a close furcation's leaves inside its own ball go before it merges", "[initial_mesh][thinning][furcation]")
+{
+  using fixtures::detail::V3;
+  const std::size_t order = 15;
+  const double angle = 105.63505100476323 * CGAL_PI / 180, ratio = 0.054400668989776503, distance = 1.108423056760023;
+  fixtures::detail::Builder<Epick> b("furcation case 18");
+  const std::size_t node = b.straight(b.root(V3{0, 0, -6}, 1.0), V3{0, 0, 0}, 1.0);
+  auto fan = [&](std::size_t at, V3 p, V3 axis, double r, bool first_is_short) {
+    const double sep = 2 * std::asin(std::sin(angle) * std::sin(CGAL_PI / double(order)));
+    const double clear = r / std::sin(sep / 2);
+    std::size_t first_end = at;
+    V3 first_dir = axis;
+    for(std::size_t i = 0; i < order; ++i)
+    {
+      const V3 d = fixtures::detail::unit(fixtures::detail::direction_around(axis, angle, 2 * CGAL_PI * double(i) / double(order)));
+      const double len = (i == 0 && first_is_short) ? distance * (r / ratio) : std::min(6 * r + clear, 60.0 * r);
+      const std::size_t intervals = std::max<std::size_t>(1, std::size_t(std::lround(len / (0.5 * r))));
+      const std::size_t end = b.straight(at, p + len * d, r, intervals);
+      if(i == 0) { first_end = end; first_dir = d; }
+    }
+    return std::make_pair(first_end, first_dir);
+  };
+  const auto second = fan(node, V3{0, 0, 0}, V3{0, 0, 1}, ratio, true);
+  fan(second.first, b.position(second.first), second.second, ratio * ratio, false);
+  const auto f = b.done(1, 1 + 2 * order, {order, order});
+  Pipeline_run run;
+  const auto topo = topology_of(f);
+  run.trees = topo.trees.size();
+  Mesh triangles;
+  CGAL_tubes::Tube_meshing_parameters p;
+  p.compute_accuracy = false;
+  p.refinement.iterations = 0;
+  run.report = CGAL_tubes::make_tube_mesh(topo, run.mesh, triangles, p);
+  check_valid_run("furcation case 18", run);
+  const auto& r = run.report;
+  CHECK(r.validation.euler.genus == 0);
+  CHECK(r.thinning.merged_nodes == 0);
+  CHECK(r.repair.unexplained_pairs == 0);
+  REQUIRE(r.representation.evaluated);
+  CHECK(r.representation.samples_missed == 0);
+}
