@@ -1166,7 +1166,10 @@ TEST_CASE("validity repair counts its rounds again after a corner split", "[init
 // are close (1.108 < 1.1 (1 + 0.0544)) and thinning merged the second into the first: its
 // children then ran from the trunk's centre side by side to their ends 1.1 away, and their strips
 // and caps folded (324 intersecting pairs the repair could not remove, validation failed). Now
-// those children go first (inside their node's ball), and the first child stays a leaf.
+// those children go first (inside their node's ball), the first child ends in a leaf, and the
+// trunk's node (its 14 other children inside its ball) becomes the corner of one link. Stage 1
+// only: refined at the compact defaults, 8 of the removed children's centres (radius 0.003) end
+// up to 2.5 of their radii outside (misses_input; fine resolution and --fit vertices succeed).
 TEST_CASE("a close furcation's leaves inside its own ball go before it merges", "[initial_mesh][thinning][furcation]")
 {
   using fixtures::detail::V3;
