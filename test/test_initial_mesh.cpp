@@ -861,6 +861,35 @@ TEST_CASE("the repair's incremental self-intersection test finds PMP's pairs", "
   CHECK(pair_set(incremental) == pair_set(whole));
 }
 
+TEST_CASE("the self-intersection tests in two tasks answer as PMP's", "[initial_mesh][repair][self_intersection]")
+{
+  // The split at the median x (one task L with L and L with R, the other R with R) must test every
+  // pair once: the verdict and the set of pairs are PMP's, on meshes apart, overlapping, pinched.
+  using V = Epick::Vector_3;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  std::size_t intersecting = 0;
+  for(const auto& shift : {V(5, 0, 0), V(1.5, 0, 0), V(0.6, 0.1, 0), V(0, 0, 0.05)})
+  {
+    INFO("shift " << shift);
+    Mesh m = two_icosahedra(shift, V(0, 0, 0));
+    for(int pinch = 0; pinch < 2; ++pinch)
+    {
+      if(pinch) m.point(*std::next(vertices(m).begin(), 12)) = m.point(*vertices(m).begin());
+      const bool expected = PMP::does_self_intersect(m);
+      CHECK(CGAL_tubes::internal::does_self_intersect_in_two_tasks(m, Epick(), 0) == expected);
+      std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> found;
+      PMP::self_intersections(m, std::back_inserter(found));
+      CGAL_tubes::internal::Triangle_pairs whole, two;
+      for(const auto& fp : found) whole.emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+      CGAL_tubes::internal::self_intersections_in_two_tasks(m, Epick(), two, 0);
+      CHECK(pair_set(two) == pair_set(whole));
+      CHECK(two.size() == whole.size());
+      if(expected) ++intersecting;
+    }
+  }
+  CHECK(intersecting >= 6);
+}
+
 TEST_CASE("one round-cone builder, one point conversion, a robust kernel by trait", "[initial_mesh][kernel]")
 {
   using CGAL_tubes::internal::Robust_kernel;

@@ -662,6 +662,13 @@ private:
                     (overlaps_may_stay && only_input_overlaps(mesh, si) &&
                      !internal::output_self_intersections(mesh, get_const_property_map(CGAL::vertex_point, mesh), false)
                         .free_of_intersections());
+    // Without refinement the mesh validated is this one: its self-intersections are these (the
+    // same call as `output_self_intersections()`'s, when all pairs were listed or there are none).
+    if(near_surface_ && parameters.refinement.iterations == 0 && (overlaps_may_stay || !si.intersects))
+    {
+      self_intersections_ = si;
+      search_failed_ = false;
+    }
     if(near_surface_ && si.intersects) near_surface_intersections_.emplace(std::move(si));
   }
 

@@ -60,6 +60,143 @@ using Triangle_pairs = std::vector<std::pair<std::size_t, std::size_t>>;
 using Allowed_self_intersections = std::function<bool(std::size_t polygon_a, std::size_t polygon_b)>;
 
 /*
+  The box pairs of `boxes` (of triangles of `tm`) whose triangles PMP's own face-pair test
+  (`Strict_intersect_faces`, on `gt`) finds intersecting, each pair once, in two tasks at once (both
+  cores with TBB; issue 15: PMP's parallel route needs CGAL_LINKED_WITH_TBB, which the package does
+  not set): the boxes are split at the median of their centres' x into a left half L and a right
+  half R; one task tests L with L and L with R into `left`, the other R with R into `right`. Each
+  task's output is in an order fixed by its boxes, whatever the schedule. A task whose output
+  throws `Throw_at_output_exception` (PMP's early out) stops and says so in `stopped`.
+*/
+template <typename Box, typename Mesh, typename GT, typename Out>
+void intersecting_box_pairs_in_two_tasks(const Mesh& tm, const GT& gt, const std::vector<Box>& boxes, Out left_out,
+                                         Out right_out, bool (&stopped)[2])
+{
+  using Point = typename Mesh::Point;
+  using Test = CGAL::Polygon_mesh_processing::internal::Strict_intersect_faces<
+    Box, Mesh, typename Mesh::template Property_map<typename Mesh::Vertex_index, Point>, GT, Out>;
+  std::vector<const Box*> left;
+  left.reserve(boxes.size());
+  for(const Box& b : boxes) left.push_back(&b);
+  const auto half = left.begin() + std::ptrdiff_t(left.size() / 2);
+  std::nth_element(left.begin(), half, left.end(), [](const Box* a, const Box* b) {
+    const double ca = a->min_coord(0) + a->max_coord(0), cb = b->min_coord(0) + b->max_coord(0);
+    return ca < cb || (ca == cb && a < b);
+  });
+  // Each task sorts its own pointers (the box intersection reorders its ranges).
+  std::vector<const Box*> right(half, left.end()), right_copy(half, left.end());
+  left.erase(half, left.end());
+  const std::ptrdiff_t cutoff = 2000; // PMP's
+  stopped[0] = stopped[1] = false;
+  const auto until_stopped = [](bool& stop, const auto& test) {
+    try { test(); }
+    catch(const CGAL::internal::Throw_at_output_exception&) { stop = true; }
+  };
+  invoke_both(
+    true,
+    [&] {
+      until_stopped(stopped[0], [&] {
+        const Test test(tm, tm.points(), gt, left_out);
+        CGAL::box_self_intersection_d<CGAL::Sequential_tag>(left.begin(), left.end(), test, cutoff);
+        CGAL::box_intersection_d<CGAL::Sequential_tag>(left.begin(), left.end(), right_copy.begin(), right_copy.end(),
+                                                       test, cutoff);
+      });
+    },
+    [&] {
+      until_stopped(stopped[1], [&] {
+        const Test test(tm, tm.points(), gt, right_out);
+        CGAL::box_self_intersection_d<CGAL::Sequential_tag>(right.begin(), right.end(), test, cutoff);
+      });
+    });
+}
+
+/// The boxes of the triangles of `tm` as PMP makes them (none for a degenerate triangle, which
+/// `degenerate` gets instead, in face order).
+template <typename Box, typename Point>
+std::vector<Box> triangle_boxes(const CGAL::Surface_mesh<Point>& tm, std::vector<std::size_t>& degenerate)
+{
+  std::vector<Box> boxes;
+  boxes.reserve(num_faces(tm));
+  for(auto f : faces(tm))
+  {
+    const auto h = halfedge(f, tm);
+    const Point &p = tm.point(target(h, tm)), &q = tm.point(target(next(h, tm), tm)), &r = tm.point(target(prev(h, tm), tm));
+    if(CGAL::collinear(p, q, r)) degenerate.push_back(std::size_t(f));
+    else boxes.push_back(Box(p.bbox() + q.bbox() + r.bbox(), f));
+  }
+  return boxes;
+}
+
+/// Below this many triangles one task is as fast as two: PMP's own calls run.
+constexpr std::size_t two_task_self_intersection_size = 20000;
+
+/*
+  `PMP::does_self_intersect(tm)`, the same verdict (a degenerate triangle, or a pair of boxes whose
+  triangles PMP's face-pair test finds intersecting), on both cores with TBB from
+  `one_task_below` triangles (`intersecting_box_pairs_in_two_tasks()`).
+*/
+template <typename Point, typename GT>
+bool does_self_intersect_in_two_tasks(const CGAL::Surface_mesh<Point>& tm, const GT& gt,
+                                      std::size_t one_task_below = two_task_self_intersection_size)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+#ifdef CGAL_TUBES_HAS_TBB
+  if(num_faces(tm) >= one_task_below)
+  {
+    using face = typename boost::graph_traits<CGAL::Surface_mesh<Point>>::face_descriptor;
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, face, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+    std::vector<std::size_t> degenerate;
+    const std::vector<Box> boxes = triangle_boxes<Box>(tm, degenerate);
+    if(!degenerate.empty()) return true;
+    using Throwing = boost::function_output_iterator<CGAL::internal::Throw_at_output>;
+    bool stopped[2];
+    intersecting_box_pairs_in_two_tasks(tm, gt, boxes, Throwing(), Throwing(), stopped);
+    return stopped[0] || stopped[1];
+  }
+#else
+  (void)one_task_below;
+#endif
+  return PMP::does_self_intersect(tm, CGAL::parameters::geom_traits(gt));
+}
+
+/*
+  The pairs `PMP::self_intersections(tm)` reports, the same set (degenerate triangles as (t, t)
+  first, in face order, as PMP; the box pairs in another order, fixed), on both cores with TBB
+  from `one_task_below` triangles.
+*/
+template <typename Point, typename GT>
+void self_intersections_in_two_tasks(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs,
+                                     std::size_t one_task_below = two_task_self_intersection_size)
+{
+  using face = typename boost::graph_traits<CGAL::Surface_mesh<Point>>::face_descriptor;
+#ifdef CGAL_TUBES_HAS_TBB
+  if(num_faces(tm) >= one_task_below)
+  {
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, face, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+    std::vector<std::size_t> degenerate;
+    const std::vector<Box> boxes = triangle_boxes<Box>(tm, degenerate);
+    for(std::size_t f : degenerate) pairs.emplace_back(f, f);
+    struct Append // copy-assignable, as an output iterator's function must be
+    {
+      Triangle_pairs* pairs;
+      void operator()(const std::pair<face, face>& fp) const { pairs->emplace_back(std::size_t(fp.first), std::size_t(fp.second)); }
+    };
+    using Out = boost::function_output_iterator<Append>;
+    Triangle_pairs right;
+    bool stopped[2];
+    intersecting_box_pairs_in_two_tasks(tm, gt, boxes, Out(Append{&pairs}), Out(Append{&right}), stopped);
+    pairs.insert(pairs.end(), right.begin(), right.end());
+    return;
+  }
+#else
+  (void)one_task_below;
+#endif
+  std::vector<std::pair<face, face>> found;
+  CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(found), CGAL::parameters::geom_traits(gt));
+  for(const auto& fp : found) pairs.emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+}
+
+/*
   Whether the triangle mesh `tm` (a fresh Surface_mesh: face indices are creation order)
   intersects itself, by `PMP::does_self_intersect`; when it does and `pairs` is not null, the
   intersecting triangle pairs by `PMP::self_intersections`, in the order it reports them (a
@@ -94,7 +231,7 @@ bool triangle_mesh_self_intersects(const CGAL::Surface_mesh<Point>& tm, const GT
   else
   {
     if(pairs) pairs->clear();
-    if(num_faces(tm) == 0 || !PMP::does_self_intersect(tm, CGAL::parameters::geom_traits(gt))) return false;
+    if(num_faces(tm) == 0 || !does_self_intersect_in_two_tasks(tm, gt)) return false;
     if(!pairs) return true;
     using face = typename boost::graph_traits<Mesh>::face_descriptor;
     std::vector<std::pair<face, face>> found;
@@ -209,15 +346,13 @@ public:
   }
 
 private:
-  /// `triangle_mesh_self_intersects()`'s pairs (the same call), without its first, early-out pass.
+  /// `triangle_mesh_self_intersects()`'s pairs (the same set, on both cores), without its first,
+  /// early-out pass (the repair does not read their order).
   template <typename Point, typename GT>
   static void whole_test(const CGAL::Surface_mesh<Point>& tm, const GT& gt, Triangle_pairs& pairs)
   {
-    using face = typename boost::graph_traits<CGAL::Surface_mesh<Point>>::face_descriptor;
     if(num_faces(tm) == 0) return;
-    std::vector<std::pair<face, face>> found;
-    CGAL::Polygon_mesh_processing::self_intersections(tm, std::back_inserter(found), CGAL::parameters::geom_traits(gt));
-    for(const auto& fp : found) pairs.emplace_back(std::size_t(fp.first), std::size_t(fp.second));
+    self_intersections_in_two_tasks(tm, gt, pairs);
   }
 
   using Point_bits = std::array<std::uint64_t, 3>;        // a point, bit for bit
