@@ -11,6 +11,8 @@
 #include <CGAL_tubes/Ideal_tube_surface.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
+#include <CGAL_tubes/internal/union_topology.h>
+#include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
 
@@ -659,4 +661,154 @@ TEST_CASE("a refined neuron-like tree with crossings meets the compact accuracy 
   CHECK(genus_of_single_component(r) == 4);
   CHECK(r.report.triangulation == "near_surface");
   check_compact_accuracy(r);
+}
+
+// ---- the genus of the ideal union, from the input (internal/union_topology.h) -------------
+
+namespace {
+
+/// The certified topology of the ideal union of round cones of `g`.
+CGAL_tubes::internal::Ideal_union_topology ideal_topology_of(const Graph& g)
+{
+  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                         CGAL_tubes::centerline_radius_map(g));
+  return CGAL_tubes::internal::ideal_union_topology(topo);
+}
+
+/// A closed ring of `n` samples of radius 1 on a circle of radius 8 (a graph cycle).
+Graph ring_graph(int n)
+{
+  Graph g;
+  std::vector<Sample> ring;
+  for(int k = 0; k < n; ++k)
+  {
+    const double t = 2 * 3.14159265358979 * k / n;
+    ring.push_back({8 * std::cos(t), 8 * std::sin(t), 0, 1});
+  }
+  const auto vs = add_polyline(g, -1, ring);
+  add_edge(vs.back(), vs.front(), g);
+  return g;
+}
+
+/// A U of two rails 6 apart joined at x = 0, and `rungs` separate straight tubes (their own
+/// trees) crossing both rails: each rung closes one loop (genus `rungs`).
+Graph ladder(int rungs)
+{
+  Graph g;
+  add_polyline(g, -1, sampled({{4 * rungs + 4., 0, 0, 1}, {0, 0, 0, 1}, {0, 6, 0, 1}, {4 * rungs + 4., 6, 0, 1}}, 0.5));
+  for(int k = 1; k <= rungs; ++k)
+  {
+    const double x = 4. * k + 2;
+    add_polyline(g, -1, sampled({{x, -3, 0.3, 0.6}, {x, 9, 0.3, 0.6}}, 0.5));
+  }
+  return g;
+}
+
+/// A torus (radii 4 and 1) as a closed triangle mesh: genus 1.
+Mesh torus_mesh()
+{
+  Mesh m;
+  const int n = 24, k = 12;
+  std::vector<Mesh::Vertex_index> v;
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j)
+    {
+      const double a = 2 * 3.14159265358979 * i / n, b = 2 * 3.14159265358979 * j / k;
+      v.push_back(m.add_vertex(Epick::Point_3((4 + std::cos(b)) * std::cos(a), (4 + std::cos(b)) * std::sin(a), std::sin(b))));
+    }
+  auto at = [&](int i, int j) { return v[std::size_t(((i + n) % n) * k + (j + k) % k)]; };
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < k; ++j)
+    {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+} // namespace
+
+TEST_CASE("the ideal union's genus from the input: X 0, re-entering branch 1, ring 1, ladder k", "[union][ideal_genus]")
+{
+  using Genera = std::vector<long long>;
+  const auto x = ideal_topology_of(crossing_x());
+  CHECK(x.evaluated);
+  CHECK(x.certain);
+  CHECK(x.genera == Genera{0}); // two trees, one component
+  const auto re = ideal_topology_of(re_entering_branch());
+  CHECK(re.certain);
+  CHECK(re.genera == Genera{1});
+  const auto ring = ideal_topology_of(ring_graph(24));
+  CHECK(ring.certain);
+  CHECK(ring.genera == Genera{1});
+  for(int k : {1, 3})
+  {
+    INFO(k << " rungs");
+    const auto l = ideal_topology_of(ladder(k));
+    CHECK(l.certain);
+    CHECK(l.genera == Genera(1, k));
+  }
+  // Apart, two components of genus 0; the fold back onto itself is still a sphere.
+  const auto apart = ideal_topology_of(fixtures::polyline_graph<Epick>({{{0, 0, 0, 1}, {5, 0, 0, 1}}, {{0, 3, 0, 1}, {5, 3, 0, 1}}}));
+  CHECK(apart.certain);
+  CHECK(apart.genera == Genera{0, 0});
+  const auto fold = ideal_topology_of(fold_back());
+  CHECK(fold.certain);
+  CHECK(fold.genera == Genera{0});
+}
+
+TEST_CASE("the ideal union of two tangent tubes is not certain", "[union][ideal_genus]")
+{
+  // Parallel tubes of radius 1 whose axes are 2 apart: they touch along a line. With the radii
+  // scaled by 0.99 they are apart (two components), by 1.01 they overlap (one).
+  const auto t = ideal_topology_of(fixtures::polyline_graph<Epick>({{{0, 0, 0, 1}, {5, 0, 0, 1}}, {{0, 2, 0, 1}, {5, 2, 0, 1}}}));
+  CHECK(t.evaluated);
+  CHECK_FALSE(t.certain);
+  CHECK(t.genera == std::vector<long long>{0, 0});
+  CHECK(t.genera_larger == std::vector<long long>{0});
+  CHECK_FALSE(t.note.empty());
+}
+
+TEST_CASE("a union of a genus the ideal union does not have is refused by the Euler check", "[union][ideal_genus]")
+{
+  // A torus checked as the union of an input whose ideal union is a sphere: a false handle.
+  const Mesh torus = torus_mesh();
+  REQUIRE(CGAL::is_closed(torus));
+  auto v = CGAL_tubes::internal::run_triangle_mesh_validation_checks(torus, 1, torus.points(), Epick());
+  CHECK(v.euler.passed); // any closed orientable surface passes when the genus is not predicted
+  CHECK_FALSE(v.euler.genus_predicted);
+  CGAL_tubes::internal::check_genera_of_ideal_union(v, {0});
+  CHECK(v.euler.genus_predicted);
+  CHECK_FALSE(v.euler.passed);
+  CHECK_FALSE(v.valid());
+  CHECK(v.euler.genus == 1);
+  CHECK(v.euler.expected_genus == 0);
+  CHECK(v.euler.note.find("genus 1") != std::string::npos);
+  CHECK(v.euler.note.find("genus 0") != std::string::npos);
+  // With the right genus it passes.
+  CGAL_tubes::internal::check_genera_of_ideal_union(v, {1});
+  CHECK(v.euler.passed);
+}
+
+TEST_CASE("the snt_AA0002 spike cut (SWC samples 526-534): its ideal union is certainly a sphere", "[union][ideal_genus]")
+{
+  Graph g;
+  add_polyline(g, -1, {{5022.116987, 1563.431624, 3529.252013, 1}, {5022.116987, 1563.684947, 3529.502643, 1},
+                       {5015.213243, 1568.947654, 3530.798888, 1}, {5017.217709, 1566.921072, 3529.545738, 1},
+                       {5017.107358, 1563.136500, 3529.646671, 1}, {5017.217709, 1566.921072, 3529.545738, 1},
+                       {5024.011103, 1558.867552, 3527.888228, 1}, {5025.013336, 1558.107584, 3527.888228, 1},
+                       {5027.017803, 1557.347616, 3527.888228, 1}});
+  const auto t = ideal_topology_of(g);
+  CHECK(t.certain);
+  CHECK(t.genera == std::vector<long long>{0});
+  const Result r = mesh_it(g, true, 0, {0});
+  INFO(r.report.message << "\n" << r.report.validation.summary());
+  REQUIRE(r.report.valid());
+  CHECK(cgal_verdict(r.triangles).euler == 2);
+  if(r.report.output == "union")
+  {
+    CHECK(r.report.overlap_union.ideal_genus_certain);
+    CHECK(r.report.validation.euler.genus_predicted);
+    CHECK(r.report.overlap_union.ideal_genera == std::vector<long long>{0});
+  }
 }

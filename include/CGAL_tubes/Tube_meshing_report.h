@@ -52,6 +52,16 @@ struct Tube_union_report
   /// Why the union of the refined tubes failed, when the output is then the union of the stage-1
   /// tubes (empty otherwise; written only when not empty).
   std::string refined_union_failure;
+  /// The topology of the ideal union of round cones, computed from the input alone
+  /// (internal/union_topology.h): per component the genus of its outer surface, sorted.
+  /// `ideal_genus_certain`: the same with every radius scaled by 1 - epsilon and 1 + epsilon
+  /// (epsilon = 1%), then the output's genera must be these; otherwise they are only reported.
+  bool ideal_genus_evaluated = false;
+  bool ideal_genus_certain = false;
+  std::vector<long long> ideal_genera;
+  long long ideal_genus = 0;             ///< the sum of `ideal_genera`
+  std::size_t ideal_balls = 0;           ///< balls of the computation (per scale)
+  std::string ideal_genus_note;          ///< why it is not certain or not evaluated (empty otherwise)
 
   void write_json(internal::Json_writer& w) const
   {
@@ -78,6 +88,12 @@ struct Tube_union_report
     w.member("genus", genus);
     w.member("euler_characteristic", euler_characteristic);
     if(!failure.empty()) w.member("failure", failure);
+    w.member("ideal_genus_evaluated", ideal_genus_evaluated);
+    w.member("ideal_genus_certain", ideal_genus_certain);
+    w.member("ideal_genus", ideal_genus);
+    w.member("ideal_genera", ideal_genera);
+    w.member("ideal_balls", ideal_balls);
+    if(!ideal_genus_note.empty()) w.member("ideal_genus_note", ideal_genus_note);
     w.end_object();
   }
 };

@@ -33,6 +33,7 @@
 #include <CGAL_tubes/internal/tube_kernels.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
+#include <CGAL_tubes/internal/union_topology.h>
 #include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/internal/validity_repair.h>
 
@@ -1263,6 +1264,39 @@ private:
       u.genus.push_back(c.genus);
       u.euler_characteristic.push_back(c.euler_characteristic);
     }
+    check_genus_of_union();
+  }
+
+  // ---- the genus of a union against that of the ideal union (internal/union_topology.h) ---
+
+  /// The certified topology of the ideal union of round cones of the input, computed once.
+  const Ideal_union_topology& ideal_topology()
+  {
+    if(!ideal_topology_)
+    {
+      const auto t0 = clock::now();
+      ideal_topology_.emplace(ideal_union_topology(input_));
+      report_.timings_ms["union_topology"] = elapsed_ms(t0);
+    }
+    return *ideal_topology_;
+  }
+
+  /*
+    No union is a success unless it has the input's topology: where the ideal union's genera are
+    certain, the Euler check asks each component of the output for them (multisets, as for trees);
+    where they are not (tubes within 1% of a radius of touching), the genus is only reported.
+  */
+  void check_genus_of_union()
+  {
+    const Ideal_union_topology& t = ideal_topology();
+    Tube_union_report& u = report_.overlap_union;
+    u.ideal_genus_evaluated = t.evaluated;
+    u.ideal_genus_certain = t.certain;
+    u.ideal_genera = t.genera;
+    u.ideal_genus = std::accumulate(t.genera.begin(), t.genera.end(), 0LL);
+    u.ideal_balls = t.balls;
+    u.ideal_genus_note = t.note;
+    if(t.certain) check_genera_of_ideal_union(report_.validation, t.genera);
   }
 
   // ---- accuracy against the ideal surface (DESIGN 7) --------------------------------------
@@ -1361,7 +1395,21 @@ private:
       why = "the union failed validation:";
       for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
     }
+    if(refuse_union_of_wrong_genus(why)) return;
     report_.message += "; the union of the overlapping tubes was tried and failed: " + why;
+  }
+
+  /// A union that passes every check but has a genus the certified ideal union does not: the
+  /// output does not represent the input's topology (validation_failed, both genera named).
+  bool refuse_union_of_wrong_genus(const std::string& why)
+  {
+    const Tube_union_report& u = report_.overlap_union;
+    const auto& e = report_.validation.euler;
+    if(!u.united || !u.ideal_genus_certain || !e.evaluated || e.passed || !e.genus_predicted) return false;
+    report_.status = Tube_meshing_status::VALIDATION_FAILED;
+    report_.message = "validation failed: " + e.note + "; " + why;
+    if(!u.refined_union_failure.empty()) report_.message += " (the union of the refined tubes failed too: " + u.refined_union_failure + ")";
+    return true;
   }
 
   /// The self-intersections of the output triangulation, every pair, computed once (on a scratch
@@ -1444,6 +1492,7 @@ private:
   /// the whole mesh but change it in places: only what changed is tested again, issue 15).
   mutable Incremental_self_intersections repair_tests_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
+  std::optional<Ideal_union_topology> ideal_topology_; ///< of the ideal union, once a union is validated
   std::optional<Output_triangle_deviation> deviation_;
   bool near_surface_ = false;        ///< the output's diagonals follow the ideal surface
   /// The stage-1 mesh's intersections near the surface, where the input's overlaps explain them all

@@ -586,6 +586,33 @@ inline void check_closed_orientable_surfaces(Tube_mesh_validation& r)
   r.euler.note = "genus not predicted (a union): reported per component";
 }
 
+/*
+  The Euler check of a union whose genus is predicted: the certified genera of the ideal union of
+  round cones (internal/union_topology.h, one per component, outer surfaces), compared as
+  multisets with the output's components, as for trees.
+*/
+inline void check_genera_of_ideal_union(Tube_mesh_validation& r, const std::vector<long long>& ideal_genera)
+{
+  check_euler_characteristic(r, ideal_genera);
+  r.euler.genus_predicted = true;
+  if(r.euler.passed)
+  {
+    r.euler.note = "the genera of the ideal union of round cones (certified)";
+    return;
+  }
+  std::vector<long long> genera;
+  for(const auto& c : r.components) genera.push_back(c.genus);
+  std::sort(genera.begin(), genera.end());
+  auto list = [](const std::vector<long long>& g) {
+    std::string s;
+    for(long long x : g) s += (s.empty() ? "" : ", ") + std::to_string(x);
+    return "(" + s + ")";
+  };
+  r.euler.note = "the union has genus " + std::to_string(r.euler.genus) + " " + list(genera) +
+                 " per component, the ideal union of round cones genus " + std::to_string(r.euler.expected_genus) + " " +
+                 list(r.euler.expected_genera) + " (certified)";
+}
+
 /// The triangles of a triangle mesh as they are, each its own "polygon" (the ids agree).
 template <typename TriangleMesh, typename VPM, typename Vertex_ids>
 Checked_triangulation<typename boost::property_traits<VPM>::value_type>

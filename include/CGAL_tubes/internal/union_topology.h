@@ -1,0 +1,306 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_TUBES_INTERNAL_UNION_TOPOLOGY_H
+#define CGAL_TUBES_INTERNAL_UNION_TOPOLOGY_H
+
+// The topology of the ideal surface (DESIGN section 7: the union of the round cones of every link)
+// computed from the input alone, so that the genus of a union of overlapping tubes
+// (internal/tube_union.h) can be checked instead of merely reported (issue 13).
+//
+// A round cone is exactly the union of the balls whose centre and radius are interpolated linearly
+// between its two end balls (internal/round_cone.h). A chain of such balls, a small fraction of the
+// local radius apart, is therefore a union of balls inside the cone that misses only thin dents
+// between consecutive balls. The union of finitely many balls is homotopy-equivalent to its weighted
+// alpha complex at alpha = 0 (Edelsbrunner, "The union of balls and its dual shape", 1995), a
+// subcomplex of the regular triangulation whose simplices CGAL's `Fixed_alpha_shape_3` classifies
+// with exact predicates. Its counts give the Betti numbers of each component, hence the genus of its
+// outer boundary surface (the surface a union outputs: enclosed cavities are removed).
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Fixed_alpha_shape_3.h>
+#include <CGAL/Fixed_alpha_shape_cell_base_3.h>
+#include <CGAL/Fixed_alpha_shape_vertex_base_3.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <numeric>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_tubes {
+namespace internal {
+
+/// A ball of the union: centre and radius.
+struct Union_ball
+{
+  std::array<double, 3> centre;
+  double radius;
+};
+
+/*
+  Balls whose union is the round cone between (a, ra) and (b, rb) up to dents between consecutive
+  balls: centres and radii interpolated linearly, consecutive centres at most `spacing` times the
+  smaller end radius apart (at most `max_balls` of them). Balls h apart of radius r leave dents
+  of depth r - sqrt(r^2 - h^2 / 4) ~ h^2 / (8 r): 0.005 r for h = 0.2 r. When one end ball holds
+  the other, the cone is that ball. A zero end radius uses 5% of the larger one as the scale.
+*/
+inline void append_cone_balls(const std::array<double, 3>& a, double ra, const std::array<double, 3>& b, double rb,
+                              double spacing, std::size_t max_balls, std::vector<Union_ball>& balls)
+{
+  ra = std::max(0., ra);
+  rb = std::max(0., rb);
+  const double length = std::sqrt(CGAL::square(b[0] - a[0]) + CGAL::square(b[1] - a[1]) + CGAL::square(b[2] - a[2]));
+  if(!(length > std::abs(ra - rb)))
+  {
+    balls.push_back(ra >= rb ? Union_ball{a, ra} : Union_ball{b, rb});
+    return;
+  }
+  const double scale = std::max(std::min(ra, rb), 0.05 * std::max(ra, rb));
+  const double wanted = scale > 0 ? std::ceil(length / (spacing * scale)) : 1.;
+  const std::size_t steps = !(wanted >= 1) ? 1 : wanted > double(max_balls) ? max_balls : std::size_t(wanted);
+  for(std::size_t k = 0; k <= steps; ++k)
+  {
+    const double t = double(k) / double(steps);
+    balls.push_back({{a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])},
+                     ra + t * (rb - ra)});
+  }
+}
+
+/*
+  The balls of the ideal surface of `topology` (every link's chain, every isolated node), their
+  radii multiplied by `radius_factor` (the ball centres and the interpolation do not change, so
+  the union is that of the cones with scaled radii, up to the dents).
+*/
+template <typename Topology>
+std::vector<Union_ball> ideal_surface_balls(const Topology& topology, double radius_factor, double spacing,
+                                            std::size_t max_balls_per_cone)
+{
+  std::vector<Union_ball> balls;
+  auto array_of = [](const auto& p) {
+    return std::array<double, 3>{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  };
+  for(std::size_t l = 0; l < topology.links.size(); ++l)
+  {
+    const auto chain = topology.chain(l);
+    for(std::size_t i = 0; i + 1 < chain.size(); ++i)
+      append_cone_balls(array_of(chain[i].point), radius_factor * CGAL::to_double(chain[i].radius),
+                        array_of(chain[i + 1].point), radius_factor * CGAL::to_double(chain[i + 1].radius), spacing,
+                        max_balls_per_cone, balls);
+    if(chain.size() == 1) balls.push_back({array_of(chain[0].point), radius_factor * CGAL::to_double(chain[0].radius)});
+  }
+  for(const auto& node : topology.nodes)
+    if(node.links.empty())
+      balls.push_back({array_of(node.sample.point), radius_factor * CGAL::to_double(node.sample.radius)});
+  return balls;
+}
+
+/// The topology of a union of balls, per connected component.
+struct Ball_union_topology
+{
+  std::vector<long long> genera; ///< sorted: the genus of each component's outer boundary surface
+  std::size_t voids = 0;         ///< bounded components of the complement (cavities, filled before counting)
+  std::size_t balls = 0, vertices = 0, cells = 0; ///< balls given; of the regular triangulation: vertices (unhidden), finite cells
+};
+
+/*
+  The genus of the outer boundary of each component of the union of `balls`, from its weighted
+  alpha complex at alpha = 0 (weights r^2, the simplices not EXTERIOR). Every void (tetrahedra
+  outside the complex joined through triangles outside it, reaching no infinite cell) is filled:
+  its tetrahedra and their faces join the complex. The filled complex K' has a connected complement,
+  so b2 = 0 and, per component, b1 = 1 - chi(K'); by Alexander duality b1 is the genus of the
+  component's boundary surface. (A cavity with a handle of its own would otherwise count in b1 of
+  the unfilled union.) Exact predicates throughout (Epick's filtered ones); O(n log n) expected.
+*/
+inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& balls)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Vbb = CGAL::Regular_triangulation_vertex_base_3<K>;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K, CGAL::Fixed_alpha_shape_vertex_base_3<K, Vbb>>;
+  using Rcb = CGAL::Regular_triangulation_cell_base_3<K>;
+  using Cb = CGAL::Triangulation_cell_base_with_info_3<char, K, CGAL::Fixed_alpha_shape_cell_base_3<K, Rcb>>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+  using Rt = CGAL::Regular_triangulation_3<K, Tds>;
+  using Alpha_shape = CGAL::Fixed_alpha_shape_3<Rt>;
+  using Weighted_point = Rt::Weighted_point;
+  using Cell_handle = Alpha_shape::Cell_handle;
+
+  Ball_union_topology result;
+  result.balls = balls.size();
+  if(balls.empty()) return result;
+  std::vector<Weighted_point> points;
+  points.reserve(balls.size() + 4);
+  std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
+  double r_max = 0;
+  for(const Union_ball& b : balls)
+  {
+    points.emplace_back(K::Point_3(b.centre[0], b.centre[1], b.centre[2]), b.radius * b.radius);
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], b.centre[k]);
+      hi[k] = std::max(hi[k], b.centre[k]);
+    }
+    r_max = std::max(r_max, b.radius);
+  }
+  // Centres in one plane (a ring, a planar tree) or on one line give a triangulation of dimension
+  // 2 or 1, whose cells the counts below do not have: four points (weight 0) at the corners of a
+  // tetrahedron far from every ball make it 3-dimensional. Each is a component of its own
+  // (a point, genus 0), dropped from the result.
+  const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
+                          4 * r_max) + 1;
+  std::vector<K::Point_3> sentinels;
+  for(const std::array<double, 3>& d : {std::array<double, 3>{1, 1, 1}, std::array<double, 3>{1, -1, -1},
+                                        std::array<double, 3>{-1, 1, -1}, std::array<double, 3>{-1, -1, 1}})
+  {
+    sentinels.emplace_back(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
+                           0.5 * (lo[2] + hi[2]) + far * d[2]);
+    points.emplace_back(sentinels.back(), 0.);
+  }
+  const Alpha_shape shape(points.begin(), points.end(), 0);
+  const auto exterior = Alpha_shape::EXTERIOR;
+
+  // Vertices numbered; a component per vertex to start with.
+  CGAL_assertion(shape.dimension() == 3);
+  std::size_t n = 0;
+  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v) v->info() = n++;
+  result.vertices = n;
+  auto vertex_id = [](const auto& v) { return v->info(); };
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+
+  // Cells: in the complex, outside (reaching an infinite cell) or in a void.
+  enum Region : char { unknown = 0, inside = 1, outside = 2, in_void = 3 };
+  auto region = [](Cell_handle c) -> char& { return c->info(); };
+  for(auto c = shape.all_cells_begin(); c != shape.all_cells_end(); ++c)
+    region(c) = shape.is_infinite(c) ? char(outside) : shape.classify(Cell_handle(c)) == exterior ? char(unknown) : char(inside);
+  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
+  {
+    ++result.cells;
+    if(region(c) != unknown) continue;
+    // Flood the region of exterior cells joined through exterior facets.
+    std::vector<Cell_handle> stack{c}, seen{c};
+    region(c) = in_void;
+    bool reaches_infinity = false;
+    while(!stack.empty())
+    {
+      const Cell_handle x = stack.back();
+      stack.pop_back();
+      for(int i = 0; i < 4; ++i)
+      {
+        if(shape.classify(std::make_pair(x, i)) != exterior) continue;
+        const Cell_handle y = x->neighbor(i);
+        char& ry = region(y);
+        if(ry == outside) reaches_infinity = true;
+        if(ry != unknown) continue;
+        ry = in_void;
+        stack.push_back(y);
+        seen.push_back(y);
+      }
+    }
+    if(reaches_infinity)
+      for(const Cell_handle x : seen) region(x) = outside;
+    else
+      ++result.voids;
+  }
+  auto filled = [&](Cell_handle c) {
+    const char r = region(c);
+    return r == inside || r == in_void;
+  };
+
+  // The filled complex: its edges join components; then V - E + F - T per component.
+  std::vector<std::array<std::size_t, 2>> edges;
+  for(auto e = shape.finite_edges_begin(); e != shape.finite_edges_end(); ++e)
+  {
+    bool in = shape.classify(*e) != exterior;
+    if(!in)
+    {
+      auto c = shape.incident_cells(*e), done = c;
+      do in = filled(c); while(!in && ++c != done);
+    }
+    if(!in) continue;
+    const std::size_t a = vertex_id(e->first->vertex(e->second)), b = vertex_id(e->first->vertex(e->third));
+    parent[find(a)] = find(b);
+    edges.push_back({a, b});
+  }
+  std::map<std::size_t, long long> chi;
+  for(std::size_t id = 0; id < n; ++id) chi[find(id)] += 1;
+  for(const auto& e : edges) chi[find(e[0])] -= 1;
+  for(auto f = shape.finite_facets_begin(); f != shape.finite_facets_end(); ++f)
+    if(shape.classify(*f) != exterior || filled(f->first) || filled(f->first->neighbor(f->second)))
+      chi[find(vertex_id(f->first->vertex((f->second + 1) % 4)))] += 1;
+  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
+    if(filled(c)) chi[find(vertex_id(c->vertex(0)))] -= 1;
+  std::vector<std::size_t> sentinel_roots;
+  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
+    if(std::find(sentinels.begin(), sentinels.end(), v->point().point()) != sentinels.end())
+      sentinel_roots.push_back(find(v->info()));
+  result.vertices -= sentinel_roots.size();
+  for(const auto& [root, x] : chi)
+    if(std::find(sentinel_roots.begin(), sentinel_roots.end(), root) == sentinel_roots.end()) result.genera.push_back(1 - x);
+  std::sort(result.genera.begin(), result.genera.end());
+  return result;
+}
+
+/// The topology of the ideal surface, certified where it does not change within a radius tolerance.
+struct Ideal_union_topology
+{
+  bool evaluated = false;  ///< false above the size cap (`note` says so)
+  bool certain = false;    ///< the radii scaled by 1 - epsilon and 1 + epsilon give the same genera
+  std::vector<long long> genera;         ///< sorted, per component (those of the smaller radii when not certain)
+  std::vector<long long> genera_larger;  ///< those of the larger radii
+  double epsilon = 0;
+  std::size_t balls = 0, voids = 0;
+  std::string note;
+};
+
+/*
+  The genus of each component of the ideal surface of `topology`, certified: the union is computed
+  with every radius scaled by 1 - epsilon and by 1 + epsilon. The ball chains lie inside their
+  cones, and with `spacing` 0.2 their dents are at most 0.5% of a radius, less than epsilon = 1%:
+  so the union at scale 1 - epsilon lies inside the ideal union, which lies inside the union at
+  scale 1 + epsilon. When both give the same genera the ideal union's topology is taken to be
+  theirs (tubes that come within epsilon of a radius of touching, or of separating, can change it
+  in between: then it is not certain). Radii in the input files are given to about three digits,
+  so a finer epsilon would certify what the data does not say. Above `max_balls` balls per scale it
+  is not evaluated (a note says so).
+*/
+template <typename Topology>
+Ideal_union_topology ideal_union_topology(const Topology& topology, double epsilon = 0.01, double spacing = 0.2,
+                                          std::size_t max_balls = 4000000)
+{
+  Ideal_union_topology r;
+  r.epsilon = epsilon;
+  const std::size_t per_cone = 20000;
+  const std::vector<Union_ball> smaller = ideal_surface_balls(topology, 1 - epsilon, spacing, per_cone);
+  r.balls = smaller.size();
+  if(smaller.size() > max_balls)
+  {
+    r.note = "not evaluated: " + std::to_string(smaller.size()) + " balls, above the cap of " + std::to_string(max_balls);
+    return r;
+  }
+  const Ball_union_topology a = ball_union_topology(smaller);
+  const Ball_union_topology b = ball_union_topology(ideal_surface_balls(topology, 1 + epsilon, spacing, per_cone));
+  r.evaluated = true;
+  r.genera = a.genera;
+  r.genera_larger = b.genera;
+  r.voids = a.voids;
+  r.certain = a.genera == b.genera;
+  if(!r.certain) r.note = "not certain: the genera differ with the radii scaled by 1 - epsilon and 1 + epsilon (tubes within epsilon of touching)";
+  return r;
+}
+
+} // namespace internal
+} // namespace CGAL_tubes
+
+#endif // CGAL_TUBES_INTERNAL_UNION_TOPOLOGY_H
