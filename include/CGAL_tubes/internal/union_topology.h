@@ -31,6 +31,7 @@
 #include <cstddef>
 #include <map>
 #include <numeric>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,6 +76,29 @@ inline void append_cone_balls(const std::array<double, 3>& a, double ra, const s
 }
 
 /*
+  Ball centres interpolated along a straight axis are collinear up to rounding, the worst case of
+  the triangulation's filtered predicates (each such test falls back to exact arithmetic: nmv_BG001,
+  84 000 balls, took 54 s). Each centre is moved by a pseudo-random vector of length `fraction`
+  of its radius, and the radius reduced by as much, so every ball stays inside the one it was
+  (the union still lies in the cones; the dents grow by `fraction` of a radius). Seeded: the same
+  balls give the same result.
+*/
+inline void move_centres_inside(std::vector<Union_ball>& balls, double fraction, unsigned seed = 1)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  for(Union_ball& b : balls)
+  {
+    std::array<double, 3> d{unit(random), unit(random), unit(random)};
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if(!(n > 1e-3)) continue;
+    const double step = fraction * b.radius;
+    for(std::size_t k = 0; k < 3; ++k) b.centre[k] += step * d[k] / n;
+    b.radius -= step;
+  }
+}
+
+/*
   The balls of the ideal surface of `topology` (every link's chain, every isolated node), their
   radii multiplied by `radius_factor` (the ball centres and the interpolation do not change, so
   the union is that of the cones with scaled radii, up to the dents).
@@ -99,6 +123,7 @@ std::vector<Union_ball> ideal_surface_balls(const Topology& topology, double rad
   for(const auto& node : topology.nodes)
     if(node.links.empty())
       balls.push_back({array_of(node.sample.point), radius_factor * CGAL::to_double(node.sample.radius)});
+  move_centres_inside(balls, 1e-3);
   return balls;
 }
 
@@ -107,7 +132,7 @@ struct Ball_union_topology
 {
   std::vector<long long> genera; ///< sorted: the genus of each component's outer boundary surface
   std::size_t voids = 0;         ///< bounded components of the complement (cavities, filled before counting)
-  std::size_t balls = 0, vertices = 0, cells = 0; ///< balls given; of the regular triangulation: vertices (unhidden), finite cells
+  std::size_t balls = 0, vertices = 0, cells = 0; ///< balls given; vertices of the filled complex; finite cells of the triangulation
 };
 
 /*
@@ -123,6 +148,7 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Vbb = CGAL::Regular_triangulation_vertex_base_3<K>;
+  // Fixed_alpha_shape_3: one alpha, classified with exact predicates (Epick's filtered ones).
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K, CGAL::Fixed_alpha_shape_vertex_base_3<K, Vbb>>;
   using Rcb = CGAL::Regular_triangulation_cell_base_3<K>;
   using Cb = CGAL::Triangulation_cell_base_with_info_3<char, K, CGAL::Fixed_alpha_shape_cell_base_3<K, Rcb>>;
@@ -152,7 +178,7 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
   // Centres in one plane (a ring, a planar tree) or on one line give a triangulation of dimension
   // 2 or 1, whose cells the counts below do not have: four points (weight 0) at the corners of a
   // tetrahedron far from every ball make it 3-dimensional. Each is a component of its own
-  // (a point, genus 0), dropped from the result.
+  // (a point of weight 0, outside the complex at alpha 0 anyway), dropped from the result.
   const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
                           4 * r_max) + 1;
   std::vector<K::Point_3> sentinels;
@@ -170,7 +196,6 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
   CGAL_assertion(shape.dimension() == 3);
   std::size_t n = 0;
   for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v) v->info() = n++;
-  result.vertices = n;
   auto vertex_id = [](const auto& v) { return v->info(); };
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
@@ -217,6 +242,14 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     const char r = region(c);
     return r == inside || r == in_void;
   };
+  // Vertices of the filled complex: those of the alpha complex (not a ball that others cover
+  // while its power cell lies outside the union: EXTERIOR) and those of filled cells.
+  std::vector<char> vertex_in(n, 0);
+  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
+    if(shape.classify(v) != exterior) vertex_in[v->info()] = 1;
+  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
+    if(filled(c))
+      for(int i = 0; i < 4; ++i) vertex_in[c->vertex(i)->info()] = 1;
 
   // The filled complex: its edges join components; then V - E + F - T per component.
   std::vector<std::array<std::size_t, 2>> edges;
@@ -234,7 +267,8 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     edges.push_back({a, b});
   }
   std::map<std::size_t, long long> chi;
-  for(std::size_t id = 0; id < n; ++id) chi[find(id)] += 1;
+  for(std::size_t id = 0; id < n; ++id)
+    if(vertex_in[id]) chi[find(id)] += 1;
   for(const auto& e : edges) chi[find(e[0])] -= 1;
   for(auto f = shape.finite_facets_begin(); f != shape.finite_facets_end(); ++f)
     if(shape.classify(*f) != exterior || filled(f->first) || filled(f->first->neighbor(f->second)))
@@ -245,7 +279,7 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
   for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
     if(std::find(sentinels.begin(), sentinels.end(), v->point().point()) != sentinels.end())
       sentinel_roots.push_back(find(v->info()));
-  result.vertices -= sentinel_roots.size();
+  result.vertices = std::size_t(std::count(vertex_in.begin(), vertex_in.end(), char(1)));
   for(const auto& [root, x] : chi)
     if(std::find(sentinel_roots.begin(), sentinel_roots.end(), root) == sentinel_roots.end()) result.genera.push_back(1 - x);
   std::sort(result.genera.begin(), result.genera.end());
@@ -267,7 +301,8 @@ struct Ideal_union_topology
 /*
   The genus of each component of the ideal surface of `topology`, certified: the union is computed
   with every radius scaled by 1 - epsilon and by 1 + epsilon. The ball chains lie inside their
-  cones, and with `spacing` 0.2 their dents are at most 0.5% of a radius, less than epsilon = 1%:
+  cones, and with `spacing` 0.2 their dents are at most 0.5% of a radius (0.6% with the moved
+  centres, `move_centres_inside()`), less than epsilon = 1%:
   so the union at scale 1 - epsilon lies inside the ideal union, which lies inside the union at
   scale 1 + epsilon. When both give the same genera the ideal union's topology is taken to be
   theirs (tubes that come within epsilon of a radius of touching, or of separating, can change it
