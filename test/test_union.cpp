@@ -774,7 +774,7 @@ TEST_CASE("a union of a genus the ideal union does not have is refused by the Eu
   // A torus checked as the union of an input whose ideal union is a sphere: a false handle.
   const Mesh torus = torus_mesh();
   REQUIRE(CGAL::is_closed(torus));
-  auto v = CGAL_tubes::internal::run_triangle_mesh_validation_checks(torus, 1, torus.points(), Epick());
+  auto v = CGAL_tubes::internal::run_triangle_mesh_validation_checks(torus, 1, get(CGAL::vertex_point, torus), Epick());
   CHECK(v.euler.passed); // any closed orientable surface passes when the genus is not predicted
   CHECK_FALSE(v.euler.genus_predicted);
   CGAL_tubes::internal::check_genera_of_ideal_union(v, {0});
