@@ -308,11 +308,13 @@ struct Ideal_union_topology
   theirs (tubes that come within epsilon of a radius of touching, or of separating, can change it
   in between: then it is not certain). Radii in the input files are given to about three digits,
   so a finer epsilon would certify what the data does not say. Above `max_balls` balls per scale it
-  is not evaluated (a note says so).
+  is not evaluated (a note says so): about 1 ms per ball for both scales on the project machine
+  under load (nmv_BG001, 84 000 balls: 72 s; morphio_nrn_ordering, 141 000: 148 s), so the cap of
+  30 000 keeps it to a few seconds (neurom_Neuron, 14 000 balls: 3.6 s).
 */
 template <typename Topology>
 Ideal_union_topology ideal_union_topology(const Topology& topology, double epsilon = 0.01, double spacing = 0.2,
-                                          std::size_t max_balls = 4000000)
+                                          std::size_t max_balls = 30000)
 {
   Ideal_union_topology r;
   r.epsilon = epsilon;
