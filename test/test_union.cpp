@@ -692,7 +692,7 @@ Graph ring_graph(int n)
 
 /// A U of two rails 6 apart joined at x = 0, and `rungs` separate straight tubes (their own
 /// trees) crossing both rails: each rung closes one loop (genus `rungs`).
-Graph ladder(int rungs)
+Graph u_ladder_of_rungs(int rungs)
 {
   Graph g;
   add_polyline(g, -1, sampled({{4 * rungs + 4., 0, 0, 1}, {0, 0, 0, 1}, {0, 6, 0, 1}, {4 * rungs + 4., 6, 0, 1}}, 0.5));
@@ -744,7 +744,7 @@ TEST_CASE("the ideal union's genus from the input: X 0, re-entering branch 1, ri
   for(int k : {1, 3})
   {
     INFO(k << " rungs");
-    const auto l = ideal_topology_of(ladder(k));
+    const auto l = ideal_topology_of(u_ladder_of_rungs(k));
     CHECK(l.certain);
     CHECK(l.genera == Genera(1, k));
   }
