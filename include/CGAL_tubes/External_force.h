@@ -341,7 +341,8 @@ private:
   // The number of samples of a face of k vertices: a triangle's three, or three per fan triangle.
   static std::size_t samples_of(std::size_t k) { return k == 3 ? 3 : 3 * k; }
 
-  // The triangle (c, v_j, v_j+1) of a face's fan: its vector area (tn / 2) and its quadrature points.
+  // A sampled triangle (of a face's fan, or a triangle face itself): its vector area (tn / 2) and its
+  // quadrature points.
   struct Fan_triangle
   {
     std::array<double, 3> tn{{0, 0, 0}};
@@ -349,37 +350,36 @@ private:
     std::array<Point_3, 3> sp;
     Point_3 centroid = CGAL::ORIGIN; // own_triangle() only
   };
-  static Fan_triangle fan_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv, const Point_3& c,
-                                   std::size_t j)
+  // The triangle (p0, p1, p2): its vector area (tn / 2) and its quadrature points, p0 weighted by
+  // the rule's first barycentric.
+  static Fan_triangle sampled_triangle(const Point_3& p0, const Point_3& p1, const Point_3& p2)
   {
     const auto o = CGAL::ORIGIN;
-    const std::size_t k = fv.size();
-    const Point_3& a = x[fv[j]];
-    const Point_3& b = x[fv[(j + 1) % k]];
-    const Vector_3 u = a - c, v = b - c;
+    const Vector_3 u = p1 - p0, v = p2 - p0;
     Fan_triangle t;
     t.tn = {{CGAL::to_double(u.y() * v.z() - u.z() * v.y()), CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
              CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
     t.twice_area = std::sqrt(t.tn[0] * t.tn[0] + t.tn[1] * t.tn[1] + t.tn[2] * t.tn[2]);
     for(int q = 0; q < 3; ++q)
-      t.sp[q] = o + (FT(fit_bary_[q][0]) * (c - o) + FT(fit_bary_[q][1]) * (a - o) + FT(fit_bary_[q][2]) * (b - o));
+      t.sp[q] = o + (FT(fit_bary_[q][0]) * (p0 - o) + FT(fit_bary_[q][1]) * (p1 - o) + FT(fit_bary_[q][2]) * (p2 - o));
     return t;
   }
 
-  // A triangle face (a, b, c) itself: its vector area and its quadrature points.
+  // The triangle (c, v_j, v_j+1) of a face's fan.
+  static Fan_triangle fan_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv, const Point_3& c,
+                                   std::size_t j)
+  {
+    return sampled_triangle(c, x[fv[j]], x[fv[(j + 1) % fv.size()]]);
+  }
+
+  // A triangle face (a, b, c) itself, with its centroid.
   static Fan_triangle own_triangle(const std::vector<Point_3>& x, const std::vector<std::size_t>& fv)
   {
     const auto o = CGAL::ORIGIN;
     const Point_3& a = x[fv[0]];
     const Point_3& b = x[fv[1]];
     const Point_3& c = x[fv[2]];
-    const Vector_3 u = b - a, v = c - a;
-    Fan_triangle t;
-    t.tn = {{CGAL::to_double(u.y() * v.z() - u.z() * v.y()), CGAL::to_double(u.z() * v.x() - u.x() * v.z()),
-             CGAL::to_double(u.x() * v.y() - u.y() * v.x())}};
-    t.twice_area = std::sqrt(t.tn[0] * t.tn[0] + t.tn[1] * t.tn[1] + t.tn[2] * t.tn[2]);
-    for(int q = 0; q < 3; ++q)
-      t.sp[q] = o + (FT(fit_bary_[q][0]) * (a - o) + FT(fit_bary_[q][1]) * (b - o) + FT(fit_bary_[q][2]) * (c - o));
+    Fan_triangle t = sampled_triangle(a, b, c);
     t.centroid = o + ((a - o) + (b - o) + (c - o)) / FT(3);
     return t;
   }
