@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <set>
 #include <string>
@@ -292,30 +293,42 @@ Graph fold_back()
   return g;
 }
 
-/// A soma with dendrite A along +x carrying four side branches up +y, and dendrite B that goes
-/// up, then along +x at y = 6, a little above the plane: it crosses every side branch once
-/// (genus 4). The side branches' ends and B's height are jittered by `seed`.
+/// A soma of radius 2 at the origin and dendrite A along +x to x = `length` (radius 2 to 0.8), with
+/// four side branches up +y to y = `height`, of A's radius at their base but at most `max_radius`,
+/// down to 0.4; their ends are jittered by `jitter`, up to `x_jitter` in x and 0.4 in z. Returns
+/// the soma's vertex.
+template <class Jitter>
+std::size_t soma_with_side_branches(Graph& g, Jitter& jitter, double length, double height, double max_radius,
+                                    double x_jitter)
+{
+  const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
+  const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {length, 0, 0, 0.8}}, 0.4));
+  for(std::size_t i = 1; i <= 4; ++i)
+  {
+    const std::size_t at = a[i * a.size() / 5];
+    const double x = g[at].point.x(), r = std::min(max_radius, CGAL::to_double(g[at].radius));
+    add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(x_jitter), height, jitter(0.4), 0.4}}, 0.2));
+  }
+  return soma[0];
+}
+
+/// soma_with_side_branches() and dendrite B that goes up, then along +x at y = 6, a little above
+/// the plane: it crosses every side branch once (genus 4). The side branches' ends and B's height
+/// are jittered by `seed`.
 Graph neuron_like(unsigned seed)
 {
   std::mt19937 random(seed);
   auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
   Graph g;
-  const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
-  const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {20, 0, 0, 0.8}}, 0.4));
-  for(std::size_t i = 1; i <= 4; ++i)
-  {
-    const std::size_t at = a[i * a.size() / 5];
-    const double x = g[at].point.x(), r = CGAL::to_double(g[at].radius);
-    add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(1.0), 10, jitter(0.4), 0.4}}, 0.2));
-  }
-  add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-2, 6, 0.1, 0.6}, {22, 6 + jitter(0.5), 0.1, 0.6}}, 0.3));
+  const std::size_t soma = soma_with_side_branches(g, jitter, 20, 10, std::numeric_limits<double>::infinity(), 1.0);
+  add_polyline(g, long(soma), sampled({{0, 0, 0, 2}, {-2, 6, 0.1, 0.6}, {22, 6 + jitter(0.5), 0.1, 0.6}}, 0.3));
   return g;
 }
 
 /*
-  A soma with dendrite A along +x carrying four side branches up +y (to y = 14, from radius 0.6
-  at most: as thick as their parent at its base, they made bulges of radius 1.7 whose cones the
-  compact rings follow less well, mean 0.030 mesh to ideal), and dendrite C
+  soma_with_side_branches() to y = 14, from radius 0.6 at most (as thick as their parent at its
+  base, they made bulges of radius 1.7 whose cones the compact rings follow less well, mean 0.030
+  mesh to ideal), and dendrite C
   going up at x = -3 with three side branches along +x at y = 4, 8 and 12, a little above the
   plane: each of C's branches crosses each of A's once, twelve clean crossings of two branches of
   one tree, one handle each (genus 12; issue 13's acceptance). The ends are jittered by `seed`.
@@ -325,15 +338,8 @@ Graph neuron_like_dozen_crossings(unsigned seed)
   std::mt19937 random(seed);
   auto jitter = [&](double a) { return a * (double(random()) / 4294967296.0 - 0.5); };
   Graph g;
-  const auto soma = add_polyline(g, -1, {{0, 0, 0, 2}});
-  const auto a = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {18, 0, 0, 0.8}}, 0.4));
-  for(std::size_t i = 1; i <= 4; ++i)
-  {
-    const std::size_t at = a[i * a.size() / 5];
-    const double x = g[at].point.x(), r = std::min(0.6, CGAL::to_double(g[at].radius));
-    add_polyline(g, long(at), sampled({{x, 0, 0, r}, {x + jitter(0.8), 14, jitter(0.4), 0.4}}, 0.2));
-  }
-  const auto c = add_polyline(g, long(soma[0]), sampled({{0, 0, 0, 2}, {-3, 3, 0, 0.8}, {-3, 12, 0, 0.6}}, 0.3));
+  const std::size_t soma = soma_with_side_branches(g, jitter, 18, 14, 0.6, 0.8);
+  const auto c = add_polyline(g, long(soma), sampled({{0, 0, 0, 2}, {-3, 3, 0, 0.8}, {-3, 12, 0, 0.6}}, 0.3));
   for(double y : {4., 8., 12.})
   {
     std::size_t at = c.front();
