@@ -351,12 +351,41 @@ private:
   {
     built_ = before;
     thinned_ = before;
-    report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_, keep_coverage);
+    if(!initial_parameters_.snap_to_creases)
+    {
+      report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_, keep_coverage);
+      return;
+    }
     // Vertices on junction creases sit closer to neighbouring branches: where the mesh needed
     // repairs with them, the same repair without them is tried, and the one that intersects
     // itself less (then removes fewer cross-sections) is kept.
-    if(initial_parameters_.snap_to_creases && (report_.repair.unexplained_pairs > 0 || repair_cost(report_.repair) > 0))
-      retry_without_creases(Topology(before), keep_coverage);
+    std::optional<Crease_free_repair> off;
+    report_.repair = repair_rounds(thinned_, built_, initial_parameters_, repaired_construction_, keep_coverage,
+                                   [&](const Validity_repair_report& on) { return crease_free_repair_wins(on, before, keep_coverage, off); });
+    if(report_.repair.unexplained_pairs > 0 || repair_cost(report_.repair) > 0)
+    {
+      if(!off) off.emplace(repair_without_creases(before, keep_coverage));
+      keep_crease_free_repair_if_better(std::move(*off));
+    }
+  }
+
+  /*
+    Called after each round of the repair with creases, once it changed the topology (`on`): whether
+    its further rounds are wasted, because the repair without creases will be kept whatever they do
+    (issue 15: on the 20 000-branch tree the repair with creases did not settle, and its rounds
+    took 378 of stage 1's 379 s, to be thrown away for the repair without creases). Once a round removed cross-sections or
+    merged junctions, the repair without creases is certain to run (`repair_from`), so it is run now
+    (`off`, kept for `repair_from`). It wins when it leaves no unexplained pair and costs less than
+    `on` already does: the rounds to come only add to that cost, and where they stop at the last
+    topology that built (`repair_rounds`) that one had unexplained pairs (it was repaired). So the
+    repair kept, and the output, are the same as after all rounds.
+  */
+  bool crease_free_repair_wins(const Validity_repair_report& on, const Topology& before, bool keep_coverage,
+                               std::optional<Crease_free_repair>& off)
+  {
+    if(repair_cost(on) == 0) return false;
+    if(!off) off.emplace(repair_without_creases(before, keep_coverage));
+    return off->report.unexplained_pairs == 0 && repair_cost(off->report) < repair_cost(on);
   }
 
   /*
@@ -401,22 +430,27 @@ private:
 
   static std::size_t repair_cost(const Validity_repair_report& r) { return r.removed_samples + r.merged_nodes; }
 
-  void retry_without_creases(Topology&& before_repair, bool keep_coverage)
+  Crease_free_repair repair_without_creases(const Topology& before_repair, bool keep_coverage)
   {
     // A member: the construction kept from the retry refers to its parameters.
     retry_parameters_ = initial_parameters_;
     retry_parameters_.snap_to_creases = false;
-    Topology reference_off = before_repair, built_off = std::move(before_repair);
-    Kept_construction kept_off;
-    const Validity_repair_report r_off = repair_rounds(reference_off, built_off, retry_parameters_, kept_off, keep_coverage);
+    Crease_free_repair off{before_repair, before_repair, Validity_repair_report(), Kept_construction()};
+    off.report = repair_rounds(off.reference, off.built, retry_parameters_, off.kept, keep_coverage);
+    return off;
+  }
+
+  void keep_crease_free_repair_if_better(Crease_free_repair&& off)
+  {
+    const Validity_repair_report& r_off = off.report;
     if(r_off.unexplained_pairs < report_.repair.unexplained_pairs ||
        (r_off.unexplained_pairs == report_.repair.unexplained_pairs && repair_cost(r_off) < repair_cost(report_.repair)))
     {
-      thinned_ = std::move(reference_off);
-      built_ = std::move(built_off);
+      thinned_ = std::move(off.reference);
+      built_ = std::move(off.built);
       report_.repair = r_off;
       initial_parameters_ = retry_parameters_;
-      repaired_construction_ = std::move(kept_off);
+      repaired_construction_ = std::move(off.kept);
     }
   }
 
@@ -456,6 +490,16 @@ private:
     explicit operator bool() const { return bool(builder); }
   };
 
+  /// The repair without crease snapping: its topologies, report and construction.
+  struct Crease_free_repair
+  {
+    Topology reference, built;
+    Validity_repair_report report;
+    Kept_construction kept;
+  };
+
+  static bool never_stop(const Validity_repair_report&) { return false; }
+
   /// What one round of the repair removes: cross-sections per link, and bare links to contract.
   struct Repair_plan
   {
@@ -472,8 +516,9 @@ private:
     junctions become one or the stub goes: in both topologies alike, so their numbering stays the
     same and `reference` still tells what overlaps. The final mesh is built by `build()`.
   */
+  template <typename Stop = bool (*)(const Validity_repair_report&)>
   Validity_repair_report repair_rounds(Topology& reference, Topology& built, const Initial_mesh_parameters& p,
-                                       Kept_construction& kept, bool keep_coverage) const
+                                       Kept_construction& kept, bool keep_coverage, Stop stop = &never_stop) const
   {
     using face = typename Check_mesh::Face_index;
     using vertex = typename Check_mesh::Vertex_index;
@@ -534,6 +579,8 @@ private:
       const std::size_t splits = report.split_corners;
       apply_repair(plan, reference, built, report, verdict, keep_coverage, corner_splits_);
       if(report.split_corners > splits) limit = rounds_after_split(limit, round, parameters.repair_rounds);
+      // Abandoned (its result is not used): `kept` stays empty.
+      if(stop(report)) return report;
     }
     return report;
   }
