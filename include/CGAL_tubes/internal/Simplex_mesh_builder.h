@@ -89,6 +89,14 @@ public:
     using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
     using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
     using Point = typename boost::property_traits<VPM>::value_type;
+    using graph = boost::graph_traits<PolygonMesh>;
+    // Room for all of it first (a closed mesh: an edge per two face corners): `add_face` then
+    // grows no property array (on the DS2-scale tree a tenth of stage 1 went to that growth).
+    std::size_t corners = 0;
+    for(const auto& f : dual_faces_) corners += f.size();
+    reserve(mesh, typename graph::vertices_size_type(num_vertices(mesh) + dual_pos_.size()),
+            typename graph::edges_size_type(num_edges(mesh) + corners / 2),
+            typename graph::faces_size_type(num_faces(mesh) + dual_faces_.size()));
     std::vector<vertex_descriptor> vd(dual_pos_.size());
     for(std::size_t i = 0; i < dual_pos_.size(); ++i)
     {

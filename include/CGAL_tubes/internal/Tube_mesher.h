@@ -325,6 +325,22 @@ private:
 
   // ---- validity repair (DESIGN 6), before the final build ---------------------------------
 
+  /// A construction of stage 1 and what it reported (null: none kept).
+  struct Kept_construction
+  {
+    std::unique_ptr<Simplex_mesh_builder<Kernel>> builder;
+    Initial_mesh_report report;
+    explicit operator bool() const { return bool(builder); }
+  };
+
+  /// The repair without crease snapping: its topologies, report and construction.
+  struct Crease_free_repair
+  {
+    Topology reference, built;
+    Validity_repair_report report;
+    Kept_construction kept;
+  };
+
   /*
     Validity first: where the initial mesh of a tree intersects itself although the input's tubes
     do not overlap there, remove the cross-sections those faces came from and build again. The
@@ -481,22 +497,6 @@ private:
                                          report_.initial_mesh);
     repaired_construction_ = Kept_construction();
   }
-
-  /// A construction of stage 1 and what it reported (null: none kept).
-  struct Kept_construction
-  {
-    std::unique_ptr<Simplex_mesh_builder<Kernel>> builder;
-    Initial_mesh_report report;
-    explicit operator bool() const { return bool(builder); }
-  };
-
-  /// The repair without crease snapping: its topologies, report and construction.
-  struct Crease_free_repair
-  {
-    Topology reference, built;
-    Validity_repair_report report;
-    Kept_construction kept;
-  };
 
   static bool never_stop(const Validity_repair_report&) { return false; }
 
