@@ -388,9 +388,9 @@ private:
   /*
     Called after each round of the repair with creases, once it changed the topology (`on`): whether
     its further rounds are wasted, because the repair without creases will be kept whatever they do
-    (issue 15: on the 20 000-branch tree the repair with creases removed cross-sections in every
-    round, to be thrown away for the repair without creases, which builds once and finds nothing;
-    stopping after its first round took stage 1 from 161 to 95 s of CPU, the same output). Once a round removed cross-sections or
+    (issue 15: on the 20 000-branch tree the rounds of the repair with creases were thrown away
+    for the repair without creases, which builds once and finds nothing to repair; stopping after
+    the first round took stage 1 from 161 to 95 s of CPU, with the same output). Once a round removed cross-sections or
     merged junctions, the repair without creases is certain to run (`repair_from`), so it is run now
     (`off`, kept for `repair_from`). It wins when it leaves no unexplained pair and costs less than
     `on` already does: the rounds to come only add to that cost, and where they stop at the last
