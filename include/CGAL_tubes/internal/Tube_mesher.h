@@ -125,7 +125,9 @@ public:
       before_refinement = report_;
       for(auto v : vertices(mesh)) stage1.push_back(get(CGAL::vertex_point, mesh, v));
     }
+    per_polygon_attempt_ = bool(before_refinement);
     if(!refine_and_output(mesh, triangles, triangle_labels)) return discard(mesh, triangles);
+    per_polygon_attempt_ = false;
     if(before_refinement && report_.status != Tube_meshing_status::SUCCESS)
     {
       const double first_ms = elapsed_ms(t_choice);
@@ -159,7 +161,19 @@ private:
     report_.timings_ms["validation"] = elapsed_ms(t0);
     if(!within_triangle_limit(num_faces(triangles))) return false;
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
-    if(refined_union_failed()) unite_stage1_tubes(mesh, triangles, triangle_labels);
+    if(refined_union_failed())
+    {
+      // The per-polygon attempt is retried with shape-only diagonals anyway where it is no
+      // success (run()): its union of the stage-1 tubes, accuracy and representation would be
+      // discarded, the retry has its own union of the stage-1 tubes (snt_AA0002: both unions of
+      // the attempt failed, half of its time).
+      if(per_polygon_attempt_)
+      {
+        conclude(mesh);
+        return true;
+      }
+      unite_stage1_tubes(mesh, triangles, triangle_labels);
+    }
     measure_accuracy(triangles);
     conclude(mesh);
     check_representation(triangles);
@@ -1041,18 +1055,30 @@ private:
     const std::vector<face_descriptor> polygon = polygons(mesh);
     std::vector<Label_key> key_of;
     for(face_descriptor f : polygon) key_of.push_back(label_key(get(*labels_, f)));
-    std::set<std::pair<Label_key, Label_key>> explained = explained_label_pairs(*si, polygon, key_of);
+    std::set<std::pair<std::size_t, std::size_t>> stuck;
+    std::set<std::pair<Label_key, Label_key>> explained =
+        explained_label_pairs(*si, polygon, key_of, parameters.unite_overlaps ? &stuck : nullptr);
     if(explained.empty()) return;
-    allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained)](std::size_t a, std::size_t b) {
-      return explained.count(std::minmax(key_of[a], key_of[b])) > 0;
+    allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained),
+                              stuck = std::move(stuck)](std::size_t a, std::size_t b) {
+      return explained.count(std::minmax(key_of[a], key_of[b])) > 0 || stuck.count(std::minmax(a, b)) > 0;
     };
   }
 
-  /// The label pairs (smaller, larger) of the intersecting triangle pairs of `si` that the
-  /// input's overlaps explain (`classify_self_intersections()`).
-  std::set<std::pair<Label_key, Label_key>> explained_label_pairs(const Output_self_intersections& si,
-                                                                  const std::vector<face_descriptor>& polygon,
-                                                                  const std::vector<Label_key>& key_of) const
+  /*
+    The label pairs (smaller, larger) of the intersecting triangle pairs of `si` that the input's
+    overlaps explain (`classify_self_intersections()`); with `unexplained`, the polygon pairs
+    (smaller, larger) of the others. Those are stage 1's own intersections that no choice of
+    diagonals removes (`choose_output_triangulation_per_polygon()` stalled on them:
+    navis_722817260, 2 pairs); the union unites them as it unites the overlaps (its report
+    counts them, `unexplained_pairs`), so stage 2 keeps exactly those polygon pairs allowed rather
+    than not refining the whole mesh. By polygon pair, not label pair: they are a few faces, and
+    allowing every face pair of their links would let those fold anywhere.
+  */
+  std::set<std::pair<Label_key, Label_key>>
+  explained_label_pairs(const Output_self_intersections& si, const std::vector<face_descriptor>& polygon,
+                        const std::vector<Label_key>& key_of,
+                        std::set<std::pair<std::size_t, std::size_t>>* unexplained = nullptr) const
   {
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
@@ -1060,9 +1086,12 @@ private:
     const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     std::set<std::pair<Label_key, Label_key>> explained;
     for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
-      if(c.is_explained[i])
-        explained.insert(std::minmax(key_of[si.triangle_to_polygon[si.triangle_pairs[i].first]],
-                                     key_of[si.triangle_to_polygon[si.triangle_pairs[i].second]]));
+    {
+      const std::size_t a = si.triangle_to_polygon[si.triangle_pairs[i].first];
+      const std::size_t b = si.triangle_to_polygon[si.triangle_pairs[i].second];
+      if(c.is_explained[i]) explained.insert(std::minmax(key_of[a], key_of[b]));
+      else if(unexplained) unexplained->insert(std::minmax(a, b));
+    }
     return explained;
   }
 
@@ -1647,6 +1676,7 @@ private:
   Topology built_;                   ///< the repaired copy the mesh is built from (with the repair on)
   Initial_mesh_parameters initial_parameters_;
   Initial_mesh_parameters retry_parameters_; ///< the repair's retry without creases
+  bool per_polygon_attempt_ = false;         ///< stage 2 and the union of the per-polygon diagonals, retried if no success
   bool corner_splits_ = true;                ///< the repair makes corners junctions (off in its retry without)
   /// The repair's construction of `built_` with `initial_parameters_`, for stage 1 to emit (null: none).
   Kept_construction repaired_construction_;

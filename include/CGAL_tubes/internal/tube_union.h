@@ -421,6 +421,16 @@ inline bool finish_union(Exact_union_mesh& m, const Exact_label_map& labels,
     if(outward == 0) outcome.failure += " (the outer surface was dropped)";
     return false;
   }
+  // Closed, or no union: an open result (patches kept on one side of an intersection curve and
+  // not on the other) would only fail the validation's closed, Euler and outward checks after
+  // the rounding, with the cause lost; refused here, the next method is tried.
+  std::size_t border = 0;
+  for(auto h : m.halfedges()) border += std::size_t(m.is_border(h));
+  if(border > 0)
+  {
+    outcome.failure = "the union is not closed (" + std::to_string(border) + " border edge(s))";
+    return false;
+  }
   std::vector<Exact_union_mesh::Halfedge_index> pinched;
   PMP::non_manifold_vertices(m, std::back_inserter(pinched));
   if(!pinched.empty())
