@@ -497,6 +497,27 @@ TEST_CASE("the union checks CGAL's classification by winding number: three boxes
   CHECK(links == std::set<int>{0, 1, 2}); // the nested box has no face on the boundary
 }
 
+TEST_CASE("an open union is refused, by CGAL's and by the winding-number classification", "[union][winding]")
+{
+  // A bar through a box whose top face is missing: the bar's ends and the box's walls are kept,
+  // the missing top leaves the kept faces open. Before the closedness check of finish_union()
+  // CGAL's open result was "united" and only the validation's closed, Euler and outward checks
+  // refused it, without the cause.
+  const Box a{{{0, 0, 0}, {2, 2, 2}}}, b{{{-1, 0.5, 0.3}, {3.2, 1.5, 1.7}}};
+  CGAL_tubes::internal::Labelled_triangles soup = soup_of_boxes({a, b});
+  soup.triangles.erase(soup.triangles.begin() + 6, soup.triangles.begin() + 8); // box a's face y = 2
+  soup.labels.erase(soup.labels.begin() + 6, soup.labels.begin() + 8);
+  CGAL_tubes::internal::Labelled_triangles out;
+  const auto o = CGAL_tubes::internal::unite_triangles(soup, out, [](const std::array<double, 3>&) { return 1.; }, 1);
+  CHECK_FALSE(o.united);
+  CHECK(o.method == "winding_number");
+  CHECK(o.failure.find("the union is not closed") != std::string::npos);
+  // The closed soup is united (the check refuses only open results).
+  const auto closed = CGAL_tubes::internal::unite_triangles(soup_of_boxes({a, b}), out,
+                                                            [](const std::array<double, 3>&) { return 1.; }, 1);
+  CHECK(closed.united);
+}
+
 TEST_CASE("the winding-number union alone: patches between intersection curves kept or dropped", "[union][winding]")
 {
   // A bar through a box: the two intersection loops cut the box into its two windows and the
