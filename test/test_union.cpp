@@ -4,6 +4,7 @@
 // overlap get one closed, manifold, outward, intersection-free triangle mesh of the union, of the
 // genus the overlaps give it, with every face labelled; `unite_overlaps(false)` keeps the refusal.
 
+#include "alpha_shape_reference.h"
 #include "fixtures.h"
 
 #include <CGAL_tubes/Centerline_topology.h>
@@ -858,4 +859,52 @@ TEST_CASE("the snt_AA0002 spike cut (SWC samples 526-534): its ideal union is ce
     CHECK(r.report.validation.euler.genus_predicted);
     CHECK(r.report.overlap_union.ideal_genera == std::vector<long long>{0});
   }
+}
+
+TEST_CASE("the direct classification of the weighted alpha complex counts as CGAL's Fixed_alpha_shape_3",
+          "[union][ideal_genus]")
+{
+  // internal/union_topology.h classifies the alpha complex at alpha 0 on the regular triangulation
+  // itself; test/alpha_shape_reference.h does it through Fixed_alpha_shape_3 (4 more vertices:
+  // its weight-0 corner points are singular vertices). Random balls in a box, dense enough for
+  // handles and cavities, and the balls of the ring and ladder above.
+  using CGAL_tubes::internal::Union_ball;
+  std::vector<std::vector<Union_ball>> sets;
+  for(unsigned seed : {1u, 2u, 3u})
+    for(const std::array<double, 2>& radii : {std::array<double, 2>{0.6, 1.0}, std::array<double, 2>{0.35, 0.75}})
+    {
+      std::mt19937 random(seed);
+      std::uniform_real_distribution<double> coordinate(0., 10.), radius(radii[0], radii[1]);
+      std::vector<Union_ball> balls;
+      for(int k = 0; k < 400; ++k)
+      {
+        const double x = coordinate(random), y = coordinate(random), z = coordinate(random);
+        balls.push_back({{x, y, z}, radius(random)});
+      }
+      sets.push_back(balls);
+    }
+  for(const Graph& g : {ring_graph(24), u_ladder_of_rungs(3)})
+  {
+    const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                           CGAL_tubes::centerline_radius_map(g));
+    sets.push_back(CGAL_tubes::internal::ideal_surface_balls(topo, 1., 0.2, 20000));
+  }
+  std::size_t with_handles = 0, with_voids = 0, several_components = 0;
+  for(std::size_t k = 0; k < sets.size(); ++k)
+  {
+    INFO("set " << k);
+    const auto direct = CGAL_tubes::internal::ball_union_topology(sets[k]);
+    const auto reference = test_reference::ball_union_topology_by_fixed_alpha_shape(sets[k]);
+    CHECK(direct.genera == reference.genera);
+    CHECK(direct.voids == reference.voids);
+    CHECK(direct.vertices + 4 == reference.vertices);
+    CHECK(direct.cells == reference.cells);
+    with_handles += std::any_of(direct.genera.begin(), direct.genera.end(), [](long long g) { return g > 0; });
+    with_voids += direct.voids > 0;
+    several_components += direct.genera.size() > 1;
+  }
+  // The sets do exercise handles, cavities and several components.
+  CHECK(with_handles >= 3);
+  CHECK(with_voids >= 1);
+  CHECK(several_components >= 1);
 }

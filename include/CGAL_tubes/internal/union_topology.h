@@ -16,11 +16,13 @@
 // with exact predicates. Its counts give the Betti numbers of each component, hence the genus of its
 // outer boundary surface (the surface a union outputs: enclosed cavities are removed).
 
+#include <CGAL_tubes/internal/parallel_for.h>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Fixed_alpha_shape_3.h>
-#include <CGAL/Fixed_alpha_shape_cell_base_3.h>
-#include <CGAL/Fixed_alpha_shape_vertex_base_3.h>
+#include <CGAL/Hidden_point_memory_policy.h>
 #include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Regular_triangulation_cell_base_3.h>
+#include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/number_utils.h>
@@ -29,7 +31,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <map>
 #include <numeric>
 #include <random>
 #include <string>
@@ -137,37 +138,48 @@ struct Ball_union_topology
 
 /*
   The genus of the outer boundary of each component of the union of `balls`, from its weighted
-  alpha complex at alpha = 0 (weights r^2, the simplices not EXTERIOR). Every void (tetrahedra
-  outside the complex joined through triangles outside it, reaching no infinite cell) is filled:
-  its tetrahedra and their faces join the complex. The filled complex K' has a connected complement,
-  so b2 = 0 and, per component, b1 = 1 - chi(K'); by Alexander duality b1 is the genus of the
-  component's boundary surface. (A cavity with a handle of its own would otherwise count in b1 of
-  the unfilled union.) Exact predicates throughout (Epick's filtered ones); O(n log n) expected.
+  alpha complex K at alpha = 0 (weights r^2). Every void (tetrahedra outside K joined through
+  triangles outside it, reaching no infinite cell) is filled: its tetrahedra and their faces join
+  the complex. The filled complex K' has a connected complement, so b2 = 0 and, per component,
+  b1 = 1 - chi(K'); by Alexander duality b1 is the genus of the component's boundary surface.
+  (A cavity with a handle of its own would otherwise count in b1 of the unfilled union.)
+
+  K is classified here directly on CGAL's `Regular_triangulation_3`, with the rule of
+  `Fixed_alpha_shape_3` (Edelsbrunner 1995; CGAL's Alpha_shape_3 manual): a simplex is in K when a
+  simplex having it as a face is, or when its smallest orthogonal sphere has squared radius <= 0
+  (`Compare_weighted_squared_radius_3`) and no vertex of a simplex around it lies inside that sphere
+  (`Power_side_of_bounded_power_sphere_3`, the Gabriel test of `Regular_triangulation_3`). Same
+  exact (filtered) predicates, same complex, as `Fixed_alpha_shape_3` (test_union checks the counts
+  against it); but `Fixed_alpha_shape_3` spent two thirds of the time in its edge iterator and
+  its edge map (perf on neurom_Neuron: the TDS edge iterator's canonical-edge walk 31 %, the
+  edge classification 36 %), so the edges are visited here from the star of their lower-numbered
+  end, each once. O(n log n) expected.
 */
 inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& balls)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  using Vbb = CGAL::Regular_triangulation_vertex_base_3<K>;
-  // Fixed_alpha_shape_3: one alpha, classified with exact predicates (Epick's filtered ones).
-  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K, CGAL::Fixed_alpha_shape_vertex_base_3<K, Vbb>>;
-  using Rcb = CGAL::Regular_triangulation_cell_base_3<K>;
-  using Cb = CGAL::Triangulation_cell_base_with_info_3<char, K, CGAL::Fixed_alpha_shape_cell_base_3<K, Rcb>>;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K, CGAL::Regular_triangulation_vertex_base_3<K>>;
+  // Hidden balls (inside the power cells of others) never bound the union's topology: discarded.
+  using Rcb = CGAL::Regular_triangulation_cell_base_3<K, CGAL::Triangulation_cell_base_3<K>, CGAL::Discard_hidden_points>;
+  using Cb = CGAL::Triangulation_cell_base_with_info_3<std::size_t, K, Rcb>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Rt = CGAL::Regular_triangulation_3<K, Tds>;
-  using Alpha_shape = CGAL::Fixed_alpha_shape_3<Rt>;
   using Weighted_point = Rt::Weighted_point;
-  using Cell_handle = Alpha_shape::Cell_handle;
+  using Cell_handle = Rt::Cell_handle;
+  using Vertex_handle = Rt::Vertex_handle;
 
   Ball_union_topology result;
   result.balls = balls.size();
   if(balls.empty()) return result;
-  std::vector<Weighted_point> points;
-  points.reserve(balls.size() + 4);
+  const std::size_t nb = balls.size();
+  std::vector<std::pair<Weighted_point, std::size_t>> points;
+  points.reserve(nb + 4);
   std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
   double r_max = 0;
-  for(const Union_ball& b : balls)
+  for(std::size_t i = 0; i < nb; ++i)
   {
-    points.emplace_back(K::Point_3(b.centre[0], b.centre[1], b.centre[2]), b.radius * b.radius);
+    const Union_ball& b = balls[i];
+    points.emplace_back(Weighted_point(K::Point_3(b.centre[0], b.centre[1], b.centre[2]), b.radius * b.radius), i);
     for(std::size_t k = 0; k < 3; ++k)
     {
       lo[k] = std::min(lo[k], b.centre[k]);
@@ -176,46 +188,69 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     r_max = std::max(r_max, b.radius);
   }
   // Centres in one plane (a ring, a planar tree) or on one line give a triangulation of dimension
-  // 2 or 1, whose cells the counts below do not have: four points (weight 0) at the corners of a
-  // tetrahedron far from every ball make it 3-dimensional. Each is a component of its own
-  // (a point of weight 0, outside the complex at alpha 0 anyway), dropped from the result.
+  // 2 or 1, whose cells the counts below do not have: four points (weight 0, numbered from nb) at
+  // the corners of a tetrahedron far from every ball make it 3-dimensional. No ball reaches them,
+  // so no simplex of K has one; they are left out of the counts.
   const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
                           4 * r_max) + 1;
-  std::vector<K::Point_3> sentinels;
   for(const std::array<double, 3>& d : {std::array<double, 3>{1, 1, 1}, std::array<double, 3>{1, -1, -1},
                                         std::array<double, 3>{-1, 1, -1}, std::array<double, 3>{-1, -1, 1}})
-  {
-    sentinels.emplace_back(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
-                           0.5 * (lo[2] + hi[2]) + far * d[2]);
-    points.emplace_back(sentinels.back(), 0.);
-  }
-  const Alpha_shape shape(points.begin(), points.end(), 0);
-  const auto exterior = Alpha_shape::EXTERIOR;
-
-  // Vertices numbered; a component per vertex to start with.
-  CGAL_assertion(shape.dimension() == 3);
-  std::size_t n = 0;
-  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v) v->info() = n++;
-  auto vertex_id = [](const auto& v) { return v->info(); };
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while(parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
+    points.emplace_back(Weighted_point(K::Point_3(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
+                                                  0.5 * (lo[2] + hi[2]) + far * d[2]), 0.),
+                        points.size());
+  // The range insertion sorts the points along a Hilbert curve (spatial_sort) first.
+  const Rt rt(points.begin(), points.end());
+  CGAL_assertion(rt.dimension() == 3);
+  const auto radius_above = [&rt](const auto&... p) {
+    return rt.geom_traits().compare_weighted_squared_radius_3_object()(p..., 0.) == CGAL::POSITIVE;
   };
+  const auto attaches = [&rt](const auto&... p) {
+    return rt.geom_traits().power_side_of_bounded_power_sphere_3_object()(p...) == CGAL::ON_BOUNDED_SIDE;
+  };
+  const Vertex_handle infinite = rt.infinite_vertex();
+  auto is_ball = [&](Vertex_handle v) { return v != infinite && v->info() < nb; };
 
-  // Cells: in the complex, outside (reaching an infinite cell) or in a void.
+  // Cells numbered; a cell is in K when its orthosphere has squared radius <= 0.
   enum Region : char { unknown = 0, inside = 1, outside = 2, in_void = 3 };
-  auto region = [](Cell_handle c) -> char& { return c->info(); };
-  for(auto c = shape.all_cells_begin(); c != shape.all_cells_end(); ++c)
-    region(c) = shape.is_infinite(c) ? char(outside) : shape.classify(Cell_handle(c)) == exterior ? char(unknown) : char(inside);
-  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
+  std::size_t n_cells = 0;
+  for(auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) c->info() = n_cells++;
+  std::vector<char> region(n_cells, char(unknown));
+  std::vector<unsigned char> facet_in(n_cells, 0); // bit i: the facet opposite vertex i is in K
+  for(auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c)
+    if(rt.is_infinite(c))
+      region[c->info()] = char(outside);
+    else
+    {
+      ++result.cells;
+      if(!radius_above(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()))
+        region[c->info()] = char(inside);
+    }
+  // Facets, each once (from the lower-numbered cell): in K with a cell of K, or by their own sphere.
+  for(auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c)
+    for(int i = 0; i < 4; ++i)
+    {
+      const Cell_handle n = c->neighbor(i);
+      if(n->info() < c->info() || rt.is_infinite(c, i)) continue;
+      const int j = n->index(Cell_handle(c));
+      bool in = region[c->info()] == inside || region[n->info()] == inside;
+      if(!in)
+      {
+        const auto& p = c->vertex(Rt::vertex_triple_index(i, 0))->point();
+        const auto& q = c->vertex(Rt::vertex_triple_index(i, 1))->point();
+        const auto& r = c->vertex(Rt::vertex_triple_index(i, 2))->point();
+        in = !radius_above(p, q, r) && !(c->vertex(i) != infinite && attaches(p, q, r, c->vertex(i)->point())) &&
+             !(n->vertex(j) != infinite && attaches(p, q, r, n->vertex(j)->point()));
+      }
+      if(!in) continue;
+      facet_in[c->info()] |= (unsigned char)(1u << i);
+      facet_in[n->info()] |= (unsigned char)(1u << j);
+    }
+  // Cells outside K: outside (joined to an infinite cell through facets outside K) or in a void.
+  for(auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
   {
-    ++result.cells;
-    if(region(c) != unknown) continue;
-    // Flood the region of exterior cells joined through exterior facets.
+    if(region[c->info()] != unknown) continue;
     std::vector<Cell_handle> stack{c}, seen{c};
-    region(c) = in_void;
+    region[c->info()] = in_void;
     bool reaches_infinity = false;
     while(!stack.empty())
     {
@@ -223,9 +258,9 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
       stack.pop_back();
       for(int i = 0; i < 4; ++i)
       {
-        if(shape.classify(std::make_pair(x, i)) != exterior) continue;
+        if(facet_in[x->info()] & (1u << i)) continue;
         const Cell_handle y = x->neighbor(i);
-        char& ry = region(y);
+        char& ry = region[y->info()];
         if(ry == outside) reaches_infinity = true;
         if(ry != unknown) continue;
         ry = in_void;
@@ -234,54 +269,115 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
       }
     }
     if(reaches_infinity)
-      for(const Cell_handle x : seen) region(x) = outside;
+      for(const Cell_handle x : seen) region[x->info()] = outside;
     else
       ++result.voids;
   }
   auto filled = [&](Cell_handle c) {
-    const char r = region(c);
+    const char r = region[c->info()];
     return r == inside || r == in_void;
   };
-  // Vertices of the filled complex: those of the alpha complex (not a ball that others cover
-  // while its power cell lies outside the union: EXTERIOR) and those of filled cells.
-  std::vector<char> vertex_in(n, 0);
-  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
-    if(shape.classify(v) != exterior) vertex_in[v->info()] = 1;
-  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
-    if(filled(c))
-      for(int i = 0; i < 4; ++i) vertex_in[c->vertex(i)->info()] = 1;
 
-  // The filled complex: its edges join components; then V - E + F - T per component.
-  std::vector<std::array<std::size_t, 2>> edges;
-  for(auto e = shape.finite_edges_begin(); e != shape.finite_edges_end(); ++e)
+  // Edges of K', each from the star of its lower-numbered ball: in K' with a filled cell or a facet
+  // of K around it, or by its own sphere with no vertex around it inside. Components by union-find.
+  std::vector<std::size_t> parent(nb);
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto find = [&](std::size_t x) {
+    while(parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::vector<char> vertex_in(nb, 0);
+  std::vector<long long> edges_of(nb, 0); // edges of K' counted at their lower-numbered end
+  struct Around
   {
-    bool in = shape.classify(*e) != exterior;
-    if(!in)
+    std::size_t other;
+    Cell_handle cell;
+    int iv, iu;
+  };
+  std::vector<Cell_handle> star;
+  std::vector<Around> around;
+  for(auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
+  {
+    if(!is_ball(v)) continue;
+    const std::size_t a = v->info();
+    star.clear();
+    around.clear();
+    rt.incident_cells(v, std::back_inserter(star));
+    bool attached = false;
+    for(const Cell_handle c : star)
     {
-      auto c = shape.incident_cells(*e), done = c;
-      do in = filled(c); while(!in && ++c != done);
+      const int iv = c->index(Vertex_handle(v));
+      for(int k = 0; k < 4; ++k)
+      {
+        if(k == iv) continue;
+        const Vertex_handle u = c->vertex(k);
+        if(u == infinite) continue;
+        if(!attached && !vertex_in[a] && attaches(v->point(), u->point())) attached = true;
+        if(is_ball(u) && u->info() > a) around.push_back({u->info(), c, iv, k});
+      }
     }
-    if(!in) continue;
-    const std::size_t a = vertex_id(e->first->vertex(e->second)), b = vertex_id(e->first->vertex(e->third));
-    parent[find(a)] = find(b);
-    edges.push_back({a, b});
+    std::sort(around.begin(), around.end(), [](const Around& x, const Around& y) { return x.other < y.other; });
+    for(std::size_t s = 0; s < around.size();)
+    {
+      std::size_t e = s;
+      while(e < around.size() && around[e].other == around[s].other) ++e;
+      bool in = false;
+      for(std::size_t t = s; t < e && !in; ++t)
+      {
+        const Around& x = around[t];
+        const unsigned others = 15u & ~(1u << x.iv) & ~(1u << x.iu);
+        in = filled(x.cell) || (facet_in[x.cell->info()] & others) != 0;
+      }
+      if(!in)
+      {
+        const auto& p = v->point();
+        const auto& q = around[s].cell->vertex(around[s].iu)->point();
+        in = !radius_above(p, q);
+        for(std::size_t t = s; t < e && in; ++t)
+          for(int k = 0; k < 4 && in; ++k)
+          {
+            const Around& x = around[t];
+            if(k == x.iv || k == x.iu || x.cell->vertex(k) == infinite) continue;
+            in = !attaches(p, q, x.cell->vertex(k)->point());
+          }
+      }
+      if(in)
+      {
+        const std::size_t b = around[s].other;
+        parent[find(a)] = find(b);
+        ++edges_of[a];
+        vertex_in[a] = vertex_in[b] = 1;
+      }
+      s = e;
+    }
+    // A ball on no edge of K is in K when its centre lies in its own power cell (unattached).
+    if(!vertex_in[a] && !attached) vertex_in[a] = 1;
   }
-  std::map<std::size_t, long long> chi;
-  for(std::size_t id = 0; id < n; ++id)
+
+  // chi = V - E + F - T of K' per component.
+  std::vector<long long> chi(nb, 0);
+  for(std::size_t id = 0; id < nb; ++id)
+  {
     if(vertex_in[id]) chi[find(id)] += 1;
-  for(const auto& e : edges) chi[find(e[0])] -= 1;
-  for(auto f = shape.finite_facets_begin(); f != shape.finite_facets_end(); ++f)
-    if(shape.classify(*f) != exterior || filled(f->first) || filled(f->first->neighbor(f->second)))
-      chi[find(vertex_id(f->first->vertex((f->second + 1) % 4)))] += 1;
-  for(auto c = shape.finite_cells_begin(); c != shape.finite_cells_end(); ++c)
-    if(filled(c)) chi[find(vertex_id(c->vertex(0)))] -= 1;
-  std::vector<std::size_t> sentinel_roots;
-  for(auto v = shape.finite_vertices_begin(); v != shape.finite_vertices_end(); ++v)
-    if(std::find(sentinels.begin(), sentinels.end(), v->point().point()) != sentinels.end())
-      sentinel_roots.push_back(find(v->info()));
+    if(edges_of[id]) chi[find(id)] -= edges_of[id];
+  }
+  // (No filled cell and no facet of K' has a corner point: their simplices reach no ball.)
+  for(auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+  {
+    CGAL_assertion(!filled(c) || (is_ball(c->vertex(0)) && is_ball(c->vertex(1)) && is_ball(c->vertex(2)) && is_ball(c->vertex(3))));
+    if(filled(c)) chi[find(c->vertex(0)->info())] -= 1;
+    for(int i = 0; i < 4; ++i)
+    {
+      const Cell_handle n = c->neighbor(i);
+      if((n->info() < c->info() && !rt.is_infinite(n)) || rt.is_infinite(c, i)) continue;
+      if(!(facet_in[c->info()] & (1u << i)) && !filled(c) && !filled(n)) continue;
+      CGAL_assertion(is_ball(c->vertex((i + 1) % 4)));
+      chi[find(c->vertex((i + 1) % 4)->info())] += 1;
+    }
+  }
   result.vertices = std::size_t(std::count(vertex_in.begin(), vertex_in.end(), char(1)));
-  for(const auto& [root, x] : chi)
-    if(std::find(sentinel_roots.begin(), sentinel_roots.end(), root) == sentinel_roots.end()) result.genera.push_back(1 - x);
+  for(std::size_t id = 0; id < nb; ++id)
+    if(vertex_in[id] && find(id) == id) result.genera.push_back(1 - chi[id]);
   std::sort(result.genera.begin(), result.genera.end());
   return result;
 }
@@ -314,7 +410,7 @@ struct Ideal_union_topology
 */
 template <typename Topology>
 Ideal_union_topology ideal_union_topology(const Topology& topology, double epsilon = 0.01, double spacing = 0.2,
-                                          std::size_t max_balls = 30000)
+                                          std::size_t max_balls = 300000, bool parallel = true)
 {
   Ideal_union_topology r;
   r.epsilon = epsilon;
@@ -326,8 +422,11 @@ Ideal_union_topology ideal_union_topology(const Topology& topology, double epsil
     r.note = "not evaluated: " + std::to_string(smaller.size()) + " balls, above the cap of " + std::to_string(max_balls);
     return r;
   }
-  const Ball_union_topology a = ball_union_topology(smaller);
-  const Ball_union_topology b = ball_union_topology(ideal_surface_balls(topology, 1 + epsilon, spacing, per_cone));
+  // The two scales are independent triangulations: two tasks (internal/parallel_for.h).
+  Ball_union_topology a, b;
+  invoke_both(
+    parallel, [&] { a = ball_union_topology(smaller); },
+    [&] { b = ball_union_topology(ideal_surface_balls(topology, 1 + epsilon, spacing, per_cone)); });
   r.evaluated = true;
   r.genera = a.genera;
   r.genera_larger = b.genera;

@@ -1,0 +1,89 @@
+// Copyright (c) 2026 CGAL_tubes developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The time of the ideal union's genus (internal/union_topology.h) on centerline files, without
+// the size cap: per file the balls, the genera at both radius scales, certain or not, and the
+// wall time. The union's genus check of the command line runs the same computation
+// (`timings_ms.union_topology` of its report).
+// With --reference, each scale is also computed through CGAL's Fixed_alpha_shape_3
+// (test/alpha_shape_reference.h) and both the times and the counts are compared.
+// usage: bench_union_topology [--reference] FILE...
+
+#include <CGAL_tubes/Centerline_topology.h>
+#include <CGAL_tubes/IO/read_centerline.h>
+#include <CGAL_tubes/internal/union_topology.h>
+
+#include "alpha_shape_reference.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  if(argc < 2)
+  {
+    std::cerr << "usage: bench_union_topology FILE...\n";
+    return 2;
+  }
+  auto genera_text = [](const std::vector<long long>& g) {
+    long long sum = 0;
+    for(long long x : g) sum += x;
+    std::string s = std::to_string(sum) + " (" + std::to_string(g.size()) + " components)";
+    return s;
+  };
+  std::printf("%-70s %9s %6s %22s %22s %8s %10s\n", "file", "balls", "voids", "genus x0.99", "genus x1.01", "certain",
+              "ms");
+  bool reference = false;
+  for(int i = 1; i < argc; ++i)
+  {
+    if(std::string(argv[i]) == "--reference")
+    {
+      reference = true;
+      continue;
+    }
+    try
+    {
+      const auto in = CGAL_tubes::IO::read_centerline<K>(argv[i]);
+      const auto& g = in.graph;
+      const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                             CGAL_tubes::centerline_radius_map(g), in.roots);
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = CGAL_tubes::internal::ideal_union_topology(topo, 0.01, 0.2, std::numeric_limits<std::size_t>::max());
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%-70s %9zu %6zu %22s %22s %8s %10.0f\n", argv[i], r.balls, r.voids, genera_text(r.genera).c_str(),
+                  genera_text(r.genera_larger).c_str(), r.certain ? "yes" : "no", ms);
+      if(!r.note.empty()) std::printf("  note: %s\n", r.note.c_str());
+      if(reference)
+        for(double scale : {0.99, 1.01})
+        {
+          const auto balls = CGAL_tubes::internal::ideal_surface_balls(topo, scale, 0.2, 20000);
+          auto s0 = std::chrono::steady_clock::now();
+          const auto direct = CGAL_tubes::internal::ball_union_topology(balls);
+          const double ms_direct = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+          s0 = std::chrono::steady_clock::now();
+          const auto ref = test_reference::ball_union_topology_by_fixed_alpha_shape(balls);
+          const double ms_ref = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+          const bool same = direct.genera == ref.genera && direct.vertices == ref.vertices && direct.voids == ref.voids &&
+                            direct.cells == ref.cells - 0; // cells: both count the finite cells
+          std::printf("  scale %.2f: direct %.0f ms, Fixed_alpha_shape_3 %.0f ms; genus %s / %s, vertices %zu / %zu, "
+                      "cells %zu / %zu, voids %zu / %zu: %s\n",
+                      scale, ms_direct, ms_ref, genera_text(direct.genera).c_str(), genera_text(ref.genera).c_str(),
+                      direct.vertices, ref.vertices, direct.cells, ref.cells, direct.voids, ref.voids,
+                      same ? "same" : "DIFFERENT");
+        }
+      std::fflush(stdout);
+    }
+    catch(const std::exception& e)
+    {
+      std::printf("%-70s error: %s\n", argv[i], e.what());
+    }
+  }
+  return 0;
+}
