@@ -68,10 +68,16 @@ int main(int argc, char** argv)
           const auto direct = CGAL_tubes::internal::ball_union_topology(balls);
           const double ms_direct = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
           s0 = std::chrono::steady_clock::now();
+          const auto unfilled = CGAL_tubes::internal::ball_union_topology(balls, false);
+          const double ms_unfilled = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+          std::printf("  scale %.2f: with %zu filling points %.0f ms, %zu cells; without %.0f ms, %zu cells; genus %s / %s\n",
+                      scale, direct.fillers, ms_direct, direct.cells, ms_unfilled, unfilled.cells,
+                      genera_text(direct.genera).c_str(), genera_text(unfilled.genera).c_str());
+          s0 = std::chrono::steady_clock::now();
           const auto ref = test_reference::ball_union_topology_by_fixed_alpha_shape(balls);
           const double ms_ref = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
-          const bool same = direct.genera == ref.genera && direct.vertices == ref.vertices && direct.voids == ref.voids &&
-                            direct.cells == ref.cells - 0; // cells: both count the finite cells
+          const bool same = direct.genera == ref.genera && direct.vertices + 4 == ref.vertices && direct.voids == ref.voids &&
+                            unfilled.genera == ref.genera && unfilled.cells == ref.cells;
           std::printf("  scale %.2f: direct %.0f ms, Fixed_alpha_shape_3 %.0f ms; genus %s / %s, vertices %zu / %zu, "
                       "cells %zu / %zu, voids %zu / %zu: %s\n",
                       scale, ms_direct, ms_ref, genera_text(direct.genera).c_str(), genera_text(ref.genera).c_str(),

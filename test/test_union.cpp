@@ -893,12 +893,20 @@ TEST_CASE("the direct classification of the weighted alpha complex counts as CGA
   for(std::size_t k = 0; k < sets.size(); ++k)
   {
     INFO("set " << k);
-    const auto direct = CGAL_tubes::internal::ball_union_topology(sets[k]);
     const auto reference = test_reference::ball_union_topology_by_fixed_alpha_shape(sets[k]);
+    // The same triangulation: the same complex.
+    const auto same_points = CGAL_tubes::internal::ball_union_topology(sets[k], false);
+    CHECK(same_points.genera == reference.genera);
+    CHECK(same_points.voids == reference.voids);
+    CHECK(same_points.vertices + 4 == reference.vertices);
+    CHECK(same_points.cells == reference.cells);
+    // With the points of negative weight that fill the space (the default): the same complex of
+    // the balls, in a triangulation of more points.
+    const auto direct = CGAL_tubes::internal::ball_union_topology(sets[k]);
+    CHECK(direct.fillers > 0);
     CHECK(direct.genera == reference.genera);
     CHECK(direct.voids == reference.voids);
     CHECK(direct.vertices + 4 == reference.vertices);
-    CHECK(direct.cells == reference.cells);
     with_handles += std::any_of(direct.genera.begin(), direct.genera.end(), [](long long g) { return g > 0; });
     with_voids += direct.voids > 0;
     several_components += direct.genera.size() > 1;

@@ -133,8 +133,78 @@ struct Ball_union_topology
 {
   std::vector<long long> genera; ///< sorted: the genus of each component's outer boundary surface
   std::size_t voids = 0;         ///< bounded components of the complement (cavities, filled before counting)
-  std::size_t balls = 0, vertices = 0, cells = 0; ///< balls given; vertices of the filled complex; finite cells of the triangulation
+  std::size_t balls = 0, vertices = 0, cells = 0; ///< balls given; balls that are vertices of the filled complex; finite cells of the triangulation
+  std::size_t fillers = 0; ///< points of negative weight added around the balls (`space_filling_points()`)
 };
+
+/*
+  Points that fill the space around `balls` (the centres of the leaves of an octree of the balls'
+  bounding cube, split while a cell is within about its own edge of a ball less than 1/48 of that
+  edge in radius), so that the power cells of the balls do not reach far across empty space: the
+  regular triangulation of ball chains along curves is close to that of points on skew lines,
+  of superlinear size (nmv_BG001: 33 cells per ball without these points).
+  Given a negative weight they change nothing in the alpha complex of the balls at alpha 0: at a
+  point x of the union some ball has power <= 0 at x, while such a point q has power
+  |x - q|^2 - weight > 0, so it owns no point of the union (its restricted cell is empty, no
+  simplex of the complex has it, and every ball's restricted cell is what it was: the same nerve).
+*/
+inline std::vector<std::array<double, 3>> space_filling_points(const std::vector<Union_ball>& balls)
+{
+  std::vector<std::array<double, 3>> points;
+  if(balls.empty()) return points;
+  std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
+  for(const Union_ball& b : balls)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], b.centre[k] - b.radius);
+      hi[k] = std::max(hi[k], b.centre[k] + b.radius);
+    }
+  double edge = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if(!(edge > 0)) return points;
+  edge *= 1.5; // a margin of leaves around the balls
+  const std::array<double, 3> centre{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
+  std::vector<std::size_t> all(balls.size());
+  std::iota(all.begin(), all.end(), std::size_t(0));
+  // Depth first; each cell keeps the balls within one edge of it that still ask for a split.
+  struct Cell
+  {
+    std::array<double, 3> centre;
+    double edge;
+    int depth;
+    std::vector<std::size_t> near;
+  };
+  // Leaves of at least 24 radii: measured on nmv_BG001 (84 000 balls, both scales), 7.6 s of CPU
+  // and 0.50 GB with them, 10.1 s and 0.70 GB without; leaves down to 2 radii (4.6 points per
+  // ball) made it slower than without.
+  const double split_factor = 48;
+  std::vector<Cell> stack{{centre, edge, 0, std::move(all)}};
+  while(!stack.empty())
+  {
+    Cell cell = std::move(stack.back());
+    stack.pop_back();
+    if(cell.near.empty() || cell.depth >= 20)
+    {
+      points.push_back(cell.centre);
+      continue;
+    }
+    const double child = 0.5 * cell.edge;
+    for(int octant = 0; octant < 8; ++octant)
+    {
+      Cell c{cell.centre, child, cell.depth + 1, {}};
+      for(int k = 0; k < 3; ++k) c.centre[std::size_t(k)] += ((octant >> k) & 1 ? 0.25 : -0.25) * cell.edge;
+      for(const std::size_t i : cell.near)
+      {
+        const Union_ball& b = balls[i];
+        if(!(split_factor * b.radius < child)) continue;
+        bool within = true; // the centre within one child edge of the child cell (a box test)
+        for(std::size_t k = 0; k < 3 && within; ++k) within = std::abs(b.centre[k] - c.centre[k]) <= 1.5 * child;
+        if(within) c.near.push_back(i);
+      }
+      stack.push_back(std::move(c));
+    }
+  }
+  return points;
+}
 
 /*
   The genus of the outer boundary of each component of the union of `balls`, from its weighted
@@ -153,9 +223,10 @@ struct Ball_union_topology
   against it); but `Fixed_alpha_shape_3` spent two thirds of the time in its edge iterator and
   its edge map (perf on neurom_Neuron: the TDS edge iterator's canonical-edge walk 31 %, the
   edge classification 36 %), so the edges are visited here from the star of their lower-numbered
-  end, each once. O(n log n) expected.
+  end, each once: 2.2 times less CPU on neurom_Neuron. Points of negative weight fill the space
+  around the balls (`space_filling_points()`, `fill_space`), which leaves the complex as it is.
 */
-inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& balls)
+inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& balls, bool fill_space = true)
 {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::size_t, K, CGAL::Regular_triangulation_vertex_base_3<K>>;
@@ -198,6 +269,10 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     points.emplace_back(Weighted_point(K::Point_3(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
                                                   0.5 * (lo[2] + hi[2]) + far * d[2]), 0.),
                         points.size());
+  if(fill_space)
+    for(const std::array<double, 3>& q : space_filling_points(balls))
+      points.emplace_back(Weighted_point(K::Point_3(q[0], q[1], q[2]), -1e-6 * r_max * r_max), points.size());
+  result.fillers = points.size() - nb - 4;
   // The range insertion sorts the points along a Hilbert curve (spatial_sort) first.
   const Rt rt(points.begin(), points.end());
   CGAL_assertion(rt.dimension() == 3);
@@ -208,7 +283,6 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     return rt.geom_traits().power_side_of_bounded_power_sphere_3_object()(p...) == CGAL::ON_BOUNDED_SIDE;
   };
   const Vertex_handle infinite = rt.infinite_vertex();
-  auto is_ball = [&](Vertex_handle v) { return v != infinite && v->info() < nb; };
 
   // Cells numbered; a cell is in K when its orthosphere has squared radius <= 0.
   enum Region : char { unknown = 0, inside = 1, outside = 2, in_void = 3 };
@@ -278,16 +352,23 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
     return r == inside || r == in_void;
   };
 
-  // Edges of K', each from the star of its lower-numbered ball: in K' with a filled cell or a facet
-  // of K around it, or by its own sphere with no vertex around it inside. Components by union-find.
-  std::vector<std::size_t> parent(nb);
+  // Edges of K', each from the star of its lower-numbered end: in K' with a filled cell or a facet
+  // of K around it, or (two balls) by its own sphere with no vertex around it inside. Components by
+  // union-find. A point that is no ball (numbered from nb) is in K' only as a corner of a void's
+  // cell (a filling point inside a cavity): only those are visited.
+  const std::size_t np = points.size();
+  std::vector<char> touches_void(np, 0);
+  for(auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+    if(region[c->info()] == in_void)
+      for(int i = 0; i < 4; ++i) touches_void[c->vertex(i)->info()] = 1;
+  std::vector<std::size_t> parent(np);
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   auto find = [&](std::size_t x) {
     while(parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
-  std::vector<char> vertex_in(nb, 0);
-  std::vector<long long> edges_of(nb, 0); // edges of K' counted at their lower-numbered end
+  std::vector<char> vertex_in(np, 0);
+  std::vector<long long> edges_of(np, 0); // edges of K' counted at their lower-numbered end
   struct Around
   {
     std::size_t other;
@@ -298,8 +379,9 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
   std::vector<Around> around;
   for(auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v)
   {
-    if(!is_ball(v)) continue;
     const std::size_t a = v->info();
+    const bool ball = a < nb;
+    if(!ball && !touches_void[a]) continue;
     star.clear();
     around.clear();
     rt.incident_cells(v, std::back_inserter(star));
@@ -312,8 +394,8 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
         if(k == iv) continue;
         const Vertex_handle u = c->vertex(k);
         if(u == infinite) continue;
-        if(!attached && !vertex_in[a] && attaches(v->point(), u->point())) attached = true;
-        if(is_ball(u) && u->info() > a) around.push_back({u->info(), c, iv, k});
+        if(ball && !attached && !vertex_in[a] && attaches(v->point(), u->point())) attached = true;
+        if(u->info() > a) around.push_back({u->info(), c, iv, k});
       }
     }
     std::sort(around.begin(), around.end(), [](const Around& x, const Around& y) { return x.other < y.other; });
@@ -328,7 +410,7 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
         const unsigned others = 15u & ~(1u << x.iv) & ~(1u << x.iu);
         in = filled(x.cell) || (facet_in[x.cell->info()] & others) != 0;
       }
-      if(!in)
+      if(!in && ball && around[s].other < nb)
       {
         const auto& p = v->point();
         const auto& q = around[s].cell->vertex(around[s].iu)->point();
@@ -351,32 +433,30 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
       s = e;
     }
     // A ball on no edge of K is in K when its centre lies in its own power cell (unattached).
-    if(!vertex_in[a] && !attached) vertex_in[a] = 1;
+    if(ball && !vertex_in[a] && !attached) vertex_in[a] = 1;
   }
 
   // chi = V - E + F - T of K' per component.
-  std::vector<long long> chi(nb, 0);
-  for(std::size_t id = 0; id < nb; ++id)
+  std::vector<long long> chi(np, 0);
+  for(std::size_t id = 0; id < np; ++id)
   {
     if(vertex_in[id]) chi[find(id)] += 1;
     if(edges_of[id]) chi[find(id)] -= edges_of[id];
   }
-  // (No filled cell and no facet of K' has a corner point: their simplices reach no ball.)
   for(auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
   {
-    CGAL_assertion(!filled(c) || (is_ball(c->vertex(0)) && is_ball(c->vertex(1)) && is_ball(c->vertex(2)) && is_ball(c->vertex(3))));
     if(filled(c)) chi[find(c->vertex(0)->info())] -= 1;
     for(int i = 0; i < 4; ++i)
     {
       const Cell_handle n = c->neighbor(i);
       if((n->info() < c->info() && !rt.is_infinite(n)) || rt.is_infinite(c, i)) continue;
       if(!(facet_in[c->info()] & (1u << i)) && !filled(c) && !filled(n)) continue;
-      CGAL_assertion(is_ball(c->vertex((i + 1) % 4)));
       chi[find(c->vertex((i + 1) % 4)->info())] += 1;
     }
   }
-  result.vertices = std::size_t(std::count(vertex_in.begin(), vertex_in.end(), char(1)));
-  for(std::size_t id = 0; id < nb; ++id)
+  result.vertices = std::size_t(std::count(vertex_in.begin(), vertex_in.begin() + std::ptrdiff_t(nb), char(1)));
+  // Every component of K' has a ball (a void's cells are bounded by simplices of K).
+  for(std::size_t id = 0; id < np; ++id)
     if(vertex_in[id] && find(id) == id) result.genera.push_back(1 - chi[id]);
   std::sort(result.genera.begin(), result.genera.end());
   return result;
@@ -404,9 +484,10 @@ struct Ideal_union_topology
   theirs (tubes that come within epsilon of a radius of touching, or of separating, can change it
   in between: then it is not certain). Radii in the input files are given to about three digits,
   so a finer epsilon would certify what the data does not say. Above `max_balls` balls per scale it
-  is not evaluated (a note says so): about 1 ms per ball for both scales on the project machine
-  under load (nmv_BG001, 84 000 balls: 72 s; morphio_nrn_ordering, 141 000: 148 s), so the cap of
-  30 000 keeps it to a few seconds (neurom_Neuron, 14 000 balls: 3.6 s).
+  is not evaluated (a note says so). The two scales run as two tasks (`parallel`). Cost, CPU of
+  both scales on the project machine (session 16, under load): nmv_BG001, 84 000 balls, 7.6 s
+  (about 45 us per ball and scale); neurom_Neuron, 14 000 balls, 0.8 s. The largest real neuron,
+  arbor_pyramidal, has 194 000 balls: the cap of 300 000 keeps every real file evaluated.
 */
 template <typename Topology>
 Ideal_union_topology ideal_union_topology(const Topology& topology, double epsilon = 0.01, double spacing = 0.2,
