@@ -20,7 +20,6 @@
 #include <deque>
 #include <limits>
 #include <map>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -66,11 +65,6 @@ struct Centerline_topology
     std::size_t source = none, target = none;
     std::vector<Sample> samples;  ///< intermediate samples, from source to target
     bool closes_cycle = false;    ///< a link not in the BFS spanning tree
-    /// Where thinning merged a close furcation into its parent (manual, section 3), the links of
-    /// the merged node now leave the parent's node: the node sample this link's source / target
-    /// end had before (unset: the end is where it was). The overlap diagnosis
-    /// (internal/tube_overlap.h) tells by it which links were joined in the input.
-    std::optional<Sample> input_source, input_target;
   };
   struct Tree
   {
@@ -285,7 +279,6 @@ void Centerline_topology<K>::orient_from_roots(const std::vector<std::size_t>& r
         {
           // Flip so the link runs away from the root.
           std::swap(L.source, L.target);
-          std::swap(L.input_source, L.input_target);
           std::reverse(L.samples.begin(), L.samples.end());
         }
         const std::size_t m = L.target;

@@ -299,7 +299,6 @@ private:
     v.erase(std::remove(v.begin(), v.end(), l), v.end());
   }
   // T's links other than l move to P, in order, appended after P's own (T is about to merge into P).
-  // Each moved end remembers T's sample (the first merge only: that is where it was in the input).
   void reattach_links(std::size_t T, std::size_t P, std::size_t l)
   {
     for(std::size_t m : topo.nodes[T].links)
@@ -307,16 +306,8 @@ private:
       if(m == l) continue;
       auto& M = topo.links[m];
       // Both ends of a self-loop at T move.
-      if(M.source == T)
-      {
-        M.source = P;
-        if(!M.input_source) M.input_source = topo.nodes[T].sample;
-      }
-      if(M.target == T)
-      {
-        M.target = P;
-        if(!M.input_target) M.input_target = topo.nodes[T].sample;
-      }
+      if(M.source == T) M.source = P;
+      if(M.target == T) M.target = P;
       topo.nodes[P].links.push_back(m);
     }
   }
@@ -450,7 +441,6 @@ private:
     A.samples.push_back(node.sample);
     A.samples.insert(A.samples.end(), topo.links[b].samples.begin(), topo.links[b].samples.end());
     A.target = C;
-    A.input_target = topo.links[b].input_target;
     for(std::size_t& m : topo.nodes[C].links) if(m == b) m = a;
     if(topo.nodes[C].parent_link == b) topo.nodes[C].parent_link = a;
     node.links.clear();

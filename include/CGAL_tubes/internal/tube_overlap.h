@@ -83,13 +83,7 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, d
     links share (the junction itself, where tubes merge by design; the radius is the largest of
     the node's and of the first cross-sections of both links, as tubes wider than their node
     merge further out). The search runs on the parts of the segments outside that zone, so the
-    overlap every pair has at the node itself does not hide one further out.
-    A link end that thinning moved from a close furcation to its parent's node
-    (`Link::input_source`, `input_target`) starts where it started in the input: two links that
-    share a node only since that merge were not joined there, and only the balls of the two input
-    nodes themselves (the parent's and the merged node's, where the merged junction is by design)
-    are left out. Without that, the 2.5 radii of the parent's node hid grandchildren that run
-    through the parent's other children (furcation benchmark, cases 29 and 36);
+    overlap every pair has at the node itself does not hide one further out;
   - the same link (the tube folds back onto itself: a hairpin with overlapping legs, a loop that
     comes back to touch itself): two balls overlap and the centerline between them strays from
     their midpoint by more than twice the sum of their radii. A single sharp corner does not
@@ -99,11 +93,8 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, d
 template <typename K>
 bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
 {
-  // A link's chain with its merged ends back where they were in the input.
   auto segments = [&](std::size_t l) {
-    auto c = t.chain(l);
-    if(t.links[l].input_source) c.front() = *t.links[l].input_source;
-    if(t.links[l].input_target) c.back() = *t.links[l].input_target;
+    const auto c = t.chain(l);
     std::vector<Tube_segment> out;
     for(std::size_t i = 0; i + 1 < c.size(); ++i)
       out.push_back({to_array(c[i].point), to_array(c[i + 1].point), CGAL::to_double(c[i].radius),
@@ -116,25 +107,14 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
   auto next_radius = [&](const std::vector<Tube_segment>& s, std::size_t l, std::size_t n) {
     return n == t.links[l].source ? s.front().r1 : s.back().r0;
   };
-  // The sample link l's end at node n had in the input (first end that is at n).
-  auto input_end = [&](std::size_t l, std::size_t n) {
-    const auto& L = t.links[l];
-    if(L.source == n) return L.input_source ? *L.input_source : t.nodes[n].sample;
-    return L.input_target ? *L.input_target : t.nodes[n].sample;
-  };
   std::vector<std::pair<Vec3d, double>> zones;
   for(std::size_t na : {t.links[a].source, t.links[a].target})
     for(std::size_t nb : {t.links[b].source, t.links[b].target})
       if(a != b && na == nb && t.nodes[na].links.size() >= 2)
       {
-        const auto ea = input_end(a, na), eb = input_end(b, na);
-        if(ea.point == eb.point) // joined there in the input
-        {
-          const double r = std::max({CGAL::to_double(ea.radius), next_radius(sa, a, na), next_radius(sb, b, na)});
-          zones.push_back({to_array(ea.point), 2.5 * r});
-        }
-        else // joined only by thinning's merge: the two input nodes' balls are the junction
-          for(const auto& e : {ea, eb}) zones.push_back({to_array(e.point), CGAL::to_double(e.radius)});
+        const double r = std::max({CGAL::to_double(t.nodes[na].sample.radius), next_radius(sa, a, na),
+                                   next_radius(sb, b, na)});
+        zones.push_back({to_array(t.nodes[na].sample.point), 2.5 * r});
       }
   // The parameter intervals of a segment outside every zone (at most two per zone crossing).
   auto outside = [&](const Tube_segment& x) {
