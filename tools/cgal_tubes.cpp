@@ -77,6 +77,9 @@ const char* usage_text =
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"
   "                           the stage-1 tubes; faster on large crossing inputs)\n"
+  "  --no-fine-retry          return the refusal (validation_failed) of a union whose genus is not the\n"
+  "                           input's certain one, instead of meshing once more at --resolution fine\n"
+  "                           and keeping that if valid (default: retry once)\n"
   "  --union-force            stage 2 pulls overlapping tubes to the union of all tubes rather than each\n"
   "                           to its own link and end junctions (the behaviour before 2026-12-17)\n"
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
@@ -242,6 +245,7 @@ Arguments parse(int argc, char** argv)
     else if(arg == "--triangulate") {} // deprecated: the triangles it asked for are now the default
     else if(arg == "--no-union") a.mesh.unite_overlaps = false;
     else if(arg == "--no-refine-overlaps") a.mesh.refine_overlaps = false;
+    else if(arg == "--no-fine-retry") a.mesh.fine_retry = false;
     else if(arg == "--union-force") a.mesh.overlap_force_per_link = false;
     else if(arg == "--keep-invalid") a.keep_invalid = true;
     else if(arg == "--no-accuracy") a.mesh.compute_accuracy = false;

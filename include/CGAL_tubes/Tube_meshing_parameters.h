@@ -85,6 +85,15 @@ struct Tube_meshing_parameters
     in `Tube_meshing_status::CROSSING_BRANCHES`, the link pairs named.
   */
   bool unite_overlaps = true;
+  /*!
+    Where the union of the overlapping tubes is refused because its genus is not the ideal union's
+    certain genus (`Tube_meshing_status::VALIDATION_FAILED`: a crossing too shallow for the mesh
+    to reach, e.g. 0.025 radii deep between 8-vertex rings), mesh once more at the "fine"
+    resolution (`set_tube_resolution()`, every other parameter and every check unchanged) and
+    keep that result if it is a success (`Tube_meshing_report::resolution_retry`). Never more
+    than once, never when the resolution is already fine. false: the refusal is returned.
+  */
+  bool fine_retry = true;
   /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
   bool compute_accuracy = true;
   /*!

@@ -139,6 +139,13 @@ struct Tube_meshing_report
   bool has_segmentation = false;
   Segmentation_report segmentation;
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
+  /// "fine" when the first result was a union refused for its genus and the mesh was made again
+  /// at the fine resolution (`Tube_meshing_parameters::fine_retry`), and that result is this
+  /// report; empty otherwise (written only when not empty, as `resolution_retry_failure`).
+  std::string resolution_retry;
+  /// The first result's message when `resolution_retry` is "fine"; when the fine mesh was tried
+  /// and not kept (no success), its status and message, this report being the first result's.
+  std::string resolution_retry_failure;
   std::map<std::string, double> timings_ms;
   /// The process's memory when the pipeline ended (see `internal::Memory_usage`).
   internal::Memory_usage memory;
@@ -182,6 +189,8 @@ struct Tube_meshing_report
     w.key("segmentation");
     if(has_segmentation) segmentation.write_json(w);
     else w.null();
+    if(!resolution_retry.empty()) w.member("resolution_retry", resolution_retry);
+    if(!resolution_retry_failure.empty()) w.member("resolution_retry_failure", resolution_retry_failure);
     w.key("timings_ms");
     w.begin_object();
     for(const auto& t : timings_ms) w.member(t.first, t.second);

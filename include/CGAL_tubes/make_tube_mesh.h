@@ -25,6 +25,7 @@
 #include <boost/graph/graph_traits.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -69,6 +70,7 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
       std::make_shared<const Volume_image>(parameters::get_parameter_reference(np, internal_np::segmentation));
   override_with(np, internal_np::triangulate_near_surface, p.triangulate_near_surface);
   override_with(np, internal_np::unite_overlaps, p.unite_overlaps);
+  override_with(np, internal_np::fine_retry, p.fine_retry);
   override_with(np, internal_np::compute_accuracy, p.compute_accuracy);
   override_with(np, internal_np::accuracy_samples, p.accuracy_samples);
   override_with(np, CGAL::internal_np::random_seed, p.random_seed);
@@ -136,7 +138,7 @@ auto centerline_topology_from(const CenterlineGraph& g, const NP& np)
 */
 template <typename Kernel, typename PolygonMesh, typename TriangleMesh, typename FaceLabelMap,
           typename TriangleLabelMap>
-Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+Tube_meshing_report mesh_once_in_computing_kernel(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
                                              TriangleMesh& triangles, const Tube_meshing_parameters& p,
                                              FaceLabelMap face_labels, TriangleLabelMap triangle_labels)
 {
@@ -163,6 +165,72 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
     if(report.initial_mesh.ok()) copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
     return report;
   }
+}
+
+/// Whether a report is the refusal of a union whose genus is not the ideal union's certain one
+/// (Tube_mesher::refuse_union_of_wrong_genus()), the refusal a finer mesh may lift.
+inline bool refused_for_union_genus(const Tube_meshing_report& r)
+{
+  const Tube_union_report& u = r.overlap_union;
+  const auto& e = r.validation.euler;
+  return r.status == Tube_meshing_status::VALIDATION_FAILED && u.united && u.ideal_genus_certain && e.evaluated &&
+         !e.passed && e.genus_predicted;
+}
+
+/*
+  Meshes once; where the result is a union refused for its genus (a crossing too shallow for the
+  compact rings to reach: the union misses a handle the input certainly has), meshes once more at
+  the fine resolution, every other parameter and every check unchanged, into scratch meshes, and
+  keeps that result only if it is a success (Tube_meshing_parameters::fine_retry). Bounded: one
+  retry at most, none when the resolution is already fine.
+*/
+template <typename Kernel, typename PolygonMesh, typename TriangleMesh, typename FaceLabelMap,
+          typename TriangleLabelMap>
+Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
+                                             TriangleMesh& triangles, const Tube_meshing_parameters& p,
+                                             FaceLabelMap face_labels, TriangleLabelMap triangle_labels)
+{
+  const auto start = std::chrono::steady_clock::now();
+  Tube_meshing_report first = mesh_once_in_computing_kernel(topology, mesh, triangles, p, face_labels, triangle_labels);
+  if(!p.fine_retry || !refused_for_union_genus(first)) return first;
+  Tube_meshing_parameters fine = p;
+  set_tube_resolution(fine, "fine");
+  if(fine.initial_mesh.relative_chord_tolerance == p.initial_mesh.relative_chord_tolerance &&
+     fine.initial_mesh.absolute_chord_tolerance == p.initial_mesh.absolute_chord_tolerance &&
+     fine.thinning.min_spacing_factor == p.thinning.min_spacing_factor)
+    return first; // already fine: nothing finer to try
+  fine.fine_retry = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  using Computing = typename Computing_kernel<Kernel>::type;
+  using Scratch = CGAL::Surface_mesh<typename Computing::Point_3>;
+  Scratch s_mesh, s_triangles;
+  auto s_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_mesh);
+  auto s_triangle_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_triangles);
+  Tube_meshing_report retry =
+    mesh_once_in_computing_kernel(topology, s_mesh, s_triangles, fine, s_labels, s_triangle_labels);
+  if(!retry.valid())
+  {
+    first.resolution_retry_failure = std::string("at the fine resolution: ") + to_string(retry.status) + ": " + retry.message;
+    first.timings_ms["fine_retry"] = elapsed_ms(t0);
+    first.timings_ms["total"] = elapsed_ms(start);
+    return first;
+  }
+  // The first result's meshes are replaced, the caller's label maps on them kept.
+  auto copy_back = [](const Scratch& from, auto& to, auto from_labels, auto to_labels) {
+    remove_all_elements(to);
+    const auto copies = copy_mesh_converting_points(from, to);
+    std::size_t i = 0;
+    for(auto f : faces(from)) put(to_labels, copies[i++], get(from_labels, f));
+  };
+  copy_back(s_mesh, mesh, s_labels, face_labels);
+  copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
+  retry.resolution_retry = "fine";
+  retry.resolution_retry_failure = "at the compact resolution: " + first.message;
+  retry.message += " (meshed again at the fine resolution: the compact union was refused for its genus)";
+  retry.timings_ms["compact_attempt"] = first.timings_ms["total"];
+  retry.timings_ms["fine_retry"] = elapsed_ms(t0);
+  retry.timings_ms["total"] = elapsed_ms(start);
+  return retry;
 }
 
 } // namespace internal
@@ -206,7 +274,7 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
       `beta`, `gamma`, `rigidity`, `keep_min_angle` (`refinement.*`), `fit_surface`,
       `segmentation_parameters` (`segmentation`), `segmentation` (a `Volume_image`, copied into
       `segmentation.volume`: stage 2 pulls to it, `Segmentation_external_force`), `triangulate_near_surface`,
-      `unite_overlaps`, `compute_accuracy`, `accuracy_samples`, `random_seed`, `max_simplex_vertices`,
+      `unite_overlaps`, `fine_retry`, `compute_accuracy`, `accuracy_samples`, `random_seed`, `max_simplex_vertices`,
       `max_triangles` (the output caps).
 
   Where the input's own tubes overlap and `unite_overlaps` is on (the default), `triangles` is the

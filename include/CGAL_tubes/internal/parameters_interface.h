@@ -64,6 +64,7 @@ CGAL_TUBES_add_named_parameter(triangle_deviation_t, triangle_deviation, triangl
 CGAL_TUBES_add_named_parameter(expected_genera_t, expected_genera, expected_genera)
 CGAL_TUBES_add_named_parameter(triangulate_near_surface_t, triangulate_near_surface, triangulate_near_surface)
 CGAL_TUBES_add_named_parameter(unite_overlaps_t, unite_overlaps, unite_overlaps)
+CGAL_TUBES_add_named_parameter(fine_retry_t, fine_retry, fine_retry)
 CGAL_TUBES_add_named_parameter(compute_accuracy_t, compute_accuracy, compute_accuracy)
 CGAL_TUBES_add_named_parameter(accuracy_samples_t, accuracy_samples, accuracy_samples)
 
