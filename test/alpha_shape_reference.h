@@ -46,30 +46,14 @@ inline CGAL_tubes::internal::Ball_union_topology ball_union_topology_by_fixed_al
   if(balls.empty()) return result;
   std::vector<Weighted_point> points;
   points.reserve(balls.size() + 4);
-  std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
-  double r_max = 0;
   for(const CGAL_tubes::internal::Union_ball& b : balls)
-  {
     points.emplace_back(K::Point_3(b.centre[0], b.centre[1], b.centre[2]), b.radius * b.radius);
-    for(std::size_t k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], b.centre[k]);
-      hi[k] = std::max(hi[k], b.centre[k]);
-    }
-    r_max = std::max(r_max, b.radius);
-  }
-  // Centres in one plane (a ring, a planar tree) or on one line give a triangulation of dimension
-  // 2 or 1, whose cells the counts below do not have: four points (weight 0) at the corners of a
-  // tetrahedron far from every ball make it 3-dimensional. Each is a component of its own
-  // (a point of weight 0, outside the complex at alpha 0 anyway), dropped from the result.
-  const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
-                          4 * r_max) + 1;
+  // Each far corner is a component of its own (a point of weight 0, outside the complex at
+  // alpha 0 anyway), dropped from the result.
   std::vector<K::Point_3> sentinels;
-  for(const std::array<double, 3>& d : {std::array<double, 3>{1, 1, 1}, std::array<double, 3>{1, -1, -1},
-                                        std::array<double, 3>{-1, 1, -1}, std::array<double, 3>{-1, -1, 1}})
+  for(const std::array<double, 3>& c : CGAL_tubes::internal::far_tetrahedron(balls).corners)
   {
-    sentinels.emplace_back(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
-                           0.5 * (lo[2] + hi[2]) + far * d[2]);
+    sentinels.emplace_back(c[0], c[1], c[2]);
     points.emplace_back(sentinels.back(), 0.);
   }
   const Alpha_shape shape(points.begin(), points.end(), 0);

@@ -207,6 +207,37 @@ inline std::vector<std::array<double, 3>> space_filling_points(const std::vector
   return points;
 }
 
+/// Four corners of a tetrahedron far from every ball of `balls` (not empty), and the largest
+/// radius. Centres in one plane (a ring, a planar tree) or on one line give a triangulation of
+/// dimension 2 or 1: points of weight 0 at these corners make it 3-dimensional, and no ball
+/// reaches them.
+struct Far_tetrahedron
+{
+  std::array<std::array<double, 3>, 4> corners;
+  double r_max = 0;
+};
+
+inline Far_tetrahedron far_tetrahedron(const std::vector<Union_ball>& balls)
+{
+  Far_tetrahedron t;
+  std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
+  for(const Union_ball& b : balls)
+  {
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], b.centre[k]);
+      hi[k] = std::max(hi[k], b.centre[k]);
+    }
+    t.r_max = std::max(t.r_max, b.radius);
+  }
+  const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
+                          4 * t.r_max) + 1;
+  const std::array<std::array<double, 3>, 4> directions{{{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}};
+  for(std::size_t i = 0; i < 4; ++i)
+    for(std::size_t k = 0; k < 3; ++k) t.corners[i][k] = 0.5 * (lo[k] + hi[k]) + far * directions[i][k];
+  return t;
+}
+
 /*
   The genus of the outer boundary of each component of the union of `balls`, from its weighted
   alpha complex K at alpha = 0 (weights r^2). Every void (tetrahedra outside K joined through
@@ -246,30 +277,16 @@ inline Ball_union_topology ball_union_topology(const std::vector<Union_ball>& ba
   const std::size_t nb = balls.size();
   std::vector<std::pair<Weighted_point, std::size_t>> points;
   points.reserve(nb + 4);
-  std::array<double, 3> lo{balls[0].centre}, hi{balls[0].centre};
-  double r_max = 0;
   for(std::size_t i = 0; i < nb; ++i)
   {
     const Union_ball& b = balls[i];
     points.emplace_back(Weighted_point(K::Point_3(b.centre[0], b.centre[1], b.centre[2]), b.radius * b.radius), i);
-    for(std::size_t k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], b.centre[k]);
-      hi[k] = std::max(hi[k], b.centre[k]);
-    }
-    r_max = std::max(r_max, b.radius);
   }
-  // Centres in one plane (a ring, a planar tree) or on one line give a triangulation of dimension
-  // 2 or 1, whose cells the counts below do not have: four points (weight 0, numbered from nb) at
-  // the corners of a tetrahedron far from every ball make it 3-dimensional. No ball reaches them,
-  // so no simplex of K has one; they are left out of the counts.
-  const double far = 2 * (std::sqrt(CGAL::square(hi[0] - lo[0]) + CGAL::square(hi[1] - lo[1]) + CGAL::square(hi[2] - lo[2])) +
-                          4 * r_max) + 1;
-  for(const std::array<double, 3>& d : {std::array<double, 3>{1, 1, 1}, std::array<double, 3>{1, -1, -1},
-                                        std::array<double, 3>{-1, 1, -1}, std::array<double, 3>{-1, -1, 1}})
-    points.emplace_back(Weighted_point(K::Point_3(0.5 * (lo[0] + hi[0]) + far * d[0], 0.5 * (lo[1] + hi[1]) + far * d[1],
-                                                  0.5 * (lo[2] + hi[2]) + far * d[2]), 0.),
-                        points.size());
+  // Numbered from nb; no simplex of K has one, so they are left out of the counts.
+  const Far_tetrahedron far = far_tetrahedron(balls);
+  const double r_max = far.r_max;
+  for(const std::array<double, 3>& c : far.corners)
+    points.emplace_back(Weighted_point(K::Point_3(c[0], c[1], c[2]), 0.), points.size());
   if(fill_space)
     for(const std::array<double, 3>& q : space_filling_points(balls))
       points.emplace_back(Weighted_point(K::Point_3(q[0], q[1], q[2]), -1e-6 * r_max * r_max), points.size());
