@@ -261,6 +261,11 @@ private:
     w.end_array();
     w.member("merged_nodes", repair.merged_nodes);
     w.member("unexplained_pairs", repair.unexplained_pairs);
+    if(repair.fell_back_to_round > 0)
+    {
+      w.member("fell_back_to_round", repair.fell_back_to_round);
+      w.member("last_round_failure", repair.last_round_failure);
+    }
     w.end_object();
   }
   /// The union's report, with the genus and Euler characteristic of each component of the output.

@@ -146,6 +146,8 @@ public:
       report_.timings_ms["per_polygon_diagonals_attempt"] = first_ms;
       report_.per_polygon_diagonals_failure = first;
     }
+    if(fallback_ && report_.status == Tube_meshing_status::VALIDATION_FAILED && !report_.overlap_union.attempted)
+      fall_back_to_explained_round(mesh, triangles, face_labels, triangle_labels);
     return finish();
   }
 
@@ -290,7 +292,8 @@ private:
     auto vertex_origins = get(CGAL::dynamic_vertex_property_t<Tube_vertex_origin>(), mesh);
     build_ideal_surface();
     set_initial_mesh_parameters();
-    const Topology& built = parameters.repair_rounds > 0 ? repair(t0) : thinned_;
+    const Topology& built = start_from_ ? start_from_round() : parameters.repair_rounds > 0 ? repair(t0) : thinned_;
+    fallback_ = std::move(repaired_construction_.fallback);
     if(repaired_construction_) emit_repaired_construction(mesh, vertex_origins);
     else
       report_.initial_mesh = build_initial_tube_mesh(built, mesh, initial_parameters_,
@@ -339,11 +342,21 @@ private:
 
   // ---- validity repair (DESIGN 6), before the final build ---------------------------------
 
+  /// One round of the repair: the topologies its mesh was built from, and the report up to it.
+  struct Repair_round
+  {
+    Topology reference, built;
+    Validity_repair_report report;
+    std::size_t round = 0; ///< 1 for the first build
+  };
+
   /// A construction of stage 1 and what it reported (null: none kept).
   struct Kept_construction
   {
     std::unique_ptr<Simplex_mesh_builder<Kernel>> builder;
     Initial_mesh_report report;
+    /// The repair's fallback (`fall_back_to_explained_round()`), carried with the repair it belongs to.
+    std::optional<Repair_round> fallback;
     explicit operator bool() const { return bool(builder); }
   };
 
@@ -515,6 +528,63 @@ private:
 
   static bool never_stop(const Validity_repair_report&) { return false; }
 
+  /*
+    The repair removes what the unexplained pairs blame, round after round; at a furcation of many
+    children those removals can leave a link bare, and its contraction moves tubes off the input's
+    overlaps, so that the last round's mesh has no explained pair and no union is tried, while
+    construction failures stay (furcation cases 29: manual, section 13). The union resolves the
+    construction failures of a mesh that also has explained overlaps (section 8): the last round
+    whose mesh still had them (`Kept_construction::fallback`, the most repaired mesh that still
+    has the input's overlaps) is meshed again by a second mesher from that round's topologies, with
+    the same parameters, into scratch meshes, and its result replaces the first only where it is a
+    success. Only where the output failed validation without a union: nothing is added elsewhere
+    (the round is moved, not copied, out of the repair's copies).
+  */
+  template <typename FaceLabelMap, typename TriangleLabelMap>
+  void fall_back_to_explained_round(PolygonMesh& mesh, TriangleMesh& triangles, FaceLabelMap face_labels,
+                                    TriangleLabelMap triangle_labels)
+  {
+    const auto t0 = clock::now();
+    Tube_mesher again(input_, parameters);
+    again.start_from_ = &*fallback_;
+    again.start_snap_to_creases_ = initial_parameters_.snap_to_creases;
+    PolygonMesh s_mesh;
+    TriangleMesh s_triangles;
+    auto s_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_mesh);
+    auto s_triangle_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_triangles);
+    Tube_meshing_report r = again.run(s_mesh, s_triangles, s_labels, s_triangle_labels);
+    const double ms = elapsed_ms(t0);
+    if(r.status != Tube_meshing_status::SUCCESS)
+    {
+      report_.timings_ms["repair_fallback"] = ms;
+      return;
+    }
+    // The caller's label maps on `mesh` and `triangles` are kept (no clear()).
+    auto copy_back = [](const auto& from, auto& to, auto from_labels, auto to_labels) {
+      remove_all_elements(to);
+      const auto copies = copy_mesh_converting_points(from, to);
+      std::size_t i = 0;
+      for(auto f : faces(from)) put(to_labels, copies[i++], get(from_labels, f));
+    };
+    copy_back(s_mesh, mesh, s_labels, face_labels);
+    copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
+    r.repair.fell_back_to_round = fallback_->round;
+    r.repair.last_round_failure = std::string(to_string(report_.status)) + ": " + report_.message;
+    r.timings_ms["last_round_attempt"] = elapsed_ms(start_) - ms;
+    r.timings_ms["repair_fallback"] = ms;
+    report_ = std::move(r);
+  }
+
+  /// The start of the mesher of `fall_back_to_explained_round()`: the round's topologies and report, no repair.
+  const Topology& start_from_round()
+  {
+    thinned_ = start_from_->reference;
+    built_ = start_from_->built;
+    report_.repair = start_from_->report;
+    initial_parameters_.snap_to_creases = start_snap_to_creases_;
+    return built_;
+  }
+
   /// What one round of the repair removes: cross-sections per link, and bare links to contract.
   struct Repair_plan
   {
@@ -544,6 +614,16 @@ private:
     std::optional<std::pair<Topology, Topology>> last_built;
     // The construction of `built` as it stands (`kept`), and of the last one that built.
     Kept_construction last_construction;
+    // Whether the mesh of `last_built` had explained pairs, and the last round whose mesh had them
+    // where every round tested after it had none (`fall_back_to_explained_round()`): moved out of
+    // `last_built`, which is copied anew each round anyway, so keeping it copies nothing.
+    bool last_built_explained = false;
+    std::optional<Repair_round> explained_round;
+    auto done = [&](const Validity_repair_report& r) {
+      kept.fallback = std::move(explained_round);
+      return r;
+    };
+    kept.fallback.reset();
     std::size_t limit = parameters.repair_rounds;
     for(std::size_t round = 0; round < limit; ++round)
     {
@@ -564,7 +644,7 @@ private:
           report.rounds = rounds;
           kept = std::move(last_construction);
         }
-        return report;
+        return done(report);
       }
       // The shape-only triangulation (the output's is chosen after the repair), kept: the
       // cross-sections to remove are found from its triangles' vertices.
@@ -574,9 +654,9 @@ private:
       Triangle_pairs pairs;
       try
       {
-        if(!repair_tests_.run(tri, Check_kernel(), pairs)) { report.unexplained_pairs = 0; return report; }
+        if(!repair_tests_.run(tri, Check_kernel(), pairs)) { report.unexplained_pairs = 0; return done(report); }
       }
-      catch(...) { return report; }
+      catch(...) { return done(report); }
       // Triangulation keeps the vertices, in order, and lists triangles polygon by polygon.
       const std::vector<face> polygon(mesh.faces().begin(), mesh.faces().end());
       const std::vector<vertex> vertex_of(mesh.vertices().begin(), mesh.vertices().end());
@@ -586,9 +666,13 @@ private:
       const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan =
         plan_repair(built, tri, pairs, c, label_of, origin_of, parameters.representation_tolerance, report);
-      if(plan.empty()) return report;
+      if(c.explained > 0) explained_round.reset();
+      else if(last_built_explained)
+        explained_round = Repair_round{std::move(last_built->first), std::move(last_built->second), last_report, last_report.rounds};
+      if(plan.empty()) return done(report);
       last_built.emplace(reference, built);
       last_report = report;
+      last_built_explained = c.explained > 0;
       last_construction = std::move(kept);
       kept = Kept_construction();
       const std::size_t splits = report.split_corners;
@@ -597,7 +681,10 @@ private:
       // Abandoned (its result is not used): `kept` stays empty.
       if(stop(report)) return report;
     }
-    return report;
+    // The last topology is built by stage 1 untested: the last round tested may be the fallback.
+    if(last_built_explained)
+      explained_round = Repair_round{std::move(last_built->first), std::move(last_built->second), last_report, last_report.rounds};
+    return done(report);
   }
 
   /// Which cross-sections and bare links the unexplained pairs of one round blame.
@@ -1728,6 +1815,10 @@ private:
   bool corner_splits_ = true;                ///< the repair makes corners junctions (off in its retry without)
   /// The repair's construction of `built_` with `initial_parameters_`, for stage 1 to emit (null: none).
   Kept_construction repaired_construction_;
+  /// The repair's last round whose mesh had explained overlaps, where later ones had none (`fall_back_to_explained_round()`).
+  std::optional<Repair_round> fallback_;
+  const Repair_round* start_from_ = nullptr; ///< the round a fallback mesher starts from (null: thinning and repair)
+  bool start_snap_to_creases_ = true;        ///< with `start_from_`: the repair's crease snapping
   /// The repair's self-intersection tests, each against the last (its rounds and retries rebuild
   /// the whole mesh but change it in places: only what changed is tested again, issue 15).
   mutable Incremental_self_intersections repair_tests_;

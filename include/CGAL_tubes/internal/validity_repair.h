@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -123,6 +124,11 @@ struct Validity_repair_report
   std::set<std::size_t> united_corners; ///< input vertices of corners next to a junction left to the union (too close to split, and removal would leave their ball out)
   std::set<std::size_t> links;       ///< links that lost cross-sections (final numbering: merging junctions renumbers, and the list restarts)
   std::size_t unexplained_pairs = 0; ///< intersecting pairs no overlap explains, after the last round
+  /// The round whose topology the output was built from instead of the repair's last one (0: the
+  /// last one): the last round whose mesh still had explained overlaps, where the mesh of the last
+  /// round had none and failed validation without a union (manual, section 5).
+  std::size_t fell_back_to_round = 0;
+  std::string last_round_failure; ///< with `fell_back_to_round`: the status and message of the last round's output
 };
 
 /// Whether the ball of `s` lies in the round cone between `a` and `b` within `corner_drop_coverage`
