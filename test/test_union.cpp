@@ -4,6 +4,7 @@
 // overlap get one closed, manifold, outward, intersection-free triangle mesh of the union, of the
 // genus the overlaps give it, with every face labelled; `unite_overlaps(false)` keeps the refusal.
 
+#include "../benchmark/bench_trees.h"
 #include "alpha_shape_reference.h"
 #include "fixtures.h"
 
@@ -410,6 +411,34 @@ TEST_CASE("a tube folding back onto itself: genus 0", "[union]")
   const Result r = mesh_it(fold_back());
   require_valid_union(r, 1);
   CHECK(genus_of_single_component(r) == 0);
+}
+
+// Manual, sections 5 and 13: case 29 of the furcation benchmark (bench_trees.h, 40 cases, seed 1):
+// a trunk furcating into 13 children of radius 0.39 at 99 degrees, the first 1.96 long and
+// furcating the same way; grandchildren run through the trunk's other children (8 link pairs).
+// The repair's rounds strip the second furcation's links until it contracts the link between the
+// two furcations: its last mesh has no explained pair, so no union was tried, and two folded leaf
+// caps stayed (validation_failed). The union of the last round whose mesh still had explained
+// pairs (round 6 of 8 when written; genus 3 at stage 1, 2 refined) passes every check. Stage 1
+// only: the repair is the same with refinement. The ideal union's genus is 6 at radii x0.99, not
+// certain (a crossing 0.007 deep): only bounds are asserted.
+TEST_CASE("furcation case 29: the union of the repair's last round with explained overlaps", "[union][repair]")
+{
+  const auto f = bench::furcation_case<Epick>(bench::furcation_cases(40, 1)[29]);
+  const Result r = mesh_it(f.graph, true, 0, f.roots);
+  require_valid_union(r, 1);
+  const auto& repair = r.report.repair;
+  CHECK(repair.fell_back_to_round > 1);
+  CHECK(repair.last_round_failure.rfind("validation_failed: ", 0) == 0);
+  CHECK(r.report.timings_ms.count("repair_fallback") == 1);
+  const long long genus = genus_of_single_component(r);
+  CHECK(genus >= 1);
+  CHECK(genus <= 6);
+  REQUIRE(r.report.representation.evaluated);
+  CHECK(r.report.representation.samples_missed == 0);
+  std::set<int> every;
+  for(int l = 0; l < int(r.report.links); ++l) every.insert(l);
+  CHECK(labelled_links(r) == every);
 }
 
 TEST_CASE("a neuron-like tree with several crossings (seeded): one loop per crossing", "[union]")
