@@ -4,7 +4,6 @@
 // overlap get one closed, manifold, outward, intersection-free triangle mesh of the union, of the
 // genus the overlaps give it, with every face labelled; `unite_overlaps(false)` keeps the refusal.
 
-#include "../benchmark/bench_trees.h"
 #include "alpha_shape_reference.h"
 #include "fixtures.h"
 
@@ -422,12 +421,46 @@ TEST_CASE("a tube folding back onto itself: genus 0", "[union]")
 // pairs (round 6 of 8 when written; genus 3 at stage 1, 2 refined) passes every check. Stage 1
 // only: the repair is the same with refinement. The ideal union's genus is 6 at radii x0.99, not
 // certain (a crossing 0.007 deep): only bounds are asserted.
+namespace {
+
+fixtures::Fixture<Epick> furcation_case_29()
+{
+  // bench_trees.h's `furcation_case` with case 29's parameters (its header does not go into this
+  // unit build: its names clash).
+  using fixtures::detail::V3;
+  const std::size_t order = 13;
+  const double angle = 98.85539777256781 * CGAL_PI / 180, ratio = 0.3879019719674048, distance = 1.960846382481394;
+  fixtures::detail::Builder<Epick> b("furcation case 29");
+  const std::size_t node = b.straight(b.root(V3{0, 0, -6}, 1.0), V3{0, 0, 0}, 1.0);
+  auto fan = [&](std::size_t at, V3 p, V3 axis, double r, bool first_is_short) {
+    const double sep = 2 * std::asin(std::sin(angle) * std::sin(CGAL_PI / double(order)));
+    const double clear = r / std::sin(sep / 2);
+    std::size_t first_end = at;
+    V3 first_dir = axis;
+    for(std::size_t i = 0; i < order; ++i)
+    {
+      const V3 d = fixtures::detail::unit(fixtures::detail::direction_around(axis, angle, 2 * CGAL_PI * double(i) / double(order)));
+      const double len = (i == 0 && first_is_short) ? distance * (r / ratio) : std::min(6 * r + clear, 60.0 * r);
+      const std::size_t intervals = std::max<std::size_t>(1, std::size_t(std::lround(len / (0.5 * r))));
+      const std::size_t end = b.straight(at, p + len * d, r, intervals);
+      if(i == 0) { first_end = end; first_dir = d; }
+    }
+    return std::make_pair(first_end, first_dir);
+  };
+  const auto second = fan(node, V3{0, 0, 0}, V3{0, 0, 1}, ratio, true);
+  fan(second.first, b.position(second.first), second.second, ratio * ratio, false);
+  return b.done(1, 1 + 2 * order, {order, order});
+}
+
+} // namespace
+
 TEST_CASE("furcation case 29: the union of the repair's last round with explained overlaps", "[union][repair]")
 {
-  const auto f = bench::furcation_case<Epick>(bench::furcation_cases(40, 1)[29]);
+  const auto f = furcation_case_29();
   const Result r = mesh_it(f.graph, true, 0, f.roots);
   require_valid_union(r, 1);
   const auto& repair = r.report.repair;
+  INFO("fell back to round " << repair.fell_back_to_round);
   CHECK(repair.fell_back_to_round > 1);
   CHECK(repair.last_round_failure.rfind("validation_failed: ", 0) == 0);
   CHECK(r.report.timings_ms.count("repair_fallback") == 1);
