@@ -532,7 +532,7 @@ private:
     The repair removes what the unexplained pairs blame, round after round; at a furcation of many
     children those removals can leave a link bare, and its contraction moves tubes off the input's
     overlaps, so that the last round's mesh has no explained pair and no union is tried, while
-    construction failures stay (furcation cases 29: manual, section 13). The union resolves the
+    construction failures stay (furcation case 29: manual, section 13). The union resolves the
     construction failures of a mesh that also has explained overlaps (section 8): the last round
     whose mesh still had them (`Kept_construction::fallback`, the most repaired mesh that still
     has the input's overlaps) is meshed again by a second mesher from that round's topologies, with
