@@ -583,15 +583,7 @@ private:
       auto label_of = [&](std::size_t t) { return labels[polygon[to_polygon[t]]]; };
       auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
       seed_united_corners(reference, report.united_corners, verdict);
-      // Explained only near where the input overlaps (`classify_self_intersections()`): the
-      // construction's own folds elsewhere on overlapping links are repaired, not left to the union.
-      auto location_of = [&](std::size_t t) {
-        Vec3d c{0., 0., 0.};
-        for(auto v : vertices_around_face(halfedge(typename Check_mesh::Face_index(typename Check_mesh::size_type(t)), tri), tri))
-          c = add3(c, mul3(to_array(tri.point(v)), 1. / 3));
-        return c;
-      };
-      const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict, location_of);
+      const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan =
         plan_repair(built, tri, pairs, c, label_of, origin_of, parameters.representation_tolerance, report);
       if(plan.empty()) return report;

@@ -77,12 +77,6 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, d
   return out;
 }
 
-/// Two segments of overlapping tubes (`tube_overlap_witnesses()`): where the overlap is.
-struct Tube_overlap_witness
-{
-  Tube_segment x, y;
-};
-
 /*
   Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
   - different links: two balls of their tubes overlap, neither within 2.5 radii of a node the
@@ -95,12 +89,9 @@ struct Tube_overlap_witness
     their midpoint by more than twice the sum of their radii. A single sharp corner does not
     qualify (its overlapping balls lie close to the corner, and a mitre meshes it), nor does a
     straight or gently bent tube, where overlapping balls are neighbours.
-  The segment pairs that show it (every one of them in `witnesses`, unless `first_only`); true
-  when there is one. `tubes_overlap()` stops at the first.
 */
 template <typename K>
-bool tube_overlap_witnesses(const Centerline_topology<K>& t, std::size_t a, std::size_t b,
-                            std::vector<Tube_overlap_witness>* witnesses, bool first_only)
+bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
 {
   auto segments = [&](std::size_t l) {
     const auto c = t.chain(l);
@@ -146,7 +137,6 @@ bool tube_overlap_witnesses(const Centerline_topology<K>& t, std::size_t a, std:
     }
     return parts;
   };
-  bool found = false;
   for(std::size_t i = 0; i < sa.size(); ++i)
     for(std::size_t j = (a == b ? i + 2 : 0); j < sb.size(); ++j)
     {
@@ -170,56 +160,14 @@ bool tube_overlap_witnesses(const Centerline_topology<K>& t, std::size_t a, std:
         // way round, and only a fold that leaves on both ways is an overlap.
         const bool loop = t.links[a].source == t.links[a].target;
         if(leaves(i + 1, j) && (!loop || (j + 1 < sa.size() && leaves(j + 1, sa.size() - 1)) || leaves(0, i)))
-        {
-          found = true;
-          if(witnesses) witnesses->push_back({x, y});
-          if(first_only) return true;
-        }
+          return true;
         continue;
       }
-      bool overlap = false;
       for(const auto& px : outside(x))
         for(const auto& py : outside(y))
-          overlap = overlap || tube_segment_gap(x, y, px.first, px.second, py.first, py.second).gap < 0;
-      if(overlap)
-      {
-        found = true;
-        if(witnesses) witnesses->push_back({x, y});
-        if(first_only) return true;
-      }
+          if(tube_segment_gap(x, y, px.first, px.second, py.first, py.second).gap < 0) return true;
     }
-  return found;
-}
-
-template <typename K>
-bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
-{
-  return tube_overlap_witnesses(t, a, b, nullptr, true);
-}
-
-/// The distance from `p` to the axis segment of `s`.
-inline double distance_to_axis(const Vec3d& p, const Tube_segment& s)
-{
-  const Vec3d d = sub3(s.p1, s.p0);
-  const double l2 = dot3(d, d);
-  const double u = l2 > 0 ? std::clamp(dot3(sub3(p, s.p0), d) / l2, 0., 1.) : 0.;
-  return norm3(sub3(p, s.at(u)));
-}
-
-/*
-  Whether a face pair around `p` (`spread`: half the distance between the two faces) can be where
-  the overlap of `w` is: within `reach` times its larger radius (plus the spread) of both of its
-  axes. Faces of two tubes that overlap somewhere can still intersect elsewhere, where the tube
-  mesh itself folds (snt_AA0002: a link folds back onto itself at one end, and its mesh folds at
-  short zigzags of the centerline 25 radii away, which the union kept as tunnels: false handles).
-  The reach of 6 radii, measured on snt_AA0002's stage-1 union (ideal genus 21): 6 gives genus 32
-  (36 without the test) and a success; 4 gives 24, 3 gives 21, but the repair then removes 65 and
-  174 cross-sections and the output misses 34 and 69 input samples (misses_input).
-*/
-inline bool near_overlap(const Vec3d& p, double spread, const Tube_overlap_witness& w, double reach = 6)
-{
-  return distance_to_axis(p, w.x) <= reach * std::max(w.x.r0, w.x.r1) + spread &&
-         distance_to_axis(p, w.y) <= reach * std::max(w.y.r0, w.y.r1) + spread;
+  return false;
 }
 
 /// Whether the sphere of node `n` meets the ideal tube of link `l` (its round cones, the one

@@ -27,7 +27,6 @@
 #include <cstddef>
 #include <map>
 #include <set>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -47,26 +46,11 @@ struct Intersection_classification
   when the links of its two faces (all links of the node for a junction face) have overlapping
   ideal tubes, or a lone sphere (an SWC soma without neurites) meets the other face's link.
 */
-/// No location of the faces: a pair of links that overlap somewhere explains every pair of their faces.
-struct No_face_location
-{
-};
-
-/*
-  With `location_of` (triangle -> its centre, a `Vec3d`), a pair of faces of two links that
-  overlap is explained only near where they overlap (`near_overlap()`, the witnesses of
-  `tube_overlap_witnesses()`): elsewhere their faces intersect because the construction folds
-  there, which the repair can mend and the union would keep as false handles. Links marked as
-  overlapping without a witness (`seed_united_corners()`) explain their faces everywhere.
-*/
-template <typename K, typename FacePairs, typename LabelOf, typename LocationOf = No_face_location>
+template <typename K, typename FacePairs, typename LabelOf>
 Intersection_classification classify_self_intersections(const Centerline_topology<K>& t, const FacePairs& pairs,
                                                         LabelOf label_of,
-                                                        std::map<std::pair<long, long>, bool>& verdict,
-                                                        LocationOf location_of = LocationOf())
+                                                        std::map<std::pair<long, long>, bool>& verdict)
 {
-  constexpr bool localized = !std::is_same<LocationOf, No_face_location>::value;
-  std::map<std::pair<long, long>, std::vector<Tube_overlap_witness>> witnesses;
   Intersection_classification out;
   auto links_of = [&](const Tube_face_label& x) {
     std::vector<std::size_t> links;
@@ -115,28 +99,7 @@ Intersection_classification classify_self_intersections(const Centerline_topolog
         const auto key = std::make_pair(long(std::min(la, lb)), long(std::max(la, lb)));
         auto it = verdict.find(key);
         if(it == verdict.end()) it = verdict.emplace(key, tubes_overlap(t, la, lb)).first;
-        bool here = it->second;
-        if constexpr(localized)
-        {
-          if(here)
-          {
-            auto w = witnesses.find(key);
-            if(w == witnesses.end())
-            {
-              w = witnesses.emplace(key, std::vector<Tube_overlap_witness>()).first;
-              tube_overlap_witnesses(t, la, lb, &w->second, false);
-            }
-            if(!w->second.empty())
-            {
-              const Vec3d p = location_of(fp.first), q = location_of(fp.second);
-              const Vec3d m = mul3(add3(p, q), 0.5);
-              const double spread = 0.5 * norm3(sub3(p, q));
-              here = false;
-              for(const Tube_overlap_witness& x : w->second) here = here || near_overlap(m, spread, x);
-            }
-          }
-        }
-        if(here)
+        if(it->second)
         {
           found = true;
           out.crossing.insert({std::min(la, lb), std::max(la, lb)});
