@@ -890,6 +890,32 @@ TEST_CASE("mesh: --repair-rounds 0 turns the validity repair off", "[cli][mesh][
   CHECK(run({"mesh", dir / "corner.swc", "-o", dir / "x.off", "--repair-rounds", "many"}, dir).code == 1);
 }
 
+TEST_CASE("mesh: --no-fine-retry and a named --resolution keep furcation case 18's misses_input", "[cli][mesh][fine_retry]")
+{
+  // At the compact resolution 8 input centres of case 18 lie outside the output (manual, section
+  // 13); by default the fine retry makes it valid (test_pipeline). --no-fine-retry, and the
+  // compact resolution asked for by name, return the compact refusal: exit 3, nothing written,
+  // and the report names no retry.
+  test_utilities::Temp_dir dir;
+  const std::string swc = source_dir + "/data/furcation_case18.swc";
+  for(const std::vector<std::string>& how : {std::vector<std::string>{"--no-fine-retry"},
+                                             std::vector<std::string>{"--resolution", "compact"}})
+  {
+    std::vector<std::string> args = {"mesh", swc, "-o", dir / "out.off", "--no-accuracy", "--report", dir / "out.json"};
+    args.insert(args.end(), how.begin(), how.end());
+    const Result r = run(args, dir);
+    INFO(how.front() << "\n" << r.all());
+    CHECK(r.code == 3);
+    CHECK(r.all().find("misses_input") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "out.off"));
+    const std::string json = compact_json(test_utilities::read_file(dir / "out.json"));
+    CHECK(json.find("\"status\":\"misses_input\"") != std::string::npos);
+    CHECK(json.find("\"samples_missed\":8") != std::string::npos);
+    CHECK(json.find("resolution_retry") == std::string::npos);
+    CHECK(json.find("\"fine_retry\"") == std::string::npos);
+  }
+}
+
 TEST_CASE("mesh: --fit surface (the default) is closer to the ideal surface than --fit vertices", "[cli][mesh]")
 {
   test_utilities::Temp_dir dir;

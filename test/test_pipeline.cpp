@@ -89,6 +89,23 @@ TEST_CASE("defaults are Tube_meshing_parameters(); meshing_parameters seeds, eac
   CHECK(p.refinement.alpha == 0.3);
   CHECK(p.initial_mesh.relative_chord_tolerance == CGAL_tubes::tube_meshing_preset("fine").initial_mesh.relative_chord_tolerance);
   CHECK(tube_meshing_parameters_from(params::number_of_iterations(0)).refinement.iterations == 0);
+
+  // The fine retry runs at the compact preset only, and not where a resolution is asked for by
+  // name (make_tube_mesh.h, manual section 8), unless fine_retry is given too.
+  CHECK(defaults.fine_retry);
+  CHECK(d.fine_retry);
+  CHECK(CGAL_tubes::has_tube_resolution(defaults, "compact"));
+  CHECK_FALSE(CGAL_tubes::has_tube_resolution(defaults, "fine"));
+  CHECK(CGAL_tubes::has_tube_resolution(p, "fine"));
+  CHECK_FALSE(CGAL_tubes::has_tube_resolution(p, "compact"));
+  CHECK_FALSE(p.fine_retry);
+  CHECK_FALSE(tube_meshing_parameters_from(params::resolution("compact")).fine_retry);
+  CHECK(tube_meshing_parameters_from(params::resolution("compact").fine_retry(true)).fine_retry);
+  CHECK_FALSE(tube_meshing_parameters_from(params::fine_retry(false)).fine_retry);
+  const auto own_rings = tube_meshing_parameters_from(params::ring_tolerance(0.05));
+  CHECK(own_rings.fine_retry);
+  CHECK_FALSE(CGAL_tubes::has_tube_resolution(own_rings, "compact"));
+  CHECK_FALSE(CGAL_tubes::has_tube_resolution(own_rings, "fine"));
 }
 
 TEST_CASE("every documented named parameter compiles once and is honoured", "[parameters][make_tube_mesh]")
@@ -405,6 +422,58 @@ TEST_CASE("a valid output that misses a leaf is refused as misses_input", "[make
 // The check alone: the mesh of a tube of length 10 against the input it was made from and against
 // a longer one. Its cap reaches z = 11; of the longer input's samples 1 apart, those at 12, 13
 // and 14 lie 1, 2 and 3 radii beyond it.
+// The fine retry (manual, section 8) on furcation case 18 (data/furcation_case18.swc, section 13):
+// at the compact resolution the surface fit pulls in the cap of the first child's short leaf, and
+// the tips of the thin grandchildren inside it end up outside (misses_input: 8 of the 692 input
+// centres, up to 2.5 of their radii). Meshed again at the fine resolution the output represents
+// the input and passes every check: that result is kept. Without the retry, or with the compact
+// resolution asked for by name, the refusal stands.
+TEST_CASE("the fine retry makes a misses_input at the compact resolution valid (furcation case 18)",
+          "[make_tube_mesh][fine_retry][representation]")
+{
+  const auto in = CGAL_tubes::IO::read_SWC<Epick>(std::string(CGAL_TUBES_SOURCE_DIR) + "/data/furcation_case18.swc");
+  Epick_SM mesh, triangles, compact_mesh, compact_triangles, named_mesh, named_triangles;
+  const auto r = CGAL_tubes::make_tube_mesh(in.graph, mesh, triangles, params::roots(in.roots).compute_accuracy(false));
+  INFO(r.message << "\n" << r.resolution_retry_failure);
+  REQUIRE(r.valid());
+  CHECK(r.resolution_retry == "fine");
+  CHECK(r.resolution_retry_failure.rfind("at the compact resolution: misses_input: ", 0) == 0);
+  CHECK(r.message.find("meshed again at the fine resolution: the compact result was misses_input") != std::string::npos);
+  CHECK(r.timings_ms.count("compact_attempt") == 1);
+  CHECK(r.timings_ms.count("fine_retry") == 1);
+  CHECK(r.output == "simplex");
+  CHECK(r.validation.valid());
+  CHECK(r.validation.euler.genus == 0);
+  REQUIRE(r.representation.evaluated);
+  CHECK(r.representation.samples_checked == 692);
+  CHECK(r.representation.samples_missed == 0);
+  // The meshes handed back are the fine ones, checked here directly: a closed sphere, no self-intersection.
+  CHECK(CGAL::is_closed(triangles));
+  CHECK(CGAL::is_triangle_mesh(triangles));
+  CHECK(euler_characteristic(triangles) == 2);
+  CHECK(euler_characteristic(mesh) == 2);
+  CHECK(num_faces(triangles) == r.triangles);
+  CHECK(!CGAL::Polygon_mesh_processing::does_self_intersect(triangles));
+
+  const auto refused = CGAL_tubes::make_tube_mesh(in.graph, compact_mesh, compact_triangles,
+                                                  params::roots(in.roots).compute_accuracy(false).fine_retry(false));
+  INFO(refused.message);
+  CHECK(refused.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
+  CHECK(refused.validation.valid());
+  CHECK(refused.representation.samples_missed == 8);
+  CHECK(refused.resolution_retry.empty());
+  CHECK(refused.resolution_retry_failure.empty());
+  CHECK(refused.timings_ms.count("fine_retry") == 0);
+  CHECK(r.triangles > 2 * refused.triangles); // the fine rings: 24 vertices against 8
+
+  // A resolution asked for by name is kept: no retry.
+  const auto named = CGAL_tubes::make_tube_mesh(in.graph, named_mesh, named_triangles,
+                                                params::roots(in.roots).compute_accuracy(false).resolution("compact"));
+  CHECK(named.status == CGAL_tubes::Tube_meshing_status::MISSES_INPUT);
+  CHECK(named.resolution_retry_failure.empty());
+  CHECK(named.triangles == refused.triangles);
+}
+
 TEST_CASE("the representation check refuses a mesh shorter than its input and passes its own", "[validation][representation]")
 {
   const auto short_tube = straight_tube(10), long_tube = straight_tube(14);

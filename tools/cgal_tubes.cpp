@@ -65,7 +65,8 @@ const char* usage_text =
   "  --diagonals D            near (default): the output's diagonals follow the ideal surface (along the\n"
   "                           creases between branches; same smallest angle); shape: the fattest triangles\n"
   "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
-  "                           denser cross-sections; give it before the options it should not override)\n"
+  "                           denser cross-sections; give it before the options it should not override);\n"
+  "                           given, it is kept: no fine retry\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --coverage-tolerance C   thinning keeps a sample whose ball sticks out of the cone replacing it by\n"
@@ -77,9 +78,10 @@ const char* usage_text =
   "                           writing the union of the tubes (a triangle mesh)\n"
   "  --no-refine-overlaps     stage 2 leaves a mesh whose tubes overlap unmoved (the union then unites\n"
   "                           the stage-1 tubes; faster on large crossing inputs)\n"
-  "  --no-fine-retry          return the refusal (validation_failed) of a union whose genus is not the\n"
-  "                           input's certain one, instead of meshing once more at --resolution fine\n"
-  "                           and keeping that if valid (default: retry once)\n"
+  "  --no-fine-retry          return the compact result where it is misses_input or a union refused for a\n"
+  "                           genus not the input's certain one (validation_failed), instead of meshing\n"
+  "                           once more at --resolution fine and keeping that if valid (default: retry\n"
+  "                           once, only without --resolution and --ring-tolerance)\n"
   "  --union-force            stage 2 pulls overlapping tubes to the union of all tubes rather than each\n"
   "                           to its own link and end junctions (the behaviour before 2026-12-17)\n"
   "  --repair-rounds N        validity repair: rounds of removing the cross-sections where the initial\n"
@@ -235,6 +237,7 @@ Arguments parse(int argc, char** argv)
       const std::size_t iterations = a.mesh.refinement.iterations;
       a.mesh = CGAL_tubes::tube_meshing_preset(name);
       a.mesh.refinement.iterations = iterations;
+      a.mesh.fine_retry = false; // the resolution asked for is the one used (no fine retry)
     }
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());

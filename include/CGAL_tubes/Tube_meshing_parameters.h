@@ -86,12 +86,17 @@ struct Tube_meshing_parameters
   */
   bool unite_overlaps = true;
   /*!
-    Where the union of the overlapping tubes is refused because its genus is not the ideal union's
-    certain genus (`Tube_meshing_status::VALIDATION_FAILED`: a crossing too shallow for the mesh
-    to reach, e.g. 0.025 radii deep between 8-vertex rings), mesh once more at the "fine"
-    resolution (`set_tube_resolution()`, every other parameter and every check unchanged) and
-    keep that result if it is a success (`Tube_meshing_report::resolution_retry`). Never more
-    than once, never when the resolution is already fine. false: the refusal is returned.
+    Where the result at the compact resolution is a refusal a finer mesh may lift, mesh once more
+    at the "fine" resolution (`set_tube_resolution()`, every other parameter and every check
+    unchanged) and keep that result if it is a success (`Tube_meshing_report::resolution_retry`).
+    Those refusals: `Tube_meshing_status::MISSES_INPUT` (a valid output that leaves out a feature
+    thinner than the compact rings' sag, e.g. the cap of a short thin leaf pulled in by the
+    surface fit) and a union refused because its genus is not the ideal union's certain genus
+    (`Tube_union_report::genus_refused`: a crossing too shallow for the mesh to reach, e.g. 0.025
+    radii deep between 8-vertex rings). Never more than once; only at the compact preset
+    (`has_tube_resolution()`): not when the resolution is fine or has members of the caller's
+    own, and `make_tube_mesh()`'s named parameter `resolution` turns it off unless `fine_retry`
+    is given too. false: the first result is returned.
   */
   bool fine_retry = true;
   /// Measure the distances between the output and the ideal surface (`Tube_meshing_report::accuracy`).
@@ -158,6 +163,19 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
   \brief Returns the default parameters at a named resolution preset (see `set_tube_resolution()`).
   \throws std::invalid_argument for another name
 */
+/*!
+  \brief Whether the resolution of `p` is that of the named preset (`set_tube_resolution()`):
+  the members the preset sets are equal to its values.
+*/
+inline bool has_tube_resolution(const Tube_meshing_parameters& p, const std::string& name)
+{
+  Tube_meshing_parameters q = p;
+  set_tube_resolution(q, name);
+  return q.initial_mesh.relative_chord_tolerance == p.initial_mesh.relative_chord_tolerance &&
+         q.initial_mesh.absolute_chord_tolerance == p.initial_mesh.absolute_chord_tolerance &&
+         q.thinning.min_spacing_factor == p.thinning.min_spacing_factor;
+}
+
 inline Tube_meshing_parameters tube_meshing_preset(const std::string& name)
 {
   Tube_meshing_parameters p;

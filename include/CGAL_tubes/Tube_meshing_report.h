@@ -62,6 +62,10 @@ struct Tube_union_report
   long long ideal_genus = 0;             ///< the sum of `ideal_genera`
   std::size_t ideal_balls = 0;           ///< balls of the computation (per scale)
   std::string ideal_genus_note;          ///< why it is not certain or not evaluated (empty otherwise)
+  /// The union was refused because its genus is not the certain ideal one (the status is then
+  /// `validation_failed`): set by that refusal alone, so that a caller (the fine retry,
+  /// `Tube_meshing_parameters::fine_retry`) needs no copy of its condition.
+  bool genus_refused = false;
 
   void write_json(internal::Json_writer& w) const
   {
@@ -94,6 +98,7 @@ struct Tube_union_report
     w.member("ideal_genera", ideal_genera);
     w.member("ideal_balls", ideal_balls);
     if(!ideal_genus_note.empty()) w.member("ideal_genus_note", ideal_genus_note);
+    w.member("genus_refused", genus_refused);
     w.end_object();
   }
 };
@@ -139,8 +144,9 @@ struct Tube_meshing_report
   bool has_segmentation = false;
   Segmentation_report segmentation;
   std::size_t vertices = 0, edges = 0, faces = 0, triangles = 0;
-  /// "fine" when the first result was a union refused for its genus and the mesh was made again
-  /// at the fine resolution (`Tube_meshing_parameters::fine_retry`), and that result is this
+  /// "fine" when the first result, at the compact resolution, was `misses_input` or a union
+  /// refused for its genus (`Tube_union_report::genus_refused`) and the mesh was made again at
+  /// the fine resolution (`Tube_meshing_parameters::fine_retry`), and that result is this
   /// report; empty otherwise (written only when not empty, as `resolution_retry_failure`).
   std::string resolution_retry;
   /// The first result's message when `resolution_retry` is "fine"; when the fine mesh was tried

@@ -28,6 +28,7 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -49,7 +50,10 @@ Tube_meshing_parameters tube_meshing_parameters_from(const NP& np)
   Tube_meshing_parameters p =
     choose_parameter(get_parameter(np, internal_np::meshing_parameters), Tube_meshing_parameters());
   if constexpr(!parameters::is_default_parameter<NP, internal_np::resolution_t>::value)
+  {
     set_tube_resolution(p, std::string(parameters::get_parameter_reference(np, internal_np::resolution)));
+    p.fine_retry = false; // a resolution asked for is kept (`fine_retry` given too turns it back on)
+  }
   override_with(np, internal_np::thinning_parameters, p.thinning);
   override_with(np, internal_np::initial_mesh_parameters, p.initial_mesh);
   override_with(np, internal_np::refinement_parameters, p.refinement);
@@ -135,16 +139,24 @@ auto centerline_topology_from(const CenterlineGraph& g, const NP& np)
   into the user's with their points converted back: the deformable model's hundreds of iterations
   over lazy exact numbers would be prohibitively slow, and the guarantees are checked by
   predicates, which the converted doubles satisfy as they are.
+  `ideal_topology`: the ideal union's topology of this input if known (used, not computed again);
+  on return, that of the run where it computed it (it depends on the input alone).
 */
 template <typename Kernel, typename PolygonMesh, typename TriangleMesh, typename FaceLabelMap,
           typename TriangleLabelMap>
 Tube_meshing_report mesh_once_in_computing_kernel(const Centerline_topology<Kernel>& topology, PolygonMesh& mesh,
-                                             TriangleMesh& triangles, const Tube_meshing_parameters& p,
-                                             FaceLabelMap face_labels, TriangleLabelMap triangle_labels)
+                                                  TriangleMesh& triangles, const Tube_meshing_parameters& p,
+                                                  FaceLabelMap face_labels, TriangleLabelMap triangle_labels,
+                                                  std::optional<Ideal_union_topology>& ideal_topology)
 {
   using Computing = typename Computing_kernel<Kernel>::type;
   if constexpr(std::is_same<Computing, Kernel>::value)
-    return Tube_mesher<Kernel, PolygonMesh, TriangleMesh>(topology, p).run(mesh, triangles, face_labels, triangle_labels);
+  {
+    Tube_mesher<Kernel, PolygonMesh, TriangleMesh> mesher(topology, p, ideal_topology);
+    Tube_meshing_report report = mesher.run(mesh, triangles, face_labels, triangle_labels);
+    ideal_topology = mesher.known_ideal_topology();
+    return report;
+  }
   else
   {
     using Scratch = CGAL::Surface_mesh<typename Computing::Point_3>;
@@ -152,8 +164,9 @@ Tube_meshing_report mesh_once_in_computing_kernel(const Centerline_topology<Kern
     Scratch s_mesh, s_triangles;
     auto s_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_mesh);
     auto s_triangle_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_triangles);
-    const Tube_meshing_report report =
-      Tube_mesher<Computing, Scratch, Scratch>(converted, p).run(s_mesh, s_triangles, s_labels, s_triangle_labels);
+    Tube_mesher<Computing, Scratch, Scratch> mesher(converted, p, ideal_topology);
+    const Tube_meshing_report report = mesher.run(s_mesh, s_triangles, s_labels, s_triangle_labels);
+    ideal_topology = mesher.known_ideal_topology();
     if(report.status == Tube_meshing_status::INVALID_INPUT) return report; // nothing was built
     auto copy_back = [](const Scratch& from, auto& to, auto from_labels, auto to_labels) {
       if(!is_empty(to)) clear(to);
@@ -167,22 +180,32 @@ Tube_meshing_report mesh_once_in_computing_kernel(const Centerline_topology<Kern
   }
 }
 
-/// Whether a report is the refusal of a union whose genus is not the ideal union's certain one
-/// (Tube_mesher::refuse_union_of_wrong_genus()), the refusal a finer mesh may lift.
-inline bool refused_for_union_genus(const Tube_meshing_report& r)
+/*
+  Whether the fine resolution may lift a refusal, as the mesher itself reported it: a valid
+  output that leaves out part of the input (`misses_input`: a feature thinner than the compact
+  rings' sag, e.g. the cap of a short thin leaf the surface fit pulls in, furcation case 18), or a
+  union refused for its genus (`Tube_union_report::genus_refused`: a crossing too shallow for the
+  compact rings to reach, so a handle the input certainly has is missing, case 39). Every other
+  refusal is not: invalid input, output caps (a finer mesh is larger), construction failures,
+  self-intersections no overlap explains and unions that failed otherwise (a finer mesh did not
+  help on the cases measured, manual section 13), and `crossing_branches`, which is either asked
+  for (`unite_overlaps(false)`) or a union that failed.
+*/
+inline bool fine_resolution_may_help(const Tube_meshing_report& r)
 {
-  const Tube_union_report& u = r.overlap_union;
-  const auto& e = r.validation.euler;
-  return r.status == Tube_meshing_status::VALIDATION_FAILED && u.united && u.ideal_genus_certain && e.evaluated &&
-         !e.passed && e.genus_predicted;
+  return r.status == Tube_meshing_status::MISSES_INPUT ||
+         (r.status == Tube_meshing_status::VALIDATION_FAILED && r.overlap_union.genus_refused);
 }
 
 /*
-  Meshes once; where the result is a union refused for its genus (a crossing too shallow for the
-  compact rings to reach: the union misses a handle the input certainly has), meshes once more at
-  the fine resolution, every other parameter and every check unchanged, into scratch meshes, and
-  keeps that result only if it is a success (Tube_meshing_parameters::fine_retry). Bounded: one
-  retry at most, none when the resolution is already fine.
+  Meshes once; where the result is a refusal the fine resolution may lift
+  (fine_resolution_may_help()) and the resolution is the compact preset, meshes once more at the
+  fine one, every other parameter and every check unchanged, into scratch meshes, and keeps that
+  result only if it is a success (Tube_meshing_parameters::fine_retry). Bounded: one retry at most
+  (the retry has `fine_retry` off), none at any other resolution (fine already, or chosen by the
+  caller: a ring tolerance of its own, or the `resolution` named parameter, which turns the retry
+  off unless `fine_retry` is given too). The ideal union's topology, which depends on the input
+  alone, is computed at most once for both.
 */
 template <typename Kernel, typename PolygonMesh, typename TriangleMesh, typename FaceLabelMap,
           typename TriangleLabelMap>
@@ -191,14 +214,12 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
                                              FaceLabelMap face_labels, TriangleLabelMap triangle_labels)
 {
   const auto start = std::chrono::steady_clock::now();
-  Tube_meshing_report first = mesh_once_in_computing_kernel(topology, mesh, triangles, p, face_labels, triangle_labels);
-  if(!p.fine_retry || !refused_for_union_genus(first)) return first;
+  std::optional<Ideal_union_topology> ideal_topology;
+  Tube_meshing_report first =
+    mesh_once_in_computing_kernel(topology, mesh, triangles, p, face_labels, triangle_labels, ideal_topology);
+  if(!p.fine_retry || !fine_resolution_may_help(first) || !has_tube_resolution(p, "compact")) return first;
   Tube_meshing_parameters fine = p;
   set_tube_resolution(fine, "fine");
-  if(fine.initial_mesh.relative_chord_tolerance == p.initial_mesh.relative_chord_tolerance &&
-     fine.initial_mesh.absolute_chord_tolerance == p.initial_mesh.absolute_chord_tolerance &&
-     fine.thinning.min_spacing_factor == p.thinning.min_spacing_factor)
-    return first; // already fine: nothing finer to try
   fine.fine_retry = false;
   const auto t0 = std::chrono::steady_clock::now();
   using Computing = typename Computing_kernel<Kernel>::type;
@@ -207,7 +228,7 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
   auto s_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_mesh);
   auto s_triangle_labels = get(CGAL::dynamic_face_property_t<Tube_face_label>(), s_triangles);
   Tube_meshing_report retry =
-    mesh_once_in_computing_kernel(topology, s_mesh, s_triangles, fine, s_labels, s_triangle_labels);
+    mesh_once_in_computing_kernel(topology, s_mesh, s_triangles, fine, s_labels, s_triangle_labels, ideal_topology);
   if(!retry.valid())
   {
     first.resolution_retry_failure = std::string("at the fine resolution: ") + to_string(retry.status) + ": " + retry.message;
@@ -225,8 +246,14 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
   copy_back(s_mesh, mesh, s_labels, face_labels);
   copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
   retry.resolution_retry = "fine";
-  retry.resolution_retry_failure = "at the compact resolution: " + first.message;
-  retry.message += " (meshed again at the fine resolution: the compact union was refused for its genus)";
+  retry.resolution_retry_failure = std::string("at the compact resolution: ") + to_string(first.status) + ": " + first.message;
+  retry.message += std::string(" (meshed again at the fine resolution: the compact result was ") +
+                   (first.status == Tube_meshing_status::MISSES_INPUT ? "misses_input"
+                                                                      : "a union refused for its genus") + ")";
+  // The ideal union's topology was computed once, in the compact attempt (part of its time).
+  const auto topology_ms = first.timings_ms.find("union_topology");
+  if(topology_ms != first.timings_ms.end() && !retry.timings_ms.count("union_topology"))
+    retry.timings_ms["union_topology"] = topology_ms->second;
   retry.timings_ms["compact_attempt"] = first.timings_ms["total"];
   retry.timings_ms["fine_retry"] = elapsed_ms(t0);
   retry.timings_ms["total"] = elapsed_ms(start);

@@ -97,9 +97,16 @@ public:
   using Topology = Centerline_topology<Kernel>;
   using clock = std::chrono::steady_clock;
 
-  Tube_mesher(const Topology& input, const Tube_meshing_parameters& parameters)
-    : input_(input), parameters(parameters)
+  /// `ideal_topology`: the ideal union's topology of this same input where an earlier run computed
+  /// it (it depends on the input alone, not on the parameters: make_tube_mesh.h's fine retry); the
+  /// run then uses it instead of computing it again (expensive on large unions).
+  Tube_mesher(const Topology& input, const Tube_meshing_parameters& parameters,
+              std::optional<Ideal_union_topology> ideal_topology = std::nullopt)
+    : input_(input), parameters(parameters), ideal_topology_(std::move(ideal_topology))
   {}
+
+  /// The ideal union's topology, where the run computed it or was given it (none otherwise).
+  const std::optional<Ideal_union_topology>& known_ideal_topology() const { return ideal_topology_; }
 
   /// Runs every step; `face_labels` and `triangle_labels` are writable maps face -> `Tube_face_label`.
   template <typename FaceLabelMap, typename TriangleLabelMap>
@@ -1645,6 +1652,7 @@ private:
     const Tube_union_report& u = report_.overlap_union;
     const auto& e = report_.validation.euler;
     if(!u.united || !u.ideal_genus_certain || !e.evaluated || e.passed || !e.genus_predicted) return false;
+    report_.overlap_union.genus_refused = true; // the fine retry's cue (make_tube_mesh.h)
     report_.status = Tube_meshing_status::VALIDATION_FAILED;
     report_.message = "validation failed: " + e.note + "; " + why;
     if(!u.refined_union_failure.empty()) report_.message += " (the union of the refined tubes failed too: " + u.refined_union_failure + ")";
