@@ -160,10 +160,6 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
 }
 
 /*!
-  \brief Returns the default parameters at a named resolution preset (see `set_tube_resolution()`).
-  \throws std::invalid_argument for another name
-*/
-/*!
   \brief Whether the resolution of `p` is that of the named preset (`set_tube_resolution()`):
   the members the preset sets are equal to its values.
 */
@@ -176,6 +172,10 @@ inline bool has_tube_resolution(const Tube_meshing_parameters& p, const std::str
          q.thinning.min_spacing_factor == p.thinning.min_spacing_factor;
 }
 
+/*!
+  \brief Returns the default parameters at a named resolution preset (see `set_tube_resolution()`).
+  \throws std::invalid_argument for another name
+*/
 inline Tube_meshing_parameters tube_meshing_preset(const std::string& name)
 {
   Tube_meshing_parameters p;
