@@ -67,6 +67,8 @@ const char* usage_text =
   "  --resolution R           compact (default: about the paper's polygon counts) or fine (24-vertex rings,\n"
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
+  "  --straight-tolerance E   no ring inside a straight stretch its end cone stands for within E radii\n"
+  "                           (default 0.02; fine: -1, a ring on every kept cross-section)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --coverage-tolerance C   thinning keeps a sample whose ball sticks out of the cone replacing it by\n"
   "                           more than C of its radius (default 0.25; negative: off)\n"
@@ -237,6 +239,7 @@ Arguments parse(int argc, char** argv)
       a.mesh.refinement.iterations = iterations;
     }
     else if(arg == "--ring-tolerance") a.mesh.initial_mesh.relative_chord_tolerance = number(arg, value());
+    else if(arg == "--straight-tolerance") a.mesh.initial_mesh.straight_stretch_tolerance = number(arg, value());
     else if(arg == "--influence-factor") a.mesh.thinning.influence_factor = number(arg, value());
     else if(arg == "--coverage-tolerance") a.mesh.thinning.coverage_tolerance = number(arg, value());
     else if(arg == "--representation-tolerance") a.mesh.representation_tolerance = number(arg, value());

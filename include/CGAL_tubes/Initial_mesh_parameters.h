@@ -35,6 +35,15 @@ struct Initial_mesh_parameters
   double absolute_chord_tolerance = -1;
   std::size_t min_ring_size = 6;
   std::size_t max_ring_size = 64;
+  /*!
+    Straight stretches: a cross-section whose ball the round cone between its kept neighbours
+    stands for (centre within this fraction of its radius of the cone's axis, radius within this
+    fraction of the linear interpolation) gets no ring (`ring_planes.h`), so a straight tube of
+    linearly varying radius is one round cone whatever its sampling; the initial mesh there is as
+    accurate as with every ring. Negative: every kept cross-section gets a ring. Default 0.02
+    (the compact preset); the fine preset sets -1.
+  */
+  double straight_stretch_tolerance = 0.02;
   /// Shrinking rings between the last cross-section and the pole of a rounded end cap.
   std::size_t cap_rings = 1;
   /// Vertices are placed this fraction of the local radius outside the ideal surface, so the

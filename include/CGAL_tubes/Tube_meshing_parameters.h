@@ -129,7 +129,8 @@ struct Tube_meshing_parameters
 /*!
   \brief Sets the resolution of `p` to a named preset, leaving every other member as it is:
   "compact" (the default: 8-vertex rings, up to 12 on the thickest vessels, cross-sections at
-  least one radius apart; about the paper's polygon counts) or "fine" (24-vertex rings,
+  least one radius apart, none inside a straight stretch the round cone of its ends stands for;
+  about the paper's polygon counts) or "fine" (24-vertex rings,
   cross-sections at least half a radius apart: about 4 to 7 times the vertices; refined, a third
   of the compact mean deviation on the furcation suite).
   \throws std::invalid_argument for another name
@@ -142,6 +143,7 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
     p.initial_mesh.relative_chord_tolerance = defaults.initial_mesh.relative_chord_tolerance;
     p.initial_mesh.absolute_chord_tolerance = defaults.initial_mesh.absolute_chord_tolerance;
     p.thinning.min_spacing_factor = defaults.thinning.min_spacing_factor;
+    p.initial_mesh.straight_stretch_tolerance = defaults.initial_mesh.straight_stretch_tolerance;
     return;
   }
   if(name == "fine")
@@ -149,6 +151,7 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
     p.initial_mesh.relative_chord_tolerance = 0.0086; // m = ceil(pi / acos(1 - eps)) = 24
     p.initial_mesh.absolute_chord_tolerance = 0;
     p.thinning.min_spacing_factor = 0.5;
+    p.initial_mesh.straight_stretch_tolerance = -1; // a ring on every kept cross-section
     return;
   }
   throw std::invalid_argument("unknown resolution preset '" + name + "' (compact, fine)");

@@ -178,7 +178,7 @@ private:
     }
     const auto& L = t_.links[l];
     return resolve_corners(st, !is_end(L.source), !is_end(L.target), to_array(t_.nodes[L.source].sample.point),
-                           to_array(t_.nodes[L.target].sample.point));
+                           to_array(t_.nodes[L.target].sample.point), p_.straight_stretch_tolerance);
   }
 
   void build_link(std::size_t l, Initial_mesh_report& report)

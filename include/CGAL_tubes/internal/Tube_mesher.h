@@ -27,6 +27,7 @@
 #include <CGAL_tubes/internal/output_triangulation.h>
 #include <CGAL_tubes/internal/point_conversion.h>
 #include <CGAL_tubes/internal/refine_simplex_mesh.h>
+#include <CGAL_tubes/internal/ring_planes.h>
 #include <CGAL_tubes/internal/segmentation_distances.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
@@ -205,7 +206,9 @@ private:
     Stage 1's vertex count before it runs, from below: a ring of m vertices between two
     cross-sections gives 2m simplex vertices (the simplex mesh is the dual of the rings'
     triangles), one ring per thinned sample and per midpoint stage 1 adds, a junction one ring per
-    incident link, a cap one. Stage 1 places more rings than samples on long links, so the real
+    incident link, a cap one; with `straight_stretch_tolerance` on, only the samples its rule
+    keeps on the link's whole chain (stage 1 applies it from the terminal rings, which can keep
+    one ring more or fewer per straight stretch; the real count is checked after stage 1). Stage 1 places more rings than samples on long links, so the real
     count is 1 to 2.5 times this (DS1-like trees, the shared neurons): a cap this exceeds is
     exceeded for sure, and the real count is checked after stage 1.
   */
@@ -225,7 +228,17 @@ private:
     for(const auto& n : thinned_.nodes) v += ring(n.sample) * std::max<std::size_t>(1, n.links.size());
     for(const auto& l : thinned_.links)
     {
-      for(const auto& s : l.samples) v += ring(s);
+      if(p.straight_stretch_tolerance >= 0 && !l.samples.empty())
+      {
+        // Only the samples the straight-stretch rule keeps on the link's whole chain.
+        std::vector<Station> chain{station_of(thinned_.nodes[l.source].sample, 0)};
+        for(const auto& s : l.samples) chain.push_back(station_of(s, chain.size()));
+        chain.push_back(station_of(thinned_.nodes[l.target].sample, chain.size()));
+        const std::vector<Station> kept = drop_straight_stations(chain, p.straight_stretch_tolerance);
+        for(std::size_t k = 1; k + 1 < kept.size(); ++k) v += ring(l.samples[kept[k].chain_index - 1]);
+      }
+      else
+        for(const auto& s : l.samples) v += ring(s);
       const bool midpoint = l.samples.empty() && thinned_.nodes[l.source].links.size() > 1 &&
                             thinned_.nodes[l.target].links.size() > 1;  // add_midpoint_samples()
       if(midpoint) v += ring(thinned_.nodes[l.source].sample);

@@ -61,6 +61,54 @@ inline bool covered_without(const std::vector<Station>& st, std::size_t k)
 }
 
 /*
+  Straight stretches (compact preset, `Initial_mesh_parameters::straight_stretch_tolerance`): a
+  station is dropped when the round cone between its kept neighbours stands for it, its ball
+  included: its centre lies within `tolerance` x its radius of that cone's axis, between the ends,
+  and its radius within `tolerance` x itself of the linear interpolation of theirs. The union of
+  the round cones through the dropped stations then lies within about that much of the one cone,
+  so the initial mesh is as accurate there as with every station, with fewer rings. Greedy from
+  the first station: each kept station reaches as far as the stations in between allow. End
+  stations always stay. A negative tolerance keeps every station.
+*/
+inline bool stands_for(const Station& a, const Station& b, const Station& s, double tolerance)
+{
+  const Vec3d ab = sub3(b.c, a.c);
+  const double L2 = dot3(ab, ab);
+  if(!(L2 > 0)) return false;
+  const double t = dot3(sub3(s.c, a.c), ab) / L2;
+  if(t <= 0 || t >= 1) return false;
+  const Vec3d off = sub3(s.c, add3(a.c, mul3(ab, t)));
+  const double r = a.r + t * (b.r - a.r);
+  const double tol = tolerance * s.r;
+  return norm3(off) <= tol && std::abs(s.r - r) <= tol;
+}
+
+/// How many stations one straight span may skip at most: keeps the greedy linear in a long link.
+constexpr std::size_t max_straight_span = 32;
+
+inline std::vector<Station> drop_straight_stations(const std::vector<Station>& st, double tolerance)
+{
+  if(tolerance < 0 || st.size() < 3) return st;
+  std::vector<Station> out{st.front()};
+  std::size_t a = 0;
+  while(a + 1 < st.size())
+  {
+    // The farthest b such that the cone a-b stands for every station strictly between them.
+    std::size_t b = a + 1;
+    for(std::size_t c = a + 2; c < st.size() && c <= a + max_straight_span; ++c)
+    {
+      bool all = true;
+      for(std::size_t i = a + 1; i < c && all; ++i) all = stands_for(st[a], st[c], st[i], tolerance);
+      if(!all) break;
+      b = c;
+    }
+    out.push_back(st[b]);
+    a = b;
+  }
+  return out;
+}
+
+/*
   The mitre of a turn theta reaches r tan(theta / 2) along each segment; where two mitres of one
   segment would cross, the segment is too short for both corners: drop the gentler one (the tube
   then turns once, by about the sum, at the other). Repeated until every segment has room. A
@@ -145,7 +193,9 @@ inline std::vector<Station> mitre_rings(const std::vector<Station>& st, const Se
   are the stations before mitring (their geometry), `rings` after (what is kept).
 */
 inline std::vector<Station> add_corner_rings(const std::vector<Station>& st, const std::vector<Station>& rings,
-                                             const Segment_turns& m, bool junction_first, bool junction_last)
+                                             const Segment_turns& m, bool junction_first, bool junction_last,
+                                             const Vec3d& source_centre, const Vec3d& target_centre,
+                                             bool straight_junction_ends)
 {
   const double corner = 20 * pi_d / 180;
   const std::size_t n = st.size();
@@ -174,22 +224,36 @@ inline std::vector<Station> add_corner_rings(const std::vector<Station>& st, con
     // about (L / 3) sin(theta / 2) from the tube: keep that below a fifth of the radius.
     const double corner_a = std::min(corner, 2 * std::asin(std::min(1., 0.6 * ra / L)));
     const double corner_b = std::min(corner, 2 * std::asin(std::min(1., 0.6 * rb / L)));
-    if(turn[k] > corner_a || (k == 0 && junction_first)) result.push_back(at(da, k));
-    if(turn[k + 1] > corner_b || (k + 2 == n && junction_last)) result.push_back(at(L - db, k + 1));
+    // A terminal ring at a junction turns from the way in from the node; with the straight-stretch
+    // rule on, a terminal ring on the line from the node (within the corner angle) is no corner.
+    auto junction_corner = [&](const Vec3d& way_in, double limit) {
+      if(!straight_junction_ends) return true;
+      const Vec3d in = normalized(way_in, dir[k]);
+      return std::acos(std::min(1., std::max(-1., dot3(in, dir[k])))) > limit;
+    };
+    if(turn[k] > corner_a || (k == 0 && junction_first && junction_corner(sub3(st[0].c, source_centre), corner_a)))
+      result.push_back(at(da, k));
+    if(turn[k + 1] > corner_b ||
+       (k + 2 == n && junction_last && junction_corner(sub3(target_centre, st[n - 1].c), corner_b)))
+      result.push_back(at(L - db, k + 1));
   }
   return result;
 }
 
-/// The rings of a link from its terminal stations `st`: crowded corners dropped, mitred, and
-/// corner rings added (see the top of this file).
+/// The rings of a link from its terminal stations `st`: straight stretches thinned (when
+/// `straight_stretch_tolerance` >= 0; then a straight way in from a junction node is no corner
+/// either), crowded corners dropped, mitred, and corner rings added (see the top of this file).
 inline std::vector<Station> resolve_corners(std::vector<Station> st, bool junction_first, bool junction_last,
-                                            const Vec3d& source_centre, const Vec3d& target_centre)
+                                            const Vec3d& source_centre, const Vec3d& target_centre,
+                                            double straight_stretch_tolerance = -1)
 {
+  st = drop_straight_stations(st, straight_stretch_tolerance);
   Segment_turns m = measure_turns(st);
   drop_crowded_corners(st, m);
   if(st.size() < 2) return st;
   const std::vector<Station> rings = mitre_rings(st, m, junction_first, junction_last, source_centre, target_centre);
-  return add_corner_rings(st, rings, m, junction_first, junction_last);
+  return add_corner_rings(st, rings, m, junction_first, junction_last, source_centre, target_centre,
+                          straight_stretch_tolerance >= 0);
 }
 
 } // namespace internal
