@@ -67,8 +67,9 @@ inline bool covered_without(const std::vector<Station>& st, std::size_t k)
   and its radius within `tolerance` x itself of the linear interpolation of theirs. The union of
   the round cones through the dropped stations then lies within about that much of the one cone,
   so the initial mesh is as accurate there as with every station, with fewer rings. Greedy from
-  the first station: each kept station reaches as far as the stations in between allow. End
-  stations always stay. A negative tolerance keeps every station.
+  the first station: each kept station reaches as far as the stations in between allow, at most
+  `max_straight_span` stations and `max_straight_span_radii` radii. End stations always stay. A
+  negative tolerance keeps every station.
 */
 inline bool stands_for(const Station& a, const Station& b, const Station& s, double tolerance)
 {
@@ -85,6 +86,10 @@ inline bool stands_for(const Station& a, const Station& b, const Station& s, dou
 
 /// How many stations one straight span may skip at most: keeps the greedy linear in a long link.
 constexpr std::size_t max_straight_span = 32;
+/// A straight span is at most this many radii (the larger end's) long: the simplex faces of one
+/// strip stay short enough for the refinement (OpenCCO's long GXL segments lost half their
+/// accuracy, 0.032 / 0.107 -> 0.067 / 0.234, with unbounded spans and junction ends).
+constexpr double max_straight_span_radii = 8;
 
 inline std::vector<Station> drop_straight_stations(const std::vector<Station>& st, double tolerance)
 {
@@ -97,7 +102,7 @@ inline std::vector<Station> drop_straight_stations(const std::vector<Station>& s
     std::size_t b = a + 1;
     for(std::size_t c = a + 2; c < st.size() && c <= a + max_straight_span; ++c)
     {
-      bool all = true;
+      bool all = norm3(sub3(st[c].c, st[a].c)) <= max_straight_span_radii * std::max(st[a].r, st[c].r);
       for(std::size_t i = a + 1; i < c && all; ++i) all = stands_for(st[a], st[c], st[i], tolerance);
       if(!all) break;
       b = c;
@@ -225,9 +230,10 @@ inline std::vector<Station> add_corner_rings(const std::vector<Station>& st, con
     const double corner_a = std::min(corner, 2 * std::asin(std::min(1., 0.6 * ra / L)));
     const double corner_b = std::min(corner, 2 * std::asin(std::min(1., 0.6 * rb / L)));
     // A terminal ring at a junction turns from the way in from the node; with the straight-stretch
-    // rule on, a terminal ring on the line from the node (within the corner angle) is no corner.
+    // rule on, a terminal ring on the line from the node (within the corner angle) is no corner
+    // on a segment a straight span may be (`max_straight_span_radii`).
     auto junction_corner = [&](const Vec3d& way_in, double limit) {
-      if(!straight_junction_ends) return true;
+      if(!straight_junction_ends || L > max_straight_span_radii * std::max(ra, rb)) return true;
       const Vec3d in = normalized(way_in, dir[k]);
       return std::acos(std::min(1., std::max(-1., dot3(in, dir[k])))) > limit;
     };
