@@ -25,7 +25,7 @@ namespace CGAL_tubes {
   `relative_chord_tolerance` and `absolute_chord_tolerance / r`, clamped to
   [`min_ring_size`, `max_ring_size`]. The default relative tolerance gives 8-vertex rings on
   vessels up to half the largest radius of the input and up to 12 on the thickest (the automatic
-  absolute tolerance), the paper's compact resolution (DS1: 624 vertices here, 950 in the paper).
+  absolute tolerance), the paper's compact resolution (DS1: 516 vertices here, 950 in the paper).
 */
 struct Initial_mesh_parameters
 {
