@@ -678,6 +678,29 @@ TEST_CASE("bad input: info and mesh exit 2, name the file and line, write nothin
 // =============================================================================================
 // 3. mesh on the shipped sample
 
+TEST_CASE("mesh: --straight-tolerance 0.02 leaves out the rings of ds1's straight stretches", "[cli][mesh]")
+{
+  REQUIRE(fs::exists(ds1));
+  test_utilities::Temp_dir dir;
+  static const std::regex counts("simplex mesh: ([0-9]+) vertices");
+  std::smatch m;
+  // The straight-stretch rule at 0.02 leaves 14 of the 20 rings ds1 gets without it (its branches
+  // are straight): 516 simplex vertices; by default, one ring per kept cross-section: 624.
+  const Result compact = run({"mesh", ds1, "-o", dir / "a.off", "--iterations", "0", "--straight-tolerance", "0.02"}, dir);
+  INFO(compact.all());
+  REQUIRE(compact.code == 0);
+  REQUIRE(std::regex_search(compact.out, m, counts));
+  CHECK(std::stoul(m[1]) == 516);
+  const Result every = run({"mesh", ds1, "-o", dir / "b.off", "--iterations", "0"}, dir);
+  INFO(every.all());
+  REQUIRE(every.code == 0);
+  REQUIRE(std::regex_search(every.out, m, counts));
+  CHECK(std::stoul(m[1]) == 624);
+  const Result bad = run({"mesh", ds1, "-o", dir / "c.off", "--straight-tolerance", "straight"}, dir);
+  CHECK(bad.code == 1);
+  CHECK(bad.err.find("straight") != std::string::npos);
+}
+
 TEST_CASE("mesh: ds1_artificial.swc in every format, read back with CGAL", "[cli][mesh]")
 {
   REQUIRE(fs::exists(ds1));

@@ -207,10 +207,11 @@ void check_valid_run(const std::string& name, const Pipeline_run& run)
 //
 // Primal triangulation: R rings of m vertices, a cap at each end with `cap_rings` rings of m
 // vertices and a pole: Vp = R m + 2 (cap_rings m + 1). Both nodes are ends, so every one of the K
-// chain samples is a station; the tube is straight with one radius, so the straight-stretch rule
-// (`straight_stretch_tolerance`, default on) keeps the two ends and, the samples being 2 radii
-// apart and a span at most 8 radii long, every fourth one between: R = 1 + ceil((K - 1) / 4)
-// (K = 2, 3, 6: R = 2, 2, 3). With the rule off, R = K. A closed genus-0 triangulation has Fp = 2 Vp - 4 triangles.
+// chain samples is a station: R = K by default. The tube is straight with one radius, so the
+// straight-stretch rule (`straight_stretch_tolerance` 0.02, opt-in) keeps the two ends and, the
+// samples being 2 radii apart and a span at most 8 radii long, every fourth one between:
+// R = 1 + ceil((K - 1) / 4) (K = 2, 3, 6: R = 2, 2, 3). A closed genus-0 triangulation has
+// Fp = 2 Vp - 4 triangles.
 // The simplex mesh is the dual: V = Fp, F = Vp, E = 3 V / 2 (every vertex of degree 3).
 // Face degrees (valence of primal vertices): strips between equal rings alternate strictly, so a
 // ring vertex has 3 triangles per adjacent strip (hexagon), the last cap ring 3 + 2 (pentagon),
@@ -244,16 +245,16 @@ TEST_CASE("straight tube: exact counts of the initial mesh", "[initial_mesh][cou
       const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh, params::initial_mesh_parameters(p));
       REQUIRE(report.ok());
       const std::size_t m = c.m;
+      const std::size_t Vp = K * m + 2 * (c.cap_rings * m + 1), Fp = 2 * Vp - 4;
+      CHECK(report.rings == K);
       const std::size_t R = 1 + (K - 1 + 3) / 4;
-      const std::size_t Vp = R * m + 2 * (c.cap_rings * m + 1), Fp = 2 * Vp - 4;
-      CHECK(report.rings == R);
-      CGAL_tubes::Initial_mesh_parameters every = p;
-      every.straight_stretch_tolerance = -1;
-      Mesh all;
-      const auto every_report = CGAL_tubes::make_initial_tube_mesh(topo, all, params::initial_mesh_parameters(every));
-      REQUIRE(every_report.ok());
-      CHECK(every_report.rings == K);
-      CHECK(num_vertices(all) == 2 * (K * m + 2 * (c.cap_rings * m + 1)) - 4);
+      CGAL_tubes::Initial_mesh_parameters straight = p;
+      straight.straight_stretch_tolerance = 0.02;
+      Mesh fewer;
+      const auto straight_report = CGAL_tubes::make_initial_tube_mesh(topo, fewer, params::initial_mesh_parameters(straight));
+      REQUIRE(straight_report.ok());
+      CHECK(straight_report.rings == R);
+      CHECK(num_vertices(fewer) == 2 * (R * m + 2 * (c.cap_rings * m + 1)) - 4);
       CHECK(report.caps == 2);
       CHECK(report.junctions == 0);
       CHECK(report.max_furcation_order == 0);
@@ -277,25 +278,22 @@ TEST_CASE("straight tube: default parameters follow the absolute tolerance of th
           "[initial_mesh][counts]")
 {
   // Default: absolute tolerance = half the relative one times the largest radius, so at that radius
-  // eps = 0.0385 and m = 12 (not 8); 5 samples 2 radii apart on a straight tube of one radius: the
-  // straight-stretch rule keeps the two ends (8 radii apart, the longest span), cap_rings 1:
-  // Vp = 2*12 + 2*13 = 50, V = 96.
+  // eps = 0.0385 and m = 12 (not 8); 5 rings, cap_rings 1: Vp = 5*12 + 2*13 = 86, V = 168.
   const auto topo = straight_tube<Epick>(5, 2.0, 1.0);
   Mesh mesh;
   const auto report = CGAL_tubes::make_initial_tube_mesh(topo, mesh);
   REQUIRE(report.ok());
-  CHECK(report.rings == 2);
-  CHECK(num_faces(mesh) == 50);
-  CHECK(num_vertices(mesh) == 96);
+  CHECK(num_faces(mesh) == 86);
+  CHECK(num_vertices(mesh) == 168);
   // Same through the pipeline: samples 2 radii apart survive the thinning (min spacing 1 radius).
   Mesh pm, tri;
   const auto pr = CGAL_tubes::make_tube_mesh(topo, pm, tri, params::number_of_iterations(0));
   CHECK(pr.valid());
   CHECK(pr.thinning.samples_after == 5);
-  CHECK(pr.initial_mesh.rings == 2);
-  CHECK(pr.vertices == 96);
-  CHECK(pr.faces == 50);
-  CHECK(pr.triangles == 2 * 96 - 4);
+  CHECK(pr.initial_mesh.rings == 5);
+  CHECK(pr.vertices == 168);
+  CHECK(pr.faces == 86);
+  CHECK(pr.triangles == 2 * 168 - 4);
 }
 
 TEST_CASE("straight tube: face labels and vertex origins", "[initial_mesh][labels]")

@@ -68,7 +68,7 @@ const char* usage_text =
   "                           denser cross-sections; give it before the options it should not override)\n"
   "  --ring-tolerance E       relative chord tolerance of the rings (default 0.077: 8-vertex rings)\n"
   "  --straight-tolerance E   no ring inside a straight stretch its end cone stands for within E radii\n"
-  "                           (default 0.02; fine: -1, a ring on every kept cross-section)\n"
+  "                           (default -1: a ring on every kept cross-section; 0.02: fewer vertices)\n"
   "  --influence-factor F     thinning: influence sphere radius / node radius (default 1)\n"
   "  --coverage-tolerance C   thinning keeps a sample whose ball sticks out of the cone replacing it by\n"
   "                           more than C of its radius (default 0.25; negative: off)\n"

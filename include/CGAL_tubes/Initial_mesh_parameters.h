@@ -25,7 +25,7 @@ namespace CGAL_tubes {
   `relative_chord_tolerance` and `absolute_chord_tolerance / r`, clamped to
   [`min_ring_size`, `max_ring_size`]. The default relative tolerance gives 8-vertex rings on
   vessels up to half the largest radius of the input and up to 12 on the thickest (the automatic
-  absolute tolerance), the paper's compact resolution (DS1: 516 vertices here, 950 in the paper).
+  absolute tolerance), the paper's compact resolution (DS1: 624 vertices here, 950 in the paper).
 */
 struct Initial_mesh_parameters
 {
@@ -40,10 +40,12 @@ struct Initial_mesh_parameters
     stands for (centre within this fraction of its radius of the cone's axis, radius within this
     fraction of the linear interpolation) gets no ring (`ring_planes.h`), so a straight tube of
     linearly varying radius is one round cone whatever its sampling; the initial mesh there is as
-    accurate as with every ring. Negative: every kept cross-section gets a ring. Default 0.02
-    (the compact preset); the fine preset sets -1.
+    accurate as with every ring. Negative (the default, both presets): every kept cross-section
+    gets a ring. Opt-in: at 0.02 the DS2-scale tree has 35 542 simplex vertices instead of 46 150
+    within the compact targets, but three refinement tests of the furcation fixtures and of
+    crossing tubes no longer meet their bounds (manual, section 4).
   */
-  double straight_stretch_tolerance = 0.02;
+  double straight_stretch_tolerance = -1;
   /// Shrinking rings between the last cross-section and the pole of a rounded end cap.
   std::size_t cap_rings = 1;
   /// Vertices are placed this fraction of the local radius outside the ideal surface, so the

@@ -129,8 +129,7 @@ struct Tube_meshing_parameters
 /*!
   \brief Sets the resolution of `p` to a named preset, leaving every other member as it is:
   "compact" (the default: 8-vertex rings, up to 12 on the thickest vessels, cross-sections at
-  least one radius apart, none inside a straight stretch the round cone of its ends stands for;
-  about the paper's polygon counts) or "fine" (24-vertex rings,
+  least one radius apart; about the paper's polygon counts) or "fine" (24-vertex rings,
   cross-sections at least half a radius apart: about 4 to 7 times the vertices; refined, a third
   of the compact mean deviation on the furcation suite).
   \throws std::invalid_argument for another name
