@@ -205,9 +205,13 @@ void check_valid_run(const std::string& name, const Pipeline_run& run)
 // ------------------------------------------------------------------------------------------------
 // 1. Exact counts of a straight tube (derived from the builder's rules).
 //
-// Primal triangulation: K rings of m vertices (one per chain sample: both nodes are ends, so every
-// sample is a station), a cap at each end with `cap_rings` rings of m vertices and a pole:
-// Vp = K m + 2 (cap_rings m + 1). A closed genus-0 triangulation has Fp = 2 Vp - 4 triangles.
+// Primal triangulation: R rings of m vertices, a cap at each end with `cap_rings` rings of m
+// vertices and a pole: Vp = R m + 2 (cap_rings m + 1). Both nodes are ends, so every one of the K
+// chain samples is a station: R = K by default. The tube is straight with one radius, so the
+// straight-stretch rule (`straight_stretch_tolerance` 0.02, opt-in) keeps the two ends and, the
+// samples being 2 radii apart and a span at most 8 radii long, every fourth one between:
+// R = 1 + ceil((K - 1) / 4) (K = 2, 3, 6: R = 2, 2, 3). A closed genus-0 triangulation has
+// Fp = 2 Vp - 4 triangles.
 // The simplex mesh is the dual: V = Fp, F = Vp, E = 3 V / 2 (every vertex of degree 3).
 // Face degrees (valence of primal vertices): strips between equal rings alternate strictly, so a
 // ring vertex has 3 triangles per adjacent strip (hexagon), the last cap ring 3 + 2 (pentagon),
@@ -243,6 +247,14 @@ TEST_CASE("straight tube: exact counts of the initial mesh", "[initial_mesh][cou
       const std::size_t m = c.m;
       const std::size_t Vp = K * m + 2 * (c.cap_rings * m + 1), Fp = 2 * Vp - 4;
       CHECK(report.rings == K);
+      const std::size_t R = 1 + (K - 1 + 3) / 4;
+      CGAL_tubes::Initial_mesh_parameters straight = p;
+      straight.straight_stretch_tolerance = 0.02;
+      Mesh fewer;
+      const auto straight_report = CGAL_tubes::make_initial_tube_mesh(topo, fewer, params::initial_mesh_parameters(straight));
+      REQUIRE(straight_report.ok());
+      CHECK(straight_report.rings == R);
+      CHECK(num_vertices(fewer) == 2 * (R * m + 2 * (c.cap_rings * m + 1)) - 4);
       CHECK(report.caps == 2);
       CHECK(report.junctions == 0);
       CHECK(report.max_furcation_order == 0);

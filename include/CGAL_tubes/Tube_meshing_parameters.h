@@ -147,6 +147,7 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
     p.initial_mesh.relative_chord_tolerance = defaults.initial_mesh.relative_chord_tolerance;
     p.initial_mesh.absolute_chord_tolerance = defaults.initial_mesh.absolute_chord_tolerance;
     p.thinning.min_spacing_factor = defaults.thinning.min_spacing_factor;
+    p.initial_mesh.straight_stretch_tolerance = defaults.initial_mesh.straight_stretch_tolerance;
     return;
   }
   if(name == "fine")
@@ -154,6 +155,7 @@ inline void set_tube_resolution(Tube_meshing_parameters& p, const std::string& n
     p.initial_mesh.relative_chord_tolerance = 0.0086; // m = ceil(pi / acos(1 - eps)) = 24
     p.initial_mesh.absolute_chord_tolerance = 0;
     p.thinning.min_spacing_factor = 0.5;
+    p.initial_mesh.straight_stretch_tolerance = -1; // a ring on every kept cross-section
     return;
   }
   throw std::invalid_argument("unknown resolution preset '" + name + "' (compact, fine)");
