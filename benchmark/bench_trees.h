@@ -141,6 +141,7 @@ template <typename K = CGAL::Exact_predicates_inexact_constructions_kernel>
 fixtures::Fixture<K> murray_tree(std::size_t branches, std::size_t samples, unsigned seed)
 {
   using namespace fixtures::detail;
+  using fixtures::detail::pi; // not a `pi` of the file that includes this one (the tests' unity builds)
   std::mt19937 g(seed);
   Builder<K> b("murray_" + std::to_string(branches) + "_" + std::to_string(seed));
   const std::size_t intervals = std::max<std::size_t>(samples, branches + 1) - 1;
@@ -215,6 +216,7 @@ template <typename K = CGAL::Exact_predicates_inexact_constructions_kernel>
 fixtures::Fixture<K> furcation_case(const Furcation_case& c, bool* overlapping_input = nullptr)
 {
   using namespace fixtures::detail;
+  using fixtures::detail::pi; // not a `pi` of the file that includes this one (the tests' unity builds)
   Builder<K> b("furcation_case");
   const double R = 1.0;
   const std::size_t node = b.straight(b.root(V3{0, 0, -6}, R), V3{0, 0, 0}, R);

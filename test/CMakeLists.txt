@@ -94,6 +94,11 @@ function(cgal_tubes_add_to_unit exe)
 endfunction()
 cgal_tubes_add_to_unit(test_readers test_readers_xml.cpp test_broken_files.cpp test_volumes.cpp)
 cgal_tubes_add_to_unit(test_pipeline test_robustness_readers.cpp)
+# test_union meshes a case of the furcation benchmark, built by the benchmark's generator
+# (benchmark/bench_trees.h, which includes the tests' fixtures.h).
+if(TARGET test_cycles)
+  target_include_directories(test_cycles PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/benchmark)
+endif()
 
 # Optimisation per unit (Release; doc/benchmarks.md, "CI time"): most of a unit's compile time is
 # CGAL's templates going through gcc's optimiser. The units whose cases read and write small

@@ -6,6 +6,7 @@
 
 #include "alpha_shape_reference.h"
 #include "fixtures.h"
+#include "bench_trees.h"
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_centerline.h>
@@ -425,31 +426,9 @@ namespace {
 
 fixtures::Fixture<Epick> furcation_case_29()
 {
-  // bench_trees.h's `furcation_case` with case 29's parameters (its header does not go into this
-  // unit build: its names clash).
-  using fixtures::detail::V3;
-  const std::size_t order = 13;
-  const double angle = 98.85539777256781 * CGAL_PI / 180, ratio = 0.3879019719674048, distance = 1.960846382481394;
-  fixtures::detail::Builder<Epick> b("furcation case 29");
-  const std::size_t node = b.straight(b.root(V3{0, 0, -6}, 1.0), V3{0, 0, 0}, 1.0);
-  auto fan = [&](std::size_t at, V3 p, V3 axis, double r, bool first_is_short) {
-    const double sep = 2 * std::asin(std::sin(angle) * std::sin(CGAL_PI / double(order)));
-    const double clear = r / std::sin(sep / 2);
-    std::size_t first_end = at;
-    V3 first_dir = axis;
-    for(std::size_t i = 0; i < order; ++i)
-    {
-      const V3 d = fixtures::detail::unit(fixtures::detail::direction_around(axis, angle, 2 * CGAL_PI * double(i) / double(order)));
-      const double len = (i == 0 && first_is_short) ? distance * (r / ratio) : std::min(6 * r + clear, 60.0 * r);
-      const std::size_t intervals = std::max<std::size_t>(1, std::size_t(std::lround(len / (0.5 * r))));
-      const std::size_t end = b.straight(at, p + len * d, r, intervals);
-      if(i == 0) { first_end = end; first_dir = d; }
-    }
-    return std::make_pair(first_end, first_dir);
-  };
-  const auto second = fan(node, V3{0, 0, 0}, V3{0, 0, 1}, ratio, true);
-  fan(second.first, b.position(second.first), second.second, ratio * ratio, false);
-  return b.done(1, 1 + 2 * order, {order, order});
+  const bench::Furcation_case c = bench::furcation_cases(40, 1)[29];
+  REQUIRE(c.order == 13);
+  return bench::furcation_case<Epick>(c);
 }
 
 } // namespace
