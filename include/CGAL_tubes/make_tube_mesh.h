@@ -236,15 +236,8 @@ Tube_meshing_report mesh_in_computing_kernel(const Centerline_topology<Kernel>& 
     first.timings_ms["total"] = elapsed_ms(start);
     return first;
   }
-  // The first result's meshes are replaced, the caller's label maps on them kept.
-  auto copy_back = [](const Scratch& from, auto& to, auto from_labels, auto to_labels) {
-    remove_all_elements(to);
-    const auto copies = copy_mesh_converting_points(from, to);
-    std::size_t i = 0;
-    for(auto f : faces(from)) put(to_labels, copies[i++], get(from_labels, f));
-  };
-  copy_back(s_mesh, mesh, s_labels, face_labels);
-  copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
+  replace_with_labelled_copy(s_mesh, s_labels, mesh, face_labels);
+  replace_with_labelled_copy(s_triangles, s_triangle_labels, triangles, triangle_labels);
   retry.resolution_retry = "fine";
   retry.resolution_retry_failure = std::string("at the compact resolution: ") + to_string(first.status) + ": " + first.message;
   retry.message += std::string(" (meshed again at the fine resolution: the compact result was ") +

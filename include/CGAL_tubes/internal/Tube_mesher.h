@@ -81,6 +81,18 @@ void remove_all_elements(CGAL::Surface_mesh<Point>& m)
   m.clear_without_removing_property_maps();
 }
 
+/// Replaces `to`'s elements by a copy of `from` (points converted) with each face's label: a
+/// retry's scratch result taking the place of the first result in the caller's meshes, whose label
+/// maps must survive (no clear()).
+template <typename FromMesh, typename ToMesh, typename FromLabels, typename ToLabels>
+void replace_with_labelled_copy(const FromMesh& from, FromLabels from_labels, ToMesh& to, ToLabels to_labels)
+{
+  remove_all_elements(to);
+  const auto copies = copy_mesh_converting_points(from, to);
+  std::size_t i = 0;
+  for(auto f : faces(from)) put(to_labels, copies[i++], get(from_labels, f));
+}
+
 inline double elapsed_ms(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since).count();
@@ -580,15 +592,8 @@ private:
       report_.timings_ms["repair_fallback"] = ms;
       return;
     }
-    // The caller's label maps on `mesh` and `triangles` are kept (no clear()).
-    auto copy_back = [](const auto& from, auto& to, auto from_labels, auto to_labels) {
-      remove_all_elements(to);
-      const auto copies = copy_mesh_converting_points(from, to);
-      std::size_t i = 0;
-      for(auto f : faces(from)) put(to_labels, copies[i++], get(from_labels, f));
-    };
-    copy_back(s_mesh, mesh, s_labels, face_labels);
-    copy_back(s_triangles, triangles, s_triangle_labels, triangle_labels);
+    replace_with_labelled_copy(s_mesh, s_labels, mesh, face_labels);
+    replace_with_labelled_copy(s_triangles, s_triangle_labels, triangles, triangle_labels);
     r.repair.fell_back_to_round = fallback_->round;
     r.repair.last_round_failure = std::string(to_string(report_.status)) + ": " + report_.message;
     r.timings_ms["last_round_attempt"] = elapsed_ms(start_) - ms;
