@@ -61,7 +61,7 @@ inline bool covered_without(const std::vector<Station>& st, std::size_t k)
 }
 
 /*
-  Straight stretches (compact preset, `Initial_mesh_parameters::straight_stretch_tolerance`): a
+  Straight stretches (opt-in, off in both presets: `Initial_mesh_parameters::straight_stretch_tolerance`): a
   station is dropped when the round cone between its kept neighbours stands for it, its ball
   included: its centre lies within `tolerance` x its radius of that cone's axis, between the ends,
   and its radius within `tolerance` x itself of the linear interpolation of theirs. The union of
