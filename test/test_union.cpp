@@ -11,6 +11,7 @@
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_centerline.h>
 #include <CGAL_tubes/Ideal_tube_surface.h>
+#include <CGAL_tubes/internal/tube_contacts.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/internal/union_topology.h>
@@ -274,6 +275,25 @@ Graph touching_siblings()
   const auto trunk = add_polyline(g, -1, sampled({{-8, 0, 0, 1}, {0, 0, 0, 1}}, 0.5));
   add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, 1.6, 0, 0.5}, {5, 0.4, 0, 0.5}, {12, 0.4, 0, 0.5}}, 0.3));
   add_polyline(g, long(trunk.back()), sampled({{0, 0, 0, 1}, {2.5, -1.6, 0, 0.5}, {5, -0.4, 0, 0.5}, {12, -0.4, 0, 0.5}}, 0.3));
+  return g;
+}
+
+/*
+  touching_siblings() with the siblings 0.98 apart (radius 0.5): their tubes overlap by 0.02, 0.04
+  of a radius (still 0.01 at radii x0.99: the ideal union's genus 1 is certain), less than the
+  sagitta of their 8-vertex rings (0.038), so the two meshes do not meet there (issue 13,
+  vascgraph_GraphValidationtrue; without the bar the output is the simplex mesh of genus 0, when
+  written). A bar of another tree crosses the trunk deeply (x = -4), so a union is made; it
+  merges the two trees without a handle.
+*/
+Graph shallow_siblings_and_bar()
+{
+  Graph g;
+  const auto trunk = add_polyline(g, -1, sampled({{-8, 0, 0, 1}, {0, 0, 0, 1}}, 0.5));
+  for(double side : {1., -1.})
+    add_polyline(g, long(trunk.back()),
+                 sampled({{0, 0, 0, 1}, {2.5, 1.6 * side, 0, 0.5}, {5, 0.49 * side, 0, 0.5}, {12, 0.49 * side, 0, 0.5}}, 0.3));
+  add_polyline(g, -1, sampled({{-4, -3, 0.1, 0.6}, {-4, 3, 0.1, 0.6}}, 0.3));
   return g;
 }
 
@@ -883,6 +903,54 @@ TEST_CASE("the ideal union of two tangent tubes is not certain", "[union][ideal_
   CHECK(t.genera == std::vector<long long>{0, 0});
   CHECK(t.genera_larger == std::vector<long long>{0});
   CHECK_FALSE(t.note.empty());
+}
+
+TEST_CASE("siblings touching by less than their polygons' sagitta: the union has the handle", "[union][contacts]")
+{
+  const auto ideal = ideal_topology_of(shallow_siblings_and_bar());
+  REQUIRE(ideal.certain);
+  REQUIRE(ideal.genera == std::vector<long long>{1});
+  const Result r = mesh_it(shallow_siblings_and_bar());
+  require_valid_union(r, 1);
+  CHECK(r.report.overlap_union.shallow_contacts > 0);
+  CHECK(r.report.overlap_union.contact_vertices_moved > 0);
+  CHECK(genus_of_single_component(r) == 1);
+  REQUIRE(r.report.has_accuracy);
+  CHECK(r.report.accuracy.mean_rel() < 0.1);
+}
+
+TEST_CASE("tube_contacts: where tubes touch away from where the centerline joins them", "[union][contacts]")
+{
+  auto contacts = [](const Graph& g) {
+    const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
+                                                           CGAL_tubes::centerline_radius_map(g));
+    return CGAL_tubes::internal::tube_contacts(topo, [](double, double) { return 1e30; });
+  };
+  // The siblings touch along x = 5 .. 12 (each pair of facing segments there), 0.02 deep; the
+  // bar crosses the trunk 1.6 deep; neighbouring segments, the junction and bends are no contact.
+  const auto c = contacts(shallow_siblings_and_bar());
+  std::size_t shallow = 0, deep = 0;
+  for(const auto& k : c)
+  {
+    INFO("gap " << k.gap << " at " << k.P()[0] << " " << k.P()[1]);
+    CHECK(k.gap < 0);
+    if(k.gap > -0.05)
+    {
+      ++shallow;
+      CHECK(k.P()[0] > 4.5);
+      CHECK(std::abs(std::abs(k.P()[1]) - 0.49) < 1e-3);
+    }
+    else
+    {
+      ++deep;
+      CHECK(std::abs(k.P()[0] + 4) < 0.5);
+    }
+  }
+  CHECK(shallow >= 20);
+  CHECK(deep >= 1);
+  // A straight tube and a bent one (a hairpin's overlapping legs are a contact, its bend is not).
+  CHECK(contacts(fixtures::polyline_graph<Epick>({{{0, 0, 0, 1}, {5, 0, 0, 1}, {10, 3, 0, 1}}})).empty());
+  CHECK_FALSE(contacts(fold_back()).empty());
 }
 
 TEST_CASE("a union of a genus the ideal union does not have is refused by the Euler check", "[union][ideal_genus]")

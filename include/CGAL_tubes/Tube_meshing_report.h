@@ -49,6 +49,9 @@ struct Tube_union_report
   std::string method;                    ///< the last classification tried: "autorefine_and_remove" (CGAL's) or "winding_number"
   std::size_t patches = 0, patches_kept = 0; ///< of the winding-number classification (0 when not used)
   std::size_t pinches_separated = 0;     ///< vertices where kept patches touched only, split and moved apart
+  /// Contacts of the tubes shallower than their polygons' sagittae (internal/tube_contacts.h),
+  /// and the wall vertices moved so that the meshes meet there before the union.
+  std::size_t shallow_contacts = 0, contact_vertices_moved = 0;
   /// Why the union of the refined tubes failed, when the output is then the union of the stage-1
   /// tubes (empty otherwise; written only when not empty).
   std::string refined_union_failure;
@@ -84,6 +87,8 @@ struct Tube_union_report
     w.member("patches", patches);
     w.member("patches_kept", patches_kept);
     w.member("pinches_separated", pinches_separated);
+    w.member("shallow_contacts", shallow_contacts);
+    w.member("contact_vertices_moved", contact_vertices_moved);
     if(!refined_union_failure.empty()) w.member("refined_union_failure", refined_union_failure);
     w.member("expected_components", expected_components);
     w.member("triangles_before", triangles_before);

@@ -31,6 +31,7 @@
 #include <CGAL_tubes/internal/segmentation_distances.h>
 #include <CGAL_tubes/internal/self_intersection.h>
 #include <CGAL_tubes/internal/thinning.h>
+#include <CGAL_tubes/internal/tube_contacts.h>
 #include <CGAL_tubes/internal/tube_kernels.h>
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
@@ -1383,7 +1384,9 @@ private:
     auto local_radius = [ideal](const std::array<double, 3>& p) {
       return CGAL::to_double(ideal->query(to_point<typename Kernel::Point_3>(p)).local_radius);
     };
-    const Tube_union_outcome o = unite_triangles(labelled_triangles(triangles), united, local_radius, parameters.random_seed);
+    Labelled_triangles soup = labelled_triangles(triangles);
+    reach_shallow_contacts(soup);
+    const Tube_union_outcome o = unite_triangles(soup, united, local_radius, parameters.random_seed);
     u.united = o.united;
     u.cavities_removed = o.cavities_removed;
     u.cavity_volume = o.cavity_volume;
@@ -1454,6 +1457,49 @@ private:
     if(overlaps_to_unite(mesh)) unite(triangles, triangle_labels);
     report_.overlap_union.refined_union_failure = why;
     report_.timings_ms["union"] += first_ms;
+  }
+
+  /*
+    Where the ideal tubes of two links touch by less than their polygons' sagitta, the flat facets
+    of both meshes lie inside the ideal surfaces and the union would miss the contact and its
+    handle (vascgraph_GraphValidationtrue: manual section 13). The wall vertices of both tubes
+    there move towards each other by the polygon's excess over the round tube
+    (internal/tube_contacts.h), so the union has the contact. Contacts are the input's, no deeper
+    than twice the two polygons' sagittae (deeper ones meet), each side moved onto the nearest
+    link of the topology the mesh is built from (whose numbers the faces carry).
+  */
+  void reach_shallow_contacts(Labelled_triangles& soup)
+  {
+    Tube_union_report& u = report_.overlap_union;
+    const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
+    const Initial_mesh_parameters& p = initial_parameters_;
+    double largest = 0;
+    for(const auto& n : built.nodes) largest = std::max(largest, CGAL::to_double(n.sample.radius));
+    for(const auto& l : built.links)
+      for(const auto& s : l.samples) largest = std::max(largest, CGAL::to_double(s.radius));
+    const double abs_tol = p.absolute_chord_tolerance >= 0 ? p.absolute_chord_tolerance
+                                                            : 0.5 * p.relative_chord_tolerance * largest;
+    auto half_angle = [&](double r) {
+      return pi_d / double(ring_size(r, p.relative_chord_tolerance, abs_tol, p.min_ring_size, p.max_ring_size));
+    };
+    auto sagitta = [&](double r) { return r * (1 - std::cos(half_angle(r))); };
+    auto excess = [&](double r) { return r * (1 / std::cos(half_angle(r)) - 1); };
+    std::vector<Tube_contact> contacts =
+      tube_contacts(input_, [&](double rP, double rQ) { return 2 * (sagitta(rP) + sagitta(rQ)); });
+    u.shallow_contacts = contacts.size();
+    if(contacts.empty()) return;
+    attach_contacts(contacts, built);
+    // A vertex belongs to a link where every face at it is that link's wall or cap.
+    const std::size_t none = Topology::none, mixed = none - 1;
+    std::vector<std::size_t> point_link(soup.points.size(), none);
+    for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+    {
+      const Tube_face_label& l = soup.labels[f];
+      const std::size_t link = l.kind == Tube_face_kind::JUNCTION || l.link < 0 ? mixed : std::size_t(l.link);
+      for(std::size_t v : soup.triangles[f])
+        point_link[v] = point_link[v] == none || point_link[v] == link ? link : mixed;
+    }
+    u.contact_vertices_moved = reach_contacts(soup.points, point_link, contacts, excess);
   }
 
   /// The output triangles as a soup, with their labels (`triangle_labels_`).
