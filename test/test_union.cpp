@@ -927,23 +927,26 @@ TEST_CASE("tube_contacts: where tubes touch away from where the centerline joins
     return CGAL_tubes::internal::tube_contacts(topo, [](double, double) { return 1e30; });
   };
   // The siblings touch along x = 5 .. 12 (each pair of facing segments there), 0.02 deep; the
-  // bar crosses the trunk 1.6 deep; neighbouring segments, the junction and bends are no contact.
+  // bar crosses the trunk at x = -4 (1.5 deep, and the neighbouring segment pairs within the sum
+  // of the radii); neighbouring segments, the junction and bends are no contact.
   const auto c = contacts(shallow_siblings_and_bar());
   std::size_t shallow = 0, deep = 0;
   for(const auto& k : c)
   {
-    INFO("gap " << k.gap << " at " << k.P()[0] << " " << k.P()[1]);
+    INFO("gap " << k.gap << " at " << k.P()[0] << " " << k.P()[1] << ", " << k.Q()[0] << " " << k.Q()[1]);
     CHECK(k.gap < 0);
-    if(k.gap > -0.05)
+    if(std::abs(k.P()[0] + 4) < 2 || std::abs(k.Q()[0] + 4) < 2)
+    {
+      ++deep;
+      CHECK(std::abs(k.P()[0] + 4) < 2);
+      CHECK(std::abs(k.Q()[0] + 4) < 2);
+    }
+    else
     {
       ++shallow;
       CHECK(k.P()[0] > 4.5);
       CHECK(std::abs(std::abs(k.P()[1]) - 0.49) < 1e-3);
-    }
-    else
-    {
-      ++deep;
-      CHECK(std::abs(k.P()[0] + 4) < 0.5);
+      CHECK(k.gap > -0.021);
     }
   }
   CHECK(shallow >= 20);

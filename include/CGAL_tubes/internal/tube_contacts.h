@@ -55,7 +55,8 @@ struct Tube_contact
   sample on the path; the 2.5 node radii are tube_overlap.h's junction zone). A junction, a bend
   or neighbouring segments do not qualify; a hairpin, a loop that comes back to touch itself or
   two branches that run into each other do. Only contacts with `-gap < max_depth(rP, rQ)` are
-  returned (the shallow ones; `max_depth` returning infinity gives all).
+  returned (the shallow ones; `max_depth` returning infinity gives all), and of those only the
+  ones with no deeper contact within 2 (rP + rQ) of their midpoint (the flanks of a crossing).
 */
 template <typename K>
 std::vector<Tube_contact> tube_contacts(const Centerline_topology<K>& t,
@@ -141,7 +142,8 @@ std::vector<Tube_contact> tube_contacts(const Centerline_topology<K>& t,
     }
     return false;
   };
-  std::vector<Tube_contact> out;
+  std::vector<Tube_contact> all;
+  std::vector<bool> shallow;
   for(const auto& c : candidates)
   {
     const Seg &a = segs[c.first], &b = segs[c.second];
@@ -149,7 +151,6 @@ std::vector<Tube_contact> tube_contacts(const Centerline_topology<K>& t,
     const Tube_gap g = tube_segment_gap(a.s, b.s);
     if(!(g.gap < 0)) continue;
     const double rP = a.s.radius(g.s), rQ = b.s.radius(g.t);
-    if(!(-g.gap < max_depth(rP, rQ))) continue;
     const Vec3d M = mul3(add3(a.s.at(g.s), b.s.at(g.t)), 0.5);
     if(joined_near(a, b, M, 2 * (rP + rQ))) continue;
     Tube_contact k;
@@ -160,7 +161,21 @@ std::vector<Tube_contact> tube_contacts(const Centerline_topology<K>& t,
     k.s = g.s;
     k.t = g.t;
     k.gap = g.gap;
-    out.push_back(k);
+    all.push_back(k);
+    shallow.push_back(-g.gap < max_depth(rP, rQ));
+  }
+  // The segment pairs next to a deep overlap (a crossing) overlap shallowly too: they are part of
+  // that overlap, which the meshes already reach, not a contact of their own.
+  std::vector<Tube_contact> out;
+  for(std::size_t i = 0; i < all.size(); ++i)
+  {
+    if(!shallow[i]) continue;
+    const Vec3d M = mul3(add3(all[i].P(), all[i].Q()), 0.5);
+    const double reach = 2 * (all[i].x.radius(all[i].s) + all[i].y.radius(all[i].t));
+    bool next_to_deep = false;
+    for(std::size_t j = 0; j < all.size() && !next_to_deep; ++j)
+      next_to_deep = !shallow[j] && norm3(sub3(mul3(add3(all[j].P(), all[j].Q()), 0.5), M)) < reach;
+    if(!next_to_deep) out.push_back(all[i]);
   }
   return out;
 }
