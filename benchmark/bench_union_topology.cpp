@@ -6,7 +6,11 @@
 // (`timings_ms.union_topology` of its report).
 // With --reference, each scale is also computed through CGAL's Fixed_alpha_shape_3
 // (test/alpha_shape_reference.h) and both the times and the counts are compared.
-// usage: bench_union_topology [--reference] FILE...
+// With --scales=S1,S2,... (e.g. 0.90,0.95,1.00,1.05,1.10) each file's ideal union is also computed
+// with every radius multiplied by each S (no cap), and the total genus and the time per scale are
+// printed: how far the ideal genus moves with the radii, i.e. what a rule "the output's genus must lie
+// within the ideal genera over a range of scales" would accept, and what it would cost.
+// usage: bench_union_topology [--reference] [--scales=S1,S2,...] FILE...
 
 #include <CGAL_tubes/Centerline_topology.h>
 #include <CGAL_tubes/IO/read_centerline.h>
@@ -21,6 +25,7 @@
 #include <exception>
 #include <iostream>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,11 +46,19 @@ int main(int argc, char** argv)
   std::printf("%-70s %9s %6s %22s %22s %8s %10s\n", "file", "balls", "voids", "genus x0.99", "genus x1.01", "certain",
               "ms");
   bool reference = false;
+  std::vector<double> scales;
   for(int i = 1; i < argc; ++i)
   {
     if(std::string(argv[i]) == "--reference")
     {
       reference = true;
+      continue;
+    }
+    if(std::string(argv[i]).rfind("--scales=", 0) == 0)
+    {
+      std::istringstream list(std::string(argv[i]).substr(9));
+      scales.clear();
+      for(std::string item; std::getline(list, item, ',');) scales.push_back(std::stod(item));
       continue;
     }
     try
@@ -60,6 +73,14 @@ int main(int argc, char** argv)
       std::printf("%-70s %9zu %6zu %22s %22s %8s %10.0f\n", argv[i], r.balls, r.voids, genera_text(r.genera).c_str(),
                   genera_text(r.genera_larger).c_str(), r.certain ? "yes" : "no", ms);
       if(!r.note.empty()) std::printf("  note: %s\n", r.note.c_str());
+      for(double scale : scales)
+      {
+        const auto s0 = std::chrono::steady_clock::now();
+        const auto u = CGAL_tubes::internal::ball_union_topology(CGAL_tubes::internal::ideal_surface_balls(topo, scale, 0.2, 20000));
+        const double ms_scale = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+        std::printf("  scale %.3f: genus %s, %zu voids, %.0f ms\n", scale, genera_text(u.genera).c_str(), u.voids, ms_scale);
+        std::fflush(stdout);
+      }
       if(reference)
         for(double scale : {0.99, 1.01})
         {
