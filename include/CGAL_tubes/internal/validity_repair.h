@@ -66,11 +66,11 @@ inline std::pair<double, double> station_on_link(const std::vector<Tube_segment>
 
 /*
   Where link `l` of a topology overlaps itself (`self_overlapping_segments()`), and whether two
-  points of its tube lie there: their stations along the link (`station_on_link()`) are more than
-  `fold_reach` local radii apart, and each lies within that reach of one of the two segments of an
-  overlapping pair. Elsewhere two intersecting faces of that link are a fold of the construction
-  (neighbouring rings crossing at a sharp bend). A link without such a pair (marked overlapping by
-  `seed_united_corners()`), or a point not given, counts as near.
+  points of its tube lie there: both stations along the link (`station_on_link()`) lie on the
+  stretch from segment i to segment j of one overlapping pair (i, j), widened by `fold_reach` local
+  radii at both ends. Elsewhere two intersecting faces of that link are a fold of the construction
+  (neighbouring rings crossing at a sharp bend of a zigzag, far from the hairpin). A link without
+  such a pair (marked overlapping by `seed_united_corners()`), or a point not given, counts as near.
 */
 template <typename K>
 class Self_overlap_locator
@@ -97,10 +97,11 @@ public:
     const Link& so = link(l);
     if(xa.first > xb.first) std::swap(xa, xb);
     const double w = reach_ * std::max(xa.second, xb.second);
-    if(xb.first - xa.first <= w) return false; // neighbouring stations: a fold
-    auto within = [&](double s, std::size_t i) { return s >= so.arc[i] - w && s <= so.arc[i + 1] + w; };
+    // Within the stretch of link from segment i to segment j of an overlapping pair: its legs, and
+    // between them the turn of the hairpin, whose neighbouring rings cross where the bend is
+    // tighter than the tube (the synthetic hairpin of test_union).
     for(const auto& ij : so.pairs)
-      if(within(xa.first, ij.first) && within(xb.first, ij.second)) return true;
+      if(xa.first >= so.arc[ij.first] - w && xb.first <= so.arc[ij.second + 1] + w) return true;
     return false;
   }
 
