@@ -14,7 +14,6 @@
 #include <CGAL_tubes/internal/tube_overlap.h>
 #include <CGAL_tubes/internal/tube_union.h>
 #include <CGAL_tubes/internal/union_topology.h>
-#include <CGAL_tubes/internal/validity_repair.h>
 #include <CGAL_tubes/internal/validation_checks.h>
 #include <CGAL_tubes/make_tube_mesh.h>
 #include <CGAL_tubes/parameters.h>
@@ -927,60 +926,6 @@ TEST_CASE("the snt_AA0002 spike cut (SWC samples 526-534): its ideal union is ce
     CHECK(r.report.overlap_union.ideal_genus_certain);
     CHECK(r.report.validation.euler.genus_predicted);
     CHECK(r.report.overlap_union.ideal_genera == std::vector<long long>{0});
-  }
-}
-
-// Manual, section 13: 13 samples of one axon link of snt_AA0002.swc (SWC 2668 to 2680, radius 1)
-// that turns back at 2669 (a hairpin whose legs overlap: the link overlaps itself) and 25 radii on
-// zigzags through a tangle (2675 to 2679) whose neighbouring rings cross inside the tube. Its ideal
-// union is certainly a sphere. When every intersecting face pair of a link that overlaps itself was
-// explained, the tangle's folds were left to the union, whose winding number kept them as tunnels
-// (genus 4: refused). The diagnosis now explains such a pair only near the hairpin, so the repair
-// mends the folds (narrowing, corner splits; no cross-section removed) and the mesh is one sphere.
-namespace {
-
-Graph axon_zigzag()
-{
-  Graph g;
-  add_polyline(g, -1, {{5252.311432, 1839.500862, 3589.028918, 1}, {5245.585838, 1837.726841, 3592.994264, 1},
-                       {5248.302499, 1839.754185, 3589.780806, 1}, {5255.318132, 1838.234249, 3587.525139, 1},
-                       {5258.324832, 1837.727603, 3585.018841, 1}, {5258.324832, 1837.474281, 3584.517580, 1},
-                       {5264.946351, 1836.696353, 3576.744398, 1}, {5269.957517, 1837.709644, 3573.987471, 1},
-                       {5268.955284, 1837.962967, 3574.238099, 1}, {5274.968684, 1838.469612, 3575.240620, 1},
-                       {5272.964217, 1838.216290, 3575.741878, 1}, {5272.964217, 1837.962967, 3573.235581, 1},
-                       {5283.988783, 1838.976258, 3573.987471, 1}});
-  return g;
-}
-
-} // namespace
-
-TEST_CASE("a zigzag link overlapping itself at a hairpin (snt_AA0002.swc, SWC 2668-2680): its folds are repaired, genus 0",
-          "[union][folds]")
-{
-  const Graph g = axon_zigzag();
-  const auto t = ideal_topology_of(g);
-  CHECK(t.certain);
-  CHECK(t.genera == std::vector<long long>{0});
-  // The diagnosis: the link overlaps itself, but not in the tangle (samples 9 to 11 of 13).
-  const auto topo = CGAL_tubes::make_centerline_topology(g, CGAL_tubes::centerline_point_map(g),
-                                                         CGAL_tubes::centerline_radius_map(g), {0});
-  REQUIRE(topo.links.size() == 1);
-  const auto overlapping = CGAL_tubes::internal::self_overlapping_segments(topo, 0);
-  CHECK_FALSE(overlapping.empty());
-  CGAL_tubes::internal::Self_overlap_locator<Epick> locator(topo, 2);
-  const CGAL_tubes::internal::Vec3d p9{{5274.968684, 1838.469612, 3575.240620}}, p11{{5272.964217, 1837.962967, 3573.235581}};
-  CHECK_FALSE(locator.near(0, p9, p11));
-  for(std::size_t iterations : {std::size_t(0), std::size_t(100)})
-  {
-    INFO("iterations " << iterations);
-    const Result r = mesh_it(g, true, iterations, {0});
-    INFO(r.report.message << "\n" << r.report.validation.summary());
-    REQUIRE(r.report.status == CGAL_tubes::Tube_meshing_status::SUCCESS);
-    REQUIRE(r.report.valid());
-    CHECK(r.report.repair.removed_samples == 0);
-    REQUIRE(r.report.representation.evaluated);
-    CHECK(r.report.representation.samples_missed == 0);
-    check_one_sphere(r.triangles);
   }
 }
 

@@ -689,8 +689,7 @@ private:
       auto label_of = [&](std::size_t t) { return labels[polygon[to_polygon[t]]]; };
       auto origin_of = [&](typename Check_mesh::Vertex_index v) { return origins[vertex_of[std::size_t(v)]]; };
       seed_united_corners(reference, report.united_corners, verdict);
-      const Intersection_classification c =
-          classify_self_intersections(reference, pairs, label_of, verdict, face_centroid_of(mesh, polygon, to_polygon));
+      const Intersection_classification c = classify_self_intersections(reference, pairs, label_of, verdict);
       const Repair_plan plan =
         plan_repair(built, tri, pairs, c, label_of, origin_of, parameters.representation_tolerance, report);
       if(c.explained > 0) explained_round.reset();
@@ -967,23 +966,6 @@ private:
     set_shape_only_polygons(nullptr);
   }
 
-  /// A triangle (of a triangulation listing its triangles polygon by polygon, `to_polygon`) to the
-  /// centroid of its polygon of `m`: where `classify_self_intersections()` places a face along its link.
-  template <typename Mesh, typename Face>
-  static auto face_centroid_of(const Mesh& m, const std::vector<Face>& polygon, const std::vector<std::size_t>& to_polygon)
-  {
-    return [&m, &polygon, &to_polygon](std::size_t t) {
-      Vec3d c{{0., 0., 0.}};
-      double n = 0;
-      for(auto v : vertices_around_face(halfedge(polygon[to_polygon[t]], m), m))
-      {
-        c = add3(c, to_array(get(CGAL::vertex_point, m, v)));
-        n += 1;
-      }
-      return n > 0 ? std::optional<Vec3d>(mul3(c, 1 / n)) : std::optional<Vec3d>();
-    };
-  }
-
   /// The polygons (indices in `faces(mesh)` order, sorted, once each) of the intersecting pairs
   /// of `si` that the input's overlaps do not explain (`classify_self_intersections()`).
   std::vector<std::size_t> unexplained_polygons(const PolygonMesh& mesh, const Output_self_intersections& si) const
@@ -992,8 +974,7 @@ private:
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
     seed_united_corners(thinned_, report_.repair.united_corners, verdict); // hairpins left to the union
-    const Intersection_classification c = classify_self_intersections(
-        thinned_, si.triangle_pairs, label_of, verdict, face_centroid_of(mesh, polygon, si.triangle_to_polygon));
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     std::vector<std::size_t> out;
     for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
       if(!c.is_explained[i])
@@ -1021,9 +1002,7 @@ private:
     const std::vector<face_descriptor> polygon = polygons(mesh);
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
-    return classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict,
-                                       face_centroid_of(mesh, polygon, si.triangle_to_polygon))
-               .explained == si.triangle_pairs.size();
+    return classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict).explained == si.triangle_pairs.size();
   }
 
   // ---- stage 2 (paper 3.3) ----------------------------------------------------------------
@@ -1239,32 +1218,11 @@ private:
     for(face_descriptor f : polygon) key_of.push_back(label_key(get(*labels_, f)));
     std::set<std::pair<std::size_t, std::size_t>> stuck;
     std::set<std::pair<Label_key, Label_key>> explained =
-        explained_label_pairs(mesh, *si, polygon, key_of, parameters.unite_overlaps ? &stuck : nullptr);
+        explained_label_pairs(*si, polygon, key_of, parameters.unite_overlaps ? &stuck : nullptr);
     if(explained.empty()) return;
-    // A link that overlaps itself: its polygons may intersect each other only near where it does
-    // (`Self_overlap_locator`), from their stations along the link in the stage-1 mesh (a polygon
-    // keeps its place between two rings while it moves): elsewhere they are folds.
-    auto locator = std::make_shared<Self_overlap_locator<Kernel>>(thinned_, 2.);
-    std::set<int> self_links;
-    for(const auto& kk : explained)
-      if(kk.first[0] >= 0 && kk.first[0] == kk.second[0] && locator->localised(std::size_t(kk.first[0])))
-        self_links.insert(kk.first[0]);
-    std::vector<std::pair<double, double>> station(polygon.size(), {0., -1.}); // radius -1: not placed
-    const std::vector<std::size_t> by_polygon = [&] {
-      std::vector<std::size_t> v(polygon.size());
-      for(std::size_t i = 0; i < v.size(); ++i) v[i] = i;
-      return v;
-    }();
-    const auto centroid = face_centroid_of(mesh, polygon, by_polygon);
-    for(std::size_t i = 0; i < polygon.size(); ++i)
-      if(self_links.count(key_of[i][0])) station[i] = locator->station(std::size_t(key_of[i][0]), *centroid(i));
-    allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained), stuck = std::move(stuck),
-                              locator, station = std::move(station)](std::size_t a, std::size_t b) {
-      if(stuck.count(std::minmax(a, b)) > 0) return true;
-      if(explained.count(std::minmax(key_of[a], key_of[b])) == 0) return false;
-      const int l = key_of[a][0];
-      if(l < 0 || key_of[b][0] != l || station[a].second < 0 || station[b].second < 0) return true;
-      return locator->near_stations(std::size_t(l), station[a], station[b]);
+    allowed_intersections_ = [key_of = std::move(key_of), explained = std::move(explained),
+                              stuck = std::move(stuck)](std::size_t a, std::size_t b) {
+      return explained.count(std::minmax(key_of[a], key_of[b])) > 0 || stuck.count(std::minmax(a, b)) > 0;
     };
   }
 
@@ -1279,15 +1237,14 @@ private:
     allowing every face pair of their links would let those fold anywhere.
   */
   std::set<std::pair<Label_key, Label_key>>
-  explained_label_pairs(const PolygonMesh& mesh, const Output_self_intersections& si, const std::vector<face_descriptor>& polygon,
+  explained_label_pairs(const Output_self_intersections& si, const std::vector<face_descriptor>& polygon,
                         const std::vector<Label_key>& key_of,
                         std::set<std::pair<std::size_t, std::size_t>>* unexplained = nullptr) const
   {
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
     seed_united_corners(thinned_, report_.repair.united_corners, verdict);
-    const Intersection_classification c = classify_self_intersections(
-        thinned_, si.triangle_pairs, label_of, verdict, face_centroid_of(mesh, polygon, si.triangle_to_polygon));
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     std::set<std::pair<Label_key, Label_key>> explained;
     for(std::size_t i = 0; i < si.triangle_pairs.size(); ++i)
     {
@@ -1843,8 +1800,7 @@ private:
     auto label_of = [&](std::size_t t) { return get(*labels_, polygon[si.triangle_to_polygon[t]]); };
     std::map<std::pair<long, long>, bool> verdict;
     seed_united_corners(thinned_, report_.repair.united_corners, verdict);
-    const Intersection_classification c = classify_self_intersections(
-        thinned_, si.triangle_pairs, label_of, verdict, face_centroid_of(mesh, polygon, si.triangle_to_polygon));
+    const Intersection_classification c = classify_self_intersections(thinned_, si.triangle_pairs, label_of, verdict);
     report_.crossing_links.assign(c.crossing.begin(), c.crossing.end());
     if(report_.crossing_links.empty()) return;
     const std::size_t pairs = si.triangle_pairs.size(), explained = c.explained;

@@ -18,7 +18,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <map>
-#include <utility>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -78,61 +77,6 @@ inline Tube_gap tube_segment_gap(const Tube_segment& a, const Tube_segment& b, d
   return out;
 }
 
-/// The segments of link `l`'s chain (`Centerline_topology::chain()`), as pieces of ideal tube.
-template <typename K>
-std::vector<Tube_segment> link_tube_segments(const Centerline_topology<K>& t, std::size_t l)
-{
-  const auto c = t.chain(l);
-  std::vector<Tube_segment> out;
-  for(std::size_t i = 0; i + 1 < c.size(); ++i)
-    out.push_back({to_array(c[i].point), to_array(c[i + 1].point), CGAL::to_double(c[i].radius),
-                   CGAL::to_double(c[i + 1].radius)});
-  return out;
-}
-
-/*
-  The segment pairs (i, j), i + 2 <= j, of link `l`'s chain where its ideal tube folds back onto
-  itself (the same-link rule of `tubes_overlap()`): the balls of segments i and j overlap and the
-  centerline between them strays from the midpoint of the two closest balls by more than twice the
-  sum of their radii. With `first_only`, at most one pair (whether there is any). Where the
-  overlap is, not only whether: a link that overlaps itself at one hairpin has no overlap at its
-  other folds (manual, section 13), and the crossing diagnosis explains its intersecting faces only
-  near these pairs (`classify_self_intersections()`, internal/validity_repair.h).
-*/
-template <typename K>
-std::vector<std::pair<std::size_t, std::size_t>> self_overlapping_segments(const Centerline_topology<K>& t,
-                                                                           std::size_t l, bool first_only = false)
-{
-  const std::vector<Tube_segment> sa = link_tube_segments(t, l);
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  // A self-loop closes at its node: its first and last segments are neighbours the other way
-  // round, and only a fold that leaves on both ways is an overlap.
-  const bool loop = t.links[l].source == t.links[l].target;
-  for(std::size_t i = 0; i < sa.size(); ++i)
-    for(std::size_t j = i + 2; j < sa.size(); ++j)
-    {
-      const Tube_segment &x = sa[i], &y = sa[j];
-      // Bounding spheres first: most pairs are far apart.
-      const double reach = 0.5 * (x.length() + y.length()) + std::max(x.r0, x.r1) + std::max(y.r0, y.r1);
-      if(norm3(sub3(x.at(0.5), y.at(0.5))) >= reach) continue;
-      const Tube_gap g = tube_segment_gap(x, y);
-      if(g.gap >= 0) continue;
-      const Vec3d M = mul3(add3(x.at(g.s), y.at(g.t)), 0.5);
-      const double limit = 2 * (x.radius(g.s) + y.radius(g.t));
-      auto leaves = [&](std::size_t from, std::size_t to) {
-        for(std::size_t k = from; k <= to; ++k)
-          if(norm3(sub3(sa[k].p0, M)) > limit) return true;
-        return false;
-      };
-      if(leaves(i + 1, j) && (!loop || (j + 1 < sa.size() && leaves(j + 1, sa.size() - 1)) || leaves(0, i)))
-      {
-        out.push_back({i, j});
-        if(first_only) return out;
-      }
-    }
-  return out;
-}
-
 /*
   Whether the ideal tubes of links `a` and `b` overlap away from where they are joined:
   - different links: two balls of their tubes overlap, neither within 2.5 radii of a node the
@@ -149,8 +93,15 @@ std::vector<std::pair<std::size_t, std::size_t>> self_overlapping_segments(const
 template <typename K>
 bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b)
 {
-  if(a == b) return !self_overlapping_segments(t, a, true).empty();
-  const std::vector<Tube_segment> sa = link_tube_segments(t, a), sb = link_tube_segments(t, b);
+  auto segments = [&](std::size_t l) {
+    const auto c = t.chain(l);
+    std::vector<Tube_segment> out;
+    for(std::size_t i = 0; i + 1 < c.size(); ++i)
+      out.push_back({to_array(c[i].point), to_array(c[i + 1].point), CGAL::to_double(c[i].radius),
+                     CGAL::to_double(c[i + 1].radius)});
+    return out;
+  };
+  const std::vector<Tube_segment> sa = segments(a), sb = a == b ? sa : segments(b);
   // Junction zones: centre and radius of each node the two links share.
   // The radius of link l's first cross-section away from its end node n (chains have >= 2 samples).
   auto next_radius = [&](const std::vector<Tube_segment>& s, std::size_t l, std::size_t n) {
@@ -187,12 +138,31 @@ bool tubes_overlap(const Centerline_topology<K>& t, std::size_t a, std::size_t b
     return parts;
   };
   for(std::size_t i = 0; i < sa.size(); ++i)
-    for(std::size_t j = 0; j < sb.size(); ++j)
+    for(std::size_t j = (a == b ? i + 2 : 0); j < sb.size(); ++j)
     {
       const Tube_segment &x = sa[i], &y = sb[j];
       // Bounding spheres first: most pairs are far apart.
       const double reach = 0.5 * (x.length() + y.length()) + std::max(x.r0, x.r1) + std::max(y.r0, y.r1);
       if(norm3(sub3(x.at(0.5), y.at(0.5))) >= reach) continue;
+      if(a == b)
+      {
+        const Tube_gap g = tube_segment_gap(x, y);
+        if(g.gap >= 0) continue;
+        const Vec3d P = x.at(g.s), Q = y.at(g.t);
+        const Vec3d M = mul3(add3(P, Q), 0.5);
+        const double limit = 2 * (x.radius(g.s) + y.radius(g.t));
+        auto leaves = [&](std::size_t from, std::size_t to) {
+          for(std::size_t k = from; k <= to; ++k)
+            if(norm3(sub3(sa[k].p0, M)) > limit) return true;
+          return false;
+        };
+        // A self-loop closes at its node: its first and last segments are neighbours the other
+        // way round, and only a fold that leaves on both ways is an overlap.
+        const bool loop = t.links[a].source == t.links[a].target;
+        if(leaves(i + 1, j) && (!loop || (j + 1 < sa.size() && leaves(j + 1, sa.size() - 1)) || leaves(0, i)))
+          return true;
+        continue;
+      }
       for(const auto& px : outside(x))
         for(const auto& py : outside(y))
           if(tube_segment_gap(x, y, px.first, px.second, py.first, py.second).gap < 0) return true;

@@ -25,9 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <map>
-#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -45,111 +43,16 @@ struct Intersection_classification
 };
 
 /*
-  Where along link `l` of `t` a point `p` near its tube is: the arc length of its projection onto
-  the nearest segment of the link's chain, and the ideal radius there.
-*/
-inline std::pair<double, double> station_on_link(const std::vector<Tube_segment>& segments,
-                                                 const std::vector<double>& arc, const Vec3d& p)
-{
-  double best = std::numeric_limits<double>::max(), s = 0, r = 0;
-  for(std::size_t i = 0; i < segments.size(); ++i)
-  {
-    const Tube_segment& x = segments[i];
-    const Vec3d d = sub3(x.p1, x.p0);
-    const double dd = dot3(d, d);
-    const double u = dd > 0 ? std::min(1., std::max(0., dot3(sub3(p, x.p0), d) / dd)) : 0.;
-    const double e = norm3(sub3(p, x.at(u))) - x.radius(u);
-    if(e < best) { best = e; s = arc[i] + u * std::sqrt(dd); r = x.radius(u); }
-  }
-  return {s, r};
-}
-
-/*
-  Where link `l` of a topology overlaps itself (`self_overlapping_segments()`), and whether two
-  points of its tube lie there: both stations along the link (`station_on_link()`) lie on the
-  stretch from segment i to segment j of one overlapping pair (i, j), widened by `fold_reach` local
-  radii at both ends. Elsewhere two intersecting faces of that link are a fold of the construction
-  (neighbouring rings crossing at a sharp bend of a zigzag, far from the hairpin). A link without
-  such a pair (marked overlapping by `seed_united_corners()`), or a point not given, counts as near.
-*/
-template <typename K>
-class Self_overlap_locator
-{
-public:
-  Self_overlap_locator(const Centerline_topology<K>& t, double fold_reach) : t_(&t), reach_(fold_reach) {}
-
-  bool near(std::size_t l, const std::optional<Vec3d>& pa, const std::optional<Vec3d>& pb)
-  {
-    if(!localised(l) || !pa || !pb) return true;
-    return near_stations(l, station(l, *pa), station(l, *pb));
-  }
-
-  /// Where along link `l` the point `p` is: arc length and local radius (`station_on_link()`).
-  std::pair<double, double> station(std::size_t l, const Vec3d& p)
-  {
-    const Link& so = link(l);
-    return station_on_link(so.segments, so.arc, p);
-  }
-
-  /// `near()` of two stations of a link that overlaps itself.
-  bool near_stations(std::size_t l, std::pair<double, double> xa, std::pair<double, double> xb)
-  {
-    const Link& so = link(l);
-    if(xa.first > xb.first) std::swap(xa, xb);
-    const double w = reach_ * std::max(xa.second, xb.second);
-    // Within the stretch of link from segment i to segment j of an overlapping pair: its legs, and
-    // between them the turn of the hairpin, whose neighbouring rings cross where the bend is
-    // tighter than the tube (the synthetic hairpin of test_union).
-    for(const auto& ij : so.pairs)
-      if(xa.first >= so.arc[ij.first] - w && xb.first <= so.arc[ij.second + 1] + w) return true;
-    return false;
-  }
-
-  /// Whether link `l` has an overlapping segment pair (then `near()` is not always true).
-  bool localised(std::size_t l) { return !link(l).pairs.empty(); }
-
-private:
-  struct Link
-  {
-    std::vector<Tube_segment> segments;
-    std::vector<double> arc; // at the start of each segment, and the length
-    std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  };
-  const Link& link(std::size_t l)
-  {
-    auto it = links_.find(l);
-    if(it != links_.end()) return it->second;
-    Link so;
-    so.segments = link_tube_segments(*t_, l);
-    double a = 0;
-    for(const Tube_segment& x : so.segments) { so.arc.push_back(a); a += x.length(); }
-    so.arc.push_back(a);
-    so.pairs = self_overlapping_segments(*t_, l);
-    return links_.emplace(l, std::move(so)).first->second;
-  }
-  const Centerline_topology<K>* t_;
-  double reach_;
-  std::map<std::size_t, Link> links_;
-};
-
-/*
   `label_of` maps a triangle to the label of the simplex face it triangulates. A pair is explained
   when the links of its two faces (all links of the node for a junction face) have overlapping
   ideal tubes, or a lone sphere (an SWC soma without neurites) meets the other face's link.
-  With `position_of` (a triangle to a point of its simplex face, e.g. the face's centroid, as an
-  `std::optional<Vec3d>`), a pair of faces of one link that overlaps itself is explained only near
-  where it does (`Self_overlap_locator`): elsewhere it is a fold of the construction (neighbouring
-  rings crossing at a sharp bend, snt_AA0002, manual section 13), left to the repair, not to the
-  union, whose winding number keeps a fold as a tunnel.
 */
-template <typename K, typename FacePairs, typename LabelOf, typename PositionOf>
+template <typename K, typename FacePairs, typename LabelOf>
 Intersection_classification classify_self_intersections(const Centerline_topology<K>& t, const FacePairs& pairs,
                                                         LabelOf label_of,
-                                                        std::map<std::pair<long, long>, bool>& verdict,
-                                                        PositionOf position_of, double fold_reach = 2)
+                                                        std::map<std::pair<long, long>, bool>& verdict)
 {
   Intersection_classification out;
-  Self_overlap_locator<K> near_self_overlap(t, fold_reach);
   auto links_of = [&](const Tube_face_label& x) {
     std::vector<std::size_t> links;
     if(x.kind == Tube_face_kind::JUNCTION && x.node >= 0) links = t.nodes[std::size_t(x.node)].links;
@@ -197,7 +100,7 @@ Intersection_classification classify_self_intersections(const Centerline_topolog
         const auto key = std::make_pair(long(std::min(la, lb)), long(std::max(la, lb)));
         auto it = verdict.find(key);
         if(it == verdict.end()) it = verdict.emplace(key, tubes_overlap(t, la, lb)).first;
-        if(it->second && (la != lb || near_self_overlap.near(la, position_of(fp.first), position_of(fp.second))))
+        if(it->second)
         {
           found = true;
           out.crossing.insert({std::min(la, lb), std::max(la, lb)});
@@ -207,15 +110,6 @@ Intersection_classification classify_self_intersections(const Centerline_topolog
     if(found) ++out.explained;
   }
   return out;
-}
-
-/// The classification without positions: a link that overlaps itself explains its faces' pairs anywhere.
-template <typename K, typename FacePairs, typename LabelOf>
-Intersection_classification classify_self_intersections(const Centerline_topology<K>& t, const FacePairs& pairs,
-                                                        LabelOf label_of,
-                                                        std::map<std::pair<long, long>, bool>& verdict)
-{
-  return classify_self_intersections(t, pairs, label_of, verdict, [](const auto&) { return std::optional<Vec3d>(); });
 }
 
 /// What the repair did: rounds of building, and the cross-sections it removed.
