@@ -360,23 +360,50 @@ inline std::pair<std::size_t, double> remove_strays(Exact_union_mesh& m,
 }
 
 /// The exact mesh rounded to doubles, with its labels.
+/*
+  The union's triangles in doubles, in an order fixed by their geometry: points sorted by their
+  coordinates, each triangle rotated to start at its least point index (orientation kept), the
+  triangles sorted. CGAL's autorefinement creates its vertices and faces in an order that depends
+  on the heap: its box intersection breaks ties between equal coordinates by box address
+  (ID_FROM_BOX_ADDRESS), across the separate arrays of face and edge boxes, and where the heap puts
+  them depends on which thread freed what before (furcation case 25 of bench_tubes gave one union
+  in two vertex orders on two cores, and so two accuracies, the sampling going by triangle).
+  Points that round to the same doubles keep CGAL's order among themselves.
+*/
 inline Labelled_triangles rounded(const Exact_union_mesh& m, const Exact_label_map& labels)
 {
   Labelled_triangles out;
   std::vector<std::size_t> index(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+  std::vector<std::array<double, 3>> points;
   for(auto v : m.vertices())
   {
-    index[std::size_t(v)] = out.points.size();
+    index[std::size_t(v)] = points.size();
     const auto& p = m.point(v);
-    out.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
   }
+  std::vector<std::size_t> order(points.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
+  std::vector<std::size_t> rank(points.size());
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    rank[order[i]] = i;
+    out.points.push_back(points[order[i]]);
+  }
+  std::vector<std::pair<std::array<std::size_t, 3>, Tube_face_label>> faces;
   for(Exact_face f : m.faces())
   {
     std::array<std::size_t, 3> t;
     int k = 0;
-    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = index[std::size_t(v)];
-    out.triangles.push_back(t);
-    out.labels.push_back(labels[f]);
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = rank[index[std::size_t(v)]];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    faces.emplace_back(t, labels[f]);
+  }
+  std::stable_sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for(const auto& f : faces)
+  {
+    out.triangles.push_back(f.first);
+    out.labels.push_back(f.second);
   }
   return out;
 }
