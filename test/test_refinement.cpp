@@ -1692,8 +1692,14 @@ TEST_CASE("the near-surface triangulation reuses the faces that did not move: th
         for(double& c : x[v]) c += U(rng);
     if(it == 4)
     {
+      // Within a thousandth of the edge: the triangle on the edge left is then far thinner than
+      // the mesh's thinnest elsewhere (floor 4.4 -> 0.05 degrees with a ring on every
+      // cross-section, 3.4 -> 0.19 with `straight_stretch_tolerance` 0.02). At 0.98 the state did
+      // not exist with the straight-stretch rule: the face here is then a 7-gon whose pulled edge
+      // is its longest (0.43; the next one 0.12), so the 0.0086 left faces at most
+      // 0.0086 / 0.12 rad = 4.1 degrees, and the floor stayed at 3.4.
       const auto& f = a.faces[a.faces.size() / 2];
-      for(int d = 0; d < 3; ++d) x[f[0]][d] = 0.98 * x[f[1]][d] + 0.02 * x[f[0]][d];
+      for(int d = 0; d < 3; ++d) x[f[0]][d] = 0.999 * x[f[1]][d] + 0.001 * x[f[0]][d];
     }
     std::vector<std::size_t> face_fresh, face_kept;
     const auto fresh = CGAL_tubes::internal::triangulate_faces_near_surface(x, a.faces, plain, true, face_fresh);

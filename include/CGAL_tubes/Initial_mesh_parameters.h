@@ -42,8 +42,9 @@ struct Initial_mesh_parameters
     linearly varying radius is one round cone whatever its sampling; the initial mesh there is as
     accurate as with every ring. Negative (the default, both presets): every kept cross-section
     gets a ring. Opt-in: at 0.02 the DS2-scale tree has 35 542 simplex vertices instead of 46 150
-    within the compact targets, but three refinement tests of the furcation fixtures and of
-    crossing tubes no longer meet their bounds (manual, section 4).
+    within the compact targets, but the refinement tests of furcation16 and of crossing tubes
+    no longer meet their bounds, because of the spans of up to 8 radii (at most 3 pass them and
+    save little on DS2: manual, section 4).
   */
   double straight_stretch_tolerance = -1;
   /// Shrinking rings between the last cross-section and the pole of a rounded end cap.
