@@ -60,8 +60,10 @@ class Simplex_mesh_builder
   static constexpr std::size_t none = Topo::none;
 
 public:
-  Simplex_mesh_builder(const Topo& topology, const Initial_mesh_parameters& parameters)
-    : t_(topology), p_(parameters)
+  /// `hulls` (if not null) keeps the junction hulls across builds (junctions.h), with the same mesh.
+  Simplex_mesh_builder(const Topo& topology, const Initial_mesh_parameters& parameters,
+                       Junction_hull_memo* hulls = nullptr)
+    : t_(topology), p_(parameters), hulls_(hulls)
   {}
 
   Initial_mesh_report build()
@@ -366,7 +368,7 @@ private:
     std::vector<std::array<std::size_t, 3>> tris;
     std::vector<Vec3d> dirs;
     report.rebuilt_caps +=
-      build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs);
+      build_junction<Kernel>(shape.centre, shape.radius, spacing, caps, primal_.pos, padding, tris, dirs, hulls_);
     primal_.label.resize(primal_.pos.size(), Tube_face_label{-1, int(n), Tube_face_kind::JUNCTION});
     primal_.junctions.push_back(shape);
     Tube_vertex_origin o;
@@ -389,6 +391,7 @@ private:
 
   Topo t_;
   const Initial_mesh_parameters& p_;
+  Junction_hull_memo* hulls_ = nullptr;
   double abs_tol_ = 0;
   Link_chains<Kernel> chains_;
   Terminal_stations terminal_;

@@ -330,6 +330,7 @@ private:
     else
       report_.initial_mesh = build_initial_tube_mesh(built, mesh, initial_parameters_,
                                                      get_property_map(CGAL::vertex_point, mesh), *labels_, vertex_origins);
+    junction_hulls_.clear(); // stage 1 is done: its rounds' hulls are not needed again
     for(auto f : faces(mesh)) put(face_labels, f, get(*labels_, f));
     report_.timings_ms["initial_mesh"] = elapsed_ms(t0);
     if(report_.initial_mesh.ok()) return true;
@@ -541,7 +542,7 @@ private:
                                                           Mesh& mesh, LabelMap labels, OriginMap origins,
                                                           Initial_mesh_report& report) const
   {
-    auto builder = std::make_unique<Simplex_mesh_builder<Kernel>>(built, p);
+    auto builder = std::make_unique<Simplex_mesh_builder<Kernel>>(built, p, &junction_hulls_);
     report = builder->build();
     Initial_mesh_report emitted = report;
     if(report.ok()) builder->emit(mesh, get_property_map(CGAL::vertex_point, mesh), labels, origins, emitted);
@@ -1849,6 +1850,8 @@ private:
   /// The repair's self-intersection tests, each against the last (its rounds and retries rebuild
   /// the whole mesh but change it in places: only what changed is tested again, issue 15).
   mutable Incremental_self_intersections repair_tests_;
+  /// The junction hulls of the repair's builds, for its later builds (most junctions do not change).
+  mutable Junction_hull_memo junction_hulls_;
   std::shared_ptr<const Ideal_tube_surface<Kernel>> ideal_;
   std::optional<Ideal_union_topology> ideal_topology_; ///< of the ideal union, once a union is validated
   std::optional<Output_triangle_deviation> deviation_;

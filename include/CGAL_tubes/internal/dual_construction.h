@@ -51,16 +51,52 @@ inline std::string describe_bad_edge(const Primal_triangulation& p, const Primal
   return os.str();
 }
 
-/// The triangles of every primal edge; throws when an edge is not shared by exactly two (the
-/// triangulation must be a closed manifold).
-inline Primal_edge_faces closed_edge_faces(const Primal_triangulation& p)
+/*
+  Per triangle, its three undirected edges with the other triangle on each: from one sort of the
+  triangles' corners (issue 15: a map of edges to vectors of triangles was 7 % of a repair round).
+  Throws, with the edge that is first in (smaller, larger) order, when an edge is not shared by
+  exactly two triangles (the triangulation must be a closed manifold).
+*/
+struct Primal_edge_neighbours
 {
-  Primal_edge_faces edge_faces;
+  using Edge = std::pair<std::size_t, std::size_t>;
+  std::vector<std::array<std::pair<Edge, std::size_t>, 3>> of; // per triangle: (edge, other triangle)
+
+  /// The triangle across edge (a, b) from `f`.
+  std::size_t across(std::size_t f, std::size_t a, std::size_t b) const
+  {
+    const Edge e = undirected_edge(a, b);
+    for(const auto& en : of[f]) if(en.first == e) return en.second;
+    throw std::runtime_error("internal error: primal edge not found");
+  }
+};
+
+inline Primal_edge_neighbours closed_edge_neighbours(const Primal_triangulation& p)
+{
+  using Edge = Primal_edge_neighbours::Edge;
+  std::vector<std::pair<Edge, std::size_t>> corners; // (edge, 3 f + k), sorted: by edge, then by triangle
+  corners.reserve(3 * p.tris.size());
   for(std::size_t f = 0; f < p.tris.size(); ++f)
-    for(int k = 0; k < 3; ++k) edge_faces[undirected_edge(p.tris[f][k], p.tris[f][(k + 1) % 3])].push_back(f);
-  for(const auto& ef : edge_faces)
-    if(ef.second.size() != 2) throw std::runtime_error(describe_bad_edge(p, ef));
-  return edge_faces;
+    for(std::size_t k = 0; k < 3; ++k) corners.push_back({undirected_edge(p.tris[f][k], p.tris[f][(k + 1) % 3]), 3 * f + k});
+  std::sort(corners.begin(), corners.end());
+  Primal_edge_neighbours out;
+  out.of.resize(p.tris.size());
+  for(std::size_t i = 0; i < corners.size();)
+  {
+    std::size_t j = i;
+    while(j < corners.size() && corners[j].first == corners[i].first) ++j;
+    if(j - i != 2)
+    {
+      Primal_edge_faces::value_type ef{corners[i].first, {}};
+      for(std::size_t c = i; c < j; ++c) ef.second.push_back(corners[c].second / 3);
+      throw std::runtime_error(describe_bad_edge(p, ef));
+    }
+    const std::size_t a = corners[i].second, b = corners[i + 1].second;
+    out.of[a / 3][a % 3] = {corners[i].first, b / 3};
+    out.of[b / 3][b % 3] = {corners[i].first, a / 3};
+    i = j;
+  }
+  return out;
 }
 
 inline bool has_directed_edge(const std::array<std::size_t, 3>& t, std::size_t a, std::size_t b)
@@ -69,9 +105,9 @@ inline bool has_directed_edge(const std::array<std::size_t, 3>& t, std::size_t a
   return false;
 }
 
-/// Flips triangles of the component of `seed` (breadth-first over shared edges) to agree with
+/// Flips triangles of the component of `seed` (depth-first over shared edges) to agree with
 /// `seed`, marks them in `component` and returns them.
-inline std::vector<std::size_t> orient_component(Primal_triangulation& p, const Primal_edge_faces& edge_faces,
+inline std::vector<std::size_t> orient_component(Primal_triangulation& p, const Primal_edge_neighbours& edge_faces,
                                                  std::size_t seed, int id, std::vector<int>& component)
 {
   std::vector<std::size_t> stack{seed}, members;
@@ -83,8 +119,7 @@ inline std::vector<std::size_t> orient_component(Primal_triangulation& p, const 
     for(int k = 0; k < 3; ++k)
     {
       const std::size_t a = p.tris[f][k], b = p.tris[f][(k + 1) % 3];
-      const auto& fs = edge_faces.at(undirected_edge(a, b));
-      const std::size_t g = fs[0] == f ? fs[1] : fs[0];
+      const std::size_t g = edge_faces.across(f, a, b);
       if(component[g] >= 0)
       {
         if(has_directed_edge(p.tris[g], a, b)) throw std::runtime_error("internal error: non-orientable primal");
@@ -114,7 +149,7 @@ inline void orient_outward(Primal_triangulation& p, const std::vector<std::size_
 /// Orients every triangle consistently with its neighbours, then each component outward.
 inline void orient_primal(Primal_triangulation& p)
 {
-  const Primal_edge_faces edge_faces = closed_edge_faces(p);
+  const Primal_edge_neighbours edge_faces = closed_edge_neighbours(p);
   std::vector<int> component(p.tris.size(), -1);
   int components = 0;
   for(std::size_t seed = 0; seed < p.tris.size(); ++seed)
@@ -138,15 +173,22 @@ inline std::vector<std::size_t> fan_around(const Primal_triangulation& p, std::s
                                            const std::vector<std::size_t>& around)
 {
   if(around.empty()) throw std::runtime_error("internal error: unused primal vertex");
-  std::map<std::size_t, std::size_t> by_next;
-  for(std::size_t f : around) by_next[p.tris[f][(corner_index(p.tris[f], v) + 1) % 3]] = f;
+  // (next corner, triangle) pairs, searched from the back: the last triangle with a given next
+  // corner wins, as it did in the map this replaces (a fan has a handful of triangles).
+  std::vector<std::pair<std::size_t, std::size_t>> by_next;
+  by_next.reserve(around.size());
+  for(std::size_t f : around) by_next.push_back({p.tris[f][(corner_index(p.tris[f], v) + 1) % 3], f});
+  auto find_next = [&](std::size_t w) {
+    for(auto it = by_next.rbegin(); it != by_next.rend(); ++it) if(it->first == w) return it;
+    return by_next.rend();
+  };
   std::vector<std::size_t> cycle;
   std::size_t f = around.front();
   for(std::size_t guard = 0; guard <= around.size(); ++guard)
   {
     cycle.push_back(f);
-    auto it = by_next.find(p.tris[f][(corner_index(p.tris[f], v) + 2) % 3]);
-    if(it == by_next.end()) throw std::runtime_error("internal error: open fan around a primal vertex");
+    auto it = find_next(p.tris[f][(corner_index(p.tris[f], v) + 2) % 3]);
+    if(it == by_next.rend()) throw std::runtime_error("internal error: open fan around a primal vertex");
     f = it->second;
     if(f == cycle.front()) break;
   }

@@ -25,9 +25,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <map>
-#include <numeric>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -51,7 +52,7 @@ public:
   std::vector<bool> run(const std::vector<Vec3d>& ray, std::vector<Vec3d>& dual_pos)
   {
     std::vector<bool> snapped(p_.tris.size(), false);
-    index_junctions_by_x();
+    index_junctions_by_cell();
     classify_corners();
     snap_straddling_triangles(dual_pos, snapped);
     if(std::find(snapped.begin(), snapped.end(), true) == snapped.end()) return snapped;
@@ -67,17 +68,49 @@ private:
     return junction_point(J, dir, param_.outward_offset);
   }
 
-  // Junction indices by centre x, and the largest reach: the crease checks against neighbouring
-  // junctions look only at those whose centre is within reach along x.
-  void index_junctions_by_x()
+  /*
+    The junctions by the cells of a uniform grid their reach (a box about the centre) touches: the
+    crease checks against neighbouring junctions look only at those of the point's cell. Was a
+    slab of junctions sorted by x, as wide as the largest reach (the root's): on a tree of 10^4
+    branches a good part of all junctions per query (issue 15). The cell is twice the median
+    reach; a junction that would touch more than `max_cells` cells (a soma among thin branches)
+    is looked at for every point instead. Either way every junction whose reach holds the point
+    is examined, and the check is whether any does: the same answer as before.
+  */
+  static constexpr double max_cells = 4096;
+  using Cell = std::array<long long, 3>;
+  struct Cell_hash
   {
-    junctions_by_x_.resize(p_.junctions.size());
-    std::iota(junctions_by_x_.begin(), junctions_by_x_.end(), std::size_t(0));
-    std::sort(junctions_by_x_.begin(), junctions_by_x_.end(), [&](std::size_t a, std::size_t b) {
-      return p_.junctions[a].centre[0] < p_.junctions[b].centre[0];
-    });
-    max_reach_ = 0;
-    for(const Junction_shape& J : p_.junctions) max_reach_ = std::max(max_reach_, J.reach);
+    std::size_t operator()(const Cell& c) const
+    {
+      return std::size_t(c[0] * 73856093LL) ^ std::size_t(c[1] * 19349663LL) ^ std::size_t(c[2] * 83492791LL);
+    }
+  };
+  Cell cell_of(const Vec3d& q) const
+  {
+    return {(long long)std::floor(q[0] / cell_), (long long)std::floor(q[1] / cell_), (long long)std::floor(q[2] / cell_)};
+  }
+  void index_junctions_by_cell()
+  {
+    std::vector<double> reach;
+    for(const Junction_shape& J : p_.junctions) reach.push_back(J.reach);
+    if(reach.empty()) return;
+    std::nth_element(reach.begin(), reach.begin() + std::ptrdiff_t(reach.size() / 2), reach.end());
+    cell_ = 2 * reach[reach.size() / 2];
+    if(!(cell_ > 0) || !std::isfinite(cell_)) cell_ = 1;
+    for(std::size_t j = 0; j < p_.junctions.size(); ++j)
+    {
+      const Junction_shape& J = p_.junctions[j];
+      Vec3d lo, hi;
+      for(int i = 0; i < 3; ++i) { lo[i] = J.centre[i] - J.reach; hi[i] = J.centre[i] + J.reach; }
+      double cells = 1;
+      for(int i = 0; i < 3; ++i) cells *= std::floor(hi[i] / cell_) - std::floor(lo[i] / cell_) + 1;
+      if(!(cells <= max_cells)) { everywhere_.push_back(j); continue; }
+      const Cell a = cell_of(lo), b = cell_of(hi);
+      for(long long x = a[0]; x <= b[0]; ++x)
+        for(long long y = a[1]; y <= b[1]; ++y)
+          for(long long z = a[2]; z <= b[2]; ++z) junctions_in_cell_[{x, y, z}].push_back(j);
+    }
   }
 
   // Which piece each corner of a junction triangle sees, once per junction and primal vertex.
@@ -159,18 +192,22 @@ private:
   }
 
   // Whether a junction other than `J` holds `q` more than 2 % of J's radius deep. Only junctions
-  // whose centre is within the largest reach of q along x (sorted by x) are examined.
+  // whose reach may hold q (by the grid: `index_junctions_by_cell`) are examined.
   bool covered_by_other_junction(const Junction_shape& J, const Vec3d& q) const
   {
-    const auto first = std::lower_bound(junctions_by_x_.begin(), junctions_by_x_.end(), q[0] - max_reach_,
-                                        [&](std::size_t j, double x) { return p_.junctions[j].centre[0] < x; });
-    for(auto it = first; it != junctions_by_x_.end() && p_.junctions[*it].centre[0] <= q[0] + max_reach_; ++it)
-    {
-      const Junction_shape& o = p_.junctions[*it];
-      if(&o == &J || norm3(sub3(q, o.centre)) > o.reach) continue;
+    auto covers = [&](std::size_t j) {
+      const Junction_shape& o = p_.junctions[j];
+      if(&o == &J || norm3(sub3(q, o.centre)) > o.reach) return false;
       for(const Round_cone& c : o.cones)
         if(c.signed_distance(q) < -0.02 * J.radius) return true;
-    }
+      return false;
+    };
+    // A point off the finite grid lies in no junction (its distances are not finite).
+    if(!(std::isfinite(q[0]) && std::isfinite(q[1]) && std::isfinite(q[2]))) return false;
+    for(std::size_t j : everywhere_) if(covers(j)) return true;
+    const auto it = junctions_in_cell_.find(cell_of(q));
+    if(it != junctions_in_cell_.end())
+      for(std::size_t j : it->second) if(covers(j)) return true;
     return false;
   }
 
@@ -297,8 +334,20 @@ private:
   */
   void roll_back_slivers(const std::vector<Vec3d>& ray, std::vector<bool>& snapped, std::vector<Vec3d>& dual_pos) const
   {
+    // The floor, over every face of the ray-placed mesh, is needed only for a face thinner than
+    // `crease_min_angle` (the floor is at most that): found then, once (issue 15: triangulating
+    // every face of the mesh was most of the snapping's cost where no face is that thin).
     double floor = param_.crease_min_angle;
-    for(const auto& cycle : dual_faces_) floor = std::min(floor, face_min_angle(cycle, ray));
+    bool has_floor = false;
+    auto below_floor = [&](double angle) {
+      if(angle >= param_.crease_min_angle) return false;
+      if(!has_floor)
+      {
+        for(const auto& cycle : dual_faces_) floor = std::min(floor, face_min_angle(cycle, ray));
+        has_floor = true;
+      }
+      return !(angle >= floor);
+    };
     for(bool changed = true; changed;)
     {
       changed = false;
@@ -306,7 +355,7 @@ private:
       {
         bool any = false;
         for(std::size_t f : cycle) any = any || snapped[f];
-        if(!any || face_min_angle(cycle, dual_pos) >= floor) continue;
+        if(!any || !below_floor(face_min_angle(cycle, dual_pos))) continue;
         for(std::size_t f : cycle)
           if(snapped[f]) { snapped[f] = false; dual_pos[f] = ray[f]; }
         changed = true;
@@ -318,8 +367,9 @@ private:
   const std::vector<std::vector<std::size_t>>& dual_faces_;
   const Initial_mesh_parameters& param_;
   std::vector<std::array<std::size_t, 3>> corner_piece_; // per junction triangle: the piece each corner sees
-  std::vector<std::size_t> junctions_by_x_;               // junction indices by centre x
-  double max_reach_ = 0;
+  double cell_ = 1;                                       // the grid's cell size
+  std::unordered_map<Cell, std::vector<std::size_t>, Cell_hash> junctions_in_cell_;
+  std::vector<std::size_t> everywhere_;                   // junctions looked at for every point
 };
 
 } // namespace internal

@@ -23,8 +23,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <stdexcept>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL_tubes {
@@ -241,13 +245,81 @@ std::vector<std::array<std::size_t, 3>> hull_of_directions(const std::vector<Vec
   return hull_tris;
 }
 
+/*
+  Hulls of junction directions already computed, by the directions themselves (compared exactly):
+  the validity repair builds the whole mesh again each round (and again without crease snapping),
+  and most of its junctions are the same each time; their hull, with exact predicates, was a fifth
+  of a round (issue 15). The hull is a function of the directions alone (`hull_of_directions`
+  sorts its output), so a hit gives the very triangles a new hull would. Lives as long as its
+  owner (the pipeline's stage 1), which clears it.
+*/
+class Junction_hull_memo
+{
+public:
+  using Hull = std::vector<std::array<std::size_t, 3>>;
+
+  /// At most `capacity` directions are kept in all (about 50 bytes each with their triangles);
+  /// past that, hulls are computed and not kept.
+  explicit Junction_hull_memo(std::size_t capacity = std::size_t(1) << 21) : capacity_(capacity) {}
+
+  bool find(const std::vector<Vec3d>& dir, Hull& hull) const
+  {
+    const auto it = hulls_.find(dir);
+    if(it == hulls_.end()) return false;
+    hull.clear();
+    for(const auto& t : it->second) hull.push_back({t[0], t[1], t[2]});
+    return true;
+  }
+  void insert(const std::vector<Vec3d>& dir, const Hull& hull)
+  {
+    if(stored_ + dir.size() > capacity_ || dir.size() > std::size_t(UINT32_MAX)) return;
+    std::vector<std::array<std::uint32_t, 3>> compact;
+    compact.reserve(hull.size());
+    for(const auto& t : hull) compact.push_back({std::uint32_t(t[0]), std::uint32_t(t[1]), std::uint32_t(t[2])});
+    if(hulls_.emplace(dir, std::move(compact)).second) stored_ += dir.size();
+  }
+  void clear()
+  {
+    hulls_ = decltype(hulls_)();
+    stored_ = 0;
+  }
+
+private:
+  // std::hash<double> gives 0.0 and -0.0 the same hash, as operator== finds them equal.
+  struct Hash
+  {
+    std::size_t operator()(const std::vector<Vec3d>& dir) const
+    {
+      std::size_t h = dir.size();
+      for(const Vec3d& d : dir)
+        for(double c : d) h ^= std::hash<double>()(c) + 0x9e3779b9u + (h << 6) + (h >> 2);
+      return h;
+    }
+  };
+  std::unordered_map<std::vector<Vec3d>, std::vector<std::array<std::uint32_t, 3>>, Hash> hulls_;
+  std::size_t capacity_, stored_ = 0;
+};
+
+/// `hull_of_directions`, from `memo` when it has these directions (null: no memo).
+template <typename Kernel>
+std::vector<std::array<std::size_t, 3>> memoized_hull_of_directions(const std::vector<Vec3d>& dir, Junction_hull_memo* memo)
+{
+  if(!memo) return hull_of_directions<Kernel>(dir);
+  std::vector<std::array<std::size_t, 3>> hull;
+  if(memo->find(dir, hull)) return hull;
+  hull = hull_of_directions<Kernel>(dir);
+  memo->insert(dir, hull);
+  return hull;
+}
+
 // One construction of the junction triangulation (see build_junction); `safe`: without collars,
 // caps halved, rings spread evenly. False, with `pos` and `padding` as they were, when a direction
 // is not a hull vertex; else the number of caps whose circle was rebuilt, in `rebuilt`.
 template <typename Kernel>
 bool try_build_junction(const Vec3d& centre, double radius, double spacing, std::vector<Junction_cap> caps, bool safe,
                         std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
-                        std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs, std::size_t& rebuilt)
+                        std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs, std::size_t& rebuilt,
+                        Junction_hull_memo* memo = nullptr)
 {
   const std::size_t first_padding = padding.size(), first_pos = pos.size();
   Junction_directions d;
@@ -260,7 +332,7 @@ bool try_build_junction(const Vec3d& centre, double radius, double spacing, std:
   else for(std::size_t c = 0; c < caps.size(); ++c) outer[c] = caps[c].angle;
   add_padding_directions(d, pad, caps, outer, spacing);
   if(d.dir.size() < 4) throw std::runtime_error("junction with fewer than four directions");
-  const std::vector<std::array<std::size_t, 3>> hull = hull_of_directions<Kernel>(d.dir);
+  const std::vector<std::array<std::size_t, 3>> hull = memoized_hull_of_directions<Kernel>(d.dir, memo);
   if(hull.empty())
   {
     pos.resize(first_pos);
@@ -288,16 +360,18 @@ bool try_build_junction(const Vec3d& centre, double radius, double spacing, std:
   between them), the junction is built again without collars, the caps halved on the sphere of
   directions and their rings spread evenly: fewer, well separated directions, in convex position
   (the placement, by rays onto the real pieces, keeps the geometry); every cap then counts as
-  rebuilt. Throws std::runtime_error only if that fails too.
+  rebuilt. Throws std::runtime_error only if that fails too. `memo` (if not null) gives the hulls of
+  directions met before.
 */
 template <typename Kernel>
 std::size_t build_junction(const Vec3d& centre, double radius, double spacing, const std::vector<Junction_cap>& caps,
                            std::vector<Vec3d>& pos, std::vector<std::size_t>& padding,
-                           std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs)
+                           std::vector<std::array<std::size_t, 3>>& tris, std::vector<Vec3d>& dirs,
+                           Junction_hull_memo* memo = nullptr)
 {
   std::size_t rebuilt = 0;
   for(const bool safe : {false, true})
-    if(try_build_junction<Kernel>(centre, radius, spacing, caps, safe, pos, padding, tris, dirs, rebuilt))
+    if(try_build_junction<Kernel>(centre, radius, spacing, caps, safe, pos, padding, tris, dirs, rebuilt, memo))
       return safe ? caps.size() : rebuilt;
   throw std::runtime_error("junction directions not in convex position (caps overlap)");
 }
