@@ -52,6 +52,9 @@ struct Tube_union_report
   /// Contacts of the tubes shallower than their polygons' sagittae (internal/tube_contacts.h),
   /// and the wall vertices moved so that the meshes meet there before the union.
   std::size_t shallow_contacts = 0, contact_vertices_moved = 0;
+  /// Why the union with those vertices moved failed, when the output is then the union of the
+  /// unmoved tubes (empty otherwise).
+  std::string contacts_failure;
   /// Why the union of the refined tubes failed, when the output is then the union of the stage-1
   /// tubes (empty otherwise; written only when not empty).
   std::string refined_union_failure;
@@ -89,6 +92,7 @@ struct Tube_union_report
     w.member("pinches_separated", pinches_separated);
     w.member("shallow_contacts", shallow_contacts);
     w.member("contact_vertices_moved", contact_vertices_moved);
+    if(!contacts_failure.empty()) w.member("contacts_failure", contacts_failure);
     if(!refined_union_failure.empty()) w.member("refined_union_failure", refined_union_failure);
     w.member("expected_components", expected_components);
     w.member("triangles_before", triangles_before);

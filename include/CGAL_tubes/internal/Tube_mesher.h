@@ -1386,7 +1386,29 @@ private:
       return CGAL::to_double(ideal->query(to_point<typename Kernel::Point_3>(p)).local_radius);
     };
     Labelled_triangles soup = labelled_triangles(triangles);
+    Labelled_triangles unmoved = soup;
     reach_shallow_contacts(soup);
+    unite_soup(soup, united, local_radius, triangles, triangle_labels);
+    // The move is made for contacts of the input, not checked against the union's genus: where it
+    // gives a union that fails (nmv_BG001.CNG: a handle more than the certain ideal genus), the
+    // union of the unmoved tubes is what the output would have been without it.
+    if(u.contact_vertices_moved > 0 && !(u.united && report_.validation.valid()))
+    {
+      u.contacts_failure = u.united ? "the union failed validation:" : u.failure;
+      if(u.united)
+        for(const std::string& c : report_.validation.failed_checks()) u.contacts_failure += " " + c;
+      united = Labelled_triangles();
+      unite_soup(unmoved, united, local_radius, triangles, triangle_labels);
+    }
+    report_.timings_ms["union"] = elapsed_ms(t0);
+  }
+
+  /// One union of `soup` into `triangles`, validated, its outcome in the report.
+  template <typename LocalRadius, typename TriangleLabelMap>
+  void unite_soup(const Labelled_triangles& soup, Labelled_triangles& united, const LocalRadius& local_radius,
+                  TriangleMesh& triangles, TriangleLabelMap triangle_labels)
+  {
+    Tube_union_report& u = report_.overlap_union;
     const Tube_union_outcome o = unite_triangles(soup, united, local_radius, parameters.random_seed);
     u.united = o.united;
     u.cavities_removed = o.cavities_removed;
@@ -1404,7 +1426,6 @@ private:
       replace_triangles(united, triangles, triangle_labels);
       validate_union(triangles, united.labels);
     }
-    report_.timings_ms["union"] = elapsed_ms(t0);
   }
 
   // ---- the union of the stage-1 tubes, where that of the refined ones fails ---------------
@@ -1642,6 +1663,8 @@ private:
       report_.validation.connected_components.note =
         std::to_string(absent) + " group(s) of overlapping trees have no face in the union";
     }
+    u.genus.clear(); // of this union only (unite() may make a second one)
+    u.euler_characteristic.clear();
     for(const auto& c : report_.validation.components)
     {
       u.genus.push_back(c.genus);
