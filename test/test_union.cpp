@@ -35,6 +35,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <iterator>
 #include <limits>
 #include <random>
@@ -512,23 +513,34 @@ TEST_CASE("an out-and-back spike (snt_AA0002.swc, SWC samples 526-534): its tip 
   check_one_sphere(r.triangles);
 }
 
-TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][shared]")
+// The labelled output of a file of the shared data set (`name` under it) with the defaults and
+// no accuracy, stage 1 only where `stage1_only`; nothing where the data set is absent.
+std::optional<Result> mesh_shared_file(const std::string& name, bool stage1_only)
 {
-  const std::string file = std::string(CGAL_TUBES_SHARED_DATA) + "/swc/neurom_Neuron.swc";
+  const std::string file = std::string(CGAL_TUBES_SHARED_DATA) + "/" + name;
   if(!std::filesystem::exists(file))
   {
     WARN("skipped: " << file << " not found");
-    return;
+    return std::nullopt;
   }
   const auto in = CGAL_tubes::IO::read_centerline<Epick>(file);
   Result r;
   auto labels = r.triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
-  r.report = CGAL_tubes::make_tube_mesh(in.graph, r.mesh, r.triangles,
-                                        params::roots(in.roots).number_of_iterations(0).compute_accuracy(false)
-                                          .triangle_patch_map(labels));
+  const auto np = params::roots(in.roots).compute_accuracy(false).triangle_patch_map(labels);
+  if(stage1_only)
+    r.report = CGAL_tubes::make_tube_mesh(in.graph, r.mesh, r.triangles, np.number_of_iterations(0));
+  else
+    r.report = CGAL_tubes::make_tube_mesh(in.graph, r.mesh, r.triangles, np);
   for(auto f : r.triangles.faces()) r.labels.push_back(labels[f]);
-  require_valid_union(r, r.report.overlap_union.expected_components);
-  CHECK(r.report.overlap_union.united_link_pairs > 0);
+  return r;
+}
+
+TEST_CASE("neurom_Neuron.swc, whose dendrites cross: a valid union", "[union][shared]")
+{
+  const std::optional<Result> r = mesh_shared_file("swc/neurom_Neuron.swc", true);
+  if(!r) return;
+  require_valid_union(*r, r->report.overlap_union.expected_components);
+  CHECK(r->report.overlap_union.united_link_pairs > 0);
 }
 
 TEST_CASE("nmv_BG001.CNG.swc, refined: where the shallow contacts' move gives a wrong genus, the unmoved union",
@@ -537,26 +549,16 @@ TEST_CASE("nmv_BG001.CNG.swc, refined: where the shallow contacts' move gives a 
   // The refined tubes' union with the contact vertices moved has a handle more than the ideal
   // union's certain genus 3; the union of the unmoved refined tubes has it (before the retry the
   // output fell back to the stage-1 tubes' union, mean deviation 0.076 instead of 0.040).
-  const std::string file = std::string(CGAL_TUBES_SHARED_DATA) + "/swc/nmv_BG001.CNG.swc";
-  if(!std::filesystem::exists(file))
-  {
-    WARN("skipped: " << file << " not found");
-    return;
-  }
-  const auto in = CGAL_tubes::IO::read_centerline<Epick>(file);
-  Result r;
-  auto labels = r.triangles.add_property_map<Mesh::Face_index, CGAL_tubes::Tube_face_label>("f:label").first;
-  r.report = CGAL_tubes::make_tube_mesh(in.graph, r.mesh, r.triangles,
-                                        params::roots(in.roots).compute_accuracy(false).triangle_patch_map(labels));
-  for(auto f : r.triangles.faces()) r.labels.push_back(labels[f]);
-  require_valid_union(r, r.report.overlap_union.expected_components);
-  const auto& u = r.report.overlap_union;
+  const std::optional<Result> r = mesh_shared_file("swc/nmv_BG001.CNG.swc", false);
+  if(!r) return;
+  require_valid_union(*r, r->report.overlap_union.expected_components);
+  const auto& u = r->report.overlap_union;
   CHECK(u.ideal_genus_certain);
   CHECK(u.genus == std::vector<long long>{3});
   CHECK(u.contact_vertices_moved > 0);
   CHECK(u.contacts_failure.find("euler_characteristic") != std::string::npos);
   CHECK(u.refined_union_failure.empty()); // the output is the refined tubes' union
-  CHECK(r.report.refined);
+  CHECK(r->report.refined);
 }
 
 TEST_CASE("the simplex-only form refuses overlapping inputs: a success always means its mesh", "[union]")

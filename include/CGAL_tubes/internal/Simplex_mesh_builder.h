@@ -53,6 +53,14 @@
 namespace CGAL_tubes {
 namespace internal {
 
+/// The chord tolerance of the rings in length units: the parameter's, else half the relative one
+/// times the input's largest radius (the rings of every builder, estimate and contact of `t`).
+template <typename Kernel>
+double absolute_chord_tolerance(const Initial_mesh_parameters& p, const Centerline_topology<Kernel>& t)
+{
+  return p.absolute_chord_tolerance >= 0 ? p.absolute_chord_tolerance : 0.5 * p.relative_chord_tolerance * largest_radius(t);
+}
+
 template <typename Kernel>
 class Simplex_mesh_builder
 {
@@ -136,8 +144,7 @@ private:
   // ---------------------------------------------------------------- step 1: the chains
   void prepare_chains()
   {
-    abs_tol_ = p_.absolute_chord_tolerance >= 0 ? p_.absolute_chord_tolerance
-                                                : 0.5 * p_.relative_chord_tolerance * largest_radius(t_);
+    abs_tol_ = absolute_chord_tolerance(p_, t_);
     add_midpoint_samples(t_);
     chains_ = make_link_chains(t_);
   }

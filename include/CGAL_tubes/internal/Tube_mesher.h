@@ -237,12 +237,7 @@ private:
   std::size_t estimated_simplex_vertices() const
   {
     const Initial_mesh_parameters& p = parameters.initial_mesh;
-    double largest = 0;
-    for(const auto& n : thinned_.nodes) largest = std::max(largest, CGAL::to_double(n.sample.radius));
-    for(const auto& l : thinned_.links)
-      for(const auto& s : l.samples) largest = std::max(largest, CGAL::to_double(s.radius));
-    const double abs_tol = p.absolute_chord_tolerance >= 0 ? p.absolute_chord_tolerance
-                                                            : 0.5 * p.relative_chord_tolerance * largest;
+    const double abs_tol = absolute_chord_tolerance(p, thinned_);
     auto ring = [&](const auto& s) {
       return ring_size(CGAL::to_double(s.radius), p.relative_chord_tolerance, abs_tol, p.min_ring_size, p.max_ring_size);
     };
@@ -1386,7 +1381,7 @@ private:
       return CGAL::to_double(ideal->query(to_point<typename Kernel::Point_3>(p)).local_radius);
     };
     Labelled_triangles soup = labelled_triangles(triangles);
-    Labelled_triangles unmoved = soup;
+    std::vector<std::array<double, 3>> unmoved = soup.points;
     reach_shallow_contacts(soup);
     unite_soup(soup, united, local_radius, triangles, triangle_labels);
     // The move is made for contacts of the input, not checked against the union's genus: where it
@@ -1394,13 +1389,22 @@ private:
     // union of the unmoved tubes is what the output would have been without it.
     if(u.contact_vertices_moved > 0 && !(u.united && report_.validation.valid()))
     {
-      u.contacts_failure = u.united ? "the union failed validation:" : u.failure;
-      if(u.united)
-        for(const std::string& c : report_.validation.failed_checks()) u.contacts_failure += " " + c;
+      u.contacts_failure = why_union_failed();
+      soup.points = std::move(unmoved);
       united = Labelled_triangles();
-      unite_soup(unmoved, united, local_radius, triangles, triangle_labels);
+      unite_soup(soup, united, local_radius, triangles, triangle_labels);
     }
     report_.timings_ms["union"] = elapsed_ms(t0);
+  }
+
+  /// Why the union in the report is no success: its own failure, or the checks it failed.
+  std::string why_union_failed() const
+  {
+    const Tube_union_report& u = report_.overlap_union;
+    if(!u.united) return u.failure;
+    std::string why = "the union failed validation:";
+    for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
+    return why;
   }
 
   /// One union of `soup` into `triangles`, validated, its outcome in the report.
@@ -1456,12 +1460,7 @@ private:
   template <typename TriangleLabelMap>
   void unite_stage1_tubes(PolygonMesh& mesh, TriangleMesh& triangles, TriangleLabelMap triangle_labels)
   {
-    std::string why = report_.overlap_union.failure;
-    if(report_.overlap_union.united)
-    {
-      why = "the union failed validation:";
-      for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
-    }
+    const std::string why = why_union_failed();
     const double first_ms = report_.timings_ms["union"];
     std::size_t i = 0;
     for(auto v : vertices(mesh)) put(get_property_map(CGAL::vertex_point, mesh), v, (*stage1_points_)[i++]);
@@ -1495,12 +1494,7 @@ private:
     Tube_union_report& u = report_.overlap_union;
     const Topology& built = parameters.repair_rounds > 0 ? built_ : thinned_;
     const Initial_mesh_parameters& p = initial_parameters_;
-    double largest = 0;
-    for(const auto& n : built.nodes) largest = std::max(largest, CGAL::to_double(n.sample.radius));
-    for(const auto& l : built.links)
-      for(const auto& s : l.samples) largest = std::max(largest, CGAL::to_double(s.radius));
-    const double abs_tol = p.absolute_chord_tolerance >= 0 ? p.absolute_chord_tolerance
-                                                            : 0.5 * p.relative_chord_tolerance * largest;
+    const double abs_tol = absolute_chord_tolerance(p, built);
     auto half_angle = [&](double r) {
       return pi_d / double(ring_size(r, p.relative_chord_tolerance, abs_tol, p.min_ring_size, p.max_ring_size));
     };
@@ -1811,12 +1805,7 @@ private:
       report_.message = os.str();
       return;
     }
-    std::string why = u.failure;
-    if(u.united)
-    {
-      why = "the union failed validation:";
-      for(const std::string& c : report_.validation.failed_checks()) why += " " + c;
-    }
+    const std::string why = why_union_failed();
     if(refuse_union_of_wrong_genus(why)) return;
     report_.message += "; the union of the overlapping tubes was tried and failed: " + why;
   }
